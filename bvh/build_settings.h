@@ -1,0 +1,28 @@
+#pragma once
+// Every knob of a BVH build, shared by all builders (gpu, binned-cpu, sweep, embree) so that
+// their results can be compared. Field names are the job file's `bvh:` keys.
+
+#include <string>
+
+#include "kernels/shared/build_params.h"
+
+namespace reel {
+
+struct BuildSettings {
+    int bins = 16;             // bins per axis over the node's centroid bounds, 4..64
+    int leaf_size = 4;         // a node of at most this many triangles is always a leaf
+    int max_leaf_size = 16;    // SAH may stop splitting only at or below this size
+    float k_traversal = 1.0f;  // SAH cost of visiting an inner node (K_T)
+    float k_intersect = 1.0f;  // SAH cost of one ray/triangle test (K_I)
+    int large_threshold = 32768;  // nodes above this many triangles use the large stage
+    int small_threshold = 256;    // nodes below this many triangles use the small stage
+    int max_depth = 64;  // depth cap (root = depth 0); traversal stacks hold this many entries
+
+    // Throws Error naming the key, e.g. "bvh.bins must be 4..64 (got 2)".
+    void validate() const;
+
+    // The fixed-width view the kernels and the host share.
+    BuildParams to_params() const;
+};
+
+}  // namespace reel

@@ -1,0 +1,18 @@
+#pragma once
+// A built BVH on the host: the node array (kernels/shared/bvh_node.h) and the triangle
+// indices its leaves point into. Every builder returns this, so validation, metrics and
+// traversal do not care who built it.
+
+#include <cstdint>
+#include <vector>
+
+#include "kernels/shared/bvh_node.h"
+
+namespace reel {
+
+struct Bvh {
+    std::vector<BvhNode> nodes;              // nodes[0] is the root
+    std::vector<std::uint32_t> tri_indices;  // leaf ranges index this; each triangle once
+};
+
+}  // namespace reel

@@ -1,0 +1,95 @@
+/* Step 0 of every build: per-triangle boxes for binning, the root box and the root's
+ * centroid bounds. Two launches: prim_bounds (G groups, each reducing its share into one
+ * partial) and reduce_bounds (one group over the G partials). Min/max are exact, so the
+ * result does not depend on the reduction order. */
+#include "../shared/aabb.h"
+#include "group_loop.h"
+
+#ifndef REEL_WG
+#define REEL_WG 64
+#endif
+
+typedef struct {
+    float lo[6]; /* box lo xyz, centroid lo xyz */
+    float hi[6];
+} Bounds6;
+
+inline void bounds6_empty(Bounds6* b) {
+    for (int k = 0; k < 6; ++k) {
+        b->lo[k] = INFINITY;
+        b->hi[k] = -INFINITY;
+    }
+}
+
+inline void bounds6_grow(Bounds6* b, Aabb box, f32x4 c) {
+    b->lo[0] = fmin(b->lo[0], box.lo.x); b->hi[0] = fmax(b->hi[0], box.hi.x);
+    b->lo[1] = fmin(b->lo[1], box.lo.y); b->hi[1] = fmax(b->hi[1], box.hi.y);
+    b->lo[2] = fmin(b->lo[2], box.lo.z); b->hi[2] = fmax(b->hi[2], box.hi.z);
+    b->lo[3] = fmin(b->lo[3], c.x);      b->hi[3] = fmax(b->hi[3], c.x);
+    b->lo[4] = fmin(b->lo[4], c.y);      b->hi[4] = fmax(b->hi[4], c.y);
+    b->lo[5] = fmin(b->lo[5], c.z);      b->hi[5] = fmax(b->hi[5], c.z);
+}
+
+/* Tree reduction of one Bounds6 per work-item through local memory; the result lands in
+ * scratch[0]. Fixed log2(REEL_WG) iterations. */
+inline void bounds6_reduce_group(__local Bounds6* scratch, Bounds6 mine) {
+    const int lid = (int)get_local_id(0);
+    scratch[lid] = mine;
+    barrier(CLK_LOCAL_MEM_FENCE);
+    for (int stride = REEL_WG / 2; stride > 0; stride /= 2) {
+        if (lid < stride) {
+            for (int k = 0; k < 6; ++k) {
+                scratch[lid].lo[k] = fmin(scratch[lid].lo[k], scratch[lid + stride].lo[k]);
+                scratch[lid].hi[k] = fmax(scratch[lid].hi[k], scratch[lid + stride].hi[k]);
+            }
+        }
+        barrier(CLK_LOCAL_MEM_FENCE);
+    }
+}
+
+/* The group's share is a contiguous slice of [0, n): group g takes
+ * [g * per_group, (g + 1) * per_group). first_bad holds the lowest index of a triangle with
+ * a NaN/Inf vertex (atomic_min: order-independent), n when all are finite. */
+__kernel __attribute__((reqd_work_group_size(REEL_WG, 1, 1)))
+void prim_bounds(__global const Triangle* triangles, const int n, const int per_group,
+                 __global Aabb* boxes, __global Bounds6* partials, __global int* first_bad) {
+    __local Bounds6 scratch[REEL_WG];
+    const int begin = min(n, (int)get_group_id(0) * per_group);
+    const int end = min(n, begin + per_group);
+    Bounds6 mine;
+    bounds6_empty(&mine);
+    int bad = n;
+    GROUP_LOOP_BEGIN(i, begin, end)
+        const Triangle t = triangles[i];
+        if (!triangle_is_finite(t)) bad = min(bad, i);
+        const Aabb box = triangle_bounds(t);
+        boxes[i] = box;
+        bounds6_grow(&mine, box, aabb_centroid(box));
+    GROUP_LOOP_END
+    if (bad < n) atomic_min(first_bad, bad);
+    bounds6_reduce_group(scratch, mine);
+    if (get_local_id(0) == 0) partials[get_group_id(0)] = scratch[0];
+}
+
+/* One group: folds `count` partials into the root box and centroid bounds. */
+__kernel __attribute__((reqd_work_group_size(REEL_WG, 1, 1)))
+void reduce_bounds(__global const Bounds6* partials, const int count, __global Aabb* root_box,
+                   __global Aabb* root_centroids) {
+    __local Bounds6 scratch[REEL_WG];
+    Bounds6 mine;
+    bounds6_empty(&mine);
+    for (int p = (int)get_local_id(0); p < count; p += REEL_WG) {
+        for (int k = 0; k < 6; ++k) {
+            mine.lo[k] = fmin(mine.lo[k], partials[p].lo[k]);
+            mine.hi[k] = fmax(mine.hi[k], partials[p].hi[k]);
+        }
+    }
+    bounds6_reduce_group(scratch, mine);
+    if (get_local_id(0) == 0) {
+        const Bounds6 r = scratch[0];
+        root_box->lo = (float4)(r.lo[0], r.lo[1], r.lo[2], 0.0f);
+        root_box->hi = (float4)(r.hi[0], r.hi[1], r.hi[2], 0.0f);
+        root_centroids->lo = (float4)(r.lo[3], r.lo[4], r.lo[5], 0.0f);
+        root_centroids->hi = (float4)(r.hi[3], r.hi[4], r.hi[5], 0.0f);
+    }
+}

@@ -1,0 +1,41 @@
+#ifndef REEL_SHARED_AABB_H
+#define REEL_SHARED_AABB_H
+/* Scalar box helpers used identically by the host builders and the kernels. */
+
+#include "primitive.h"
+
+/* x + 0.0f turns -0.0f into +0.0f (round to nearest) and changes nothing else. min/max of
+ * +0 and -0 may return either, so canonical zeros keep every reduction order-independent
+ * and device boxes bit-identical to host boxes. */
+REEL_INLINE float canonical_zero(float x) { return x + 0.0f; }
+
+REEL_INLINE Aabb triangle_bounds(Triangle t) {
+    Aabb b;
+    b.lo.x = canonical_zero(fmin(fmin(t.v0.x, t.v1.x), t.v2.x));
+    b.lo.y = canonical_zero(fmin(fmin(t.v0.y, t.v1.y), t.v2.y));
+    b.lo.z = canonical_zero(fmin(fmin(t.v0.z, t.v1.z), t.v2.z));
+    b.hi.x = canonical_zero(fmax(fmax(t.v0.x, t.v1.x), t.v2.x));
+    b.hi.y = canonical_zero(fmax(fmax(t.v0.y, t.v1.y), t.v2.y));
+    b.hi.z = canonical_zero(fmax(fmax(t.v0.z, t.v1.z), t.v2.z));
+    b.lo.w = 0.0f;
+    b.hi.w = 0.0f;
+    return b;
+}
+
+/* The box centre, halved before adding so that boxes near FLT_MAX do not overflow. */
+REEL_INLINE f32x4 aabb_centroid(Aabb b) {
+    f32x4 c;
+    c.x = b.lo.x * 0.5f + b.hi.x * 0.5f;
+    c.y = b.lo.y * 0.5f + b.hi.y * 0.5f;
+    c.z = b.lo.z * 0.5f + b.hi.z * 0.5f;
+    c.w = 0.0f;
+    return c;
+}
+
+REEL_INLINE i32 triangle_is_finite(Triangle t) {
+    return isfinite(t.v0.x) && isfinite(t.v0.y) && isfinite(t.v0.z) && isfinite(t.v1.x) &&
+           isfinite(t.v1.y) && isfinite(t.v1.z) && isfinite(t.v2.x) && isfinite(t.v2.y) &&
+           isfinite(t.v2.z);
+}
+
+#endif

@@ -1,0 +1,143 @@
+#include "renderer/cl/context.h"
+
+#include <cstdlib>
+
+#include "renderer/cl/kernel_source.h"
+
+namespace reel {
+namespace {
+
+DeviceDescription describe(const cl::Platform& platform, const cl::Device& device) {
+    DeviceDescription d;
+    d.platform = platform.getInfo<CL_PLATFORM_NAME>();
+    d.name = device.getInfo<CL_DEVICE_NAME>();
+    const cl_device_type type = device.getInfo<CL_DEVICE_TYPE>();
+    d.is_gpu = (type & CL_DEVICE_TYPE_GPU) != 0;
+    d.is_cpu = (type & CL_DEVICE_TYPE_CPU) != 0;
+    d.compute_units = device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
+    d.global_mem_bytes = device.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
+    d.local_mem_bytes = device.getInfo<CL_DEVICE_LOCAL_MEM_SIZE>();
+    d.max_alloc_bytes = device.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>();
+    d.max_work_group_size = device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
+    d.version = device.getInfo<CL_DEVICE_VERSION>();
+    d.opencl_c_version = device.getInfo<CL_DEVICE_OPENCL_C_VERSION>();
+    d.driver_version = device.getInfo<CL_DRIVER_VERSION>();
+    d.correctly_rounded_divide_sqrt =
+        (device.getInfo<CL_DEVICE_SINGLE_FP_CONFIG>() & CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT) != 0;
+    // getInfo strings may carry the C terminator; keep names printable.
+    for (std::string* s : {&d.platform, &d.name, &d.version, &d.opencl_c_version,
+                           &d.driver_version})
+        while (!s->empty() && s->back() == '\0') s->pop_back();
+    return d;
+}
+
+std::optional<std::string> device_override_from_environment() {
+    const char* value = std::getenv("REEL_DEVICE");
+    if (!value) return std::nullopt;
+    return std::string(value);
+}
+
+}  // namespace
+
+std::vector<ClDeviceEntry> enumerate_cl_devices() {
+    std::vector<cl::Platform> platforms;
+    const cl_int status = cl::Platform::get(&platforms);
+    // The ICD loader reports "no platforms" as an error code; that is an empty list to us.
+    if (status == CL_PLATFORM_NOT_FOUND_KHR || platforms.empty()) return {};
+    check_cl(status, "clGetPlatformIDs");
+    std::vector<ClDeviceEntry> entries;
+    for (const auto& platform : platforms) {
+        std::vector<cl::Device> devices;
+        const cl_int dstatus = platform.getDevices(CL_DEVICE_TYPE_ALL, &devices);
+        if (dstatus == CL_DEVICE_NOT_FOUND) continue;
+        check_cl(dstatus, "clGetDeviceIDs");
+        for (const auto& device : devices)
+            entries.push_back({platform, device, describe(platform, device)});
+    }
+    return entries;
+}
+
+ClContext::ClContext(DeviceType requested) {
+    std::vector<ClDeviceEntry> entries = enumerate_cl_devices();
+    std::vector<DeviceDescription> descriptions;
+    for (const auto& e : entries) descriptions.push_back(e.description);
+    const DeviceChoice choice =
+        choose_device(descriptions, requested, device_override_from_environment());
+    entry_ = entries[choice.index];
+    warning_ = choice.warning;
+
+    cl_int status = CL_SUCCESS;
+    context_ = cl::Context(entry_.device, nullptr, nullptr, nullptr, &status);
+    check_cl(status, "clCreateContext(" + entry_.description.name + ")");
+    queue_ = cl::CommandQueue(context_, entry_.device, CL_QUEUE_PROFILING_ENABLE, &status);
+    check_cl(status, "clCreateCommandQueue(" + entry_.description.name + ")");
+}
+
+std::string ClContext::build_options(const std::string& defines) const {
+    // OpenCL C 1.2 is what PoCL offers; NVIDIA and AMD accept it too. The divide option
+    // makes float division match the host's IEEE result, which keeps device-built BVHs
+    // byte-identical to the binned-cpu builder's.
+    std::string options = "-cl-std=CL1.2";
+    if (entry_.description.correctly_rounded_divide_sqrt)
+        options += " -cl-fp32-correctly-rounded-divide-sqrt";
+    if (!defines.empty()) options += " " + defines;
+    return options;
+}
+
+const cl::Program& ClContext::program(const std::string& path, const std::string& defines) {
+    const std::string options = build_options(defines);
+    const std::string key = path + "\n" + options;
+    if (auto it = programs_.find(key); it != programs_.end()) return it->second;
+
+    const std::string source = expand_kernel_source(path);
+    cl_int status = CL_SUCCESS;
+    cl::Program program(context_, source, false, &status);
+    check_cl(status, "clCreateProgramWithSource(" + path + ")");
+    status = program.build(std::vector<cl::Device>{entry_.device}, options.c_str());
+    if (status != CL_SUCCESS) {
+        std::string log;
+        program.getBuildInfo(entry_.device, CL_PROGRAM_BUILD_LOG, &log);
+        while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
+        throw ClBuildError("kernel " + path + " failed to compile (" + cl_error_name(status) +
+                           ", options: " + options + "); build log:\n" + log);
+    }
+    return programs_.emplace(key, std::move(program)).first->second;
+}
+
+cl::Kernel ClContext::kernel(const std::string& path, const std::string& name,
+                             const std::string& defines) {
+    cl_int status = CL_SUCCESS;
+    cl::Kernel k(program(path, defines), name.c_str(), &status);
+    check_cl(status, "clCreateKernel(" + path + ": " + name + ")");
+    return k;
+}
+
+cl::Buffer ClContext::buffer(std::size_t bytes, cl_mem_flags flags) {
+    cl_int status = CL_SUCCESS;
+    cl::Buffer b(context_, flags, bytes == 0 ? 1 : bytes, nullptr, &status);
+    check_cl(status, "clCreateBuffer(" + std::to_string(bytes) + " bytes)");
+    return b;
+}
+
+cl::Event launch_kernel(cl::CommandQueue& queue, const cl::Kernel& kernel, std::size_t global,
+                        std::size_t local) {
+    const std::size_t rounded = (global + local - 1) / local * local;
+    cl::Event event;
+    const cl_int status = queue.enqueueNDRangeKernel(kernel, cl::NullRange,
+                                                     cl::NDRange(rounded == 0 ? local : rounded),
+                                                     cl::NDRange(local), nullptr, &event);
+    if (status != CL_SUCCESS)
+        check_cl(status, "clEnqueueNDRangeKernel(" + kernel.getInfo<CL_KERNEL_FUNCTION_NAME>() + ")");
+    return event;
+}
+
+double event_ms(const cl::Event& event) {
+    cl_ulong start = 0, end = 0;
+    check_cl(event.getProfilingInfo(CL_PROFILING_COMMAND_START, &start),
+             "clGetEventProfilingInfo(START)");
+    check_cl(event.getProfilingInfo(CL_PROFILING_COMMAND_END, &end),
+             "clGetEventProfilingInfo(END)");
+    return static_cast<double>(end - start) * 1e-6;
+}
+
+}  // namespace reel

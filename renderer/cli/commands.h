@@ -1,0 +1,11 @@
+#pragma once
+// One function per `reel` subcommand; each registers itself on the CLI11 app and sets
+// exit_code from its callback. Errors propagate as exceptions to main().
+
+#include <CLI/CLI.hpp>
+
+namespace reel {
+
+void add_devices_command(CLI::App& app, int& exit_code);
+
+}  // namespace reel

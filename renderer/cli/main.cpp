@@ -1,0 +1,30 @@
+// The `reel` command line. This is the one place that catches: every error becomes a single
+// `error: ...` line on stderr and exit code 1 (2 for usage errors).
+
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "renderer/cli/commands.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{
+        "reel: offline animation renderer. Per frame it rebuilds a binned-SAH BVH on an "
+        "OpenCL device and traces Whitted shading there."};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", REEL_VERSION);
+    int exit_code = 0;
+    reel::add_devices_command(app, exit_code);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // --help and --version print and succeed; a usage error prints CLI11's message.
+        const int code = app.exit(e);
+        return code == 0 ? 0 : 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 1;
+    }
+    return exit_code;
+}
