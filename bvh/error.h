@@ -4,11 +4,16 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace reel {
 
 // Where in an input file an error was found. Any field may be empty / zero when unknown.
 struct FileLoc {
+    FileLoc() = default;
+    explicit FileLoc(std::string path_, int line_ = 0, int column_ = 0, std::string key_ = {})
+        : path(std::move(path_)), line(line_), column(column_), key(std::move(key_)) {}
+
     std::string path;
     int line = 0;    // 1-based; 0 when unknown
     int column = 0;  // 1-based; 0 when unknown

@@ -48,11 +48,13 @@ inline void bounds6_reduce_group(__local Bounds6* scratch, Bounds6 mine) {
 }
 
 /* The group's share is a contiguous slice of [0, n): group g takes
- * [g * per_group, (g + 1) * per_group). first_bad holds the lowest index of a triangle with
+ * [g * per_group, (g + 1) * per_group). indices[i] = i starts the builder's index array.
+ * first_bad holds the lowest index of a triangle with
  * a NaN/Inf vertex (atomic_min: order-independent), n when all are finite. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG, 1, 1)))
 void prim_bounds(__global const Triangle* triangles, const int n, const int per_group,
-                 __global Aabb* boxes, __global Bounds6* partials, __global int* first_bad) {
+                 __global Aabb* boxes, __global int* indices, __global Bounds6* partials,
+                 __global int* first_bad) {
     __local Bounds6 scratch[REEL_WG];
     const int begin = min(n, (int)get_group_id(0) * per_group);
     const int end = min(n, begin + per_group);
@@ -64,6 +66,7 @@ void prim_bounds(__global const Triangle* triangles, const int n, const int per_
         if (!triangle_is_finite(t)) bad = min(bad, i);
         const Aabb box = triangle_bounds(t);
         boxes[i] = box;
+        indices[i] = i;
         bounds6_grow(&mine, box, aabb_centroid(box));
     GROUP_LOOP_END
     if (bad < n) atomic_min(first_bad, bad);

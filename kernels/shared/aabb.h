@@ -22,12 +22,13 @@ REEL_INLINE Aabb triangle_bounds(Triangle t) {
     return b;
 }
 
-/* The box centre, halved before adding so that boxes near FLT_MAX do not overflow. */
+/* The box centre, halved before adding so that boxes near FLT_MAX do not overflow; zero
+ * made canonical like the box (halving a tiny negative number can give -0). */
 REEL_INLINE f32x4 aabb_centroid(Aabb b) {
     f32x4 c;
-    c.x = b.lo.x * 0.5f + b.hi.x * 0.5f;
-    c.y = b.lo.y * 0.5f + b.hi.y * 0.5f;
-    c.z = b.lo.z * 0.5f + b.hi.z * 0.5f;
+    c.x = canonical_zero(b.lo.x * 0.5f + b.hi.x * 0.5f);
+    c.y = canonical_zero(b.lo.y * 0.5f + b.hi.y * 0.5f);
+    c.z = canonical_zero(b.lo.z * 0.5f + b.hi.z * 0.5f);
     c.w = 0.0f;
     return c;
 }

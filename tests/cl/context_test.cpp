@@ -73,6 +73,7 @@ PrimBoundsResult run_prim_bounds(ClContext& cl, const std::vector<Triangle>& tri
     cl::Kernel reduce = cl.kernel("build/prim_bounds.cl", "reduce_bounds", defines);
     cl::Buffer tri_buf = cl.buffer(n * sizeof(Triangle));
     cl::Buffer box_buf = cl.buffer(n * sizeof(Aabb));
+    cl::Buffer index_buf = cl.buffer(n * sizeof(int));
     cl::Buffer partial_buf = cl.buffer(groups * 48);
     cl::Buffer root_buf = cl.buffer(2 * sizeof(Aabb));
     cl::Buffer cent_buf = cl.buffer(sizeof(Aabb));
@@ -80,7 +81,7 @@ PrimBoundsResult run_prim_bounds(ClContext& cl, const std::vector<Triangle>& tri
     auto& q = cl.queue();
     check_cl(q.enqueueWriteBuffer(tri_buf, CL_FALSE, 0, n * sizeof(Triangle), tris.data()), "w");
     check_cl(q.enqueueFillBuffer(bad_buf, n, 0, sizeof(int)), "fill");
-    set_kernel_args(bounds, tri_buf, n, per_group, box_buf, partial_buf, bad_buf);
+    set_kernel_args(bounds, tri_buf, n, per_group, box_buf, index_buf, partial_buf, bad_buf);
     launch_kernel(q, bounds, std::size_t(groups) * wg, wg);
     set_kernel_args(reduce, partial_buf, groups, root_buf, cent_buf);
     launch_kernel(q, reduce, wg, wg);

@@ -1,0 +1,135 @@
+#include "bvh/binned_cpu_builder.h"
+
+#include <algorithm>
+#include <chrono>
+#include <climits>
+#include <numeric>
+
+#include "kernels/shared/aabb.h"
+#include "kernels/shared/sah.h"
+
+namespace reel {
+namespace {
+
+void set_box(BvhNode& node, const Aabb& box) {
+    node.min_x = box.lo.x;
+    node.min_y = box.lo.y;
+    node.min_z = box.lo.z;
+    node.max_x = box.hi.x;
+    node.max_y = box.hi.y;
+    node.max_z = box.hi.z;
+}
+
+struct NodeBins {
+    std::vector<Bin> bins;  // 3 * nbins, axis-major, as the kernels lay them out
+    BinHeader ids{INT_MAX, INT_MIN, 0, 0};
+};
+
+NodeBins bin_node(const std::vector<Aabb>& boxes, const std::uint32_t* indices, int count,
+                  const Aabb& centroids, int nbins) {
+    NodeBins nb;
+    nb.bins.assign(3 * nbins, bin_empty());
+    const f32x4 lo = centroids.lo;
+    const float scale[3] = {bin_scale(lo.x, centroids.hi.x, nbins),
+                            bin_scale(lo.y, centroids.hi.y, nbins),
+                            bin_scale(lo.z, centroids.hi.z, nbins)};
+    const float origin[3] = {lo.x, lo.y, lo.z};
+    for (int k = 0; k < count; ++k) {
+        const std::uint32_t id = indices[k];
+        const Aabb& box = boxes[id];
+        const f32x4 c = aabb_centroid(box);
+        const float cc[3] = {c.x, c.y, c.z};
+        for (int axis = 0; axis < 3; ++axis) {
+            Bin& bin = nb.bins[axis * nbins + bin_index(cc[axis], origin[axis], scale[axis], nbins)];
+            bin.box = aabb_union(bin.box, box);
+            bin.centroids = aabb_grow_point(bin.centroids, c);
+            bin.count += 1;
+        }
+        nb.ids.id_lo = std::min(nb.ids.id_lo, static_cast<i32>(id));
+        nb.ids.id_hi = std::max(nb.ids.id_hi, static_cast<i32>(id));
+    }
+    return nb;
+}
+
+}  // namespace
+
+BinnedCpuBuilder::BinnedCpuBuilder(const BuildSettings& settings) : settings_(settings) {
+    settings_.validate();
+}
+
+Bvh BinnedCpuBuilder::build(std::span<const Triangle> triangles) {
+    const auto start = std::chrono::steady_clock::now();
+    require_finite(triangles);
+    timings_ = {};
+    const int n = static_cast<int>(triangles.size());
+    Bvh bvh;
+    if (n == 0) return bvh;
+
+    std::vector<Aabb> boxes(n);
+    Aabb root_centroids = aabb_empty();
+    for (int i = 0; i < n; ++i) {
+        boxes[i] = triangle_bounds(triangles[i]);
+        root_centroids = aabb_grow_point(root_centroids, aabb_centroid(boxes[i]));
+    }
+    bvh.tri_indices.resize(n);
+    std::iota(bvh.tri_indices.begin(), bvh.tri_indices.end(), 0u);
+    bvh.nodes.resize(1);
+
+    const BuildParams params = settings_.to_params();
+    auto make_leaf = [&](int node, int begin, int count) {
+        bvh.nodes[node].left_or_first = begin;
+        bvh.nodes[node].count = count;
+        std::sort(bvh.tri_indices.begin() + begin, bvh.tri_indices.begin() + begin + count);
+    };
+
+    // Level order, tasks in order, children as adjacent pairs: the device's numbering.
+    std::vector<BuildTask> tasks = {BuildTask{0, 0, n, 0, root_centroids}}, next;
+    for (; !tasks.empty(); ++timings_.levels) {
+        next.clear();
+        for (const BuildTask& t : tasks) {
+            std::uint32_t* range = bvh.tri_indices.data() + t.begin;
+            const NodeBins nb = bin_node(boxes, range, t.count, t.centroids, settings_.bins);
+            const Aabb box = bins_total_box(nb.bins.data(), settings_.bins);
+            set_box(bvh.nodes[t.node], box);
+            const SplitDecision d =
+                choose_split(nb.bins.data(), nb.ids, box, t.centroids, t.count, t.depth, params);
+            if (d.mode == REEL_SPLIT_LEAF) {
+                make_leaf(t.node, t.begin, t.count);
+                continue;
+            }
+            const float lo = f32x4_axis(t.centroids.lo, d.axis);
+            const float scale = bin_scale(lo, f32x4_axis(t.centroids.hi, d.axis), settings_.bins);
+            const auto mid = std::partition(range, range + t.count, [&](std::uint32_t id) {
+                return goes_left(d, aabb_centroid(boxes[id]), static_cast<i32>(id), lo, scale,
+                                 settings_.bins) != 0;
+            });
+            const int nl = static_cast<int>(mid - range);
+            const int pair = static_cast<int>(bvh.nodes.size());
+            bvh.nodes[t.node].left_or_first = pair;
+            bvh.nodes[t.node].count = 0;
+            bvh.nodes.resize(pair + 2);
+            const int begins[2] = {t.begin, t.begin + nl};
+            const int counts[2] = {nl, t.count - nl};
+            const Aabb child_centroids[2] = {d.left_centroids, d.right_centroids};
+            for (int side = 0; side < 2; ++side) {
+                if (counts[side] <= settings_.leaf_size) {
+                    Aabb leaf_box = aabb_empty();
+                    for (int k = 0; k < counts[side]; ++k)
+                        leaf_box = aabb_union(leaf_box, boxes[bvh.tri_indices[begins[side] + k]]);
+                    set_box(bvh.nodes[pair + side], leaf_box);
+                    make_leaf(pair + side, begins[side], counts[side]);
+                } else {
+                    next.push_back(BuildTask{pair + side, begins[side], counts[side], t.depth + 1,
+                                             child_centroids[side]});
+                }
+            }
+        }
+        std::swap(tasks, next);
+    }
+    timings_.total_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count();
+    return bvh;
+}
+
+}  // namespace reel

@@ -1,0 +1,246 @@
+#include "bvh/gpu_builder.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "kernels/shared/bin.h"
+#include "kernels/shared/build_types.h"
+
+namespace reel {
+namespace {
+
+constexpr const char* kProgram = "build/gpu_builder.cl";
+constexpr std::size_t kBounds6Bytes = 48;  // struct Bounds6 in kernels/build/prim_bounds.cl
+
+int ceil_div(int a, int b) { return (a + b - 1) / b; }
+
+}  // namespace
+
+GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings)
+    : GpuBuilder(cl, settings, GpuLaunchShape::for_device(cl.device_description())) {}
+
+GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings, const GpuLaunchShape& shape)
+    : cl_(cl), settings_(settings), shape_(shape) {
+    settings_.validate();
+    const std::string defines = shape_.defines(settings_.bins);
+    auto k = [&](const char* name) { return cl_.kernel(kProgram, name, defines); };
+    prim_bounds_ = k("prim_bounds");
+    reduce_bounds_ = k("reduce_bounds");
+    plan_root_ = k("plan_root");
+    emit_level_ = k("emit_level");
+    bin_large_ = k("bin_large");
+    bin_medium_ = k("bin_medium");
+    reduce_large_ = k("reduce_large");
+    split_large_ = k("split_large");
+    split_medium_ = k("split_medium");
+    partition_large_ = k("partition_large");
+    partition_medium_ = k("partition_medium");
+    build_small_ = k("build_small");
+    finalize_leaves_ = k("finalize_leaves");
+}
+
+void GpuBuilder::reserve(int n) {
+    if (n <= capacity_) return;
+    const int cap = std::max(n, 1);
+    // Every task holds more than leaf_size triangles, so a level has at most this many.
+    task_capacity_ = cap / (settings_.leaf_size + 1) + 1;
+    const int min_tpg = std::min(shape_.tris_per_group_large, shape_.tris_per_group_medium);
+    const int stage_capacity = cap / std::min(settings_.small_threshold, cap) + 1;
+    group_capacity_ = cap / min_tpg + stage_capacity + 1;
+    const int reduce_capacity = group_capacity_ / shape_.reduce_fanin + stage_capacity + 1;
+    const int bins3 = 3 * settings_.bins;
+    const std::size_t node_capacity = 2 * static_cast<std::size_t>(cap);
+
+    boxes_ = cl_.buffer(cap * sizeof(Aabb));
+    bounds_partials_ = cl_.buffer(shape_.bounds_groups * kBounds6Bytes);
+    root_box_ = cl_.buffer(sizeof(Aabb));
+    root_centroids_ = cl_.buffer(sizeof(Aabb));
+    for (int i = 0; i < 2; ++i) {
+        indices_[i] = cl_.buffer(cap * sizeof(int));
+        tasks_[i] = cl_.buffer(task_capacity_ * sizeof(BuildTask));
+    }
+    out_indices_ = cl_.buffer(cap * sizeof(int));
+    nodes_ = cl_.buffer(node_capacity * sizeof(BvhNode));
+    node_aux_ = cl_.buffer(node_capacity * sizeof(int));
+    decisions_ = cl_.buffer(task_capacity_ * sizeof(SplitDecision));
+    cursors_ = cl_.buffer(2 * task_capacity_ * sizeof(int));
+    stage_tasks_ = cl_.buffer(stage_capacity * sizeof(StageTask));
+    groups_ = cl_.buffer(group_capacity_ * sizeof(GroupMap));
+    reduce_map_ = cl_.buffer(reduce_capacity * sizeof(GroupMap));
+    small_tasks_ = cl_.buffer(task_capacity_ * sizeof(int));
+    partials_ = cl_.buffer(std::size_t(group_capacity_) * bins3 * sizeof(Bin));
+    partial_ids_ = cl_.buffer(group_capacity_ * sizeof(BinHeader));
+    reduced_ = cl_.buffer(std::size_t(reduce_capacity) * bins3 * sizeof(Bin));
+    reduced_ids_ = cl_.buffer(reduce_capacity * sizeof(BinHeader));
+    counters_ = cl_.buffer(sizeof(LevelCounters));
+    first_bad_ = cl_.buffer(sizeof(int));
+    capacity_ = cap;
+}
+
+void GpuBuilder::launch(cl::Kernel& kernel, std::size_t groups, std::size_t local, Stage stage,
+                        Kind kind) {
+    launches_.push_back({launch_kernel(cl_.queue(), kernel, groups * local, local), stage, kind});
+}
+
+LevelCounters GpuBuilder::read_counters() {
+    LevelCounters c{};
+    check_cl(cl_.queue().enqueueReadBuffer(counters_, CL_TRUE, 0, sizeof c, &c),
+             "clEnqueueReadBuffer(level counters)");
+    return c;
+}
+
+void GpuBuilder::check_status(const LevelCounters& c, int level) const {
+    if (c.status == REEL_STATUS_OK) return;
+    const char* what = c.status == REEL_STATUS_TASK_OVERFLOW    ? "task queue overflow"
+                       : c.status == REEL_STATUS_GROUP_OVERFLOW ? "group map overflow"
+                       : c.status == REEL_STATUS_NODE_OVERFLOW  ? "node array overflow"
+                                                                : "unknown status";
+    throw InternalError("gpu builder: " + std::string(what) + " at level " +
+                        std::to_string(level));
+}
+
+DeviceBvh GpuBuilder::build_device(const cl::Buffer& triangles, int n) {
+    const auto start = std::chrono::steady_clock::now();
+    launches_.clear();
+    timings_ = {};
+    reserve(n);
+    DeviceBvh result{nodes_, out_indices_, 0, n};
+    if (n == 0) return result;
+
+    auto& q = cl_.queue();
+    const BuildParams params = settings_.to_params();
+    const int node_capacity = 2 * capacity_;
+    const LevelCounters init{};
+    check_cl(q.enqueueWriteBuffer(counters_, CL_FALSE, 0, sizeof init, &init),
+             "clEnqueueWriteBuffer(level counters)");
+    check_cl(q.enqueueFillBuffer(first_bad_, n, 0, sizeof(int)), "clEnqueueFillBuffer(first_bad)");
+
+    const int per_group = ceil_div(n, shape_.bounds_groups);
+    set_kernel_args(prim_bounds_, triangles, n, per_group, boxes_, indices_[0], bounds_partials_,
+                    first_bad_);
+    launch(prim_bounds_, shape_.bounds_groups, shape_.wg_plan, Stage::other, Kind::other);
+    set_kernel_args(reduce_bounds_, bounds_partials_, shape_.bounds_groups, root_box_,
+                    root_centroids_);
+    launch(reduce_bounds_, 1, shape_.wg_plan, Stage::other, Kind::other);
+    set_kernel_args(plan_root_, tasks_[0], root_centroids_, first_bad_, n, params, stage_tasks_, groups_,
+                    reduce_map_, small_tasks_, counters_, task_capacity_, group_capacity_);
+    launch(plan_root_, 1, shape_.wg_plan, Stage::other, Kind::other);
+    LevelCounters c = read_counters();
+    if (c.first_bad < n)
+        throw Error("triangle " + std::to_string(c.first_bad) +
+                    " has a non-finite vertex (nan or inf)");
+
+    int level = 0;
+    for (; c.tasks > 0; ++level) {
+        check_status(c, level);
+        if (level > settings_.max_depth)
+            throw InternalError("gpu builder: more levels than the depth cap allows");
+        const int p = level & 1;
+        const cl::Buffer &in = indices_[p], &out = indices_[1 - p];
+        const cl::Buffer& tasks = tasks_[p];
+        if (c.large_groups > 0) {
+            set_kernel_args(bin_large_, 0, groups_, stage_tasks_, tasks, boxes_, in, partials_,
+                            partial_ids_);
+            launch(bin_large_, c.large_groups, shape_.wg_large_medium, Stage::large, Kind::bin);
+            set_kernel_args(reduce_large_, reduce_map_, partials_, partial_ids_, reduced_,
+                            reduced_ids_);
+            launch(reduce_large_, c.reduce_groups, shape_.wg_large_medium, Stage::large,
+                   Kind::bin);
+            set_kernel_args(split_large_, 0, stage_tasks_, tasks, partials_, partial_ids_,
+                            reduced_, reduced_ids_, params, nodes_, decisions_, cursors_);
+            launch(split_large_, c.large_tasks, shape_.wg_large_medium, Stage::large,
+                   Kind::split);
+            set_kernel_args(partition_large_, 0, groups_, stage_tasks_, tasks, decisions_,
+                            boxes_, in, out, cursors_);
+            launch(partition_large_, c.large_groups, shape_.wg_large_medium, Stage::large,
+                   Kind::partition);
+        }
+        if (c.medium_groups > 0) {
+            set_kernel_args(bin_medium_, c.large_groups, groups_, stage_tasks_, tasks, boxes_, in,
+                            partials_, partial_ids_);
+            launch(bin_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium,
+                   Kind::bin);
+            set_kernel_args(split_medium_, c.large_tasks, stage_tasks_, tasks, partials_,
+                            partial_ids_, reduced_, reduced_ids_, params, nodes_, decisions_,
+                            cursors_);
+            launch(split_medium_, c.medium_tasks, shape_.wg_large_medium, Stage::medium,
+                   Kind::split);
+            set_kernel_args(partition_medium_, c.large_groups, groups_, stage_tasks_, tasks,
+                            decisions_, boxes_, in, out, cursors_);
+            launch(partition_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium,
+                   Kind::partition);
+        }
+        if (c.small_tasks > 0) {
+            set_kernel_args(build_small_, small_tasks_, tasks, params, boxes_, in, out, nodes_,
+                            decisions_, cursors_);
+            launch(build_small_, c.small_tasks, shape_.wg_small, Stage::small, Kind::bin);
+        }
+        set_kernel_args(emit_level_, tasks, decisions_, cursors_, p, nodes_, node_aux_,
+                        node_capacity, tasks_[1 - p], params, stage_tasks_, groups_, reduce_map_,
+                        small_tasks_, counters_, task_capacity_, group_capacity_);
+        launch(emit_level_, 1, shape_.wg_plan, Stage::other, Kind::other);
+        c = read_counters();
+    }
+    check_status(c, level);
+
+    set_kernel_args(finalize_leaves_, c.nodes, nodes_, node_aux_, indices_[0], indices_[1],
+                    boxes_, out_indices_);
+    launch(finalize_leaves_, ceil_div(c.nodes, shape_.wg_plan), shape_.wg_plan, Stage::other,
+           Kind::other);
+    check_cl(q.finish(), "clFinish(gpu build)");
+    collect_timings();
+    timings_.levels = level;
+    timings_.total_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count();
+    result.node_count = c.nodes;
+    return result;
+}
+
+void GpuBuilder::collect_timings() {
+    for (const Launch& l : launches_) {
+        const double ms = event_ms(l.event);
+        timings_.device_ms += ms;
+        switch (l.stage) {
+            case Stage::large: timings_.large_ms += ms; break;
+            case Stage::medium: timings_.medium_ms += ms; break;
+            case Stage::small: timings_.small_ms += ms; break;
+            case Stage::other: break;
+        }
+        switch (l.kind) {
+            case Kind::bin: timings_.bin_ms += ms; break;
+            case Kind::split: timings_.split_ms += ms; break;
+            case Kind::partition: timings_.partition_ms += ms; break;
+            case Kind::other: timings_.other_ms += ms; break;
+        }
+    }
+    timings_.launches = static_cast<int>(launches_.size());
+}
+
+Bvh GpuBuilder::build(std::span<const Triangle> triangles) {
+    const int n = static_cast<int>(triangles.size());
+    auto& q = cl_.queue();
+    cl::Buffer input = cl_.buffer(std::max<std::size_t>(1, triangles.size_bytes()),
+                                  CL_MEM_READ_ONLY);
+    if (n > 0)
+        check_cl(q.enqueueWriteBuffer(input, CL_FALSE, 0, triangles.size_bytes(),
+                                      triangles.data()),
+                 "clEnqueueWriteBuffer(triangles)");
+    const DeviceBvh d = build_device(input, n);
+    const BuildTimings device_timings = timings_;
+    Bvh bvh;
+    bvh.nodes.resize(d.node_count);
+    bvh.tri_indices.resize(n);
+    if (n > 0) {
+        check_cl(q.enqueueReadBuffer(d.nodes, CL_FALSE, 0, d.node_count * sizeof(BvhNode),
+                                     bvh.nodes.data()),
+                 "clEnqueueReadBuffer(nodes)");
+        check_cl(q.enqueueReadBuffer(d.tri_indices, CL_TRUE, 0, n * sizeof(std::uint32_t),
+                                     bvh.tri_indices.data()),
+                 "clEnqueueReadBuffer(triangle indices)");
+    }
+    timings_ = device_timings;
+    return bvh;
+}
+
+}  // namespace reel

@@ -1,0 +1,78 @@
+#pragma once
+// The device builder: Sopin, Bogolepov and Ulyanov's GPU SAH BVH construction (GraphiCon
+// 2011) on OpenCL. A task queue processed a whole level per launch, 3 x `bins` bins over
+// centroid bounds, large/medium/small stages, split search and partition on the device.
+// Per level the host launches kernels and reads back one LevelCounters record; no triangle
+// data crosses to the host. See kernels/build/ for the kernels.
+
+#include <array>
+#include <vector>
+
+#include "bvh/builder.h"
+#include "bvh/gpu_launch_shape.h"
+#include "kernels/shared/build_types.h"
+#include "renderer/cl/context.h"
+
+namespace reel {
+
+// A BVH that stays on the device (the renderer traces it in place).
+struct DeviceBvh {
+    cl::Buffer nodes;        // BvhNode[node_count]
+    cl::Buffer tri_indices;  // int[triangles]
+    int node_count = 0;
+    int triangles = 0;
+};
+
+class GpuBuilder : public Builder {
+  public:
+    GpuBuilder(ClContext& cl, const BuildSettings& settings);
+    GpuBuilder(ClContext& cl, const BuildSettings& settings, const GpuLaunchShape& shape);
+
+    const char* name() const override { return "gpu"; }
+
+    // Uploads, builds, downloads: for tests and `reel bvh`.
+    Bvh build(std::span<const Triangle> triangles) override;
+
+    // The per-frame path: `triangles` already on the device. The returned buffers belong
+    // to the builder and are overwritten by the next build.
+    DeviceBvh build_device(const cl::Buffer& triangles, int n);
+
+    const GpuLaunchShape& launch_shape() const { return shape_; }
+
+  private:
+    enum class Stage { large, medium, small, other };
+    enum class Kind { bin, split, partition, other };
+    struct Launch {
+        cl::Event event;
+        Stage stage;
+        Kind kind;
+    };
+
+    void reserve(int n);
+    LevelCounters read_counters();
+    void check_status(const LevelCounters& c, int level) const;
+    void launch(cl::Kernel& kernel, std::size_t groups, std::size_t local, Stage stage,
+                Kind kind);
+    void collect_timings();
+
+    ClContext& cl_;
+    BuildSettings settings_;
+    GpuLaunchShape shape_;
+
+    cl::Kernel prim_bounds_, reduce_bounds_, plan_root_, emit_level_;
+    cl::Kernel bin_large_, bin_medium_, reduce_large_, split_large_, split_medium_;
+    cl::Kernel partition_large_, partition_medium_, build_small_, finalize_leaves_;
+
+    // Sized for the largest frame so far (capacity_), never per level.
+    int capacity_ = -1;
+    int task_capacity_ = 0, group_capacity_ = 0;
+    cl::Buffer boxes_, bounds_partials_, root_box_, root_centroids_;
+    std::array<cl::Buffer, 2> indices_, tasks_;
+    cl::Buffer out_indices_, nodes_, node_aux_, decisions_, cursors_;
+    cl::Buffer stage_tasks_, groups_, reduce_map_, small_tasks_;
+    cl::Buffer partials_, partial_ids_, reduced_, reduced_ids_, counters_, first_bad_;
+
+    std::vector<Launch> launches_;
+};
+
+}  // namespace reel

@@ -1,0 +1,45 @@
+#include "bvh/gpu_launch_shape.h"
+
+#include <algorithm>
+
+namespace reel {
+
+GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device) {
+    GpuLaunchShape shape;
+    if (device.is_gpu) {
+        // Private bins are 3 * bins * 80 bytes per work-item: on a GPU they live in
+        // scratch memory, so groups stay small until a local-memory binning variant
+        // exists. The loads are coalesced and the paper's ~512 triangles per group hold.
+        shape.wg_large_medium = 8;
+        shape.wg_small = 8;
+        shape.wg_plan = 256;
+        shape.tris_per_group_large = 512;
+        shape.tris_per_group_medium = 512;
+        shape.bounds_groups = 1024;
+        shape.strided_loops = true;
+    } else {
+        // PoCL runs a group's work-items one after another on one thread, so extra
+        // work-items add nothing but bin merges (wg * 3 * bins per group). Measured on
+        // 1M-triangle sphere fields: 16 -> 4 work-items cut the medium and large stages
+        // 2-3x; a small node is best served by a single work-item.
+        shape.wg_large_medium = 4;
+        shape.wg_small = 1;
+        // Two to eight groups per core keep every PoCL thread busy (POCL_NOTES.md).
+        shape.bounds_groups = std::max(4, 4 * static_cast<int>(device.compute_units));
+    }
+    return shape;
+}
+
+std::string GpuLaunchShape::defines(int bins) const {
+    std::string d = "-D REEL_BINS=" + std::to_string(bins) +
+                    " -D REEL_WG_LM=" + std::to_string(wg_large_medium) +
+                    " -D REEL_WG_SMALL=" + std::to_string(wg_small) +
+                    " -D REEL_WG_PLAN=" + std::to_string(wg_plan) +
+                    " -D REEL_TPG_LARGE=" + std::to_string(tris_per_group_large) +
+                    " -D REEL_TPG_MEDIUM=" + std::to_string(tris_per_group_medium) +
+                    " -D REEL_REDUCE_FANIN=" + std::to_string(reduce_fanin);
+    if (strided_loops) d += " -D REEL_STRIDED_LOOPS";
+    return d;
+}
+
+}  // namespace reel

@@ -1,0 +1,31 @@
+#pragma once
+// How the device builder maps work onto a device: work-group sizes and triangles per group
+// for each stage. These become -D switches of kernels/build/gpu_builder.cl.
+
+#include <string>
+
+#include "renderer/cl/device_choice.h"
+
+namespace reel {
+
+struct GpuLaunchShape {
+    int wg_large_medium = 4;  // work-items per group in the large and medium stages
+    int wg_small = 1;         // work-items per group in the small stage (one node each)
+    int wg_plan = 64;          // the single planning/emission group and the leaf pass
+    int tris_per_group_large = 16384;  // slice of a large node binned by one group
+    int tris_per_group_medium = 4096;  // slice of a medium node binned by one group
+    int reduce_fanin = 64;     // partials folded by one cross-group reduction group
+    int bounds_groups = 16;    // groups of the per-triangle bounds pass
+    bool strided_loops = false;  // GPU-style coalesced loops instead of contiguous chunks
+
+    // CPU devices (PoCL) run a group's work-items one after another, so few work-items
+    // with large contiguous slices win there: the per-work-item bins must be merged once
+    // per group, and that merge costs wg * 3 * bins bin merges whatever the slice size
+    // (POCL_NOTES.md: chunked private bins at 120+ Mtris/s, local atomics at 6-8).
+    // GPUs take the paper's shape: about N / 512 groups per large node, strided loops.
+    static GpuLaunchShape for_device(const DeviceDescription& device);
+
+    std::string defines(int bins) const;
+};
+
+}  // namespace reel

@@ -1,0 +1,24 @@
+/* bin_large / bin_medium: the binning pass of the large and medium stages. Each work-group
+ * bins one slice of one node (the group map says which) and writes its partial bins; the
+ * cross-group merge follows in reduce_bins.cl (large) or split.cl (both). */
+
+#define REEL_DEFINE_BIN_KERNEL(name)                                                        \
+    __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(             \
+        const int group_offset, __global const GroupMap* groups,                            \
+        __global const StageTask* stage_tasks, __global const BuildTask* tasks,             \
+        __global const Aabb* boxes, __global const int* indices, __global Bin* partials,    \
+        __global BinHeader* partial_ids) {                                                  \
+        __local Bin scratch[REEL_WG_LM * REEL_BINS3];                                       \
+        __local BinHeader ids[REEL_WG_LM];                                                  \
+        const int g = group_offset + (int)get_group_id(0);                                  \
+        const GroupMap gm = groups[g];                                                      \
+        const BuildTask t = tasks[stage_tasks[gm.stage_task].task];                         \
+        bin_group_share(boxes, indices, gm.begin, gm.end, bin_mapping_for(t.centroids),     \
+                        scratch, ids);                                                      \
+        for (int j = (int)get_local_id(0); j < REEL_BINS3; j += REEL_WG_LM)                 \
+            partials[g * REEL_BINS3 + j] = scratch[j];                                      \
+        if (get_local_id(0) == 0) partial_ids[g] = ids[0];                                  \
+    }
+
+REEL_DEFINE_BIN_KERNEL(bin_large)
+REEL_DEFINE_BIN_KERNEL(bin_medium)

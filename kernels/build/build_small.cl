@@ -1,0 +1,67 @@
+/* build_small: the small stage (nodes under small_threshold triangles), one work-group per
+ * node and no cross-group step: bin, choose the split and partition, all in one launch.
+ * The partition here needs no atomics: the group owns the whole node, so a local scan over
+ * work-items gives every triangle its slot in a fixed order. */
+
+__kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_small(
+    __global const int* small_tasks, __global const BuildTask* tasks, const BuildParams params,
+    __global const Aabb* boxes, __global const int* indices_in, __global int* indices_out,
+    __global BvhNode* nodes, __global SplitDecision* decisions, __global int* cursors) {
+    __local Bin scratch[REEL_WG_SMALL * REEL_BINS3];
+    __local BinHeader ids[REEL_WG_SMALL];
+    __local SplitDecision decision;
+    __local int left_counts[REEL_WG_SMALL], right_counts[REEL_WG_SMALL];
+    const int task = small_tasks[get_group_id(0)];
+    const BuildTask t = tasks[task];
+    const int begin = t.begin, end = t.begin + t.count;
+    const BinMapping3 m = bin_mapping_for(t.centroids);
+    bin_group_share(boxes, indices_in, begin, end, m, scratch, ids);
+
+    const int lid = (int)get_local_id(0);
+    if (lid == 0) {
+        const Aabb box = bins_total_box(scratch, REEL_BINS);
+        write_node_box(&nodes[t.node], box);
+        decision = choose_split(scratch, ids[0], box, t.centroids, t.count, t.depth, params);
+    }
+    barrier(CLK_LOCAL_MEM_FENCE);
+    const SplitDecision d = decision;
+    if (d.mode == REEL_SPLIT_LEAF) {
+        if (lid == 0) decisions[task] = d;
+        return;
+    }
+    const float lo = m.lo[d.axis], scale = m.scale[d.axis];
+    int nl = 0, nr = 0;
+    GROUP_LOOP_BEGIN(i, begin, end)
+        const int id = indices_in[i];
+        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, REEL_BINS)) ++nl; else ++nr;
+    GROUP_LOOP_END
+    left_counts[lid] = nl;
+    right_counts[lid] = nr;
+    barrier(CLK_LOCAL_MEM_FENCE);
+    if (lid == 0) {
+        int sl = 0, sr = 0;
+        for (int w = 0; w < REEL_WG_SMALL; ++w) {
+            const int l = left_counts[w], r = right_counts[w];
+            left_counts[w] = sl;
+            right_counts[w] = sr;
+            sl += l;
+            sr += r;
+        }
+        SplitDecision out = d;
+        out.left_count = sl;
+        decisions[task] = out;
+        cursors[2 * task] = begin + sl;
+        cursors[2 * task + 1] = begin + sl;
+        /* right side starts after all left triangles */
+        for (int w = 0; w < REEL_WG_SMALL; ++w) right_counts[w] += sl;
+    }
+    barrier(CLK_LOCAL_MEM_FENCE);
+    int out_l = begin + left_counts[lid], out_r = begin + right_counts[lid];
+    GROUP_LOOP_BEGIN(i, begin, end)
+        const int id = indices_in[i];
+        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, REEL_BINS))
+            indices_out[out_l++] = id;
+        else
+            indices_out[out_r++] = id;
+    GROUP_LOOP_END
+}

@@ -1,0 +1,21 @@
+/* The device SAH BVH builder of Sopin, Bogolepov and Ulyanov (GraphiCon 2011), as one
+ * program. Compile-time switches (set by bvh/gpu_builder.cpp from BuildSettings and the
+ * device's launch shape): REEL_BINS, REEL_WG_LM, REEL_WG_SMALL, REEL_WG_PLAN, REEL_TPG_LARGE,
+ * REEL_TPG_MEDIUM, REEL_REDUCE_FANIN, REEL_STRIDED_LOOPS. */
+#define REEL_BINS_SPACE __local
+
+#include "../shared/build_params.h"
+#include "../shared/build_types.h"
+#include "../shared/sah.h"
+#include "binning.h"
+#include "node_write.h"
+
+#define REEL_WG REEL_WG_PLAN
+#include "prim_bounds.cl"
+#include "bin.cl"
+#include "reduce_bins.cl"
+#include "split.cl"
+#include "partition.cl"
+#include "build_small.cl"
+#include "plan.cl"
+#include "finalize.cl"

@@ -1,0 +1,53 @@
+/* split_large / split_medium: one work-group per node. Merges the node's partial bins (the
+ * reduced ones for large nodes, the per-group ones for medium nodes: "one reduction
+ * iteration"), writes the node's box, and runs the SAH split search over all three axes on
+ * the device. The partition cursors start at both ends of the node's range. */
+
+inline void split_stage_task(const int stage_index, __global const StageTask* stage_tasks,
+                             __global const BuildTask* tasks, __global const Bin* group_partials,
+                             __global const BinHeader* group_ids, __global const Bin* reduced,
+                             __global const BinHeader* reduced_ids, const BuildParams params,
+                             __global BvhNode* nodes, __global SplitDecision* decisions,
+                             __global int* cursors, __local Bin* merged, __local BinHeader* ids) {
+    const StageTask st = stage_tasks[stage_index];
+    const BuildTask t = tasks[st.task];
+    const int from_reduced = st.reduced > 0;
+    __global const Bin* src = from_reduced ? reduced : group_partials;
+    __global const BinHeader* src_ids = from_reduced ? reduced_ids : group_ids;
+    const int first = from_reduced ? st.first_reduced : st.first_group;
+    const int n = from_reduced ? st.reduced : st.groups;
+    for (int j = (int)get_local_id(0); j < REEL_BINS3; j += (int)get_local_size(0)) {
+        Bin acc = src[first * REEL_BINS3 + j];
+        for (int p = first + 1; p < first + n; ++p) acc = bin_merge(acc, src[p * REEL_BINS3 + j]);
+        merged[j] = acc;
+    }
+    barrier(CLK_LOCAL_MEM_FENCE);
+    if (get_local_id(0) == 0) {
+        BinHeader id_range = src_ids[first];
+        for (int p = first + 1; p < first + n; ++p)
+            id_range = bin_header_merge(id_range, src_ids[p]);
+        const Aabb box = bins_total_box(merged, REEL_BINS);
+        write_node_box(&nodes[t.node], box);
+        decisions[st.task] =
+            choose_split(merged, id_range, box, t.centroids, t.count, t.depth, params);
+        cursors[2 * st.task] = t.begin;
+        cursors[2 * st.task + 1] = t.begin + t.count;
+    }
+}
+
+#define REEL_DEFINE_SPLIT_KERNEL(name)                                                       \
+    __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(              \
+        const int stage_offset, __global const StageTask* stage_tasks,                       \
+        __global const BuildTask* tasks, __global const Bin* group_partials,                 \
+        __global const BinHeader* group_ids, __global const Bin* reduced,                    \
+        __global const BinHeader* reduced_ids, const BuildParams params,                     \
+        __global BvhNode* nodes, __global SplitDecision* decisions, __global int* cursors) {   \
+        __local Bin merged[REEL_BINS3];                                                      \
+        __local BinHeader ids[1];                                                            \
+        split_stage_task(stage_offset + (int)get_group_id(0), stage_tasks, tasks,            \
+                         group_partials, group_ids, reduced, reduced_ids, params, nodes,     \
+                         decisions, cursors, merged, ids);                                   \
+    }
+
+REEL_DEFINE_SPLIT_KERNEL(split_large)
+REEL_DEFINE_SPLIT_KERNEL(split_medium)

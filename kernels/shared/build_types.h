@@ -1,0 +1,73 @@
+#ifndef REEL_SHARED_BUILD_TYPES_H
+#define REEL_SHARED_BUILD_TYPES_H
+/* The device builder's work records (bvh/gpu_builder.cpp, kernels/build/). The binned-cpu
+ * builder reuses BuildTask and SplitDecision so both follow one decision procedure. */
+
+#include "primitive.h"
+
+/* A node still to be split: its triangles are indices[begin, begin + count) of the level's
+ * index buffer; `centroids` bounds their centroids (the binning range). */
+typedef struct BuildTask {
+    i32 node;
+    i32 begin;
+    i32 count;
+    i32 depth;
+    Aabb centroids;
+} BuildTask;
+
+#define REEL_SPLIT_LEAF 0   /* the task becomes a leaf */
+#define REEL_SPLIT_SAH 1    /* bin index along `axis` < `position` goes left */
+#define REEL_SPLIT_INDEX 2  /* triangle id <= `position` goes left (all centroids equal) */
+
+typedef struct SplitDecision {
+    i32 mode;
+    i32 axis;
+    i32 position;
+    i32 left_count; /* SAH: known from the bins; INDEX: known after partition */
+    Aabb left_centroids;
+    Aabb right_centroids;
+} SplitDecision;
+
+/* A large or medium task of the current level and where its work-groups sit. */
+typedef struct StageTask {
+    i32 task;         /* index into the level's task array */
+    i32 first_group;  /* its groups in the group map: [first_group, first_group + groups) */
+    i32 groups;
+    i32 first_reduced; /* large tasks: partials after the cross-group reduction */
+    i32 reduced;       /* 0 for medium tasks: the split kernel reads the group partials */
+    i32 pad0, pad1, pad2;
+} StageTask;
+
+/* Per work-group: which stage task it serves and which slice of that task's range. The
+ * paper's "per-work-group arrays of node id and index in the node". */
+typedef struct GroupMap {
+    i32 stage_task;
+    i32 index_in_task;
+    i32 begin;
+    i32 end;
+} GroupMap;
+
+/* Written by the planning kernel, read by the host once per level. */
+typedef struct LevelCounters {
+    i32 tasks;               /* tasks in this level */
+    i32 large_tasks, medium_tasks, small_tasks;
+    i32 large_groups, medium_groups;
+    i32 reduce_groups;       /* cross-group reduction work-groups for large tasks */
+    i32 nodes;               /* nodes allocated so far */
+    i32 first_bad;           /* lowest index of a non-finite triangle, or n */
+    i32 status;              /* REEL_STATUS_* */
+    i32 pad0, pad1;
+} LevelCounters;
+
+#define REEL_STATUS_OK 0
+#define REEL_STATUS_TASK_OVERFLOW 1
+#define REEL_STATUS_GROUP_OVERFLOW 2
+#define REEL_STATUS_NODE_OVERFLOW 3
+
+REEL_STATIC_ASSERT(sizeof(BuildTask) == 48, build_task_is_48_bytes);
+REEL_STATIC_ASSERT(sizeof(SplitDecision) == 80, split_decision_is_80_bytes);
+REEL_STATIC_ASSERT(sizeof(StageTask) == 32, stage_task_is_32_bytes);
+REEL_STATIC_ASSERT(sizeof(GroupMap) == 16, group_map_is_16_bytes);
+REEL_STATIC_ASSERT(sizeof(LevelCounters) == 48, level_counters_is_48_bytes);
+
+#endif

@@ -1,0 +1,183 @@
+/* Whitted ray tracing (DESIGN.md "Rendering (Whitted)"): one work-item per pixel, one 8 x 8
+ * pixel tile per work-group, a deterministic stratified grid of samples_x * samples_y samples
+ * per pixel at the cell centres, averaged (box filter). The shading model is in shading.h.
+ *
+ * Recursion is unrolled into a private stack of pending rays (origin, direction, weight,
+ * depth). A hit at depth d < max_depth pushes at most two children (the reflection, with the
+ * mirror and the Fresnel-reflected parts merged since they share the direction, and the
+ * refraction). Depth-first, the stack then holds at most one deferred sibling per depth plus
+ * the two fresh children, so REEL_RAY_STACK = max_depth + 1 entries always suffice (set by the
+ * host; 1 when the frame has neither mirrors nor dielectrics, which spawn no secondary rays).
+ *
+ * Feature switches (renderer/scene_upload.cpp decides them per frame): REEL_HAS_NORMALS,
+ * REEL_HAS_TEXTURES, REEL_HAS_MIRROR, REEL_HAS_REFRACTION, REEL_HAS_SPECULAR,
+ * REEL_HAS_EMISSION, REEL_HAS_POINT, REEL_HAS_SPOT, REEL_HAS_DIRECTIONAL. */
+
+#include "../shared/trace_types.h"
+#include "shading.h"
+
+#if defined(REEL_HAS_MIRROR) || defined(REEL_HAS_REFRACTION)
+#define REEL_HAS_SECONDARY
+#ifndef REEL_RAY_STACK
+#error "REEL_RAY_STACK (max_depth + 1) must be defined when secondary rays exist"
+#endif
+#else
+#undef REEL_RAY_STACK
+#define REEL_RAY_STACK 1
+#endif
+
+REEL_INLINE float max3(float3 v) { return fmax(fmax(v.x, v.y), v.z); }
+
+typedef struct RayStack {
+    float3 org[REEL_RAY_STACK], dir[REEL_RAY_STACK], weight[REEL_RAY_STACK];
+    int depth[REEL_RAY_STACK];
+    int size;
+} RayStack;
+
+REEL_INLINE void push_ray(RayStack* st, float3 org, float3 dir, float3 weight, int depth,
+                          int* overflow) {
+    if (st->size == REEL_RAY_STACK) {
+        *overflow = 1; /* impossible by the bound above; reported, never silent */
+        return;
+    }
+    st->org[st->size] = org;
+    st->dir[st->size] = dir;
+    st->weight[st->size] = weight;
+    st->depth[st->size] = depth;
+    ++st->size;
+}
+
+/* Radiance along one primary ray: the whole Whitted ray tree. *coverage gains 1 if the
+ * primary ray hit geometry (alpha is the covered fraction of the samples). */
+REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
+                                const TraceParams* params, float3 dir, float* coverage,
+                                int* shadow_rays, int* secondary_rays, int* overflow) {
+    const float3 background = (float3)(params->background_r, params->background_g,
+                                       params->background_b);
+    float3 colour = (float3)(0.0f);
+    RayStack st;
+    st.size = 0;
+    push_ray(&st, (float3)(params->eye_x, params->eye_y, params->eye_z), dir, (float3)(1.0f), 0,
+             overflow);
+    while (st.size > 0) {
+        --st.size;
+        const Ray ray = make_ray(st.org[st.size], st.dir[st.size]);
+        const float3 w = st.weight[st.size];
+        const int depth = st.depth[st.size];
+        const Hit hit = closest_hit(g, &ray, INFINITY, overflow);
+        if (hit.prim < 0) {
+            colour += w * background;
+            continue;
+        }
+        if (depth == 0) *coverage += 1.0f;
+        const Surface sf = make_surface(s, g->triangles[hit.prim], &ray, hit);
+#ifdef REEL_HAS_REFRACTION
+        const float trans = sf.m.transmission;
+#else
+        const float trans = 0.0f;
+#endif
+#ifdef REEL_HAS_MIRROR
+        const float mirror = sf.m.mirror;
+#else
+        const float mirror = 0.0f;
+#endif
+        const float kd = (1.0f - trans) * (1.0f - mirror);
+        float3 radiance = (kd * params->ambient) * sf.albedo +
+                          direct_light(g, s, &sf, ray.dir, kd, shadow_rays, overflow);
+#ifdef REEL_HAS_EMISSION
+        radiance += (float3)(sf.m.emission_r, sf.m.emission_g, sf.m.emission_b);
+#endif
+        colour += w * radiance;
+#ifdef REEL_HAS_SECONDARY
+        if (depth >= params->max_depth) continue;
+        float3 w_reflect = ((1.0f - trans) * mirror) * sf.albedo;
+#ifdef REEL_HAS_REFRACTION
+        if (trans > 0.0f) {
+            const float eta = sf.entering ? 1.0f / sf.m.ior : sf.m.ior;
+            const float cos_i = clamp(-dot(ray.dir, sf.ns), 0.0f, 1.0f);
+            float cos_t;
+            const float f = fresnel_dielectric(cos_i, eta, &cos_t);
+            w_reflect += trans * f;
+            const float3 w_refract = w * ((trans * (1.0f - f)) * sf.albedo);
+            if (f < 1.0f && max3(w_refract) >= REEL_MIN_RAY_WEIGHT) {
+                const float3 t_dir = normalize(eta * ray.dir + (eta * cos_i - cos_t) * sf.ns);
+                const float3 n_out = dot(t_dir, sf.ng) >= 0.0f ? sf.ng : -sf.ng;
+                push_ray(&st, offset_ray(sf.p, n_out, sf.extent), t_dir, w_refract, depth + 1,
+                         overflow);
+                ++*secondary_rays;
+            }
+        }
+#endif
+        w_reflect *= w;
+        if (max3(w_reflect) >= REEL_MIN_RAY_WEIGHT) {
+            const float3 r_dir = ray.dir - (2.0f * dot(ray.dir, sf.ns)) * sf.ns;
+            const float3 n_out = dot(r_dir, sf.ng) >= 0.0f ? sf.ng : -sf.ng;
+            push_ray(&st, offset_ray(sf.p, n_out, sf.extent), r_dir, w_reflect, depth + 1,
+                     overflow);
+            ++*secondary_rays;
+        }
+#endif
+    }
+    return colour;
+}
+
+__kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted(
+    __global const Triangle* triangles, __global const BvhNode* nodes,
+    __global const int* tri_indices, __global const u32* material_ids,
+    __global const TraceMaterial* materials, __global const TraceLight* lights,
+    __global const float* normals, __global const float* uvs,
+    __global const TextureInfo* textures, __global const float4* texels, TraceParams params,
+    __global float4* image, __global u32* group_counters) {
+    __local u32 counts[REEL_COUNTER_COUNT][REEL_TRACE_WG];
+    const int lid = (int)get_local_id(0);
+    const int group = (int)get_group_id(0);
+    const int x = (group % params.tiles_x) * REEL_TRACE_TILE + lid % REEL_TRACE_TILE;
+    const int y = (group / params.tiles_x) * REEL_TRACE_TILE + lid / REEL_TRACE_TILE;
+    int primary = 0, shadow = 0, secondary = 0, overflow = 0;
+    if (x < params.width && y < params.height) {
+        SceneGeometry g;
+        g.triangles = triangles;
+        g.nodes = nodes;
+        g.tri_indices = tri_indices;
+        g.triangle_count = params.triangle_count;
+        SceneShading s;
+        s.material_ids = material_ids;
+        s.materials = materials;
+        s.lights = lights;
+        s.normals = normals;
+        s.uvs = uvs;
+        s.textures = textures;
+        s.texels = texels;
+        s.light_count = params.light_count;
+        const float3 forward = (float3)(params.forward_x, params.forward_y, params.forward_z);
+        const float3 right = (float3)(params.right_x, params.right_y, params.right_z);
+        const float3 up = (float3)(params.up_x, params.up_y, params.up_z);
+        float3 colour = (float3)(0.0f);
+        float coverage = 0.0f;
+        for (int j = 0; j < params.samples_y; ++j) {
+            for (int i = 0; i < params.samples_x; ++i) {
+                const float px = (float)x + ((float)i + 0.5f) / (float)params.samples_x;
+                const float py = (float)y + ((float)j + 0.5f) / (float)params.samples_y;
+                const float sx = 2.0f * px / (float)params.width - 1.0f;
+                const float sy = 1.0f - 2.0f * py / (float)params.height;
+                const float3 dir = normalize(forward + sx * right + sy * up);
+                ++primary;
+                colour += trace_sample(&g, &s, &params, dir, &coverage, &shadow, &secondary,
+                                       &overflow);
+            }
+        }
+        const float inv_spp = 1.0f / (float)(params.samples_x * params.samples_y);
+        image[y * params.width + x] = (float4)(colour * inv_spp, coverage * inv_spp);
+    }
+    /* Per-group sums instead of global atomics: exact and order-independent. */
+    counts[REEL_COUNTER_PRIMARY][lid] = (u32)primary;
+    counts[REEL_COUNTER_SHADOW][lid] = (u32)shadow;
+    counts[REEL_COUNTER_SECONDARY][lid] = (u32)secondary;
+    counts[REEL_COUNTER_OVERFLOW][lid] = (u32)overflow;
+    barrier(CLK_LOCAL_MEM_FENCE);
+    if (lid < REEL_COUNTER_COUNT) {
+        u32 sum = 0;
+        for (int k = 0; k < REEL_TRACE_WG; ++k) sum += counts[lid][k];
+        group_counters[group * REEL_COUNTER_COUNT + lid] = sum;
+    }
+}

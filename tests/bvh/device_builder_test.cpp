@@ -1,0 +1,194 @@
+// The device builder against the binned-cpu builder (same algorithm on the host) and the
+// structural validator, on PoCL in CI. Where the device divides with correct rounding the
+// two must agree byte for byte; that is what these tests demand.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "bvh/binned_cpu_builder.h"
+#include "bvh/gpu_builder.h"
+#include "bvh/tree_stats.h"
+#include "bvh/validate.h"
+
+namespace reel {
+namespace {
+
+ClContext& shared_context() {
+    static ClContext cl(DeviceType::any);  // one PoCL context for the whole binary
+    return cl;
+}
+
+Triangle tri(float x, float y, float z, float s) {
+    return Triangle{{x, y, z, 0}, {x + s, y, z, 0}, {x, y + s, z + 0.5f * s, 0}};
+}
+
+std::vector<Triangle> random_soup(int n, unsigned seed, float extent = 100.0f, float size = 1.0f) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> pos(-extent, extent), off(-size, size);
+    std::vector<Triangle> tris(n);
+    for (auto& t : tris) {
+        const float cx = pos(rng), cy = pos(rng), cz = pos(rng);
+        t.v0 = {cx + off(rng), cy + off(rng), cz + off(rng), 0};
+        t.v1 = {cx + off(rng), cy + off(rng), cz + off(rng), 0};
+        t.v2 = {cx + off(rng), cy + off(rng), cz + off(rng), 0};
+    }
+    return tris;
+}
+
+bool same_bytes(const Bvh& a, const Bvh& b) {
+    return a.nodes.size() == b.nodes.size() && a.tri_indices == b.tri_indices &&
+           std::memcmp(a.nodes.data(), b.nodes.data(), a.nodes.size() * sizeof(BvhNode)) == 0;
+}
+
+// Small stage thresholds and slices so that modest inputs exercise all three stages, the
+// cross-group reduction and many groups per node.
+GpuLaunchShape small_slices() {
+    GpuLaunchShape shape = GpuLaunchShape::for_device(shared_context().device_description());
+    shape.tris_per_group_large = 300;
+    shape.tris_per_group_medium = 100;
+    shape.reduce_fanin = 4;
+    return shape;
+}
+
+BuildSettings stage_settings() {
+    BuildSettings s;
+    s.large_threshold = 2000;
+    s.small_threshold = 64;
+    return s;
+}
+
+void expect_matches_binned_cpu(const std::vector<Triangle>& tris, const BuildSettings& settings,
+                               const GpuLaunchShape& shape) {
+    GpuBuilder gpu(shared_context(), settings, shape);
+    BinnedCpuBuilder cpu(settings);
+    const Bvh g = gpu.build(tris);
+    const Bvh c = cpu.build(tris);
+    const ValidationReport report = validate(g, tris, settings);
+    EXPECT_TRUE(report.ok) << (report.errors.empty() ? "" : report.errors[0]);
+    ASSERT_TRUE(shared_context().device_description().correctly_rounded_divide_sqrt);
+    EXPECT_TRUE(same_bytes(g, c)) << "gpu " << g.nodes.size() << " nodes, binned-cpu "
+                                  << c.nodes.size() << "; SAH " << sah_cost(g, settings) << " vs "
+                                  << sah_cost(c, settings);
+}
+
+TEST(GpuBuilder, MatchesBinnedCpuOnRandomSoupThroughAllStages) {
+    expect_matches_binned_cpu(random_soup(20000, 1), stage_settings(), small_slices());
+}
+
+TEST(GpuBuilder, MatchesBinnedCpuWithDefaultShape) {
+    const std::vector<Triangle> tris = random_soup(70000, 2);
+    expect_matches_binned_cpu(tris, BuildSettings{},
+                              GpuLaunchShape::for_device(shared_context().device_description()));
+}
+
+TEST(GpuBuilder, MatchesBinnedCpuWithStridedLoops) {
+    GpuLaunchShape shape = small_slices();
+    shape.strided_loops = true;
+    expect_matches_binned_cpu(random_soup(5000, 3), stage_settings(), shape);
+}
+
+TEST(GpuBuilder, SameInputGivesByteIdenticalBvh) {
+    const std::vector<Triangle> tris = random_soup(30000, 4);
+    GpuBuilder gpu(shared_context(), stage_settings(), small_slices());
+    const Bvh a = gpu.build(tris);
+    const Bvh b = gpu.build(tris);
+    EXPECT_TRUE(same_bytes(a, b));
+}
+
+TEST(GpuBuilder, TinyInputs) {
+    for (int n : {1, 2, 3, 4, 5, 17}) {
+        SCOPED_TRACE(n);
+        expect_matches_binned_cpu(random_soup(n, 10 + n), BuildSettings{}, small_slices());
+    }
+}
+
+TEST(GpuBuilder, EmptyInputGivesEmptyBvh) {
+    GpuBuilder gpu(shared_context(), BuildSettings{});
+    const Bvh b = gpu.build({});
+    EXPECT_TRUE(b.nodes.empty());
+    EXPECT_TRUE(b.tri_indices.empty());
+}
+
+TEST(GpuBuilder, AllTrianglesIdenticalSplitByIdMedian) {
+    const std::vector<Triangle> tris(3000, tri(1, 2, 3, 0.5f));
+    expect_matches_binned_cpu(tris, stage_settings(), small_slices());
+    GpuBuilder gpu(shared_context(), BuildSettings{});
+    const ValidationReport r = validate(gpu.build(tris), tris, BuildSettings{});
+    EXPECT_TRUE(r.ok);
+    EXPECT_LE(r.max_leaf_tris, BuildSettings{}.max_leaf_size);
+    EXPECT_LE(r.max_depth, 12);  // id halving: about log2(3000 / 16) levels
+}
+
+TEST(GpuBuilder, AllCentroidsEqualButBoxesDiffer) {
+    std::vector<Triangle> tris;
+    for (int i = 1; i <= 500; ++i) {
+        const float s = 0.01f * i;
+        tris.push_back(Triangle{{-s, -s, 0, 0}, {s, s, 0, 0}, {s, -s, 0, 0}});
+    }
+    expect_matches_binned_cpu(tris, stage_settings(), small_slices());
+}
+
+TEST(GpuBuilder, EveryTriangleOnOnePoint) {
+    const std::vector<Triangle> tris(1000, Triangle{{5, 5, 5, 0}, {5, 5, 5, 0}, {5, 5, 5, 0}});
+    expect_matches_binned_cpu(tris, stage_settings(), small_slices());
+}
+
+TEST(GpuBuilder, FlatAxisAndExtremeScales) {
+    std::vector<Triangle> flat = random_soup(3000, 5);
+    for (auto& t : flat) t.v0.z = t.v1.z = t.v2.z = 0.0f;
+    expect_matches_binned_cpu(flat, stage_settings(), small_slices());
+    expect_matches_binned_cpu(random_soup(3000, 6, 1e7f, 1e3f), stage_settings(), small_slices());
+    expect_matches_binned_cpu(random_soup(3000, 7, 1e-7f, 1e-9f), stage_settings(), small_slices());
+    std::vector<Triangle> mixed = random_soup(1500, 8, 1e7f, 1e5f);
+    const std::vector<Triangle> small = random_soup(1500, 9, 1e-7f, 1e-8f);
+    mixed.insert(mixed.end(), small.begin(), small.end());
+    expect_matches_binned_cpu(mixed, stage_settings(), small_slices());
+}
+
+TEST(GpuBuilder, StageBoundaryCounts) {
+    const BuildSettings defaults;
+    for (int n : {255, 256, 257, 32767, 32768, 32769}) {
+        SCOPED_TRACE(n);
+        expect_matches_binned_cpu(
+            random_soup(n, 100 + n), defaults,
+            GpuLaunchShape::for_device(shared_context().device_description()));
+    }
+}
+
+TEST(GpuBuilder, RejectsNonFiniteVertices) {
+    std::vector<Triangle> tris = random_soup(1000, 11);
+    tris[613].v2.x = std::numeric_limits<float>::quiet_NaN();
+    GpuBuilder gpu(shared_context(), BuildSettings{});
+    try {
+        gpu.build(tris);
+        FAIL() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("triangle 613"), std::string::npos) << e.what();
+    }
+}
+
+TEST(GpuBuilder, ReportsStageTimingsAndLaunches) {
+    GpuBuilder gpu(shared_context(), stage_settings(), small_slices());
+    gpu.build(random_soup(20000, 12));
+    const BuildTimings& t = gpu.last_timings();
+    EXPECT_GT(t.large_ms, 0.0);
+    EXPECT_GT(t.medium_ms, 0.0);
+    EXPECT_GT(t.small_ms, 0.0);
+    EXPECT_GT(t.bin_ms + t.split_ms + t.partition_ms, 0.0);
+    EXPECT_GT(t.levels, 5);
+    EXPECT_GT(t.launches, 3 * t.levels);
+}
+
+TEST(GpuBuilder, BuffersAreReusedAcrossSizes) {
+    GpuBuilder gpu(shared_context(), stage_settings(), small_slices());
+    const std::vector<Triangle> big = random_soup(8000, 13), small = random_soup(700, 14);
+    BinnedCpuBuilder cpu(stage_settings());
+    EXPECT_TRUE(same_bytes(gpu.build(big), cpu.build(big)));
+    EXPECT_TRUE(same_bytes(gpu.build(small), cpu.build(small)));
+    EXPECT_TRUE(same_bytes(gpu.build(big), cpu.build(big)));
+}
+
+}  // namespace
+}  // namespace reel
