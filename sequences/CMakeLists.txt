@@ -1,0 +1,22 @@
+# reel_sequences: the inputs of a frame. Loading (OBJ via tinyobjloader, glTF via tinygltf) is
+# kept apart from evaluating geometry, so animation can evaluate one loaded file at many times.
+find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(glm REQUIRED)
+
+add_library(reel_sequences STATIC
+    builtin_meshes.cpp
+    gltf_accessor.cpp
+    gltf_mesh.cpp
+    mesh_input.cpp
+    obj_mesh.cpp
+    procedural_meshes.cpp)
+reel_target_defaults(reel_sequences)
+# tiny_gltf.h includes stb_image.h, which Debian's libstb-dev puts in <include>/stb. Third-party
+# headers come in as SYSTEM includes so reel's warning flags do not apply to them.
+find_path(REEL_STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+target_include_directories(reel_sequences SYSTEM PRIVATE ${REEL_STB_INCLUDE_DIR})
+# glm appears in the public headers (gltf_mesh.h, gltf_accessor.h).
+target_link_libraries(reel_sequences
+    PUBLIC glm::glm
+    PRIVATE TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader)

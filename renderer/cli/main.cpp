@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", REEL_VERSION);
     int exit_code = 0;
     reel::add_devices_command(app, exit_code);
+    reel::add_bvh_command(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

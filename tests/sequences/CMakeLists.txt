@@ -1,0 +1,9 @@
+reel_add_test_binary(reel_sequences_tests
+    SOURCES
+        builtin_meshes_test.cpp
+        gltf_accessor_test.cpp
+        gltf_mesh_test.cpp
+        obj_mesh_test.cpp
+        procedural_meshes_test.cpp
+    LIBS reel_sequences
+    LABELS sequences)

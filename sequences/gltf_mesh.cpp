@@ -1,0 +1,315 @@
+#include "sequences/gltf_mesh.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <numeric>
+#include <sstream>
+
+#include "bvh/error.h"
+#include "sequences/gltf_accessor.h"
+
+namespace reel {
+namespace {
+
+// Geometry only: leave images undecoded (they are still read from disk by tinygltf).
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                const unsigned char*, int, void*) {
+    return true;
+}
+
+std::vector<std::string> split_lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        const std::size_t first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos) continue;
+        out.push_back(line.substr(first, line.find_last_not_of(" \t\r") - first + 1));
+    }
+    return out;
+}
+
+std::string one_line(const std::string& text) {
+    std::string s;
+    for (const std::string& line : split_lines(text)) s += (s.empty() ? "" : "; ") + line;
+    return s.empty() ? "unknown error" : s;
+}
+
+std::string lower_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+[[noreturn]] void fail(const std::string& file, const std::string& what) {
+    throw Error(FileLoc{file}, what);
+}
+
+glm::dmat4 node_local_transform(const tinygltf::Node& node, int index, const std::string& file) {
+    const std::string where = "node " + std::to_string(index) + ": ";
+    if (!node.matrix.empty()) {
+        if (node.matrix.size() != 16) fail(file, where + "matrix must have 16 numbers");
+        return glm::make_mat4(node.matrix.data());  // both column-major
+    }
+    glm::dvec3 t(0.0), s(1.0);
+    glm::dquat r(1.0, 0.0, 0.0, 0.0);  // (w, x, y, z)
+    if (!node.translation.empty()) {
+        if (node.translation.size() != 3) fail(file, where + "translation must have 3 numbers");
+        t = glm::make_vec3(node.translation.data());
+    }
+    if (!node.rotation.empty()) {
+        if (node.rotation.size() != 4) fail(file, where + "rotation must have 4 numbers");
+        const std::vector<double>& q = node.rotation;  // glTF order: x, y, z, w
+        r = glm::dquat(q[3], q[0], q[1], q[2]);
+        if (glm::length(r) > 0.0) r = glm::normalize(r);
+    }
+    if (!node.scale.empty()) {
+        if (node.scale.size() != 3) fail(file, where + "scale must have 3 numbers");
+        s = glm::make_vec3(node.scale.data());
+    }
+    return glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) * glm::scale(glm::dmat4(1.0), s);
+}
+
+class SceneWalker {
+  public:
+    SceneWalker(const GltfDocument& doc, const GltfPose& pose, std::vector<Triangle>& out)
+        : model_(doc.model()), file_(doc.path()), pose_(pose), out_(out) {}
+
+    void visit(int node_index, const glm::dmat4& parent, std::size_t depth) {
+        if (node_index < 0 || node_index >= static_cast<int>(model_.nodes.size())) {
+            fail(file_, "node " + std::to_string(node_index) + " does not exist");
+        }
+        if (depth > model_.nodes.size()) {
+            fail(file_, "node " + std::to_string(node_index) + " is part of a cycle");
+        }
+        const tinygltf::Node& node = model_.nodes[node_index];
+        const glm::dmat4 world = parent * pose_.local_transforms[node_index];
+        if (node.mesh >= 0) {
+            const std::vector<double>& weights = pose_.morph_weights[node_index];
+            append_mesh(node.mesh, world, weights);
+        }
+        for (int child : node.children) visit(child, world, depth + 1);
+    }
+
+  private:
+    void append_mesh(int mesh_index, const glm::dmat4& world,
+                     const std::vector<double>& node_weights) {
+        if (mesh_index >= static_cast<int>(model_.meshes.size())) {
+            fail(file_, "mesh " + std::to_string(mesh_index) + " does not exist");
+        }
+        const tinygltf::Mesh& mesh = model_.meshes[mesh_index];
+        const std::vector<double>& weights = node_weights.empty() ? mesh.weights : node_weights;
+        for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+            append_primitive(
+                mesh.primitives[p], weights, world,
+                "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p) + ": ");
+        }
+    }
+
+    void append_primitive(const tinygltf::Primitive& prim, const std::vector<double>& weights,
+                          const glm::dmat4& world, const std::string& where) {
+        const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+        if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+            mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+            return;  // points and lines have no surface
+        }
+        const auto position = prim.attributes.find("POSITION");
+        if (position == prim.attributes.end()) return;  // spec: skip such primitives
+        std::vector<glm::vec3> positions = read_accessor_vec3(model_, position->second, file_);
+        apply_morph_targets(prim, weights, positions, where);
+
+        std::vector<std::uint32_t> order;
+        if (prim.indices >= 0) {
+            if (prim.indices < static_cast<int>(model_.accessors.size()) &&
+                model_.accessors[prim.indices].type != TINYGLTF_TYPE_SCALAR) {
+                fail(file_, where + "indices accessor is not SCALAR");
+            }
+            order = read_accessor_uints(model_, prim.indices, file_);
+        } else {
+            order.resize(positions.size());
+            std::iota(order.begin(), order.end(), 0u);
+        }
+        if (mode == TINYGLTF_MODE_TRIANGLES && order.size() % 3 != 0) {
+            fail(file_,
+                 where + std::to_string(order.size()) + " vertices do not make whole triangles");
+        }
+        const std::vector<std::uint32_t> list = triangle_list_indices(mode, order);
+        for (std::uint32_t i : list) {
+            if (i >= positions.size()) {
+                fail(file_, where + "index " + std::to_string(i) + " out of range (" +
+                                std::to_string(positions.size()) + " vertices)");
+            }
+        }
+
+        std::vector<f32x4> world_positions(positions.size());
+        for (std::size_t i = 0; i < positions.size(); ++i) {
+            const glm::dvec4 w = world * glm::dvec4(glm::dvec3(positions[i]), 1.0);
+            world_positions[i] = {static_cast<float>(w.x), static_cast<float>(w.y),
+                                  static_cast<float>(w.z), 0.0f};
+        }
+        const bool mirrored = glm::determinant(world) < 0.0;
+        out_.reserve(out_.size() + list.size() / 3);
+        for (std::size_t i = 0; i + 2 < list.size(); i += 3) {
+            const f32x4& a = world_positions[list[i]];
+            const f32x4& b = world_positions[list[i + 1]];
+            const f32x4& c = world_positions[list[i + 2]];
+            out_.push_back(mirrored ? Triangle{a, c, b} : Triangle{a, b, c});
+        }
+    }
+
+    void apply_morph_targets(const tinygltf::Primitive& prim, const std::vector<double>& weights,
+                             std::vector<glm::vec3>& positions, const std::string& where) {
+        const std::size_t n = std::min(weights.size(), prim.targets.size());
+        for (std::size_t t = 0; t < n; ++t) {
+            const auto delta_accessor = prim.targets[t].find("POSITION");
+            if (weights[t] == 0.0 || delta_accessor == prim.targets[t].end()) continue;
+            const std::vector<glm::vec3> delta =
+                read_accessor_vec3(model_, delta_accessor->second, file_);
+            if (delta.size() != positions.size()) {
+                fail(file_, where + "morph target " + std::to_string(t) + " has " +
+                                std::to_string(delta.size()) + " positions, expected " +
+                                std::to_string(positions.size()));
+            }
+            for (std::size_t i = 0; i < positions.size(); ++i) {
+                positions[i] =
+                    glm::vec3(glm::dvec3(positions[i]) + weights[t] * glm::dvec3(delta[i]));
+            }
+        }
+    }
+
+    const tinygltf::Model& model_;
+    const std::string& file_;
+    const GltfPose& pose_;
+    std::vector<Triangle>& out_;
+};
+
+}  // namespace
+
+GltfDocument::GltfDocument(std::string path, std::unique_ptr<tinygltf::Model> model)
+    : path_(std::move(path)), model_(std::move(model)) {}
+GltfDocument::GltfDocument(GltfDocument&&) noexcept = default;
+GltfDocument& GltfDocument::operator=(GltfDocument&&) noexcept = default;
+GltfDocument::~GltfDocument() = default;
+
+GltfDocument GltfDocument::load(const std::string& path, std::vector<std::string>* warnings) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (!std::filesystem::exists(status)) {
+        fail(path,
+             ec && ec != std::errc::no_such_file_or_directory ? ec.message() : "no such file");
+    }
+    if (!std::filesystem::is_regular_file(status)) fail(path, "not a regular file");
+    const std::string ext = lower_extension(path);
+    if (ext != ".glb" && ext != ".gltf") fail(path, "expected a .gltf or .glb file");
+
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(skip_image, nullptr);
+    auto model = std::make_unique<tinygltf::Model>();
+    std::string err, warn;
+    const bool ok = ext == ".glb" ? loader.LoadBinaryFromFile(model.get(), &err, &warn, path)
+                                  : loader.LoadASCIIFromFile(model.get(), &err, &warn, path);
+    if (!ok) fail(path, "cannot load glTF: " + one_line(err));
+    if (warnings != nullptr) {
+        for (const std::string& w : split_lines(warn)) warnings->push_back(path + ": " + w);
+    }
+    if (model->defaultScene >= static_cast<int>(model->scenes.size())) {
+        fail(path, "default scene " + std::to_string(model->defaultScene) + " does not exist (" +
+                       std::to_string(model->scenes.size()) + " scenes)");
+    }
+    return GltfDocument(path, std::move(model));
+}
+
+int GltfDocument::scene_index() const {
+    if (model_->defaultScene >= 0) return model_->defaultScene;
+    return model_->scenes.empty() ? -1 : 0;
+}
+
+GltfPose gltf_rest_pose(const GltfDocument& doc) {
+    const tinygltf::Model& model = doc.model();
+    GltfPose pose;
+    pose.local_transforms.reserve(model.nodes.size());
+    pose.morph_weights.reserve(model.nodes.size());
+    for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+        pose.local_transforms.push_back(
+            node_local_transform(model.nodes[i], static_cast<int>(i), doc.path()));
+        pose.morph_weights.push_back(model.nodes[i].weights);
+    }
+    return pose;
+}
+
+std::vector<Triangle> gltf_triangles(const GltfDocument& doc, const GltfPose& pose) {
+    const tinygltf::Model& model = doc.model();
+    if (pose.local_transforms.size() != model.nodes.size() ||
+        pose.morph_weights.size() != model.nodes.size()) {
+        throw InternalError("internal error: " + doc.path() + ": pose has " +
+                            std::to_string(pose.local_transforms.size()) + " nodes, file has " +
+                            std::to_string(model.nodes.size()));
+    }
+    std::vector<int> roots;
+    if (const int scene = doc.scene_index(); scene >= 0) {
+        roots = model.scenes[scene].nodes;
+    } else {
+        // No scenes: show every node that is nobody's child.
+        std::vector<bool> is_child(model.nodes.size(), false);
+        for (const tinygltf::Node& node : model.nodes) {
+            for (int c : node.children) {
+                if (c >= 0 && c < static_cast<int>(is_child.size())) is_child[c] = true;
+            }
+        }
+        for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+            if (!is_child[i]) roots.push_back(static_cast<int>(i));
+        }
+    }
+    std::vector<Triangle> out;
+    SceneWalker walker(doc, pose, out);
+    for (int root : roots) walker.visit(root, glm::dmat4(1.0), 0);
+    return out;
+}
+
+std::vector<std::uint32_t> triangle_list_indices(int mode,
+                                                 const std::vector<std::uint32_t>& order) {
+    const std::size_t n = order.size();
+    switch (mode) {
+        case TINYGLTF_MODE_TRIANGLES:
+            if (n % 3 != 0) {
+                throw Error(std::to_string(n) + " vertices do not make whole triangles");
+            }
+            return order;
+        case TINYGLTF_MODE_TRIANGLE_STRIP:
+        case TINYGLTF_MODE_TRIANGLE_FAN: {
+            std::vector<std::uint32_t> list;
+            if (n < 3) return list;
+            list.reserve(3 * (n - 2));
+            for (std::size_t i = 0; i + 2 < n; ++i) {
+                if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+                    const std::size_t odd = i % 2;
+                    list.insert(list.end(), {order[i], order[i + 1 + odd], order[i + 2 - odd]});
+                } else {
+                    list.insert(list.end(), {order[i + 1], order[i + 2], order[0]});
+                }
+            }
+            return list;
+        }
+        default:
+            return {};
+    }
+}
+
+std::vector<Triangle> load_gltf_triangles(const std::string& path,
+                                          std::vector<std::string>* warnings) {
+    const GltfDocument doc = GltfDocument::load(path, warnings);
+    std::vector<Triangle> out = gltf_triangles(doc, gltf_rest_pose(doc));
+    if (out.empty()) {
+        fail(path, "no triangles in scene " + std::to_string(doc.scene_index()));
+    }
+    return out;
+}
+
+}  // namespace reel

@@ -1,0 +1,89 @@
+#pragma once
+// Helpers for the sequences tests: a scratch directory per test and the shared data path.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "kernels/shared/primitive.h"
+
+namespace reel::test {
+
+inline std::string data_path(const std::string& relative) {
+    return std::string(REEL_SHARED_DATA_DIR) + "/" + relative;
+}
+
+// A fresh directory under the system temp dir, removed again by the destructor. Named after
+// the running test and the process, so tests may run in parallel.
+class ScratchDir {
+  public:
+    ScratchDir() {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        std::string name = std::string("reel_seq_") + info->test_suite_name() + "_" + info->name() +
+                           "_" + std::to_string(::getpid());
+        for (char& c : name) {
+            if (c == '/') c = '_';
+        }
+        path_ = std::filesystem::temp_directory_path() / name;
+        std::filesystem::remove_all(path_);
+        std::filesystem::create_directories(path_);
+    }
+    ~ScratchDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path_, ec);
+    }
+    ScratchDir(const ScratchDir&) = delete;
+    ScratchDir& operator=(const ScratchDir&) = delete;
+
+    // Writes `bytes` to name inside the directory and returns the full path.
+    std::string write(const std::string& name, const std::string& bytes) const {
+        const std::string p = (path_ / name).string();
+        std::ofstream out(p, std::ios::binary);
+        out << bytes;
+        return p;
+    }
+
+  private:
+    std::filesystem::path path_;
+};
+
+struct Bounds {
+    double lo[3] = {INFINITY, INFINITY, INFINITY};
+    double hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    double extent(int axis) const { return hi[axis] - lo[axis]; }
+    double centre(int axis) const { return 0.5 * (hi[axis] + lo[axis]); }
+    double max_extent() const { return std::max({extent(0), extent(1), extent(2)}); }
+};
+
+inline Bounds bounds_of(const std::vector<Triangle>& tris) {
+    Bounds b;
+    for (const Triangle& t : tris) {
+        for (const f32x4& v : {t.v0, t.v1, t.v2}) {
+            const double p[3] = {v.x, v.y, v.z};
+            for (int a = 0; a < 3; ++a) {
+                b.lo[a] = std::min(b.lo[a], p[a]);
+                b.hi[a] = std::max(b.hi[a], p[a]);
+            }
+        }
+    }
+    return b;
+}
+
+// Twice the area, in double from the float vertices.
+inline double double_area(const Triangle& t) {
+    const double e1[3] = {double(t.v1.x) - t.v0.x, double(t.v1.y) - t.v0.y,
+                          double(t.v1.z) - t.v0.z};
+    const double e2[3] = {double(t.v2.x) - t.v0.x, double(t.v2.y) - t.v0.y,
+                          double(t.v2.z) - t.v0.z};
+    const double c[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                         e1[0] * e2[1] - e1[1] * e2[0]};
+    return std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+}
+
+}  // namespace reel::test
