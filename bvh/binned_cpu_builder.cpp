@@ -88,20 +88,21 @@ Bvh BinnedCpuBuilder::build(std::span<const Triangle> triangles) {
         next.clear();
         for (const BuildTask& t : tasks) {
             std::uint32_t* range = bvh.tri_indices.data() + t.begin;
-            const NodeBins nb = bin_node(boxes, range, t.count, t.centroids, settings_.bins);
-            const Aabb box = bins_total_box(nb.bins.data(), settings_.bins);
+            const int nbins = bins_for_count(t.count, params);
+            const NodeBins nb = bin_node(boxes, range, t.count, t.centroids, nbins);
+            const Aabb box = bins_total_box(nb.bins.data(), nbins);
             set_box(bvh.nodes[t.node], box);
-            const SplitDecision d =
-                choose_split(nb.bins.data(), nb.ids, box, t.centroids, t.count, t.depth, params);
+            const SplitDecision d = choose_split(nb.bins.data(), nbins, nb.ids, box, t.centroids,
+                                                 t.count, t.depth, params);
             if (d.mode == REEL_SPLIT_LEAF) {
                 make_leaf(t.node, t.begin, t.count);
                 continue;
             }
             const float lo = f32x4_axis(t.centroids.lo, d.axis);
-            const float scale = bin_scale(lo, f32x4_axis(t.centroids.hi, d.axis), settings_.bins);
+            const float scale = bin_scale(lo, f32x4_axis(t.centroids.hi, d.axis), nbins);
             const auto mid = std::partition(range, range + t.count, [&](std::uint32_t id) {
                 return goes_left(d, aabb_centroid(boxes[id]), static_cast<i32>(id), lo, scale,
-                                 settings_.bins) != 0;
+                                 nbins) != 0;
             });
             const int nl = static_cast<int>(mid - range);
             const int pair = static_cast<int>(bvh.nodes.size());

@@ -30,11 +30,14 @@ void BuildSettings::validate() const {
     require_range("small_threshold", small_threshold, leaf_size + 1, 4096);
     require_range("large_threshold", large_threshold, small_threshold, 1 << 30);
     require_range("max_depth", max_depth, 8, REEL_MAX_DEPTH_LIMIT);
+    require_range("top_bins", top_bins, 4, REEL_MAX_BINS);
+    require_range("top_bins_threshold", top_bins_threshold, 0, 1 << 30);
 }
 
 BuildParams BuildSettings::to_params() const {
-    return BuildParams{bins,        leaf_size,   max_leaf_size,   max_depth,
-                       k_traversal, k_intersect, large_threshold, small_threshold};
+    return BuildParams{bins,        leaf_size,       max_leaf_size,   max_depth,
+                       k_traversal, k_intersect,     large_threshold, small_threshold,
+                       top_bins,    top_bins_threshold, 0,            0};
 }
 
 }  // namespace reel

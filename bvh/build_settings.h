@@ -17,6 +17,8 @@ struct BuildSettings {
     int large_threshold = 32768;  // nodes above this many triangles use the large stage
     int small_threshold = 256;    // nodes below this many triangles use the small stage
     int max_depth = 64;  // depth cap (root = depth 0); traversal stacks hold this many entries
+    int top_bins = 64;   // bins per axis for nodes above top_bins_threshold triangles, 4..64
+    int top_bins_threshold = 4096;  // see bins_for_count() in kernels/shared/build_params.h
 
     // Throws Error naming the key, e.g. "bvh.bins must be 4..64 (got 2)".
     void validate() const;

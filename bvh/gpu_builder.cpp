@@ -22,7 +22,7 @@ GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings)
 GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings, const GpuLaunchShape& shape)
     : cl_(cl), settings_(settings), shape_(shape) {
     settings_.validate();
-    const std::string defines = shape_.defines(settings_.bins);
+    const std::string defines = shape_.defines(std::max(settings_.bins, settings_.top_bins));
     auto k = [&](const char* name) { return cl_.kernel(kProgram, name, defines); };
     prim_bounds_ = k("prim_bounds");
     reduce_bounds_ = k("reduce_bounds");
@@ -48,7 +48,7 @@ void GpuBuilder::reserve(int n) {
     const int stage_capacity = cap / std::min(settings_.small_threshold, cap) + 1;
     group_capacity_ = cap / min_tpg + stage_capacity + 1;
     const int reduce_capacity = group_capacity_ / shape_.reduce_fanin + stage_capacity + 1;
-    const int bins3 = 3 * settings_.bins;
+    const int bins3 = 3 * std::max(settings_.bins, settings_.top_bins);
     const std::size_t node_capacity = 2 * static_cast<std::size_t>(cap);
 
     boxes_ = cl_.buffer(cap * sizeof(Aabb));
@@ -140,10 +140,10 @@ DeviceBvh GpuBuilder::build_device(const cl::Buffer& triangles, int n) {
         const cl::Buffer& tasks = tasks_[p];
         if (c.large_groups > 0) {
             set_kernel_args(bin_large_, 0, groups_, stage_tasks_, tasks, boxes_, in, partials_,
-                            partial_ids_);
+                            partial_ids_, params);
             launch(bin_large_, c.large_groups, shape_.wg_large_medium, Stage::large, Kind::bin);
             set_kernel_args(reduce_large_, reduce_map_, partials_, partial_ids_, reduced_,
-                            reduced_ids_);
+                            reduced_ids_, stage_tasks_, tasks, params);
             launch(reduce_large_, c.reduce_groups, shape_.wg_large_medium, Stage::large,
                    Kind::bin);
             set_kernel_args(split_large_, 0, stage_tasks_, tasks, partials_, partial_ids_,
@@ -151,13 +151,13 @@ DeviceBvh GpuBuilder::build_device(const cl::Buffer& triangles, int n) {
             launch(split_large_, c.large_tasks, shape_.wg_large_medium, Stage::large,
                    Kind::split);
             set_kernel_args(partition_large_, 0, groups_, stage_tasks_, tasks, decisions_,
-                            boxes_, in, out, cursors_);
+                            boxes_, in, out, cursors_, params);
             launch(partition_large_, c.large_groups, shape_.wg_large_medium, Stage::large,
                    Kind::partition);
         }
         if (c.medium_groups > 0) {
             set_kernel_args(bin_medium_, c.large_groups, groups_, stage_tasks_, tasks, boxes_, in,
-                            partials_, partial_ids_);
+                            partials_, partial_ids_, params);
             launch(bin_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium,
                    Kind::bin);
             set_kernel_args(split_medium_, c.large_tasks, stage_tasks_, tasks, partials_,
@@ -166,7 +166,7 @@ DeviceBvh GpuBuilder::build_device(const cl::Buffer& triangles, int n) {
             launch(split_medium_, c.medium_tasks, shape_.wg_large_medium, Stage::medium,
                    Kind::split);
             set_kernel_args(partition_medium_, c.large_groups, groups_, stage_tasks_, tasks,
-                            decisions_, boxes_, in, out, cursors_);
+                            decisions_, boxes_, in, out, cursors_, params);
             launch(partition_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium,
                    Kind::partition);
         }

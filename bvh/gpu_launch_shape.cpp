@@ -30,8 +30,8 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device) {
     return shape;
 }
 
-std::string GpuLaunchShape::defines(int bins) const {
-    std::string d = "-D REEL_BINS=" + std::to_string(bins) +
+std::string GpuLaunchShape::defines(int bins_max) const {
+    std::string d = "-D REEL_BINS_MAX=" + std::to_string(bins_max) +
                     " -D REEL_WG_LM=" + std::to_string(wg_large_medium) +
                     " -D REEL_WG_SMALL=" + std::to_string(wg_small) +
                     " -D REEL_WG_PLAN=" + std::to_string(wg_plan) +

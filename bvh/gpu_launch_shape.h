@@ -25,7 +25,8 @@ struct GpuLaunchShape {
     // GPUs take the paper's shape: about N / 512 groups per large node, strided loops.
     static GpuLaunchShape for_device(const DeviceDescription& device);
 
-    std::string defines(int bins) const;
+    // bins_max: the larger of BuildSettings::bins and top_bins (sizes the bin arrays).
+    std::string defines(int bins_max) const;
 };
 
 }  // namespace reel

@@ -7,15 +7,16 @@
         const int group_offset, __global const GroupMap* groups,                            \
         __global const StageTask* stage_tasks, __global const BuildTask* tasks,             \
         __global const Aabb* boxes, __global const int* indices, __global Bin* partials,    \
-        __global BinHeader* partial_ids) {                                                  \
+        __global BinHeader* partial_ids, const BuildParams params) {                        \
         __local Bin scratch[REEL_WG_LM * REEL_BINS3];                                       \
         __local BinHeader ids[REEL_WG_LM];                                                  \
         const int g = group_offset + (int)get_group_id(0);                                  \
         const GroupMap gm = groups[g];                                                      \
         const BuildTask t = tasks[stage_tasks[gm.stage_task].task];                         \
-        bin_group_share(boxes, indices, gm.begin, gm.end, bin_mapping_for(t.centroids),     \
-                        scratch, ids);                                                      \
-        for (int j = (int)get_local_id(0); j < REEL_BINS3; j += REEL_WG_LM)                 \
+        const int nb = bins_for_count(t.count, params);                                     \
+        bin_group_share(boxes, indices, gm.begin, gm.end, nb, scratch, ids,                 \
+                        bin_mapping_for(t.centroids, nb));                                  \
+        for (int j = (int)get_local_id(0); j < 3 * nb; j += REEL_WG_LM)                     \
             partials[g * REEL_BINS3 + j] = scratch[j];                                      \
         if (get_local_id(0) == 0) partial_ids[g] = ids[0];                                  \
     }

@@ -12,24 +12,26 @@
 #include "../shared/bin_mapping.h"
 #include "group_loop.h"
 
-#ifndef REEL_BINS
-#define REEL_BINS 16
+/* REEL_BINS_MAX: the larger of bins and top_bins, which sizes every bin array; a node uses
+ * nb = bins_for_count() of them per axis, 3 * nb in all, axis-major. */
+#ifndef REEL_BINS_MAX
+#define REEL_BINS_MAX 64
 #endif
-#define REEL_BINS3 (3 * REEL_BINS)
+#define REEL_BINS3 (3 * REEL_BINS_MAX)
 
 typedef struct {
     float lo[3];
     float scale[3];
 } BinMapping3;
 
-inline BinMapping3 bin_mapping_for(Aabb centroids) {
+inline BinMapping3 bin_mapping_for(Aabb centroids, int nb) {
     BinMapping3 m;
     m.lo[0] = centroids.lo.x;
     m.lo[1] = centroids.lo.y;
     m.lo[2] = centroids.lo.z;
-    m.scale[0] = bin_scale(centroids.lo.x, centroids.hi.x, REEL_BINS);
-    m.scale[1] = bin_scale(centroids.lo.y, centroids.hi.y, REEL_BINS);
-    m.scale[2] = bin_scale(centroids.lo.z, centroids.hi.z, REEL_BINS);
+    m.scale[0] = bin_scale(centroids.lo.x, centroids.hi.x, nb);
+    m.scale[1] = bin_scale(centroids.lo.y, centroids.hi.y, nb);
+    m.scale[2] = bin_scale(centroids.lo.z, centroids.hi.z, nb);
     return m;
 }
 
@@ -39,17 +41,19 @@ inline void bin_add(__local Bin* bin, Aabb box, f32x4 c) {
     bin->count += 1;
 }
 
-/* Bins indices[begin, end) (this group's share) and leaves the group's merged bins in
- * scratch[0 .. REEL_BINS3) and the id range in ids[0]. scratch holds wg * REEL_BINS3 bins:
+/* Bins indices[begin, end) (this group's share) into 3 * nb bins and leaves the group's
+ * merged bins in scratch[0 .. 3 * nb) and the id range in ids[0]. scratch holds
+ * wg * REEL_BINS3 bins:
  * row w is work-item w's own bins (local memory is plain RAM on CPU devices, so this costs
  * what private bins would, without the copy). */
 inline void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
-                            int end, BinMapping3 m, __local Bin* scratch,
-                            __local BinHeader* ids) {
+                            int end, int nb, __local Bin* scratch, __local BinHeader* ids,
+                            BinMapping3 m) {
     const int lid = (int)get_local_id(0);
     const int wg = (int)get_local_size(0);
-    __local Bin* mine = scratch + lid * REEL_BINS3;
-    for (int j = 0; j < REEL_BINS3; ++j) mine[j] = bin_empty();
+    const int nb3 = 3 * nb;
+    __local Bin* mine = scratch + lid * nb3;
+    for (int j = 0; j < nb3; ++j) mine[j] = bin_empty();
     BinHeader id_range;
     id_range.id_lo = INT_MAX;
     id_range.id_hi = INT_MIN;
@@ -58,18 +62,18 @@ inline void bin_group_share(__global const Aabb* boxes, __global const int* indi
         const int id = indices[i];
         const Aabb box = boxes[id];
         const f32x4 c = aabb_centroid(box);
-        bin_add(&mine[bin_index(c.x, m.lo[0], m.scale[0], REEL_BINS)], box, c);
-        bin_add(&mine[REEL_BINS + bin_index(c.y, m.lo[1], m.scale[1], REEL_BINS)], box, c);
-        bin_add(&mine[2 * REEL_BINS + bin_index(c.z, m.lo[2], m.scale[2], REEL_BINS)], box, c);
+        bin_add(&mine[bin_index(c.x, m.lo[0], m.scale[0], nb)], box, c);
+        bin_add(&mine[nb + bin_index(c.y, m.lo[1], m.scale[1], nb)], box, c);
+        bin_add(&mine[2 * nb + bin_index(c.z, m.lo[2], m.scale[2], nb)], box, c);
         id_range.id_lo = min(id_range.id_lo, id);
         id_range.id_hi = max(id_range.id_hi, id);
     GROUP_LOOP_END
     ids[lid] = id_range;
     barrier(CLK_LOCAL_MEM_FENCE);
     if (wg > 1) {
-        for (int j = lid; j < REEL_BINS3; j += wg) {
+        for (int j = lid; j < nb3; j += wg) {
             Bin acc = scratch[j];
-            for (int w = 1; w < wg; ++w) acc = bin_merge(acc, scratch[w * REEL_BINS3 + j]);
+            for (int w = 1; w < wg; ++w) acc = bin_merge(acc, scratch[w * nb3 + j]);
             scratch[j] = acc;
         }
         if (lid == 0) {

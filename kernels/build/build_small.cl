@@ -14,14 +14,15 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_s
     const int task = small_tasks[get_group_id(0)];
     const BuildTask t = tasks[task];
     const int begin = t.begin, end = t.begin + t.count;
-    const BinMapping3 m = bin_mapping_for(t.centroids);
-    bin_group_share(boxes, indices_in, begin, end, m, scratch, ids);
+    const int nb = bins_for_count(t.count, params);
+    const BinMapping3 m = bin_mapping_for(t.centroids, nb);
+    bin_group_share(boxes, indices_in, begin, end, nb, scratch, ids, m);
 
     const int lid = (int)get_local_id(0);
     if (lid == 0) {
-        const Aabb box = bins_total_box(scratch, REEL_BINS);
+        const Aabb box = bins_total_box(scratch, nb);
         write_node_box(&nodes[t.node], box);
-        decision = choose_split(scratch, ids[0], box, t.centroids, t.count, t.depth, params);
+        decision = choose_split(scratch, nb, ids[0], box, t.centroids, t.count, t.depth, params);
     }
     barrier(CLK_LOCAL_MEM_FENCE);
     const SplitDecision d = decision;
@@ -33,7 +34,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_s
     int nl = 0, nr = 0;
     GROUP_LOOP_BEGIN(i, begin, end)
         const int id = indices_in[i];
-        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, REEL_BINS)) ++nl; else ++nr;
+        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, nb)) ++nl; else ++nr;
     GROUP_LOOP_END
     left_counts[lid] = nl;
     right_counts[lid] = nr;
@@ -59,7 +60,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_s
     int out_l = begin + left_counts[lid], out_r = begin + right_counts[lid];
     GROUP_LOOP_BEGIN(i, begin, end)
         const int id = indices_in[i];
-        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, REEL_BINS))
+        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, nb))
             indices_out[out_l++] = id;
         else
             indices_out[out_r++] = id;

@@ -1,6 +1,6 @@
 /* The device SAH BVH builder of Sopin, Bogolepov and Ulyanov (GraphiCon 2011), as one
  * program. Compile-time switches (set by bvh/gpu_builder.cpp from BuildSettings and the
- * device's launch shape): REEL_BINS, REEL_WG_LM, REEL_WG_SMALL, REEL_WG_PLAN, REEL_TPG_LARGE,
+ * device's launch shape): REEL_BINS_MAX, REEL_WG_LM, REEL_WG_SMALL, REEL_WG_PLAN, REEL_TPG_LARGE,
  * REEL_TPG_MEDIUM, REEL_REDUCE_FANIN, REEL_STRIDED_LOOPS. */
 #define REEL_BINS_SPACE __local
 

@@ -14,19 +14,21 @@ inline void partition_share(const int g, __global const GroupMap* groups,
                             __global const SplitDecision* decisions, __global const Aabb* boxes,
                             __global const int* indices_in, __global int* indices_out,
                             __global int* cursors, __local int* left_counts,
-                            __local int* right_counts, __local int* bases) {
+                            __local int* right_counts, __local int* bases,
+                            const BuildParams params) {
     const GroupMap gm = groups[g];
     const int task = stage_tasks[gm.stage_task].task;
     const SplitDecision d = decisions[task];
     if (d.mode == REEL_SPLIT_LEAF) return; /* uniform per group: no barrier is skipped unevenly */
-    const BinMapping3 m = bin_mapping_for(tasks[task].centroids);
+    const int nb = bins_for_count(tasks[task].count, params);
+    const BinMapping3 m = bin_mapping_for(tasks[task].centroids, nb);
     const float lo = m.lo[d.axis], scale = m.scale[d.axis];
     const int lid = (int)get_local_id(0), wg = (int)get_local_size(0);
 
     int nl = 0, nr = 0;
     GROUP_LOOP_BEGIN(i, gm.begin, gm.end)
         const int id = indices_in[i];
-        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, REEL_BINS)) ++nl; else ++nr;
+        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, nb)) ++nl; else ++nr;
     GROUP_LOOP_END
     left_counts[lid] = nl;
     right_counts[lid] = nr;
@@ -48,7 +50,7 @@ inline void partition_share(const int g, __global const GroupMap* groups,
     int out_l = bases[0] + left_counts[lid], out_r = bases[1] + right_counts[lid];
     GROUP_LOOP_BEGIN(i, gm.begin, gm.end)
         const int id = indices_in[i];
-        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, REEL_BINS))
+        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, nb))
             indices_out[out_l++] = id;
         else
             indices_out[out_r++] = id;
@@ -60,11 +62,12 @@ inline void partition_share(const int g, __global const GroupMap* groups,
         const int group_offset, __global const GroupMap* groups,                            \
         __global const StageTask* stage_tasks, __global const BuildTask* tasks,             \
         __global const SplitDecision* decisions, __global const Aabb* boxes,                \
-        __global const int* indices_in, __global int* indices_out, __global int* cursors) { \
+        __global const int* indices_in, __global int* indices_out, __global int* cursors,   \
+        const BuildParams params) {                                                         \
         __local int left_counts[REEL_WG_LM], right_counts[REEL_WG_LM], bases[2];           \
         partition_share(group_offset + (int)get_group_id(0), groups, stage_tasks, tasks,    \
                         decisions, boxes, indices_in, indices_out, cursors, left_counts,    \
-                        right_counts, bases);                                               \
+                        right_counts, bases, params);                                       \
     }
 
 REEL_DEFINE_PARTITION_KERNEL(partition_large)

@@ -6,9 +6,11 @@
 __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void reduce_large(
     __global const GroupMap* reduce_map, __global const Bin* partials,
     __global const BinHeader* partial_ids, __global Bin* reduced,
-    __global BinHeader* reduced_ids) {
+    __global BinHeader* reduced_ids, __global const StageTask* stage_tasks,
+    __global const BuildTask* tasks, const BuildParams params) {
     const GroupMap rm = reduce_map[get_group_id(0)];
-    for (int j = (int)get_local_id(0); j < REEL_BINS3; j += REEL_WG_LM) {
+    const int nb = bins_for_count(tasks[stage_tasks[rm.stage_task].task].count, params);
+    for (int j = (int)get_local_id(0); j < 3 * nb; j += REEL_WG_LM) {
         Bin acc = partials[rm.begin * REEL_BINS3 + j];
         for (int p = rm.begin + 1; p < rm.end; ++p)
             acc = bin_merge(acc, partials[p * REEL_BINS3 + j]);

@@ -16,7 +16,8 @@ inline void split_stage_task(const int stage_index, __global const StageTask* st
     __global const BinHeader* src_ids = from_reduced ? reduced_ids : group_ids;
     const int first = from_reduced ? st.first_reduced : st.first_group;
     const int n = from_reduced ? st.reduced : st.groups;
-    for (int j = (int)get_local_id(0); j < REEL_BINS3; j += (int)get_local_size(0)) {
+    const int nb = bins_for_count(t.count, params);
+    for (int j = (int)get_local_id(0); j < 3 * nb; j += (int)get_local_size(0)) {
         Bin acc = src[first * REEL_BINS3 + j];
         for (int p = first + 1; p < first + n; ++p) acc = bin_merge(acc, src[p * REEL_BINS3 + j]);
         merged[j] = acc;
@@ -26,10 +27,10 @@ inline void split_stage_task(const int stage_index, __global const StageTask* st
         BinHeader id_range = src_ids[first];
         for (int p = first + 1; p < first + n; ++p)
             id_range = bin_header_merge(id_range, src_ids[p]);
-        const Aabb box = bins_total_box(merged, REEL_BINS);
+        const Aabb box = bins_total_box(merged, nb);
         write_node_box(&nodes[t.node], box);
         decisions[st.task] =
-            choose_split(merged, id_range, box, t.centroids, t.count, t.depth, params);
+            choose_split(merged, nb, id_range, box, t.centroids, t.count, t.depth, params);
         cursors[2 * st.task] = t.begin;
         cursors[2 * st.task + 1] = t.begin + t.count;
     }

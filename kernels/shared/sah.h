@@ -39,9 +39,9 @@ REEL_INLINE Aabb bins_total_box(REEL_BINS_SPACE const Bin* bins, i32 nbins) {
     return box;
 }
 
-/* bins: 3 * nbins merged bins, axis-major. Ties go to the lower axis, then the lower split
+/* bins: 3 * nb merged bins, axis-major (nb = bins_for_count()). Ties go to the lower axis, then the lower split
  * position (strict <), so host and device pick the same split. */
-REEL_INLINE SplitDecision choose_split(REEL_BINS_SPACE const Bin* bins, BinHeader ids,
+REEL_INLINE SplitDecision choose_split(REEL_BINS_SPACE const Bin* bins, i32 nb, BinHeader ids,
                                        Aabb node_box, Aabb centroids, i32 count, i32 depth,
                                        BuildParams p) {
     SplitDecision d;
@@ -56,7 +56,6 @@ REEL_INLINE SplitDecision choose_split(REEL_BINS_SPACE const Bin* bins, BinHeade
     if (count <= p.leaf_size || depth >= p.max_depth - 1) return d;
 
     const float inv = inverse_largest_extent(node_box);
-    const i32 nb = p.bins;
     float best_sum = INFINITY;
     i32 best_axis = -1, best_pos = 0, best_left = 0;
     for (i32 axis = 0; axis < 3; ++axis) {

@@ -21,5 +21,6 @@ __kernel void layout_probe(__global int* out) {
     PROBE(sizeof(BuildParams));
     PROBE(offsetof(BuildParams, k_traversal));
     PROBE(offsetof(BuildParams, small_threshold));
+    PROBE(offsetof(BuildParams, top_bins_threshold));
     out[n] = -1;
 }

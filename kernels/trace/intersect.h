@@ -22,6 +22,8 @@
  * indexing components with kx/ky/kz (OpenCL C cannot index a vector at run time). The zero
  * entries contribute exact zeros, so the values equal the paper's component formulas. */
 
+#include "../shared/primitive.h"
+
 typedef struct Ray {
     float3 org, dir;
     float3 inv_dir;      /* 1 / dir per component, +-inf for zero components (traverse.h) */

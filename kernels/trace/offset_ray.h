@@ -17,6 +17,8 @@
  * hit point's error at every scale, and the integer offset above the threshold does too
  * (there |p| >= extent/32, so 256 ULPs of p are at least 8 ULPs of extent). */
 
+#include "../shared/primitive.h"
+
 #define REEL_OFFSET_ORIGIN (1.0f / 32.0f)
 #define REEL_OFFSET_FLOAT_SCALE (1.0f / 65536.0f)
 #define REEL_OFFSET_INT_SCALE 256.0f

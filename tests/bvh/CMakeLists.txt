@@ -13,3 +13,9 @@ reel_add_test_binary(reel_bvh_device_tests
     SOURCES device_builder_test.cpp
     LIBS reel_bvh
     LABELS bvh)
+
+# Every builder on every test mesh (needs the mesh loaders).
+reel_add_test_binary(reel_bvh_builders_tests
+    SOURCES builders_test.cpp
+    LIBS reel_bvh reel_sequences
+    LABELS bvh)

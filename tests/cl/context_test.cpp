@@ -39,7 +39,8 @@ TEST(ClContext, SharedStructLayoutsMatchTheHost) {
         int(sizeof(Triangle)),    int(offsetof(Triangle, v1)),
         int(offsetof(Triangle, v2)), int(sizeof(Aabb)),
         int(offsetof(Aabb, hi)),  int(sizeof(BuildParams)),
-        int(offsetof(BuildParams, k_traversal)), int(offsetof(BuildParams, small_threshold))};
+        int(offsetof(BuildParams, k_traversal)), int(offsetof(BuildParams, small_threshold)),
+        int(offsetof(BuildParams, top_bins_threshold))};
     for (std::size_t i = 0; i < host.size(); ++i) EXPECT_EQ(device[i], host[i]) << "probe " << i;
     EXPECT_EQ(device[host.size()], -1);
 }
