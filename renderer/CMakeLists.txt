@@ -3,6 +3,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(reel
     cli/main.cpp
+    cli/bench_command.cpp
     cli/bvh_command.cpp
     cli/devices_command.cpp)
 reel_target_defaults(reel)
