@@ -11,15 +11,6 @@
 namespace reel {
 namespace {
 
-void set_box(BvhNode& node, const Aabb& box) {
-    node.min_x = box.lo.x;
-    node.min_y = box.lo.y;
-    node.min_z = box.lo.z;
-    node.max_x = box.hi.x;
-    node.max_y = box.hi.y;
-    node.max_z = box.hi.z;
-}
-
 struct NodeBins {
     std::vector<Bin> bins;  // 3 * nbins, axis-major, as the kernels lay them out
     BinHeader ids{INT_MAX, INT_MIN, 0, 0};
@@ -91,7 +82,7 @@ Bvh BinnedCpuBuilder::build(std::span<const Triangle> triangles) {
             const int nbins = bins_for_count(t.count, params);
             const NodeBins nb = bin_node(boxes, range, t.count, t.centroids, nbins);
             const Aabb box = bins_total_box(nb.bins.data(), nbins);
-            set_box(bvh.nodes[t.node], box);
+            set_node_box(bvh.nodes[t.node], box);
             const SplitDecision d = choose_split(nb.bins.data(), nbins, nb.ids, box, t.centroids,
                                                  t.count, t.depth, params);
             if (d.mode == REEL_SPLIT_LEAF) {
@@ -117,7 +108,7 @@ Bvh BinnedCpuBuilder::build(std::span<const Triangle> triangles) {
                     Aabb leaf_box = aabb_empty();
                     for (int k = 0; k < counts[side]; ++k)
                         leaf_box = aabb_union(leaf_box, boxes[bvh.tri_indices[begins[side] + k]]);
-                    set_box(bvh.nodes[pair + side], leaf_box);
+                    set_node_box(bvh.nodes[pair + side], leaf_box);
                     make_leaf(pair + side, begins[side], counts[side]);
                 } else {
                     next.push_back(BuildTask{pair + side, begins[side], counts[side], t.depth + 1,

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "kernels/shared/aabb.h"
 #include "kernels/shared/bvh_node.h"
 
 namespace reel {
@@ -14,5 +15,18 @@ struct Bvh {
     std::vector<BvhNode> nodes;              // nodes[0] is the root
     std::vector<std::uint32_t> tri_indices;  // leaf ranges index this; each triangle once
 };
+
+inline Aabb node_box(const BvhNode& n) {
+    return Aabb{{n.min_x, n.min_y, n.min_z, 0.0f}, {n.max_x, n.max_y, n.max_z, 0.0f}};
+}
+
+inline void set_node_box(BvhNode& n, const Aabb& box) {
+    n.min_x = box.lo.x;
+    n.min_y = box.lo.y;
+    n.min_z = box.lo.z;
+    n.max_x = box.hi.x;
+    n.max_y = box.hi.y;
+    n.max_z = box.hi.z;
+}
 
 }  // namespace reel

@@ -96,16 +96,6 @@ void* create_leaf(RTCThreadLocalAllocator alloc, const RTCBuildPrimitive* prims,
     return leaf;
 }
 
-Aabb merge(const Aabb& a, const Aabb& b) {
-    return Aabb{
-        {std::fmin(a.lo.x, b.lo.x), std::fmin(a.lo.y, b.lo.y), std::fmin(a.lo.z, b.lo.z), 0.0f},
-        {std::fmax(a.hi.x, b.hi.x), std::fmax(a.hi.y, b.hi.y), std::fmax(a.hi.z, b.hi.z), 0.0f}};
-}
-
-Aabb node_box(const BvhNode& n) {
-    return Aabb{{n.min_x, n.min_y, n.min_z, 0.0f}, {n.max_x, n.max_y, n.max_z, 0.0f}};
-}
-
 // Our layout from Embree's tree: node 0 the root, children as adjacent pairs allocated after
 // their parent, leaves' ids concatenated in tri_indices. Boxes are then filled bottom-up
 // (children always have higher indices than their parent).
@@ -140,17 +130,12 @@ Bvh convert(const TempNode* root, std::span<const Triangle> triangles) {
         if (n.count > 0) {
             box = triangle_bounds(triangles[bvh.tri_indices[n.left_or_first]]);
             for (i32 k = 1; k < n.count; ++k)
-                box = merge(box, triangle_bounds(triangles[bvh.tri_indices[n.left_or_first + k]]));
+                box = aabb_union(box, triangle_bounds(triangles[bvh.tri_indices[n.left_or_first + k]]));
         } else {
-            box = merge(node_box(bvh.nodes[n.left_or_first]),
+            box = aabb_union(node_box(bvh.nodes[n.left_or_first]),
                         node_box(bvh.nodes[n.left_or_first + 1]));
         }
-        n.min_x = box.lo.x;
-        n.min_y = box.lo.y;
-        n.min_z = box.lo.z;
-        n.max_x = box.hi.x;
-        n.max_y = box.hi.y;
-        n.max_z = box.hi.z;
+        set_node_box(n, box);
     }
     return bvh;
 }

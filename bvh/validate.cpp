@@ -23,22 +23,8 @@ std::string format(const char* fmt, ...) {
     return buf;
 }
 
-Aabb empty_box() {
-    const float inf = std::numeric_limits<float>::infinity();
-    return Aabb{{inf, inf, inf, 0.0f}, {-inf, -inf, -inf, 0.0f}};
-}
-
-Aabb node_box(const BvhNode& n) {
-    return Aabb{{n.min_x, n.min_y, n.min_z, 0.0f}, {n.max_x, n.max_y, n.max_z, 0.0f}};
-}
-
-// fmin/fmax return one of their operands, so the union is exact and order-independent
-// (inputs are finite and, from triangle_bounds(), free of -0).
-Aabb merge(const Aabb& a, const Aabb& b) {
-    return Aabb{
-        {std::fmin(a.lo.x, b.lo.x), std::fmin(a.lo.y, b.lo.y), std::fmin(a.lo.z, b.lo.z), 0.0f},
-        {std::fmax(a.hi.x, b.hi.x), std::fmax(a.hi.y, b.hi.y), std::fmax(a.hi.z, b.hi.z), 0.0f}};
-}
+// aabb_union() (kernels/shared/aabb.h) is exact and order-independent: fmin/fmax return one
+// of their operands, and inputs are finite and, from triangle_bounds(), free of -0.
 
 // The first component where the node's box differs bitwise from `expected`, or "" if none.
 std::string box_difference(const BvhNode& n, const Aabb& expected) {
@@ -126,7 +112,7 @@ ValidationReport validate(const Bvh& bvh, std::span<const Triangle> triangles,
             continue;
         }
 
-        Aabb expected = empty_box();
+        Aabb expected = aabb_empty();
         if (node.count > 0) {
             ++report.leaves;
             report.max_leaf_tris = std::max(report.max_leaf_tris, static_cast<int>(node.count));
@@ -154,7 +140,7 @@ ValidationReport validate(const Bvh& bvh, std::span<const Triangle> triangles,
                     continue;
                 }
                 ++references[t];
-                expected = merge(expected, triangle_bounds(triangles[t]));
+                expected = aabb_union(expected, triangle_bounds(triangles[t]));
             }
             if (!indices_ok) continue;
         } else {
@@ -166,7 +152,7 @@ ValidationReport validate(const Bvh& bvh, std::span<const Triangle> triangles,
                 continue;
             }
             const auto l = static_cast<std::size_t>(left);
-            expected = merge(node_box(nodes[l]), node_box(nodes[l + 1]));
+            expected = aabb_union(node_box(nodes[l]), node_box(nodes[l + 1]));
             stack.push_back({left + 1, item.depth + 1});
             stack.push_back({left, item.depth + 1});
         }

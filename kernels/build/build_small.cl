@@ -1,4 +1,4 @@
-/* build_small: the small stage (nodes under small_threshold triangles), one work-group per
+/* build_small: the small stage (uses count_sides/scatter_sides from partition.cl) (nodes under small_threshold triangles), one work-group per
  * node and no cross-group step: bin, choose the split and partition, all in one launch.
  * The partition here needs no atomics: the group owns the whole node, so a local scan over
  * work-items gives every triangle its slot in a fixed order. */
@@ -31,13 +31,9 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_s
         return;
     }
     const float lo = m.lo[d.axis], scale = m.scale[d.axis];
-    int nl = 0, nr = 0;
-    GROUP_LOOP_BEGIN(i, begin, end)
-        const int id = indices_in[i];
-        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, nb)) ++nl; else ++nr;
-    GROUP_LOOP_END
-    left_counts[lid] = nl;
-    right_counts[lid] = nr;
+    const int2 sides = count_sides(d, lo, scale, nb, boxes, indices_in, begin, end);
+    left_counts[lid] = sides.x;
+    right_counts[lid] = sides.y;
     barrier(CLK_LOCAL_MEM_FENCE);
     if (lid == 0) {
         int sl = 0, sr = 0;
@@ -57,12 +53,6 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_s
         for (int w = 0; w < REEL_WG_SMALL; ++w) right_counts[w] += sl;
     }
     barrier(CLK_LOCAL_MEM_FENCE);
-    int out_l = begin + left_counts[lid], out_r = begin + right_counts[lid];
-    GROUP_LOOP_BEGIN(i, begin, end)
-        const int id = indices_in[i];
-        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, nb))
-            indices_out[out_l++] = id;
-        else
-            indices_out[out_r++] = id;
-    GROUP_LOOP_END
+    scatter_sides(d, lo, scale, nb, boxes, indices_in, begin, end, indices_out,
+                  begin + left_counts[lid], begin + right_counts[lid]);
 }

@@ -9,6 +9,31 @@
  * exact min/max/count merges, the index-median fallback splits by id value, and the final
  * leaf pass sorts each leaf's indices. */
 
+/* This work-item's left and right counts over its share of indices[begin, end). */
+inline int2 count_sides(SplitDecision d, float lo, float scale, int nb,
+                        __global const Aabb* boxes, __global const int* indices, int begin,
+                        int end) {
+    int nl = 0, nr = 0;
+    GROUP_LOOP_BEGIN(i, begin, end)
+        const int id = indices[i];
+        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, nb)) ++nl; else ++nr;
+    GROUP_LOOP_END
+    return (int2)(nl, nr);
+}
+
+/* Writes this work-item's share: left ids from out_l up, right ids from out_r up. */
+inline void scatter_sides(SplitDecision d, float lo, float scale, int nb,
+                          __global const Aabb* boxes, __global const int* indices_in, int begin,
+                          int end, __global int* indices_out, int out_l, int out_r) {
+    GROUP_LOOP_BEGIN(i, begin, end)
+        const int id = indices_in[i];
+        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, nb))
+            indices_out[out_l++] = id;
+        else
+            indices_out[out_r++] = id;
+    GROUP_LOOP_END
+}
+
 inline void partition_share(const int g, __global const GroupMap* groups,
                             __global const StageTask* stage_tasks, __global const BuildTask* tasks,
                             __global const SplitDecision* decisions, __global const Aabb* boxes,
@@ -25,13 +50,9 @@ inline void partition_share(const int g, __global const GroupMap* groups,
     const float lo = m.lo[d.axis], scale = m.scale[d.axis];
     const int lid = (int)get_local_id(0), wg = (int)get_local_size(0);
 
-    int nl = 0, nr = 0;
-    GROUP_LOOP_BEGIN(i, gm.begin, gm.end)
-        const int id = indices_in[i];
-        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, nb)) ++nl; else ++nr;
-    GROUP_LOOP_END
-    left_counts[lid] = nl;
-    right_counts[lid] = nr;
+    const int2 sides = count_sides(d, lo, scale, nb, boxes, indices_in, gm.begin, gm.end);
+    left_counts[lid] = sides.x;
+    right_counts[lid] = sides.y;
     barrier(CLK_LOCAL_MEM_FENCE);
     if (lid == 0) {
         int sl = 0, sr = 0;
@@ -47,14 +68,8 @@ inline void partition_share(const int g, __global const GroupMap* groups,
         bases[1] = sr ? atomic_sub(&cursors[2 * task + 1], sr) - sr : 0;
     }
     barrier(CLK_LOCAL_MEM_FENCE);
-    int out_l = bases[0] + left_counts[lid], out_r = bases[1] + right_counts[lid];
-    GROUP_LOOP_BEGIN(i, gm.begin, gm.end)
-        const int id = indices_in[i];
-        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, nb))
-            indices_out[out_l++] = id;
-        else
-            indices_out[out_r++] = id;
-    GROUP_LOOP_END
+    scatter_sides(d, lo, scale, nb, boxes, indices_in, gm.begin, gm.end, indices_out,
+                  bases[0] + left_counts[lid], bases[1] + right_counts[lid]);
 }
 
 #define REEL_DEFINE_PARTITION_KERNEL(name)                                                  \

@@ -33,6 +33,47 @@ REEL_INLINE f32x4 aabb_centroid(Aabb b) {
     return c;
 }
 
+REEL_INLINE Aabb aabb_empty(void) {
+    Aabb b;
+    b.lo.x = b.lo.y = b.lo.z = INFINITY;
+    b.hi.x = b.hi.y = b.hi.z = -INFINITY;
+    b.lo.w = b.hi.w = 0.0f;
+    return b;
+}
+
+/* Unions are the builder's inner loop. On the device they are float4 min/max (one
+ * instruction per side); the host does the same per component. With NaN rejected up front
+ * and zeros canonical, both give the same bits. */
+#ifdef __OPENCL_VERSION__
+REEL_INLINE Aabb aabb_union(Aabb a, Aabb b) {
+    Aabb r;
+    r.lo = fmin(a.lo, b.lo);
+    r.hi = fmax(a.hi, b.hi);
+    return r;
+}
+
+REEL_INLINE Aabb aabb_grow_point(Aabb a, f32x4 p) {
+    Aabb r;
+    r.lo = fmin(a.lo, p);
+    r.hi = fmax(a.hi, p);
+    return r;
+}
+#else
+REEL_INLINE Aabb aabb_union(Aabb a, Aabb b) {
+    Aabb r;
+    r.lo = {fmin(a.lo.x, b.lo.x), fmin(a.lo.y, b.lo.y), fmin(a.lo.z, b.lo.z), 0.0f};
+    r.hi = {fmax(a.hi.x, b.hi.x), fmax(a.hi.y, b.hi.y), fmax(a.hi.z, b.hi.z), 0.0f};
+    return r;
+}
+
+REEL_INLINE Aabb aabb_grow_point(Aabb a, f32x4 p) {
+    Aabb r;
+    r.lo = {fmin(a.lo.x, p.x), fmin(a.lo.y, p.y), fmin(a.lo.z, p.z), 0.0f};
+    r.hi = {fmax(a.hi.x, p.x), fmax(a.hi.y, p.y), fmax(a.hi.z, p.z), 0.0f};
+    return r;
+}
+#endif
+
 REEL_INLINE i32 triangle_is_finite(Triangle t) {
     return isfinite(t.v0.x) && isfinite(t.v0.y) && isfinite(t.v0.z) && isfinite(t.v1.x) &&
            isfinite(t.v1.y) && isfinite(t.v1.z) && isfinite(t.v2.x) && isfinite(t.v2.y) &&

@@ -24,8 +24,8 @@
  * at most one deferred sibling per level, so 64 entries never overflow. */
 #define REEL_TRAVERSAL_STACK 64
 
-/* Per-work-group counters written by the kernel (REEL_COUNTER_COUNT u32 per group) and summed
- * on the host in 64 bits: deterministic, no atomics. */
+/* Ray counters: one uint4 per work-item from whitted.cl, summed into REEL_COUNTER_COUNT 64-bit
+ * totals by count_rays.cl. Integer sums: exact, deterministic, no atomics. */
 #define REEL_COUNTER_PRIMARY 0
 #define REEL_COUNTER_SHADOW 1
 #define REEL_COUNTER_SECONDARY 2

@@ -27,8 +27,8 @@
 typedef struct Ray {
     float3 org, dir;
     float3 inv_dir;      /* 1 / dir per component, +-inf for zero components (traverse.h) */
-    float3 row_x, row_y; /* e_kx - sx e_kz, e_ky - sy e_kz */
-    float3 row_z;        /* sz e_kz */
+    int kx, ky, kz;
+    float sx, sy, sz;
 } Ray;
 
 typedef struct Hit {
@@ -59,20 +59,18 @@ REEL_INLINE Ray make_ray(float3 org, float3 dir) {
     const float dx = kx == 0 ? dir.x : (kx == 1 ? dir.y : dir.z);
     const float dy = ky == 0 ? dir.x : (ky == 1 ? dir.y : dir.z);
     const float sx = dx / dz, sy = dy / dz, sz = 1.0f / dz;
-    const float3 ex = axis_vector(kx), ey = axis_vector(ky), ez = axis_vector(kz);
-    r.row_x = ex - sx * ez;
-    r.row_y = ey - sy * ez;
-    r.row_z = sz * ez;
+    r.kx = kx; r.ky = ky; r.kz = kz;
+    r.sx = sx; r.sy = sy; r.sz = sz;
     return r;
 }
 
-/* Transformed x, y, z of a vertex relative to the ray origin. Each product by a 0 entry is an
- * exact zero, so x equals v[kx] - sx * v[kz] as in the paper. */
+/* Transformed x, y, z of a vertex relative to the ray origin (paper, figure 4). */
 REEL_INLINE float3 shear_vertex(const Ray* r, float3 v) {
     const float3 p = v - r->org;
-    return (float3)(r->row_x.x * p.x + r->row_x.y * p.y + r->row_x.z * p.z,
-                    r->row_y.x * p.x + r->row_y.y * p.y + r->row_y.z * p.z,
-                    r->row_z.x * p.x + r->row_z.y * p.y + r->row_z.z * p.z);
+    const float px = r->kx == 0 ? p.x : (r->kx == 1 ? p.y : p.z);
+    const float py = r->ky == 0 ? p.x : (r->ky == 1 ? p.y : p.z);
+    const float pz = r->kz == 0 ? p.x : (r->kz == 1 ? p.y : p.z);
+    return (float3)(px - r->sx * pz, py - r->sy * pz, r->sz * pz);
 }
 
 /* Updates *hit when the ray meets triangle `prim` at 0 < t < hit->t. Returns 1 on a hit. */

@@ -26,7 +26,7 @@ typedef struct SceneGeometry {
 /* Entry distance of the ray into the node's box within [0, t_max], or INFINITY on a miss.
  * Zero direction components have inv_dir = +-inf; (bound - org) * inf is NaN only when the
  * origin lies on that slab plane, and the slab bound is picked by the sign of inv_dir so that
- * such a NaN stands for an unbounded near (or far) distance: fmax/fmin return the other operand
+ * such a NaN stands for an unbounded near (or far) distance: the comparisons below are false
  * for a NaN, which is exactly "ignore this axis" (the ray lies in the slab for every t). */
 REEL_INLINE float slab_entry(const Ray* r, BvhNode n, float t_max) {
     const float3 lo = (float3)(n.min_x, n.min_y, n.min_z) - r->org;
@@ -38,8 +38,14 @@ REEL_INLINE float slab_entry(const Ray* r, BvhNode n, float t_max) {
     const float3 t_far = (float3)(inv.x < 0.0f ? t_lo.x : t_hi.x, inv.y < 0.0f ? t_lo.y : t_hi.y,
                                   inv.z < 0.0f ? t_lo.z : t_hi.z) *
                          REEL_SLAB_FAR_SCALE;
-    const float enter = fmax(fmax(t_near.x, t_near.y), fmax(t_near.z, 0.0f));
-    const float leave = fmin(fmin(t_far.x, t_far.y), fmin(t_far.z, t_max));
+    /* a > b ? a : b ignores a NaN in a, like fmax, and is one maxss on x86. */
+    float enter = 0.0f, leave = t_max;
+    enter = t_near.x > enter ? t_near.x : enter;
+    enter = t_near.y > enter ? t_near.y : enter;
+    enter = t_near.z > enter ? t_near.z : enter;
+    leave = t_far.x < leave ? t_far.x : leave;
+    leave = t_far.y < leave ? t_far.y : leave;
+    leave = t_far.z < leave ? t_far.z : leave;
     return enter <= leave ? enter : INFINITY;
 }
 

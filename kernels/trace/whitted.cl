@@ -121,14 +121,17 @@ REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
     return colour;
 }
 
+/* counts: one uint4 per work-item (primary, shadow, secondary, overflow), summed by
+ * count_rays.cl. Per-item slots instead of a local-memory reduction: a barrier here costs PoCL
+ * about 10% of the trace time (private arrays get replicated per work-item), and global
+ * atomics cost more. */
 __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted(
     __global const Triangle* triangles, __global const BvhNode* nodes,
     __global const int* tri_indices, __global const u32* material_ids,
     __global const TraceMaterial* materials, __global const TraceLight* lights,
     __global const float* normals, __global const float* uvs,
     __global const TextureInfo* textures, __global const float4* texels, TraceParams params,
-    __global float4* image, __global u32* group_counters) {
-    __local u32 counts[REEL_COUNTER_COUNT][REEL_TRACE_WG];
+    __global float4* image, __global uint4* counts) {
     const int lid = (int)get_local_id(0);
     const int group = (int)get_group_id(0);
     const int x = (group % params.tiles_x) * REEL_TRACE_TILE + lid % REEL_TRACE_TILE;
@@ -169,15 +172,5 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted
         const float inv_spp = 1.0f / (float)(params.samples_x * params.samples_y);
         image[y * params.width + x] = (float4)(colour * inv_spp, coverage * inv_spp);
     }
-    /* Per-group sums instead of global atomics: exact and order-independent. */
-    counts[REEL_COUNTER_PRIMARY][lid] = (u32)primary;
-    counts[REEL_COUNTER_SHADOW][lid] = (u32)shadow;
-    counts[REEL_COUNTER_SECONDARY][lid] = (u32)secondary;
-    counts[REEL_COUNTER_OVERFLOW][lid] = (u32)overflow;
-    barrier(CLK_LOCAL_MEM_FENCE);
-    if (lid < REEL_COUNTER_COUNT) {
-        u32 sum = 0;
-        for (int k = 0; k < REEL_TRACE_WG; ++k) sum += counts[lid][k];
-        group_counters[group * REEL_COUNTER_COUNT + lid] = sum;
-    }
+    counts[get_global_id(0)] = (uint4)((uint)primary, (uint)shadow, (uint)secondary, (uint)overflow);
 }

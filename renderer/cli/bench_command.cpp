@@ -13,6 +13,7 @@
 #include "bvh/validate.h"
 #include "renderer/cl/context.h"
 #include "renderer/cli/commands.h"
+#include "renderer/cli/median.h"
 #include "sequences/mesh_input.h"
 
 namespace reel {
@@ -36,12 +37,6 @@ struct ScaleRow {
     double sah = 0;
     bool valid = false;
 };
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 void run_scale(const ScaleOptions& o) {
     std::unique_ptr<ClContext> cl;

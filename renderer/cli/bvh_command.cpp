@@ -11,6 +11,7 @@
 #include "bvh/validate.h"
 #include "renderer/cl/context.h"
 #include "renderer/cli/commands.h"
+#include "renderer/cli/median.h"
 #include "sequences/mesh_input.h"
 
 namespace reel {
@@ -24,12 +25,6 @@ struct BvhOptions {
     int repeat = 5;
     bool json = false;
 };
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 void run_bvh(const BvhOptions& o) {
     o.settings.validate();
