@@ -17,8 +17,11 @@ build: configure
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j 2
 
+# Renders the default job (48 frames of builtin:demo at 640x360) into out/demo/: EXRs, PNG
+# previews and stats.csv. --overwrite replaces the frames of an earlier `make demo`, so running
+# it twice works (without it, reel refuses to overwrite existing frames).
 demo: build
-	$(BUILD)/renderer/reel devices
+	$(BUILD)/renderer/reel render configs/demo.yaml --overwrite
 
 clean:
 	rm -rf $(BUILD)

@@ -10,7 +10,9 @@ add_library(reel_sequences STATIC
     gltf_mesh.cpp
     mesh_input.cpp
     obj_mesh.cpp
-    procedural_meshes.cpp)
+    procedural_clips.cpp
+    procedural_meshes.cpp
+    sequence.cpp)
 reel_target_defaults(reel_sequences)
 # tiny_gltf.h includes stb_image.h, which Debian's libstb-dev puts in <include>/stb. Third-party
 # headers come in as SYSTEM includes so reel's warning flags do not apply to them.

@@ -78,8 +78,8 @@ typedef struct TraceParams {
     float forward_x, forward_y, forward_z;
     i32 samples_y;
     float background_r, background_g, background_b;
-    float ambient;   /* ambient radiance factor, times albedo */
-    i32 max_depth;   /* secondary bounces after the primary hit */
+    float ambient; /* ambient radiance factor, times albedo */
+    i32 max_depth; /* secondary bounces after the primary hit */
     i32 light_count;
     i32 tiles_x;        /* image tiles of REEL_TRACE_TILE^2 pixels per row */
     i32 triangle_count; /* 0: every ray misses (the BVH is empty) */

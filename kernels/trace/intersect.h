@@ -17,16 +17,13 @@
  * (the test below only rejects a *strict* sign mix), which is conservative: a ray exactly on a
  * shared edge hits both triangles, and the closest-hit logic picks one. What is lost is only
  * the exact tie-break, never a hit.
- *
- * The shear and permutation are applied as three row vectors (see woop_setup) instead of
- * indexing components with kx/ky/kz (OpenCL C cannot index a vector at run time). The zero
- * entries contribute exact zeros, so the values equal the paper's component formulas. */
+ */
 
 #include "../shared/primitive.h"
 
 typedef struct Ray {
     float3 org, dir;
-    float3 inv_dir;      /* 1 / dir per component, +-inf for zero components (traverse.h) */
+    float3 inv_dir; /* 1 / dir per component, +-inf for zero components (traverse.h) */
     int kx, ky, kz;
     float sx, sy, sz;
 } Ray;
@@ -36,10 +33,6 @@ typedef struct Hit {
     float b0, b1, b2; /* barycentric weights of v0, v1, v2 */
     i32 prim;         /* triangle index, -1 on a miss */
 } Hit;
-
-REEL_INLINE float3 axis_vector(int k) {
-    return (float3)(k == 0 ? 1.0f : 0.0f, k == 1 ? 1.0f : 0.0f, k == 2 ? 1.0f : 0.0f);
-}
 
 REEL_INLINE Ray make_ray(float3 org, float3 dir) {
     Ray r;
@@ -59,8 +52,12 @@ REEL_INLINE Ray make_ray(float3 org, float3 dir) {
     const float dx = kx == 0 ? dir.x : (kx == 1 ? dir.y : dir.z);
     const float dy = ky == 0 ? dir.x : (ky == 1 ? dir.y : dir.z);
     const float sx = dx / dz, sy = dy / dz, sz = 1.0f / dz;
-    r.kx = kx; r.ky = ky; r.kz = kz;
-    r.sx = sx; r.sy = sy; r.sz = sz;
+    r.kx = kx;
+    r.ky = ky;
+    r.kz = kz;
+    r.sx = sx;
+    r.sy = sy;
+    r.sz = sz;
     return r;
 }
 

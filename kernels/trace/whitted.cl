@@ -14,6 +14,7 @@
  * REEL_HAS_EMISSION, REEL_HAS_POINT, REEL_HAS_SPOT, REEL_HAS_DIRECTIONAL. */
 
 #include "../shared/trace_types.h"
+#include "lights.h"
 #include "shading.h"
 
 #if defined(REEL_HAS_MIRROR) || defined(REEL_HAS_REFRACTION)
@@ -52,8 +53,8 @@ REEL_INLINE void push_ray(RayStack* st, float3 org, float3 dir, float3 weight, i
 REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
                                 const TraceParams* params, float3 dir, float* coverage,
                                 int* shadow_rays, int* secondary_rays, int* overflow) {
-    const float3 background = (float3)(params->background_r, params->background_g,
-                                       params->background_b);
+    const float3 background =
+        (float3)(params->background_r, params->background_g, params->background_b);
     float3 colour = (float3)(0.0f);
     RayStack st;
     st.size = 0;
@@ -129,9 +130,9 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted
     __global const Triangle* triangles, __global const BvhNode* nodes,
     __global const int* tri_indices, __global const u32* material_ids,
     __global const TraceMaterial* materials, __global const TraceLight* lights,
-    __global const float* normals, __global const float* uvs,
-    __global const TextureInfo* textures, __global const float4* texels, TraceParams params,
-    __global float4* image, __global uint4* counts) {
+    __global const float* normals, __global const float* uvs, __global const TextureInfo* textures,
+    __global const float4* texels, TraceParams params, __global float4* image,
+    __global uint4* counts) {
     const int lid = (int)get_local_id(0);
     const int group = (int)get_group_id(0);
     const int x = (group % params.tiles_x) * REEL_TRACE_TILE + lid % REEL_TRACE_TILE;
@@ -165,12 +166,13 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted
                 const float sy = 1.0f - 2.0f * py / (float)params.height;
                 const float3 dir = normalize(forward + sx * right + sy * up);
                 ++primary;
-                colour += trace_sample(&g, &s, &params, dir, &coverage, &shadow, &secondary,
-                                       &overflow);
+                colour +=
+                    trace_sample(&g, &s, &params, dir, &coverage, &shadow, &secondary, &overflow);
             }
         }
         const float inv_spp = 1.0f / (float)(params.samples_x * params.samples_y);
         image[y * params.width + x] = (float4)(colour * inv_spp, coverage * inv_spp);
     }
-    counts[get_global_id(0)] = (uint4)((uint)primary, (uint)shadow, (uint)secondary, (uint)overflow);
+    counts[get_global_id(0)] =
+        (uint4)((uint)primary, (uint)shadow, (uint)secondary, (uint)overflow);
 }

@@ -9,5 +9,6 @@ namespace reel {
 void add_devices_command(CLI::App& app, int& exit_code);
 void add_bvh_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);
+void add_render_command(CLI::App& app, int& exit_code);
 
 }  // namespace reel

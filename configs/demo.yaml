@@ -1,0 +1,46 @@
+# The default job: `make demo` renders it with `reel render configs/demo.yaml --overwrite`.
+#
+# builtin:demo is a procedural clip built into reel (sequences/procedural_clips.h), so this job
+# needs no files: a checkered ground, a twisting column with a Blinn-Phong highlight, a mirror
+# sphere and a glass torus (ior 1.5) orbiting it, an emissive lamp, and a spot light plus a
+# directional light that both cast shadows. Its motion loops every 2 s.
+#
+# Every key below has a default; only `scene` is required. Relative paths resolve against this
+# file's folder (configs/), so output.dir ../out/demo means out/demo at the repository root.
+# Any key can be overridden from the command line, e.g.
+#   reel render configs/demo.yaml --set image.width=320 --set image.height=180 --frames 0-3
+# and `reel render configs/demo.yaml --dry-run` prints the resolved job and its frame list.
+
+scene: builtin:demo            # builtin:demo:detail=2 doubles the triangles (~28K at detail 1)
+
+frames: {start: 0, end: 47, step: 1}   # inclusive; 48 frames = the clip's 2 s loop at 24 fps
+fps: 24                        # frame f shows the scene at time f / fps seconds
+
+# No camera key: the clip's own camera (swaying around the scene) is used. An explicit one:
+# camera: {position: [0, 3.3, 9.6], look_at: [0, 1.1, 0], up: [0, 1, 0], fov_y: 40}
+
+image: {width: 640, height: 360, spp: 4}   # spp: stratified samples per pixel (2 x 2)
+
+render:
+  max_depth: 6                 # mirror/glass bounces after the primary hit
+  background: [0.05, 0.05, 0.08]   # linear RGB returned by rays that miss
+  ambient: 0.03                # constant ambient term, times the albedo
+
+lights: []                     # extra lights, added to the clip's spot and sun, e.g.
+# lights:
+#   - {type: point, position: [0, 4, 0], color: [1, 1, 1], intensity: 50}       # candela
+#   - {type: spot, position: [3, 6, 3], direction: [-0.4, -1, -0.4], intensity: 200,
+#      inner_cone: 20, outer_cone: 30}                                           # degrees
+#   - {type: directional, direction: [0.3, -1, 0.2], intensity: 1.5}            # lux
+
+# The per-frame BVH: rebuilt from scratch on the device every frame (binned SAH).
+bvh: {builder: gpu, bins: 16, leaf_size: 4, k_traversal: 1.0, k_intersect: 1.0}
+
+device: {type: any}            # gpu | cpu | any (prefers a GPU); gpu/cpu fall back with a warning
+
+output:
+  dir: ../out/demo             # relative to this file's folder
+  pattern: frame_%04d.exr      # one %d for the frame number
+  stats: stats.csv             # one row per frame, inside dir
+  half: true                   # 16-bit half EXR channels (false: 32-bit float)
+  preview: true                # an sRGB PNG beside each EXR, for a quick look

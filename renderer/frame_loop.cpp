@@ -1,0 +1,315 @@
+#include "renderer/frame_loop.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <set>
+
+#include "bvh/builder.h"
+#include "bvh/error.h"
+#include "bvh/gpu_builder.h"
+#include "bvh/tree_stats.h"
+#include "renderer/cl/context.h"
+#include "renderer/exr_writer.h"
+#include "renderer/frame_writer.h"
+#include "renderer/stats_csv.h"
+#include "renderer/tracer.h"
+#include "renderer/version.h"
+
+namespace reel {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double ms_between(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+std::string format(const char* fmt, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, fmt, v);
+    return buf;
+}
+
+std::string duration_text(double seconds) {
+    const long long s = std::llround(seconds);
+    if (s < 60) return std::to_string(s) + "s";
+    return std::to_string(s / 60) + "m" + (s % 60 < 10 ? "0" : "") + std::to_string(s % 60) + "s";
+}
+
+// A device buffer reused across frames, grown when a frame needs more.
+struct DeviceArray {
+    cl::Buffer buffer;
+    std::size_t capacity = 0;
+
+    const cl::Buffer& upload(ClContext& cl, const void* data, std::size_t bytes, const char* what) {
+        if (bytes > capacity || capacity == 0) {
+            capacity = std::max<std::size_t>(bytes, 16);
+            buffer = cl.buffer(capacity, CL_MEM_READ_ONLY);
+        }
+        if (bytes > 0)
+            check_cl(cl.queue().enqueueWriteBuffer(buffer, CL_TRUE, 0, bytes, data),
+                     std::string("clEnqueueWriteBuffer(") + what + ")");
+        return buffer;
+    }
+};
+
+// What the main thread hands to the writer for one frame.
+struct FrameOutput {
+    int frame = 0;
+    Image image;
+    Bvh bvh;  // nodes only (tree statistics); see build_frame()
+    FrameStats stats;
+    double render_ms = 0;  // main-thread wall time of the frame
+};
+
+// The per-frame device work: upload, build, trace.
+class FrameRenderer {
+  public:
+    FrameRenderer(const Job& job, ClContext& cl) : job_(job), cl_(cl), tracer_(cl) {
+        if (job.builder == "gpu")
+            gpu_ = std::make_unique<GpuBuilder>(cl, job.bvh);
+        else
+            host_ = make_builder(job.builder, job.bvh, &cl);
+    }
+
+    FrameOutput render(const FrameScene& scene, FrameOutput out) {
+        const int n = static_cast<int>(scene.triangles.size());
+        out.stats.triangles = n;
+        const cl::Buffer& triangles = triangles_.upload(
+            cl_, scene.triangles.data(), scene.triangles.size() * sizeof(Triangle), "triangles");
+        const DeviceBvh bvh = build(scene, triangles, out);
+        const Camera camera = resolve_camera(job_, scene);
+        TraceStats ts;
+        out.image = tracer_.render(scene, triangles, bvh, camera, job_.render, &ts);
+        out.stats.trace_ms = ts.trace_ms;
+        out.stats.primary_rays = ts.primary_rays;
+        out.stats.shadow_rays = ts.shadow_rays;
+        out.stats.secondary_rays = ts.secondary_rays;
+        out.stats.rays = ts.rays();
+        out.stats.mrays_per_s = ts.trace_ms > 0 ? ts.rays() / (ts.trace_ms * 1e3) : 0.0;
+        return out;
+    }
+
+  private:
+    DeviceBvh build(const FrameScene& scene, const cl::Buffer& triangles, FrameOutput& out) {
+        const int n = static_cast<int>(scene.triangles.size());
+        if (n == 0) return DeviceBvh{};  // the tracer binds placeholders for an empty scene
+        if (gpu_) {
+            DeviceBvh bvh = gpu_->build_device(triangles, n);
+            const BuildTimings& t = gpu_->last_timings();
+            out.stats.build_ms = t.device_ms;
+            out.stats.build_large_ms = t.large_ms;
+            out.stats.build_medium_ms = t.medium_ms;
+            out.stats.build_small_ms = t.small_ms;
+            // The CSV's tree columns are computed on the host from the downloaded nodes
+            // (node_count x 32 bytes, about 1/3 of the triangle upload): simple and exact, at
+            // the cost of one read-back per frame. A device-side reduction could replace it.
+            out.bvh.nodes.resize(static_cast<std::size_t>(bvh.node_count));
+            if (bvh.node_count > 0)
+                check_cl(cl_.queue().enqueueReadBuffer(bvh.nodes, CL_TRUE, 0,
+                                                       out.bvh.nodes.size() * sizeof(BvhNode),
+                                                       out.bvh.nodes.data()),
+                         "clEnqueueReadBuffer(bvh nodes)");
+            return bvh;
+        }
+        // A host reference builder: build on the host, then upload the tree for tracing.
+        out.bvh = host_->build(scene.triangles);
+        out.stats.build_ms = host_->last_timings().total_ms;
+        DeviceBvh bvh;
+        bvh.nodes = nodes_.upload(cl_, out.bvh.nodes.data(), out.bvh.nodes.size() * sizeof(BvhNode),
+                                  "bvh nodes");
+        bvh.tri_indices = indices_.upload(cl_, out.bvh.tri_indices.data(),
+                                          out.bvh.tri_indices.size() * sizeof(std::uint32_t),
+                                          "bvh triangle indices");
+        bvh.node_count = static_cast<int>(out.bvh.nodes.size());
+        bvh.triangles = n;
+        out.bvh.tri_indices.clear();  // the statistics need only the nodes
+        return bvh;
+    }
+
+    const Job& job_;
+    ClContext& cl_;
+    Tracer tracer_;
+    std::unique_ptr<GpuBuilder> gpu_;
+    std::unique_ptr<Builder> host_;
+    DeviceArray triangles_, nodes_, indices_;
+};
+
+std::vector<ExrAttribute> frame_attributes(const Job& job, const FrameStats& s) {
+    const BuildSettings& b = job.bvh;
+    return {{"Software", std::string("reel ") + reel_version()},
+            {"reel:version", std::string(reel_version())},
+            {"reel:job", job.path},
+            {"reel:scene", job.scene},
+            {"reel:frame", s.frame},
+            {"reel:time_s", static_cast<float>(s.time_s)},
+            {"reel:spp", job.render.spp},
+            {"reel:builder", job.builder},
+            {"reel:bins", b.bins},
+            {"reel:leaf_size", b.leaf_size},
+            {"reel:max_leaf_size", b.max_leaf_size},
+            {"reel:k_traversal", b.k_traversal},
+            {"reel:k_intersect", b.k_intersect},
+            {"reel:triangles", s.triangles},
+            {"reel:build_ms", static_cast<float>(s.build_ms)},
+            {"reel:trace_ms", static_cast<float>(s.trace_ms)},
+            {"reel:sah_cost", static_cast<float>(s.sah_cost)},
+            {"reel:device", s.device}};
+}
+
+}  // namespace
+
+std::string FrameLoopSummary::line() const {
+    std::string s = "rendered " + std::to_string(rendered) + " of " + std::to_string(frames) +
+                    " frames (" + std::to_string(skipped) + " skipped) in " +
+                    format("%.1f", total_s) + " s";
+    if (rendered > 0)
+        s += ": mean build " + format("%.1f", mean_build_ms) + " ms, trace " +
+             format("%.1f", mean_trace_ms) + " ms, frame " + format("%.1f", mean_total_ms) +
+             " ms on " + device;
+    return s;
+}
+
+Camera resolve_camera(const Job& job, const FrameScene& scene) {
+    if (job.camera.pose) return *job.camera.pose;
+    // camera: {gltf: N} was handed to the sequence (SequenceOptions), so the scene's camera is
+    // the chosen one.
+    if (scene.camera) return *scene.camera;
+    return framing_camera(scene.triangles);
+}
+
+std::unique_ptr<Sequence> open_job_sequence(const Job& job) {
+    SequenceOptions options;
+    // Index 0 is also the default: "" lets the sequence pick the first animation if any.
+    options.animation = !job.animation_name.empty() ? job.animation_name
+                        : job.animation_index != 0  ? std::to_string(job.animation_index)
+                                                    : "";
+    options.camera = job.camera.gltf.value_or(-1);
+    try {
+        return open_sequence(job.scene, options);
+    } catch (const InternalError&) {
+        throw;
+    } catch (const Error& e) {
+        throw Error(job.scene_loc, e.what());
+    }
+}
+
+FrameLoopSummary render_job(const Job& job, const FrameLoopOptions& options) {
+    const std::unique_ptr<Sequence> sequence = open_job_sequence(job);
+    return render_job(job, *sequence, options);
+}
+
+FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
+                            const FrameLoopOptions& options) {
+    const Clock::time_point loop_start = Clock::now();
+    const std::vector<int> frames = job_frame_list(job, sequence.duration_s());
+    FrameLoopSummary summary;
+    summary.frames = static_cast<int>(frames.size());
+
+    // Decide every frame's fate before rendering anything.
+    std::vector<int> todo;
+    for (const int f : frames) {
+        const std::string path = frame_path(job, f);
+        if (!fs::exists(path)) {
+            todo.push_back(f);
+        } else if (options.resume) {
+            ++summary.skipped;
+        } else if (options.overwrite) {
+            todo.push_back(f);
+        } else {
+            throw Error(FileLoc{path},
+                        "the frame exists already; use --overwrite to replace it "
+                        "or --resume to render only missing frames");
+        }
+    }
+    std::error_code ec;
+    fs::create_directories(job.output.dir, ec);
+    for (const int f : todo) fs::create_directories(fs::path(frame_path(job, f)).parent_path(), ec);
+    if (!fs::is_directory(job.output.dir))
+        throw Error(FileLoc{job.output.dir, 0, 0, "output.dir"},
+                    "cannot create the output folder" + (ec ? ": " + ec.message() : ""));
+
+    // The CSV keeps rows of frames that exist and are not rendered again now.
+    const std::set<int> todo_set(todo.begin(), todo.end());
+    StatsCsv csv(stats_path(job),
+                 [&](int f) { return !todo_set.count(f) && fs::exists(frame_path(job, f)); });
+    for (const std::string& w : csv.warnings())
+        std::fprintf(options.warnings, "warning: %s\n", w.c_str());
+
+    if (!todo.empty()) {
+        ClContext cl(job.device);
+        if (!cl.warning().empty())
+            std::fprintf(options.warnings, "warning: %s\n", cl.warning().c_str());
+        summary.device = cl.device_description().name;
+        FrameRenderer renderer(job, cl);
+        int written = 0;  // touched by the writer thread only
+        double build_sum = 0, trace_sum = 0;
+        {
+            FrameWriter writer(options.queue_capacity);
+            for (const int f : todo) {
+                const Clock::time_point start = Clock::now();
+                FrameOutput out;
+                out.frame = f;
+                out.stats.frame = f;
+                out.stats.time_s = f / job.fps;
+                out.stats.device = summary.device;
+                FrameScene scene = sequence.evaluate(out.stats.time_s);
+                scene.lights.insert(scene.lights.end(), job.lights.begin(), job.lights.end());
+                out = renderer.render(scene, std::move(out));
+                out.render_ms = ms_between(start, Clock::now());
+                build_sum += out.stats.build_ms;
+                trace_sum += out.stats.trace_ms;
+
+                auto output = std::make_shared<FrameOutput>(std::move(out));
+                writer.push([&, output] {
+                    const Clock::time_point write_start = Clock::now();
+                    FrameStats& s = output->stats;
+                    const TreeStats tree = tree_stats(output->bvh, job.bvh);
+                    s.sah_cost = tree.sah_cost;
+                    s.nodes = tree.nodes;
+                    s.leaves = tree.leaves;
+                    s.max_depth = tree.max_depth;
+                    s.max_leaf_tris = tree.max_leaf_tris;
+                    const std::string path = frame_path(job, output->frame);
+                    // Without --overwrite the frame did not exist when the loop started; if
+                    // another process wrote it since, this refuses rather than clobbers.
+                    write_exr(path, output->image, frame_attributes(job, s),
+                              ExrWriteOptions{job.output.half, options.overwrite});
+                    if (job.output.preview)
+                        write_png_preview(fs::path(path).replace_extension(".png").string(),
+                                          output->image);
+                    s.total_ms = output->render_ms + ms_between(write_start, Clock::now());
+                    csv.append(s);
+                    ++written;
+                    if (options.quiet) return;
+                    const double elapsed = ms_between(loop_start, Clock::now()) / 1e3;
+                    const double eta =
+                        elapsed / written * (static_cast<double>(todo.size()) - written);
+                    std::fprintf(options.log,
+                                 "frame %d [%d/%zu] %d tris  build %.1f ms  trace %.1f ms  "
+                                 "%.2f Mrays/s  total %.0f ms  eta %s\n",
+                                 output->frame, written, todo.size(), s.triangles, s.build_ms,
+                                 s.trace_ms, s.mrays_per_s, s.total_ms, duration_text(eta).c_str());
+                    std::fflush(options.log);
+                });
+            }
+            writer.finish();
+        }
+        summary.rendered = static_cast<int>(todo.size());
+        summary.mean_build_ms = build_sum / summary.rendered;
+        summary.mean_trace_ms = trace_sum / summary.rendered;
+    }
+    csv.close();
+    summary.total_s = ms_between(loop_start, Clock::now()) / 1e3;
+    if (summary.rendered > 0) summary.mean_total_ms = summary.total_s * 1e3 / summary.rendered;
+    if (!options.quiet) {
+        std::fprintf(options.log, "%s\n", summary.line().c_str());
+        std::fflush(options.log);
+    }
+    return summary;
+}
+
+}  // namespace reel

@@ -1,0 +1,66 @@
+#pragma once
+// FrameScene (glm, std::vector) to the shared device structs of kernels/shared/trace_types.h,
+// and the per-frame feature set that selects the trace program's -D switches ("model only
+// what a scene needs"). The only place where glm meets the kernels' types.
+
+#include <string>
+#include <vector>
+
+#include "kernels/shared/trace_types.h"
+#include "renderer/tracer.h"
+#include "sequences/frame_scene.h"
+
+namespace reel {
+
+// What a frame's shading uses; each flag is one -D switch of kernels/trace/whitted.cl.
+struct TraceFeatures {
+    bool normals = false;      // REEL_HAS_NORMALS: FrameScene::normals is present
+    bool textures = false;     // REEL_HAS_TEXTURES: a material has a texture and there are UVs
+    bool mirror = false;       // REEL_HAS_MIRROR: a material has mirror > 0
+    bool refraction = false;   // REEL_HAS_REFRACTION: a material has transmission > 0
+    bool specular = false;     // REEL_HAS_SPECULAR: a material has specular > 0
+    bool emission = false;     // REEL_HAS_EMISSION: a material emits
+    bool point = false;        // REEL_HAS_POINT: a point light
+    bool spot = false;         // REEL_HAS_SPOT: a spot light
+    bool directional = false;  // REEL_HAS_DIRECTIONAL: a directional light
+};
+
+// Checks the scene's arrays against each other (one material id per triangle, ids in range,
+// 3 normals/UVs per triangle when present, texture sizes); throws Error naming the problem.
+void validate_scene(const FrameScene& scene);
+
+TraceFeatures scene_features(const FrameScene& scene);
+
+// "-D REEL_HAS_NORMALS -D REEL_HAS_MIRROR ... -D REEL_RAY_STACK=7" (fixed order, so that equal
+// feature sets give equal strings: the string is the program-cache key). REEL_RAY_STACK
+// (max_depth + 1) only appears when the frame has mirrors or dielectrics.
+std::string trace_defines(const TraceFeatures& features, int max_depth);
+
+// The stratified grid for `spp` samples: samples_y = the largest divisor of spp not above
+// sqrt(spp), samples_x = spp / samples_y (2 -> 2x1, 4 -> 2x2, 6 -> 3x2, 8 -> 4x2, 7 -> 7x1).
+struct SampleGrid {
+    int x = 1, y = 1;
+};
+SampleGrid sample_grid(int spp);
+
+// Throws Error unless width, height, spp >= 1 and 0 <= max_depth <= kMaxTraceDepth.
+constexpr int kMaxTraceDepth = 64;
+void validate_render_settings(const RenderSettings& settings);
+
+// One record per scene material (a default material when the scene has none). texture is -1
+// unless `textures` (the frame uses textures).
+std::vector<TraceMaterial> to_trace_materials(const FrameScene& scene, bool textures);
+std::vector<TraceLight> to_trace_lights(const FrameScene& scene);
+
+struct TraceTextures {
+    std::vector<TextureInfo> infos;
+    std::vector<f32x4> texels;  // every texture's RGBA, concatenated
+};
+TraceTextures to_trace_textures(const FrameScene& scene);
+
+// Camera basis per the model in renderer/tracer.h; throws Error for a degenerate camera
+// (position == look_at, non-finite values, fov_y outside (0, 180)).
+TraceParams to_trace_params(const Camera& camera, const RenderSettings& settings, int light_count,
+                            int triangle_count);
+
+}  // namespace reel

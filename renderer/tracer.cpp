@@ -1,0 +1,141 @@
+#include "renderer/tracer.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "bvh/error.h"
+#include "kernels/shared/trace_types.h"
+#include "renderer/scene_upload.h"
+
+namespace reel {
+namespace {
+
+constexpr const char* kProgram = "trace/whitted.cl";
+constexpr const char* kCountProgram = "trace/count_rays.cl";
+
+static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "normals upload as packed floats");
+static_assert(sizeof(glm::vec2) == 2 * sizeof(float), "UVs upload as packed floats");
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
+}  // namespace
+
+Tracer::Tracer(ClContext& cl)
+    : cl_(cl),
+      placeholder_(cl.buffer(16, CL_MEM_READ_ONLY)),
+      count_rays_(cl.kernel(kCountProgram, "count_rays")),
+      totals_(cl.buffer(REEL_COUNTER_COUNT * sizeof(cl_ulong))) {}
+
+const cl::Buffer& Tracer::reserve(GrowingBuffer& b, std::size_t bytes) {
+    if (bytes > b.capacity || b.capacity == 0) {
+        // Half again as much as before, so a slowly growing animation reallocates rarely.
+        b.capacity = std::max<std::size_t>({bytes, b.capacity + b.capacity / 2, 16});
+        b.buffer = cl_.buffer(b.capacity);
+    }
+    return b.buffer;
+}
+
+const cl::Buffer& Tracer::upload(GrowingBuffer& b, const void* data, std::size_t bytes,
+                                 const char* what) {
+    reserve(b, bytes);
+    if (bytes > 0)
+        check_cl(cl_.queue().enqueueWriteBuffer(b.buffer, CL_TRUE, 0, bytes, data),
+                 std::string("clEnqueueWriteBuffer(") + what + ")");
+    return b.buffer;
+}
+
+cl::Kernel& Tracer::kernel_for(const std::string& defines) {
+    auto it = kernels_.find(defines);
+    if (it == kernels_.end())
+        it = kernels_.emplace(defines, cl_.kernel(kProgram, "whitted", defines)).first;
+    return it->second;
+}
+
+Image Tracer::render(const FrameScene& scene, const cl::Buffer& triangles, const DeviceBvh& bvh,
+                     const Camera& camera, const RenderSettings& settings, TraceStats* stats) {
+    validate_render_settings(settings);
+    validate_scene(scene);
+    const int n = static_cast<int>(scene.triangles.size());
+    if (bvh.triangles != n)
+        throw Error("tracer: the BVH holds " + std::to_string(bvh.triangles) +
+                    " triangles, the scene " + std::to_string(n));
+    const TraceFeatures features = scene_features(scene);
+    defines_ = trace_defines(features, settings.max_depth);
+    cl::Kernel& kernel = kernel_for(defines_);
+
+    const auto upload_start = std::chrono::steady_clock::now();
+    const std::vector<TraceMaterial> materials = to_trace_materials(scene, features.textures);
+    const std::vector<TraceLight> lights = to_trace_lights(scene);
+    const TraceParams params =
+        to_trace_params(camera, settings, static_cast<int>(lights.size()), n);
+    const cl::Buffer& ids =
+        upload(material_ids_, scene.material_ids.data(),
+               scene.material_ids.size() * sizeof(std::uint32_t), "material ids");
+    const cl::Buffer& mats =
+        upload(materials_, materials.data(), materials.size() * sizeof(TraceMaterial), "materials");
+    const cl::Buffer& lts =
+        upload(lights_, lights.data(), lights.size() * sizeof(TraceLight), "lights");
+    // Attributes the frame does not use are neither allocated nor uploaded.
+    const cl::Buffer* normals = &placeholder_;
+    if (features.normals) {
+        normals = &upload(normals_, scene.normals.data(), scene.normals.size() * sizeof(glm::vec3),
+                          "normals");
+        attribute_bytes_.normals = normals_.capacity;
+    }
+    const cl::Buffer *uvs = &placeholder_, *infos = &placeholder_, *texels = &placeholder_;
+    if (features.textures) {
+        const TraceTextures tex = to_trace_textures(scene);
+        uvs = &upload(uvs_, scene.uvs.data(), scene.uvs.size() * sizeof(glm::vec2), "uvs");
+        infos = &upload(texture_infos_, tex.infos.data(), tex.infos.size() * sizeof(TextureInfo),
+                        "texture infos");
+        texels = &upload(texels_, tex.texels.data(), tex.texels.size() * sizeof(f32x4), "texels");
+        attribute_bytes_.uvs = uvs_.capacity;
+        attribute_bytes_.texture_infos = texture_infos_.capacity;
+        attribute_bytes_.texels = texels_.capacity;
+    }
+    const double upload_ms = ms_since(upload_start);
+
+    const std::size_t pixels = static_cast<std::size_t>(settings.width) * settings.height;
+    const int tiles_y = (settings.height + REEL_TRACE_TILE - 1) / REEL_TRACE_TILE;
+    const std::size_t groups = static_cast<std::size_t>(params.tiles_x) * tiles_y;
+    const cl::Buffer& image = reserve(image_, pixels * sizeof(f32x4));
+    const std::size_t items = groups * REEL_TRACE_WG;
+    const cl::Buffer& counts = reserve(counts_, items * sizeof(cl_uint4));
+    // An empty scene still binds valid buffers; the kernel never reads them (triangle_count 0).
+    const bool empty = n == 0;
+    set_kernel_args(kernel, empty ? placeholder_ : triangles, empty ? placeholder_ : bvh.nodes,
+                    empty ? placeholder_ : bvh.tri_indices, ids, mats, lts, *normals, *uvs, *infos,
+                    *texels, params, image, counts);
+    const cl::Event trace_event = launch_kernel(cl_.queue(), kernel, items, REEL_TRACE_WG);
+    set_kernel_args(count_rays_, counts, static_cast<cl_int>(items), totals_);
+    const cl::Event count_event =
+        launch_kernel(cl_.queue(), count_rays_, REEL_TRACE_WG, REEL_TRACE_WG);
+
+    Image out;
+    out.width = settings.width;
+    out.height = settings.height;
+    out.rgba.resize(pixels * 4);
+    check_cl(
+        cl_.queue().enqueueReadBuffer(image, CL_TRUE, 0, pixels * sizeof(f32x4), out.rgba.data()),
+        "clEnqueueReadBuffer(image)");
+    cl_ulong totals[REEL_COUNTER_COUNT] = {};
+    check_cl(cl_.queue().enqueueReadBuffer(totals_, CL_TRUE, 0, sizeof totals, totals),
+             "clEnqueueReadBuffer(ray counts)");
+    if (totals[REEL_COUNTER_OVERFLOW] != 0)
+        throw InternalError("tracer: traversal or ray stack overflow in " +
+                            std::to_string(totals[REEL_COUNTER_OVERFLOW]) +
+                            " pixels (BVH deeper than the depth cap?)");
+    if (stats) {
+        stats->trace_ms = event_ms(trace_event) + event_ms(count_event);
+        stats->upload_ms = upload_ms;
+        stats->primary_rays = static_cast<long long>(totals[REEL_COUNTER_PRIMARY]);
+        stats->shadow_rays = static_cast<long long>(totals[REEL_COUNTER_SHADOW]);
+        stats->secondary_rays = static_cast<long long>(totals[REEL_COUNTER_SECONDARY]);
+    }
+    return out;
+}
+
+}  // namespace reel

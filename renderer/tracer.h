@@ -1,0 +1,89 @@
+#pragma once
+// The Whitted integrator's host side: uploads what a frame's shading needs, runs the trace
+// kernel over the image on the OpenCL device, and reads the image back.
+//
+// Camera model (shared by the reference tracer): pinhole at `position` looking at `look_at`;
+// forward = normalize(look_at - position), right = normalize(cross(forward, up)), and
+// image-up = cross(right, forward). When `up` is parallel to the view direction, world +Y is
+// used instead (world +Z when the view itself is vertical). fov_y is the full vertical angle
+// in degrees; aspect = camera.aspect or width / height. Pixel (x, y), row 0 at the top, spans
+// [x, x+1] x [y, y+1]; its samples sit at the centres of a samples_x x samples_y grid
+// (sample_grid(spp)), averaged with equal weights (box filter). Alpha is the fraction of
+// primary samples that hit geometry.
+
+#include <cstddef>
+#include <glm/glm.hpp>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "bvh/gpu_builder.h"
+#include "renderer/cl/context.h"
+#include "sequences/frame_scene.h"
+
+namespace reel {
+
+struct RenderSettings {
+    int width = 640, height = 360;
+    int spp = 4;        // stratified samples per pixel (an n x m grid, see sample_grid())
+    int max_depth = 6;  // bounces (mirror/refraction) after the primary hit
+    glm::vec3 background{0.05f, 0.05f, 0.08f};
+    float ambient = 0.03f;  // constant ambient term times albedo
+};
+
+struct TraceStats {
+    double trace_ms = 0;   // device time of the trace kernel(s), from profiling events
+    double upload_ms = 0;  // host wall time spent uploading attributes
+    long long primary_rays = 0, shadow_rays = 0, secondary_rays = 0;
+    long long rays() const { return primary_rays + shadow_rays + secondary_rays; }
+};
+
+// Linear RGBA, width * height * 4 floats, row 0 at the top.
+struct Image {
+    int width = 0, height = 0;
+    std::vector<float> rgba;
+};
+
+// Device bytes currently allocated for the optional per-triangle attributes (0 = never
+// allocated: the scenes rendered so far did not need them).
+struct TraceAttributeBytes {
+    std::size_t normals = 0, uvs = 0, texture_infos = 0, texels = 0;
+};
+
+class Tracer {
+  public:
+    explicit Tracer(ClContext& cl);
+
+    // `triangles` holds scene.triangles on the device (the builder's input); `bvh` was built
+    // over it. The camera is `camera` (already resolved by the caller).
+    Image render(const FrameScene& scene, const cl::Buffer& triangles, const DeviceBvh& bvh,
+                 const Camera& camera, const RenderSettings& settings, TraceStats* stats);
+
+    // The -D switches the last render() compiled the trace program with (the feature set of
+    // that frame; see renderer/scene_upload.h).
+    const std::string& last_defines() const { return defines_; }
+    const TraceAttributeBytes& attribute_bytes() const { return attribute_bytes_; }
+
+  private:
+    // A device buffer that only ever grows, reused across frames.
+    struct GrowingBuffer {
+        cl::Buffer buffer;
+        std::size_t capacity = 0;
+    };
+    const cl::Buffer& upload(GrowingBuffer& b, const void* data, std::size_t bytes,
+                             const char* what);
+    const cl::Buffer& reserve(GrowingBuffer& b, std::size_t bytes);
+    cl::Kernel& kernel_for(const std::string& defines);
+
+    ClContext& cl_;
+    cl::Buffer placeholder_;  // bound to the arguments of attributes a frame does not have
+    std::map<std::string, cl::Kernel> kernels_;  // per defines string
+    cl::Kernel count_rays_;
+    cl::Buffer totals_;  // REEL_COUNTER_COUNT 64-bit ray counts
+    GrowingBuffer material_ids_, materials_, lights_, normals_, uvs_, texture_infos_, texels_;
+    GrowingBuffer image_, counts_;
+    std::string defines_;
+    TraceAttributeBytes attribute_bytes_;
+};
+
+}  // namespace reel

@@ -1,0 +1,7 @@
+#include "renderer/version.h"
+
+namespace reel {
+
+const char* reel_version() { return REEL_VERSION; }
+
+}  // namespace reel

@@ -1,0 +1,59 @@
+#pragma once
+// A Sequence is an animation that can be evaluated at any time into a FrameScene. The renderer
+// sees only this interface, so glTF animations, per-frame OBJ sequences, procedural clips and
+// plain static meshes are rendered by the same frame loop.
+
+#include <memory>
+#include <span>
+#include <string>
+
+#include "sequences/frame_scene.h"
+
+namespace reel {
+
+class Sequence {
+  public:
+    virtual ~Sequence();
+
+    // The scene at `time_s` seconds from the start of the animation. Deterministic: the same
+    // time gives byte-identical triangles. Times past duration_s() are allowed (clips may
+    // loop or hold their last pose; static scenes ignore the time).
+    virtual FrameScene evaluate(double time_s) const = 0;
+
+    // The natural length of the animation in seconds; 0 for a static scene. The job's default
+    // frame range covers [0, duration_s()) at the job's fps (one frame when 0).
+    virtual double duration_s() const = 0;
+
+    // One line for logs and `reel info`, e.g. "builtin:demo (procedural clip, 2 s)".
+    virtual std::string description() const;
+};
+
+// Choices a job makes inside a scene file (the job's `animation` and `camera: {gltf: N}`).
+struct SequenceOptions {
+    std::string animation;  // glTF animation by name or index; "" = the file's first
+    int camera = -1;        // glTF camera index; -1 = the scene's first camera, if any
+};
+
+// Opens a scene spec:
+// - "builtin:<clip>[:key=value,...]" for a procedural clip (procedural_clips.h),
+// - any other spec that load_triangles() accepts (an OBJ or glTF file, "builtin:<mesh>"),
+//   rendered as a static one-material scene: grey Lambert, a camera framing the bounds and a
+//   default light. Builtin meshes that depend on time are evaluated at each frame's time.
+// Errors are reel::Error naming the spec. Inputs are read when the sequence is opened.
+// Options that the input cannot honour (a camera index > 0 or a named animation for a scene
+// without them) are errors, never silently ignored.
+std::unique_ptr<Sequence> open_sequence(const std::string& spec,
+                                        const SequenceOptions& options = {});
+
+// A camera that looks at the centre of the triangles' bounds from the front-right and above,
+// just far enough that the whole box fits `fov_y` and a 16:9 image, with a 10% margin. Used for
+// scenes that bring no camera of their own. For an empty or degenerate soup it looks at the
+// origin from (0, 0, 5).
+Camera framing_camera(std::span<const Triangle> triangles, float fov_y = 40.0f);
+
+// The light of scenes that bring none: a white directional "key" light from above, behind the
+// framing camera's right shoulder, so surfaces facing the camera are lit and shadows fall
+// away from it.
+Light default_light();
+
+}  // namespace reel
