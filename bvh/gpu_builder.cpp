@@ -17,7 +17,9 @@ int ceil_div(int a, int b) { return (a + b - 1) / b; }
 }  // namespace
 
 GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings)
-    : GpuBuilder(cl, settings, GpuLaunchShape::for_device(cl.device_description())) {}
+    : GpuBuilder(cl, settings,
+                 GpuLaunchShape::for_device(cl.device_description(),
+                                            std::max(settings.bins, settings.top_bins))) {}
 
 GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings, const GpuLaunchShape& shape)
     : cl_(cl), settings_(settings), shape_(shape) {

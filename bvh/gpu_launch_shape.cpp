@@ -2,9 +2,11 @@
 
 #include <algorithm>
 
+#include "kernels/shared/bin.h"
+
 namespace reel {
 
-GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device) {
+GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int bins_max) {
     GpuLaunchShape shape;
     if (device.is_gpu) {
         // Private bins are 3 * bins * 80 bytes per work-item: on a GPU they live in
@@ -27,6 +29,14 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device) {
         // Two to eight groups per core keep every PoCL thread busy (POCL_NOTES.md).
         shape.bounds_groups = std::max(4, 4 * static_cast<int>(device.compute_units));
     }
+    // Every work-item of a binning group owns a row of 3 * bins_max bins in local memory
+    // (kernels/build/binning.h); keep 4 KiB for the kernels' other local arrays. A GPU's
+    // 48 KiB thus holds two 64-bin rows: correct, but far from the paper's occupancy.
+    const long long row_bytes = 3LL * bins_max * static_cast<long long>(sizeof(Bin));
+    const long long rows = std::max<long long>(
+        1, (static_cast<long long>(device.local_mem_bytes) - 4096) / row_bytes);
+    shape.wg_large_medium = static_cast<int>(std::min<long long>(shape.wg_large_medium, rows));
+    shape.wg_small = static_cast<int>(std::min<long long>(shape.wg_small, rows));
     return shape;
 }
 

@@ -23,7 +23,9 @@ struct GpuLaunchShape {
     // per group, and that merge costs wg * 3 * bins bin merges whatever the slice size
     // (POCL_NOTES.md: chunked private bins at 120+ Mtris/s, local atomics at 6-8).
     // GPUs take the paper's shape: about N / 512 groups per large node, strided loops.
-    static GpuLaunchShape for_device(const DeviceDescription& device);
+    // bins_max (the larger of bins and top_bins) sizes the per-work-item bin rows; group
+    // sizes shrink until those rows fit the device's local memory.
+    static GpuLaunchShape for_device(const DeviceDescription& device, int bins_max = 64);
 
     // bins_max: the larger of BuildSettings::bins and top_bins (sizes the bin arrays).
     std::string defines(int bins_max) const;

@@ -181,7 +181,7 @@ Camera resolve_camera(const Job& job, const FrameScene& scene) {
     return framing_camera(scene.triangles);
 }
 
-std::unique_ptr<Sequence> open_job_sequence(const Job& job) {
+std::unique_ptr<Sequence> open_job_sequence(const Job& job, std::vector<std::string>* warnings) {
     SequenceOptions options;
     // Index 0 is also the default: "" lets the sequence pick the first animation if any.
     options.animation = !job.animation_name.empty() ? job.animation_name
@@ -189,7 +189,7 @@ std::unique_ptr<Sequence> open_job_sequence(const Job& job) {
                                                     : "";
     options.camera = job.camera.gltf.value_or(-1);
     try {
-        return open_sequence(job.scene, options);
+        return open_sequence(job.scene, options, warnings);
     } catch (const InternalError&) {
         throw;
     } catch (const Error& e) {
@@ -198,7 +198,11 @@ std::unique_ptr<Sequence> open_job_sequence(const Job& job) {
 }
 
 FrameLoopSummary render_job(const Job& job, const FrameLoopOptions& options) {
-    const std::unique_ptr<Sequence> sequence = open_job_sequence(job);
+    std::vector<std::string> scene_warnings;
+    const std::unique_ptr<Sequence> sequence = open_job_sequence(job, &scene_warnings);
+    if (options.warnings)
+        for (const std::string& w : scene_warnings)
+            std::fprintf(options.warnings, "warning: %s: %s\n", job.scene.c_str(), w.c_str());
     return render_job(job, *sequence, options);
 }
 

@@ -50,6 +50,7 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
 
 // open_sequence(job.scene) with the job's animation and camera choice, and errors located at
 // the job's `scene` key.
-std::unique_ptr<Sequence> open_job_sequence(const Job& job);
+std::unique_ptr<Sequence> open_job_sequence(const Job& job,
+                                            std::vector<std::string>* warnings = nullptr);
 
 }  // namespace reel

@@ -7,7 +7,19 @@ find_package(glm REQUIRED)
 add_library(reel_sequences STATIC
     builtin_meshes.cpp
     gltf_accessor.cpp
+    gltf_animation.cpp
+    gltf_camera.cpp
+    gltf_extensions.cpp
+    gltf_geometry.cpp
+    gltf_keyframes.cpp
+    gltf_lights.cpp
+    gltf_materials.cpp
     gltf_mesh.cpp
+    gltf_node_tree.cpp
+    gltf_primitive.cpp
+    gltf_scene.cpp
+    gltf_sequence.cpp
+    gltf_skin.cpp
     mesh_input.cpp
     obj_mesh.cpp
     procedural_clips.cpp

@@ -8,18 +8,20 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
-#include <numeric>
 #include <sstream>
 
 #include "bvh/error.h"
-#include "sequences/gltf_accessor.h"
+#include "sequences/gltf_geometry.h"
 
 namespace reel {
 namespace {
 
-// Geometry only: leave images undecoded (they are still read from disk by tinygltf).
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                const unsigned char*, int, void*) {
+// Images stay encoded (tinygltf's `as_is`): decoding every image of a file costs more than
+// parsing it, and only base colour textures are ever decoded (gltf_materials.h).
+bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                        const unsigned char* bytes, int size, void*) {
+    image->image.assign(bytes, bytes + size);
+    image->as_is = true;
     return true;
 }
 
@@ -77,119 +79,6 @@ glm::dmat4 node_local_transform(const tinygltf::Node& node, int index, const std
     return glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) * glm::scale(glm::dmat4(1.0), s);
 }
 
-class SceneWalker {
-  public:
-    SceneWalker(const GltfDocument& doc, const GltfPose& pose, std::vector<Triangle>& out)
-        : model_(doc.model()), file_(doc.path()), pose_(pose), out_(out) {}
-
-    void visit(int node_index, const glm::dmat4& parent, std::size_t depth) {
-        if (node_index < 0 || node_index >= static_cast<int>(model_.nodes.size())) {
-            fail(file_, "node " + std::to_string(node_index) + " does not exist");
-        }
-        if (depth > model_.nodes.size()) {
-            fail(file_, "node " + std::to_string(node_index) + " is part of a cycle");
-        }
-        const tinygltf::Node& node = model_.nodes[node_index];
-        const glm::dmat4 world = parent * pose_.local_transforms[node_index];
-        if (node.mesh >= 0) {
-            const std::vector<double>& weights = pose_.morph_weights[node_index];
-            append_mesh(node.mesh, world, weights);
-        }
-        for (int child : node.children) visit(child, world, depth + 1);
-    }
-
-  private:
-    void append_mesh(int mesh_index, const glm::dmat4& world,
-                     const std::vector<double>& node_weights) {
-        if (mesh_index >= static_cast<int>(model_.meshes.size())) {
-            fail(file_, "mesh " + std::to_string(mesh_index) + " does not exist");
-        }
-        const tinygltf::Mesh& mesh = model_.meshes[mesh_index];
-        const std::vector<double>& weights = node_weights.empty() ? mesh.weights : node_weights;
-        for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
-            append_primitive(
-                mesh.primitives[p], weights, world,
-                "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p) + ": ");
-        }
-    }
-
-    void append_primitive(const tinygltf::Primitive& prim, const std::vector<double>& weights,
-                          const glm::dmat4& world, const std::string& where) {
-        const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
-        if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-            mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-            return;  // points and lines have no surface
-        }
-        const auto position = prim.attributes.find("POSITION");
-        if (position == prim.attributes.end()) return;  // spec: skip such primitives
-        std::vector<glm::vec3> positions = read_accessor_vec3(model_, position->second, file_);
-        apply_morph_targets(prim, weights, positions, where);
-
-        std::vector<std::uint32_t> order;
-        if (prim.indices >= 0) {
-            if (prim.indices < static_cast<int>(model_.accessors.size()) &&
-                model_.accessors[prim.indices].type != TINYGLTF_TYPE_SCALAR) {
-                fail(file_, where + "indices accessor is not SCALAR");
-            }
-            order = read_accessor_uints(model_, prim.indices, file_);
-        } else {
-            order.resize(positions.size());
-            std::iota(order.begin(), order.end(), 0u);
-        }
-        if (mode == TINYGLTF_MODE_TRIANGLES && order.size() % 3 != 0) {
-            fail(file_,
-                 where + std::to_string(order.size()) + " vertices do not make whole triangles");
-        }
-        const std::vector<std::uint32_t> list = triangle_list_indices(mode, order);
-        for (std::uint32_t i : list) {
-            if (i >= positions.size()) {
-                fail(file_, where + "index " + std::to_string(i) + " out of range (" +
-                                std::to_string(positions.size()) + " vertices)");
-            }
-        }
-
-        std::vector<f32x4> world_positions(positions.size());
-        for (std::size_t i = 0; i < positions.size(); ++i) {
-            const glm::dvec4 w = world * glm::dvec4(glm::dvec3(positions[i]), 1.0);
-            world_positions[i] = {static_cast<float>(w.x), static_cast<float>(w.y),
-                                  static_cast<float>(w.z), 0.0f};
-        }
-        const bool mirrored = glm::determinant(world) < 0.0;
-        out_.reserve(out_.size() + list.size() / 3);
-        for (std::size_t i = 0; i + 2 < list.size(); i += 3) {
-            const f32x4& a = world_positions[list[i]];
-            const f32x4& b = world_positions[list[i + 1]];
-            const f32x4& c = world_positions[list[i + 2]];
-            out_.push_back(mirrored ? Triangle{a, c, b} : Triangle{a, b, c});
-        }
-    }
-
-    void apply_morph_targets(const tinygltf::Primitive& prim, const std::vector<double>& weights,
-                             std::vector<glm::vec3>& positions, const std::string& where) {
-        const std::size_t n = std::min(weights.size(), prim.targets.size());
-        for (std::size_t t = 0; t < n; ++t) {
-            const auto delta_accessor = prim.targets[t].find("POSITION");
-            if (weights[t] == 0.0 || delta_accessor == prim.targets[t].end()) continue;
-            const std::vector<glm::vec3> delta =
-                read_accessor_vec3(model_, delta_accessor->second, file_);
-            if (delta.size() != positions.size()) {
-                fail(file_, where + "morph target " + std::to_string(t) + " has " +
-                                std::to_string(delta.size()) + " positions, expected " +
-                                std::to_string(positions.size()));
-            }
-            for (std::size_t i = 0; i < positions.size(); ++i) {
-                positions[i] =
-                    glm::vec3(glm::dvec3(positions[i]) + weights[t] * glm::dvec3(delta[i]));
-            }
-        }
-    }
-
-    const tinygltf::Model& model_;
-    const std::string& file_;
-    const GltfPose& pose_;
-    std::vector<Triangle>& out_;
-};
-
 }  // namespace
 
 GltfDocument::GltfDocument(std::string path, std::unique_ptr<tinygltf::Model> model)
@@ -210,7 +99,7 @@ GltfDocument GltfDocument::load(const std::string& path, std::vector<std::string
     if (ext != ".glb" && ext != ".gltf") fail(path, "expected a .gltf or .glb file");
 
     tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(skip_image, nullptr);
+    loader.SetImageLoader(keep_encoded_image, nullptr);
     auto model = std::make_unique<tinygltf::Model>();
     std::string err, warn;
     const bool ok = ext == ".glb" ? loader.LoadBinaryFromFile(model.get(), &err, &warn, path)
@@ -252,25 +141,7 @@ std::vector<Triangle> gltf_triangles(const GltfDocument& doc, const GltfPose& po
                             std::to_string(pose.local_transforms.size()) + " nodes, file has " +
                             std::to_string(model.nodes.size()));
     }
-    std::vector<int> roots;
-    if (const int scene = doc.scene_index(); scene >= 0) {
-        roots = model.scenes[scene].nodes;
-    } else {
-        // No scenes: show every node that is nobody's child.
-        std::vector<bool> is_child(model.nodes.size(), false);
-        for (const tinygltf::Node& node : model.nodes) {
-            for (int c : node.children) {
-                if (c >= 0 && c < static_cast<int>(is_child.size())) is_child[c] = true;
-            }
-        }
-        for (std::size_t i = 0; i < model.nodes.size(); ++i) {
-            if (!is_child[i]) roots.push_back(static_cast<int>(i));
-        }
-    }
-    std::vector<Triangle> out;
-    SceneWalker walker(doc, pose, out);
-    for (int root : roots) walker.visit(root, glm::dmat4(1.0), 0);
-    return out;
+    return GltfGeometry::prepare(doc).triangles(pose);
 }
 
 std::vector<std::uint32_t> triangle_list_indices(int mode,

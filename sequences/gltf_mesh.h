@@ -8,10 +8,10 @@
 // 0, else every root node when the file has no scenes), composing each node's matrix or
 // T * R * S in double precision, and emits every primitive of every mesh instance: modes
 // TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN (points and lines are skipped), indexed or not,
-// with morph targets applied at the pose's weights. Skinned meshes are placed in their bind
-// pose for now: the stored positions under the world transform of the node that instantiates
-// the mesh (joints and inverse bind matrices are not evaluated yet). Where a world transform
-// mirrors (negative determinant), each triangle's winding is reversed so front faces stay front.
+// with morph targets applied at the pose's weights and skinned meshes deformed by their joints
+// in the pose (GltfGeometry in gltf_geometry.h does the work; animation is gltf_animation.h).
+// Where a world transform mirrors (negative determinant), each triangle's winding is reversed
+// so front faces stay front.
 
 #include <cstdint>
 #include <glm/mat4x4.hpp>
@@ -27,7 +27,8 @@ class Model;
 
 namespace reel {
 
-// A parsed glTF file. Images are not decoded (only geometry is read so far).
+// A parsed glTF file. Images are kept encoded (tinygltf::Image::as_is, the file's bytes in
+// Image::image); gltf_materials.h decodes the ones it needs.
 class GltfDocument {
   public:
     // Parses `path` as glTF-Binary (.glb) or JSON glTF (.gltf), chosen by extension.

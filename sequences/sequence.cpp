@@ -1,12 +1,14 @@
 #include "sequences/sequence.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <utility>
 
 #include "bvh/error.h"
 #include "sequences/builtin_meshes.h"
+#include "sequences/gltf_sequence.h"
 #include "sequences/mesh_input.h"
 #include "sequences/procedural_clips.h"
 
@@ -65,6 +67,15 @@ bool is_animated_builtin_mesh(const std::string& spec) {
     return false;
 }
 
+bool is_gltf_path(const std::string& spec) {
+    if (spec.rfind(kBuiltinPrefix, 0) == 0) return false;
+    const auto dot = spec.rfind('.');
+    if (dot == std::string::npos) return false;
+    std::string ext = spec.substr(dot);
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".gltf" || ext == ".glb";
+}
+
 }  // namespace
 
 Sequence::~Sequence() = default;
@@ -74,9 +85,15 @@ std::string Sequence::description() const {
     return d > 0 ? "animated scene, " + std::to_string(d) + " s" : "static scene";
 }
 
-std::unique_ptr<Sequence> open_sequence(const std::string& spec, const SequenceOptions& options) {
-    // Later: animated glTF (which honours `options`) and per-frame OBJ patterns dispatch here,
-    // before the static mesh. Until then no input has animations or more than one camera.
+std::unique_ptr<Sequence> open_sequence(const std::string& spec, const SequenceOptions& options,
+                                        std::vector<std::string>* warnings) {
+    if (is_gltf_path(spec)) {
+        GltfSceneOptions gltf;
+        gltf.animation = options.animation;
+        gltf.camera = options.camera;
+        return open_gltf_sequence(spec, gltf, warnings);
+    }
+    // Only glTF scenes have animations or more than one camera.
     if (!options.animation.empty())
         throw Error(FileLoc{spec}, "has no animation '" + options.animation +
                                        "' (animations are read from glTF scenes only)");

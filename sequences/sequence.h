@@ -35,6 +35,8 @@ struct SequenceOptions {
 };
 
 // Opens a scene spec:
+// - a .gltf/.glb file as an animated glTF scene (gltf_sequence.h): the chosen animation,
+//   skinning, morph targets, materials, cameras and KHR_lights_punctual,
 // - "builtin:<clip>[:key=value,...]" for a procedural clip (procedural_clips.h),
 // - any other spec that load_triangles() accepts (an OBJ or glTF file, "builtin:<mesh>"),
 //   rendered as a static one-material scene: grey Lambert, a camera framing the bounds and a
@@ -42,8 +44,10 @@ struct SequenceOptions {
 // Errors are reel::Error naming the spec. Inputs are read when the sequence is opened.
 // Options that the input cannot honour (a camera index > 0 or a named animation for a scene
 // without them) are errors, never silently ignored.
+// Warnings (e.g. glTF extensions reel ignores) are appended to `warnings` when given.
 std::unique_ptr<Sequence> open_sequence(const std::string& spec,
-                                        const SequenceOptions& options = {});
+                                        const SequenceOptions& options = {},
+                                        std::vector<std::string>* warnings = nullptr);
 
 // A camera that looks at the centre of the triangles' bounds from the front-right and above,
 // just far enough that the whole box fits `fov_y` and a 16:9 image, with a 10% margin. Used for

@@ -1,0 +1,40 @@
+#include "sequences/gltf_sequence.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <utility>
+
+namespace reel {
+
+GltfSequence::GltfSequence(GltfScene scene) : scene_(std::move(scene)) {
+    const FrameScene first = scene_.evaluate(0.0);
+    if (!first.camera) fallback_camera_ = framing_camera(first.triangles);
+}
+
+FrameScene GltfSequence::evaluate(double time_s) const {
+    FrameScene frame = scene_.evaluate(time_s);
+    if (frame.lights.empty()) frame.lights.push_back(default_light());
+    if (!frame.camera) frame.camera = fallback_camera_;
+    return frame;
+}
+
+std::string GltfSequence::description() const {
+    std::string s = std::filesystem::path(scene_.path()).filename().string() + " (glTF, ";
+    if (const GltfAnimation* a = scene_.animation()) {
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%.3g s", a->duration_s());
+        s += "animation " + std::to_string(a->index()) +
+             (a->name().empty() ? "" : " '" + a->name() + "'") + ", " + seconds + ", ";
+    } else {
+        s += "static, ";
+    }
+    return s + std::to_string(scene_.triangle_count()) + " triangles)";
+}
+
+std::unique_ptr<Sequence> open_gltf_sequence(const std::string& path,
+                                             const GltfSceneOptions& options,
+                                             std::vector<std::string>* warnings) {
+    return std::make_unique<GltfSequence>(GltfScene::open(path, options, warnings));
+}
+
+}  // namespace reel

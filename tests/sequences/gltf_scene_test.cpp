@@ -1,0 +1,294 @@
+#include "sequences/gltf_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <glm/gtc/constants.hpp>
+
+#include "bvh/error.h"
+#include "sequences/gltf_sequence.h"
+#include "tests/sequences/test_files.h"
+#include "tests/sequences/tiny_gltf_writer.h"
+
+namespace reel {
+namespace {
+
+void expect_near(const glm::vec3& actual, const glm::vec3& expected, float tolerance = 1e-5f) {
+    EXPECT_NEAR(actual.x, expected.x, tolerance);
+    EXPECT_NEAR(actual.y, expected.y, tolerance);
+    EXPECT_NEAR(actual.z, expected.z, tolerance);
+}
+
+std::string error_of(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const InternalError& e) {
+        return std::string("internal: ") + e.what();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+bool contains(const std::vector<std::string>& warnings, const std::string& text) {
+    for (const std::string& w : warnings) {
+        if (w.find(text) != std::string::npos) return true;
+    }
+    return false;
+}
+
+TEST(GltfCamera, CamerasGltfPerspectiveCameraAndOrthographicWarning) {
+    // Node 1: camera 0 (perspective, yfov 0.7, aspect 1) at (0.5, 0.5, 3); node 2: camera 1
+    // (orthographic) at the same place.
+    const std::string path = test::data_path("gltf/Cameras/Cameras.gltf");
+    std::vector<std::string> warnings;
+    const GltfScene scene = GltfScene::open(path, {}, &warnings);
+    ASSERT_EQ(scene.cameras().size(), 2u);
+    EXPECT_TRUE(contains(warnings, "orthographic cameras are not supported; camera 1"));
+    const FrameScene f = scene.evaluate(0.0);
+    ASSERT_TRUE(f.camera.has_value());
+    expect_near(f.camera->position, {0.5f, 0.5f, 3.0f});
+    expect_near(f.camera->look_at, {0.5f, 0.5f, 2.0f});  // down -Z
+    expect_near(f.camera->up, {0.0f, 1.0f, 0.0f});
+    EXPECT_NEAR(f.camera->fov_y, 0.7 * 180.0 / glm::pi<double>(), 1e-4);
+    ASSERT_TRUE(f.camera->aspect.has_value());
+    EXPECT_FLOAT_EQ(*f.camera->aspect, 1.0f);
+
+    GltfSceneOptions ortho;
+    ortho.camera = 1;
+    EXPECT_EQ(error_of([&] { GltfScene::open(path, ortho); }),
+              path + ": camera 1 is orthographic; reel renders perspective cameras");
+    GltfSceneOptions missing;
+    missing.camera = 5;
+    EXPECT_EQ(error_of([&] { GltfScene::open(path, missing); }),
+              path + ": camera 5 does not exist (2 cameras)");
+}
+
+TEST(GltfCamera, DuckCameraUnderAScaledParent) {
+    // Node 0 scales by 0.01; its child node 1 holds the camera with a rotation matrix and the
+    // translation (400.113, 463.264, -431.078). The camera looks down the matrix's -Z column.
+    const FrameScene f = GltfScene::open(test::data_path("gltf/Duck/Duck.glb")).evaluate(0.0);
+    ASSERT_TRUE(f.camera.has_value());
+    expect_near(f.camera->position, {4.00113f, 4.63264f, -4.31078f}, 1e-4f);
+    const glm::vec3 forward(-0.5364750623703003f, -0.6211478114128113f, 0.571287989616394f);
+    expect_near(glm::normalize(f.camera->look_at - f.camera->position), forward, 1e-5f);
+    expect_near(
+        f.camera->up,
+        glm::normalize(glm::vec3(-0.42520490288734436f, 0.7836934328079224f, 0.4527972936630249f)),
+        1e-5f);
+    EXPECT_NEAR(f.camera->fov_y, 0.6605925559997559 * 180.0 / glm::pi<double>(), 1e-4);
+    EXPECT_FLOAT_EQ(f.camera->aspect.value_or(0.0f), 1.5f);
+}
+
+TEST(GltfLights, LightsPunctualLampHasFivePointLightsAtTheirNodes) {
+    const FrameScene f =
+        GltfScene::open(test::data_path("gltf/LightsPunctualLamp/LightsPunctualLamp.gltf"))
+            .evaluate(0.0);
+    ASSERT_EQ(f.lights.size(), 5u);
+    const glm::vec3 positions[] = {
+        {0.04622355476021767f, 0.9077973365783693f, 0.006696629337966442f},
+        {0.1754562258720398f, -0.7642198801040649f, -0.005704082548618317f},
+        {0.13761821389198303f, 2.066983699798584f, -1.178986430168152f},
+        {0.0442890003323555f, 0.25436437129974365f, -1.209032416343689f},
+        {0.2920210361480713f, 1.0323998928070068f, 1.5589159727096558f}};
+    for (int i = 0; i < 5; ++i) {
+        EXPECT_EQ(f.lights[i].type, LightType::point);
+        expect_near(f.lights[i].position, positions[i], 1e-6f);
+    }
+    expect_near(f.lights[0].color, {1.0f, 0.6318749785423279f, 0.23909975588321689f}, 1e-6f);
+    EXPECT_FLOAT_EQ(f.lights[0].intensity, 15.0f);
+    EXPECT_FLOAT_EQ(f.lights[1].intensity, 1.5f);
+    expect_near(f.lights[1].color, {1.0f, 1.0f, 1.0f});              // colour defaults to white
+    expect_near(f.lights[0].direction, {0.0f, -1.0f, 0.0f}, 1e-6f);  // the node's -Z
+}
+
+// A triangle, a camera whose parent is lifted by 1 and whose node slides along x, a spot light
+// pointing down and a directional light.
+std::string write_rig(const test::ScratchDir& dir, const std::string& extra_json = {}) {
+    test::BinaryBuffer bin;
+    const std::size_t tri = bin.add(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+    const std::size_t times = bin.add(std::vector<float>{0, 2});
+    const std::size_t slide = bin.add(std::vector<float>{0, 0, 10, 4, 0, 10});
+    return test::write_gltf(dir, "rig", bin,
+                            R"(
+"bufferViews": [
+  {"buffer": 0, "byteOffset": )" +
+                                std::to_string(tri) + R"(, "byteLength": 36},
+  {"buffer": 0, "byteOffset": )" +
+                                std::to_string(times) + R"(, "byteLength": 8},
+  {"buffer": 0, "byteOffset": )" +
+                                std::to_string(slide) + R"(, "byteLength": 24}],
+"accessors": [
+  {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+  {"bufferView": 1, "componentType": 5126, "count": 2, "type": "SCALAR"},
+  {"bufferView": 2, "componentType": 5126, "count": 2, "type": "VEC3"}],
+"meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+"cameras": [{"type": "perspective", "perspective": {"yfov": 0.5, "znear": 0.1}}],
+"extensionsUsed": ["KHR_lights_punctual", "KHR_materials_sheen", "EXT_fancy")" +
+                                extra_json + R"(],
+"extensions": {"KHR_lights_punctual": {"lights": [
+  {"type": "spot", "color": [1, 0.5, 0.25], "intensity": 20,
+   "spot": {"innerConeAngle": 0.2, "outerConeAngle": 0.6}},
+  {"type": "directional", "intensity": 3}]}},
+"nodes": [{"mesh": 0}, {"translation": [0, 1, 0], "children": [2]}, {"camera": 0},
+          {"translation": [0, 3, 0], "rotation": [-0.7071067811865476, 0, 0, 0.7071067811865476],
+           "extensions": {"KHR_lights_punctual": {"light": 0}}},
+          {"extensions": {"KHR_lights_punctual": {"light": 1}}}],
+"scenes": [{"nodes": [0, 1, 3, 4]}],
+"animations": [{"samplers": [{"input": 1, "output": 2}],
+                "channels": [{"sampler": 0, "target": {"node": 2, "path": "translation"}}]}]
+)");
+}
+
+TEST(GltfCamera, AnimatedCameraNodeAndSpotAndDirectionalLights) {
+    test::ScratchDir dir;
+    std::vector<std::string> warnings;
+    const GltfScene scene = GltfScene::open(write_rig(dir), {}, &warnings);
+    const FrameScene f = scene.evaluate(1.0);
+    ASSERT_TRUE(f.camera.has_value());
+    expect_near(f.camera->position, {2.0f, 1.0f, 10.0f});
+    expect_near(f.camera->look_at, {2.0f, 1.0f, 9.0f});
+    EXPECT_FALSE(f.camera->aspect.has_value());                              // from the image
+    expect_near(scene.evaluate(5.0).camera->position, {4.0f, 1.0f, 10.0f});  // clamped
+    ASSERT_EQ(f.lights.size(), 2u);
+    EXPECT_EQ(f.lights[0].type, LightType::spot);
+    expect_near(f.lights[0].position, {0.0f, 3.0f, 0.0f});
+    expect_near(f.lights[0].direction, {0.0f, -1.0f, 0.0f});  // -Z turned -90 degrees about x
+    expect_near(f.lights[0].color, {1.0f, 0.5f, 0.25f});
+    EXPECT_FLOAT_EQ(f.lights[0].intensity, 20.0f);
+    EXPECT_FLOAT_EQ(f.lights[0].inner_cone, 0.2f);
+    EXPECT_FLOAT_EQ(f.lights[0].outer_cone, 0.6f);
+    EXPECT_EQ(f.lights[1].type, LightType::directional);
+    expect_near(f.lights[1].direction, {0.0f, 0.0f, -1.0f});
+    // One warning names every ignored extension.
+    int named = 0;
+    for (const std::string& w : warnings) {
+        if (w.find("ignoring unsupported glTF extensions") != std::string::npos) {
+            ++named;
+            EXPECT_EQ(w, scene.path() +
+                             ": ignoring unsupported glTF extensions: KHR_materials_sheen, "
+                             "EXT_fancy");
+        }
+    }
+    EXPECT_EQ(named, 1);
+}
+
+TEST(GltfMaterials, FactorsExtensionsAndTextures) {
+    const FrameScene box = GltfScene::open(test::data_path("gltf/Box/Box.glb")).evaluate(0.0);
+    ASSERT_EQ(box.materials.size(), 2u);  // "Red" and the glTF default
+    EXPECT_EQ(box.materials[0].name, "Red");
+    expect_near(box.materials[0].base_color, {0.8f, 0.0f, 0.0f});
+    EXPECT_EQ(box.materials[0].mirror, 0.0f);
+    EXPECT_EQ(box.materials[0].transmission, 0.0f);
+    EXPECT_EQ(box.materials[0].base_color_texture, -1);
+    EXPECT_TRUE(box.textures.empty());
+
+    std::vector<std::string> warnings;
+    const GltfScene glass = GltfScene::open(
+        test::data_path("gltf/TransmissionRoughnessTest/TransmissionRoughnessTest.glb"), {},
+        &warnings);
+    const Material& ior133 = glass.materials().at(2);
+    EXPECT_EQ(ior133.name, "Mat_IOR_1.33");
+    EXPECT_FLOAT_EQ(ior133.ior, 1.33f);
+    EXPECT_FLOAT_EQ(ior133.transmission, 1.0f);
+    expect_near(ior133.base_color, {0.5f, 0.7f, 0.9f});
+    EXPECT_FLOAT_EQ(glass.materials().at(3).ior, 1.5f);  // Mat_IOR_1.50 has no KHR_materials_ior
+    EXPECT_TRUE(contains(warnings, "ignoring unsupported glTF extensions: KHR_materials_volume"));
+
+    const GltfScene duck = GltfScene::open(test::data_path("gltf/Duck/Duck.glb"));
+    const FrameScene f = duck.evaluate(0.0);
+    ASSERT_EQ(f.textures.size(), 1u);
+    EXPECT_EQ(f.materials[0].base_color_texture, 0);
+    EXPECT_EQ(f.textures[0].width, 512);
+    EXPECT_EQ(f.textures[0].height, 512);
+    ASSERT_EQ(f.textures[0].rgba.size(), 512u * 512u * 4u);
+    EXPECT_TRUE(f.textures[0].repeat_s && f.textures[0].repeat_t);
+    double mean_r = 0.0;
+    for (std::size_t i = 0; i < f.textures[0].rgba.size(); i += 4) {
+        ASSERT_TRUE(f.textures[0].rgba[i] >= 0.0f && f.textures[0].rgba[i] <= 1.0f);
+        EXPECT_EQ(f.textures[0].rgba[i + 3], 1.0f);
+        mean_r += f.textures[0].rgba[i];
+    }
+    EXPECT_GT(mean_r / (512 * 512), 0.2);  // a yellow duck
+
+    // The lamp's emissive factor (1, 1, 1) is scaled by its emissive texture's mean colour.
+    const GltfScene lamp =
+        GltfScene::open(test::data_path("gltf/LightsPunctualLamp/LightsPunctualLamp.gltf"));
+    const glm::vec3 e = lamp.materials().at(0).emission;
+    EXPECT_TRUE(e.x > 0.0f && e.x < 1.0f) << e.x;
+    EXPECT_EQ(lamp.materials().at(1).emission, glm::vec3(0.0f));
+    EXPECT_GT(lamp.materials().at(2).transmission, 0.0f);
+}
+
+TEST(GltfMaterials, UnsupportedRequiredExtensionIsAnError) {
+    test::ScratchDir dir;
+    const std::string path = write_rig(
+        dir,
+        R"(, "KHR_draco_mesh_compression"], "extensionsRequired": ["KHR_draco_mesh_compression")");
+    EXPECT_EQ(error_of([&] { GltfScene::open(path); }),
+              path +
+                  ": requires glTF extensions that reel does not support: "
+                  "KHR_draco_mesh_compression");
+}
+
+TEST(GltfSequence, BoxAnimatedAsASequence) {
+    const std::unique_ptr<Sequence> seq =
+        open_gltf_sequence(test::data_path("gltf/BoxAnimated/BoxAnimated.glb"));
+    EXPECT_NEAR(seq->duration_s(), 3.708329916000366, 1e-9);
+    EXPECT_EQ(seq->description(), "BoxAnimated.glb (glTF, animation 0, 3.71 s, 254 triangles)");
+    const FrameScene f = seq->evaluate(1.0);
+    EXPECT_EQ(f.triangles.size(), 254u);
+    EXPECT_EQ(f.material_ids.size(), 254u);
+    ASSERT_EQ(f.lights.size(), 1u);  // the file has none: default_light()
+    EXPECT_EQ(f.lights[0].type, LightType::directional);
+    ASSERT_TRUE(f.camera.has_value());  // nor a camera: a framing camera
+    EXPECT_EQ(seq->evaluate(2.0).camera->position, f.camera->position);  // fixed, not following
+
+    GltfSceneOptions choose;
+    choose.animation = "CubicSpline Rotation";
+    const std::unique_ptr<Sequence> interp =
+        open_gltf_sequence(test::data_path("gltf/InterpolationTest/InterpolationTest.glb"), choose);
+    EXPECT_EQ(interp->description(),
+              "InterpolationTest.glb (glTF, animation 4 'CubicSpline Rotation', 1.71 s, 110 "
+              "triangles)");
+    EXPECT_EQ(open_gltf_sequence(test::data_path("gltf/Box/Box.glb"))->duration_s(), 0.0);
+}
+
+// Every shared glTF asset opens, and its first, middle and last frames are finite with the
+// triangle count of the data README.
+TEST(GltfScene, EverySharedAssetEvaluatesFinitely) {
+    const std::pair<const char*, std::size_t> assets[] = {
+        {"AnimatedCube/AnimatedCube.gltf", 12},
+        {"AnimatedMorphCube/AnimatedMorphCube.glb", 12},
+        {"AnimatedTriangle/AnimatedTriangle.gltf", 1},
+        {"AttenuationTest/AttenuationTest.glb", 292},
+        {"Box/Box.glb", 12},
+        {"BoxAnimated/BoxAnimated.glb", 254},
+        {"Cameras/Cameras.gltf", 2},
+        {"CesiumMan/CesiumMan.glb", 4672},
+        {"CesiumMilkTruck/CesiumMilkTruck.glb", 3624},
+        {"Duck/Duck.glb", 4212},
+        {"InterpolationTest/InterpolationTest.glb", 110},
+        {"MorphPrimitivesTest/MorphPrimitivesTest.glb", 32},
+        {"RiggedFigure/RiggedFigure.glb", 256},
+        {"RiggedSimple/RiggedSimple.glb", 188},
+        {"SimpleMorph/SimpleMorph.gltf", 1},
+        {"SimpleSkin/SimpleSkin.gltf", 8},
+        {"SimpleSparseAccessor/SimpleSparseAccessor.gltf", 12},
+        {"Triangle/Triangle.gltf", 1}};
+    for (const auto& [relative, count] : assets) {
+        const GltfScene scene = GltfScene::open(test::data_path(std::string("gltf/") + relative));
+        for (double t : {0.0, 0.5 * scene.duration_s(), scene.duration_s()}) {
+            const FrameScene f = scene.evaluate(t);
+            EXPECT_EQ(f.triangles.size(), count) << relative;
+            EXPECT_EQ(f.material_ids.size(), count) << relative;
+            for (std::uint32_t id : f.material_ids) ASSERT_LT(id, f.materials.size()) << relative;
+            const test::Bounds b = test::bounds_of(f.triangles);
+            for (int a = 0; a < 3; ++a) EXPECT_TRUE(std::isfinite(b.extent(a))) << relative;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace reel
