@@ -104,6 +104,7 @@ void GpuBuilder::check_status(const LevelCounters& c, int level) const {
 DeviceBvh GpuBuilder::build_device(const cl::Buffer& triangles, int n) {
     const auto start = std::chrono::steady_clock::now();
     launches_.clear();
+    levels_.clear();
     timings_ = {};
     reserve(n);
     DeviceBvh result{nodes_, out_indices_, 0, n};
@@ -135,6 +136,7 @@ DeviceBvh GpuBuilder::build_device(const cl::Buffer& triangles, int n) {
     int level = 0;
     for (; c.tasks > 0; ++level) {
         check_status(c, level);
+        levels_.push_back(c);
         if (level > settings_.max_depth)
             throw InternalError("gpu builder: more levels than the depth cap allows");
         const int p = level & 1;

@@ -39,6 +39,10 @@ class GpuBuilder : public Builder {
 
     const GpuLaunchShape& launch_shape() const { return shape_; }
 
+    // The counters of every level of the last build, in level order (what `reel bench build`
+    // turns into bytes moved per level).
+    const std::vector<LevelCounters>& last_levels() const { return levels_; }
+
   private:
     enum class Stage { large, medium, small, other };
     enum class Kind { bin, split, partition, other };
@@ -73,6 +77,7 @@ class GpuBuilder : public Builder {
     cl::Buffer partials_, partial_ids_, reduced_, reduced_ids_, counters_, first_bad_;
 
     std::vector<Launch> launches_;
+    std::vector<LevelCounters> levels_;
 };
 
 }  // namespace reel

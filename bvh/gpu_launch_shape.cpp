@@ -9,11 +9,12 @@ namespace reel {
 GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int bins_max) {
     GpuLaunchShape shape;
     if (device.is_gpu) {
-        // Private bins are 3 * bins * 80 bytes per work-item: on a GPU they live in
-        // scratch memory, so groups stay small until a local-memory binning variant
-        // exists. The loads are coalesced and the paper's ~512 triangles per group hold.
-        shape.wg_large_medium = 8;
-        shape.wg_small = 8;
+        // The paper's shape: ~512 triangles per group, coalesced loads, and one set of bins
+        // per group in local memory updated with local atomics, which GPUs execute in
+        // hardware (PoCL calls them out of line: 15-20x slower, POCL_NOTES.md).
+        shape.wg_large_medium = 64;
+        shape.wg_small = 32;
+        shape.shared_bin_atomics = true;
         shape.wg_plan = 256;
         shape.tris_per_group_large = 512;
         shape.tris_per_group_medium = 512;
@@ -32,11 +33,15 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
     // Every work-item of a binning group owns a row of 3 * bins_max bins in local memory
     // (kernels/build/binning.h); keep 4 KiB for the kernels' other local arrays. A GPU's
     // 48 KiB thus holds two 64-bin rows: correct, but far from the paper's occupancy.
-    const long long row_bytes = 3LL * bins_max * static_cast<long long>(sizeof(Bin));
-    const long long rows = std::max<long long>(
-        1, (static_cast<long long>(device.local_mem_bytes) - 4096) / row_bytes);
-    shape.wg_large_medium = static_cast<int>(std::min<long long>(shape.wg_large_medium, rows));
-    shape.wg_small = static_cast<int>(std::min<long long>(shape.wg_small, rows));
+    // With shared atomics a group needs one row whatever its size.
+    if (!shape.shared_bin_atomics) {
+        const long long row_bytes = 3LL * bins_max * static_cast<long long>(sizeof(Bin));
+        const long long rows = std::max<long long>(
+            1, (static_cast<long long>(device.local_mem_bytes) - 4096) / row_bytes);
+        shape.wg_large_medium =
+            static_cast<int>(std::min<long long>(shape.wg_large_medium, rows));
+        shape.wg_small = static_cast<int>(std::min<long long>(shape.wg_small, rows));
+    }
     return shape;
 }
 
@@ -49,6 +54,7 @@ std::string GpuLaunchShape::defines(int bins_max) const {
                     " -D REEL_TPG_MEDIUM=" + std::to_string(tris_per_group_medium) +
                     " -D REEL_REDUCE_FANIN=" + std::to_string(reduce_fanin);
     if (strided_loops) d += " -D REEL_STRIDED_LOOPS";
+    if (shared_bin_atomics) d += " -D REEL_BIN_SHARED_ATOMICS";
     return d;
 }
 

@@ -17,6 +17,7 @@ struct GpuLaunchShape {
     int reduce_fanin = 64;     // partials folded by one cross-group reduction group
     int bounds_groups = 16;    // groups of the per-triangle bounds pass
     bool strided_loops = false;  // GPU-style coalesced loops instead of contiguous chunks
+    bool shared_bin_atomics = false;  // one bin set per group, local atomics (GPUs)
 
     // CPU devices (PoCL) run a group's work-items one after another, so few work-items
     // with large contiguous slices win there: the per-work-item bins must be merged once

@@ -8,7 +8,7 @@
         __global const StageTask* stage_tasks, __global const BuildTask* tasks,             \
         __global const Aabb* boxes, __global const int* indices, __global Bin* partials,    \
         __global BinHeader* partial_ids, const BuildParams params) {                        \
-        __local Bin scratch[REEL_WG_LM * REEL_BINS3];                                       \
+        __local Bin scratch[REEL_BIN_ROWS(REEL_WG_LM) * REEL_BINS3];                        \
         __local BinHeader ids[REEL_WG_LM];                                                  \
         const int g = group_offset + (int)get_group_id(0);                                  \
         const GroupMap gm = groups[g];                                                      \

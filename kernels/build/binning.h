@@ -19,6 +19,14 @@
 #endif
 #define REEL_BINS3 (3 * REEL_BINS_MAX)
 
+/* Rows of bins a binning group keeps in local memory: one per work-item, or one shared by
+ * the whole group with REEL_BIN_SHARED_ATOMICS. */
+#ifdef REEL_BIN_SHARED_ATOMICS
+#define REEL_BIN_ROWS(wg) 1
+#else
+#define REEL_BIN_ROWS(wg) (wg)
+#endif
+
 typedef struct {
     float lo[3];
     float scale[3];
@@ -41,11 +49,11 @@ inline void bin_add(__local Bin* bin, Aabb box, f32x4 c) {
     bin->count += 1;
 }
 
+#ifndef REEL_BIN_SHARED_ATOMICS
 /* Bins indices[begin, end) (this group's share) into 3 * nb bins and leaves the group's
  * merged bins in scratch[0 .. 3 * nb) and the id range in ids[0]. scratch holds
- * wg * REEL_BINS3 bins:
- * row w is work-item w's own bins (local memory is plain RAM on CPU devices, so this costs
- * what private bins would, without the copy). */
+ * wg * 3 * nb bins: row w is work-item w's own bins (local memory is plain RAM on CPU
+ * devices, so this costs what private bins would, without the copy). */
 inline void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
                             int end, int nb, __local Bin* scratch, __local BinHeader* ids,
                             BinMapping3 m) {
@@ -87,6 +95,78 @@ inline void bin_group_share(__global const Aabb* boxes, __global const int* indi
         barrier(CLK_LOCAL_MEM_FENCE);
     }
 }
+
+#else
+/* REEL_BIN_SHARED_ATOMICS, for GPUs: one set of 3 * nb bins per group in local memory,
+ * updated with local integer atomics (fast on GPUs, 15-20x slow on PoCL). Floats are mapped
+ * to ints whose order matches theirs (negative values get their magnitude bits flipped), so
+ * atomic_min/atomic_max give exactly the bits a sequential min/max would: the result equals
+ * the per-work-item variant's, bit for bit. Local memory no longer grows with the group
+ * size, which is what lets a GPU run the paper's wide groups. */
+inline int float_order_key(float f) {
+    const int i = as_int(f);
+    return i >= 0 ? i : i ^ 0x7FFFFFFF;
+}
+
+inline float float_from_order_key(int k) { return as_float(k >= 0 ? k : k ^ 0x7FFFFFFF); }
+
+#define REEL_BIN_INTS 20 /* sizeof(Bin) / 4: box lo/hi, centroid lo/hi (float4 each), count */
+
+inline void bin_add_atomic(__local int* bin, Aabb box, f32x4 c) {
+    atomic_min(&bin[0], float_order_key(box.lo.x));
+    atomic_min(&bin[1], float_order_key(box.lo.y));
+    atomic_min(&bin[2], float_order_key(box.lo.z));
+    atomic_max(&bin[4], float_order_key(box.hi.x));
+    atomic_max(&bin[5], float_order_key(box.hi.y));
+    atomic_max(&bin[6], float_order_key(box.hi.z));
+    atomic_min(&bin[8], float_order_key(c.x));
+    atomic_min(&bin[9], float_order_key(c.y));
+    atomic_min(&bin[10], float_order_key(c.z));
+    atomic_max(&bin[12], float_order_key(c.x));
+    atomic_max(&bin[13], float_order_key(c.y));
+    atomic_max(&bin[14], float_order_key(c.z));
+    atomic_inc(&bin[16]);
+}
+
+inline void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
+                            int end, int nb, __local Bin* scratch, __local BinHeader* ids,
+                            BinMapping3 m) {
+    const int lid = (int)get_local_id(0);
+    const int wg = (int)get_local_size(0);
+    const int nb3 = 3 * nb;
+    __local int* bins = (__local int*)scratch;
+    const int lo_key = float_order_key(INFINITY), hi_key = float_order_key(-INFINITY);
+    for (int j = lid; j < nb3 * REEL_BIN_INTS; j += wg) {
+        const int field = j % REEL_BIN_INTS;
+        bins[j] = field < 16 && (field & 3) != 3 ? ((field & 4) ? hi_key : lo_key) : 0;
+    }
+    __local int* id_range = (__local int*)ids;
+    if (lid == 0) {
+        id_range[0] = INT_MAX;
+        id_range[1] = INT_MIN;
+        id_range[2] = id_range[3] = 0;
+    }
+    barrier(CLK_LOCAL_MEM_FENCE);
+    GROUP_LOOP_BEGIN(i, begin, end)
+        const int id = indices[i];
+        const Aabb box = boxes[id];
+        const f32x4 c = aabb_centroid(box);
+        bin_add_atomic(&bins[bin_index(c.x, m.lo[0], m.scale[0], nb) * REEL_BIN_INTS], box, c);
+        bin_add_atomic(&bins[(nb + bin_index(c.y, m.lo[1], m.scale[1], nb)) * REEL_BIN_INTS],
+                       box, c);
+        bin_add_atomic(&bins[(2 * nb + bin_index(c.z, m.lo[2], m.scale[2], nb)) * REEL_BIN_INTS],
+                       box, c);
+        atomic_min(&id_range[0], id);
+        atomic_max(&id_range[1], id);
+    GROUP_LOOP_END
+    barrier(CLK_LOCAL_MEM_FENCE);
+    for (int j = lid; j < nb3 * REEL_BIN_INTS; j += wg) {
+        const int field = j % REEL_BIN_INTS;
+        if (field < 16 && (field & 3) != 3) bins[j] = as_int(float_from_order_key(bins[j]));
+    }
+    barrier(CLK_LOCAL_MEM_FENCE);
+}
+#endif
 
 inline BinHeader bin_header_merge(BinHeader a, BinHeader b) {
     BinHeader r;

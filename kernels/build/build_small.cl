@@ -7,7 +7,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_s
     __global const int* small_tasks, __global const BuildTask* tasks, const BuildParams params,
     __global const Aabb* boxes, __global const int* indices_in, __global int* indices_out,
     __global BvhNode* nodes, __global SplitDecision* decisions, __global int* cursors) {
-    __local Bin scratch[REEL_WG_SMALL * REEL_BINS3];
+    __local Bin scratch[REEL_BIN_ROWS(REEL_WG_SMALL) * REEL_BINS3];
     __local BinHeader ids[REEL_WG_SMALL];
     __local SplitDecision decision;
     __local int left_counts[REEL_WG_SMALL], right_counts[REEL_WG_SMALL];

@@ -40,10 +40,12 @@ inline void plan_tasks(__global const BuildTask* tasks, const int task_count, co
     const int lid = (int)get_local_id(0);
     const int per = REEL_CEIL_DIV(task_count, REEL_WG_PLAN);
     const int lo = min(task_count, lid * per), hi = min(task_count, lo + per);
-    int c[6] = {0, 0, 0, 0, 0, 0}; /* large, medium, small tasks; large, medium, reduce groups */
+    /* large, medium, small tasks; large, medium, reduce groups; triangles of all tasks */
+    int c[7] = {0, 0, 0, 0, 0, 0, 0};
     for (int i = lo; i < hi; ++i) {
         const int n = tasks[i].count, s = stage_of(n, p);
         c[s] += 1;
+        c[6] += n;
         if (s == 0) {
             const int gl = REEL_CEIL_DIV(n, REEL_TPG_LARGE);
             c[3] += gl;
@@ -52,8 +54,8 @@ inline void plan_tasks(__global const BuildTask* tasks, const int task_count, co
             c[4] += REEL_CEIL_DIV(n, REEL_TPG_MEDIUM);
         }
     }
-    int base[6], total[6];
-    for (int k = 0; k < 6; ++k) {
+    int base[7], total[7];
+    for (int k = 0; k < 7; ++k) {
         scan[lid] = c[k];
         total[k] = scan_group(scan);
         base[k] = scan[lid];
@@ -111,6 +113,7 @@ inline void plan_tasks(__global const BuildTask* tasks, const int task_count, co
         counters->large_groups = total[3];
         counters->medium_groups = total[4];
         counters->reduce_groups = total[5];
+        counters->triangles = total[6];
         if (overflow) counters->status = REEL_STATUS_GROUP_OVERFLOW;
         if (task_count > task_capacity) counters->status = REEL_STATUS_TASK_OVERFLOW;
     }

@@ -89,6 +89,22 @@ TEST(GpuBuilder, MatchesBinnedCpuWithStridedLoops) {
     expect_matches_binned_cpu(random_soup(5000, 3), stage_settings(), shape);
 }
 
+// The GPU shape (strided loops, wide groups, one bin set per group updated with local
+// atomics) run on PoCL: slow there, but it must give the very same bytes.
+TEST(GpuBuilder, MatchesBinnedCpuWithTheGpuShape) {
+    DeviceDescription gpu_like = shared_context().device_description();
+    gpu_like.is_gpu = true;
+    gpu_like.is_cpu = false;
+    GpuLaunchShape shape = GpuLaunchShape::for_device(gpu_like);
+    ASSERT_TRUE(shape.shared_bin_atomics);
+    ASSERT_TRUE(shape.strided_loops);
+    expect_matches_binned_cpu(random_soup(4000, 15), stage_settings(), shape);
+    shape.tris_per_group_large = 300;
+    shape.tris_per_group_medium = 100;
+    shape.reduce_fanin = 4;
+    expect_matches_binned_cpu(random_soup(3000, 16), stage_settings(), shape);
+}
+
 TEST(GpuBuilder, SameInputGivesByteIdenticalBvh) {
     const std::vector<Triangle> tris = random_soup(30000, 4);
     GpuBuilder gpu(shared_context(), stage_settings(), small_slices());
