@@ -18,10 +18,29 @@ option(REEL_BUILD_TESTS "Build the GoogleTest suites" ON)
 # Warnings and floating-point rules for reel's own targets only. -ffp-contract=off keeps the
 # host's float arithmetic bit-identical to the kernels', which are built with FP_CONTRACT OFF,
 # so the binned-cpu builder and the device builder can be compared byte for byte.
+# REEL_SANITIZE (address,undefined; ON means both) instruments reel's own targets, not the
+# libraries they link; undefined behaviour then aborts instead of printing and going on.
+# .ci/sanitize uses it in its own build directory. REEL_FUZZ adds libFuzzer's coverage
+# instrumentation and the fuzzer targets of tests/fuzz (clang only; .ci/fuzz).
+set(REEL_SANITIZE "" CACHE STRING
+    "Sanitizers for reel's own targets: address,undefined (ON = both); empty for none")
+option(REEL_FUZZ "Build the libFuzzer targets in tests/fuzz (clang, separate build dir)" OFF)
 function(reel_target_defaults target)
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -ffp-contract=off)
     if(REEL_WERROR)
         target_compile_options(${target} PRIVATE -Werror)
+    endif()
+    if(REEL_SANITIZE)
+        set(sanitizers "${REEL_SANITIZE}")
+        if(sanitizers MATCHES "^(ON|on|TRUE|true|YES|yes|1)$")
+            set(sanitizers "address,undefined")
+        endif()
+        target_compile_options(${target} PRIVATE -fsanitize=${sanitizers}
+            -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+        target_link_options(${target} PRIVATE -fsanitize=${sanitizers})
+    endif()
+    if(REEL_FUZZ)
+        target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
     endif()
     target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
 endfunction()

@@ -1,0 +1,129 @@
+#include "tests/golden/golden_clips.h"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace reel::golden {
+namespace {
+
+std::string asset(const std::string& relative) {
+    return std::string(REEL_SHARED_DATA_DIR) + "/gltf/" + relative;
+}
+
+// A job without output: section. `frames` is "start, end, step" at the default 24 fps.
+std::string job(const std::string& scene, const std::string& frames, int width, int height, int spp,
+                const std::string& extra = "") {
+    return "scene: \"" + scene + "\"\nframes: {" + frames +
+           "}\nimage: {width: " + std::to_string(width) + ", height: " + std::to_string(height) +
+           ", spp: " + std::to_string(spp) + "}\nrender: {max_depth: 4}\n" + extra;
+}
+
+// Regression thresholds, re-rendering with the same builder: the bar, fail if more than
+// 0.1% of the pixels differ by more than 0.01 or any by more than 0.1. On one machine the
+// render is deterministic (measured: byte-identical EXRs), so the margin is only for PoCL on
+// another CPU or LLVM version, where a math built-in (sqrt, pow in the highlight, the texture
+// filter) may round differently by an ulp: 0.01 is ten half-float steps at 1.0.
+constexpr Tolerance kRegression{0.01f, 0.001, 0.1f};
+// The device (float, Woop-Benthin-Wald watertight test, Waechter-Binder offsets) against the
+// double-precision reference (Moeller-Trumbore, relative offsets), through the half-float
+// golden. Measured on every clip: no pixel over 0.02, max error 1.2e-3 (demo), mean < 1e-4.
+// A pixel differs when a channel is off by more than 0.02 (tests/renderer/tracer_test.cpp's
+// bar); at most 0.1% may, for silhouette samples whose hit flips between float and double,
+// and those may be off by at most a quarter (half a sample at 2 spp of an edge of contrast
+// 0.5), so a wrong colour, light or texture anywhere fails.
+constexpr Tolerance kReference{0.02f, 0.001, 0.25f};
+
+}  // namespace
+
+const std::vector<GoldenClip>& golden_clips() {
+    static const std::vector<GoldenClip> clips = {
+        // Node TRS animation (rotation + translation of two boxes), 3.7 s.
+        {"box_animated",
+         job(asset("BoxAnimated/BoxAnimated.glb"), "start: 0, end: 66, step: 22", 96, 64, 2),
+         kRegression, kReference},
+        // Rotation keyframes, textured base colour, 2 s.
+        {"animated_cube",
+         job(asset("AnimatedCube/AnimatedCube.gltf"), "start: 0, end: 36, step: 12", 64, 64, 2),
+         kRegression, kReference},
+        // Morph-target weights, 4.2 s.
+        {"animated_morph_cube",
+         job(asset("AnimatedMorphCube/AnimatedMorphCube.glb"), "start: 0, end: 75, step: 25", 64,
+             64, 2),
+         kRegression, kReference},
+        // One triangle rotating (0.25 s steps), 1 s.
+        {"animated_triangle",
+         job(asset("AnimatedTriangle/AnimatedTriangle.gltf"), "start: 0, end: 18, step: 6", 64, 64,
+             1),
+         kRegression, kReference},
+        // Skinned, textured character walking, 2 s.
+        {"cesium_man",
+         job(asset("CesiumMan/CesiumMan.glb"), "start: 0, end: 36, step: 12", 96, 64, 2),
+         kRegression, kReference},
+        // Wheel rotation on a textured truck, 1.25 s.
+        {"cesium_milk_truck",
+         job(asset("CesiumMilkTruck/CesiumMilkTruck.glb"), "start: 0, end: 24, step: 8", 160, 90,
+             2),
+         kRegression, kReference},
+        // One clip per interpolation mode: STEP, LINEAR (slerp) and CUBICSPLINE.
+        {"interpolation_step_scale",
+         job(asset("InterpolationTest/InterpolationTest.glb"), "start: 0, end: 30, step: 10", 96,
+             64, 1, "animation: \"Step Scale\"\n"),
+         kRegression, kReference},
+        {"interpolation_linear_rotation",
+         job(asset("InterpolationTest/InterpolationTest.glb"), "start: 0, end: 30, step: 10", 96,
+             64, 1, "animation: \"Linear Rotation\"\n"),
+         kRegression, kReference},
+        {"interpolation_cubic_translation",
+         job(asset("InterpolationTest/InterpolationTest.glb"), "start: 0, end: 30, step: 10", 96,
+             64, 1, "animation: \"CubicSpline Translation\"\n"),
+         kRegression, kReference},
+        // Skinning with a joint hierarchy, 1.25 s.
+        {"rigged_figure",
+         job(asset("RiggedFigure/RiggedFigure.glb"), "start: 0, end: 24, step: 8", 64, 96, 2),
+         kRegression, kReference},
+        // Two-joint skinned cylinder, 2.1 s.
+        {"rigged_simple",
+         job(asset("RiggedSimple/RiggedSimple.glb"), "start: 0, end: 45, step: 15", 64, 96, 2),
+         kRegression, kReference},
+        // Morph weights on one triangle, 4 s.
+        {"simple_morph",
+         job(asset("SimpleMorph/SimpleMorph.gltf"), "start: 0, end: 72, step: 24", 64, 64, 1),
+         kRegression, kReference},
+        // A skinned strip, 5.5 s.
+        {"simple_skin",
+         job(asset("SimpleSkin/SimpleSkin.gltf"), "start: 0, end: 120, step: 40", 64, 64, 1),
+         kRegression, kReference},
+        // The default job's clip at low detail: mirror, glass, spot + sun, emission, 2 s loop.
+        {"demo", job("builtin:demo:detail=0.1", "start: 0, end: 36, step: 12", 128, 72, 2),
+         kRegression, kReference},
+        // Animated builtin meshes (grey Lambert, framing camera, default light).
+        {"wave", job("builtin:wave:n=2000", "start: 0, end: 36, step: 12", 96, 64, 2), kRegression,
+         kReference},
+        // Bounds grow by 1e6 over 1 s (frame 24): the camera frames each frame's bounds.
+        {"explode", job("builtin:explode:n=2000", "start: 0, end: 24, step: 8", 96, 64, 2),
+         kRegression, kReference},
+    };
+    return clips;
+}
+
+Job golden_job(const GoldenClip& clip, const std::string& out_dir, const std::string& builder,
+               const std::vector<std::string>& extra) {
+    std::vector<std::string> sets = {"output.dir=" + out_dir, "output.half=true",
+                                     "bvh.builder=" + builder};
+    sets.insert(sets.end(), extra.begin(), extra.end());
+    return parse_job(clip.job_yaml,
+                     std::string(REEL_SOURCE_DIR) + "/tests/golden/" + clip.name + ".yaml", sets);
+}
+
+std::vector<int> golden_frames(const Job& job) {
+    // Every clip sets frames.end, so the scene's length is not needed.
+    return job_frame_list(job, 0.0);
+}
+
+std::string golden_path(const std::string& root, const GoldenClip& clip, int frame) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.exr", frame);
+    return (std::filesystem::path(root) / "images" / clip.name / name).string();
+}
+
+}  // namespace reel::golden

@@ -1,0 +1,46 @@
+#pragma once
+// The golden-image clips: short renders (3-8 frames, 64x64..160x90, 1-4 spp) of every
+// animating asset in ../shared/data and of every procedural clip and animated builtin mesh,
+// each with the comparison thresholds its tests use and why. tests/golden/images/<clip>/ holds
+// the committed EXRs; only `cmake --build <dir> --target golden-update` rewrites them.
+
+#include <string>
+#include <vector>
+
+#include "renderer/job.h"
+
+namespace reel::golden {
+
+// When two images count as the same: a pixel differs when any channel (RGBA) is off by more
+// than `pixel_threshold`; the images differ when more than `max_fraction` of the pixels
+// differ or any channel is off by more than `max_error`.
+struct Tolerance {
+    float pixel_threshold = 0.01f;
+    double max_fraction = 0.001;
+    float max_error = 0.1f;
+};
+
+struct GoldenClip {
+    std::string name;      // folder under images/ and the test's parameter name
+    std::string job_yaml;  // a job file without output: section (scene, frames, image, ...)
+    // Re-render with the gpu builder against the committed golden (regressions).
+    Tolerance golden;
+    // The golden's middle frame against render_reference() (float device vs double CPU).
+    Tolerance reference;
+};
+
+// The catalogue, in a fixed order.
+const std::vector<GoldenClip>& golden_clips();
+
+// The clip's job writing half-float EXRs to `out_dir` with `builder`; `extra` are more --set
+// overrides (e.g. a frame range).
+Job golden_job(const GoldenClip& clip, const std::string& out_dir,
+               const std::string& builder = "gpu", const std::vector<std::string>& extra = {});
+
+// The frame numbers the clip renders.
+std::vector<int> golden_frames(const Job& job);
+
+// images/<clip>/frame_NNNN.exr under `root`.
+std::string golden_path(const std::string& root, const GoldenClip& clip, int frame);
+
+}  // namespace reel::golden
