@@ -56,7 +56,8 @@ typedef struct LevelCounters {
     i32 nodes;               /* nodes allocated so far */
     i32 first_bad;           /* lowest index of a non-finite triangle, or n */
     i32 status;              /* REEL_STATUS_* */
-    i32 pad0, pad1;
+    i32 triangles;           /* sum of the level's task counts (reel bench's bytes model) */
+    i32 pad1;
 } LevelCounters;
 
 #define REEL_STATUS_OK 0
