@@ -1,5 +1,6 @@
 #include "renderer/frame_loop.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -11,8 +12,10 @@
 #include "bvh/gpu_builder.h"
 #include "bvh/tree_stats.h"
 #include "renderer/cl/context.h"
+#include "renderer/cli/median.h"
 #include "renderer/exr_writer.h"
 #include "renderer/frame_writer.h"
+#include "renderer/progress.h"
 #include "renderer/stats_csv.h"
 #include "renderer/tracer.h"
 #include "renderer/version.h"
@@ -31,12 +34,6 @@ std::string format(const char* fmt, double v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, fmt, v);
     return buf;
-}
-
-std::string duration_text(double seconds) {
-    const long long s = std::llround(seconds);
-    if (s < 60) return std::to_string(s) + "s";
-    return std::to_string(s / 60) + "m" + (s % 60 < 10 ? "0" : "") + std::to_string(s % 60) + "s";
 }
 
 // A device buffer reused across frames, grown when a frame needs more.
@@ -164,12 +161,28 @@ std::vector<ExrAttribute> frame_attributes(const Job& job, const FrameStats& s) 
 
 std::string FrameLoopSummary::line() const {
     std::string s = "rendered " + std::to_string(rendered) + " of " + std::to_string(frames) +
-                    " frames (" + std::to_string(skipped) + " skipped) in " +
+                    " frames (" + std::to_string(skipped) + " skipped" +
+                    (left > 0 ? ", " + std::to_string(left) + " left" : "") + ") in " +
                     format("%.1f", total_s) + " s";
     if (rendered > 0)
         s += ": mean build " + format("%.1f", mean_build_ms) + " ms, trace " +
              format("%.1f", mean_trace_ms) + " ms, frame " + format("%.1f", mean_total_ms) +
              " ms on " + device;
+    return s;
+}
+
+std::string FrameLoopSummary::text() const {
+    std::string s = line() + "\n";
+    if (rendered == 0) return s;
+    auto row = [&](const char* what, double mean, double med, double max) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "  %s ms: mean %.1f  median %.1f  max %.1f\n", what, mean,
+                      med, max);
+        s += buf;
+    };
+    row("build", mean_build_ms, median_build_ms, max_build_ms);
+    row("trace", mean_trace_ms, median_trace_ms, max_trace_ms);
+    s += "  mean SAH cost " + format("%.2f", mean_sah_cost) + "\n";
     return s;
 }
 
@@ -182,12 +195,8 @@ Camera resolve_camera(const Job& job, const FrameScene& scene) {
 }
 
 std::unique_ptr<Sequence> open_job_sequence(const Job& job, std::vector<std::string>* warnings) {
-    SequenceOptions options;
-    // Index 0 is also the default: "" lets the sequence pick the first animation if any.
-    options.animation = !job.animation_name.empty() ? job.animation_name
-                        : job.animation_index != 0  ? std::to_string(job.animation_index)
-                                                    : "";
-    options.camera = job.camera.gltf.value_or(-1);
+    // The job's animation, camera: {gltf: N}, fps and frames.missing (job.h).
+    const SequenceOptions options = sequence_options(job);
     try {
         return open_sequence(job.scene, options, warnings);
     } catch (const InternalError&) {
@@ -209,9 +218,15 @@ FrameLoopSummary render_job(const Job& job, const FrameLoopOptions& options) {
 FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                             const FrameLoopOptions& options) {
     const Clock::time_point loop_start = Clock::now();
-    const std::vector<int> frames = job_frame_list(job, sequence.duration_s());
+    std::vector<int> frames = job_frame_list(job, sequence.duration_s());
+    if (options.shard) frames = shard_frames(frames, *options.shard);
     FrameLoopSummary summary;
     summary.frames = static_cast<int>(frames.size());
+    summary.stats_path =
+        options.shard
+            ? (fs::path(job.output.dir) / shard_stats_name(job.output.stats, *options.shard))
+                  .string()
+            : stats_path(job);
 
     // Decide every frame's fate before rendering anything.
     std::vector<int> todo;
@@ -236,10 +251,15 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
         throw Error(FileLoc{job.output.dir, 0, 0, "output.dir"},
                     "cannot create the output folder" + (ec ? ": " + ec.message() : ""));
 
-    // The CSV keeps rows of frames that exist and are not rendered again now.
+    // The CSV keeps rows of frames that exist and are not rendered again now; a shard's CSV
+    // keeps only the shard's frames, so that shard files never overlap when merged.
     const std::set<int> todo_set(todo.begin(), todo.end());
-    StatsCsv csv(stats_path(job),
-                 [&](int f) { return !todo_set.count(f) && fs::exists(frame_path(job, f)); });
+    const std::set<int> frame_set(frames.begin(), frames.end());
+    fs::create_directories(fs::path(summary.stats_path).parent_path(), ec);
+    StatsCsv csv(summary.stats_path, [&](int f) {
+        return !todo_set.count(f) && (!options.shard || frame_set.count(f)) &&
+               fs::exists(frame_path(job, f));
+    });
     for (const std::string& w : csv.warnings())
         std::fprintf(options.warnings, "warning: %s\n", w.c_str());
 
@@ -249,11 +269,17 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
             std::fprintf(options.warnings, "warning: %s\n", cl.warning().c_str());
         summary.device = cl.device_description().name;
         FrameRenderer renderer(job, cl);
-        int written = 0;  // touched by the writer thread only
-        double build_sum = 0, trace_sum = 0;
+        // Filled by the writer thread only, read after writer.finish() joined it.
+        std::vector<double> build_ms, trace_ms, sah_costs;
+        Progress progress(options.log, options.tty, options.quiet, static_cast<int>(todo.size()));
+        int pushed = 0;
         {
             FrameWriter writer(options.queue_capacity);
             for (const int f : todo) {
+                if (options.stop && options.stop->load() != 0) {
+                    summary.stop_signal = options.stop->load();
+                    break;
+                }
                 const Clock::time_point start = Clock::now();
                 FrameOutput out;
                 out.frame = f;
@@ -264,8 +290,6 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                 scene.lights.insert(scene.lights.end(), job.lights.begin(), job.lights.end());
                 out = renderer.render(scene, std::move(out));
                 out.render_ms = ms_between(start, Clock::now());
-                build_sum += out.stats.build_ms;
-                trace_sum += out.stats.trace_ms;
 
                 auto output = std::make_shared<FrameOutput>(std::move(out));
                 writer.push([&, output] {
@@ -287,30 +311,41 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                                           output->image);
                     s.total_ms = output->render_ms + ms_between(write_start, Clock::now());
                     csv.append(s);
-                    ++written;
-                    if (options.quiet) return;
-                    const double elapsed = ms_between(loop_start, Clock::now()) / 1e3;
-                    const double eta =
-                        elapsed / written * (static_cast<double>(todo.size()) - written);
-                    std::fprintf(options.log,
-                                 "frame %d [%d/%zu] %d tris  build %.1f ms  trace %.1f ms  "
-                                 "%.2f Mrays/s  total %.0f ms  eta %s\n",
-                                 output->frame, written, todo.size(), s.triangles, s.build_ms,
-                                 s.trace_ms, s.mrays_per_s, s.total_ms, duration_text(eta).c_str());
-                    std::fflush(options.log);
+                    build_ms.push_back(s.build_ms);
+                    trace_ms.push_back(s.trace_ms);
+                    sah_costs.push_back(s.sah_cost);
+                    progress.frame_done(s);
                 });
+                ++pushed;
             }
+            // Frames already rendered are written even when the loop stopped early: they are
+            // complete, and the user's wait for them is not wasted.
             writer.finish();
+            progress.finish();
         }
-        summary.rendered = static_cast<int>(todo.size());
-        summary.mean_build_ms = build_sum / summary.rendered;
-        summary.mean_trace_ms = trace_sum / summary.rendered;
+        summary.rendered = pushed;
+        summary.left = static_cast<int>(todo.size()) - pushed;
+        if (summary.left == 0) summary.stop_signal = 0;  // stopped with nothing left to do
+        if (pushed > 0) {
+            auto mean = [](const std::vector<double>& v) {
+                double sum = 0;
+                for (const double x : v) sum += x;
+                return sum / static_cast<double>(v.size());
+            };
+            summary.mean_build_ms = mean(build_ms);
+            summary.median_build_ms = median(build_ms);
+            summary.max_build_ms = *std::max_element(build_ms.begin(), build_ms.end());
+            summary.mean_trace_ms = mean(trace_ms);
+            summary.median_trace_ms = median(trace_ms);
+            summary.max_trace_ms = *std::max_element(trace_ms.begin(), trace_ms.end());
+            summary.mean_sah_cost = mean(sah_costs);
+        }
     }
     csv.close();
     summary.total_s = ms_between(loop_start, Clock::now()) / 1e3;
     if (summary.rendered > 0) summary.mean_total_ms = summary.total_s * 1e3 / summary.rendered;
     if (!options.quiet) {
-        std::fprintf(options.log, "%s\n", summary.line().c_str());
+        std::fprintf(options.log, "%s", summary.text().c_str());
         std::fflush(options.log);
     }
     return summary;

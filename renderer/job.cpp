@@ -49,9 +49,13 @@ class JobParser {
         return node;
     }
 
-    void frames(FrameRange& f) const {
+    void frames(FrameRange& f, MissingFrames& missing) const {
         const YAML::Node n = section("frames");
         if (!n) return;
+        if (n["missing"])
+            missing = r_.get_choice(n["missing"], "frames.missing", {"error", "hold"}) == "hold"
+                          ? MissingFrames::hold
+                          : MissingFrames::error;
         if (n["start"])
             f.start = static_cast<int>(r_.get_int(n["start"], "frames.start", 0, kMaxFrame));
         if (n["step"])
@@ -251,7 +255,7 @@ Job parse_document(YAML::Node root, const std::string& path,
     if (const YAML::Node n = root["fps"]) job.fps = r.get_double(n, "fps", 1e-3, 1e4);
 
     const JobParser p(r, root);
-    p.frames(job.frames);
+    p.frames(job.frames, job.missing_frames);
     p.camera(job.camera);
     p.image_and_render(job.render);
     p.lights(job.lights);
@@ -310,6 +314,18 @@ FrameRange parse_frame_range(const std::string& text, const std::string& source)
         throw Error(loc, "the last frame must not come before the first (got '" + text + "')");
     if (range.step < 1) throw Error(loc, "the step must be at least 1 (got '" + text + "')");
     return range;
+}
+
+SequenceOptions sequence_options(const Job& job) {
+    SequenceOptions options;
+    // Index 0 is also the default: "" lets the sequence pick the first animation if any.
+    options.animation = !job.animation_name.empty() ? job.animation_name
+                        : job.animation_index != 0  ? std::to_string(job.animation_index)
+                                                    : "";
+    options.camera = job.camera.gltf.value_or(-1);
+    options.fps = job.fps;
+    options.missing = job.missing_frames;
+    return options;
 }
 
 std::vector<int> job_frame_list(const Job& job, double duration_s) {

@@ -14,6 +14,7 @@
 #include "renderer/cl/device_choice.h"
 #include "renderer/tracer.h"
 #include "sequences/frame_scene.h"
+#include "sequences/sequence.h"
 
 namespace reel {
 
@@ -45,6 +46,9 @@ struct Job {
     int animation_index = 0;     // glTF animation by index ...
     std::string animation_name;  // ... or by name, when non-empty
     FrameRange frames;
+    // frames.missing: a frame of an OBJ sequence without its file is an error (error), or shows
+    // the nearest earlier file (hold). Not in FrameRange, so --frames keeps it.
+    MissingFrames missing_frames = MissingFrames::error;
     double fps = 24.0;  // frame f is evaluated at time f / fps seconds
     JobCamera camera;
     RenderSettings render;        // image.{width,height,spp} and render.{max_depth,...}
@@ -69,6 +73,10 @@ std::string job_to_yaml(const Job& job);
 
 // "A-B", "A-B:step" or "A" (--frames). Errors name `source` ("--frames").
 FrameRange parse_frame_range(const std::string& text, const std::string& source = "--frames");
+
+// What the job chooses inside its scene, for open_sequence(job.scene, ...): the animation
+// (index 0 as "", the sequence's default), camera: {gltf: N}, fps and frames.missing.
+SequenceOptions sequence_options(const Job& job);
 
 // The frame numbers to render: job.frames, with a missing end taken from the scene's length
 // (round(duration_s * fps) frames from 0; a static scene has one frame).

@@ -17,7 +17,7 @@ namespace reel::job_schema {
 inline constexpr const char* kTopKeys[] = {"scene",  "animation", "frames", "fps",
                                            "camera", "image",     "render", "lights",
                                            "bvh",    "device",    "output"};
-inline constexpr const char* kFrameKeys[] = {"start", "end", "step"};
+inline constexpr const char* kFrameKeys[] = {"start", "end", "step", "missing"};
 inline constexpr const char* kCameraKeys[] = {"gltf", "position", "look_at", "up", "fov_y"};
 inline constexpr const char* kImageKeys[] = {"width", "height", "spp"};
 inline constexpr const char* kRenderKeys[] = {"max_depth", "background", "ambient"};

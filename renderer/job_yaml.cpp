@@ -38,7 +38,9 @@ std::string job_to_yaml(const Job& job) {
     out << YAML::Key << "frames" << YAML::Value << YAML::Flow << YAML::BeginMap;
     out << YAML::Key << "start" << YAML::Value << job.frames.start;
     if (job.frames.end) out << YAML::Key << "end" << YAML::Value << *job.frames.end;
-    out << YAML::Key << "step" << YAML::Value << job.frames.step << YAML::EndMap;
+    out << YAML::Key << "step" << YAML::Value << job.frames.step;
+    out << YAML::Key << "missing" << YAML::Value
+        << (job.missing_frames == MissingFrames::hold ? "hold" : "error") << YAML::EndMap;
     out << YAML::Key << "fps" << YAML::Value << job.fps;
 
     out << YAML::Key << "camera" << YAML::Value;

@@ -6,6 +6,7 @@ find_package(glm REQUIRED)
 
 add_library(reel_sequences STATIC
     builtin_meshes.cpp
+    frame_pattern.cpp
     gltf_accessor.cpp
     gltf_animation.cpp
     gltf_camera.cpp
@@ -20,8 +21,10 @@ add_library(reel_sequences STATIC
     gltf_scene.cpp
     gltf_sequence.cpp
     gltf_skin.cpp
+    hard_case_clips.cpp
     mesh_input.cpp
     obj_mesh.cpp
+    obj_sequence.cpp
     procedural_clips.cpp
     procedural_meshes.cpp
     sequence.cpp)
@@ -33,4 +36,4 @@ target_include_directories(reel_sequences SYSTEM PRIVATE ${REEL_STB_INCLUDE_DIR}
 # glm appears in the public headers (gltf_mesh.h, gltf_accessor.h).
 target_link_libraries(reel_sequences
     PUBLIC glm::glm
-    PRIVATE TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader)
+    PRIVATE TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader Threads::Threads)

@@ -2,9 +2,12 @@
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <glm/glm.hpp>
 #include <sstream>
 
 #include "bvh/error.h"
@@ -72,10 +75,15 @@ int first_bad_face_line(const std::string& path, std::size_t total_vertices, std
                 "face vertex index out of range (" + std::to_string(vertex_count) + " vertices)");
 }
 
-}  // namespace
+struct ParsedObj {
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::size_t vertex_count = 0;
+};
 
-std::vector<Triangle> load_obj_triangles(const std::string& path,
-                                         std::vector<std::string>* warnings) {
+// Reads and checks `path`: the file exists, parses, and every face index is in range.
+ParsedObj parse_obj(const std::string& path, std::vector<std::string>* warnings) {
     const FileLoc loc{path};
     std::error_code ec;
     const auto status = std::filesystem::status(path, ec);
@@ -85,60 +93,183 @@ std::vector<Triangle> load_obj_triangles(const std::string& path,
     }
     if (!std::filesystem::is_regular_file(status)) throw Error(loc, "not a regular file");
 
-    tinyobj::attrib_t attrib;
-    std::vector<tinyobj::shape_t> shapes;
-    std::vector<tinyobj::material_t> materials;
+    ParsedObj obj;
     std::string warn, err;
     const std::string base_dir = std::filesystem::path(path).parent_path().string();
-    const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, path.c_str(),
-                                     base_dir.c_str(), /*triangulate=*/true,
+    const bool ok = tinyobj::LoadObj(&obj.attrib, &obj.shapes, &obj.materials, &warn, &err,
+                                     path.c_str(), base_dir.c_str(), /*triangulate=*/true,
                                      /*default_vcols_fallback=*/false);
     if (!ok) {
         const std::string message = join_messages(split_messages(err));
         throw Error(loc, "cannot parse OBJ: " + (message.empty() ? "unknown error" : message));
     }
 
-    const std::size_t vertex_count = attrib.vertices.size() / 3;
+    obj.vertex_count = obj.attrib.vertices.size() / 3;
     const std::vector<std::string> messages = split_messages(warn + "\n" + err);
     for (const std::string& m : messages) {
         // Out-of-range indices are errors for reel, not the warnings tinyobjloader makes them.
         if (m.find("indices out of bounds") != std::string::npos &&
             m.find("Vertex indices") != std::string::npos) {
-            throw_bad_index(path, vertex_count);
+            throw_bad_index(path, obj.vertex_count);
         }
         if (m.find("invalid vertex index") != std::string::npos) {
-            throw_bad_index(path, vertex_count);
+            throw_bad_index(path, obj.vertex_count);
         }
     }
     if (warnings != nullptr) {
         for (const std::string& m : messages) warnings->push_back(path + ": " + m);
     }
-
-    std::vector<Triangle> out;
-    for (const tinyobj::shape_t& shape : shapes) {
-        const std::vector<tinyobj::index_t>& indices = shape.mesh.indices;
-        if (indices.size() % 3 != 0) {
+    for (const tinyobj::shape_t& shape : obj.shapes) {
+        if (shape.mesh.indices.size() % 3 != 0) {
             throw InternalError("internal error: " + path + ": triangulated shape '" + shape.name +
-                                "' has " + std::to_string(indices.size()) + " indices");
+                                "' has " + std::to_string(shape.mesh.indices.size()) + " indices");
         }
-        out.reserve(out.size() + indices.size() / 3);
-        for (std::size_t i = 0; i < indices.size(); i += 3) {
-            f32x4 v[3];
-            for (int k = 0; k < 3; ++k) {
-                const int index = indices[i + k].vertex_index;
-                if (index < 0 || static_cast<std::size_t>(index) >= vertex_count) {
-                    throw_bad_index(path, vertex_count);
-                }
-                const tinyobj::real_t* p = &attrib.vertices[3 * static_cast<std::size_t>(index)];
-                v[k] = {static_cast<float>(p[0]), static_cast<float>(p[1]),
-                        static_cast<float>(p[2]), 0.0f};
-            }
-            out.push_back({v[0], v[1], v[2]});
+        for (const tinyobj::index_t& corner : shape.mesh.indices) {
+            if (corner.vertex_index < 0 ||
+                static_cast<std::size_t>(corner.vertex_index) >= obj.vertex_count)
+                throw_bad_index(path, obj.vertex_count);
         }
     }
-    if (out.empty())
-        throw Error(loc, "no triangles (" + std::to_string(vertex_count) + " vertices)");
+    return obj;
+}
+
+f32x4 vertex(const ParsedObj& obj, const tinyobj::index_t& corner) {
+    const tinyobj::real_t* p =
+        &obj.attrib.vertices[3 * static_cast<std::size_t>(corner.vertex_index)];
+    return {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]), 0.0f};
+}
+
+std::size_t triangle_count(const ParsedObj& obj) {
+    std::size_t n = 0;
+    for (const tinyobj::shape_t& shape : obj.shapes) n += shape.mesh.indices.size() / 3;
+    return n;
+}
+
+void require_triangles(const std::string& path, const ParsedObj& obj) {
+    if (triangle_count(obj) == 0)
+        throw Error(FileLoc{path},
+                    "no triangles (" + std::to_string(obj.vertex_count) + " vertices)");
+}
+
+float mean3(const float v[3]) { return (v[0] + v[1] + v[2]) / 3.0f; }
+
+MtlValues mtl_values(const tinyobj::material_t& m) {
+    MtlValues v;
+    v.name = m.name;
+    for (int k = 0; k < 3; ++k) {
+        v.kd[k] = static_cast<float>(m.diffuse[k]);
+        v.ks[k] = static_cast<float>(m.specular[k]);
+        v.ke[k] = static_cast<float>(m.emission[k]);
+    }
+    v.ns = static_cast<float>(m.shininess);
+    v.ni = static_cast<float>(m.ior);
+    v.d = static_cast<float>(m.dissolve);
+    v.illum = m.illum;
+    return v;
+}
+
+// The geometric normal of a triangle, or +z for a degenerate one (its shading never matters:
+// a zero-area triangle is never hit).
+glm::vec3 face_normal(const Triangle& t) {
+    const glm::vec3 a(t.v0.x, t.v0.y, t.v0.z), b(t.v1.x, t.v1.y, t.v1.z), c(t.v2.x, t.v2.y, t.v2.z);
+    const glm::vec3 n = glm::cross(b - a, c - a);
+    const float length = glm::length(n);
+    return length > 0.0f && std::isfinite(length) ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
+}
+
+}  // namespace
+
+std::vector<Triangle> load_obj_triangles(const std::string& path,
+                                         std::vector<std::string>* warnings) {
+    const ParsedObj obj = parse_obj(path, warnings);
+    require_triangles(path, obj);
+    std::vector<Triangle> out;
+    out.reserve(triangle_count(obj));
+    for (const tinyobj::shape_t& shape : obj.shapes) {
+        const std::vector<tinyobj::index_t>& indices = shape.mesh.indices;
+        for (std::size_t i = 0; i < indices.size(); i += 3)
+            out.push_back({vertex(obj, indices[i]), vertex(obj, indices[i + 1]),
+                           vertex(obj, indices[i + 2])});
+    }
     return out;
+}
+
+Material material_from_mtl(const MtlValues& mtl) {
+    Material m;
+    m.name = mtl.name;
+    m.base_color = {mtl.kd[0], mtl.kd[1], mtl.kd[2]};
+    m.specular = std::max(0.0f, mean3(mtl.ks));
+    // Ns 0 would light the whole hemisphere with the highlight (pow(x, 0) = 1).
+    m.shininess = std::max(1.0f, mtl.ns);
+    m.ior = mtl.ni > 0.0f ? mtl.ni : 1.0f;
+    m.transmission = std::clamp(1.0f - mtl.d, 0.0f, 1.0f);
+    m.emission = {std::max(0.0f, mtl.ke[0]), std::max(0.0f, mtl.ke[1]), std::max(0.0f, mtl.ke[2])};
+    if (mtl.illum == 3 || mtl.illum == 5) {
+        // The MTL spec scales ray-traced reflection by Ks; a black Ks would make the mirror
+        // model a no-op, which is never what an exporter that wrote illum 3 meant.
+        const float ks = mean3(mtl.ks);
+        m.mirror = ks > 0.0f ? std::min(ks, 1.0f) : 1.0f;
+    }
+    if (mtl.illum == 7) m.transmission = 1.0f;
+    return m;
+}
+
+FrameScene load_obj_scene(const std::string& path, std::vector<std::string>* warnings) {
+    const ParsedObj obj = parse_obj(path, warnings);
+    require_triangles(path, obj);
+    FrameScene scene;
+    for (const tinyobj::material_t& m : obj.materials)
+        scene.materials.push_back(material_from_mtl(mtl_values(m)));
+    const auto default_id = static_cast<std::uint32_t>(scene.materials.size());
+    bool uses_default = false;
+
+    bool any_normals = false;
+    const std::size_t normal_count = obj.attrib.normals.size() / 3;
+    for (const tinyobj::shape_t& shape : obj.shapes)
+        for (const tinyobj::index_t& corner : shape.mesh.indices)
+            any_normals |= corner.normal_index >= 0 &&
+                           static_cast<std::size_t>(corner.normal_index) < normal_count;
+
+    const std::size_t n = triangle_count(obj);
+    scene.triangles.reserve(n);
+    scene.material_ids.reserve(n);
+    if (any_normals) scene.normals.reserve(3 * n);
+    for (const tinyobj::shape_t& shape : obj.shapes) {
+        const std::vector<tinyobj::index_t>& indices = shape.mesh.indices;
+        for (std::size_t i = 0; i < indices.size(); i += 3) {
+            const Triangle t{vertex(obj, indices[i]), vertex(obj, indices[i + 1]),
+                             vertex(obj, indices[i + 2])};
+            scene.triangles.push_back(t);
+            // tinyobjloader gives -1 for faces before any usemtl and for unknown names.
+            const std::size_t face = i / 3;
+            const int id =
+                face < shape.mesh.material_ids.size() ? shape.mesh.material_ids[face] : -1;
+            const bool known = id >= 0 && static_cast<std::size_t>(id) < obj.materials.size();
+            uses_default |= !known;
+            scene.material_ids.push_back(known ? static_cast<std::uint32_t>(id) : default_id);
+            if (!any_normals) continue;
+            for (int k = 0; k < 3; ++k) {
+                const int ni = indices[i + k].normal_index;
+                glm::vec3 normal(0.0f);
+                if (ni >= 0 && static_cast<std::size_t>(ni) < normal_count) {
+                    const tinyobj::real_t* p =
+                        &obj.attrib.normals[3 * static_cast<std::size_t>(ni)];
+                    normal = {static_cast<float>(p[0]), static_cast<float>(p[1]),
+                              static_cast<float>(p[2])};
+                }
+                const float length = glm::length(normal);
+                scene.normals.push_back(length > 0.0f && std::isfinite(length) ? normal / length
+                                                                               : face_normal(t));
+            }
+        }
+    }
+    if (uses_default || scene.materials.empty()) {
+        Material grey;
+        grey.name = "default";
+        grey.base_color = glm::vec3(0.7f);
+        scene.materials.push_back(grey);
+    }
+    return scene;
 }
 
 }  // namespace reel

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "bvh/error.h"
+#include "sequences/hard_case_clips.h"
 
 namespace reel {
 namespace {
@@ -323,13 +324,17 @@ FrameScene demo_clip_scene(const DemoClipParams& params, double time_s) {
 }
 
 const std::vector<BuiltinClipInfo>& builtin_clips() {
-    static const std::vector<BuiltinClipInfo> clips = {
-        {"demo",
-         "checkered ground, twisting column, orbiting mirror sphere and glass torus, a lamp, "
-         "spot + sun shadows (~28K triangles at detail 1)",
-         {{"detail", 1.0, 0.05, 64.0, false, "tessellation factor (triangles ~ 28K x detail)"},
-          {"duration", 2.0, 0.01, 86400.0, false, "seconds of one seamless loop"}}},
-    };
+    static const std::vector<BuiltinClipInfo> clips = [] {
+        std::vector<BuiltinClipInfo> v = {
+            {"demo",
+             "checkered ground, twisting column, orbiting mirror sphere and glass torus, a lamp, "
+             "spot + sun shadows (~28K triangles at detail 1)",
+             {{"detail", 1.0, 0.05, 64.0, false, "tessellation factor (triangles ~ 28K x detail)"},
+              {"duration", 2.0, 0.01, 86400.0, false, "seconds of one seamless loop"}}},
+        };
+        for (BuiltinClipInfo& clip : hard_case_clip_infos()) v.push_back(std::move(clip));
+        return v;
+    }();
     return clips;
 }
 
@@ -345,6 +350,7 @@ std::unique_ptr<Sequence> open_builtin_clip(const std::string& spec) {
     for (const BuiltinClipInfo& clip : builtin_clips()) {
         if (clip.name != name) continue;
         const std::vector<double> values = parse_clip_values(spec, clip);
+        if (clip.name != "demo") return open_hard_case_clip(spec, clip, values);
         return std::make_unique<DemoClip>(spec, DemoClipParams{values[0], values[1]});
     }
     std::string names;

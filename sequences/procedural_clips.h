@@ -2,7 +2,8 @@
 // Procedural clips built into the binary: whole animated scenes (geometry, materials, lights,
 // camera) named "builtin:<clip>[:key=value,...]". They need no files, so the default job and
 // the tests run on a fresh machine. Like the builtin meshes (builtin_meshes.h), every clip is
-// deterministic: the same spec and time give byte-identical scenes.
+// deterministic: the same spec and time give byte-identical scenes. The catalogue holds demo
+// (below) and the hard numerical cases as scenes, hard-<case> (hard_case_clips.h).
 
 #include <memory>
 #include <string>

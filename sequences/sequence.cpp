@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <utility>
 
@@ -10,6 +11,7 @@
 #include "sequences/builtin_meshes.h"
 #include "sequences/gltf_sequence.h"
 #include "sequences/mesh_input.h"
+#include "sequences/obj_sequence.h"
 #include "sequences/procedural_clips.h"
 
 namespace reel {
@@ -67,13 +69,26 @@ bool is_animated_builtin_mesh(const std::string& spec) {
     return false;
 }
 
-bool is_gltf_path(const std::string& spec) {
-    if (spec.rfind(kBuiltinPrefix, 0) == 0) return false;
+std::string lower_extension(const std::string& spec) {
+    if (spec.rfind(kBuiltinPrefix, 0) == 0) return "";
     const auto dot = spec.rfind('.');
-    if (dot == std::string::npos) return false;
+    if (dot == std::string::npos) return "";
     std::string ext = spec.substr(dot);
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+bool is_gltf_path(const std::string& spec) {
+    const std::string ext = lower_extension(spec);
     return ext == ".gltf" || ext == ".glb";
+}
+
+// An .obj spec with a '%' or '#' in its file name, unless a file of exactly that name exists
+// ("scan#2.obj" stays a single file).
+bool is_obj_pattern(const std::string& spec) {
+    if (lower_extension(spec) != ".obj" || !FramePattern::looks_like_pattern(spec)) return false;
+    std::error_code ec;
+    return !std::filesystem::is_regular_file(spec, ec);
 }
 
 }  // namespace
@@ -104,6 +119,13 @@ std::unique_ptr<Sequence> open_sequence(const std::string& spec, const SequenceO
         if (is_builtin_clip_spec(spec)) return open_builtin_clip(spec);
         return std::make_unique<MeshSequence>(spec, is_animated_builtin_mesh(spec));
     }
+    if (is_obj_pattern(spec)) {
+        ObjSequenceOptions obj;
+        obj.fps = options.fps;
+        obj.missing = options.missing;
+        return std::make_unique<ObjSequence>(spec, obj, warnings);
+    }
+    if (lower_extension(spec) == ".obj") return open_obj_file(spec, warnings);
     return std::make_unique<MeshSequence>(spec, false);
 }
 

@@ -28,19 +28,31 @@ class Sequence {
     virtual std::string description() const;
 };
 
-// Choices a job makes inside a scene file (the job's `animation` and `camera: {gltf: N}`).
+// What a per-frame sequence does for a frame that has no file (the job's frames.missing).
+enum class MissingFrames {
+    error,  // evaluating the frame is a reel::Error naming the file
+    hold,   // the frame shows the nearest earlier file
+};
+
+// Choices a job makes inside a scene file (the job's `animation`, `camera: {gltf: N}`, `fps`
+// and `frames.missing`); renderer/job.h sequence_options() fills them from a job.
 struct SequenceOptions {
     std::string animation;  // glTF animation by name or index; "" = the file's first
     int camera = -1;        // glTF camera index; -1 = the scene's first camera, if any
+    double fps = 24.0;      // frame f is at time f / fps; OBJ sequences map time back to files
+    MissingFrames missing = MissingFrames::error;  // OBJ sequences only
 };
 
 // Opens a scene spec:
 // - a .gltf/.glb file as an animated glTF scene (gltf_sequence.h): the chosen animation,
 //   skinning, morph targets, materials, cameras and KHR_lights_punctual,
+// - an OBJ frame pattern ("seq/frame_%04d.obj", "seq/frame_####.obj") as a per-frame OBJ
+//   sequence (obj_sequence.h): frame f, at time f / options.fps, shows file f,
 // - "builtin:<clip>[:key=value,...]" for a procedural clip (procedural_clips.h),
 // - any other spec that load_triangles() accepts (an OBJ or glTF file, "builtin:<mesh>"),
-//   rendered as a static one-material scene: grey Lambert, a camera framing the bounds and a
-//   default light. Builtin meshes that depend on time are evaluated at each frame's time.
+//   rendered as a static scene with a camera framing the bounds and a default light: a single
+//   .obj file with its .mtl materials and normals (obj_mesh.h load_obj_scene), other meshes in
+//   grey Lambert. Builtin meshes that depend on time are evaluated at each frame's time.
 // Errors are reel::Error naming the spec. Inputs are read when the sequence is opened.
 // Options that the input cannot honour (a camera index > 0 or a named animation for a scene
 // without them) are errors, never silently ignored.

@@ -10,5 +10,7 @@ void add_devices_command(CLI::App& app, int& exit_code);
 void add_bvh_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);
 void add_render_command(CLI::App& app, int& exit_code);
+void add_info_command(CLI::App& app, int& exit_code);
+void add_stats_command(CLI::App& app, int& exit_code);
 
 }  // namespace reel

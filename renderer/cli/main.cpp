@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
     reel::add_bvh_command(app, exit_code);
     reel::add_bench_command(app, exit_code);
     reel::add_render_command(app, exit_code);
+    reel::add_info_command(app, exit_code);
+    reel::add_stats_command(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

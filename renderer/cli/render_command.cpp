@@ -1,5 +1,7 @@
 // `reel render JOB.yaml`: render a job's frames to EXR files and stats.csv (renderer/frame_loop.h).
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -8,14 +10,19 @@
 
 #include "renderer/cli/commands.h"
 #include "renderer/frame_loop.h"
+#include "renderer/interrupt.h"
 #include "renderer/job.h"
+#include "renderer/shard.h"
 
 namespace reel {
 namespace {
 
 struct RenderOptions {
+    std::string program = "reel";  // argv[0], for the resume command
     std::string job;
     std::string frames;
+    std::string shard;
+    std::string shard_mode = "round-robin";
     std::vector<std::string> sets;
     bool overwrite = false;
     bool resume = false;
@@ -30,29 +37,78 @@ std::string frame_list_text(const std::vector<int>& frames) {
     return s;
 }
 
-void run_render(const RenderOptions& o) {
+// `word` as one shell word: as it is when that is safe, else in single quotes.
+std::string shell_word(const std::string& word) {
+    const bool safe = !word.empty() && word.find_first_not_of(
+                                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                           "0123456789_-+=/.,:@%") == std::string::npos;
+    if (safe) return word;
+    std::string q = "'";
+    for (const char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+// The command that picks up an interrupted render where it stopped: the same job, frames,
+// shard and overrides, with --resume instead of --overwrite.
+std::string resume_command(const RenderOptions& o) {
+    std::vector<std::string> words = {o.program, "render", o.job};
+    if (!o.frames.empty()) words.insert(words.end(), {"--frames", o.frames});
+    if (!o.shard.empty()) {
+        words.insert(words.end(), {"--shard", o.shard});
+        if (o.shard_mode != "round-robin")
+            words.insert(words.end(), {"--shard-mode", o.shard_mode});
+    }
+    for (const std::string& s : o.sets) words.insert(words.end(), {"--set", s});
+    if (o.quiet) words.push_back("--quiet");
+    words.push_back("--resume");
+    std::string text;
+    for (const std::string& w : words) text += (text.empty() ? "" : " ") + shell_word(w);
+    return text;
+}
+
+// Returns the exit code: 0, or 128 + signal when a signal stopped the render.
+int run_render(const RenderOptions& o) {
     Job job = load_job(o.job, o.sets);
     if (!o.frames.empty()) job.frames = parse_frame_range(o.frames);
+    std::optional<Shard> shard;
+    if (!o.shard.empty()) shard = parse_shard(o.shard, parse_shard_mode(o.shard_mode));
     // Opening the scene is the last check before any output: a bad builtin key or a broken
     // file fails here, before a single file is written.
     const std::unique_ptr<Sequence> sequence = open_job_sequence(job);
 
     if (o.dry_run) {
-        const std::vector<int> frames = job_frame_list(job, sequence->duration_s());
-        job.frames.end = frames.empty() ? job.frames.start : frames.back();
+        const std::vector<int> all = job_frame_list(job, sequence->duration_s());
+        job.frames.end = all.empty() ? job.frames.start : all.back();
+        const std::vector<int> frames = shard ? shard_frames(all, *shard) : all;
         int existing = 0;
         for (const int f : frames) existing += std::filesystem::exists(frame_path(job, f));
         std::printf("%s", job_to_yaml(job).c_str());
         std::printf("# scene: %s\n", sequence->description().c_str());
+        if (shard)
+            std::printf("# shard %d of %d (%s) of %zu frames; statistics in %s\n", shard->index,
+                        shard->count, shard_mode_name(shard->mode), all.size(),
+                        shard_stats_name(job.output.stats, *shard).c_str());
         std::printf("# %zu frames: %s\n", frames.size(), frame_list_text(frames).c_str());
         std::printf("# %d of them exist in %s\n", existing, job.output.dir.c_str());
-        return;
+        return 0;
     }
     FrameLoopOptions options;
     options.overwrite = o.overwrite;
     options.resume = o.resume;
     options.quiet = o.quiet;
-    render_job(job, *sequence, options);
+    options.tty = ::isatty(::fileno(stdout)) == 1;
+    options.shard = shard;
+    options.stop = &install_interrupt_handlers();
+    const FrameLoopSummary summary = render_job(job, *sequence, options);
+    if (summary.stop_signal == 0) return 0;
+    // Printed even with --quiet: the user must learn that the render is not complete.
+    std::fprintf(stderr,
+                 "interrupted by %s: %d of %d frames rendered now, %d left; every frame on disk "
+                 "is complete and %s lists them\nresume with: %s\n",
+                 signal_name(summary.stop_signal), summary.rendered, summary.frames, summary.left,
+                 summary.stats_path.c_str(), resume_command(o).c_str());
+    std::fflush(stderr);
+    return interrupted_exit_code(summary.stop_signal);
 }
 
 }  // namespace
@@ -61,9 +117,21 @@ void add_render_command(CLI::App& app, int& exit_code) {
     auto o = std::make_shared<RenderOptions>();
     auto* cmd = app.add_subcommand(
         "render", "Render a job's frames: one EXR per frame and one stats.csv row per frame");
+    cmd->footer(
+        "Ctrl-C or SIGTERM stops after the frame in flight (a second one stops at once): every "
+        "frame on disk is complete, the CSV lists exactly those frames, the command to resume is "
+        "printed, and the exit code is 130 (SIGINT) or 143 (SIGTERM).");
     cmd->add_option("job", o->job, "YAML job file (see configs/demo.yaml)")->required();
     cmd->add_option("--frames", o->frames,
                     "frames A-B[:step] (inclusive; replaces the job's frames: range)");
+    cmd->add_option("--shard", o->shard,
+                    "I/N: render only shard I (0-based) of N of the frame list, with the "
+                    "statistics in stats.shard-I-of-N.csv; `reel stats merge` combines them");
+    cmd->add_option("--shard-mode", o->shard_mode,
+                    "how --shard splits the frames: round-robin (default; shard I takes list "
+                    "positions I, I+N, I+2N, ... so shards load evenly) or blocks (one contiguous "
+                    "run of frames per shard)")
+        ->check(CLI::IsMember({"round-robin", "blocks"}));
     cmd->add_option("--set", o->sets,
                     "override a job key, e.g. --set image.width=320 (repeatable; relative paths "
                     "resolve against the current folder)")
@@ -74,10 +142,11 @@ void add_render_command(CLI::App& app, int& exit_code) {
         ->excludes(overwrite);
     cmd->add_flag("--dry-run", o->dry_run,
                   "print the resolved job as YAML and the frame list; render nothing");
-    cmd->add_flag("--quiet", o->quiet, "no per-frame lines and no summary");
-    cmd->callback([o, &exit_code] {
-        run_render(*o);
-        exit_code = 0;
+    cmd->add_flag("--quiet", o->quiet, "no progress and no summary (errors and warnings only)");
+    cmd->callback([o, cmd, &exit_code] {
+        o->program = cmd->get_parent()->get_name();
+        if (o->program.empty()) o->program = "reel";
+        exit_code = run_render(*o);
     });
 }
 

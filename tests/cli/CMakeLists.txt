@@ -57,3 +57,25 @@ add_test(NAME cli.bvh_json_on_an_asset COMMAND reel bvh
     ${PROJECT_SOURCE_DIR}/../shared/data/obj/bunny.obj --json --repeat 1)
 set_tests_properties(cli.bvh_json_on_an_asset PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "\"small_ms\".*\"valid\": true")
+
+# reel info: glTF animations, a builtin clip's features, an OBJ sequence job, JSON, errors.
+add_test(NAME cli.info_box_animated COMMAND reel info
+    ${PROJECT_SOURCE_DIR}/../shared/data/gltf/BoxAnimated/BoxAnimated.glb)
+set_tests_properties(cli.info_box_animated PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+    "frames +89 at 24 fps.*triangles +254 per frame, sampled at 50 of 89 frames.*rotation LINEAR")
+add_test(NAME cli.info_interpolation_test_json COMMAND reel info --json --fps 30
+    ${PROJECT_SOURCE_DIR}/../shared/data/gltf/InterpolationTest/InterpolationTest.glb)
+set_tests_properties(cli.info_interpolation_test_json PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+    "\"fps\": 30.0.*\"name\": \"CubicSpline Scale\".*\"interpolation\": \"CUBICSPLINE\"")
+add_test(NAME cli.info_builtin_clip_defines COMMAND reel info builtin:demo:detail=0.1)
+set_tests_properties(cli.info_builtin_clip_defines PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+    "defines +-D REEL_HAS_NORMALS -D REEL_HAS_MIRROR -D REEL_HAS_REFRACTION")
+add_test(NAME cli.info_obj_sequence_job COMMAND reel info
+    ${PROJECT_SOURCE_DIR}/configs/obj-sequence/job.yaml)
+set_tests_properties(cli.info_obj_sequence_job PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+    "OBJ sequence, files 1..12.*frames +12 at 12 fps.*\\(frames 1..12\\).*mirror")
+add_test(NAME cli.info_missing_pattern_is_one_line_error COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=info,${CMAKE_CURRENT_BINARY_DIR}/f_%04d.obj"
+    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: .*f_%04d.obj: no file matches the frame pattern"
+    -DEXPECT_ONE_LINE=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+set_tests_properties(cli.info_missing_pattern_is_one_line_error PROPERTIES LABELS cli)

@@ -1,15 +1,17 @@
 # Job files, EXR/PNG/CSV outputs, the writer thread, builtin:demo and the frame loop end to end
 # (the last needs the OpenCL device: PoCL here). OpenImageIO::OpenImageIO is imported GLOBAL by
-# renderer/CMakeLists.txt; the tests read frames back with it.
+# renderer/CMakeLists.txt; the tests read frames back with it. scene_info_test parses JSON.
+find_package(nlohmann_json 3 REQUIRED)
 reel_add_test_binary(reel_render_io_tests
     SOURCES
         exr_writer_test.cpp
         frame_loop_test.cpp
         frame_writer_test.cpp
         job_test.cpp
+        scene_info_test.cpp
         sequence_test.cpp
         stats_csv_test.cpp
-    LIBS reel_renderer OpenImageIO::OpenImageIO
+    LIBS reel_renderer OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
     LABELS render_io)
 
 # `reel render` from the outside: exit codes and one-line errors, dry runs.
@@ -24,6 +26,6 @@ add_test(NAME render_io.cli_resume_excludes_overwrite COMMAND ${CMAKE_COMMAND}
 add_test(NAME render_io.cli_dry_run_lists_frames
     COMMAND reel render ${PROJECT_SOURCE_DIR}/configs/demo.yaml --dry-run --frames 3-9:3)
 set_tests_properties(render_io.cli_dry_run_lists_frames PROPERTIES
-    PASS_REGULAR_EXPRESSION "frames: {start: 3, end: 9, step: 3}.*# 3 frames: 3, 6, 9")
+    PASS_REGULAR_EXPRESSION "frames: {start: 3, end: 9, step: 3, missing: error}.*# 3 frames: 3, 6, 9")
 set_tests_properties(render_io.cli_schema_error_is_one_line render_io.cli_resume_excludes_overwrite
     render_io.cli_dry_run_lists_frames PROPERTIES LABELS render_io)

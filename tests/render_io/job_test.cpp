@@ -116,9 +116,11 @@ TEST(Job, UnknownKeySuggestsTheNearestKey) {
     EXPECT_EQ(job_error("scene: builtin:demo\nspp: 4\n"),
               "/jobs/job.yaml:2:1: spp: unknown key 'spp' (did you mean 'image.spp'?)");
     // Nothing near: the known keys are listed.
-    EXPECT_NE(job_error("scene: builtin:demo\nframes: {zzzzzz: 1}\n")
-                  .find("frames.zzzzzz: unknown key 'zzzzzz' (known keys here: start, end, step)"),
-              std::string::npos);
+    EXPECT_NE(
+        job_error("scene: builtin:demo\nframes: {zzzzzz: 1}\n")
+            .find(
+                "frames.zzzzzz: unknown key 'zzzzzz' (known keys here: start, end, step, missing)"),
+        std::string::npos);
     EXPECT_NE(job_error("scene: builtin:demo\nlights: [{type: point, intensty: 3}]\n")
                   .find("2:24: lights.0.intensty: unknown key 'intensty' (did you mean "
                         "'intensity'?)"),
@@ -318,7 +320,7 @@ TEST(Job, LoadJobNamesAMissingFile) {
 TEST(Job, ResolvedYamlParsesBackToTheSameJob) {
     const Job a = job_of(R"(
 scene: builtin:demo
-frames: {start: 1, end: 5}
+frames: {start: 1, end: 5, missing: hold}
 camera: {position: [1, 2, 3], look_at: [0, 0.25, 0], fov_y: 33}
 render: {background: [0.1, 0.2, 0.3]}
 lights: [{type: spot, position: [0, 4, 0], direction: [0, -1, 0], inner_cone: 12.5, outer_cone: 30}]
@@ -353,6 +355,30 @@ TEST(Job, FrameRanges) {
     EXPECT_EQ(job_frame_list(job, 0.0), std::vector<int>{0});  // static: one frame
     job.frames = parse_frame_range("3-10:2");
     EXPECT_EQ(job_frame_list(job, 2.0), (std::vector<int>{3, 5, 7, 9}));
+}
+
+TEST(Job, FramesMissingChoosesErrorOrHold) {
+    EXPECT_EQ(job_of("scene: builtin:demo\n").missing_frames, MissingFrames::error);
+    const Job hold = job_of("scene: builtin:demo\nframes: {missing: hold}\n");
+    EXPECT_EQ(hold.missing_frames, MissingFrames::hold);
+    EXPECT_EQ(sequence_options(hold).missing, MissingFrames::hold);
+    EXPECT_NE(job_error("scene: builtin:demo\nframes: {missing: skip}\n")
+                  .find("job.yaml:2:19: frames.missing"),
+              std::string::npos);
+    // --frames replaces the range, not the policy.
+    Job job = hold;
+    job.frames = parse_frame_range("2-4");
+    EXPECT_EQ(sequence_options(job).missing, MissingFrames::hold);
+}
+
+TEST(Job, SequenceOptionsCarryTheJobsChoices) {
+    const Job job = job_of("scene: builtin:demo\nanimation: 2\nfps: 30\ncamera: {gltf: 1}\n");
+    const SequenceOptions o = sequence_options(job);
+    EXPECT_EQ(o.animation, "2");
+    EXPECT_EQ(o.camera, 1);
+    EXPECT_EQ(o.fps, 30.0);
+    EXPECT_EQ(sequence_options(job_of("scene: builtin:demo\nanimation: walk\n")).animation, "walk");
+    EXPECT_EQ(sequence_options(job_of("scene: builtin:demo\n")).animation, "");
 }
 
 }  // namespace

@@ -41,6 +41,8 @@ class ScratchDir {
     ScratchDir(const ScratchDir&) = delete;
     ScratchDir& operator=(const ScratchDir&) = delete;
 
+    const std::filesystem::path& path() const { return path_; }
+
     // Writes `bytes` to name inside the directory and returns the full path.
     std::string write(const std::string& name, const std::string& bytes) const {
         const std::string p = (path_ / name).string();

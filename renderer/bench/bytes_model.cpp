@@ -1,0 +1,45 @@
+#include "renderer/bench/bytes_model.h"
+
+#include "kernels/shared/bin.h"
+
+namespace reel {
+
+static_assert(sizeof(Bin) == 80 && sizeof(BinHeader) == 16, "the model counts 80 B bins");
+static_assert(sizeof(BuildTask) == 48 && sizeof(SplitDecision) == 80 && sizeof(GroupMap) == 16,
+              "the model's per-task and per-group bytes follow these sizes");
+
+std::vector<LevelWork> level_work(std::span<const LevelCounters> levels) {
+    std::vector<LevelWork> out;
+    out.reserve(levels.size());
+    for (const LevelCounters& c : levels)
+        out.push_back({c.triangles, c.tasks, c.large_groups, c.medium_groups, c.reduce_groups});
+    return out;
+}
+
+double partial_bins_bytes(int bins) { return 3.0 * bins * sizeof(Bin) + sizeof(BinHeader); }
+
+BuildTraffic estimate_build_traffic(long long triangles, long long nodes,
+                                    std::span<const LevelWork> levels,
+                                    const BuildSettings& settings) {
+    BuildTraffic t;
+    const BuildParams params = settings.to_params();
+    const double large_partial = partial_bins_bytes(settings.top_bins);
+    t.bounds_bytes = kBoundsBytesPerTriangle * static_cast<double>(triangles);
+    t.finalize_bytes = kFinalizeBytesPerNode * static_cast<double>(nodes) +
+                       kFinalizeBytesPerTriangle * static_cast<double>(triangles);
+    t.total_bytes = t.bounds_bytes + t.finalize_bytes;
+    for (const LevelWork& l : levels) {
+        const long long mean_count = l.tasks > 0 ? l.triangles / l.tasks : 0;
+        const double medium_partial =
+            partial_bins_bytes(bins_for_count(static_cast<i32>(mean_count), params));
+        const double bytes = kLevelBytesPerTriangle * static_cast<double>(l.triangles) +
+                             l.large_groups * (2 * large_partial + kGroupMapBytes) +
+                             l.medium_groups * (2 * medium_partial + kGroupMapBytes) +
+                             l.reduce_groups * 2 * large_partial + l.tasks * kTaskBytes;
+        t.level_bytes.push_back(bytes);
+        t.total_bytes += bytes;
+    }
+    return t;
+}
+
+}  // namespace reel

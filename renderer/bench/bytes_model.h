@@ -1,0 +1,65 @@
+#pragma once
+// A model of the global-memory bytes one device build moves (reads + writes), from the
+// per-level counters the builder reads back anyway. It is the numerator of the build's
+// bandwidth floor: bytes / (the device's measured copy bandwidth).
+//
+// What each pass touches (kernels/build/, struct sizes from kernels/shared/):
+// - prim_bounds, once: read each Triangle (48 B), write its Aabb (32 B) and index (4 B).
+// - per level, over the level's T triangles (sum of task counts, LevelCounters::triangles):
+//   binning reads index + box (36 B); the partition's count pass reads them again (36 B) and
+//   its scatter pass reads them a third time and writes the index (40 B): 112 B per triangle.
+//   Tasks that the SAH turns into leaves skip the partition, so this is an upper bound.
+// - per level, per work-group of the large and medium stages: its partial bins (3 axes x
+//   bins x 80 B + a 16 B header) written once and read once by the merge, plus its group
+//   map record (16 B) written by planning and read by bin and partition; per cross-group
+//   reduction group the same partial-bin record written and read once more. Large nodes
+//   (above large_threshold, hence above top_bins_threshold) bin with top_bins; medium groups
+//   are counted with the bins of the level's mean task size (bins_for_count).
+// - per level, per task: the task record (48 B) read by bin, split, partition and emission,
+//   its split decision (80 B) written and read, its node (32 B), two child tasks (96 B) and
+//   its two cursors (8 B): 360 B.
+// - finalize_leaves, once: read every node and its aux word (36 B); per triangle read the
+//   level's index, write the output index, and read its box for emitted leaves (40 B).
+// Small-stage work-groups merge in local memory, which the model does not count.
+
+#include <span>
+#include <vector>
+
+#include "bvh/build_settings.h"
+#include "kernels/shared/build_types.h"
+
+namespace reel {
+
+// The part of LevelCounters the model needs.
+struct LevelWork {
+    long long triangles = 0;  // sum of the level's task counts
+    int tasks = 0;
+    int large_groups = 0, medium_groups = 0;
+    int reduce_groups = 0;  // cross-group reduction work-groups (large stage)
+};
+
+std::vector<LevelWork> level_work(std::span<const LevelCounters> levels);
+
+struct BuildTraffic {
+    double bounds_bytes = 0;          // prim_bounds
+    double finalize_bytes = 0;        // finalize_leaves
+    std::vector<double> level_bytes;  // per level, in level order
+    double total_bytes = 0;           // all of the above
+};
+
+// Per-triangle and per-record byte counts of the model (see above), for tests and the report.
+constexpr double kLevelBytesPerTriangle = 112;
+constexpr double kTaskBytes = 360;
+constexpr double kGroupMapBytes = 3 * 16;
+constexpr double kBoundsBytesPerTriangle = 48 + 32 + 4;
+constexpr double kFinalizeBytesPerNode = 36;
+constexpr double kFinalizeBytesPerTriangle = 40;
+double partial_bins_bytes(int bins);  // one group's record: 3 x bins x 80 + 16
+
+// `triangles`: the build's input size; `nodes`: nodes emitted; `settings`: the build's bins,
+// top_bins and top_bins_threshold.
+BuildTraffic estimate_build_traffic(long long triangles, long long nodes,
+                                    std::span<const LevelWork> levels,
+                                    const BuildSettings& settings);
+
+}  // namespace reel

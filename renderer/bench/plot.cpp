@@ -1,0 +1,87 @@
+#include "renderer/bench/plot.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "bvh/error.h"
+
+namespace reel {
+namespace {
+
+std::string escape(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out;
+}
+
+std::string with_extension(const std::string& png_path, const char* ext) {
+    return std::filesystem::path(png_path).replace_extension(ext).string();
+}
+
+}  // namespace
+
+bool gnuplot_available() {
+    static const bool available = std::system("gnuplot --version > /dev/null 2>&1") == 0;
+    return available;
+}
+
+std::string gnuplot_script(const PlotSpec& spec, const std::string& dat_path,
+                           const std::string& png_path) {
+    std::string s = "set terminal pngcairo size 900,540 noenhanced font \"sans,10\"\n";
+    s += "set output \"" + escape(png_path) + "\"\n";
+    s += "set title \"" + escape(spec.title) + "\"\n";
+    s += "set xlabel \"" + escape(spec.x_label) + "\"\n";
+    s += "set ylabel \"" + escape(spec.y_label) + "\"\n";
+    s += "set grid\nset key outside right top\n";
+    if (spec.log_x) s += "set logscale x\n";
+    if (spec.log_y) s += "set logscale y\n";
+    s += "plot ";
+    for (std::size_t i = 0; i < spec.series.size(); ++i) {
+        if (i) s += ", \\\n     ";
+        s += "\"" + escape(dat_path) + "\" index " + std::to_string(i) + " using 1:2 with " +
+             spec.series[i].style + " title \"" + escape(spec.series[i].title) + "\"";
+    }
+    return s + "\n";
+}
+
+bool draw_plot(const PlotSpec& spec, const std::string& png_path) {
+    const std::string dat = with_extension(png_path, ".dat");
+    const std::string gp = with_extension(png_path, ".gp");
+    {
+        std::ofstream out(dat);
+        if (!out) throw Error(dat + ": cannot write");
+        for (const PlotSeries& series : spec.series) {
+            out << "# " << series.title << '\n';
+            // gnuplot rejects an empty block; a NaN point keeps the block and draws nothing.
+            if (series.points.empty()) out << "nan nan\n";
+            for (const auto& [x, y] : series.points) out << x << ' ' << y << '\n';
+            out << "\n\n";
+        }
+    }
+    {
+        std::ofstream out(gp);
+        if (!out) throw Error(gp + ": cannot write");
+        out << gnuplot_script(spec, std::filesystem::path(dat).filename().string(),
+                              std::filesystem::path(png_path).filename().string());
+    }
+    if (spec.series.empty() || !gnuplot_available()) return false;
+    // Run in the plot's folder so the script's relative names resolve.
+    const std::string folder = std::filesystem::path(png_path).parent_path().string();
+    const std::string command = "cd '" + (folder.empty() ? std::string(".") : folder) +
+                                "' && gnuplot '" + std::filesystem::path(gp).filename().string() +
+                                "' 2>&1";
+    std::string output;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) throw Error("cannot run gnuplot for " + png_path);
+    char buf[256];
+    while (std::fgets(buf, sizeof buf, pipe)) output += buf;
+    if (pclose(pipe) != 0) throw Error("gnuplot failed on " + gp + ": " + output);
+    return true;
+}
+
+}  // namespace reel

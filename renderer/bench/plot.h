@@ -1,0 +1,35 @@
+#pragma once
+// PNG plots through gnuplot (Debian's gnuplot-nox: about 2 MB with no Python stack, and its
+// pngcairo terminal needs no X server). Each plot writes NAME.dat (the points) and NAME.gp
+// (the script) beside NAME.png, so a plot can be redrawn or restyled by hand.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace reel {
+
+struct PlotSeries {
+    std::string title;
+    std::vector<std::pair<double, double>> points;
+    std::string style = "linespoints";  // any gnuplot `with` style: points, lines, ...
+};
+
+struct PlotSpec {
+    std::string title, x_label, y_label;
+    bool log_x = false, log_y = false;
+    std::vector<PlotSeries> series;
+};
+
+// True when `gnuplot` runs (checked once per process).
+bool gnuplot_available();
+
+// Draws `spec` into `png_path`. Returns false without drawing when gnuplot is missing (the
+// .dat and .gp files are still written); throws Error when gnuplot fails on the script.
+bool draw_plot(const PlotSpec& spec, const std::string& png_path);
+
+// The gnuplot script for `spec`, reading `dat_path` (one data block per series).
+std::string gnuplot_script(const PlotSpec& spec, const std::string& dat_path,
+                           const std::string& png_path);
+
+}  // namespace reel

@@ -1,0 +1,289 @@
+#include "renderer/bench/report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "bvh/error.h"
+#include "renderer/bench/build_bench.h"
+#include "renderer/bench/csv_table.h"
+#include "renderer/bench/device_limits.h"
+#include "renderer/bench/plot.h"
+#include "renderer/bench/scale_bench.h"
+#include "renderer/bench/speed_error.h"
+#include "renderer/bench/trace_bench.h"
+
+namespace reel {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string path_in(const std::string& dir, const char* name) {
+    return (fs::path(dir) / name).string();
+}
+
+bool exists_in(const std::string& dir, const char* name) { return fs::exists(path_in(dir, name)); }
+
+std::string fixed(double v, int digits = 2) {
+    if (std::isnan(v)) return "n/a";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    return buf;
+}
+
+class MdTable {
+  public:
+    explicit MdTable(std::vector<std::string> header) : header_(std::move(header)) {}
+    void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+    std::string str() const {
+        std::string s = "|";
+        for (const auto& h : header_) s += " " + h + " |";
+        s += "\n|";
+        for (std::size_t i = 0; i < header_.size(); ++i) s += "---|";
+        s += "\n";
+        for (const auto& row : rows_) {
+            s += "|";
+            for (const auto& c : row) s += " " + c + " |";
+            s += "\n";
+        }
+        return s + "\n";
+    }
+
+  private:
+    std::vector<std::string> header_;
+    std::vector<std::vector<std::string>> rows_;
+};
+
+struct Limits {
+    double gb_per_s = 0, launch_us = 0, launch_sync_us = 0;
+};
+
+std::string image_link(const std::string& dir, const char* png, const char* alt) {
+    return exists_in(dir, png) ? std::string("![") + alt + "](" + png + ")\n\n" : "";
+}
+
+std::string machine_section(const CsvTable& m, Limits& limits) {
+    limits.gb_per_s = m.number(0, "copy_gb_per_s");
+    limits.launch_us = m.number(0, "launch_us");
+    limits.launch_sync_us = m.number(0, "launch_sync_us");
+    std::string s = "## Machine\n\n";
+    s += "- CPU: " + m.cell(0, "cpu_model") + " (" + m.cell(0, "cpu_threads") +
+         " logical processors in /proc/cpuinfo)\n";
+    s += "- OpenCL device: " + m.cell(0, "device") + " (" + m.cell(0, "device_type") + ")\n";
+    s += "- Measured in the same run: copy bandwidth " + fixed(limits.gb_per_s) +
+         " GB/s (read + write, float4 copy kernel over 2 x " +
+         fixed(m.number(0, "copy_bytes") / (1 << 20), 0) +
+         " MiB, best of 5); empty-kernel launch " + fixed(limits.launch_us) + " us back to back, " +
+         fixed(limits.launch_sync_us) + " us with a clFinish after each.\n\n";
+    return s;
+}
+
+std::string floors_text() {
+    return "Floors: *bytes floor* = modelled bytes moved per build (renderer/bench/bytes_model.h: "
+           "112 B per triangle per level for bin + partition, plus per-group partial bins and "
+           "per-task records, plus the bounds and leaf passes) / measured copy bandwidth; "
+           "*launch floor* = launches per build x measured back-to-back launch latency; "
+           "*x floor* = measured build ms / (bytes floor + launch floor).\n\n";
+}
+
+std::string build_section(const std::string& dir, const Limits&) {
+    const CsvTable t = CsvTable::read(path_in(dir, "build.csv"));
+    std::string s = "## Device build per frame (`reel bench build`)\n\n";
+    if (t.row_count() == 0) return s + "No frames.\n\n";
+    s += "Device: " + t.cell(0, "device") +
+         ". Times are the median of the repetitions, from "
+         "OpenCL profiling events; host overhead = host wall time of the build - kernel time.\n\n";
+    s += floors_text();
+    MdTable md({"frame", "triangles", "build ms", "device ms", "host ovh ms", "large", "medium",
+                "small", "bin", "split", "partition", "launches", "levels", "MB moved", "SAH",
+                "bytes floor ms", "launch floor ms", "x floor"});
+    double sum_ratio = 0;
+    for (std::size_t r = 0; r < t.row_count(); ++r) {
+        md.add({t.cell(r, "frame"), t.cell(r, "triangles"), fixed(t.number(r, "build_ms")),
+                fixed(t.number(r, "device_ms")), fixed(t.number(r, "host_overhead_ms")),
+                fixed(t.number(r, "large_ms")), fixed(t.number(r, "medium_ms")),
+                fixed(t.number(r, "small_ms")), fixed(t.number(r, "bin_ms")),
+                fixed(t.number(r, "split_ms")), fixed(t.number(r, "partition_ms")),
+                t.cell(r, "launches"), t.cell(r, "levels"),
+                fixed(t.number(r, "bytes_moved") / 1e6, 1), fixed(t.number(r, "sah_cost"), 3),
+                fixed(t.number(r, "bytes_floor_ms"), 3), fixed(t.number(r, "launch_floor_ms"), 3),
+                fixed(t.number(r, "ratio_to_floor"), 1)});
+        sum_ratio += t.number(r, "ratio_to_floor");
+    }
+    s += md.str();
+    s += "Mean measured/floor over " + std::to_string(t.row_count()) +
+         " frames: " + fixed(sum_ratio / t.row_count(), 1) + "x.\n\n";
+    if (exists_in(dir, "build_levels.csv"))
+        s += "Per-level tasks, triangles, groups and modelled bytes: build_levels.csv.\n\n";
+    return s + image_link(dir, "build.png", "build time per frame");
+}
+
+std::string scale_section(const std::string& dir, const Limits& limits) {
+    const CsvTable t = CsvTable::read(path_in(dir, "scale.csv"));
+    std::string s = "## Build time against triangle count (`reel bench scale`)\n\n";
+    const bool has_bytes = t.has_column("bytes_moved");
+    if (has_bytes) s += floors_text();
+    std::vector<std::string> header = {"mesh", "triangles", "builder", "build ms", "Mtris/s",
+                                       "SAH",  "launches",  "levels",  "device"};
+    if (has_bytes)
+        for (const char* h : {"MB moved", "bytes floor ms", "launch floor ms", "x floor"})
+            header.push_back(h);
+    MdTable md(header);
+    for (std::size_t r = 0; r < t.row_count(); ++r) {
+        std::vector<std::string> row = {t.cell(r, "mesh"),
+                                        t.cell(r, "triangles"),
+                                        t.cell(r, "builder"),
+                                        fixed(t.number(r, "build_ms_median")),
+                                        fixed(t.number(r, "mtris_per_s")),
+                                        fixed(t.number(r, "sah_cost"), 3),
+                                        t.cell(r, "launches"),
+                                        t.cell(r, "levels"),
+                                        t.cell(r, "device")};
+        if (has_bytes) {
+            const double bytes = t.number(r, "bytes_moved");
+            if (bytes > 0) {
+                const BuildFloors f =
+                    build_floors(bytes, static_cast<int>(t.number(r, "launches")),
+                                 DeviceLimits{limits.gb_per_s, 0, limits.launch_us, 0});
+                row.insert(row.end(),
+                           {fixed(bytes / 1e6, 1), fixed(f.bytes_ms, 3), fixed(f.launch_ms, 3),
+                            fixed(t.number(r, "build_ms_median") / f.total_ms(), 1)});
+            } else {
+                row.insert(row.end(), {"-", "-", "-", "-"});
+            }
+        }
+        md.add(row);
+    }
+    s += md.str();
+    s += "For comparison, the paper's figures (Sopin et al. 2011, GTX 480): 174K triangles 40 ms, "
+         "284K 68 ms, 2.2M 362 ms, 3.2M 697 ms per build.\n\n";
+    return s + image_link(dir, "scale.png", "build time against triangles");
+}
+
+std::string trace_section(const std::string& dir) {
+    std::string s = "## Trace (`reel bench trace`)\n\n";
+    const CsvTable t = CsvTable::read(path_in(dir, "trace.csv"));
+    s += "Ray kinds are separated by three timed configurations of the same frame: primary "
+         "only (no lights, max_depth 0), primary + shadow (lights, max_depth 0), full; shadow "
+         "= extra shadow rays / extra time, secondary = secondary rays / (extra time minus "
+         "their shadow rays at the shadow rate). The anchor is Embree rtcIntersect1 on the "
+         "same primary rays (same camera and sample grid), BVH quality HIGH, on the listed "
+         "std::threads; its floor-like role: the goal is reel/embree >= 0.5.\n\n";
+    MdTable md({"scene", "triangles", "image", "primary Mrays/s", "shadow Mrays/s",
+                "secondary Mrays/s", "full frame Mrays/s", "embree Mrays/s (threads)",
+                "reel/embree", "hit agreement"});
+    for (std::size_t r = 0; r < t.row_count(); ++r)
+        md.add({t.cell(r, "scene"), t.cell(r, "triangles"),
+                t.cell(r, "width") + "x" + t.cell(r, "height") + " spp " + t.cell(r, "spp"),
+                fixed(t.number(r, "primary_mrays")), fixed(t.number(r, "shadow_mrays")),
+                fixed(t.number(r, "secondary_mrays")), fixed(t.number(r, "full_mrays")),
+                fixed(t.number(r, "anchor_mrays")) + " (" + t.cell(r, "anchor_threads") + ")",
+                fixed(t.number(r, "reel_over_anchor"), 3), fixed(t.number(r, "hit_agreement"), 4)});
+    s += md.str();
+    if (exists_in(dir, "trace_builders.csv")) {
+        const CsvTable b = CsvTable::read(path_in(dir, "trace_builders.csv"));
+        s +=
+            "The same frame traced through each builder's BVH (BVH quality measured by speed):\n\n";
+        MdTable mb({"scene", "builder", "build ms", "SAH", "config", "trace ms", "Mrays/s"});
+        for (std::size_t r = 0; r < b.row_count(); ++r)
+            mb.add({b.cell(r, "scene"), b.cell(r, "builder"), fixed(b.number(r, "build_ms")),
+                    fixed(b.number(r, "sah_cost"), 3), b.cell(r, "config"),
+                    fixed(b.number(r, "trace_ms")), fixed(b.number(r, "mrays_per_s"))});
+        s += mb.str();
+    }
+    return s + image_link(dir, "trace.png", "trace throughput");
+}
+
+std::string speed_error_section(const std::string& dir) {
+    std::string s = "## Speed against error (`reel bench error`)\n\n";
+    if (exists_in(dir, "speed_error_bvh.csv")) {
+        const CsvTable t = CsvTable::read(path_in(dir, "speed_error_bvh.csv"));
+        if (t.row_count() > 0)
+            s += "BVH settings on " + t.cell(0, "scene") + " (" + t.cell(0, "triangles") +
+                 " triangles), gpu builder with top_bins = bins. SAH excess is over the sweep "
+                 "oracle with the same leaf size. **Bold** rows are on the Pareto front of "
+                 "(build ms, SAH excess, trace ms).\n\n";
+        MdTable md({"bins", "leaf", "build ms", "SAH", "SAH excess", "trace ms", "build + trace ms",
+                    "Pareto"});
+        for (std::size_t r = 0; r < t.row_count(); ++r) {
+            const bool p = t.cell(r, "pareto") == "1";
+            auto b = [&](const std::string& x) { return p ? "**" + x + "**" : x; };
+            md.add({b(t.cell(r, "bins")), b(t.cell(r, "leaf_size")),
+                    b(fixed(t.number(r, "build_ms"))), fixed(t.number(r, "sah_cost"), 3),
+                    b(fixed(100 * t.number(r, "sah_excess")) + "%"),
+                    b(fixed(t.number(r, "trace_ms"))), fixed(t.number(r, "frame_ms")),
+                    p ? "yes" : ""});
+        }
+        s += md.str() + image_link(dir, "speed_error_bvh.png", "BVH settings");
+    }
+    if (exists_in(dir, "speed_error_image.csv")) {
+        const CsvTable t = CsvTable::read(path_in(dir, "speed_error_image.csv"));
+        if (t.row_count() > 0)
+            s += "Image error on " + t.cell(0, "scene") + " at " + t.cell(0, "width") + "x" +
+                 t.cell(0, "height") +
+                 " against the double-precision reference tracer at the "
+                 "highest spp (OIIO ImageBufAlgo::compare over RGB). Device frame ms = build + "
+                 "trace device time; reference ms = its wall time (1 thread). **Bold**: Pareto "
+                 "front of (frame ms, RMSE).\n\n";
+        MdTable md({"tracer", "spp", "frame ms", "RMSE", "PSNR dB", "max error", "Pareto"});
+        for (std::size_t r = 0; r < t.row_count(); ++r) {
+            const bool p = t.cell(r, "pareto") == "1";
+            auto b = [&](const std::string& x) { return p ? "**" + x + "**" : x; };
+            md.add({b(t.cell(r, "tracer")), b(t.cell(r, "spp")), b(fixed(t.number(r, "frame_ms"))),
+                    b(fixed(t.number(r, "rmse"), 5)), fixed(t.number(r, "psnr_db")),
+                    fixed(t.number(r, "max_error"), 4), p ? "yes" : ""});
+        }
+        s += md.str() + image_link(dir, "speed_error_image.png", "image error against time");
+    }
+    return s;
+}
+
+}  // namespace
+
+std::string report_markdown(const std::string& dir) {
+    if (!exists_in(dir, "machine.csv"))
+        throw Error(path_in(dir, "machine.csv") +
+                    ": missing (run a `reel bench` command with --out " + dir + " first)");
+    const CsvTable machine = CsvTable::read(path_in(dir, "machine.csv"));
+    if (machine.row_count() != 1) throw Error(path_in(dir, "machine.csv") + ": expected one row");
+    Limits limits;
+    std::string s = "# reel bench report\n\n";
+    s += machine_section(machine, limits);
+    bool any = false;
+    if (exists_in(dir, "build.csv")) s += build_section(dir, limits), any = true;
+    if (exists_in(dir, "scale.csv")) s += scale_section(dir, limits), any = true;
+    if (exists_in(dir, "trace.csv")) s += trace_section(dir), any = true;
+    if (exists_in(dir, "speed_error_bvh.csv") || exists_in(dir, "speed_error_image.csv"))
+        s += speed_error_section(dir), any = true;
+    if (!any) s += "No benchmark CSVs in this folder besides machine.csv.\n";
+    return s;
+}
+
+std::string write_report(const std::string& dir) {
+    const std::pair<const char*, std::function<bool(const std::string&)>> plots[] = {
+        {"build.csv", plot_build},
+        {"scale.csv", plot_scale},
+        {"trace.csv", plot_trace},
+        {"speed_error_bvh.csv", plot_speed_error},
+        {"speed_error_image.csv", plot_speed_error}};
+    bool missing_gnuplot = false;
+    for (const auto& [csv, plot] : plots)
+        if (exists_in(dir, csv)) missing_gnuplot |= !plot(dir);
+    const std::string text = report_markdown(dir);
+    const std::string path = path_in(dir, "report.md");
+    std::ofstream out(path);
+    if (!out) throw Error(path + ": cannot write");
+    out << text;
+    if (missing_gnuplot)
+        out << "\n(gnuplot was not found: plots are not drawn; their .gp scripts and .dat "
+               "points are in this folder.)\n";
+    if (!out) throw Error(path + ": write failed");
+    return path;
+}
+
+}  // namespace reel

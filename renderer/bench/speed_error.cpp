@@ -1,0 +1,263 @@
+#include "renderer/bench/speed_error.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include "bvh/builder.h"
+#include "bvh/gpu_builder.h"
+#include "bvh/tree_stats.h"
+#include "renderer/bench/csv_table.h"
+#include "renderer/bench/device_limits.h"
+#include "renderer/bench/device_upload.h"
+#include "renderer/bench/image_error.h"
+#include "renderer/bench/pareto.h"
+#include "renderer/bench/plot.h"
+#include "renderer/cli/median.h"
+#include "renderer/reference_tracer.h"
+#include "sequences/sequence.h"
+
+namespace reel {
+namespace {
+
+std::string path_in(const std::string& dir, const char* name) {
+    return (std::filesystem::path(dir) / name).string();
+}
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
+Camera camera_of(const FrameScene& scene) {
+    return scene.camera ? *scene.camera : framing_camera(scene.triangles);
+}
+
+Bvh download_nodes(ClContext& cl, const DeviceBvh& d) {
+    Bvh host;
+    host.nodes.resize(static_cast<std::size_t>(d.node_count));
+    if (d.node_count > 0)
+        check_cl(cl.queue().enqueueReadBuffer(
+                     d.nodes, CL_TRUE, 0, host.nodes.size() * sizeof(BvhNode), host.nodes.data()),
+                 "clEnqueueReadBuffer(bvh nodes)");
+    return host;
+}
+
+void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
+    const FrameScene scene = open_sequence(o.bvh_scene)->evaluate(0.0);
+    const int n = static_cast<int>(scene.triangles.size());
+    const Camera camera = camera_of(scene);
+    const cl::Buffer tris = upload_bytes(cl, scene.triangles.data(),
+                                         scene.triangles.size() * sizeof(Triangle), "triangles");
+    RenderSettings render;
+    render.width = o.bvh_width;
+    render.height = o.bvh_height;
+    render.spp = 1;
+    std::printf("# BVH settings on %s (%d triangles), trace %dx%d spp 1\n", o.bvh_scene.c_str(), n,
+                render.width, render.height);
+    std::map<int, double> sweep_sah;
+    for (const int leaf : o.leaf_sizes) {
+        BuildSettings s;
+        s.leaf_size = leaf;
+        sweep_sah[leaf] = sah_cost(make_builder("sweep", s)->build(scene.triangles), s);
+    }
+    struct Row {
+        int bins, leaf;
+        double build_ms, sah, trace_ms;
+    };
+    std::vector<Row> rows;
+    for (const int bins : o.bins) {
+        for (const int leaf : o.leaf_sizes) {
+            BuildSettings s;
+            s.bins = bins;
+            s.top_bins = bins;
+            s.leaf_size = leaf;
+            s.max_leaf_size = std::max(s.max_leaf_size, leaf);
+            GpuBuilder builder(cl, s);
+            DeviceBvh bvh = builder.build_device(tris, n);  // warm-up (JIT)
+            std::vector<double> build_ms, trace_ms;
+            TraceStats stats;
+            tracer.render(scene, tris, bvh, camera, render, &stats);  // warm-up
+            for (int r = 0; r < o.repeat; ++r) {
+                bvh = builder.build_device(tris, n);
+                build_ms.push_back(builder.last_timings().total_ms);
+                tracer.render(scene, tris, bvh, camera, render, &stats);
+                trace_ms.push_back(stats.trace_ms);
+            }
+            const double sah = sah_cost(download_nodes(cl, bvh), s);
+            rows.push_back({bins, leaf, median(build_ms), sah, median(trace_ms)});
+            std::printf("  bins %2d leaf %d: build %8.2f ms  sah %9.3f (+%.2f%%)  trace %8.2f ms\n",
+                        bins, leaf, rows.back().build_ms, sah, 100 * (sah / sweep_sah[leaf] - 1),
+                        rows.back().trace_ms);
+            std::fflush(stdout);
+        }
+    }
+    std::vector<std::vector<double>> points;
+    for (const Row& r : rows)
+        points.push_back({r.build_ms, r.sah / sweep_sah[r.leaf] - 1, r.trace_ms});
+    const std::vector<bool> front = pareto_front(points);
+    CsvTable t(speed_error_bvh_columns());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const Row& r = rows[i];
+        t.add_row({o.bvh_scene, csv_number(n), csv_number(r.bins), csv_number(r.leaf),
+                   csv_number(r.build_ms), csv_number(r.sah), csv_number(sweep_sah[r.leaf]),
+                   csv_number(r.sah / sweep_sah[r.leaf] - 1), csv_number(r.trace_ms),
+                   csv_number(r.build_ms + r.trace_ms), front[i] ? "1" : "0"});
+    }
+    t.write(path_in(o.out, "speed_error_bvh.csv"));
+}
+
+void image_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
+    const FrameScene scene = open_sequence(o.image_scene)->evaluate(o.image_time_s);
+    const int n = static_cast<int>(scene.triangles.size());
+    const Camera camera = camera_of(scene);
+    RenderSettings render;
+    render.width = o.image_width;
+    render.height = o.image_height;
+    std::printf("# image error on %s at t=%g s (%d triangles), %dx%d, reference: double, spp %d\n",
+                o.image_scene.c_str(), o.image_time_s, n, render.width, render.height,
+                o.reference_spp);
+    std::fflush(stdout);
+    render.spp = o.reference_spp;
+    auto start = std::chrono::steady_clock::now();
+    const Image reference = render_reference(scene, camera, render);
+    const double reference_ms = ms_since(start);
+
+    const cl::Buffer tris = upload_bytes(cl, scene.triangles.data(),
+                                         scene.triangles.size() * sizeof(Triangle), "triangles");
+    GpuBuilder builder(cl, BuildSettings{});
+    builder.build_device(tris, n);  // warm-up (JIT)
+    struct Row {
+        std::string tracer;
+        int spp;
+        double frame_ms;
+        ImageError error;
+    };
+    std::vector<Row> rows;
+    for (const int spp : o.spp) {
+        render.spp = spp;
+        std::vector<double> frame_ms;
+        Image image;
+        TraceStats stats;
+        DeviceBvh bvh = builder.build_device(tris, n);
+        tracer.render(scene, tris, bvh, camera, render, &stats);  // warm-up (JIT)
+        for (int r = 0; r < o.repeat; ++r) {
+            bvh = builder.build_device(tris, n);
+            const double build_ms = builder.last_timings().total_ms;
+            image = tracer.render(scene, tris, bvh, camera, render, &stats);
+            frame_ms.push_back(build_ms + stats.trace_ms);
+        }
+        rows.push_back({"device-float", spp, median(frame_ms), compare_images(image, reference)});
+    }
+    for (const int spp : o.spp) {
+        render.spp = spp;
+        if (spp == o.reference_spp) {
+            rows.push_back({"reference-double", spp, reference_ms, ImageError{0, INFINITY, 0, 0}});
+            continue;
+        }
+        start = std::chrono::steady_clock::now();
+        const Image image = render_reference(scene, camera, render);
+        rows.push_back(
+            {"reference-double", spp, ms_since(start), compare_images(image, reference)});
+    }
+    std::vector<std::vector<double>> points;
+    for (const Row& r : rows)  // the reference against itself is the target, not a contender
+        points.push_back({r.frame_ms, r.error.rmse > 0 ? r.error.rmse : NAN});
+    const std::vector<bool> front = pareto_front(points);
+    CsvTable t(speed_error_image_columns());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const Row& r = rows[i];
+        t.add_row({o.image_scene, csv_number(n), csv_number(render.width),
+                   csv_number(render.height), r.tracer, csv_number(r.spp), csv_number(r.frame_ms),
+                   csv_number(r.error.rmse), csv_number(r.error.psnr),
+                   csv_number(r.error.max_error), csv_number(r.error.mean_error),
+                   front[i] ? "1" : "0"});
+        std::printf("  %-16s spp %2d: %9.2f ms  rmse %.5f  psnr %6.2f dB  max %.4f%s\n",
+                    r.tracer.c_str(), r.spp, r.frame_ms, r.error.rmse, r.error.psnr,
+                    r.error.max_error, front[i] ? "  (Pareto)" : "");
+    }
+    t.write(path_in(o.out, "speed_error_image.csv"));
+}
+
+}  // namespace
+
+const std::vector<std::string>& speed_error_bvh_columns() {
+    static const std::vector<std::string> columns = {
+        "scene",     "triangles",  "bins",     "leaf_size", "build_ms", "sah_cost",
+        "sweep_sah", "sah_excess", "trace_ms", "frame_ms",  "pareto"};
+    return columns;
+}
+
+const std::vector<std::string>& speed_error_image_columns() {
+    static const std::vector<std::string> columns = {
+        "scene",    "triangles", "width",   "height",    "tracer",     "spp",
+        "frame_ms", "rmse",      "psnr_db", "max_error", "mean_error", "pareto"};
+    return columns;
+}
+
+void run_speed_error_bench(const SpeedErrorOptions& o) {
+    ClContext cl(parse_device_type(o.device));
+    if (!cl.warning().empty()) std::fprintf(stderr, "warning: %s\n", cl.warning().c_str());
+    std::filesystem::create_directories(o.out);
+    write_machine_csv(cl, o.out);
+    Tracer tracer(cl);
+    bvh_part(o, cl, tracer);
+    image_part(o, cl, tracer);
+    std::printf("wrote %s, %s\n", path_in(o.out, "speed_error_bvh.csv").c_str(),
+                path_in(o.out, "speed_error_image.csv").c_str());
+    if (plot_speed_error(o.out))
+        std::printf("wrote %s, %s\n", path_in(o.out, "speed_error_bvh.png").c_str(),
+                    path_in(o.out, "speed_error_image.png").c_str());
+}
+
+bool plot_speed_error(const std::string& dir) {
+    bool drawn = true;
+    if (std::filesystem::exists(path_in(dir, "speed_error_bvh.csv"))) {
+        const CsvTable t = CsvTable::read(path_in(dir, "speed_error_bvh.csv"));
+        PlotSpec spec;
+        spec.title = "BVH settings: trace ms against build ms (label: bins/leaf)";
+        spec.x_label = "build ms";
+        spec.y_label = "trace ms";
+        std::map<std::string, PlotSeries> by_bins;
+        PlotSeries front{"Pareto front", {}, "points pointtype 6 pointsize 3"};
+        for (std::size_t r = 0; r < t.row_count(); ++r) {
+            PlotSeries& s = by_bins["bins " + t.cell(r, "bins")];
+            s.title = "bins " + t.cell(r, "bins") + " (leaf 1..8)";
+            const std::pair<double, double> p{t.number(r, "build_ms"), t.number(r, "trace_ms")};
+            s.points.push_back(p);
+            if (t.cell(r, "pareto") == "1") front.points.push_back(p);
+        }
+        for (auto& [name, s] : by_bins) spec.series.push_back(std::move(s));
+        spec.series.push_back(std::move(front));
+        drawn = draw_plot(spec, path_in(dir, "speed_error_bvh.png")) && drawn;
+    }
+    if (std::filesystem::exists(path_in(dir, "speed_error_image.csv"))) {
+        const CsvTable t = CsvTable::read(path_in(dir, "speed_error_image.csv"));
+        PlotSpec spec;
+        spec.title = "image error against frame time (RMSE vs the double reference)";
+        spec.x_label = "frame ms";
+        spec.y_label = "RMSE";
+        spec.log_x = spec.log_y = true;
+        std::map<std::string, PlotSeries> by_tracer;
+        PlotSeries front{"Pareto front", {}, "points pointtype 6 pointsize 3"};
+        for (std::size_t r = 0; r < t.row_count(); ++r) {
+            const double rmse = t.number(r, "rmse");
+            if (!(rmse > 0)) continue;  // the reference itself
+            PlotSeries& s = by_tracer[t.cell(r, "tracer")];
+            s.title = t.cell(r, "tracer") + " (spp 1,4,16,64)";
+            const std::pair<double, double> p{t.number(r, "frame_ms"), rmse};
+            s.points.push_back(p);
+            if (t.cell(r, "pareto") == "1") front.points.push_back(p);
+        }
+        for (auto& [name, s] : by_tracer) spec.series.push_back(std::move(s));
+        spec.series.push_back(std::move(front));
+        drawn = draw_plot(spec, path_in(dir, "speed_error_image.png")) && drawn;
+    }
+    return drawn;
+}
+
+}  // namespace reel

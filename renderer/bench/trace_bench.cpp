@@ -1,0 +1,269 @@
+#include "renderer/bench/trace_bench.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <memory>
+
+#include "bvh/builder.h"
+#include "bvh/gpu_builder.h"
+#include "bvh/tree_stats.h"
+#include "renderer/bench/device_limits.h"
+#include "renderer/bench/device_upload.h"
+#include "renderer/bench/embree_anchor.h"
+#include "renderer/bench/plot.h"
+#include "renderer/cli/median.h"
+#include "renderer/scene_upload.h"
+#include "renderer/tracer.h"
+#include "sequences/sequence.h"
+
+namespace reel {
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+std::string path_in(const std::string& dir, const char* name) {
+    return (std::filesystem::path(dir) / name).string();
+}
+
+struct Config {
+    const char* name;
+    bool lights;
+    bool full_depth;
+};
+constexpr Config kConfigs[] = {
+    {"primary", false, false}, {"shadow", true, false}, {"full", true, true}};
+
+struct Run {
+    std::string builder;
+    int config = 0;  // into kConfigs
+    std::vector<double> ms;
+    TraceStats stats;
+    double hits = 0;  // primary samples that hit (from alpha)
+};
+
+struct BuiltTree {
+    std::string builder;
+    DeviceBvh bvh;
+    double build_ms = 0, sah = 0;
+};
+
+}  // namespace
+
+const std::vector<std::string>& trace_csv_columns() {
+    static const std::vector<std::string> columns = {"scene",
+                                                     "triangles",
+                                                     "width",
+                                                     "height",
+                                                     "spp",
+                                                     "primary_mrays",
+                                                     "shadow_mrays",
+                                                     "secondary_mrays",
+                                                     "full_mrays",
+                                                     "primary_rays",
+                                                     "shadow_rays",
+                                                     "secondary_rays",
+                                                     "anchor_build_ms",
+                                                     "anchor_trace_ms",
+                                                     "anchor_mrays",
+                                                     "reel_over_anchor",
+                                                     "hit_agreement",
+                                                     "anchor_threads",
+                                                     "device"};
+    return columns;
+}
+
+const std::vector<std::string>& trace_builders_csv_columns() {
+    static const std::vector<std::string> columns = {
+        "scene",    "triangles",    "builder",      "build_ms",    "sah_cost",       "config",
+        "trace_ms", "trace_ms_min", "primary_rays", "shadow_rays", "secondary_rays", "mrays_per_s"};
+    return columns;
+}
+
+RayRates derive_ray_rates(double t_p, double t_s, double t_f, long long primary, long long shadow_s,
+                          long long shadow_f, long long secondary_f) {
+    RayRates r;
+    r.primary = t_p > 0 && primary > 0 ? primary / (t_p * 1e3) : kNan;
+    const double dt_shadow = t_s - t_p;
+    r.shadow = shadow_s > 0 && dt_shadow > 0 ? shadow_s / (dt_shadow * 1e3) : kNan;
+    if (secondary_f <= 0) {
+        r.secondary = kNan;
+        return r;
+    }
+    double extra_shadow_ms = 0;
+    if (shadow_f > shadow_s) {
+        if (std::isnan(r.shadow)) {
+            r.secondary = kNan;
+            return r;
+        }
+        extra_shadow_ms = (shadow_f - shadow_s) / (r.shadow * 1e3);
+    }
+    const double dt_secondary = t_f - t_s - extra_shadow_ms;
+    r.secondary = dt_secondary > 0 ? secondary_f / (dt_secondary * 1e3) : kNan;
+    return r;
+}
+
+void run_trace_bench(const TraceBenchOptions& o) {
+    ClContext cl(parse_device_type(o.device));
+    if (!cl.warning().empty()) std::fprintf(stderr, "warning: %s\n", cl.warning().c_str());
+    std::filesystem::create_directories(o.out);
+    write_machine_csv(cl, o.out);
+    CsvTable rays_table(trace_csv_columns()), builders_table(trace_builders_csv_columns());
+    Tracer tracer(cl);
+    const std::string device_name = cl.device_description().name;
+
+    for (const std::string& spec : o.scenes) {
+        FrameScene scene = open_sequence(spec)->evaluate(0.0);
+        const int n = static_cast<int>(scene.triangles.size());
+        const Camera camera = scene.camera ? *scene.camera : framing_camera(scene.triangles);
+        const cl::Buffer tris = upload_bytes(
+            cl, scene.triangles.data(), scene.triangles.size() * sizeof(Triangle), "triangles");
+        std::printf("# %s: %d triangles, %dx%d, spp %d\n", spec.c_str(), n, o.width, o.height,
+                    o.spp);
+        std::fflush(stdout);
+
+        // Each builder's tree of the same frame, in device buffers the tracer reads alike.
+        GpuBuilder gpu(cl, BuildSettings{});
+        std::vector<BuiltTree> trees;
+        for (const std::string& name : o.builders) {
+            BuiltTree t;
+            t.builder = name;
+            Bvh host;
+            if (name == "gpu") {
+                gpu.build_device(tris, n);  // warm-up (JIT)
+                t.bvh = gpu.build_device(tris, n);
+                t.build_ms = gpu.last_timings().total_ms;
+                host.nodes.resize(static_cast<std::size_t>(t.bvh.node_count));
+                if (t.bvh.node_count > 0)
+                    check_cl(cl.queue().enqueueReadBuffer(t.bvh.nodes, CL_TRUE, 0,
+                                                          host.nodes.size() * sizeof(BvhNode),
+                                                          host.nodes.data()),
+                             "clEnqueueReadBuffer(bvh nodes)");
+            } else {
+                const std::unique_ptr<Builder> b = make_builder(name, BuildSettings{}, &cl);
+                host = b->build(scene.triangles);
+                t.build_ms = b->last_timings().total_ms;
+                t.bvh = upload_bvh(cl, host, n);
+            }
+            t.sah = sah_cost(host, BuildSettings{});
+            trees.push_back(std::move(t));
+        }
+
+        const std::vector<Light> lights = scene.lights;
+        std::vector<Run> runs;
+        for (const BuiltTree& t : trees)
+            for (int c = 0; c < 3; ++c)
+                if (t.builder == "gpu" || c != 1) runs.push_back({t.builder, c, {}, {}, 0});
+        auto trace_once = [&](Run& run, bool timed) {
+            const Config& c = kConfigs[run.config];
+            RenderSettings settings;
+            settings.width = o.width;
+            settings.height = o.height;
+            settings.spp = o.spp;
+            settings.max_depth = c.full_depth ? o.max_depth : 0;
+            if (c.lights)
+                scene.lights = lights;
+            else
+                scene.lights.clear();
+            const BuiltTree& tree = *std::find_if(trees.begin(), trees.end(), [&](const auto& t) {
+                return t.builder == run.builder;
+            });
+            TraceStats stats;
+            const Image image = tracer.render(scene, tris, tree.bvh, camera, settings, &stats);
+            if (!timed) return;
+            run.ms.push_back(stats.trace_ms);
+            run.stats = stats;
+            double alpha = 0;
+            for (std::size_t p = 3; p < image.rgba.size(); p += 4) alpha += image.rgba[p];
+            run.hits = alpha * o.spp;
+        };
+        for (Run& run : runs) trace_once(run, false);  // compile each feature set once
+        for (int r = 0; r < o.repeat; ++r)
+            for (Run& run : runs) trace_once(run, true);
+        scene.lights = lights;
+
+        const Run* gpu_runs[3] = {nullptr, nullptr, nullptr};
+        for (const Run& run : runs) {
+            const BuiltTree& tree = *std::find_if(trees.begin(), trees.end(), [&](const auto& t) {
+                return t.builder == run.builder;
+            });
+            const double ms = median(run.ms);
+            builders_table.add_row({spec, csv_number(n), run.builder, csv_number(tree.build_ms),
+                                    csv_number(tree.sah), kConfigs[run.config].name, csv_number(ms),
+                                    csv_number(*std::min_element(run.ms.begin(), run.ms.end())),
+                                    csv_number(run.stats.primary_rays),
+                                    csv_number(run.stats.shadow_rays),
+                                    csv_number(run.stats.secondary_rays),
+                                    csv_number(ms > 0 ? run.stats.rays() / (ms * 1e3) : kNan)});
+            std::printf("  %-11s %-8s build %9.2f ms  sah %9.3f  trace %9.2f ms  %7.2f Mrays/s\n",
+                        run.builder.c_str(), kConfigs[run.config].name, tree.build_ms, tree.sah, ms,
+                        ms > 0 ? run.stats.rays() / (ms * 1e3) : 0.0);
+            if (run.builder == "gpu") gpu_runs[run.config] = &run;
+        }
+        if (!gpu_runs[0]) continue;  // the ray-kind split is measured on the gpu builder's tree
+        const TraceStats& sp = gpu_runs[0]->stats;
+        const TraceStats& ss = gpu_runs[1]->stats;
+        const TraceStats& sf = gpu_runs[2]->stats;
+        const double tp = median(gpu_runs[0]->ms), ts = median(gpu_runs[1]->ms),
+                     tf = median(gpu_runs[2]->ms);
+        const RayRates rates = derive_ray_rates(tp, ts, tf, sp.primary_rays, ss.shadow_rays,
+                                                sf.shadow_rays, sf.secondary_rays);
+        AnchorResult anchor;
+        double anchor_mrays = kNan, ratio = kNan, agreement = kNan;
+        if (embree_anchor_available()) {
+            RenderSettings settings;
+            settings.width = o.width;
+            settings.height = o.height;
+            settings.spp = o.spp;
+            const TraceParams params = to_trace_params(camera, settings, 0, n);
+            anchor = embree_intersect_primary(scene.triangles, primary_rays(params),
+                                              o.anchor_threads, o.repeat);
+            anchor_mrays = anchor.rays / (anchor.trace_ms * 1e3);
+            ratio = rates.primary / anchor_mrays;
+            agreement = anchor.hits > 0 ? gpu_runs[0]->hits / anchor.hits : kNan;
+        }
+        rays_table.add_row(
+            {spec, csv_number(n), csv_number(o.width), csv_number(o.height), csv_number(o.spp),
+             csv_number(rates.primary), csv_number(rates.shadow), csv_number(rates.secondary),
+             csv_number(sf.rays() / (tf * 1e3)), csv_number(sf.primary_rays),
+             csv_number(sf.shadow_rays), csv_number(sf.secondary_rays), csv_number(anchor.build_ms),
+             csv_number(anchor.trace_ms), csv_number(anchor_mrays), csv_number(ratio),
+             csv_number(agreement), csv_number(o.anchor_threads), device_name});
+        std::printf(
+            "  Mrays/s: primary %.2f, shadow %.2f, secondary %.2f; embree rtcIntersect1 "
+            "(%d threads) %.2f; reel/embree %.3f\n",
+            rates.primary, rates.shadow, rates.secondary, o.anchor_threads, anchor_mrays, ratio);
+        std::fflush(stdout);
+    }
+    rays_table.write(path_in(o.out, "trace.csv"));
+    builders_table.write(path_in(o.out, "trace_builders.csv"));
+    std::printf("wrote %s, %s\n", path_in(o.out, "trace.csv").c_str(),
+                path_in(o.out, "trace_builders.csv").c_str());
+    if (plot_trace(o.out)) std::printf("wrote %s\n", path_in(o.out, "trace.png").c_str());
+}
+
+bool plot_trace(const std::string& dir) {
+    const CsvTable t = CsvTable::read(path_in(dir, "trace.csv"));
+    PlotSpec spec;
+    spec.title = "trace throughput by ray kind (x: triangles)";
+    spec.x_label = "triangles";
+    spec.y_label = "Mrays/s";
+    spec.log_x = true;
+    const char* columns[] = {"primary_mrays", "shadow_mrays", "secondary_mrays", "anchor_mrays"};
+    for (const char* column : columns) {
+        PlotSeries s;
+        s.title = std::string(column) == "anchor_mrays" ? "embree rtcIntersect1 (primary)"
+                                                        : std::string(column);
+        s.style = "points pointsize 2";
+        for (std::size_t r = 0; r < t.row_count(); ++r) {
+            const double y = t.number(r, column);
+            if (std::isfinite(y)) s.points.emplace_back(t.number(r, "triangles"), y);
+        }
+        spec.series.push_back(std::move(s));
+    }
+    return draw_plot(spec, path_in(dir, "trace.png"));
+}
+
+}  // namespace reel

@@ -1,0 +1,50 @@
+#pragma once
+// `reel bench trace`: trace throughput in Mrays/s for primary, shadow and secondary rays
+// separately, the same frame traced through each builder's BVH, and Embree's rtcIntersect1 on
+// the same primary rays as the CPU anchor. Writes trace.csv, trace_builders.csv, machine.csv,
+// trace.png.
+//
+// The trace kernel shoots all ray kinds in one launch, so the kinds are separated by three
+// timed configurations of the same frame and BVH (repetitions interleaved):
+//   P = no lights, max_depth 0      -> primary rays only:   primary Mrays/s = primary / t_P
+//   S = the lights, max_depth 0     -> primary + shadow:    shadow  Mrays/s = shadow_S / (t_S -
+//   t_P) F = the lights, full max_depth  -> everything:          secondary Mrays/s = secondary_F /
+//       (t_F - t_S - (shadow_F - shadow_S) / shadow rate)   (secondary hits cast shadow rays too)
+// Shading is inside each difference, so these are rays shaded per second, not bare traversal.
+// A difference that the machine's noise makes <= 0 is reported as nan.
+
+#include <string>
+#include <vector>
+
+#include "renderer/bench/csv_table.h"
+
+namespace reel {
+
+struct TraceBenchOptions {
+    std::vector<std::string> scenes = {"builtin:sphere-field:n=100000",
+                                       "builtin:sphere-field:n=1000000", "builtin:demo"};
+    std::vector<std::string> builders = {"gpu", "binned-cpu", "sweep", "embree"};
+    int width = 640, height = 360, spp = 1, max_depth = 6;
+    int repeat = 3;
+    int anchor_threads = 2;
+    std::string device = "any";
+    std::string out = "out/bench";
+};
+
+const std::vector<std::string>& trace_csv_columns();
+const std::vector<std::string>& trace_builders_csv_columns();
+
+// The derivation above; times in ms. nan where a difference is not positive or a count is 0.
+struct RayRates {
+    double primary = 0, shadow = 0, secondary = 0;  // Mrays/s
+};
+RayRates derive_ray_rates(double t_primary, double t_shadow, double t_full, long long primary_rays,
+                          long long shadow_rays_s, long long shadow_rays_f,
+                          long long secondary_rays_f);
+
+void run_trace_bench(const TraceBenchOptions& options);
+
+// trace.png: Mrays/s per ray kind and scene, reel beside Embree. False without gnuplot.
+bool plot_trace(const std::string& dir);
+
+}  // namespace reel
