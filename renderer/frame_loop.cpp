@@ -101,6 +101,9 @@ class FrameRenderer {
             out.stats.build_large_ms = t.large_ms;
             out.stats.build_medium_ms = t.medium_ms;
             out.stats.build_small_ms = t.small_ms;
+            out.stats.build_bin_ms = t.bin_ms;
+            out.stats.build_split_ms = t.split_ms;
+            out.stats.build_partition_ms = t.partition_ms;
             // The CSV's tree columns are computed on the host from the downloaded nodes
             // (node_count x 32 bytes, about 1/3 of the triangle upload): simple and exact, at
             // the cost of one read-back per frame. A device-side reduction could replace it.

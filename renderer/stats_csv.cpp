@@ -41,10 +41,11 @@ int row_frame(const std::string& row) {
 
 const std::vector<std::string>& stats_csv_columns() {
     static const std::vector<std::string> columns = {
-        "frame",           "time_s",         "triangles",     "build_ms",    "trace_ms",
-        "total_ms",        "rays",           "mrays_per_s",   "sah_cost",    "nodes",
-        "leaves",          "max_depth",      "max_leaf_tris", "device",      "build_large_ms",
-        "build_medium_ms", "build_small_ms", "primary_rays",  "shadow_rays", "secondary_rays"};
+        "frame",           "time_s",         "triangles",         "build_ms",    "trace_ms",
+        "total_ms",        "rays",           "mrays_per_s",       "sah_cost",    "nodes",
+        "leaves",          "max_depth",      "max_leaf_tris",     "device",      "build_large_ms",
+        "build_medium_ms", "build_small_ms", "primary_rays",      "shadow_rays", "secondary_rays",
+        "build_bin_ms",    "build_split_ms", "build_partition_ms"};
     return columns;
 }
 
@@ -55,17 +56,29 @@ std::string stats_csv_header() {
 }
 
 std::string to_csv_row(const FrameStats& s) {
-    const std::vector<std::string> fields = {
-        std::to_string(s.frame),          format("%.9g", s.time_s),
-        std::to_string(s.triangles),      format("%.3f", s.build_ms),
-        format("%.3f", s.trace_ms),       format("%.3f", s.total_ms),
-        std::to_string(s.rays),           format("%.3f", s.mrays_per_s),
-        format("%.6f", s.sah_cost),       std::to_string(s.nodes),
-        std::to_string(s.leaves),         std::to_string(s.max_depth),
-        std::to_string(s.max_leaf_tris),  quoted(s.device),
-        format("%.3f", s.build_large_ms), format("%.3f", s.build_medium_ms),
-        format("%.3f", s.build_small_ms), std::to_string(s.primary_rays),
-        std::to_string(s.shadow_rays),    std::to_string(s.secondary_rays)};
+    const std::vector<std::string> fields = {std::to_string(s.frame),
+                                             format("%.9g", s.time_s),
+                                             std::to_string(s.triangles),
+                                             format("%.3f", s.build_ms),
+                                             format("%.3f", s.trace_ms),
+                                             format("%.3f", s.total_ms),
+                                             std::to_string(s.rays),
+                                             format("%.3f", s.mrays_per_s),
+                                             format("%.6f", s.sah_cost),
+                                             std::to_string(s.nodes),
+                                             std::to_string(s.leaves),
+                                             std::to_string(s.max_depth),
+                                             std::to_string(s.max_leaf_tris),
+                                             quoted(s.device),
+                                             format("%.3f", s.build_large_ms),
+                                             format("%.3f", s.build_medium_ms),
+                                             format("%.3f", s.build_small_ms),
+                                             std::to_string(s.primary_rays),
+                                             std::to_string(s.shadow_rays),
+                                             std::to_string(s.secondary_rays),
+                                             format("%.3f", s.build_bin_ms),
+                                             format("%.3f", s.build_split_ms),
+                                             format("%.3f", s.build_partition_ms)};
     std::string row;
     for (const std::string& f : fields) row += (row.empty() ? "" : ",") + f;
     return row;

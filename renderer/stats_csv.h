@@ -25,7 +25,8 @@ struct FrameStats {
     double sah_cost = 0;
     int nodes = 0, leaves = 0, max_depth = 0, max_leaf_tris = 0;
     std::string device;
-    double build_large_ms = 0, build_medium_ms = 0, build_small_ms = 0;  // per build stage
+    double build_large_ms = 0, build_medium_ms = 0, build_small_ms = 0;   // per build stage
+    double build_bin_ms = 0, build_split_ms = 0, build_partition_ms = 0;  // per kernel kind
     long long primary_rays = 0, shadow_rays = 0, secondary_rays = 0;
 };
 

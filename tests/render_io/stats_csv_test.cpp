@@ -42,6 +42,9 @@ FrameStats stats_of(int frame) {
     s.build_large_ms = 0.5;
     s.build_medium_ms = 0.25;
     s.build_small_ms = 0.75;
+    s.build_bin_ms = 0.125;
+    s.build_split_ms = 0.0625;
+    s.build_partition_ms = 1.25;
     return s;
 }
 
@@ -49,13 +52,14 @@ TEST(StatsCsv, HeaderHasTheDesignColumnsFirst) {
     EXPECT_EQ(stats_csv_header(),
               "frame,time_s,triangles,build_ms,trace_ms,total_ms,rays,mrays_per_s,sah_cost,nodes,"
               "leaves,max_depth,max_leaf_tris,device,build_large_ms,build_medium_ms,"
-              "build_small_ms,primary_rays,shadow_rays,secondary_rays");
+              "build_small_ms,primary_rays,shadow_rays,secondary_rays,build_bin_ms,"
+              "build_split_ms,build_partition_ms");
 }
 
 TEST(StatsCsv, RowsAreFormattedAndQuoted) {
     EXPECT_EQ(to_csv_row(stats_of(3)),
               "3,0.125,1003,1.500,20.250,30.000,300,0.015,12.500000,501,251,17,4,cpu,0.500,0.250,"
-              "0.750,100,150,50");
+              "0.750,100,150,50,0.125,0.062,1.250");
     FrameStats s = stats_of(0);
     s.device = "GPU \"X\", rev 2";
     const std::string row = to_csv_row(s);
