@@ -48,31 +48,13 @@ std::vector<int> sample(const std::vector<int>& frames, int limit) {
 }
 
 void add_features(TraceFeatures& into, const TraceFeatures& f) {
-    into.normals |= f.normals;
-    into.textures |= f.textures;
-    into.mirror |= f.mirror;
-    into.refraction |= f.refraction;
-    into.specular |= f.specular;
-    into.emission |= f.emission;
-    into.point |= f.point;
-    into.spot |= f.spot;
-    into.directional |= f.directional;
+    for (const TraceFeatureSwitch& s : kTraceFeatureSwitches) into.*s.flag |= f.*s.flag;
 }
 
 std::vector<std::string> feature_names(const TraceFeatures& f) {
     std::vector<std::string> names;
-    auto add = [&](bool on, const char* name) {
-        if (on) names.push_back(name);
-    };
-    add(f.normals, "normals");
-    add(f.textures, "textures");
-    add(f.mirror, "mirror");
-    add(f.refraction, "refraction");
-    add(f.specular, "specular");
-    add(f.emission, "emission");
-    add(f.point, "point lights");
-    add(f.spot, "spot lights");
-    add(f.directional, "directional lights");
+    for (const TraceFeatureSwitch& s : kTraceFeatureSwitches)
+        if (f.*s.flag) names.push_back(s.name);
     return names;
 }
 

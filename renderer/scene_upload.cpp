@@ -80,15 +80,7 @@ std::string trace_defines(const TraceFeatures& f, int max_depth) {
         d += "-D ";
         d += name;
     };
-    add(f.normals, "REEL_HAS_NORMALS");
-    add(f.textures, "REEL_HAS_TEXTURES");
-    add(f.mirror, "REEL_HAS_MIRROR");
-    add(f.refraction, "REEL_HAS_REFRACTION");
-    add(f.specular, "REEL_HAS_SPECULAR");
-    add(f.emission, "REEL_HAS_EMISSION");
-    add(f.point, "REEL_HAS_POINT");
-    add(f.spot, "REEL_HAS_SPOT");
-    add(f.directional, "REEL_HAS_DIRECTIONAL");
+    for (const TraceFeatureSwitch& s : kTraceFeatureSwitches) add(f.*s.flag, s.define);
     if (f.mirror || f.refraction)
         add(true, ("REEL_RAY_STACK=" + std::to_string(max_depth + 1)).c_str());
     return d;

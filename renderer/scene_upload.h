@@ -25,6 +25,25 @@ struct TraceFeatures {
     bool directional = false;  // REEL_HAS_DIRECTIONAL: a directional light
 };
 
+// Every feature flag with its -D switch and its name in `reel info`, in the fixed order the
+// defines string uses. trace_defines(), `reel info` and feature merging all walk this table.
+struct TraceFeatureSwitch {
+    bool TraceFeatures::*flag;
+    const char* define;  // "REEL_HAS_NORMALS"
+    const char* name;    // "normals"
+};
+inline constexpr TraceFeatureSwitch kTraceFeatureSwitches[] = {
+    {&TraceFeatures::normals, "REEL_HAS_NORMALS", "normals"},
+    {&TraceFeatures::textures, "REEL_HAS_TEXTURES", "textures"},
+    {&TraceFeatures::mirror, "REEL_HAS_MIRROR", "mirror"},
+    {&TraceFeatures::refraction, "REEL_HAS_REFRACTION", "refraction"},
+    {&TraceFeatures::specular, "REEL_HAS_SPECULAR", "specular"},
+    {&TraceFeatures::emission, "REEL_HAS_EMISSION", "emission"},
+    {&TraceFeatures::point, "REEL_HAS_POINT", "point lights"},
+    {&TraceFeatures::spot, "REEL_HAS_SPOT", "spot lights"},
+    {&TraceFeatures::directional, "REEL_HAS_DIRECTIONAL", "directional lights"},
+};
+
 // Checks the scene's arrays against each other (one material id per triangle, ids in range,
 // 3 normals/UVs per triangle when present, texture sizes); throws Error naming the problem.
 void validate_scene(const FrameScene& scene);
