@@ -4,10 +4,9 @@
 // Same options and outputs as `reel bench scale|build`; `reel bench report` runs here after.
 
 #include <CLI/CLI.hpp>
-#include <cstdio>
-#include <exception>
 
 #include "renderer/cli/bench_subcommands.h"
+#include "renderer/cli/run_app.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"reel-bench-gpu: reel's build benchmarks (scale, build) without the renderer"};
@@ -17,14 +16,5 @@ int main(int argc, char** argv) {
     bench->require_subcommand(1);
     reel::add_bench_scale_command(*bench, exit_code);
     reel::add_bench_build_command(*bench, exit_code);
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        const int code = app.exit(e);
-        return code == 0 ? 0 : 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
-        return 1;
-    }
-    return exit_code;
+    return reel::run_app(app, argc, argv, exit_code);
 }

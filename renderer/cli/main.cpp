@@ -1,12 +1,10 @@
 // The `reel` command line. This is the one place that catches: every error becomes a single
 // `error: ...` line on stderr and exit code 1 (2 for usage errors).
 
-#include <cstdio>
-#include <exception>
-
 #include <CLI/CLI.hpp>
 
 #include "renderer/cli/commands.h"
+#include "renderer/cli/run_app.h"
 
 int main(int argc, char** argv) {
     CLI::App app{
@@ -21,15 +19,5 @@ int main(int argc, char** argv) {
     reel::add_render_command(app, exit_code);
     reel::add_info_command(app, exit_code);
     reel::add_stats_command(app, exit_code);
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        // --help and --version print and succeed; a usage error prints CLI11's message.
-        const int code = app.exit(e);
-        return code == 0 ? 0 : 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
-        return 1;
-    }
-    return exit_code;
+    return reel::run_app(app, argc, argv, exit_code);
 }
