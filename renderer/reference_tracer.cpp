@@ -242,7 +242,7 @@ class Integrator {
             const glm::dvec2 uv = h.b0 * glm::dvec2(scene_.uvs[3 * h.prim]) +
                                   h.b1 * glm::dvec2(scene_.uvs[3 * h.prim + 1]) +
                                   h.b2 * glm::dvec2(scene_.uvs[3 * h.prim + 2]);
-            albedo *= sample(scene_.textures[m.base_color_texture], uv.x, uv.y);
+            albedo *= sample(*scene_.textures[m.base_color_texture], uv.x, uv.y);
         }
         const double size = std::max({glm::length(tri.v1 - tri.v0), glm::length(tri.v2 - tri.v0),
                                       glm::length(tri.v2 - tri.v1)});

@@ -38,6 +38,10 @@ void validate_scene(const FrameScene& scene) {
     if (!scene.uvs.empty() && scene.uvs.size() != 3 * n)
         throw Error("scene: " + std::to_string(scene.uvs.size()) + " UVs for " + std::to_string(n) +
                     " triangles (need 3 each)");
+    validate_shading(scene);
+}
+
+void validate_shading(const FrameScene& scene) {
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         const int t = scene.materials[i].base_color_texture;
         if (t >= static_cast<int>(scene.textures.size()))
@@ -45,7 +49,8 @@ void validate_scene(const FrameScene& scene) {
                         std::to_string(t) + " of " + std::to_string(scene.textures.size()));
     }
     for (std::size_t i = 0; i < scene.textures.size(); ++i) {
-        const Texture& t = scene.textures[i];
+        if (!scene.textures[i]) throw Error("scene: texture " + std::to_string(i) + " is null");
+        const Texture& t = *scene.textures[i];
         if (t.width <= 0 || t.height <= 0 ||
             t.rgba.size() != 4 * static_cast<std::size_t>(t.width) * t.height)
             throw Error("scene: texture " + std::to_string(i) + " is " + std::to_string(t.width) +
@@ -55,10 +60,14 @@ void validate_scene(const FrameScene& scene) {
 }
 
 TraceFeatures scene_features(const FrameScene& scene) {
+    return scene_features(scene, !scene.normals.empty(), !scene.uvs.empty());
+}
+
+TraceFeatures scene_features(const FrameScene& scene, bool normals, bool uvs) {
     TraceFeatures f;
-    f.normals = !scene.normals.empty();
+    f.normals = normals;
     for (const Material& m : scene.materials) {
-        f.textures |= !scene.uvs.empty() && material_has_texture(scene, m);
+        f.textures |= uvs && material_has_texture(scene, m);
         f.mirror |= m.mirror > 0.0f;
         f.refraction |= m.transmission > 0.0f;
         f.specular |= m.specular > 0.0f;
@@ -165,9 +174,10 @@ std::vector<TraceLight> to_trace_lights(const FrameScene& scene) {
 TraceTextures to_trace_textures(const FrameScene& scene) {
     TraceTextures out;
     std::size_t texels = 0;
-    for (const Texture& t : scene.textures) texels += t.rgba.size() / 4;
+    for (const TexturePtr& t : scene.textures) texels += t->rgba.size() / 4;
     out.texels.reserve(texels);
-    for (const Texture& t : scene.textures) {
+    for (const TexturePtr& texture : scene.textures) {
+        const Texture& t = *texture;
         TextureInfo info{};
         info.width = t.width;
         info.height = t.height;

@@ -47,8 +47,13 @@ inline constexpr TraceFeatureSwitch kTraceFeatureSwitches[] = {
 // Checks the scene's arrays against each other (one material id per triangle, ids in range,
 // 3 normals/UVs per triangle when present, texture sizes); throws Error naming the problem.
 void validate_scene(const FrameScene& scene);
+// Only what shading reads (materials' texture indices, textures), for frames whose geometry
+// arrays live on the device (Sequence::evaluate_posed).
+void validate_shading(const FrameScene& scene);
 
 TraceFeatures scene_features(const FrameScene& scene);
+// For geometry that lives on the device: whether it has vertex normals and UVs.
+TraceFeatures scene_features(const FrameScene& scene, bool normals, bool uvs);
 
 // "-D REEL_HAS_NORMALS -D REEL_HAS_MIRROR ... -D REEL_RAY_STACK=7" (fixed order, so that equal
 // feature sets give equal strings: the string is the program-cache key). REEL_RAY_STACK

@@ -41,6 +41,7 @@ const cl::Buffer& Tracer::reserve(GrowingBuffer& b, std::size_t bytes) {
 const cl::Buffer& Tracer::upload(GrowingBuffer& b, const void* data, std::size_t bytes,
                                  const char* what) {
     reserve(b, bytes);
+    upload_bytes_ += bytes;
     if (bytes > 0)
         check_cl(cl_.queue().enqueueWriteBuffer(b.buffer, CL_TRUE, 0, bytes, data),
                  std::string("clEnqueueWriteBuffer(") + what + ")");
@@ -56,45 +57,75 @@ cl::Kernel& Tracer::kernel_for(const std::string& defines) {
 
 Image Tracer::render(const FrameScene& scene, const cl::Buffer& triangles, const DeviceBvh& bvh,
                      const Camera& camera, const RenderSettings& settings, TraceStats* stats) {
-    validate_render_settings(settings);
     validate_scene(scene);
-    const int n = static_cast<int>(scene.triangles.size());
+    const TraceFeatures features = scene_features(scene);
+    const auto upload_start = std::chrono::steady_clock::now();
+    upload_bytes_ = 0;
+    DeviceGeometry geometry;
+    geometry.triangles = triangles;
+    geometry.count = static_cast<int>(scene.triangles.size());
+    geometry.material_ids =
+        upload(material_ids_, scene.material_ids.data(),
+               scene.material_ids.size() * sizeof(std::uint32_t), "material ids");
+    // Attributes the frame does not use are neither allocated nor uploaded.
+    if (features.normals) {
+        geometry.normals = upload(normals_, scene.normals.data(),
+                                  scene.normals.size() * sizeof(glm::vec3), "normals");
+        geometry.has_normals = true;
+        attribute_bytes_.normals = normals_.capacity;
+    }
+    if (features.textures) {
+        geometry.uvs = upload(uvs_, scene.uvs.data(), scene.uvs.size() * sizeof(glm::vec2), "uvs");
+        geometry.has_uvs = true;
+        attribute_bytes_.uvs = uvs_.capacity;
+    }
+    const double upload_ms = ms_since(upload_start);
+    const std::size_t attribute_bytes = upload_bytes_;
+    Image image = render(scene, geometry, bvh, camera, settings, stats);
+    if (stats) {
+        stats->upload_ms += upload_ms;
+        stats->upload_bytes += attribute_bytes;
+    }
+    return image;
+}
+
+Image Tracer::render(const FrameScene& scene, const DeviceGeometry& geometry, const DeviceBvh& bvh,
+                     const Camera& camera, const RenderSettings& settings, TraceStats* stats) {
+    validate_render_settings(settings);
+    validate_shading(scene);
+    const int n = geometry.count;
     if (bvh.triangles != n)
         throw Error("tracer: the BVH holds " + std::to_string(bvh.triangles) +
                     " triangles, the scene " + std::to_string(n));
-    const TraceFeatures features = scene_features(scene);
+    const TraceFeatures features = scene_features(scene, geometry.has_normals, geometry.has_uvs);
     defines_ = trace_defines(features, settings.max_depth);
     cl::Kernel& kernel = kernel_for(defines_);
 
     const auto upload_start = std::chrono::steady_clock::now();
+    upload_bytes_ = 0;
     const std::vector<TraceMaterial> materials = to_trace_materials(scene, features.textures);
     const std::vector<TraceLight> lights = to_trace_lights(scene);
     const TraceParams params =
         to_trace_params(camera, settings, static_cast<int>(lights.size()), n);
-    const cl::Buffer& ids =
-        upload(material_ids_, scene.material_ids.data(),
-               scene.material_ids.size() * sizeof(std::uint32_t), "material ids");
     const cl::Buffer& mats =
         upload(materials_, materials.data(), materials.size() * sizeof(TraceMaterial), "materials");
     const cl::Buffer& lts =
         upload(lights_, lights.data(), lights.size() * sizeof(TraceLight), "lights");
-    // Attributes the frame does not use are neither allocated nor uploaded.
-    const cl::Buffer* normals = &placeholder_;
-    if (features.normals) {
-        normals = &upload(normals_, scene.normals.data(), scene.normals.size() * sizeof(glm::vec3),
-                          "normals");
-        attribute_bytes_.normals = normals_.capacity;
-    }
+    const cl::Buffer* normals = geometry.has_normals ? &geometry.normals : &placeholder_;
     const cl::Buffer *uvs = &placeholder_, *infos = &placeholder_, *texels = &placeholder_;
     if (features.textures) {
-        const TraceTextures tex = to_trace_textures(scene);
-        uvs = &upload(uvs_, scene.uvs.data(), scene.uvs.size() * sizeof(glm::vec2), "uvs");
-        infos = &upload(texture_infos_, tex.infos.data(), tex.infos.size() * sizeof(TextureInfo),
-                        "texture infos");
-        texels = &upload(texels_, tex.texels.data(), tex.texels.size() * sizeof(f32x4), "texels");
-        attribute_bytes_.uvs = uvs_.capacity;
-        attribute_bytes_.texture_infos = texture_infos_.capacity;
-        attribute_bytes_.texels = texels_.capacity;
+        if (scene.textures != uploaded_textures_) {
+            const TraceTextures tex = to_trace_textures(scene);
+            upload(texture_infos_, tex.infos.data(), tex.infos.size() * sizeof(TextureInfo),
+                   "texture infos");
+            upload(texels_, tex.texels.data(), tex.texels.size() * sizeof(f32x4), "texels");
+            uploaded_textures_ = scene.textures;
+            attribute_bytes_.texture_infos = texture_infos_.capacity;
+            attribute_bytes_.texels = texels_.capacity;
+        }
+        uvs = &geometry.uvs;
+        infos = &texture_infos_.buffer;
+        texels = &texels_.buffer;
     }
     const double upload_ms = ms_since(upload_start);
 
@@ -106,8 +137,9 @@ Image Tracer::render(const FrameScene& scene, const cl::Buffer& triangles, const
     const cl::Buffer& counts = reserve(counts_, items * sizeof(cl_uint4));
     // An empty scene still binds valid buffers; the kernel never reads them (triangle_count 0).
     const bool empty = n == 0;
-    set_kernel_args(kernel, empty ? placeholder_ : triangles, empty ? placeholder_ : bvh.nodes,
-                    empty ? placeholder_ : bvh.tri_indices, ids, mats, lts, *normals, *uvs, *infos,
+    set_kernel_args(kernel, empty ? placeholder_ : geometry.triangles,
+                    empty ? placeholder_ : bvh.nodes, empty ? placeholder_ : bvh.tri_indices,
+                    empty ? placeholder_ : geometry.material_ids, mats, lts, *normals, *uvs, *infos,
                     *texels, params, image, counts);
     const cl::Event trace_event = launch_kernel(cl_.queue(), kernel, items, REEL_TRACE_WG);
     set_kernel_args(count_rays_, counts, static_cast<cl_int>(items), totals_);
@@ -131,6 +163,7 @@ Image Tracer::render(const FrameScene& scene, const cl::Buffer& triangles, const
     if (stats) {
         stats->trace_ms = event_ms(trace_event) + event_ms(count_event);
         stats->upload_ms = upload_ms;
+        stats->upload_bytes = upload_bytes_;
         stats->primary_rays = static_cast<long long>(totals[REEL_COUNTER_PRIMARY]);
         stats->shadow_rays = static_cast<long long>(totals[REEL_COUNTER_SHADOW]);
         stats->secondary_rays = static_cast<long long>(totals[REEL_COUNTER_SECONDARY]);

@@ -32,8 +32,9 @@ struct RenderSettings {
 };
 
 struct TraceStats {
-    double trace_ms = 0;   // device time of the trace kernel(s), from profiling events
-    double upload_ms = 0;  // host wall time spent uploading attributes
+    double trace_ms = 0;           // device time of the trace kernel(s), from profiling events
+    double upload_ms = 0;          // host wall time spent uploading attributes
+    std::size_t upload_bytes = 0;  // host->device bytes of this frame's attributes and shading
     long long primary_rays = 0, shadow_rays = 0, secondary_rays = 0;
     long long rays() const { return primary_rays + shadow_rays + secondary_rays; }
 };
@@ -50,13 +51,32 @@ struct TraceAttributeBytes {
     std::size_t normals = 0, uvs = 0, texture_infos = 0, texels = 0;
 };
 
+// A frame's geometry on the device, as the trace kernel reads it: the triangle soup (the
+// builder's input), one material id per triangle and, when the frame has them, 3 vertex
+// normals (9 floats) and 3 UVs (6 floats) per triangle.
+struct DeviceGeometry {
+    cl::Buffer triangles, material_ids;
+    cl::Buffer normals;  // valid when has_normals
+    cl::Buffer uvs;      // valid when has_uvs
+    int count = 0;
+    bool has_normals = false, has_uvs = false;
+};
+
 class Tracer {
   public:
     explicit Tracer(ClContext& cl);
 
     // `triangles` holds scene.triangles on the device (the builder's input); `bvh` was built
-    // over it. The camera is `camera` (already resolved by the caller).
+    // over it. The scene's material ids, normals and UVs are uploaded as its features need
+    // them. The camera is `camera` (already resolved by the caller).
     Image render(const FrameScene& scene, const cl::Buffer& triangles, const DeviceBvh& bvh,
+                 const Camera& camera, const RenderSettings& settings, TraceStats* stats);
+
+    // The same for geometry that already lives on the device (renderer/device_rig.h): only
+    // `shading`'s materials, textures and lights are read from the host (its geometry arrays
+    // are ignored). Textures are uploaded only when the frame's texture set differs from the
+    // last one uploaded (by pointer: frames share immutable textures, frame_scene.h).
+    Image render(const FrameScene& shading, const DeviceGeometry& geometry, const DeviceBvh& bvh,
                  const Camera& camera, const RenderSettings& settings, TraceStats* stats);
 
     // The -D switches the last render() compiled the trace program with (the feature set of
@@ -82,6 +102,8 @@ class Tracer {
     cl::Buffer totals_;  // REEL_COUNTER_COUNT 64-bit ray counts
     GrowingBuffer material_ids_, materials_, lights_, normals_, uvs_, texture_infos_, texels_;
     GrowingBuffer image_, counts_;
+    std::vector<TexturePtr> uploaded_textures_;  // what texture_infos_ and texels_ hold
+    std::size_t upload_bytes_ = 0;               // of the render() in progress
     std::string defines_;
     TraceAttributeBytes attribute_bytes_;
 };

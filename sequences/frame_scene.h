@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,6 +53,11 @@ struct Texture {
     bool repeat_s = true, repeat_t = true;  // else clamp to edge
 };
 
+// Textures are decoded once when a scene is opened and shared, immutable, by every frame: a
+// frame holds pointers, so evaluating a frame never copies texels, and the tracer can tell an
+// unchanged texture set from a new one by the pointers alone (it uploads texels once).
+using TexturePtr = std::shared_ptr<const Texture>;
+
 struct FrameScene {
     std::vector<Triangle> triangles;          // world space
     std::vector<std::uint32_t> material_ids;  // one per triangle, into materials
@@ -59,8 +65,8 @@ struct FrameScene {
     std::vector<glm::vec2> uvs;               // 3 per triangle or empty
     std::vector<Material> materials;          // at least one when there are triangles
     std::vector<Light> lights;
-    std::optional<Camera> camera;  // the scene's own camera, if it has one
-    std::vector<Texture> textures;
+    std::optional<Camera> camera;      // the scene's own camera, if it has one
+    std::vector<TexturePtr> textures;  // never null
 };
 
 }  // namespace reel

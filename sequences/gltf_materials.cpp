@@ -91,7 +91,7 @@ class MaterialReader {
         return m;
     }
 
-    std::vector<Texture> take_textures() { return std::move(textures_); }
+    std::vector<TexturePtr> take_textures() { return std::move(textures_); }
 
   private:
     void warn(const std::string& what) {
@@ -149,7 +149,7 @@ class MaterialReader {
                 }
             }
             slot = static_cast<int>(textures_.size());
-            textures_.push_back(std::move(*t));
+            textures_.push_back(std::make_shared<const Texture>(std::move(*t)));
         }
         slots_[index] = slot;
         return slot;
@@ -169,7 +169,7 @@ class MaterialReader {
     const GltfDocument& doc_;
     const tinygltf::Model& model_;
     std::vector<std::string>* warnings_;
-    std::vector<Texture> textures_;
+    std::vector<TexturePtr> textures_;
     std::map<int, int> slots_;  // glTF texture -> index into textures_ (-1: not decodable)
     std::map<std::pair<int, bool>, std::optional<Texture>> data_;
 };

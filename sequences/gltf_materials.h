@@ -25,8 +25,8 @@ struct GltfMaterials {
     // The file's materials in order, then the glTF default material (white, metallic 1,
     // roughness 1), which primitives without a material use (GltfGeometry::default_material_id).
     std::vector<Material> materials;
-    std::vector<Texture>
-        textures;  // decoded base colour textures, see Material::base_color_texture
+    std::vector<TexturePtr> textures;  // decoded base colour textures, see
+                                       // Material::base_color_texture
 };
 
 // Reads every material. A texture that cannot be decoded (a missing file, a format stb_image

@@ -264,7 +264,8 @@ TestScene mirror_scene() {
     textured.base_color = {0.9f, 1.0f, 0.8f};
     const auto tex_clamp = b.material(textured);
     const auto green = b.material(diffuse({0.2f, 0.75f, 0.25f}));
-    t.scene.textures = {tile_texture(true), tile_texture(false)};
+    t.scene.textures = {std::make_shared<const Texture>(tile_texture(true)),
+                        std::make_shared<const Texture>(tile_texture(false))};
 
     b.quad({-6, 0, 6}, {6, 0, 6}, {6, 0, -6}, {-6, 0, -6}, light_tile, 10, 1.0, dark_tile);
     b.sphere({0.0, 1.01, 0.0}, 1.0, 32, 16, sphere);

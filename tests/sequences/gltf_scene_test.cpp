@@ -200,15 +200,15 @@ TEST(GltfMaterials, FactorsExtensionsAndTextures) {
     const FrameScene f = duck.evaluate(0.0);
     ASSERT_EQ(f.textures.size(), 1u);
     EXPECT_EQ(f.materials[0].base_color_texture, 0);
-    EXPECT_EQ(f.textures[0].width, 512);
-    EXPECT_EQ(f.textures[0].height, 512);
-    ASSERT_EQ(f.textures[0].rgba.size(), 512u * 512u * 4u);
-    EXPECT_TRUE(f.textures[0].repeat_s && f.textures[0].repeat_t);
+    EXPECT_EQ(f.textures[0]->width, 512);
+    EXPECT_EQ(f.textures[0]->height, 512);
+    ASSERT_EQ(f.textures[0]->rgba.size(), 512u * 512u * 4u);
+    EXPECT_TRUE(f.textures[0]->repeat_s && f.textures[0]->repeat_t);
     double mean_r = 0.0;
-    for (std::size_t i = 0; i < f.textures[0].rgba.size(); i += 4) {
-        ASSERT_TRUE(f.textures[0].rgba[i] >= 0.0f && f.textures[0].rgba[i] <= 1.0f);
-        EXPECT_EQ(f.textures[0].rgba[i + 3], 1.0f);
-        mean_r += f.textures[0].rgba[i];
+    for (std::size_t i = 0; i < f.textures[0]->rgba.size(); i += 4) {
+        ASSERT_TRUE(f.textures[0]->rgba[i] >= 0.0f && f.textures[0]->rgba[i] <= 1.0f);
+        EXPECT_EQ(f.textures[0]->rgba[i + 3], 1.0f);
+        mean_r += f.textures[0]->rgba[i];
     }
     EXPECT_GT(mean_r / (512 * 512), 0.2);  // a yellow duck
 
