@@ -41,11 +41,11 @@ int row_frame(const std::string& row) {
 
 const std::vector<std::string>& stats_csv_columns() {
     static const std::vector<std::string> columns = {
-        "frame",           "time_s",         "triangles",         "build_ms",    "trace_ms",
-        "total_ms",        "rays",           "mrays_per_s",       "sah_cost",    "nodes",
-        "leaves",          "max_depth",      "max_leaf_tris",     "device",      "build_large_ms",
-        "build_medium_ms", "build_small_ms", "primary_rays",      "shadow_rays", "secondary_rays",
-        "build_bin_ms",    "build_split_ms", "build_partition_ms"};
+        "frame",           "time_s",         "triangles",          "build_ms",    "trace_ms",
+        "total_ms",        "rays",           "mrays_per_s",        "sah_cost",    "nodes",
+        "leaves",          "max_depth",      "max_leaf_tris",      "device",      "build_large_ms",
+        "build_medium_ms", "build_small_ms", "primary_rays",       "shadow_rays", "secondary_rays",
+        "build_bin_ms",    "build_split_ms", "build_partition_ms", "pose_ms",     "upload_bytes"};
     return columns;
 }
 
@@ -78,7 +78,9 @@ std::string to_csv_row(const FrameStats& s) {
                                              std::to_string(s.secondary_rays),
                                              format("%.3f", s.build_bin_ms),
                                              format("%.3f", s.build_split_ms),
-                                             format("%.3f", s.build_partition_ms)};
+                                             format("%.3f", s.build_partition_ms),
+                                             format("%.3f", s.pose_ms),
+                                             std::to_string(s.upload_bytes)};
     std::string row;
     for (const std::string& f : fields) row += (row.empty() ? "" : ",") + f;
     return row;

@@ -28,10 +28,15 @@ struct FrameStats {
     double build_large_ms = 0, build_medium_ms = 0, build_small_ms = 0;   // per build stage
     double build_bin_ms = 0, build_split_ms = 0, build_partition_ms = 0;  // per kernel kind
     long long primary_rays = 0, shadow_rays = 0, secondary_rays = 0;
+    // Posing a rig on the device (renderer/device_rig.h), device time; 0 for host geometry.
+    double pose_ms = 0;
+    // Host->device bytes of the frame: its triangles and attributes, or only the rig pose,
+    // plus materials, lights and textures when they changed.
+    long long upload_bytes = 0;
 };
 
-// The column names in order: DESIGN.md's required columns, the per-stage build columns, then
-// the ray counts by kind.
+// The column names in order: DESIGN.md's required columns, the per-stage build columns, the
+// ray counts by kind, the per-kernel-kind build columns, then pose_ms and upload_bytes.
 const std::vector<std::string>& stats_csv_columns();
 std::string stats_csv_header();               // the columns joined by commas, no newline
 std::string to_csv_row(const FrameStats& s);  // no newline; text fields quoted as RFC 4180 needs

@@ -45,6 +45,8 @@ FrameStats stats_of(int frame) {
     s.build_bin_ms = 0.125;
     s.build_split_ms = 0.0625;
     s.build_partition_ms = 1.25;
+    s.pose_ms = 0.375;
+    s.upload_bytes = 4096;
     return s;
 }
 
@@ -53,13 +55,13 @@ TEST(StatsCsv, HeaderHasTheDesignColumnsFirst) {
               "frame,time_s,triangles,build_ms,trace_ms,total_ms,rays,mrays_per_s,sah_cost,nodes,"
               "leaves,max_depth,max_leaf_tris,device,build_large_ms,build_medium_ms,"
               "build_small_ms,primary_rays,shadow_rays,secondary_rays,build_bin_ms,"
-              "build_split_ms,build_partition_ms");
+              "build_split_ms,build_partition_ms,pose_ms,upload_bytes");
 }
 
 TEST(StatsCsv, RowsAreFormattedAndQuoted) {
     EXPECT_EQ(to_csv_row(stats_of(3)),
               "3,0.125,1003,1.500,20.250,30.000,300,0.015,12.500000,501,251,17,4,cpu,0.500,0.250,"
-              "0.750,100,150,50,0.125,0.062,1.250");
+              "0.750,100,150,50,0.125,0.062,1.250,0.375,4096");
     FrameStats s = stats_of(0);
     s.device = "GPU \"X\", rev 2";
     const std::string row = to_csv_row(s);
