@@ -19,6 +19,7 @@ add_library(reel_renderer STATIC
     shard.cpp
     stats_csv.cpp
     stats_merge.cpp
+    device_rig.cpp
     tracer.cpp
     version.cpp
     yaml_reader.cpp)

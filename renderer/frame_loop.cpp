@@ -13,6 +13,7 @@
 #include "bvh/tree_stats.h"
 #include "renderer/cl/context.h"
 #include "renderer/cli/median.h"
+#include "renderer/device_rig.h"
 #include "renderer/exr_writer.h"
 #include "renderer/frame_writer.h"
 #include "renderer/progress.h"
@@ -62,25 +63,47 @@ struct FrameOutput {
     double render_ms = 0;  // main-thread wall time of the frame
 };
 
-// The per-frame device work: upload, build, trace.
+// The per-frame device work: upload (or pose), build, trace.
 class FrameRenderer {
   public:
-    FrameRenderer(const Job& job, ClContext& cl) : job_(job), cl_(cl), tracer_(cl) {
+    // With a rig (Sequence::rig()), frames are posed on the device and render() takes the
+    // pose; the rig's static arrays are uploaded here, once.
+    FrameRenderer(const Job& job, ClContext& cl, const Rig* rig) : job_(job), cl_(cl), tracer_(cl) {
         if (job.builder == "gpu")
             gpu_ = std::make_unique<GpuBuilder>(cl, job.bvh);
         else
             host_ = make_builder(job.builder, job.bvh, &cl);
+        if (rig) {
+            rig_ = std::make_unique<DeviceRig>(cl, *rig);
+            pending_upload_bytes_ = rig_->static_bytes();
+        }
     }
 
-    FrameOutput render(const FrameScene& scene, FrameOutput out) {
-        const int n = static_cast<int>(scene.triangles.size());
-        out.stats.triangles = n;
-        const cl::Buffer& triangles = triangles_.upload(
-            cl_, scene.triangles.data(), scene.triangles.size() * sizeof(Triangle), "triangles");
-        const DeviceBvh bvh = build(scene, triangles, out);
+    // `pose` is the frame's rig pose when there is a rig; `scene` then has no geometry arrays
+    // (Sequence::evaluate_posed).
+    FrameOutput render(const FrameScene& scene, const RigPose* pose, FrameOutput out) {
+        REEL_CHECK((rig_ != nullptr) == (pose != nullptr));
+        long long upload_bytes = static_cast<long long>(pending_upload_bytes_);
+        pending_upload_bytes_ = 0;
+        DeviceGeometry geometry;
+        if (rig_) {
+            RigStats rs;
+            geometry = rig_->pose(*pose, &rs);
+            out.stats.pose_ms = rs.pose_ms;
+            upload_bytes += static_cast<long long>(rs.upload_bytes);
+        } else {
+            const std::size_t bytes = scene.triangles.size() * sizeof(Triangle);
+            geometry.triangles = triangles_.upload(cl_, scene.triangles.data(), bytes, "triangles");
+            geometry.count = static_cast<int>(scene.triangles.size());
+            upload_bytes += static_cast<long long>(bytes);
+        }
+        out.stats.triangles = geometry.count;
+        const DeviceBvh bvh = build(scene, geometry, out);
         const Camera camera = resolve_camera(job_, scene);
         TraceStats ts;
-        out.image = tracer_.render(scene, triangles, bvh, camera, job_.render, &ts);
+        out.image = rig_ ? tracer_.render(scene, geometry, bvh, camera, job_.render, &ts)
+                         : tracer_.render(scene, geometry.triangles, bvh, camera, job_.render, &ts);
+        out.stats.upload_bytes = upload_bytes + static_cast<long long>(ts.upload_bytes);
         out.stats.trace_ms = ts.trace_ms;
         out.stats.primary_rays = ts.primary_rays;
         out.stats.shadow_rays = ts.shadow_rays;
@@ -91,11 +114,11 @@ class FrameRenderer {
     }
 
   private:
-    DeviceBvh build(const FrameScene& scene, const cl::Buffer& triangles, FrameOutput& out) {
-        const int n = static_cast<int>(scene.triangles.size());
+    DeviceBvh build(const FrameScene& scene, const DeviceGeometry& geometry, FrameOutput& out) {
+        const int n = geometry.count;
         if (n == 0) return DeviceBvh{};  // the tracer binds placeholders for an empty scene
         if (gpu_) {
-            DeviceBvh bvh = gpu_->build_device(triangles, n);
+            DeviceBvh bvh = gpu_->build_device(geometry.triangles, n);
             const BuildTimings& t = gpu_->last_timings();
             out.stats.build_ms = t.device_ms;
             out.stats.build_large_ms = t.large_ms;
@@ -115,8 +138,19 @@ class FrameRenderer {
                          "clEnqueueReadBuffer(bvh nodes)");
             return bvh;
         }
-        // A host reference builder: build on the host, then upload the tree for tracing.
-        out.bvh = host_->build(scene.triangles);
+        // A host reference builder: build on the host, then upload the tree for tracing. A
+        // posed rig's triangles are read back first (reference builders are for comparison,
+        // not speed).
+        std::span<const Triangle> triangles = scene.triangles;
+        if (rig_) {
+            posed_triangles_.resize(static_cast<std::size_t>(n));
+            check_cl(cl_.queue().enqueueReadBuffer(geometry.triangles, CL_TRUE, 0,
+                                                   posed_triangles_.size() * sizeof(Triangle),
+                                                   posed_triangles_.data()),
+                     "clEnqueueReadBuffer(posed triangles)");
+            triangles = posed_triangles_;
+        }
+        out.bvh = host_->build(triangles);
         out.stats.build_ms = host_->last_timings().total_ms;
         DeviceBvh bvh;
         bvh.nodes = nodes_.upload(cl_, out.bvh.nodes.data(), out.bvh.nodes.size() * sizeof(BvhNode),
@@ -135,6 +169,9 @@ class FrameRenderer {
     Tracer tracer_;
     std::unique_ptr<GpuBuilder> gpu_;
     std::unique_ptr<Builder> host_;
+    std::unique_ptr<DeviceRig> rig_;
+    std::size_t pending_upload_bytes_ = 0;   // the rig's static arrays, counted in frame 1
+    std::vector<Triangle> posed_triangles_;  // host builders with a rig
     DeviceArray triangles_, nodes_, indices_;
 };
 
@@ -271,7 +308,8 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
         if (!cl.warning().empty())
             std::fprintf(options.warnings, "warning: %s\n", cl.warning().c_str());
         summary.device = cl.device_description().name;
-        FrameRenderer renderer(job, cl);
+        const Rig* rig = sequence.rig();
+        FrameRenderer renderer(job, cl, rig);
         // Filled by the writer thread only, read after writer.finish() joined it.
         std::vector<double> build_ms, trace_ms, sah_costs;
         Progress progress(options.log, options.tty, options.quiet, static_cast<int>(todo.size()));
@@ -289,9 +327,11 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                 out.stats.frame = f;
                 out.stats.time_s = f / job.fps;
                 out.stats.device = summary.device;
-                FrameScene scene = sequence.evaluate(out.stats.time_s);
+                RigPose pose;
+                FrameScene scene = rig ? sequence.evaluate_posed(out.stats.time_s, pose)
+                                       : sequence.evaluate(out.stats.time_s);
                 scene.lights.insert(scene.lights.end(), job.lights.begin(), job.lights.end());
-                out = renderer.render(scene, std::move(out));
+                out = renderer.render(scene, rig ? &pose : nullptr, std::move(out));
                 out.render_ms = ms_between(start, Clock::now());
 
                 auto output = std::make_shared<FrameOutput>(std::move(out));

@@ -18,6 +18,7 @@ add_library(reel_sequences STATIC
     gltf_mesh.cpp
     gltf_node_tree.cpp
     gltf_primitive.cpp
+    gltf_rig.cpp
     gltf_scene.cpp
     gltf_sequence.cpp
     gltf_skin.cpp

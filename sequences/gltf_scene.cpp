@@ -4,6 +4,7 @@
 
 #include "bvh/error.h"
 #include "sequences/gltf_extensions.h"
+#include "sequences/gltf_rig.h"
 
 namespace reel {
 
@@ -65,6 +66,21 @@ FrameScene GltfScene::evaluate(double time_s) const {
         geometry_.tree().global_transforms(pose.local_transforms);
     FrameScene frame;
     geometry_.evaluate(pose, globals, frame);
+    add_shading(globals, frame);
+    return frame;
+}
+
+FrameScene GltfScene::evaluate_posed(double time_s, RigPose& rig_pose) const {
+    const GltfPose pose = pose_at(time_s);
+    const std::vector<glm::dmat4> globals =
+        geometry_.tree().global_transforms(pose.local_transforms);
+    rig_pose = gltf_rig_pose(geometry_, pose, globals);
+    FrameScene frame;
+    add_shading(globals, frame);
+    return frame;
+}
+
+void GltfScene::add_shading(const std::vector<glm::dmat4>& globals, FrameScene& frame) const {
     frame.materials = materials_.materials;
     frame.textures = materials_.textures;
     for (const GltfLightInstance& l : lights_) {
@@ -74,7 +90,6 @@ FrameScene GltfScene::evaluate(double time_s) const {
         const GltfCameraInstance& c = cameras_[camera_];
         frame.camera = gltf_camera(*doc_, c, globals[c.node]);
     }
-    return frame;
 }
 
 }  // namespace reel

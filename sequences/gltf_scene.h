@@ -17,6 +17,7 @@
 #include "sequences/gltf_lights.h"
 #include "sequences/gltf_materials.h"
 #include "sequences/gltf_mesh.h"
+#include "sequences/rig.h"
 
 namespace reel {
 
@@ -60,7 +61,14 @@ class GltfScene {
     // materials, textures, lights and camera (none when the file has no perspective camera).
     FrameScene evaluate(double time_s) const;
 
+    // The same frame with the geometry left to a device (Sequence::evaluate_posed): the rig
+    // pose (gltf_rig.h, for make_gltf_rig(geometry())) and everything else of evaluate().
+    FrameScene evaluate_posed(double time_s, RigPose& pose) const;
+
   private:
+    // Materials, textures, lights and camera of the frame whose node transforms are `globals`.
+    void add_shading(const std::vector<glm::dmat4>& globals, FrameScene& frame) const;
+
     std::unique_ptr<GltfDocument> doc_;  // stable address, GltfScene stays movable
     GltfGeometry geometry_;
     GltfMaterials materials_;

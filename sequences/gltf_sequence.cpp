@@ -4,15 +4,25 @@
 #include <filesystem>
 #include <utility>
 
+#include "sequences/gltf_rig.h"
+
 namespace reel {
 
-GltfSequence::GltfSequence(GltfScene scene) : scene_(std::move(scene)) {
+GltfSequence::GltfSequence(GltfScene scene)
+    : scene_(std::move(scene)), rig_(make_gltf_rig(scene_.geometry())) {
     const FrameScene first = scene_.evaluate(0.0);
     if (!first.camera) fallback_camera_ = framing_camera(first.triangles);
 }
 
 FrameScene GltfSequence::evaluate(double time_s) const {
     FrameScene frame = scene_.evaluate(time_s);
+    if (frame.lights.empty()) frame.lights.push_back(default_light());
+    if (!frame.camera) frame.camera = fallback_camera_;
+    return frame;
+}
+
+FrameScene GltfSequence::evaluate_posed(double time_s, RigPose& pose) const {
+    FrameScene frame = scene_.evaluate_posed(time_s, pose);
     if (frame.lights.empty()) frame.lights.push_back(default_light());
     if (!frame.camera) frame.camera = fallback_camera_;
     return frame;

@@ -19,6 +19,8 @@ class GltfSequence : public Sequence {
     explicit GltfSequence(GltfScene scene);
 
     FrameScene evaluate(double time_s) const override;
+    const Rig* rig() const override { return &rig_; }
+    FrameScene evaluate_posed(double time_s, RigPose& pose) const override;
     double duration_s() const override { return scene_.duration_s(); }
     // "Box.glb (glTF, animation 0 'Wheels', 1.25 s, 3624 triangles)"
     std::string description() const override;
@@ -27,6 +29,7 @@ class GltfSequence : public Sequence {
 
   private:
     GltfScene scene_;
+    Rig rig_;
     std::optional<Camera> fallback_camera_;  // when the file has no perspective camera
 };
 

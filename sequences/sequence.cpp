@@ -100,6 +100,10 @@ std::string Sequence::description() const {
     return d > 0 ? "animated scene, " + std::to_string(d) + " s" : "static scene";
 }
 
+FrameScene Sequence::evaluate_posed(double, RigPose&) const {
+    throw InternalError("evaluate_posed() called on a sequence without a rig: " + description());
+}
+
 std::unique_ptr<Sequence> open_sequence(const std::string& spec, const SequenceOptions& options,
                                         std::vector<std::string>* warnings) {
     if (is_gltf_path(spec)) {

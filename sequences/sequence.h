@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sequences/frame_scene.h"
+#include "sequences/rig.h"
 
 namespace reel {
 
@@ -26,6 +27,19 @@ class Sequence {
 
     // One line for logs and `reel info`, e.g. "builtin:demo (procedural clip, 2 s)".
     virtual std::string description() const;
+
+    // Sequences whose geometry is a rig (a glTF scene: vertices that only a pose moves) return
+    // it here, the same for every frame; the renderer uploads it once and poses it on the
+    // device (renderer/device_rig.h), so that per frame only the pose crosses to the device.
+    // Null (the default) for sequences whose triangles come from the host every frame.
+    virtual const Rig* rig() const { return nullptr; }
+
+    // For sequences with a rig: the frame at `time_s` without its geometry, which the device
+    // computes from `pose` (filled here). The scene has materials, textures, lights and a
+    // camera (always set, since there are no host triangles to frame); triangles,
+    // material_ids, normals and uvs stay empty. evaluate() gives the same frame on the host.
+    // The default throws InternalError: only sequences with a rig are asked.
+    virtual FrameScene evaluate_posed(double time_s, RigPose& pose) const;
 };
 
 // What a per-frame sequence does for a frame that has no file (the job's frames.missing).
