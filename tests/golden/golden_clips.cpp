@@ -10,6 +10,14 @@ std::string asset(const std::string& relative) {
     return std::string(REEL_SHARED_DATA_DIR) + "/gltf/" + relative;
 }
 
+// ../shared/data has no per-frame OBJ sequence (its README: none found with a clear licence),
+// so the OBJ clip uses the repository's example sequence, configs/obj-sequence/frames/ (12
+// committed files from make_frames.py; the same files `reel render configs/obj-sequence`
+// renders).
+std::string repo_file(const std::string& relative) {
+    return std::string(REEL_SOURCE_DIR) + "/" + relative;
+}
+
 // A job without output: section. `frames` is "start, end, step" at the default 24 fps.
 std::string job(const std::string& scene, const std::string& frames, int width, int height, int spp,
                 const std::string& extra = "") {
@@ -26,7 +34,8 @@ std::string job(const std::string& scene, const std::string& frames, int width, 
 constexpr Tolerance kRegression{0.01f, 0.001, 0.1f};
 // The device (float, Woop-Benthin-Wald watertight test, Waechter-Binder offsets) against the
 // double-precision reference (Moeller-Trumbore, relative offsets), through the half-float
-// golden. Measured on every clip: no pixel over 0.02, max error 1.2e-3 (demo), mean < 1e-4.
+// golden. Measured on every clip: no pixel over 0.02, max error 1.2e-3 (demo) but for one
+// pixel of obj_sequence at 0.019 (one of its two samples differs by 0.038), mean < 1e-4.
 // A pixel differs when a channel is off by more than 0.02 (tests/renderer/tracer_test.cpp's
 // bar); at most 0.1% may, for silhouette samples whose hit flips between float and double,
 // and those may be off by at most a quarter (half a sample at 2 spp of an edge of contrast
@@ -101,6 +110,17 @@ const std::vector<GoldenClip>& golden_clips() {
          kReference},
         // Bounds grow by 1e6 over 1 s (frame 24): the camera frames each frame's bounds.
         {"explode", job("builtin:explode:n=2000", "start: 0, end: 24, step: 8", 96, 64, 2),
+         kRegression, kReference},
+        // Per-frame OBJ files with their .mtl: vertex normals, Kd, Ks/Ns highlights and an
+        // illum 3 mirror; a new mesh is loaded for every frame (files 1, 4, 7, 10; the files
+        // start at 1, as exporters write them). The example job's point light beside the
+        // sequence's default key light, so the shadows of two lights cross. A camera of its
+        // own: the framing camera frames the 8 x 8 ground, where the blob is 20 pixels wide.
+        {"obj_sequence",
+         job(repo_file("configs/obj-sequence/frames/blob_####.obj"), "start: 1, end: 10, step: 3",
+             96, 54, 2,
+             "camera: {position: [0.8, 2.6, 4.6], look_at: [0.8, 0.9, 0], fov_y: 40}\n"
+             "lights:\n  - {type: point, position: [3, 5, 4], intensity: 40}\n"),
          kRegression, kReference},
     };
     return clips;

@@ -1,8 +1,9 @@
 #pragma once
 // The golden-image clips: short renders (3-8 frames, 64x64..160x90, 1-4 spp) of every
-// animating asset in ../shared/data and of every procedural clip and animated builtin mesh,
-// each with the comparison thresholds its tests use and why. tests/golden/images/<clip>/ holds
-// the committed EXRs; only `cmake --build <dir> --target golden-update` rewrites them.
+// animating asset in ../shared/data, of every procedural clip and animated builtin mesh and of
+// a per-frame OBJ sequence, each with the comparison thresholds its tests use and why.
+// tests/golden/images/<clip>/ holds the committed EXRs; only
+// `cmake --build <dir> --target golden-update` rewrites them.
 
 #include <string>
 #include <vector>
