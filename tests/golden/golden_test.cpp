@@ -122,6 +122,30 @@ TEST_P(Golden, DoesNotDependOnTheBuilder) {
     }
 }
 
+// The goldens show the animation: some pair of consecutive committed frames differs by more
+// than the regression bar allows. A loader that stopped animating (an OBJ sequence stuck on one
+// file, a glTF channel ignored) renders alike frames, and goldens regenerated from it would
+// still pass MatchesCommittedImages; this fails instead. It also shows that the bar can tell
+// the clip's frames apart. Only some pairs: STEP keys and a camera that reframes a growing
+// mesh (explode) legitimately repeat a picture.
+TEST_P(Golden, CommittedFramesShowTheAnimation) {
+    const GoldenClip& clip = GetParam();
+    const std::vector<int> frames =
+        golden_frames(golden_job(clip, fresh_out_dir("committed_frames", clip).string()));
+    ASSERT_GE(frames.size(), 2u) << clip.name;
+    int differing = 0;
+    for (std::size_t i = 0; i + 1 < frames.size(); ++i) {
+        const CompareOutcome c =
+            compare(read_image(golden_path(kGoldenRoot, clip, frames[i + 1])),
+                    read_image(golden_path(kGoldenRoot, clip, frames[i])), clip.golden);
+        std::printf("[ %s ] golden frame %d vs %d: %s\n", clip.name.c_str(), frames[i + 1],
+                    frames[i], c.summary.c_str());
+        differing += !c.same;
+    }
+    EXPECT_GT(differing, 0) << clip.name << ": all " << frames.size()
+                            << " committed frames look alike; does the clip still animate?";
+}
+
 INSTANTIATE_TEST_SUITE_P(Clips, Golden, ::testing::ValuesIn(golden_clips()),
                          [](const ::testing::TestParamInfo<GoldenClip>& info) {
                              return info.param.name;
