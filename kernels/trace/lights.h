@@ -53,7 +53,7 @@ REEL_INLINE float3 direct_light(const SceneGeometry* g, const SceneShading* s, c
         if (!(cos_l > 0.0f) || !(scale > 0.0f)) continue;
         /* Leave on the geometric side the light is on. */
         const float3 n_out = dot(sf->ng, to_light) >= 0.0f ? sf->ng : -sf->ng;
-        const float3 org = offset_ray(sf->p, n_out, sf->extent);
+        const float3 org = offset_ray(sf->p, n_out, sf->offset);
         ++*shadow_rays;
         /* Directional: a unit direction to infinity. Point and spot: unnormalised towards the
          * light, so that t = 1 is the light itself. */

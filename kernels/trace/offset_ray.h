@@ -1,44 +1,58 @@
 #ifndef REEL_TRACE_OFFSET_RAY_H
 #define REEL_TRACE_OFFSET_RAY_H
-/* Secondary-ray origins that cannot re-hit the surface they leave: Waechter and Binder,
- * "A Fast and Robust Method for Avoiding Self-Intersection", Ray Tracing Gems, ch. 6, 2019.
+/* Secondary-ray origins that cannot re-hit the surface they leave, and sit no further off it
+ * than the float error of the hit point requires. The hit point is computed from the
+ * barycentrics (Waechter and Binder, "A Fast and Robust Method for Avoiding Self-Intersection",
+ * Ray Tracing Gems ch. 6, 2019: its error then does not grow with the ray length), and the
+ * offset along the geometric normal is sized from a bound on that error, as in pbrt-v4 (Pharr,
+ * Jakob, Humphreys, "Physically Based Rendering", 4th ed., section 6.8.6).
  *
- * The hit point is computed from the barycentrics (its error then does not grow with the ray
- * length, section 6.2.2) and moved along the geometric normal by an integer number of ULPs per
- * component (int_scale * n), which scales with the magnitude of each coordinate. Near the
- * origin, where ULPs become tiny, a float offset (float_scale * n) is used instead.
+ * make_surface() computes p = v0 + (b1 e1 + b2 e2), e1 = v1 - v0, e2 = v2 - v0. Errors in b1
+ * and b2 only slide p within the triangle's plane; across it, with u = 2^-24, component i of p
+ * is off by at most u |p_i| (the rounding of the last addition) plus about 4u (|b1 e1_i| +
+ * |b2 e2_i|) (the edges and their products). The watertight test (intersect.h) works with
+ * vertices relative to the ray origin, so none of its errors scales with |p| either: it gets
+ * the sign of t right for the ray's own triangle once the origin is a small multiple of
+ * u * (triangle size) off the plane. Hence the offset distance
+ *     d = REEL_OFFSET_ABS_REL * (|n| . |p|) + REEL_OFFSET_SIZE_REL * size,
+ * size being the largest side of the triangle's bounding box: the first term is what matters
+ * far from the origin (about one ULP of p), the second near it.
  *
- * The chapter's constants (origin 1/32, float_scale 1/65536, int_scale 256) assume geometry of
- * unit scale: the absolute error of a barycentric hit point is a few ULPs of the triangle's
- * largest vertex coordinate, not of the hit point itself. At 1e6 a component that cancels to
- * near zero would get far too small a float offset (acne), at 1e-3 a needlessly large one. So
- * origin and float_scale are multiplied by `extent`, the triangle's largest |vertex
- * coordinate| (extent = 1 gives the chapter's values): the float fallback then exceeds the
- * hit point's error at every scale, and the integer offset above the threshold does too
- * (there |p| >= extent/32, so 256 ULPs of p are at least 8 ULPs of extent). */
+ * This replaces the chapter's fixed offsets (256 ULPs of each coordinate, a float offset near
+ * the origin), which are sized for b0 v0 + b1 v1 + b2 v2 (off by ULPs of the vertex
+ * coordinates, not of p) on geometry of unit scale. At 1e6 those 256 ULPs are 16 units: they
+ * lifted shadow rays visibly off a 1 km scene there (tests/hard_cases: 1.4% of its pixels
+ * moved along shadow edges; d is about 0.2 units there). Near the origin both offset by about
+ * 1/65536 of a unit-sized triangle. */
 
 #include "../shared/primitive.h"
 
-#define REEL_OFFSET_ORIGIN (1.0f / 32.0f)
-#define REEL_OFFSET_FLOAT_SCALE (1.0f / 65536.0f)
-#define REEL_OFFSET_INT_SCALE 256.0f
+/* 2u: twice the rounding bound u |p_i|, a margin for evaluating d and n in float. */
+#define REEL_OFFSET_ABS_REL (1.0f / 8388608.0f)
+/* 256u (the chapter's float_scale, 1/65536, taken relative to the triangle's size rather than
+ * to unit coordinates). Measured on builtin:slivers (tests/hard_cases): u lets self-shadowing
+ * through, 16u does not; 256u keeps a factor 16 over that. */
+#define REEL_OFFSET_SIZE_REL (1.0f / 65536.0f)
 
-REEL_INLINE float triangle_extent(Triangle t) {
-    const float3 m = fmax(fmax(fabs(t.v0.xyz), fabs(t.v1.xyz)), fabs(t.v2.xyz));
-    return fmax(fmax(m.x, m.y), m.z);
+/* The distance secondary rays start off the plane of a triangle with vertices v0, v1, v2, hit
+ * at p; n: its unit geometric normal (either side). */
+REEL_INLINE float offset_distance(float3 p, float3 n, float3 v0, float3 v1, float3 v2) {
+    const float3 size3 = fmax(fmax(v0, v1), v2) - fmin(fmin(v0, v1), v2);
+    const float size = fmax(fmax(size3.x, size3.y), size3.z);
+    return REEL_OFFSET_ABS_REL * dot(fabs(n), fabs(p)) + REEL_OFFSET_SIZE_REL * size;
 }
 
-/* p: the hit point; n: the unit geometric normal on the side the new ray leaves towards;
- * extent: triangle_extent() of the hit triangle. */
-REEL_INLINE float3 offset_ray(float3 p, float3 n, float extent) {
-    const int3 of_i = convert_int3(REEL_OFFSET_INT_SCALE * n);
-    const float3 p_i = (float3)(as_float(as_int(p.x) + (p.x < 0.0f ? -of_i.x : of_i.x)),
-                                as_float(as_int(p.y) + (p.y < 0.0f ? -of_i.y : of_i.y)),
-                                as_float(as_int(p.z) + (p.z < 0.0f ? -of_i.z : of_i.z)));
-    const float origin = REEL_OFFSET_ORIGIN * extent;
-    const float3 p_f = p + (REEL_OFFSET_FLOAT_SCALE * extent) * n;
-    return (float3)(fabs(p.x) < origin ? p_f.x : p_i.x, fabs(p.y) < origin ? p_f.y : p_i.y,
-                    fabs(p.z) < origin ? p_f.z : p_i.z);
+/* p moved d along the unit normal n (on the side the new ray leaves towards). p + d n rounds
+ * to nearest, which can take back part of a small offset in any component; one more ULP
+ * towards n's side per component (the chapter's integer ULP step, pbrt-v4's NextFloatUp/Down)
+ * puts each component at or beyond the exact p_i + d n_i, so the origin is at least d further
+ * along n than p, and at least d minus p's error off the triangle's plane. */
+REEL_INLINE float3 offset_ray(float3 p, float3 n, float d) {
+    const float3 q = p + d * n;
+    const float3 away = (float3)(n.x > 0.0f ? INFINITY : (n.x < 0.0f ? -INFINITY : q.x),
+                                 n.y > 0.0f ? INFINITY : (n.y < 0.0f ? -INFINITY : q.y),
+                                 n.z > 0.0f ? INFINITY : (n.z < 0.0f ? -INFINITY : q.z));
+    return nextafter(q, away);
 }
 
 #endif

@@ -45,7 +45,7 @@ typedef struct Surface {
     float3 p;     /* hit point from the barycentrics */
     float3 ng;    /* unit geometric normal, facing the incoming ray */
     float3 ns;    /* unit shading normal, flipped like ng */
-    float extent; /* largest |vertex coordinate| of the triangle (offset_ray) */
+    float offset; /* how far secondary rays start off the surface (offset_ray.h), world units */
     int entering; /* the ray hit the front side (dielectrics) */
     TraceMaterial m;
     float3 albedo;
@@ -54,9 +54,13 @@ typedef struct Surface {
 REEL_INLINE Surface make_surface(const SceneShading* s, Triangle tri, const Ray* r, Hit h) {
     Surface out;
     const float3 v0 = tri.v0.xyz, v1 = tri.v1.xyz, v2 = tri.v2.xyz;
-    out.p = h.b0 * v0 + h.b1 * v1 + h.b2 * v2;
-    out.extent = triangle_extent(tri);
-    const float3 ng = normalize(cross(v1 - v0, v2 - v0));
+    const float3 e1 = v1 - v0, e2 = v2 - v0;
+    /* Relative to v0, not b0 v0 + b1 v1 + b2 v2: whatever the barycentrics' rounding, the point
+     * stays on the triangle's plane up to the last addition's half ULP, where the weighted sum
+     * of three vertices would be off by ULPs of the vertex coordinates (offset_ray.h). */
+    out.p = v0 + (h.b1 * e1 + h.b2 * e2);
+    const float3 ng = normalize(cross(e1, e2));
+    out.offset = offset_distance(out.p, ng, v0, v1, v2);
     out.entering = dot(r->dir, ng) < 0.0f;
     const float flip = out.entering ? 1.0f : -1.0f;
     out.ng = flip * ng;

@@ -103,7 +103,7 @@ REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
             if (f < 1.0f && max3(w_refract) >= REEL_MIN_RAY_WEIGHT) {
                 const float3 t_dir = normalize(eta * ray.dir + (eta * cos_i - cos_t) * sf.ns);
                 const float3 n_out = dot(t_dir, sf.ng) >= 0.0f ? sf.ng : -sf.ng;
-                push_ray(&st, offset_ray(sf.p, n_out, sf.extent), t_dir, w_refract, depth + 1,
+                push_ray(&st, offset_ray(sf.p, n_out, sf.offset), t_dir, w_refract, depth + 1,
                          overflow);
                 ++*secondary_rays;
             }
@@ -113,7 +113,7 @@ REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
         if (max3(w_reflect) >= REEL_MIN_RAY_WEIGHT) {
             const float3 r_dir = ray.dir - (2.0f * dot(ray.dir, sf.ns)) * sf.ns;
             const float3 n_out = dot(r_dir, sf.ng) >= 0.0f ? sf.ng : -sf.ng;
-            push_ray(&st, offset_ray(sf.p, n_out, sf.extent), r_dir, w_reflect, depth + 1,
+            push_ray(&st, offset_ray(sf.p, n_out, sf.offset), r_dir, w_reflect, depth + 1,
                      overflow);
             ++*secondary_rays;
         }

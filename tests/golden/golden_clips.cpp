@@ -32,8 +32,8 @@ std::string job(const std::string& scene, const std::string& frames, int width, 
 // another CPU or LLVM version, where a math built-in (sqrt, pow in the highlight, the texture
 // filter) may round differently by an ulp: 0.01 is ten half-float steps at 1.0.
 constexpr Tolerance kRegression{0.01f, 0.001, 0.1f};
-// The device (float, Woop-Benthin-Wald watertight test, Waechter-Binder offsets) against the
-// double-precision reference (Moeller-Trumbore, relative offsets), through the half-float
+// The device (float, Woop-Benthin-Wald watertight test, offsets from an error bound) against
+// the double-precision reference (Moeller-Trumbore, relative offsets), through the half-float
 // golden. Measured on every clip: no pixel over 0.02, max error 1.2e-3 (demo) but for one
 // pixel of obj_sequence at 0.019 (one of its two samples differs by 0.038), mean < 1e-4.
 // A pixel differs when a channel is off by more than 0.02 (tests/renderer/tracer_test.cpp's

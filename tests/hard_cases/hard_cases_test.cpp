@@ -95,12 +95,14 @@ Camera own_camera(const FrameScene& scene) {
 // scale. Far away it is scaled up 100x (10 m -> 1 km): at 1e6 the float spacing is 1/16, so a
 // 10 m scene would be quantized into a different picture in both tracers alike, and what is
 // tested here is offsets and precision of the hit points, not the scene's own rounding.
-// Far from the origin the device's secondary-ray offset (Waechter-Binder: a fixed number of
-// ulps of the hit point's coordinates) is about 16 units at 1e6, where the reference offsets
-// by a tiny fraction of the triangle; shadow rays then start that far off the surface, which
-// moves shadow and spot-cone edges by a pixel or two (measured: 1.4% of pixels off by more
-// than 0.02, all along shadow edges, mean 8.8e-4). That case gets a 2.5% / 2e-3 bar; the
-// tiny scenes meet tracer_test.cpp's bar.
+// Far from the origin a float hit point is only good to its last ULP (1/16 here), under 1% of
+// a pixel of this 96x60 image of a 1 km scene, so the device can match the reference as
+// closely as near the origin, provided the secondary-ray offset is sized by that error
+// (kernels/trace/offset_ray.h). Measured, with the chapter's fixed 256-ULP offset (16 units):
+// 82 pixels (1.4%) over 0.02 along shadow edges, mean 8.8e-4, max 0.19; with the offset from
+// the error bound (about 0.2 units): none over 0.02, mean 4.0e-6, max 8.0e-3. The bar: at most
+// one pixel over 0.02 and a mean of 2e-5, which also fails a 16-ULP offset (1 unit; measured
+// 4 pixels, mean 5.5e-5). The tiny scenes meet tracer_test.cpp's bar.
 TEST(HardCases, FarFromOriginAndTinyMatchReference) {
     struct Case {
         const char* name;
@@ -109,7 +111,7 @@ TEST(HardCases, FarFromOriginAndTinyMatchReference) {
         Bar bar;
     };
     const Case cases[] = {
-        {"far_1e6", 100.0, {1e6, -1e6, 1e6}, {2e-3, 0.025}},
+        {"far_1e6", 100.0, {1e6, -1e6, 1e6}, {2e-5, 1.0 / (96 * 60)}},
         {"tiny_1e-4", 1e-4, {0, 0, 0}, kReferenceBar},
         {"tiny_1e-4_off_origin", 1e-4, {2e-3, 1e-3, -3e-3}, kReferenceBar},
     };

@@ -141,7 +141,8 @@ TEST(TracerRobustness, NoLightLeaksIntoAClosedBox) {
 
 // A finely tessellated, slightly tilted plane under a directional light at a grazing angle:
 // every pixel must get exactly the analytic Lambert value (acne would show as dark pixels).
-// Both a plane through the origin (the float-offset branch of offset_ray) and one far from it.
+// Both a plane through the origin (where the offset is set by the triangles' size alone) and
+// one far from it (where the hit point's ULPs add to it; offset_ray.h).
 TEST(TracerRobustness, NoShadowAcneAtGrazingLight) {
     RenderSettings rs;
     rs.width = 96;
