@@ -128,32 +128,11 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 // A mirroring node (scale -2, 1, 1) reverses the winding, and its normals, UVs and the flat
-// normals of a primitive without NORMAL follow, as on the host (gltf_geometry_test.cpp has the
-// same file with the host path's expected values).
+// normals of a primitive without NORMAL follow, as on the host; the mesh drawn a second time,
+// unmirrored, gets its own output vertices.
 TEST(DeviceRig, MirroredInstancesAndMissingAttributes) {
     test::ScratchDir dir;
-    test::BinaryBuffer bin;
-    const std::size_t pos = bin.add(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
-    const float s = 0.70710678f;
-    const std::size_t nrm = bin.add(std::vector<float>{s, s, 0, s, s, 0, 0, 0, 1});
-    const std::size_t uv = bin.add(std::vector<float>{0, 0, 1, 0, 0, 1});
-    const std::string path = test::write_gltf(dir, "mirrored", bin, R"(
-"bufferViews": [
-  {"buffer": 0, "byteOffset": )" + std::to_string(pos) + R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" + std::to_string(nrm) + R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" + std::to_string(uv) + R"(, "byteLength": 24}],
-"accessors": [
-  {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
-  {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"},
-  {"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC2"}],
-"materials": [{"name": "only"}],
-"meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2},
-                            "material": 0}]},
-           {"primitives": [{"attributes": {"POSITION": 0}}]}],
-"nodes": [{"mesh": 0, "scale": [-2, 1, 1]}, {"mesh": 1, "translation": [0, 0, 5]},
-          {"mesh": 0, "translation": [3, 0, 0]}],
-"scenes": [{"nodes": [0, 1, 2]}]
-)");
+    const std::string path = test::write_mirroring_gltf(dir, true);
     expect_device_matches_host(*open_gltf_sequence(path));
 }
 

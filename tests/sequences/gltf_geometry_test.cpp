@@ -283,27 +283,7 @@ TEST(GltfMorph, AnimatedMorphCubeStartsAtTheBaseShapeAndMorphsPositionsAndNormal
 
 TEST(GltfNormals, InverseTransposeMirroringAndFlatFallback) {
     test::ScratchDir dir;
-    test::BinaryBuffer bin;
-    const std::size_t pos = bin.add(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
-    const float s = 0.70710678f;
-    const std::size_t nrm = bin.add(std::vector<float>{s, s, 0, s, s, 0, 0, 0, 1});
-    const std::size_t uv = bin.add(std::vector<float>{0, 0, 1, 0, 0, 1});
-    const std::string path = test::write_gltf(dir, "normals", bin, R"(
-"bufferViews": [
-  {"buffer": 0, "byteOffset": )" + std::to_string(pos) + R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" + std::to_string(nrm) + R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" + std::to_string(uv) + R"(, "byteLength": 24}],
-"accessors": [
-  {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
-  {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"},
-  {"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC2"}],
-"materials": [{"name": "only"}],
-"meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2},
-                            "material": 0}]},
-           {"primitives": [{"attributes": {"POSITION": 0}}]}],
-"nodes": [{"mesh": 0, "scale": [-2, 1, 1]}, {"mesh": 1, "translation": [0, 0, 5]}],
-"scenes": [{"nodes": [0, 1]}]
-)");
+    const std::string path = test::write_mirroring_gltf(dir);
     const GltfScene scene = GltfScene::open(path);
     const FrameScene f = scene.evaluate(0.0);
     ASSERT_EQ(f.triangles.size(), 2u);

@@ -40,4 +40,40 @@ inline std::string write_gltf(const ScratchDir& dir, const std::string& name,
                          "}],\n" + json_body + "}\n");
 }
 
+// One triangle with NORMAL and TEXCOORD_0 drawn by a mirroring node (scale -2, 1, 1), and the
+// same positions without attributes or material drawn by a second node at z = 5; with
+// `plain_instance`, a third node draws the first mesh again, unmirrored, at x = 3. The host
+// path's expected values are in gltf_geometry_test.cpp; device_rig_test.cpp poses the file on
+// the device against the host path.
+inline std::string write_mirroring_gltf(const ScratchDir& dir, bool plain_instance = false) {
+    BinaryBuffer bin;
+    const std::size_t pos = bin.add(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+    const float s = 0.70710678f;
+    const std::size_t nrm = bin.add(std::vector<float>{s, s, 0, s, s, 0, 0, 0, 1});
+    const std::size_t uv = bin.add(std::vector<float>{0, 0, 1, 0, 0, 1});
+    const std::string third = plain_instance ? R"(, {"mesh": 0, "translation": [3, 0, 0]})" : "";
+    return write_gltf(dir, "mirroring", bin,
+                      R"(
+"bufferViews": [
+  {"buffer": 0, "byteOffset": )" +
+                          std::to_string(pos) + R"(, "byteLength": 36},
+  {"buffer": 0, "byteOffset": )" +
+                          std::to_string(nrm) + R"(, "byteLength": 36},
+  {"buffer": 0, "byteOffset": )" +
+                          std::to_string(uv) + R"(, "byteLength": 24}],
+"accessors": [
+  {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+  {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"},
+  {"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC2"}],
+"materials": [{"name": "only"}],
+"meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2},
+                            "material": 0}]},
+           {"primitives": [{"attributes": {"POSITION": 0}}]}],
+"nodes": [{"mesh": 0, "scale": [-2, 1, 1]}, {"mesh": 1, "translation": [0, 0, 5]})" +
+                          third + R"(],
+"scenes": [{"nodes": [0, 1)" +
+                          (plain_instance ? std::string(", 2") : std::string()) + R"(]}]
+)");
+}
+
 }  // namespace reel::test
