@@ -1,9 +1,10 @@
 #include "renderer/bench/scale_bench.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -23,7 +24,18 @@
 namespace reel {
 namespace {
 
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+// One point of the sweep: a procedural size or a mesh file.
+struct ScalePoint {
+    std::string mesh;    // the CSV's mesh column: the builtin name, or the file as given
+    std::string source;  // "procedural" | "file"
+    std::string spec;    // what load_triangles() reads
+    std::vector<Triangle> triangles;  // files: loaded up front; procedural: when its turn comes
+};
+
 struct ScaleRow {
+    const ScalePoint* point = nullptr;
     int triangles = 0;
     std::string builder;
     std::vector<double> ms;
@@ -33,23 +45,76 @@ struct ScaleRow {
     bool valid = false;
 };
 
+std::string ratio_text(double r) {
+    if (!std::isfinite(r)) return "-";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3f", r);
+    return buf;
+}
+
 }  // namespace
 
+std::vector<std::string> default_bench_builders() {
+    const std::vector<std::string> known = builder_names();
+    std::vector<std::string> builders;
+    for (const char* name : {"gpu", "binned-cpu", "sweep", "embree", "embree-medium"})
+        if (std::find(known.begin(), known.end(), name) != known.end()) builders.push_back(name);
+    return builders;
+}
+
+const std::vector<std::string>& scale_csv_columns() {
+    static const std::vector<std::string> columns = {
+        "mesh",         "source",      "triangles",       "builder",    "build_ms_median",
+        "build_ms_min", "mtris_per_s", "ratio_to_embree", "sah_cost",   "sah_over_sweep",
+        "device_ms",    "large_ms",    "medium_ms",       "small_ms",   "levels",
+        "launches",     "valid",       "device",          "bytes_moved"};
+    return columns;
+}
+
+std::string sized_builtin_spec(const std::string& mesh, int size) {
+    // "builtin:" + name has no key list yet when there is no second ':'.
+    const bool has_keys = mesh.find(':', std::string("builtin:").size()) != std::string::npos;
+    return mesh + (has_keys ? "," : ":") + "n=" + std::to_string(size);
+}
+
 void run_scale_bench(const ScaleOptions& o) {
+    if (o.mesh.rfind("builtin:", 0) != 0 && !o.sizes.empty())
+        throw Error(
+            "--mesh: expected a builtin mesh with an n key, e.g. builtin:sphere-field "
+            "(got '" +
+            o.mesh + "'; mesh files go to --files)");
+    // Every point, mesh files loaded first: a bad path fails before minutes of building.
+    std::vector<ScalePoint> points;
+    for (const int size : o.sizes) {
+        if (size < 1)
+            throw Error("--sizes: triangle counts must be >= 1 (got " + std::to_string(size) + ")");
+        points.push_back({o.mesh, "procedural", sized_builtin_spec(o.mesh, size), {}});
+    }
+    for (const std::string& file : o.files) {
+        ScalePoint p{file, "file", file, load_triangles(file)};
+        if (p.triangles.empty()) throw Error(FileLoc{file}, "no triangles to build over");
+        points.push_back(std::move(p));
+    }
+    if (points.empty()) throw Error("nothing to measure: give --sizes or --files");
+
     std::unique_ptr<ClContext> cl;
     if (std::find(o.builders.begin(), o.builders.end(), "gpu") != o.builders.end())
         cl = std::make_unique<ClContext>(parse_device_type(o.device));
+    if (cl && !cl->warning().empty()) std::fprintf(stderr, "warning: %s\n", cl->warning().c_str());
     std::vector<ScaleRow> rows;
-    std::printf("%10s  %-14s %10s %10s %9s %10s %9s %9s %6s\n", "triangles", "builder", "build_ms",
-                "min_ms", "Mtris/s", "sah_cost", "sah/sweep", "t/embree", "valid");
-    for (const int size : o.sizes) {
-        const std::vector<Triangle> tris = load_triangles(o.mesh + ":n=" + std::to_string(size));
+    std::printf("%10s  %-14s %10s %10s %9s %10s %9s %9s %6s  %s\n", "triangles", "builder",
+                "build_ms", "min_ms", "Mtris/s", "sah_cost", "sah/sweep", "t/embree", "valid",
+                "mesh");
+    for (ScalePoint& point : points) {
+        if (point.source == "procedural") point.triangles = load_triangles(point.spec);
+        const std::vector<Triangle>& tris = point.triangles;
         std::vector<std::unique_ptr<Builder>> builders;
-        std::vector<ScaleRow> size_rows;
+        std::vector<ScaleRow> point_rows;
         for (const std::string& name : o.builders) {
-            if (name == "sweep" && size > o.sweep_limit) continue;
+            if (name == "sweep" && static_cast<long long>(tris.size()) > o.sweep_limit) continue;
             builders.push_back(make_builder(name, BuildSettings{}, cl.get()));
             ScaleRow row;
+            row.point = &point;
             row.triangles = static_cast<int>(tris.size());
             row.builder = name;
             const Bvh bvh = builders.back()->build(tris);  // warm-up, and the BVH we judge
@@ -61,53 +126,61 @@ void run_scale_bench(const ScaleOptions& o) {
                                                    level_work(gpu->last_levels()), BuildSettings{})
                                 .total_bytes;
             }
-            size_rows.push_back(row);
+            point_rows.push_back(row);
         }
         for (int r = 0; r < o.repeat; ++r) {
             for (std::size_t b = 0; b < builders.size(); ++b) {
                 builders[b]->build(tris);
-                size_rows[b].ms.push_back(builders[b]->last_timings().total_ms);
-                size_rows[b].last = builders[b]->last_timings();
+                point_rows[b].ms.push_back(builders[b]->last_timings().total_ms);
+                point_rows[b].last = builders[b]->last_timings();
             }
         }
         double sweep_sah = 0, embree_ms = 0;
-        for (const ScaleRow& row : size_rows) {
+        for (const ScaleRow& row : point_rows) {
             if (row.builder == "sweep") sweep_sah = row.sah;
             if (row.builder == "embree") embree_ms = median(row.ms);
         }
-        for (const ScaleRow& row : size_rows) {
+        for (const ScaleRow& row : point_rows) {
             const double ms = median(row.ms);
-            std::printf(
-                "%10d  %-14s %10.2f %10.2f %9.2f %10.3f %9s %9s %6s\n", row.triangles,
-                row.builder.c_str(), ms, *std::min_element(row.ms.begin(), row.ms.end()),
-                row.triangles / (ms * 1e3), row.sah,
-                sweep_sah > 0 ? std::to_string(row.sah / sweep_sah).substr(0, 6).c_str() : "-",
-                embree_ms > 0 ? std::to_string(ms / embree_ms).substr(0, 6).c_str() : "-",
-                row.valid ? "yes" : "NO");
+            std::printf("%10d  %-14s %10.2f %10.2f %9.2f %10.3f %9s %9s %6s  %s\n", row.triangles,
+                        row.builder.c_str(), ms, *std::min_element(row.ms.begin(), row.ms.end()),
+                        row.triangles / (ms * 1e3), row.sah,
+                        ratio_text(sweep_sah > 0 ? row.sah / sweep_sah : kNan).c_str(),
+                        ratio_text(embree_ms > 0 ? ms / embree_ms : kNan).c_str(),
+                        row.valid ? "yes" : "NO", point.mesh.c_str());
             rows.push_back(row);
         }
         std::fflush(stdout);
+        if (point.source == "procedural") point.triangles = {};  // the next size is larger
     }
     if (!o.out.empty()) {
         std::filesystem::create_directories(o.out);
-        const std::string path = (std::filesystem::path(o.out) / "scale.csv").string();
-        std::ofstream csv(path);
-        if (!csv) throw Error(path + ": cannot write");
-        csv << "mesh,triangles,builder,build_ms_median,build_ms_min,mtris_per_s,sah_cost,"
-               "device_ms,large_ms,medium_ms,small_ms,levels,launches,valid,device,"
-               "bytes_moved\n";
+        CsvTable table(scale_csv_columns());
+        // Ratios against embree and sweep on the same point.
+        std::map<const ScalePoint*, double> embree_ms, sweep_sah;
+        for (const ScaleRow& row : rows) {
+            if (row.builder == "embree") embree_ms[row.point] = median(row.ms);
+            if (row.builder == "sweep") sweep_sah[row.point] = row.sah;
+        }
         for (const ScaleRow& row : rows) {
             const double ms = median(row.ms);
-            csv << o.mesh << ',' << row.triangles << ',' << row.builder << ',' << ms << ','
-                << *std::min_element(row.ms.begin(), row.ms.end()) << ','
-                << row.triangles / (ms * 1e3) << ',' << row.sah << ',' << row.last.device_ms << ','
-                << row.last.large_ms << ',' << row.last.medium_ms << ',' << row.last.small_ms << ','
-                << row.last.levels << ',' << row.last.launches << ',' << (row.valid ? 1 : 0) << ','
-                << (row.builder == "gpu" && cl ? cl->device_description().name : "host") << ','
-                << row.bytes << '\n';
+            const auto e = embree_ms.find(row.point);
+            const auto s = sweep_sah.find(row.point);
+            table.add_row(
+                {row.point->mesh, row.point->source, csv_number(row.triangles), row.builder,
+                 csv_number(ms), csv_number(*std::min_element(row.ms.begin(), row.ms.end())),
+                 csv_number(row.triangles / (ms * 1e3)),
+                 csv_number(e != embree_ms.end() && e->second > 0 ? ms / e->second : kNan),
+                 csv_number(row.sah),
+                 csv_number(s != sweep_sah.end() && s->second > 0 ? row.sah / s->second : kNan),
+                 csv_number(row.last.device_ms), csv_number(row.last.large_ms),
+                 csv_number(row.last.medium_ms), csv_number(row.last.small_ms),
+                 csv_number(row.last.levels), csv_number(row.last.launches), row.valid ? "1" : "0",
+                 row.builder == "gpu" && cl ? cl->device_description().name : "host",
+                 csv_number(row.bytes)});
         }
-        csv.close();  // complete on disk before scale.png reads it back
-        if (!csv) throw Error(path + ": write failed");
+        const std::string path = (std::filesystem::path(o.out) / "scale.csv").string();
+        table.write(path);
         std::printf("wrote %s\n", path.c_str());
         // The floors of the gpu rows (bandwidth, launch latency) for `reel bench report`.
         if (cl) write_machine_csv(*cl, o.out);
@@ -116,24 +189,33 @@ void run_scale_bench(const ScaleOptions& o) {
     }
     for (const ScaleRow& row : rows)
         if (!row.valid)
-            throw Error("the " + row.builder + " BVH over " + std::to_string(row.triangles) +
-                        " triangles is invalid");
+            throw Error("the " + row.builder + " BVH over " + row.point->spec + " (" +
+                        std::to_string(row.triangles) + " triangles) is invalid");
 }
 
 bool plot_scale(const std::string& dir) {
     const CsvTable t = CsvTable::read((std::filesystem::path(dir) / "scale.csv").string());
     PlotSpec spec;
-    spec.title = "build time against triangle count";
+    spec.title = "build time against triangle count (points: mesh files)";
     spec.x_label = "triangles";
     spec.y_label = "build ms (median)";
     spec.log_x = spec.log_y = true;
-    std::map<std::string, PlotSeries> by_builder;
+    // Older scale.csv files have no source column: every row was procedural then.
+    const bool has_source = t.has_column("source");
+    std::map<std::string, PlotSeries> procedural, files;
     for (std::size_t r = 0; r < t.row_count(); ++r) {
-        PlotSeries& s = by_builder[t.cell(r, "builder")];
-        s.title = t.cell(r, "builder");
+        const std::string& builder = t.cell(r, "builder");
+        const bool file = has_source && t.cell(r, "source") == "file";
+        PlotSeries& s = file ? files[builder] : procedural[builder];
+        s.title = file ? builder + " (mesh files)" : builder;
+        if (file) s.style = "points pointsize 1.5";
         s.points.emplace_back(t.number(r, "triangles"), t.number(r, "build_ms_median"));
     }
-    for (auto& [name, s] : by_builder) spec.series.push_back(std::move(s));
+    for (auto* group : {&procedural, &files})
+        for (auto& [name, s] : *group) {
+            std::sort(s.points.begin(), s.points.end());
+            spec.series.push_back(std::move(s));
+        }
     return draw_plot(spec, (std::filesystem::path(dir) / "scale.png").string());
 }
 

@@ -1,26 +1,44 @@
 #pragma once
 // `reel bench scale`: build time and SAH cost against triangle count, every builder side by
 // side in one run (interleaved repetitions, so a noisy machine slows all builders alike).
-// Writes scale.csv (with the gpu builder's modelled bytes moved), machine.csv and scale.png.
+// The points are a procedural size sweep (a builtin mesh with an n key) and, beside it, real
+// mesh files, each one point at its own triangle count.
+// Writes scale.csv (with Mtris/s, the ratio to Embree HIGH and the gpu builder's modelled
+// bytes moved), machine.csv and scale.png.
 
 #include <string>
 #include <vector>
 
 namespace reel {
 
+// The builders `reel bench scale` and `reel bench trace` compare by default: gpu,
+// binned-cpu, sweep, embree (HIGH) and embree-medium, the last two only when reel is built
+// with Embree.
+std::vector<std::string> default_bench_builders();
+
 struct ScaleOptions {
-    std::string mesh = "builtin:sphere-field";
+    std::string mesh = "builtin:sphere-field";  // procedural: a builtin with an n key
     std::vector<int> sizes = {1000, 10000, 100000, 1000000, 4000000};
-    std::vector<std::string> builders = {"gpu", "binned-cpu", "sweep", "embree"};
+    std::vector<std::string> files;  // .obj/.gltf/.glb, each a point at its own size
+    std::vector<std::string> builders = default_bench_builders();
     int repeat = 3;
     int sweep_limit = 1100000;  // sweep is the quality oracle, not a contender: skip it above
     std::string device = "any";
     std::string out;  // folder for scale.csv; none when empty
 };
 
+// The columns of scale.csv (the tests pin them). `source` is "procedural" or "file";
+// `ratio_to_embree` is this builder's median build time over Embree HIGH's on the same mesh
+// (nan when embree did not run); `sah_over_sweep` likewise against the sweep oracle.
+const std::vector<std::string>& scale_csv_columns();
+
+// "builtin:NAME[:k=v,...]" with n=`size` added as one more key.
+std::string sized_builtin_spec(const std::string& mesh, int size);
+
 void run_scale_bench(const ScaleOptions& options);
 
-// scale.png from DIR/scale.csv: build ms against triangles per builder. False without gnuplot.
+// scale.png from DIR/scale.csv: build ms against triangles per builder, the procedural sweep
+// as lines and the mesh files as points. False without gnuplot.
 bool plot_scale(const std::string& dir);
 
 }  // namespace reel

@@ -17,13 +17,14 @@
 #include <vector>
 
 #include "renderer/bench/csv_table.h"
+#include "renderer/bench/scale_bench.h"
 
 namespace reel {
 
 struct TraceBenchOptions {
     std::vector<std::string> scenes = {"builtin:sphere-field:n=100000",
                                        "builtin:sphere-field:n=1000000", "builtin:demo"};
-    std::vector<std::string> builders = {"gpu", "binned-cpu", "sweep", "embree"};
+    std::vector<std::string> builders = default_bench_builders();
     int width = 640, height = 360, spp = 1, max_depth = 6;
     int repeat = 3;
     int anchor_threads = 2;

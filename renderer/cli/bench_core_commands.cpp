@@ -14,10 +14,14 @@ void add_bench_scale_command(CLI::App& bench, int& exit_code) {
     auto o = std::make_shared<ScaleOptions>();
     auto* scale = bench.add_subcommand(
         "scale", "Build time and SAH cost against triangle count, all builders side by side");
-    scale->add_option("--mesh", o->mesh, "a builtin mesh with an n key")->capture_default_str();
-    scale->add_option("--sizes", o->sizes, "triangle counts")
+    scale->add_option("--mesh", o->mesh, "the procedural mesh: a builtin with an n key")
+        ->capture_default_str();
+    scale->add_option("--sizes", o->sizes, "triangle counts of the procedural mesh")
         ->delimiter(',')
         ->capture_default_str();
+    scale->add_option("--files", o->files,
+                      "mesh files (.obj, .gltf, .glb; first frame), each one more point at its "
+                      "own triangle count");
     scale->add_option("--builders", o->builders, "builders to compare")
         ->delimiter(',')
         ->check(CLI::IsMember(builder_names()))

@@ -12,3 +12,26 @@ add_test(NAME bench.build_and_report_smoke COMMAND ${CMAKE_COMMAND}
     -DREEL=$<TARGET_FILE:reel> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke
     -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.cmake)
 set_tests_properties(bench.build_and_report_smoke PROPERTIES LABELS "bench;cli" TIMEOUT 60)
+
+# `reel bench scale` on a tiny procedural size and a real mesh, all default builders, then
+# the report: CSV rows per builder and point, ratio to Embree, the paper table (seconds).
+if(REEL_WITH_EMBREE)
+    set(bench_with_embree 1)
+else()
+    set(bench_with_embree 0)
+endif()
+add_test(NAME bench.scale_real_mesh_and_report COMMAND ${CMAKE_COMMAND}
+    -DREEL=$<TARGET_FILE:reel> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scale_smoke
+    -DMESH=${REEL_SHARED_DATA_DIR}/obj/teapot.obj -DMESH_TRIANGLES=992
+    -DWITH_EMBREE=${bench_with_embree}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/scale_smoke.cmake)
+set_tests_properties(bench.scale_real_mesh_and_report PROPERTIES LABELS "bench;cli" TIMEOUT 60)
+
+# A mesh file that does not exist: one line naming it, exit 1, before anything is built.
+add_test(NAME bench.scale_missing_file_is_one_line_error COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel>
+    "-DARGS=bench,scale,--sizes,1000,--files,${REEL_SHARED_DATA_DIR}/obj/teapot.obj,/nonexistent/mesh.obj"
+    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: .*/nonexistent/mesh.obj" -DEXPECT_ONE_LINE=1
+    -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_failure.cmake)
+set_tests_properties(bench.scale_missing_file_is_one_line_error PROPERTIES LABELS "bench;cli"
+    TIMEOUT 30)
