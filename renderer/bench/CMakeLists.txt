@@ -20,6 +20,8 @@ add_library(reel_bench STATIC
     embree_anchor.cpp
     image_error.cpp
     report.cpp
+    report_text.cpp
+    scale_report.cpp
     speed_error.cpp
     trace_bench.cpp)
 reel_target_defaults(reel_bench)

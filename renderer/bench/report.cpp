@@ -1,71 +1,25 @@
 #include "renderer/bench/report.h"
 
-#include <cmath>
-#include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <functional>
-#include <map>
-#include <sstream>
 
 #include "bvh/error.h"
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
 #include "renderer/bench/plot.h"
+#include "renderer/bench/report_text.h"
 #include "renderer/bench/scale_bench.h"
+#include "renderer/bench/scale_report.h"
 #include "renderer/bench/speed_error.h"
 #include "renderer/bench/trace_bench.h"
 
 namespace reel {
 namespace {
 
-namespace fs = std::filesystem;
-
-std::string path_in(const std::string& dir, const char* name) {
-    return (fs::path(dir) / name).string();
-}
-
-bool exists_in(const std::string& dir, const char* name) { return fs::exists(path_in(dir, name)); }
-
-std::string fixed(double v, int digits = 2) {
-    if (std::isnan(v)) return "n/a";
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-    return buf;
-}
-
-class MdTable {
-  public:
-    explicit MdTable(std::vector<std::string> header) : header_(std::move(header)) {}
-    void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
-    std::string str() const {
-        std::string s = "|";
-        for (const auto& h : header_) s += " " + h + " |";
-        s += "\n|";
-        for (std::size_t i = 0; i < header_.size(); ++i) s += "---|";
-        s += "\n";
-        for (const auto& row : rows_) {
-            s += "|";
-            for (const auto& c : row) s += " " + c + " |";
-            s += "\n";
-        }
-        return s + "\n";
-    }
-
-  private:
-    std::vector<std::string> header_;
-    std::vector<std::vector<std::string>> rows_;
-};
-
 struct Limits {
     double gb_per_s = 0, launch_us = 0, launch_sync_us = 0;
 };
-
-std::string image_link(const std::string& dir, const char* png, const char* alt) {
-    return exists_in(dir, png) ? std::string("![") + alt + "](" + png + ")\n\n" : "";
-}
 
 std::string machine_section(const CsvTable& m, Limits& limits) {
     limits.gb_per_s = m.number(0, "copy_gb_per_s");
@@ -81,14 +35,6 @@ std::string machine_section(const CsvTable& m, Limits& limits) {
          " MiB, best of 5); empty-kernel launch " + fixed(limits.launch_us) + " us back to back, " +
          fixed(limits.launch_sync_us) + " us with a clFinish after each.\n\n";
     return s;
-}
-
-std::string floors_text() {
-    return "Floors: *bytes floor* = modelled bytes moved per build (renderer/bench/bytes_model.h: "
-           "112 B per triangle per level for bin + partition, plus per-group partial bins and "
-           "per-task records, plus the bounds and leaf passes) / measured copy bandwidth; "
-           "*launch floor* = launches per build x measured back-to-back launch latency; "
-           "*x floor* = measured build ms / (bytes floor + launch floor).\n\n";
 }
 
 std::string build_section(const std::string& dir, const Limits&) {
@@ -121,48 +67,6 @@ std::string build_section(const std::string& dir, const Limits&) {
     if (exists_in(dir, "build_levels.csv"))
         s += "Per-level tasks, triangles, groups and modelled bytes: build_levels.csv.\n\n";
     return s + image_link(dir, "build.png", "build time per frame");
-}
-
-std::string scale_section(const std::string& dir, const Limits& limits) {
-    const CsvTable t = CsvTable::read(path_in(dir, "scale.csv"));
-    std::string s = "## Build time against triangle count (`reel bench scale`)\n\n";
-    const bool has_bytes = t.has_column("bytes_moved");
-    if (has_bytes) s += floors_text();
-    std::vector<std::string> header = {"mesh", "triangles", "builder", "build ms", "Mtris/s",
-                                       "SAH",  "launches",  "levels",  "device"};
-    if (has_bytes)
-        for (const char* h : {"MB moved", "bytes floor ms", "launch floor ms", "x floor"})
-            header.push_back(h);
-    MdTable md(header);
-    for (std::size_t r = 0; r < t.row_count(); ++r) {
-        std::vector<std::string> row = {t.cell(r, "mesh"),
-                                        t.cell(r, "triangles"),
-                                        t.cell(r, "builder"),
-                                        fixed(t.number(r, "build_ms_median")),
-                                        fixed(t.number(r, "mtris_per_s")),
-                                        fixed(t.number(r, "sah_cost"), 3),
-                                        t.cell(r, "launches"),
-                                        t.cell(r, "levels"),
-                                        t.cell(r, "device")};
-        if (has_bytes) {
-            const double bytes = t.number(r, "bytes_moved");
-            if (bytes > 0) {
-                const BuildFloors f =
-                    build_floors(bytes, static_cast<int>(t.number(r, "launches")),
-                                 DeviceLimits{limits.gb_per_s, 0, limits.launch_us, 0});
-                row.insert(row.end(),
-                           {fixed(bytes / 1e6, 1), fixed(f.bytes_ms, 3), fixed(f.launch_ms, 3),
-                            fixed(t.number(r, "build_ms_median") / f.total_ms(), 1)});
-            } else {
-                row.insert(row.end(), {"-", "-", "-", "-"});
-            }
-        }
-        md.add(row);
-    }
-    s += md.str();
-    s += "For comparison, the paper's figures (Sopin et al. 2011, GTX 480): 174K triangles 40 ms, "
-         "284K 68 ms, 2.2M 362 ms, 3.2M 697 ms per build.\n\n";
-    return s + image_link(dir, "scale.png", "build time against triangles");
 }
 
 std::string trace_section(const std::string& dir) {
@@ -199,6 +103,20 @@ std::string trace_section(const std::string& dir) {
     return s + image_link(dir, "trace.png", "trace throughput");
 }
 
+// "On the Pareto front: A, B and C." naming the rows whose pareto cell is 1.
+std::string pareto_sentence(const CsvTable& t,
+                            const std::function<std::string(std::size_t)>& name) {
+    std::vector<std::string> names;
+    for (std::size_t r = 0; r < t.row_count(); ++r)
+        if (t.cell(r, "pareto") == "1") names.push_back(name(r));
+    if (names.empty()) return "No setting is on the Pareto front (no rows, or NaN objectives).\n\n";
+    std::string s = "On the Pareto front (" + std::to_string(names.size()) + " of " +
+                    std::to_string(t.row_count()) + "): ";
+    for (std::size_t i = 0; i < names.size(); ++i)
+        s += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+    return s + ".\n\n";
+}
+
 std::string speed_error_section(const std::string& dir) {
     std::string s = "## Speed against error (`reel bench error`)\n\n";
     if (exists_in(dir, "speed_error_bvh.csv")) {
@@ -219,7 +137,10 @@ std::string speed_error_section(const std::string& dir) {
                     b(fixed(t.number(r, "trace_ms"))), fixed(t.number(r, "frame_ms")),
                     p ? "yes" : ""});
         }
-        s += md.str() + image_link(dir, "speed_error_bvh.png", "BVH settings");
+        s += md.str() + pareto_sentence(t, [&](std::size_t r) {
+                 return "bins " + t.cell(r, "bins") + " / leaf " + t.cell(r, "leaf_size");
+             });
+        s += image_link(dir, "speed_error_bvh.png", "BVH settings");
     }
     if (exists_in(dir, "speed_error_image.csv")) {
         const CsvTable t = CsvTable::read(path_in(dir, "speed_error_image.csv"));
@@ -238,7 +159,10 @@ std::string speed_error_section(const std::string& dir) {
                     b(fixed(t.number(r, "rmse"), 5)), fixed(t.number(r, "psnr_db")),
                     fixed(t.number(r, "max_error"), 4), p ? "yes" : ""});
         }
-        s += md.str() + image_link(dir, "speed_error_image.png", "image error against time");
+        s += md.str() + pareto_sentence(t, [&](std::size_t r) {
+                 return t.cell(r, "tracer") + " spp " + t.cell(r, "spp");
+             });
+        s += image_link(dir, "speed_error_image.png", "image error against time");
     }
     return s;
 }
@@ -256,7 +180,10 @@ std::string report_markdown(const std::string& dir) {
     s += machine_section(machine, limits);
     bool any = false;
     if (exists_in(dir, "build.csv")) s += build_section(dir, limits), any = true;
-    if (exists_in(dir, "scale.csv")) s += scale_section(dir, limits), any = true;
+    if (exists_in(dir, "scale.csv"))
+        s +=
+            scale_report_section(dir, limits.gb_per_s, limits.launch_us, machine.cell(0, "device")),
+            any = true;
     if (exists_in(dir, "trace.csv")) s += trace_section(dir), any = true;
     if (exists_in(dir, "speed_error_bvh.csv") || exists_in(dir, "speed_error_image.csv"))
         s += speed_error_section(dir), any = true;

@@ -10,6 +10,8 @@
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
+#include "renderer/bench/scale_bench.h"
+#include "renderer/bench/scale_report.h"
 #include "renderer/bench/speed_error.h"
 
 namespace reel {
@@ -81,6 +83,131 @@ TEST_F(ReportTest, ScaleRowsGetFloorsFromMachineCsv) {
     // 2e7 B at 10 GB/s = 2 ms; 500 launches x 2 us = 1 ms; 3 ms measured -> 1.0x.
     EXPECT_NE(md.find("| 20.0 | 2.000 | 1.000 | 1.0 |"), std::string::npos) << md;
     EXPECT_NE(md.find("| - | - | - | - |"), std::string::npos) << md;
+}
+
+// scale.csv rows as `reel bench scale` writes them, cells by column name; unnamed cells "0".
+class ScaleCsv {
+  public:
+    ScaleCsv() : table_(scale_csv_columns()) {}
+    ScaleCsv& row(const char* mesh, const char* source, const char* triangles, const char* builder,
+                  const char* ms, const char* mtris, const char* ratio, const char* sah,
+                  const char* device) {
+        std::vector<std::string> cells(scale_csv_columns().size(), "0");
+        auto set = [&](const char* column, const char* value) {
+            cells[table_.column(column)] = value;
+        };
+        set("mesh", mesh);
+        set("source", source);
+        set("triangles", triangles);
+        set("builder", builder);
+        set("build_ms_median", ms);
+        set("build_ms_min", ms);
+        set("mtris_per_s", mtris);
+        set("ratio_to_embree", ratio);
+        set("sah_cost", sah);
+        set("sah_over_sweep", "nan");
+        set("valid", "1");
+        set("device", device);
+        table_.add_row(cells);
+        return *this;
+    }
+    void write(const std::string& path) const { table_.write(path); }
+
+  private:
+    CsvTable table_;
+};
+
+TEST_F(ReportTest, ScaleSectionSetsBuildersSideBySide) {
+    write_machine();
+    ScaleCsv()
+        .row("builtin:sphere-field", "procedural", "170000", "gpu", "50", "3.4", "2", "10",
+             "Test Device")
+        .row("builtin:sphere-field", "procedural", "170000", "embree", "25", "6.8", "1", "9.9",
+             "host")
+        .row("builtin:sphere-field", "procedural", "170000", "embree-medium", "20", "8.5", "0.8",
+             "10.5", "host")
+        .row("builtin:sphere-field", "procedural", "170000", "sweep", "100", "1.7", "4", "9.8",
+             "host")
+        .row("bunny.obj", "file", "3674", "gpu", "4", "0.92", "4", "7", "Test Device")
+        .row("bunny.obj", "file", "3674", "embree", "1", "3.67", "1", "6.9", "host")
+        .write(path("scale.csv"));
+    const std::string md = report_markdown(dir_);
+    // One row per point; gpu / embree = 50 / 25, gpu / embree-medium = 50 / 20, SAH / sweep
+    // = 10 / 9.8; the file has no sweep or embree-medium row.
+    EXPECT_NE(md.find("| mesh | triangles | gpu ms | embree ms | embree-medium ms | sweep ms | gpu "
+                      "Mtris/s | gpu time / embree | gpu time / embree-medium | gpu SAH / sweep |"),
+              std::string::npos)
+        << md;
+    EXPECT_NE(md.find("| builtin:sphere-field | 170000 | 50.00 | 25.00 | 20.00 | 100.00 | 3.40 | "
+                      "2.00 | 2.50 | 1.020 |"),
+              std::string::npos)
+        << md;
+    EXPECT_NE(md.find("| bunny.obj | 3674 | 4.00 | 1.00 | - | - | 0.92 | 4.00 | - | - |"),
+              std::string::npos)
+        << md;
+    // The long table keeps every row with its ratio to embree.
+    EXPECT_NE(md.find("| bunny.obj | 3674 | gpu | 4.00 | 0.92 | 4.000 |"), std::string::npos) << md;
+}
+
+TEST_F(ReportTest, ScaleSectionSetsThePaperBesideTheNearestGpuPoint) {
+    write_machine();
+    ScaleCsv()
+        .row("builtin:sphere-field", "procedural", "170000", "gpu", "50", "3.4", "2", "10",
+             "Test Device")
+        .row("builtin:sphere-field", "procedural", "170000", "embree", "25", "6.8", "1", "9.9",
+             "host")
+        .row("dragon.obj", "file", "300000", "gpu", "90", "3.33", "nan", "10", "Test Device")
+        .row("builtin:sphere-field", "procedural", "3000000", "gpu", "900", "3.33", "nan", "10",
+             "Test Device")
+        .write(path("scale.csv"));
+    const std::string md = report_markdown(dir_);
+    EXPECT_NE(md.find("### Against the paper (orientation, not a ratio)"), std::string::npos) << md;
+    EXPECT_NE(md.find("GTX 480"), std::string::npos);
+    EXPECT_NE(md.find("Test Platform / Test Device"), std::string::npos);
+    // 174K: the 170000 point (Mtris/s of the paper: 174000 / 40 ms = 4.35); 284K: the 300000
+    // file is nearer than 170000; 2.2M and 3.2M: the 3M point, which has no embree row.
+    EXPECT_NE(md.find("| 174K | 40 | 4.35 | builtin:sphere-field | 170000 | 50.00 | 3.40 | Test "
+                      "Device | 25.00 |"),
+              std::string::npos)
+        << md;
+    EXPECT_NE(
+        md.find("| 284K | 68 | 4.18 | dragon.obj | 300000 | 90.00 | 3.33 | Test Device | - |"),
+        std::string::npos)
+        << md;
+    EXPECT_NE(md.find("| 2.2M | 362 | 6.08 | builtin:sphere-field | 3000000 | 900.00 |"),
+              std::string::npos)
+        << md;
+    EXPECT_NE(md.find("| 3.2M | 697 | 4.59 | builtin:sphere-field | 3000000 | 900.00 |"),
+              std::string::npos)
+        << md;
+}
+
+TEST_F(ReportTest, PaperRowsWithoutAComparableGpuPointSaySo) {
+    write_machine();
+    ScaleCsv()
+        .row("builtin:sphere-field", "procedural", "1000", "gpu", "1", "1", "nan", "5", "Dev")
+        .row("builtin:sphere-field", "procedural", "174000", "embree", "25", "6.96", "1", "9",
+             "host")
+        .write(path("scale.csv"));
+    const std::string md = report_markdown(dir_);
+    std::size_t rows = 0;
+    for (std::size_t at = md.find("no gpu point within 2x"); at != std::string::npos;
+         at = md.find("no gpu point within 2x", at + 1))
+        ++rows;
+    EXPECT_EQ(rows, paper_figures().size()) << md;  // an embree row alone does not count
+}
+
+TEST_F(ReportTest, ParetoSettingsAreNamed) {
+    write_machine();
+    CsvTable t(speed_error_bvh_columns());
+    t.add_row({"s", "100", "16", "4", "5", "10", "9.9", "0.01", "7", "12", "1"});
+    t.add_row({"s", "100", "4", "1", "9", "11", "9.9", "0.11", "9", "18", "0"});
+    t.add_row({"s", "100", "64", "2", "8", "10", "9.9", "0.01", "6", "14", "1"});
+    t.write(path("speed_error_bvh.csv"));
+    const std::string md = report_markdown(dir_);
+    EXPECT_NE(md.find("On the Pareto front (2 of 3): bins 16 / leaf 4 and bins 64 / leaf 2."),
+              std::string::npos)
+        << md;
 }
 
 TEST_F(ReportTest, ParetoRowsAreBold) {

@@ -1,7 +1,7 @@
 # Runs `reel bench scale` on a tiny procedural size and a real mesh file (MESH) with the
 # default builders, then `reel bench report`; checks that scale.csv has one row per builder
 # and point, that the file's row names it at its own triangle count, that the ratio to Embree
-# and Mtris/s are there, and that the report shows the file.
+# and Mtris/s are there, and that the report holds the side-by-side and paper tables.
 file(REMOVE_RECURSE "${OUT}")
 execute_process(COMMAND "${REEL}" bench scale --sizes 1000 --files "${MESH}" --repeat 1
                         --out "${OUT}"
@@ -45,9 +45,16 @@ if(WITH_EMBREE AND NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},embree,[0-9
 endif()
 
 file(READ "${OUT}/report.md" report)
-foreach(needle "## Build time against triangle count" "${MESH}")
+foreach(needle "## Build time against triangle count" "### Side by side" "gpu Mtris/s"
+               "### Against the paper" "GTX 480" "| 174K | 40 |" "| 3.2M | 697 |" "${MESH}")
     string(FIND "${report}" "${needle}" at)
     if(at EQUAL -1)
         message(FATAL_ERROR "report.md lacks '${needle}':\n${report}")
     endif()
 endforeach()
+if(WITH_EMBREE)
+    string(FIND "${report}" "gpu time / embree-medium" at)
+    if(at EQUAL -1)
+        message(FATAL_ERROR "report.md lacks the ratio to embree-medium:\n${report}")
+    endif()
+endif()
