@@ -29,8 +29,9 @@ std::string machine_section(const CsvTable& m, Limits& limits) {
     s += "- CPU: " + m.cell(0, "cpu_model") + " (" + m.cell(0, "cpu_threads") +
          " logical processors in /proc/cpuinfo)\n";
     s += "- OpenCL device: " + m.cell(0, "device") + " (" + m.cell(0, "device_type") + ")\n";
-    s += "- Measured in the same run: copy bandwidth " + fixed(limits.gb_per_s) +
-         " GB/s (read + write, float4 copy kernel over 2 x " +
+    s += "- Measured by the last `reel bench` command that wrote into this folder (build.csv "
+         "and scale.csv keep the floors of their own runs): copy bandwidth " +
+         fixed(limits.gb_per_s) + " GB/s (read + write, float4 copy kernel over 2 x " +
          fixed(m.number(0, "copy_bytes") / (1 << 20), 0) +
          " MiB, best of 5); empty-kernel launch " + fixed(limits.launch_us) + " us back to back, " +
          fixed(limits.launch_sync_us) + " us with a clFinish after each.\n\n";

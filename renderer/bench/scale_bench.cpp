@@ -13,6 +13,7 @@
 #include "bvh/gpu_builder.h"
 #include "bvh/tree_stats.h"
 #include "bvh/validate.h"
+#include "renderer/bench/build_bench.h"
 #include "renderer/bench/bytes_model.h"
 #include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
@@ -64,10 +65,14 @@ std::vector<std::string> default_bench_builders() {
 
 const std::vector<std::string>& scale_csv_columns() {
     static const std::vector<std::string> columns = {
-        "mesh",         "source",      "triangles",       "builder",    "build_ms_median",
-        "build_ms_min", "mtris_per_s", "ratio_to_embree", "sah_cost",   "sah_over_sweep",
-        "device_ms",    "large_ms",    "medium_ms",       "small_ms",   "levels",
-        "launches",     "valid",       "device",          "bytes_moved"};
+        "mesh",           "source",          "triangles",
+        "builder",        "build_ms_median", "build_ms_min",
+        "mtris_per_s",    "ratio_to_embree", "sah_cost",
+        "sah_over_sweep", "device_ms",       "large_ms",
+        "medium_ms",      "small_ms",        "levels",
+        "launches",       "valid",           "device",
+        "bytes_moved",    "bytes_floor_ms",  "launch_floor_ms",
+        "ratio_to_floor"};
     return columns;
 }
 
@@ -155,6 +160,9 @@ void run_scale_bench(const ScaleOptions& o) {
     }
     if (!o.out.empty()) {
         std::filesystem::create_directories(o.out);
+        // The floors of the gpu rows (bandwidth, launch latency), measured now, in this run:
+        // machine.csv holds whichever command ran last, scale.csv keeps its own.
+        const DeviceLimits limits = cl ? write_machine_csv(*cl, o.out) : DeviceLimits{};
         CsvTable table(scale_csv_columns());
         // Ratios against embree and sweep on the same point.
         std::map<const ScalePoint*, double> embree_ms, sweep_sah;
@@ -164,26 +172,38 @@ void run_scale_bench(const ScaleOptions& o) {
         }
         for (const ScaleRow& row : rows) {
             const double ms = median(row.ms);
+            const BuildFloors floors = build_floors(row.bytes, row.last.launches, limits);
+            const bool has_floor = row.bytes > 0 && floors.total_ms() > 0;
             const auto e = embree_ms.find(row.point);
             const auto s = sweep_sah.find(row.point);
             table.add_row(
-                {row.point->mesh, row.point->source, csv_number(row.triangles), row.builder,
-                 csv_number(ms), csv_number(*std::min_element(row.ms.begin(), row.ms.end())),
+                {row.point->mesh,
+                 row.point->source,
+                 csv_number(row.triangles),
+                 row.builder,
+                 csv_number(ms),
+                 csv_number(*std::min_element(row.ms.begin(), row.ms.end())),
                  csv_number(row.triangles / (ms * 1e3)),
                  csv_number(e != embree_ms.end() && e->second > 0 ? ms / e->second : kNan),
                  csv_number(row.sah),
                  csv_number(s != sweep_sah.end() && s->second > 0 ? row.sah / s->second : kNan),
-                 csv_number(row.last.device_ms), csv_number(row.last.large_ms),
-                 csv_number(row.last.medium_ms), csv_number(row.last.small_ms),
-                 csv_number(row.last.levels), csv_number(row.last.launches), row.valid ? "1" : "0",
+                 csv_number(row.last.device_ms),
+                 csv_number(row.last.large_ms),
+                 csv_number(row.last.medium_ms),
+                 csv_number(row.last.small_ms),
+                 csv_number(row.last.levels),
+                 csv_number(row.last.launches),
+                 row.valid ? "1" : "0",
                  row.builder == "gpu" && cl ? cl->device_description().name : "host",
-                 csv_number(row.bytes)});
+                 csv_number(row.bytes),
+                 csv_number(has_floor ? floors.bytes_ms : kNan),
+                 csv_number(has_floor ? floors.launch_ms : kNan),
+                 csv_number(has_floor ? ms / floors.total_ms() : kNan)});
         }
         const std::string path = (std::filesystem::path(o.out) / "scale.csv").string();
         table.write(path);
         std::printf("wrote %s\n", path.c_str());
         // The floors of the gpu rows (bandwidth, launch latency) for `reel bench report`.
-        if (cl) write_machine_csv(*cl, o.out);
         if (plot_scale(o.out))
             std::printf("wrote %s\n", (std::filesystem::path(o.out) / "scale.png").c_str());
     }

@@ -29,7 +29,9 @@ struct ScaleOptions {
 
 // The columns of scale.csv (the tests pin them). `source` is "procedural" or "file";
 // `ratio_to_embree` is this builder's median build time over Embree HIGH's on the same mesh
-// (nan when embree did not run); `sah_over_sweep` likewise against the sweep oracle.
+// (nan when embree did not run); `sah_over_sweep` likewise against the sweep oracle; the
+// gpu rows' floors (bytes_floor_ms, launch_floor_ms, ratio_to_floor) use the device limits
+// measured in the same run (nan on the host builders' rows).
 const std::vector<std::string>& scale_csv_columns();
 
 // "builtin:NAME[:k=v,...]" with n=`size` added as one more key.

@@ -40,8 +40,11 @@ std::vector<Point> points_of(const CsvTable& t) {
     return points;
 }
 
+// The gpu rows' floors: scale.csv's own (measured in its run) where it has them; older files
+// get them from machine.csv's limits.
 std::string all_rows_table(const CsvTable& t, double gb_per_s, double launch_us) {
     const bool has_bytes = t.has_column("bytes_moved");
+    const bool own_floors = t.has_column("ratio_to_floor");
     std::vector<std::string> header = {"mesh", "triangles", "builder", "build ms", "Mtris/s"};
     if (t.has_column("ratio_to_embree")) header.push_back("x embree");
     header.push_back("SAH");
@@ -62,7 +65,12 @@ std::string all_rows_table(const CsvTable& t, double gb_per_s, double launch_us)
         for (const char* c : {"launches", "levels", "device"}) row.push_back(t.cell(r, c));
         if (has_bytes) {
             const double bytes = t.number(r, "bytes_moved");
-            if (bytes > 0) {
+            if (bytes > 0 && own_floors) {
+                row.insert(row.end(),
+                           {fixed(bytes / 1e6, 1), fixed(t.number(r, "bytes_floor_ms"), 3),
+                            fixed(t.number(r, "launch_floor_ms"), 3),
+                            fixed(t.number(r, "ratio_to_floor"), 1)});
+            } else if (bytes > 0) {
                 const BuildFloors f = build_floors(bytes, static_cast<int>(t.number(r, "launches")),
                                                    DeviceLimits{gb_per_s, 0, launch_us, 0});
                 row.insert(row.end(),

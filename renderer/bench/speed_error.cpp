@@ -90,7 +90,7 @@ void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
             }
             const double sah = sah_cost(download_nodes(cl, bvh), s);
             rows.push_back({bins, leaf, median(build_ms), sah, median(trace_ms)});
-            std::printf("  bins %2d leaf %d: build %8.2f ms  sah %9.3f (+%.2f%%)  trace %8.2f ms\n",
+            std::printf("  bins %2d leaf %d: build %8.2f ms  sah %9.3f (%+.2f%%)  trace %8.2f ms\n",
                         bins, leaf, rows.back().build_ms, sah, 100 * (sah / sweep_sah[leaf] - 1),
                         rows.back().trace_ms);
             std::fflush(stdout);

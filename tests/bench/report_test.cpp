@@ -72,7 +72,7 @@ TEST_F(ReportTest, BuildTableCarriesFloorsAndRatio) {
     EXPECT_NE(md.find("Mean measured/floor over 1 frames: 20.0x"), std::string::npos);
 }
 
-TEST_F(ReportTest, ScaleRowsGetFloorsFromMachineCsv) {
+TEST_F(ReportTest, OlderScaleCsvGetsFloorsFromMachineCsv) {
     write_machine();
     std::ofstream(path("scale.csv"))
         << "mesh,triangles,builder,build_ms_median,build_ms_min,mtris_per_s,sah_cost,device_ms,"
@@ -88,34 +88,44 @@ TEST_F(ReportTest, ScaleRowsGetFloorsFromMachineCsv) {
 // scale.csv rows as `reel bench scale` writes them, cells by column name; unnamed cells "0".
 class ScaleCsv {
   public:
-    ScaleCsv() : table_(scale_csv_columns()) {}
     ScaleCsv& row(const char* mesh, const char* source, const char* triangles, const char* builder,
                   const char* ms, const char* mtris, const char* ratio, const char* sah,
                   const char* device) {
-        std::vector<std::string> cells(scale_csv_columns().size(), "0");
-        auto set = [&](const char* column, const char* value) {
-            cells[table_.column(column)] = value;
-        };
-        set("mesh", mesh);
-        set("source", source);
-        set("triangles", triangles);
-        set("builder", builder);
-        set("build_ms_median", ms);
-        set("build_ms_min", ms);
-        set("mtris_per_s", mtris);
-        set("ratio_to_embree", ratio);
-        set("sah_cost", sah);
-        set("sah_over_sweep", "nan");
-        set("valid", "1");
-        set("device", device);
-        table_.add_row(cells);
+        rows_.emplace_back(scale_csv_columns().size(), "0");
+        with("mesh", mesh).with("source", source).with("triangles", triangles);
+        with("builder", builder).with("build_ms_median", ms).with("build_ms_min", ms);
+        with("mtris_per_s", mtris).with("ratio_to_embree", ratio).with("sah_cost", sah);
+        with("sah_over_sweep", "nan").with("valid", "1").with("device", device);
         return *this;
     }
-    void write(const std::string& path) const { table_.write(path); }
+    // Sets one more cell of the last row.
+    ScaleCsv& with(const char* column, const char* value) {
+        rows_.back()[CsvTable(scale_csv_columns()).column(column)] = value;
+        return *this;
+    }
+    void write(const std::string& path) const {
+        CsvTable table(scale_csv_columns());
+        for (const auto& cells : rows_) table.add_row(cells);
+        table.write(path);
+    }
 
   private:
-    CsvTable table_;
+    std::vector<std::vector<std::string>> rows_;
 };
+
+TEST_F(ReportTest, ScaleRowsKeepTheFloorsOfTheirOwnRun) {
+    write_machine();  // 10 GB/s and 2 us would give a 2 ms bytes floor and 1 ms launch floor
+    ScaleCsv()
+        .row("m", "procedural", "1000", "gpu", "45", "0.02", "nan", "5", "dev")
+        .with("launches", "500")
+        .with("bytes_moved", "2e7")
+        .with("bytes_floor_ms", "4")
+        .with("launch_floor_ms", "0.5")
+        .with("ratio_to_floor", "10")
+        .write(path("scale.csv"));
+    const std::string md = report_markdown(dir_);
+    EXPECT_NE(md.find("| 20.0 | 4.000 | 0.500 | 10.0 |"), std::string::npos) << md;
+}
 
 TEST_F(ReportTest, ScaleSectionSetsBuildersSideBySide) {
     write_machine();
