@@ -35,4 +35,10 @@ std::vector<bool> pareto_front(const std::vector<std::vector<double>>& points) {
     return front;
 }
 
+double round_significant(double value, int digits) {
+    if (value == 0 || !std::isfinite(value)) return value;
+    const double scale = std::pow(10.0, digits - 1 - std::floor(std::log10(std::abs(value))));
+    return std::round(value * scale) / scale;
+}
+
 }  // namespace reel

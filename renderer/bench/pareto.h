@@ -11,4 +11,9 @@ namespace reel {
 // points are all on the front. NaN objectives put a point off the front.
 std::vector<bool> pareto_front(const std::vector<std::vector<double>>& points);
 
+// `value` rounded to `digits` significant decimal digits (0, NaN and infinities unchanged).
+// An objective compared at this precision lets a difference below it count as a tie, so a
+// setting that is much slower for a difference nobody can see is dominated.
+double round_significant(double value, int digits);
+
 }  // namespace reel

@@ -151,7 +151,8 @@ std::string speed_error_section(const std::string& dir) {
                  " against the double-precision reference tracer at the "
                  "highest spp (OIIO ImageBufAlgo::compare over RGB). Device frame ms = build + "
                  "trace device time; reference ms = its wall time (1 thread). **Bold**: Pareto "
-                 "front of (frame ms, RMSE).\n\n";
+                 "front of (frame ms, RMSE), RMSE compared at 3 significant digits (a smaller "
+                 "difference is sampling noise, not an accuracy gain).\n\n";
         MdTable md({"tracer", "spp", "frame ms", "RMSE", "PSNR dB", "max error", "Pareto"});
         for (std::size_t r = 0; r < t.row_count(); ++r) {
             const bool p = t.cell(r, "pareto") == "1";

@@ -111,6 +111,8 @@ void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
     t.write(path_in(o.out, "speed_error_bvh.csv"));
 }
 
+constexpr int kRmseDigits = 3;  // the image Pareto front compares RMSE at this precision
+
 void image_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
     const FrameScene scene = open_sequence(o.image_scene)->evaluate(o.image_time_s);
     const int n = static_cast<int>(scene.triangles.size());
@@ -165,8 +167,12 @@ void image_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
             {"reference-double", spp, ms_since(start), compare_images(image, reference)});
     }
     std::vector<std::vector<double>> points;
-    for (const Row& r : rows)  // the reference against itself is the target, not a contender
-        points.push_back({r.frame_ms, r.error.rmse > 0 ? r.error.rmse : NAN});
+    // The reference against itself is the target, not a contender. RMSE is compared at 3
+    // significant digits: below that, float against double drowns in the sampling noise of
+    // the same spp, and a tracer 3x slower for a 1e-6 lower RMSE is no trade-off.
+    for (const Row& r : rows)
+        points.push_back(
+            {r.frame_ms, r.error.rmse > 0 ? round_significant(r.error.rmse, kRmseDigits) : NAN});
     const std::vector<bool> front = pareto_front(points);
     CsvTable t(speed_error_image_columns());
     for (std::size_t i = 0; i < rows.size(); ++i) {

@@ -5,7 +5,7 @@
 //   same leaf size, trace ms of the frame through that tree. Pareto front over all three.
 // - Image: device (float) renders at spp 1/4/16/64 and the double-precision reference at spp
 //   1/4/16 -> frame ms vs RMSE, PSNR and max error (OIIO compare) against the double reference
-//   at spp 64. Pareto front over (frame ms, RMSE).
+//   at spp 64. Pareto front over (frame ms, RMSE), RMSE at 3 significant digits.
 // Writes speed_error_bvh.csv, speed_error_image.csv, machine.csv and two PNG plots.
 
 #include <string>

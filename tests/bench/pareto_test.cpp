@@ -26,5 +26,21 @@ TEST(ParetoFront, ThreeObjectives) {
               (std::vector<bool>{true, true, false}));
 }
 
+TEST(RoundSignificant, KeepsTheLeadingDigits) {
+    EXPECT_DOUBLE_EQ(round_significant(0.0215751, 3), 0.0216);
+    EXPECT_DOUBLE_EQ(round_significant(-1234.5, 2), -1200);
+    EXPECT_DOUBLE_EQ(round_significant(0.0, 3), 0.0);
+    EXPECT_TRUE(std::isnan(round_significant(NAN, 3)));
+}
+
+TEST(RoundSignificant, ASlowerSettingWithAnInvisibleGainIsDominated) {
+    // (ms, RMSE): the second is 3.6x slower for an RMSE lower by 5e-6.
+    const std::vector<double> rmse = {0.021580, 0.021575};
+    EXPECT_EQ(pareto_front({{95, rmse[0]}, {342, rmse[1]}}), (std::vector<bool>{true, true}));
+    EXPECT_EQ(
+        pareto_front({{95, round_significant(rmse[0], 3)}, {342, round_significant(rmse[1], 3)}}),
+        (std::vector<bool>{true, false}));
+}
+
 }  // namespace
 }  // namespace reel
