@@ -222,13 +222,18 @@ bool plot_scale(const std::string& dir) {
     spec.log_x = spec.log_y = true;
     // Older scale.csv files have no source column: every row was procedural then.
     const bool has_source = t.has_column("source");
+    // A builder's mesh-file points take the colour of its procedural line.
+    std::map<std::string, int> colour;
     std::map<std::string, PlotSeries> procedural, files;
     for (std::size_t r = 0; r < t.row_count(); ++r) {
         const std::string& builder = t.cell(r, "builder");
+        const std::string lc =
+            " linecolor " +
+            std::to_string(colour.emplace(builder, colour.size() + 1).first->second);
         const bool file = has_source && t.cell(r, "source") == "file";
         PlotSeries& s = file ? files[builder] : procedural[builder];
         s.title = file ? builder + " (mesh files)" : builder;
-        if (file) s.style = "points pointsize 1.5";
+        s.style = (file ? "points pointtype 7 pointsize 1.5" : "linespoints") + lc;
         s.points.emplace_back(t.number(r, "triangles"), t.number(r, "build_ms_median"));
     }
     for (auto* group : {&procedural, &files})
