@@ -120,6 +120,31 @@ int GltfDocument::scene_index() const {
     return model_->scenes.empty() ? -1 : 0;
 }
 
+int find_gltf_scene(const GltfDocument& doc, const std::string& selector) {
+    const std::vector<tinygltf::Scene>& all = doc.model().scenes;
+    // An empty selector must not match an unnamed scene.
+    for (std::size_t i = 0; i < all.size() && !selector.empty(); ++i) {
+        if (all[i].name == selector) return static_cast<int>(i);
+    }
+    if (!selector.empty() && std::all_of(selector.begin(), selector.end(),
+                                         [](char c) { return c >= '0' && c <= '9'; })) {
+        if (selector.size() < 10 && std::stoul(selector) < all.size()) return std::stoi(selector);
+    }
+    if (all.empty()) fail(doc.path(), "no scene '" + selector + "': the file has none");
+    std::string names;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        names += (i == 0 ? "" : ", ") + std::to_string(i) +
+                 (all[i].name.empty() ? " (unnamed)" : " '" + all[i].name + "'");
+    }
+    fail(doc.path(), "no scene '" + selector + "' (scenes: " + names + ")");
+}
+
+std::vector<std::string> gltf_scene_names(const GltfDocument& doc) {
+    std::vector<std::string> names;
+    for (const tinygltf::Scene& s : doc.model().scenes) names.push_back(s.name);
+    return names;
+}
+
 GltfPose gltf_rest_pose(const GltfDocument& doc) {
     const tinygltf::Model& model = doc.model();
     GltfPose pose;

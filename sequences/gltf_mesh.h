@@ -52,6 +52,15 @@ class GltfDocument {
     std::unique_ptr<tinygltf::Model> model_;
 };
 
+// The scene that `selector` (a job's gltf_scene) names: a scene whose name equals it, else a
+// decimal index. Otherwise a reel::Error naming the file and listing the scenes
+// ("0 'Day', 1 (unnamed)"), like find_gltf_animation: the user sees what to pick instead.
+int find_gltf_scene(const GltfDocument& doc, const std::string& selector);
+
+// The name of each scene of the file, indexed like its scenes ("" for an unnamed one), for
+// `reel info`, which lists the scenes a job can choose from.
+std::vector<std::string> gltf_scene_names(const GltfDocument& doc);
+
 // What animation changes, per node (indexed like the document's nodes).
 struct GltfPose {
     std::vector<glm::dmat4> local_transforms;        // the node's transform in its parent

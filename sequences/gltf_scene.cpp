@@ -14,7 +14,8 @@ GltfScene GltfScene::open(const std::string& path, const GltfSceneOptions& optio
     s.doc_ = std::make_unique<GltfDocument>(GltfDocument::load(path, warnings));
     const GltfDocument& doc = *s.doc_;
     check_gltf_extensions(doc, warnings);
-    s.geometry_ = GltfGeometry::prepare(doc, options.scene);
+    s.geometry_ = GltfGeometry::prepare(
+        doc, options.scene.empty() ? -1 : find_gltf_scene(doc, options.scene));
     if (s.geometry_.triangle_count() == 0) {
         throw Error(FileLoc{path},
                     "no triangles in scene " + std::to_string(s.geometry_.tree().scene()));

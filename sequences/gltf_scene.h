@@ -26,7 +26,9 @@ struct GltfSceneOptions {
     // has any. Only this animation applies.
     std::string animation;
     bool animate = true;  // false: the rest pose at every time, even when the file animates
-    int scene = -1;       // the glTF scene shown; -1: the file's default scene
+    // The glTF scene shown, by name or index (find_gltf_scene); empty: the file's default
+    // scene (else scene 0, else every root node when the file has no scenes).
+    std::string scene;
     // The glTF camera used for FrameScene::camera; -1: the first perspective camera instance
     // of the scene, if any. A chosen camera that is missing, not instanced or orthographic is
     // an error.

@@ -30,6 +30,12 @@ FrameScene GltfSequence::evaluate_posed(double time_s, RigPose& pose) const {
 
 std::string GltfSequence::description() const {
     std::string s = std::filesystem::path(scene_.path()).filename().string() + " (glTF, ";
+    // Which scene is shown matters only when there is a choice (the job's gltf_scene).
+    const std::vector<std::string> scenes = gltf_scene_names(scene_.document());
+    if (const int shown = scene_.geometry().tree().scene(); scenes.size() > 1 && shown >= 0) {
+        const std::string& name = scenes[static_cast<std::size_t>(shown)];
+        s += "scene " + std::to_string(shown) + (name.empty() ? "" : " '" + name + "'") + ", ";
+    }
     if (const GltfAnimation* a = scene_.animation()) {
         char seconds[32];
         std::snprintf(seconds, sizeof seconds, "%.3g s", a->duration_s());

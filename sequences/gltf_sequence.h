@@ -22,7 +22,8 @@ class GltfSequence : public Sequence {
     const Rig* rig() const override { return &rig_; }
     FrameScene evaluate_posed(double time_s, RigPose& pose) const override;
     double duration_s() const override { return scene_.duration_s(); }
-    // "Box.glb (glTF, animation 0 'Wheels', 1.25 s, 3624 triangles)"
+    // "Box.glb (glTF, animation 0 'Wheels', 1.25 s, 3624 triangles)"; a file with several
+    // scenes also names the one shown ("scene 1 'Night', ").
     std::string description() const override;
 
     const GltfScene& scene() const { return scene_; }

@@ -109,13 +109,17 @@ std::unique_ptr<Sequence> open_sequence(const std::string& spec, const SequenceO
     if (is_gltf_path(spec)) {
         GltfSceneOptions gltf;
         gltf.animation = options.animation;
+        gltf.scene = options.scene;
         gltf.camera = options.camera;
         return open_gltf_sequence(spec, gltf, warnings);
     }
-    // Only glTF scenes have animations or more than one camera.
+    // Only glTF scenes have animations, scenes to choose from or more than one camera.
     if (!options.animation.empty())
         throw Error(FileLoc{spec}, "has no animation '" + options.animation +
                                        "' (animations are read from glTF scenes only)");
+    if (!options.scene.empty())
+        throw Error(FileLoc{spec}, "has no glTF scene '" + options.scene +
+                                       "' (scenes are chosen in glTF files only)");
     if (options.camera > 0)
         throw Error(FileLoc{spec}, "has no camera " + std::to_string(options.camera) +
                                        " (only its own camera, 0)");

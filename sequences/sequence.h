@@ -48,13 +48,18 @@ enum class MissingFrames {
     hold,   // the frame shows the nearest earlier file
 };
 
-// Choices a job makes inside a scene file (the job's `animation`, `camera: {gltf: N}`, `fps`
-// and `frames.missing`); renderer/job.h sequence_options() fills them from a job.
+// Choices a job makes inside a scene file (the job's `animation`, `gltf_scene`,
+// `camera: {gltf: N}`, `fps` and `frames.missing`); renderer/job.h sequence_options() fills
+// them from a job.
 struct SequenceOptions {
     std::string animation;  // glTF animation by name or index; "" = the file's first
     int camera = -1;        // glTF camera index; -1 = the scene's first camera, if any
     double fps = 24.0;      // frame f is at time f / fps; OBJ sequences map time back to files
     MissingFrames missing = MissingFrames::error;  // OBJ sequences only
+    // glTF scene by name or index; "" = the file's default scene. Last and with an initialiser,
+    // so positional initialisers ({animation, camera}) keep their meaning and draw no
+    // -Wmissing-field-initializers.
+    std::string scene{};
 };
 
 // Opens a scene spec:
@@ -68,8 +73,8 @@ struct SequenceOptions {
 //   .obj file with its .mtl materials and normals (obj_mesh.h load_obj_scene), other meshes in
 //   grey Lambert. Builtin meshes that depend on time are evaluated at each frame's time.
 // Errors are reel::Error naming the spec. Inputs are read when the sequence is opened.
-// Options that the input cannot honour (a camera index > 0 or a named animation for a scene
-// without them) are errors, never silently ignored.
+// Options that the input cannot honour (a camera index > 0, a named animation or a chosen
+// glTF scene for a scene without them) are errors, never silently ignored.
 // Warnings (e.g. glTF extensions reel ignores) are appended to `warnings` when given.
 std::unique_ptr<Sequence> open_sequence(const std::string& spec,
                                         const SequenceOptions& options = {},

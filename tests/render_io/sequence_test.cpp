@@ -140,6 +140,19 @@ TEST(OpenSequence, RejectsChoicesTheSceneCannotHonour) {
         EXPECT_EQ(std::string(e.what()), "builtin:demo: has no camera 2 (only its own camera, 0)");
     }
     EXPECT_THROW(open_sequence("builtin:wave", SequenceOptions{"walk", -1}), Error);
+    // A glTF scene chosen for an input that is not a glTF file: a builtin clip, an OBJ file.
+    const std::string teapot = std::string(REEL_SHARED_DATA_DIR) + "/obj/teapot.obj";
+    for (const std::string& spec : {std::string("builtin:wave"), teapot}) {
+        SequenceOptions scene;
+        scene.scene = "1";
+        try {
+            open_sequence(spec, scene);
+            ADD_FAILURE() << spec << ": no error";
+        } catch (const Error& e) {
+            EXPECT_EQ(std::string(e.what()),
+                      spec + ": has no glTF scene '1' (scenes are chosen in glTF files only)");
+        }
+    }
 }
 
 TEST(FramingCamera, FramesTheBoundsAndHandlesEmptyInput) {

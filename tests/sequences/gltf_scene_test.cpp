@@ -255,6 +255,90 @@ TEST(GltfSequence, BoxAnimatedAsASequence) {
     EXPECT_EQ(open_gltf_sequence(test::data_path("gltf/Box/Box.glb"))->duration_s(), 0.0);
 }
 
+// The triangle count and the z of every vertex (each scene is flat), or -1 when they differ.
+std::pair<std::size_t, float> count_and_z(const FrameScene& f) {
+    float z = f.triangles.empty() ? -1.0f : f.triangles[0].v0.z;
+    for (const Triangle& t : f.triangles)
+        for (const f32x4& v : {t.v0, t.v1, t.v2})
+            if (v.z != z) z = -1.0f;
+    return {f.triangles.size(), z};
+}
+
+TEST(GltfScene, ChosenSceneByIndexOrNameElseTheDefault) {
+    test::ScratchDir dir;
+    const std::string path = test::write_two_scene_gltf(dir, "scenes", 0);
+    const std::pair<std::size_t, float> day{1u, 0.0f}, night{2u, 5.0f};
+    EXPECT_EQ(count_and_z(GltfScene::open(path).evaluate(0.0)), day);
+    for (const char* selector : {"1", "Night"}) {
+        GltfSceneOptions options;
+        options.scene = selector;
+        const GltfScene scene = GltfScene::open(path, options);
+        EXPECT_EQ(count_and_z(scene.evaluate(0.0)), night) << selector;
+        EXPECT_EQ(scene.triangle_count(), 2u) << selector;
+        EXPECT_EQ(scene.geometry().tree().scene(), 1) << selector;
+    }
+
+    // The default need not be scene 0: "0" then picks scene 0, not the default.
+    const std::string night_first = test::write_two_scene_gltf(dir, "night_first", 1);
+    EXPECT_EQ(count_and_z(GltfScene::open(night_first).evaluate(0.0)), night);
+    GltfSceneOptions zero;
+    zero.scene = "0";
+    EXPECT_EQ(count_and_z(GltfScene::open(night_first, zero).evaluate(0.0)), day);
+    zero.scene = "Day";
+    EXPECT_EQ(count_and_z(GltfScene::open(night_first, zero).evaluate(0.0)), day);
+}
+
+TEST(GltfScene, OpenSequencePassesTheSceneAndTheDescriptionNamesIt) {
+    test::ScratchDir dir;
+    const std::string path = test::write_two_scene_gltf(dir, "scenes", 0);
+    SequenceOptions options;
+    options.scene = "Night";
+    const std::unique_ptr<Sequence> seq = open_sequence(path, options);
+    EXPECT_EQ(seq->evaluate(0.0).triangles.size(), 2u);
+    EXPECT_EQ(seq->description(), "scenes.gltf (glTF, scene 1 'Night', static, 2 triangles)");
+    EXPECT_EQ(open_sequence(path)->description(),
+              "scenes.gltf (glTF, scene 0 'Day', static, 1 triangles)");
+    // A file with one scene has no choice to report.
+    EXPECT_EQ(open_gltf_sequence(test::data_path("gltf/Box/Box.glb"))->description(),
+              "Box.glb (glTF, static, 12 triangles)");
+}
+
+TEST(GltfScene, UnknownSceneNamesTheFileAndListsTheScenes) {
+    test::ScratchDir dir;
+    const std::string path = test::write_two_scene_gltf(dir, "scenes", 0);
+    const GltfDocument doc = GltfDocument::load(path);
+    EXPECT_EQ(find_gltf_scene(doc, "Night"), 1);
+    EXPECT_EQ(find_gltf_scene(doc, "0"), 0);
+    const std::string listed = " (scenes: 0 'Day', 1 'Night')";
+    EXPECT_EQ(error_of([&] { find_gltf_scene(doc, "Dusk"); }), path + ": no scene 'Dusk'" + listed);
+    EXPECT_EQ(error_of([&] { find_gltf_scene(doc, "2"); }), path + ": no scene '2'" + listed);
+    EXPECT_EQ(error_of([&] { find_gltf_scene(doc, "-1"); }), path + ": no scene '-1'" + listed);
+    GltfSceneOptions options;
+    options.scene = "Dusk";
+    EXPECT_EQ(error_of([&] { GltfScene::open(path, options); }),
+              path + ": no scene 'Dusk'" + listed);
+
+    // Unnamed scenes are listed as such, and an empty selector never matches their "" name.
+    const std::string unnamed = test::write_two_scene_gltf(dir, "unnamed", 0, false);
+    const GltfDocument unnamed_doc = GltfDocument::load(unnamed);
+    EXPECT_EQ(error_of([&] { find_gltf_scene(unnamed_doc, ""); }),
+              unnamed + ": no scene '' (scenes: 0 (unnamed), 1 (unnamed))");
+
+    // A file without "scenes" (it shows every root node) has nothing to choose.
+    test::BinaryBuffer bin;
+    bin.add(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+    const std::string none = test::write_gltf(dir, "none", bin, R"(
+"bufferViews": [{"buffer": 0, "byteLength": 36}],
+"accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
+"meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+"nodes": [{"mesh": 0}]
+)");
+    EXPECT_EQ(GltfScene::open(none).triangle_count(), 1u);
+    options.scene = "0";
+    EXPECT_EQ(error_of([&] { GltfScene::open(none, options); }),
+              none + ": no scene '0': the file has none");
+}
+
 // Every shared glTF asset opens, and its first, middle and last frames are finite with the
 // triangle count of the data README.
 TEST(GltfScene, EverySharedAssetEvaluatesFinitely) {

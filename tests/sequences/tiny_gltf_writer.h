@@ -40,4 +40,38 @@ inline std::string write_gltf(const ScratchDir& dir, const std::string& name,
                          "}],\n" + json_body + "}\n");
 }
 
+// Two scenes that show different meshes: scene 0 "Day" a triangle at z = 0, scene 1 "Night" a
+// quad (two triangles) at z = 5. `default_scene` is the file's "scene"; `names` false leaves
+// the scenes unnamed. Written as `name`.gltf and `name`.bin, so one ScratchDir (its path is
+// per test, not per instance) can hold several.
+inline std::string write_two_scene_gltf(const ScratchDir& dir, const std::string& name,
+                                        int default_scene, bool names = true) {
+    BinaryBuffer bin;
+    const std::size_t tri = bin.add(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+    const std::size_t quad = bin.add(std::vector<float>{0, 0, 5, 1, 0, 5, 1, 1, 5, 0, 1, 5});
+    const std::size_t indices = bin.add(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3});
+    const std::string day = names ? R"("name": "Day", )" : "";
+    const std::string night = names ? R"("name": "Night", )" : "";
+    return write_gltf(dir, name, bin,
+                      R"(
+"bufferViews": [
+  {"buffer": 0, "byteOffset": )" +
+                          std::to_string(tri) + R"(, "byteLength": 36},
+  {"buffer": 0, "byteOffset": )" +
+                          std::to_string(quad) + R"(, "byteLength": 48},
+  {"buffer": 0, "byteOffset": )" +
+                          std::to_string(indices) + R"(, "byteLength": 12}],
+"accessors": [
+  {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+  {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
+  {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}],
+"meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]},
+           {"primitives": [{"attributes": {"POSITION": 1}, "indices": 2}]}],
+"nodes": [{"mesh": 0}, {"mesh": 1}],
+"scenes": [{)" + day + R"("nodes": [0]}, {)" +
+                          night + R"("nodes": [1]}],
+"scene": )" + std::to_string(default_scene) +
+                          "\n");
+}
+
 }  // namespace reel::test
