@@ -252,6 +252,14 @@ Job parse_document(YAML::Node root, const std::string& path,
         else
             job.animation_name = r.get_string(n, "animation");
     }
+    // Like `animation`: an integer literal is an index, anything else a name. Whether the
+    // scene exists (and whether the file is glTF at all) is known only when it is opened.
+    if (const YAML::Node n = root["gltf_scene"]) {
+        if (YamlReader::is_int_literal(n))
+            job.gltf_scene_index = static_cast<int>(r.get_int(n, "gltf_scene", 0, 1 << 20));
+        else
+            job.gltf_scene_name = r.get_string(n, "gltf_scene");
+    }
     if (const YAML::Node n = root["fps"]) job.fps = r.get_double(n, "fps", 1e-3, 1e4);
 
     const JobParser p(r, root);
@@ -322,6 +330,9 @@ SequenceOptions sequence_options(const Job& job) {
     options.animation = !job.animation_name.empty() ? job.animation_name
                         : job.animation_index != 0  ? std::to_string(job.animation_index)
                                                     : "";
+    options.scene = !job.gltf_scene_name.empty() ? job.gltf_scene_name
+                    : job.gltf_scene_index       ? std::to_string(*job.gltf_scene_index)
+                                                 : "";
     options.camera = job.camera.gltf.value_or(-1);
     options.fps = job.fps;
     options.missing = job.missing_frames;

@@ -45,6 +45,10 @@ struct Job {
     FileLoc scene_loc;           // where `scene` was set, for errors found when the scene is opened
     int animation_index = 0;     // glTF animation by index ...
     std::string animation_name;  // ... or by name, when non-empty
+    // gltf_scene: the glTF scene shown, by index ... (unset: the file's default scene, which
+    // need not be scene 0, so "unset" and 0 differ here, unlike for the animation)
+    std::optional<int> gltf_scene_index;
+    std::string gltf_scene_name;  // ... or by name, when non-empty
     FrameRange frames;
     // frames.missing: a frame of an OBJ sequence without its file is an error (error), or shows
     // the nearest earlier file (hold). Not in FrameRange, so --frames keeps it.
@@ -75,7 +79,8 @@ std::string job_to_yaml(const Job& job);
 FrameRange parse_frame_range(const std::string& text, const std::string& source = "--frames");
 
 // What the job chooses inside its scene, for open_sequence(job.scene, ...): the animation
-// (index 0 as "", the sequence's default), camera: {gltf: N}, fps and frames.missing.
+// (index 0 as "", the sequence's default), the glTF scene ("" when unset), camera: {gltf: N},
+// fps and frames.missing.
 SequenceOptions sequence_options(const Job& job);
 
 // The frame numbers to render: job.frames, with a missing end taken from the scene's length

@@ -35,6 +35,11 @@ std::string job_to_yaml(const Job& job) {
         out << job.animation_index;
     else
         out << job.animation_name;
+    // Only when set: the default scene has no value of its own to write (like frames.end).
+    if (job.gltf_scene_index)
+        out << YAML::Key << "gltf_scene" << YAML::Value << *job.gltf_scene_index;
+    else if (!job.gltf_scene_name.empty())
+        out << YAML::Key << "gltf_scene" << YAML::Value << job.gltf_scene_name;
     out << YAML::Key << "frames" << YAML::Value << YAML::Flow << YAML::BeginMap;
     out << YAML::Key << "start" << YAML::Value << job.frames.start;
     if (job.frames.end) out << YAML::Key << "end" << YAML::Value << *job.frames.end;

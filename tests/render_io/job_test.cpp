@@ -37,6 +37,8 @@ TEST(Job, DefaultsForEverythingButScene) {
     EXPECT_EQ(job.scene, "builtin:demo");
     EXPECT_EQ(job.animation_index, 0);
     EXPECT_TRUE(job.animation_name.empty());
+    EXPECT_FALSE(job.gltf_scene_index.has_value());
+    EXPECT_TRUE(job.gltf_scene_name.empty());
     EXPECT_EQ(job.frames.start, 0);
     EXPECT_FALSE(job.frames.end.has_value());
     EXPECT_EQ(job.frames.step, 1);
@@ -66,6 +68,7 @@ TEST(Job, ReadsEveryKey) {
     const Job job = job_of(R"(
 scene: builtin:demo:detail=0.5
 animation: walk
+gltf_scene: Night
 frames: {start: 2, end: 10, step: 4}
 fps: 30
 camera: {position: [1, 2, 3], look_at: [0, 1, 0], up: [0, 1, 0], fov_y: 50}
@@ -81,6 +84,8 @@ output: {dir: renders, pattern: "f%d.exr", stats: s.csv, half: false, preview: y
 )");
     EXPECT_EQ(job.scene, "builtin:demo:detail=0.5");
     EXPECT_EQ(job.animation_name, "walk");
+    EXPECT_EQ(job.gltf_scene_name, "Night");
+    EXPECT_FALSE(job.gltf_scene_index.has_value());
     EXPECT_EQ(job.frames.start, 2);
     EXPECT_EQ(job.frames.end, 10);
     EXPECT_EQ(job.frames.step, 4);
@@ -235,9 +240,10 @@ TEST(Job, OutputPatternIsValidated) {
 }
 
 TEST(Job, SetOverridesAreTypedByTheSchema) {
-    const Job job = job_of(
-        kDemo, {"image.width=320", "output.half=false", "render.background=[1, 0.5, 0]", "fps=30",
-                "camera={gltf: 1}", "bvh.builder=sweep", "frames.end=3", "animation=2"});
+    const Job job =
+        job_of(kDemo, {"image.width=320", "output.half=false", "render.background=[1, 0.5, 0]",
+                       "fps=30", "camera={gltf: 1}", "bvh.builder=sweep", "frames.end=3",
+                       "animation=2", "gltf_scene=1"});
     EXPECT_EQ(job.render.width, 320);
     EXPECT_FALSE(job.output.half);
     EXPECT_EQ(job.render.background, glm::vec3(1, 0.5f, 0));
@@ -246,6 +252,11 @@ TEST(Job, SetOverridesAreTypedByTheSchema) {
     EXPECT_EQ(job.builder, "sweep");
     EXPECT_EQ(job.frames.end, 3);
     EXPECT_EQ(job.animation_index, 2);
+    EXPECT_EQ(job.gltf_scene_index, 1);
+    // A name, and a --set that replaces the file's index with one.
+    const Job named = job_of("scene: builtin:demo\ngltf_scene: 0\n", {"gltf_scene=Night"});
+    EXPECT_EQ(named.gltf_scene_name, "Night");
+    EXPECT_FALSE(named.gltf_scene_index.has_value());
     // A later --set wins, and --set replaces the file's value.
     EXPECT_EQ(
         job_of("scene: builtin:demo\nimage: {width: 100}\n", {"image.width=200", "image.width=300"})
@@ -379,6 +390,47 @@ TEST(Job, SequenceOptionsCarryTheJobsChoices) {
     EXPECT_EQ(o.fps, 30.0);
     EXPECT_EQ(sequence_options(job_of("scene: builtin:demo\nanimation: walk\n")).animation, "walk");
     EXPECT_EQ(sequence_options(job_of("scene: builtin:demo\n")).animation, "");
+}
+
+TEST(Job, GltfSceneIsAnIndexOrANameAndUnsetMeansTheDefault) {
+    EXPECT_EQ(job_of("scene: builtin:demo\ngltf_scene: 3\n").gltf_scene_index, 3);
+    EXPECT_EQ(job_of("scene: builtin:demo\ngltf_scene: Night\n").gltf_scene_name, "Night");
+    // A quoted number is a name (find_gltf_scene still tries it as an index if no scene has it).
+    EXPECT_EQ(job_of("scene: builtin:demo\ngltf_scene: \"2\"\n").gltf_scene_name, "2");
+    // Scene 0 is not the default (a file's default scene may be another), so "0" reaches the
+    // sequence, while no key leaves the choice to the file.
+    EXPECT_EQ(sequence_options(job_of("scene: builtin:demo\ngltf_scene: 0\n")).scene, "0");
+    EXPECT_EQ(sequence_options(job_of("scene: builtin:demo\ngltf_scene: Night\n")).scene, "Night");
+    EXPECT_EQ(sequence_options(job_of(kDemo)).scene, "");
+    EXPECT_EQ(sequence_options(job_of(kDemo, {"gltf_scene=2"})).scene, "2");
+}
+
+TEST(Job, GltfSceneErrorsNameFileLineAndKey) {
+    EXPECT_EQ(job_error("scene: builtin:demo\ngltf_scene: -1\n"),
+              "/jobs/job.yaml:2:13: gltf_scene: must be 0..1048576 (got -1)");
+    EXPECT_EQ(job_error("scene: builtin:demo\ngltf_scene: [1]\n"),
+              "/jobs/job.yaml:2:13: gltf_scene: expected a non-empty string, got a list");
+    EXPECT_EQ(job_error("scene: builtin:demo\ngltf_scene: \"\"\n"),
+              "/jobs/job.yaml:2:13: gltf_scene: expected a non-empty string, got the quoted "
+              "string \"\"");
+    EXPECT_EQ(job_error("scene: builtin:demo\ngltf_scen: 1\n"),
+              "/jobs/job.yaml:2:1: gltf_scen: unknown key 'gltf_scen' (did you mean "
+              "'gltf_scene'?)");
+    EXPECT_EQ(job_error(kDemo, {"gltf_scene=-2"}),
+              "--set gltf_scene=-2: gltf_scene: must be 0..1048576 (got -2)");
+}
+
+TEST(Job, ResolvedYamlKeepsTheGltfSceneOnlyWhenSet) {
+    EXPECT_EQ(job_to_yaml(job_of(kDemo)).find("gltf_scene"), std::string::npos);
+    for (const char* value : {"1", "Night"}) {
+        const Job a = job_of(std::string(kDemo) + "gltf_scene: " + value + "\n");
+        const std::string yaml = job_to_yaml(a);
+        EXPECT_NE(yaml.find(std::string("gltf_scene: ") + value + "\n"), std::string::npos) << yaml;
+        const Job b = parse_job(yaml, "/elsewhere/job.yaml");
+        EXPECT_EQ(b.gltf_scene_index, a.gltf_scene_index) << value;
+        EXPECT_EQ(b.gltf_scene_name, a.gltf_scene_name) << value;
+        EXPECT_EQ(job_to_yaml(b), yaml);
+    }
 }
 
 }  // namespace
