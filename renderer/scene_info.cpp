@@ -167,6 +167,10 @@ SceneInfo scene_info(const std::string& input, const SceneInfoOptions& options) 
     info.defines = trace_defines(info.features, info.max_depth);
 
     if (const auto* gltf = dynamic_cast<const GltfSequence*>(sequence.get())) {
+        const std::vector<std::string> names = gltf_scene_names(gltf->scene().document());
+        const int shown = gltf->scene().geometry().tree().scene();
+        for (std::size_t i = 0; i < names.size(); ++i)
+            info.scenes.push_back({static_cast<int>(i), names[i], static_cast<int>(i) == shown});
         const GltfAnimation* chosen = gltf->scene().animation();
         for (const GltfAnimationInfo& a : gltf_animations(gltf->scene().document())) {
             SceneInfoAnimation out;
@@ -203,6 +207,9 @@ std::string scene_info_json(const SceneInfo& info) {
         j["obj_files"] = {{"first", info.obj_files->first},
                           {"last", info.obj_files->second},
                           {"missing", info.obj_missing}};
+    j["scenes"] = nlohmann::ordered_json::array();
+    for (const SceneInfoScene& sc : info.scenes)
+        j["scenes"].push_back({{"index", sc.index}, {"name", sc.name}, {"chosen", sc.chosen}});
     nlohmann::ordered_json animations = nlohmann::ordered_json::array();
     for (const SceneInfoAnimation& a : info.animations) {
         nlohmann::ordered_json ja;
@@ -284,6 +291,12 @@ std::string scene_info_text(const SceneInfo& info) {
         tris += ", sampled at " + std::to_string(info.sampled_frames.size()) + " of " +
                 std::to_string(info.frames.size()) + " frames";
     line("triangles", tris);
+    if (!info.scenes.empty()) {
+        line("scenes", std::to_string(info.scenes.size()));
+        for (const SceneInfoScene& sc : info.scenes)
+            s += "  " + std::string(sc.chosen ? "* " : "  ") + std::to_string(sc.index) +
+                 (sc.name.empty() ? "" : " '" + sc.name + "'") + "\n";
+    }
     if (!info.animations.empty()) {
         line("animations", std::to_string(info.animations.size()));
         for (const SceneInfoAnimation& a : info.animations) {

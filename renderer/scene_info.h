@@ -1,8 +1,8 @@
 #pragma once
 // `reel info SCENE`: what a scene (or a job's scene) holds and what rendering it needs, found by
-// opening it like `reel render` does and evaluating its frames: animations (glTF), the frame
-// list at the job's fps, triangle counts per frame, cameras, lights, materials, and the trace
-// program's -D switches (scene_upload.h). Text for people, JSON for scripts.
+// opening it like `reel render` does and evaluating its frames: scenes and animations (glTF),
+// the frame list at the job's fps, triangle counts per frame, cameras, lights, materials, and
+// the trace program's -D switches (scene_upload.h). Text for people, JSON for scripts.
 
 #include <optional>
 #include <string>
@@ -31,6 +31,13 @@ struct SceneInfoAnimation {
     std::vector<Channel> channels;
 };
 
+// A scene of a glTF file: what a job's gltf_scene can pick.
+struct SceneInfoScene {
+    int index = -1;
+    std::string name;     // may be empty
+    bool chosen = false;  // the scene the job (or the file's default) shows
+};
+
 struct SceneInfoCamera {
     std::string source;  // "glTF camera 0 (node 2)", "the scene's own", "job camera", "framing"
     bool used = false;   // the camera frame 0 renders with
@@ -55,6 +62,7 @@ struct SceneInfo {
     std::vector<int> sampled_frames;  // the frames evaluated (all when <= max_samples)
     std::size_t triangles_min = 0, triangles_max = 0;
     int triangles_min_frame = 0, triangles_max_frame = 0;
+    std::vector<SceneInfoScene> scenes;          // glTF only
     std::vector<SceneInfoAnimation> animations;  // glTF only
     std::vector<SceneInfoCamera> cameras;
     std::vector<SceneInfoLight> lights;  // frame 0's scene lights, then the job's
@@ -68,9 +76,9 @@ struct SceneInfo {
     long long obj_missing = 0;
 };
 
-// Opens `input` (a job .yaml/.yml file, whose scene, animation, camera, fps and frames apply,
-// or any scene spec open_sequence() accepts) and evaluates its frames. Errors are reel::Error
-// (a scene that does not open, a frame that does not evaluate).
+// Opens `input` (a job .yaml/.yml file, whose scene, gltf_scene, animation, camera, fps and
+// frames apply, or any scene spec open_sequence() accepts) and evaluates its frames. Errors
+// are reel::Error (a scene that does not open, a frame that does not evaluate).
 SceneInfo scene_info(const std::string& input, const SceneInfoOptions& options = {});
 
 // Aligned text, one fact per line, lists indented.

@@ -11,6 +11,7 @@
 #include "bvh/error.h"
 #include "tests/render_io/temp_dir.h"
 #include "tests/sequences/obj_sequence_files.h"
+#include "tests/sequences/tiny_gltf_writer.h"
 
 namespace reel {
 namespace {
@@ -138,6 +139,65 @@ TEST(SceneInfo, JobErrorsPointAtTheScene) {
         EXPECT_NE(std::string(e.what()).find("job.yaml:1:8: scene: "), std::string::npos)
             << e.what();
     }
+}
+
+// The error scene_info() throws for `input`, or "no error".
+std::string info_error(const std::string& input) {
+    try {
+        scene_info(input);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+TEST(SceneInfo, GltfJobShowsItsChosenSceneAndListsTheScenes) {
+    // Scene 0 'Day' (1 triangle, the file's default) and scene 1 'Night' (2 triangles).
+    test::ScratchDir dir;
+    const std::string gltf = test::write_two_scene_gltf(dir, "scenes", 0);
+    const SceneInfo plain = scene_info(gltf);
+    ASSERT_EQ(plain.scenes.size(), 2u);
+    EXPECT_TRUE(plain.scenes[0].chosen);
+    EXPECT_FALSE(plain.scenes[1].chosen);
+    EXPECT_EQ(plain.triangles_max, 1u);
+
+    for (const char* choice : {"1", "Night"}) {
+        const std::string job =
+            dir.write("job.yaml", "scene: scenes.gltf\ngltf_scene: " + std::string(choice) + "\n");
+        const SceneInfo info = scene_info(job);
+        ASSERT_EQ(info.scenes.size(), 2u) << choice;
+        EXPECT_EQ(info.scenes[1].name, "Night");
+        EXPECT_FALSE(info.scenes[0].chosen) << choice;
+        EXPECT_TRUE(info.scenes[1].chosen) << choice;
+        EXPECT_EQ(info.triangles_min, 2u) << choice;
+        EXPECT_EQ(info.triangles_max, 2u) << choice;
+        const std::string text = scene_info_text(info);
+        EXPECT_NE(text.find("scenes       2\n    0 'Day'\n  * 1 'Night'\n"), std::string::npos)
+            << text;
+        EXPECT_NE(text.find("scene 1 'Night'"), std::string::npos) << text;  // the description
+        const nlohmann::json j = nlohmann::json::parse(scene_info_json(info));
+        ASSERT_EQ(j["scenes"].size(), 2u);
+        EXPECT_EQ(j["scenes"][1]["name"], "Night");
+        EXPECT_EQ(j["scenes"][1]["chosen"], true);
+        EXPECT_EQ(j["scenes"][0]["chosen"], false);
+    }
+    // Not a glTF: no scenes to list.
+    EXPECT_TRUE(scene_info("builtin:explode:n=50").scenes.empty());
+}
+
+TEST(SceneInfo, GltfSceneErrorsPointAtTheJobsScene) {
+    test::ScratchDir dir;
+    const std::string gltf = test::write_two_scene_gltf(dir, "scenes", 0);
+    const std::string job = dir.write("job.yaml", "scene: scenes.gltf\ngltf_scene: Dusk\n");
+    EXPECT_EQ(info_error(job),
+              job + ":1:8: scene: " + gltf + ": no scene 'Dusk' (scenes: 0 'Day', 1 'Night')");
+    const std::string index = dir.write("index.yaml", "scene: scenes.gltf\ngltf_scene: 7\n");
+    EXPECT_EQ(info_error(index),
+              index + ":1:8: scene: " + gltf + ": no scene '7' (scenes: 0 'Day', 1 'Night')");
+    const std::string builtin = dir.write("builtin.yaml", "scene: builtin:demo\ngltf_scene: 1\n");
+    EXPECT_EQ(info_error(builtin), builtin +
+                                       ":1:8: scene: builtin:demo: has no glTF scene '1' (scenes "
+                                       "are chosen in glTF files only)");
 }
 
 }  // namespace
