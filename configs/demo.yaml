@@ -13,6 +13,11 @@
 
 scene: builtin:demo            # builtin:demo:detail=2 doubles the triangles (~28K at detail 1)
 
+# Choices inside a glTF file (`reel info FILE` lists them), each an index or a name. This clip
+# has none to choose: with it, any gltf_scene and any animation other than 0 are errors.
+# animation: 0                 # default: the file's first animation (if any)
+# gltf_scene: 1                # default: the file's default scene (its "scene"), else scene 0
+
 frames: {start: 0, end: 47, step: 1}   # inclusive; 48 frames = the clip's 2 s loop at 24 fps
 fps: 24                        # frame f shows the scene at time f / fps seconds
 
