@@ -19,6 +19,9 @@ scene: builtin:demo            # builtin:demo:detail=2 doubles the triangles (~2
 # gltf_scene: 1                # default: the file's default scene (its "scene"), else scene 0
 
 frames: {start: 0, end: 47, step: 1}   # inclusive; 48 frames = the clip's 2 s loop at 24 fps
+# OBJ sequences only: a frame without its file is an error (the default), or shows the
+# nearest earlier file with `missing: hold` (said in the log), e.g.
+# frames: {start: 1, end: 120, missing: hold}
 fps: 24                        # frame f shows the scene at time f / fps seconds
 
 # No camera key: the clip's own camera (swaying around the scene) is used. An explicit one:

@@ -1,5 +1,5 @@
-// `reel info SCENE`: animations, frames, triangle counts, cameras, lights, materials and the
-// renderer features a scene (or a job's scene) needs (renderer/scene_info.h).
+// `reel info SCENE`: glTF scenes and animations, frames, triangle counts, cameras, lights,
+// materials and the renderer features a scene (or a job's scene) needs (renderer/scene_info.h).
 
 #include <cstdio>
 #include <memory>
@@ -33,10 +33,10 @@ void run_info(const InfoOptions& o) {
 
 void add_info_command(CLI::App& app, int& exit_code) {
     auto o = std::make_shared<InfoOptions>();
-    auto* cmd = app.add_subcommand(
-        "info",
-        "Describe a scene: animations, frames, triangles per frame, cameras, lights, "
-        "materials and the renderer features it needs");
+    auto* cmd = app.add_subcommand("info",
+                                   "Describe a scene: glTF scenes and animations, frames, "
+                                   "triangles per frame, cameras, lights, "
+                                   "materials and the renderer features it needs");
     cmd->add_option("scene", o->scene,
                     "a job .yaml (its scene, fps and frames), a .gltf/.glb or .obj file, an OBJ "
                     "frame pattern (seq/f_%04d.obj, seq/f_####.obj) or builtin:<name>")
