@@ -18,8 +18,34 @@ namespace {
 
 // Images stay encoded (tinygltf's `as_is`): decoding every image of a file costs more than
 // parsing it, and only base colour textures are ever decoded (gltf_materials.h).
-bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
-                        const unsigned char* bytes, int size, void*) {
+// `user_data` is the model being loaded. tinygltf 2.7 hands an image's bufferView to this
+// callback without checking it against its buffer (a bufferView past the end of a .glb's BIN
+// chunk gave `bytes` beyond the buffer: found by reel_gltf_fuzzer), so it is checked here;
+// tinygltf has parsed the buffers and bufferViews by then and checked both indices.
+bool keep_encoded_image(tinygltf::Image* image, const int index, std::string* err, std::string*,
+                        int, int, const unsigned char* bytes, int size, void* user_data) {
+    if (image->bufferView >= 0) {
+        const auto& model = *static_cast<const tinygltf::Model*>(user_data);
+        const auto view_index = static_cast<std::size_t>(image->bufferView);
+        const tinygltf::BufferView* view =
+            view_index < model.bufferViews.size() ? &model.bufferViews[view_index] : nullptr;
+        const std::vector<unsigned char>* data =
+            view != nullptr && view->buffer >= 0 &&
+                    static_cast<std::size_t>(view->buffer) < model.buffers.size()
+                ? &model.buffers[static_cast<std::size_t>(view->buffer)].data
+                : nullptr;
+        if (data == nullptr || view->byteOffset > data->size() ||
+            view->byteLength > data->size() - view->byteOffset || size < 0 ||
+            static_cast<std::size_t>(size) != view->byteLength) {
+            if (err != nullptr) {
+                *err += "image " + std::to_string(index) + ": bufferView " +
+                        std::to_string(image->bufferView) + " lies outside its buffer";
+                if (data != nullptr) *err += " (" + std::to_string(data->size()) + " bytes)";
+                *err += "\n";
+            }
+            return false;
+        }
+    }
     image->image.assign(bytes, bytes + size);
     image->as_is = true;
     return true;
@@ -99,8 +125,8 @@ GltfDocument GltfDocument::load(const std::string& path, std::vector<std::string
     if (ext != ".glb" && ext != ".gltf") fail(path, "expected a .gltf or .glb file");
 
     tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(keep_encoded_image, nullptr);
     auto model = std::make_unique<tinygltf::Model>();
+    loader.SetImageLoader(keep_encoded_image, model.get());
     std::string err, warn;
     const bool ok = ext == ".glb" ? loader.LoadBinaryFromFile(model.get(), &err, &warn, path)
                                   : loader.LoadASCIIFromFile(model.get(), &err, &warn, path);

@@ -288,6 +288,16 @@ TEST(GltfMesh, ErrorsNameTheFile) {
     e = error_of(overrun);
     EXPECT_EQ(e, overrun + ": accessor 0: data needs bytes 0..48 of bufferView 0, which has 36");
 
+    // tinygltf 2.7 leaves this check to the image callback (found by reel_gltf_fuzzer).
+    const std::string image_overrun = test::write_gltf(dir, "image", bin, R"(
+"bufferViews": [{"buffer": 0, "byteOffset": 8, "byteLength": 4096}],
+"images": [{"bufferView": 0, "mimeType": "image/png"}],
+"nodes": [{}], "scenes": [{"nodes": [0]}]
+)");
+    EXPECT_EQ(error_of(image_overrun),
+              image_overrun +
+                  ": cannot load glTF: image 0: bufferView 0 lies outside its buffer (44 bytes)");
+
     const std::string empty =
         test::write_gltf(dir, "empty", bin, R"("nodes": [{}], "scenes": [{"nodes": [0]}])");
     EXPECT_EQ(error_of(empty), empty + ": no triangles in scene 0");
