@@ -9,6 +9,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <system_error>
 
 #include "bvh/builder.h"
 #include "renderer/job_schema.h"
@@ -243,8 +244,13 @@ Job parse_document(YAML::Node root, const std::string& path,
     if (job.scene.rfind("builtin:", 0) != 0) {
         job.scene = resolve_path(job.scene, base_for("scene"));
         const bool pattern = job.scene.find_first_of("%#") != std::string::npos;
-        if (!pattern && !fs::is_regular_file(job.scene))
-            r.fail(scene, "scene", "no such file: " + job.scene);
+        // The error_code overload: a path the file system rejects (a name longer than
+        // NAME_MAX, found by reel_job_fuzzer) is an error in the job, not a filesystem_error.
+        std::error_code ec;
+        if (!pattern && !fs::is_regular_file(job.scene, ec)) {
+            const bool missing = !ec || ec == std::errc::no_such_file_or_directory;
+            r.fail(scene, "scene", (missing ? "no such file" : ec.message()) + ": " + job.scene);
+        }
     }
     if (const YAML::Node n = root["animation"]) {
         if (YamlReader::is_int_literal(n))

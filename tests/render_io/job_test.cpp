@@ -306,6 +306,18 @@ TEST(Job, RelativePathsResolveAgainstTheJobFolder) {
         EXPECT_EQ(e.loc().line, 2);
         EXPECT_EQ(e.loc().key, "scene");
     }
+
+    // So is a path the file system rejects, with its reason (a name longer than NAME_MAX
+    // escaped as std::filesystem::filesystem_error: found by reel_job_fuzzer).
+    const std::string long_name(300, 'a');
+    test::write_text(job_file, "scene: " + long_name + ".obj\n");
+    try {
+        load_job(job_file);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()), job_file + ":1:8: scene: File name too long: " +
+                                             (dir.path() / "jobs" / (long_name + ".obj")).string());
+    }
 }
 
 TEST(Job, LoadJobNamesAMissingFile) {
