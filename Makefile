@@ -1,9 +1,10 @@
 # Convenience front end over CMake; README.md's two commands are `make demo` and `make test`.
+# `make test` is also what CI runs (.ci/run). `make unit` is the plain suite alone.
 BUILD ?= build
 JOBS ?= $(shell nproc)
 REEL_WERROR ?= OFF
 
-.PHONY: all configure build test demo clean
+.PHONY: all configure build test unit sanitize fuzz demo clean
 
 all: build
 
@@ -13,9 +14,23 @@ configure:
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
+# The whole proof, in this order: the plain suite (every label), the suite under ASan+UBSan
+# without its slow end-to-end labels, then each libFuzzer target for FUZZ_SECONDS (default
+# 60). The last two share the instrumented build directory build-sanitize; .ci/sanitize has
+# the measured time of each step.
+test: unit
+	REEL_WERROR=$(REEL_WERROR) bash .ci/sanitize
+	REEL_WERROR=$(REEL_WERROR) bash .ci/fuzz
+
 # PoCL runs the kernels on this machine's cores; ctest -j 2 keeps two suites busy.
-test: build
+unit: build
 	cd $(BUILD) && ctest --output-on-failure -j 2
+
+sanitize:
+	REEL_WERROR=$(REEL_WERROR) bash .ci/sanitize
+
+fuzz:
+	REEL_WERROR=$(REEL_WERROR) bash .ci/fuzz
 
 # Renders the default job (48 frames of builtin:demo at 640x360) into out/demo/: EXRs, PNG
 # previews and stats.csv. --overwrite replaces the frames of an earlier `make demo`, so running
@@ -24,4 +39,4 @@ demo: build
 	$(BUILD)/renderer/reel render configs/demo.yaml --overwrite
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) build-sanitize
