@@ -5,6 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 # independent double-precision reference tracer used by the tests.
 find_package(glm CONFIG REQUIRED)
 add_library(reel_renderer STATIC
+    bvh4_layout.cpp
     exr_writer.cpp
     frame_loop.cpp
     frame_writer.cpp

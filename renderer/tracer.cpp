@@ -27,7 +27,8 @@ Tracer::Tracer(ClContext& cl)
     : cl_(cl),
       placeholder_(cl.buffer(16, CL_MEM_READ_ONLY)),
       count_rays_(cl.kernel(kCountProgram, "count_rays")),
-      totals_(cl.buffer(REEL_COUNTER_COUNT * sizeof(cl_ulong))) {}
+      totals_(cl.buffer(REEL_COUNTER_COUNT * sizeof(cl_ulong))),
+      layout_(cl) {}
 
 const cl::Buffer& Tracer::reserve(GrowingBuffer& b, std::size_t bytes) {
     if (bytes > b.capacity || b.capacity == 0) {
@@ -64,6 +65,7 @@ Image Tracer::render(const FrameScene& scene, const cl::Buffer& triangles, const
                     " triangles, the scene " + std::to_string(n));
     const TraceFeatures features = scene_features(scene);
     defines_ = trace_defines(features, settings.max_depth);
+    if (traversal_ == Traversal::binary) defines_ += " -D REEL_TRAVERSAL_BINARY";
     cl::Kernel& kernel = kernel_for(defines_);
 
     const auto upload_start = std::chrono::steady_clock::now();
@@ -106,9 +108,17 @@ Image Tracer::render(const FrameScene& scene, const cl::Buffer& triangles, const
     const cl::Buffer& counts = reserve(counts_, items * sizeof(cl_uint4));
     // An empty scene still binds valid buffers; the kernel never reads them (triangle_count 0).
     const bool empty = n == 0;
-    set_kernel_args(kernel, empty ? placeholder_ : triangles, empty ? placeholder_ : bvh.nodes,
-                    empty ? placeholder_ : bvh.tri_indices, ids, mats, lts, *normals, *uvs, *infos,
-                    *texels, params, image, counts);
+    const cl::Buffer *nodes = &bvh.nodes, *leaves = &bvh.tri_indices;
+    double layout_ms = 0;
+    if (!empty && traversal_ == Traversal::bvh4) {
+        const DeviceBvh4& wide = layout_.convert(bvh, triangles);
+        nodes = &wide.nodes;
+        leaves = &wide.leaf_triangles;
+        layout_ms = layout_.last_ms();
+    }
+    set_kernel_args(kernel, empty ? placeholder_ : triangles, empty ? placeholder_ : *nodes,
+                    empty ? placeholder_ : *leaves, ids, mats, lts, *normals, *uvs, *infos, *texels,
+                    params, image, counts);
     const cl::Event trace_event = launch_kernel(cl_.queue(), kernel, items, REEL_TRACE_WG);
     set_kernel_args(count_rays_, counts, static_cast<cl_int>(items), totals_);
     const cl::Event count_event =
@@ -129,7 +139,8 @@ Image Tracer::render(const FrameScene& scene, const cl::Buffer& triangles, const
                             std::to_string(totals[REEL_COUNTER_OVERFLOW]) +
                             " pixels (BVH deeper than the depth cap?)");
     if (stats) {
-        stats->trace_ms = event_ms(trace_event) + event_ms(count_event);
+        stats->trace_ms = layout_ms + event_ms(trace_event) + event_ms(count_event);
+        stats->layout_ms = layout_ms;
         stats->upload_ms = upload_ms;
         stats->primary_rays = static_cast<long long>(totals[REEL_COUNTER_PRIMARY]);
         stats->shadow_rays = static_cast<long long>(totals[REEL_COUNTER_SHADOW]);

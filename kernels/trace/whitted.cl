@@ -11,7 +11,9 @@
  *
  * Feature switches (renderer/scene_upload.cpp decides them per frame): REEL_HAS_NORMALS,
  * REEL_HAS_TEXTURES, REEL_HAS_MIRROR, REEL_HAS_REFRACTION, REEL_HAS_SPECULAR,
- * REEL_HAS_EMISSION, REEL_HAS_POINT, REEL_HAS_SPOT, REEL_HAS_DIRECTIONAL. */
+ * REEL_HAS_EMISSION, REEL_HAS_POINT, REEL_HAS_SPOT, REEL_HAS_DIRECTIONAL. The traversal
+ * layout (traverse.h) decides what `nodes` and `leaves` hold: the 4-wide trace-time tree and
+ * leaf-ordered triangles, or with REEL_TRAVERSAL_BINARY the builder's nodes and index array. */
 
 #include "../shared/trace_types.h"
 #include "lights.h"
@@ -127,8 +129,8 @@ REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
  * about 10% of the trace time (private arrays get replicated per work-item), and global
  * atomics cost more. */
 __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted(
-    __global const Triangle* triangles, __global const BvhNode* nodes,
-    __global const int* tri_indices, __global const u32* material_ids,
+    __global const Triangle* triangles, __global const TraversalNode* nodes,
+    __global const TraversalLeaf* leaves, __global const u32* material_ids,
     __global const TraceMaterial* materials, __global const TraceLight* lights,
     __global const float* normals, __global const float* uvs, __global const TextureInfo* textures,
     __global const float4* texels, TraceParams params, __global float4* image,
@@ -142,7 +144,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted
         SceneGeometry g;
         g.triangles = triangles;
         g.nodes = nodes;
-        g.tri_indices = tri_indices;
+        g.leaves = leaves;
         g.triangle_count = params.triangle_count;
         SceneShading s;
         s.material_ids = material_ids;

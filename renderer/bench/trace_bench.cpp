@@ -38,8 +38,9 @@ constexpr Config kConfigs[] = {
 
 struct Run {
     std::string builder;
+    Traversal traversal = Traversal::bvh4;
     int config = 0;  // into kConfigs
-    std::vector<double> ms;
+    std::vector<double> ms, layout_ms;
     TraceStats stats;
     double hits = 0;  // primary samples that hit (from alpha)
 };
@@ -71,14 +72,20 @@ const std::vector<std::string>& trace_csv_columns() {
                                                      "reel_over_anchor",
                                                      "hit_agreement",
                                                      "anchor_threads",
+                                                     "layout_ms",
+                                                     "binary_primary_mrays",
+                                                     "binary_shadow_mrays",
+                                                     "binary_secondary_mrays",
+                                                     "bvh4_over_binary",
                                                      "device"};
     return columns;
 }
 
 const std::vector<std::string>& trace_builders_csv_columns() {
     static const std::vector<std::string> columns = {
-        "scene",    "triangles",    "builder",      "build_ms",    "sah_cost",       "config",
-        "trace_ms", "trace_ms_min", "primary_rays", "shadow_rays", "secondary_rays", "mrays_per_s"};
+        "scene",       "triangles",      "builder",    "traversal",    "build_ms",
+        "sah_cost",    "config",         "trace_ms",   "trace_ms_min", "primary_rays",
+        "shadow_rays", "secondary_rays", "mrays_per_s"};
     return columns;
 }
 
@@ -155,7 +162,12 @@ void run_trace_bench(const TraceBenchOptions& o) {
         std::vector<Run> runs;
         for (const BuiltTree& t : trees)
             for (int c = 0; c < 3; ++c)
-                if (t.builder == "gpu" || c != 1) runs.push_back({t.builder, c, {}, {}, 0});
+                if (t.builder == "gpu" || c != 1)
+                    runs.push_back({t.builder, Traversal::bvh4, c, {}, {}, {}, 0});
+        if (o.binary && std::any_of(trees.begin(), trees.end(),
+                                    [](const BuiltTree& t) { return t.builder == "gpu"; }))
+            for (int c = 0; c < 3; ++c)
+                runs.push_back({"gpu", Traversal::binary, c, {}, {}, {}, 0});
         auto trace_once = [&](Run& run, bool timed) {
             const Config& c = kConfigs[run.config];
             RenderSettings settings;
@@ -171,9 +183,11 @@ void run_trace_bench(const TraceBenchOptions& o) {
                 return t.builder == run.builder;
             });
             TraceStats stats;
+            tracer.set_traversal(run.traversal);
             const Image image = tracer.render(scene, tris, tree.bvh, camera, settings, &stats);
             if (!timed) return;
             run.ms.push_back(stats.trace_ms);
+            run.layout_ms.push_back(stats.layout_ms);
             run.stats = stats;
             double alpha = 0;
             for (std::size_t p = 3; p < image.rgba.size(); p += 4) alpha += image.rgba[p];
@@ -185,22 +199,27 @@ void run_trace_bench(const TraceBenchOptions& o) {
         scene.lights = lights;
 
         const Run* gpu_runs[3] = {nullptr, nullptr, nullptr};
+        const Run* binary_runs[3] = {nullptr, nullptr, nullptr};
         for (const Run& run : runs) {
+            const char* traversal = run.traversal == Traversal::binary ? "binary" : "bvh4";
             const BuiltTree& tree = *std::find_if(trees.begin(), trees.end(), [&](const auto& t) {
                 return t.builder == run.builder;
             });
             const double ms = median(run.ms);
-            builders_table.add_row({spec, csv_number(n), run.builder, csv_number(tree.build_ms),
-                                    csv_number(tree.sah), kConfigs[run.config].name, csv_number(ms),
-                                    csv_number(*std::min_element(run.ms.begin(), run.ms.end())),
-                                    csv_number(run.stats.primary_rays),
-                                    csv_number(run.stats.shadow_rays),
-                                    csv_number(run.stats.secondary_rays),
-                                    csv_number(ms > 0 ? run.stats.rays() / (ms * 1e3) : kNan)});
-            std::printf("  %-11s %-8s build %9.2f ms  sah %9.3f  trace %9.2f ms  %7.2f Mrays/s\n",
-                        run.builder.c_str(), kConfigs[run.config].name, tree.build_ms, tree.sah, ms,
-                        ms > 0 ? run.stats.rays() / (ms * 1e3) : 0.0);
-            if (run.builder == "gpu") gpu_runs[run.config] = &run;
+            builders_table.add_row(
+                {spec, csv_number(n), run.builder, traversal, csv_number(tree.build_ms),
+                 csv_number(tree.sah), kConfigs[run.config].name, csv_number(ms),
+                 csv_number(*std::min_element(run.ms.begin(), run.ms.end())),
+                 csv_number(run.stats.primary_rays), csv_number(run.stats.shadow_rays),
+                 csv_number(run.stats.secondary_rays),
+                 csv_number(ms > 0 ? run.stats.rays() / (ms * 1e3) : kNan)});
+            std::printf(
+                "  %-11s %-6s %-8s build %9.2f ms  sah %9.3f  trace %9.2f ms (layout %6.2f)  "
+                "%7.2f Mrays/s\n",
+                run.builder.c_str(), traversal, kConfigs[run.config].name, tree.build_ms, tree.sah,
+                ms, median(run.layout_ms), ms > 0 ? run.stats.rays() / (ms * 1e3) : 0.0);
+            if (run.builder == "gpu")
+                (run.traversal == Traversal::binary ? binary_runs : gpu_runs)[run.config] = &run;
         }
         if (!gpu_runs[0]) continue;  // the ray-kind split is measured on the gpu builder's tree
         const TraceStats& sp = gpu_runs[0]->stats;
@@ -210,6 +229,13 @@ void run_trace_bench(const TraceBenchOptions& o) {
                      tf = median(gpu_runs[2]->ms);
         const RayRates rates = derive_ray_rates(tp, ts, tf, sp.primary_rays, ss.shadow_rays,
                                                 sf.shadow_rays, sf.secondary_rays);
+        const double layout_ms = median(gpu_runs[0]->layout_ms);
+        RayRates binary{kNan, kNan, kNan};
+        if (binary_runs[0])
+            binary = derive_ray_rates(
+                median(binary_runs[0]->ms), median(binary_runs[1]->ms), median(binary_runs[2]->ms),
+                binary_runs[0]->stats.primary_rays, binary_runs[1]->stats.shadow_rays,
+                binary_runs[2]->stats.shadow_rays, binary_runs[2]->stats.secondary_rays);
         AnchorResult anchor;
         double anchor_mrays = kNan, ratio = kNan, agreement = kNan;
         if (embree_anchor_available()) {
@@ -224,17 +250,40 @@ void run_trace_bench(const TraceBenchOptions& o) {
             ratio = rates.primary / anchor_mrays;
             agreement = anchor.hits > 0 ? gpu_runs[0]->hits / anchor.hits : kNan;
         }
-        rays_table.add_row(
-            {spec, csv_number(n), csv_number(o.width), csv_number(o.height), csv_number(o.spp),
-             csv_number(rates.primary), csv_number(rates.shadow), csv_number(rates.secondary),
-             csv_number(sf.rays() / (tf * 1e3)), csv_number(sf.primary_rays),
-             csv_number(sf.shadow_rays), csv_number(sf.secondary_rays), csv_number(anchor.build_ms),
-             csv_number(anchor.trace_ms), csv_number(anchor_mrays), csv_number(ratio),
-             csv_number(agreement), csv_number(o.anchor_threads), device_name});
+        rays_table.add_row({spec,
+                            csv_number(n),
+                            csv_number(o.width),
+                            csv_number(o.height),
+                            csv_number(o.spp),
+                            csv_number(rates.primary),
+                            csv_number(rates.shadow),
+                            csv_number(rates.secondary),
+                            csv_number(sf.rays() / (tf * 1e3)),
+                            csv_number(sf.primary_rays),
+                            csv_number(sf.shadow_rays),
+                            csv_number(sf.secondary_rays),
+                            csv_number(anchor.build_ms),
+                            csv_number(anchor.trace_ms),
+                            csv_number(anchor_mrays),
+                            csv_number(ratio),
+                            csv_number(agreement),
+                            csv_number(o.anchor_threads),
+                            csv_number(layout_ms),
+                            csv_number(binary.primary),
+                            csv_number(binary.shadow),
+                            csv_number(binary.secondary),
+                            csv_number(rates.primary / binary.primary),
+                            device_name});
         std::printf(
             "  Mrays/s: primary %.2f, shadow %.2f, secondary %.2f; embree rtcIntersect1 "
-            "(%d threads) %.2f; reel/embree %.3f\n",
-            rates.primary, rates.shadow, rates.secondary, o.anchor_threads, anchor_mrays, ratio);
+            "(%d threads) %.2f; reel/embree %.3f; layout %.2f ms (in trace_ms)\n",
+            rates.primary, rates.shadow, rates.secondary, o.anchor_threads, anchor_mrays, ratio,
+            layout_ms);
+        if (binary_runs[0])
+            std::printf(
+                "  binary traversal Mrays/s: primary %.2f, shadow %.2f, secondary %.2f; "
+                "bvh4/binary primary %.3f\n",
+                binary.primary, binary.shadow, binary.secondary, rates.primary / binary.primary);
         std::fflush(stdout);
     }
     rays_table.write(path_in(o.out, "trace.csv"));

@@ -12,6 +12,12 @@
 //       (t_F - t_S - (shadow_F - shadow_S) / shadow rate)   (secondary hits cast shadow rays too)
 // Shading is inside each difference, so these are rays shaded per second, not bare traversal.
 // A difference that the machine's noise makes <= 0 is reported as nan.
+//
+// Traversal reads the 4-wide layout that the tracer derives from each BVH on the device
+// (renderer/bvh4_layout.h); its conversion time is part of every trace_ms (so of the primary
+// rate, which the Embree ratio uses) and reported alone as layout_ms. With `binary`, the gpu
+// tree is also traced as built (binary traversal), interleaved with the other runs, for the
+// speed-up of the layout measured side by side: binary_*_mrays and bvh4_over_binary.
 
 #include <string>
 #include <vector>
@@ -27,6 +33,7 @@ struct TraceBenchOptions {
     int width = 640, height = 360, spp = 1, max_depth = 6;
     int repeat = 3;
     int anchor_threads = 2;
+    bool binary = false;  // also trace the gpu tree with the binary traversal
     std::string device = "any";
     std::string out = "out/bench";
 };

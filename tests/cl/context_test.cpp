@@ -12,6 +12,7 @@
 
 #include "kernels/shared/aabb.h"
 #include "kernels/shared/build_params.h"
+#include "kernels/shared/bvh4_node.h"
 #include "kernels/shared/bvh_node.h"
 
 namespace reel {
@@ -33,14 +34,22 @@ TEST(ClContext, SharedStructLayoutsMatchTheHost) {
     std::vector<int> device(64);
     check_cl(cl.queue().enqueueReadBuffer(out, CL_TRUE, 0, 64 * sizeof(int), device.data()),
              "read layout");
-    const std::vector<int> host = {
-        int(sizeof(BvhNode)),     int(offsetof(BvhNode, left_or_first)),
-        int(offsetof(BvhNode, max_x)), int(offsetof(BvhNode, count)),
-        int(sizeof(Triangle)),    int(offsetof(Triangle, v1)),
-        int(offsetof(Triangle, v2)), int(sizeof(Aabb)),
-        int(offsetof(Aabb, hi)),  int(sizeof(BuildParams)),
-        int(offsetof(BuildParams, k_traversal)), int(offsetof(BuildParams, small_threshold)),
-        int(offsetof(BuildParams, top_bins_threshold))};
+    const std::vector<int> host = {int(sizeof(BvhNode)),
+                                   int(offsetof(BvhNode, left_or_first)),
+                                   int(offsetof(BvhNode, max_x)),
+                                   int(offsetof(BvhNode, count)),
+                                   int(sizeof(Triangle)),
+                                   int(offsetof(Triangle, v1)),
+                                   int(offsetof(Triangle, v2)),
+                                   int(sizeof(Aabb)),
+                                   int(offsetof(Aabb, hi)),
+                                   int(sizeof(BuildParams)),
+                                   int(offsetof(BuildParams, k_traversal)),
+                                   int(offsetof(BuildParams, small_threshold)),
+                                   int(offsetof(BuildParams, top_bins_threshold)),
+                                   int(sizeof(Bvh4Node)),
+                                   int(offsetof(Bvh4Node, child)),
+                                   int(offsetof(Bvh4Node, count))};
     for (std::size_t i = 0; i < host.size(); ++i) EXPECT_EQ(device[i], host[i]) << "probe " << i;
     EXPECT_EQ(device[host.size()], -1);
 }

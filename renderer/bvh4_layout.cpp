@@ -1,0 +1,109 @@
+#include "renderer/bvh4_layout.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <type_traits>
+
+#include "bvh/error.h"
+#include "kernels/shared/bvh4_node.h"
+#include "kernels/shared/primitive.h"
+
+namespace reel {
+namespace {
+
+static_assert(std::is_trivially_copyable_v<Bvh4Node>);
+static_assert(offsetof(Bvh4Node, child) == 96 && offsetof(Bvh4Node, count) == 112);
+
+constexpr const char* kProgram = "trace/collapse.cl";
+constexpr int kGroupSize = 64;  // REEL_WG_COLLAPSE
+// A level's work-items take at least this many queued nodes each: levels near the root are
+// a handful of nodes, where one group (one PoCL thread) and no idle launches is cheapest.
+constexpr int kNodesPerItem = 4;
+// At most this many groups per level launch (2 per PoCL thread and more, POCL_NOTES.md
+// advice 4); it also sizes the per-item counts that collapse_emit scans.
+constexpr int kMaxGroups = 64;
+// Leaf gather: a few thousand binary nodes per group, up to 16 groups.
+constexpr int kGatherNodesPerGroup = 4096;
+constexpr int kMaxGatherGroups = 16;
+
+int ceil_div(int a, int b) { return (a + b - 1) / b; }
+
+}  // namespace
+
+Bvh4Layout::Bvh4Layout(ClContext& cl)
+    : cl_(cl),
+      plan_(cl.kernel(kProgram, "collapse_plan")),
+      emit_(cl.kernel(kProgram, "collapse_emit")),
+      gather_(cl.kernel(kProgram, "gather_leaf_triangles")),
+      item_inner_(cl.buffer(kMaxGroups * kGroupSize * sizeof(cl_int))),
+      group_inner_(cl.buffer(kMaxGroups * sizeof(cl_int))),
+      next_size_(cl.buffer(sizeof(cl_int))) {}
+
+void Bvh4Layout::reserve(int node_count, int triangles) {
+    // Every 4-wide node but the root is an inner binary node, and a binary tree of
+    // node_count nodes has (node_count - 1) / 2 inner ones.
+    const int capacity = node_count / 2 + 1;
+    if (capacity > node_capacity_) {
+        for (cl::Buffer& q : queues_) q = cl_.buffer(capacity * sizeof(cl_int));
+        sets_ = cl_.buffer(capacity * sizeof(cl_int4));
+        result_.nodes = cl_.buffer(capacity * sizeof(Bvh4Node));
+        node_capacity_ = capacity;
+    }
+    if (triangles > triangle_capacity_) {
+        result_.leaf_triangles = cl_.buffer(triangles * sizeof(Triangle));
+        triangle_capacity_ = triangles;
+    }
+}
+
+const DeviceBvh4& Bvh4Layout::convert(const DeviceBvh& bvh, const cl::Buffer& triangles) {
+    last_ms_ = 0;
+    last_levels_ = 0;
+    result_.node_count = 0;
+    result_.triangles = bvh.triangles;
+    if (bvh.triangles == 0 || bvh.node_count == 0) return result_;
+    reserve(bvh.node_count, bvh.triangles);
+    auto& q = cl_.queue();
+    std::vector<cl::Event> events;
+
+    const cl_int root = 0;
+    check_cl(q.enqueueFillBuffer(queues_[0], root, 0, sizeof root),
+             "clEnqueueFillBuffer(collapse queue)");
+    int level_base = 0, size = 1, current = 0;
+    while (size > 0) {
+        const int next_base = level_base + size;
+        if (next_base > node_capacity_)
+            throw InternalError("bvh4 layout: more 4-wide nodes than the binary tree of " +
+                                std::to_string(bvh.node_count) +
+                                " nodes has inner nodes (not a tree?)");
+        const int groups = std::clamp(ceil_div(size, kGroupSize * kNodesPerItem), 1, kMaxGroups);
+        const std::size_t items = static_cast<std::size_t>(groups) * kGroupSize;
+        set_kernel_args(plan_, static_cast<cl_int>(size), queues_[current], bvh.nodes, sets_,
+                        item_inner_, group_inner_);
+        events.push_back(launch_kernel(q, plan_, items, kGroupSize));
+        set_kernel_args(emit_, static_cast<cl_int>(size), static_cast<cl_int>(level_base),
+                        static_cast<cl_int>(next_base), static_cast<cl_int>(node_capacity_), sets_,
+                        item_inner_, group_inner_, bvh.nodes, result_.nodes, queues_[1 - current],
+                        next_size_);
+        events.push_back(launch_kernel(q, emit_, items, kGroupSize));
+        cl_int next = 0;
+        check_cl(q.enqueueReadBuffer(next_size_, CL_TRUE, 0, sizeof next, &next),
+                 "clEnqueueReadBuffer(collapse level size)");
+        level_base = next_base;
+        size = next;
+        current = 1 - current;
+        ++last_levels_;
+    }
+    result_.node_count = level_base;
+
+    const int gather_groups =
+        std::clamp(ceil_div(bvh.node_count, kGatherNodesPerGroup), 1, kMaxGatherGroups);
+    set_kernel_args(gather_, static_cast<cl_int>(bvh.node_count), bvh.nodes, bvh.tri_indices,
+                    triangles, result_.leaf_triangles);
+    events.push_back(launch_kernel(q, gather_, static_cast<std::size_t>(gather_groups) * kGroupSize,
+                                   kGroupSize));
+    check_cl(q.finish(), "clFinish(bvh4 layout)");
+    for (const cl::Event& e : events) last_ms_ += event_ms(e);
+    return result_;
+}
+
+}  // namespace reel

@@ -1,0 +1,230 @@
+// The trace-time 4-wide layout (renderer/bvh4_layout.h) derived on the device: a tree over
+// every triangle exactly once with boxes that hold their subtrees, byte-identical on repeat,
+// for device- and host-built binary trees; and the traversal over it renders what the
+// binary traversal of the builder's tree renders.
+
+#include "renderer/bvh4_layout.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bvh/builder.h"
+#include "kernels/shared/bvh4_node.h"
+#include "renderer_fixtures.h"
+#include "sequences/sequence.h"
+
+namespace reel {
+namespace {
+
+struct Built {
+    cl::Buffer triangles;
+    DeviceBvh bvh;
+    std::unique_ptr<GpuBuilder> gpu;  // owns bvh's buffers when the builder is gpu
+};
+
+cl::Buffer upload(ClContext& cl, const void* data, std::size_t bytes) {
+    cl::Buffer b = cl.buffer(std::max<std::size_t>(bytes, 16));
+    if (bytes > 0)
+        check_cl(cl.queue().enqueueWriteBuffer(b, CL_TRUE, 0, bytes, data),
+                 "clEnqueueWriteBuffer(test data)");
+    return b;
+}
+
+Built build(const std::vector<Triangle>& tris, const std::string& builder) {
+    ClContext& cl = test::shared_context();
+    Built b;
+    const int n = static_cast<int>(tris.size());
+    b.triangles = upload(cl, tris.data(), tris.size() * sizeof(Triangle));
+    if (builder == "gpu") {
+        b.gpu = std::make_unique<GpuBuilder>(cl, BuildSettings{});
+        b.bvh = b.gpu->build_device(b.triangles, n);
+        return b;
+    }
+    const Bvh host = make_builder(builder, BuildSettings{}, &cl)->build(tris);
+    b.bvh.nodes = upload(cl, host.nodes.data(), host.nodes.size() * sizeof(BvhNode));
+    b.bvh.tri_indices =
+        upload(cl, host.tri_indices.data(), host.tri_indices.size() * sizeof(std::uint32_t));
+    b.bvh.node_count = static_cast<int>(host.nodes.size());
+    b.bvh.triangles = n;
+    return b;
+}
+
+template <typename T>
+std::vector<T> download(const cl::Buffer& b, int count) {
+    std::vector<T> out(static_cast<std::size_t>(count));
+    if (count > 0)
+        check_cl(test::shared_context().queue().enqueueReadBuffer(
+                     b, CL_TRUE, 0, out.size() * sizeof(T), out.data()),
+                 "clEnqueueReadBuffer(test data)");
+    return out;
+}
+
+std::vector<Triangle> sphere_field(int n) {
+    return open_sequence("builtin:sphere-field:n=" + std::to_string(n))->evaluate(0.0).triangles;
+}
+
+int as_int(float f) {
+    int i;
+    std::memcpy(&i, &f, sizeof i);
+    return i;
+}
+
+bool same_vertex(const f32x4& a, const f32x4& b) {
+    return std::memcmp(&a, &b, 3 * sizeof(float)) == 0;
+}
+
+bool inside(const f32x4& v, const Bvh4Node& n, int lane) {
+    const float c[3] = {v.x, v.y, v.z};
+    for (int axis = 0; axis < 3; ++axis) {
+        const float* lo = &n.bounds[2 * axis].x;
+        const float* hi = &n.bounds[2 * axis + 1].x;
+        if (!(c[axis] >= lo[lane] && c[axis] <= hi[lane])) return false;
+    }
+    return true;
+}
+
+// Walks the layout from the root and checks every invariant traversal relies on.
+void expect_valid_layout(const std::vector<Triangle>& tris, const std::string& builder) {
+    const Built b = build(tris, builder);
+    Bvh4Layout layout(test::shared_context());
+    const DeviceBvh4& d = layout.convert(b.bvh, b.triangles);
+    const int n = static_cast<int>(tris.size());
+    ASSERT_GT(d.node_count, 0);
+    EXPECT_LE(d.node_count, b.bvh.node_count / 2 + 1);
+    const std::vector<Bvh4Node> nodes = download<Bvh4Node>(d.nodes, d.node_count);
+    const std::vector<Triangle> leaf = download<Triangle>(d.leaf_triangles, n);
+    std::vector<int> node_seen(nodes.size(), 0), prim_seen(tris.size(), 0),
+        pos_seen(tris.size(), 0);
+    std::vector<int> stack = {0};
+    node_seen[0] = 1;
+    while (!stack.empty()) {
+        const Bvh4Node& node = nodes[stack.back()];
+        stack.pop_back();
+        for (int k = 0; k < 4; ++k) {
+            const int c = node.child[k];
+            if (c == 0) {  // empty lane: a box that every slab test rejects
+                EXPECT_EQ(node.count[k], 0);
+                EXPECT_GT((&node.bounds[0].x)[k], (&node.bounds[1].x)[k]);
+                continue;
+            }
+            if (c > 0) {
+                ASSERT_LT(c, d.node_count);
+                EXPECT_EQ(node_seen[c]++, 0) << "node " << c << " reached twice";
+                EXPECT_EQ(node.count[k], 0);
+                const Bvh4Node& child = nodes[c];
+                for (int j = 0; j < 4; ++j) {
+                    if (child.child[j] == 0) continue;
+                    for (int axis = 0; axis < 3; ++axis) {
+                        EXPECT_GE((&child.bounds[2 * axis].x)[j], (&node.bounds[2 * axis].x)[k]);
+                        EXPECT_LE((&child.bounds[2 * axis + 1].x)[j],
+                                  (&node.bounds[2 * axis + 1].x)[k]);
+                    }
+                }
+                stack.push_back(c);
+                continue;
+            }
+            const int first = ~c, count = node.count[k];
+            ASSERT_GT(count, 0);
+            ASSERT_LE(first + count, n);
+            for (int i = first; i < first + count; ++i) {
+                EXPECT_EQ(pos_seen[i]++, 0) << "position " << i << " in two leaves";
+                const Triangle& t = leaf[i];
+                EXPECT_EQ(t.v1.w == REEL_LEAF_LAST, i == first + count - 1) << "position " << i;
+                const int prim = as_int(t.v0.w);
+                ASSERT_GE(prim, 0);
+                ASSERT_LT(prim, n);
+                EXPECT_EQ(prim_seen[prim]++, 0) << "triangle " << prim << " twice";
+                EXPECT_TRUE(same_vertex(t.v0, tris[prim].v0) && same_vertex(t.v1, tris[prim].v1) &&
+                            same_vertex(t.v2, tris[prim].v2))
+                    << "triangle " << prim << " not copied bit for bit";
+                EXPECT_TRUE(inside(t.v0, node, k) && inside(t.v1, node, k) && inside(t.v2, node, k))
+                    << "triangle " << prim << " outside its leaf box";
+            }
+        }
+    }
+    for (int i = 0; i < d.node_count; ++i) EXPECT_EQ(node_seen[i], 1) << "node " << i;
+    for (int p = 0; p < n; ++p) EXPECT_EQ(prim_seen[p], 1) << "triangle " << p;
+    // Wider than binary: a binary tree has node_count / 2 inner nodes, and a 4-wide node
+    // absorbs up to three of them; on average it must absorb well over one.
+    if (n > 100) EXPECT_LT(d.node_count, b.bvh.node_count / 3);
+}
+
+TEST(Bvh4Layout, DeviceTreeCoversEveryTriangleOnce) {
+    expect_valid_layout(sphere_field(20000), "gpu");
+}
+
+TEST(Bvh4Layout, HostBuiltTreesConvertAlike) {
+    const std::vector<Triangle> tris = test::mirror_scene().scene.triangles;
+    for (const char* builder : {"sweep", "binned-cpu"}) {
+        SCOPED_TRACE(builder);
+        expect_valid_layout(tris, builder);
+    }
+}
+
+TEST(Bvh4Layout, SmallScenesDownToALeafRoot) {
+    const std::vector<Triangle> all = sphere_field(100);
+    for (int n : {1, 2, 4, 5, 9, 17}) {
+        SCOPED_TRACE(n);
+        expect_valid_layout(std::vector<Triangle>(all.begin(), all.begin() + n), "gpu");
+    }
+}
+
+TEST(Bvh4Layout, SameTreeGivesTheSameBytes) {
+    const std::vector<Triangle> tris = sphere_field(20000);
+    const Built b = build(tris, "gpu");
+    Bvh4Layout layout(test::shared_context());
+    const DeviceBvh4& first = layout.convert(b.bvh, b.triangles);
+    const int count = first.node_count;
+    const std::vector<Bvh4Node> a = download<Bvh4Node>(first.nodes, count);
+    const std::vector<Triangle> ta = download<Triangle>(first.leaf_triangles, first.triangles);
+    EXPECT_GT(layout.last_levels(), 1);
+    EXPECT_GT(layout.last_ms(), 0.0);
+    const DeviceBvh4& second = layout.convert(b.bvh, b.triangles);
+    ASSERT_EQ(second.node_count, count);
+    const std::vector<Bvh4Node> c = download<Bvh4Node>(second.nodes, count);
+    const std::vector<Triangle> tc = download<Triangle>(second.leaf_triangles, second.triangles);
+    EXPECT_EQ(std::memcmp(a.data(), c.data(), a.size() * sizeof(Bvh4Node)), 0);
+    EXPECT_EQ(std::memcmp(ta.data(), tc.data(), ta.size() * sizeof(Triangle)), 0);
+}
+
+TEST(Bvh4Layout, EmptyBvhGivesAnEmptyLayout) {
+    Bvh4Layout layout(test::shared_context());
+    const DeviceBvh4& d = layout.convert(DeviceBvh{}, test::shared_context().buffer(16));
+    EXPECT_EQ(d.node_count, 0);
+    EXPECT_EQ(layout.last_ms(), 0.0);
+}
+
+// The 4-wide traversal runs the same slab and triangle tests as the binary one, only in
+// another order, so the images agree except where two triangles are hit at exactly the same
+// t (shared edges) and the other one wins.
+void expect_same_image_as_binary(const test::TestScene& t, const char* name) {
+    Tracer wide(test::shared_context()), binary(test::shared_context());
+    binary.set_traversal(Traversal::binary);
+    TraceStats ws, bs;
+    const Image a = test::render_device(t.scene, t.camera, t.settings, &ws, &wide);
+    const Image b = test::render_device(t.scene, t.camera, t.settings, &bs, &binary);
+    EXPECT_NE(binary.last_defines().find("REEL_TRAVERSAL_BINARY"), std::string::npos);
+    EXPECT_EQ(wide.last_defines().find("REEL_TRAVERSAL_BINARY"), std::string::npos);
+    EXPECT_GT(ws.layout_ms, 0.0);
+    EXPECT_EQ(bs.layout_ms, 0.0);
+    const test::ImageDiff d = test::compare_images(a, b, 1e-3);
+    std::printf("[ %s ] bvh4 vs binary traversal: %s\n", name, test::describe(d).c_str());
+    EXPECT_LT(d.mean_abs, 1e-5) << name;
+    EXPECT_LE(d.pixels_over, 2) << name;
+    EXPECT_EQ(ws.primary_rays, bs.primary_rays);
+    EXPECT_NEAR(double(ws.shadow_rays), double(bs.shadow_rays), 4);
+    EXPECT_NEAR(double(ws.secondary_rays), double(bs.secondary_rays), 4);
+}
+
+TEST(Bvh4Traversal, RendersWhatTheBinaryTraversalRenders) {
+    expect_same_image_as_binary(test::shadows_scene(), "shadows");
+    expect_same_image_as_binary(test::mirror_scene(), "mirror");
+    expect_same_image_as_binary(test::glass_scene(), "glass");
+}
+
+}  // namespace
+}  // namespace reel
