@@ -3,10 +3,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <thread>
 
 #include "bvh/error.h"
-#include "renderer/cli/median.h"
 
 #ifdef REEL_WITH_EMBREE
 #include <embree3/rtcore.h>
@@ -43,16 +43,28 @@ PrimaryRays primary_rays(const TraceParams& p) {
 
 bool embree_anchor_available() { return true; }
 
-AnchorResult embree_intersect_primary(std::span<const Triangle> triangles, const PrimaryRays& rays,
-                                      int threads, int repeat) {
+struct EmbreeAnchor::Impl {
+    RTCDevice device = nullptr;
+    RTCScene scene = nullptr;
+    int threads = 1;
+    double build_ms = 0;
+    ~Impl() {
+        if (scene) rtcReleaseScene(scene);
+        if (device) rtcReleaseDevice(device);
+    }
+};
+
+EmbreeAnchor::EmbreeAnchor(std::span<const Triangle> triangles, int threads)
+    : impl_(std::make_unique<Impl>()) {
     // DESIGN.md: Embree wants flush-to-zero and denormals-are-zero on every calling thread.
     _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
     _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+    impl_->threads = threads;
     const std::string config = "threads=" + std::to_string(threads);
-    RTCDevice device = rtcNewDevice(config.c_str());
-    if (!device) throw Error("embree: rtcNewDevice failed");
-    RTCScene scene = rtcNewScene(device);
-    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    impl_->device = rtcNewDevice(config.c_str());
+    if (!impl_->device) throw Error("embree: rtcNewDevice failed");
+    impl_->scene = rtcNewScene(impl_->device);
+    RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
     const std::size_t n = triangles.size();
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
         geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
@@ -60,8 +72,6 @@ AnchorResult embree_intersect_primary(std::span<const Triangle> triangles, const
         geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), n));
     if (!v || !idx) {
         rtcReleaseGeometry(geom);
-        rtcReleaseScene(scene);
-        rtcReleaseDevice(device);
         throw Error("embree: cannot allocate the geometry buffers");
     }
     for (std::size_t t = 0; t < n; ++t) {
@@ -74,15 +84,22 @@ AnchorResult embree_intersect_primary(std::span<const Triangle> triangles, const
         }
     }
     rtcCommitGeometry(geom);
-    rtcAttachGeometry(scene, geom);
+    rtcAttachGeometry(impl_->scene, geom);
     rtcReleaseGeometry(geom);
-    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
-    AnchorResult result;
-    auto start = std::chrono::steady_clock::now();
-    rtcCommitScene(scene);
-    result.build_ms =
+    rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
+    const auto start = std::chrono::steady_clock::now();
+    rtcCommitScene(impl_->scene);
+    impl_->build_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
 
+EmbreeAnchor::~EmbreeAnchor() = default;
+
+double EmbreeAnchor::build_ms() const { return impl_->build_ms; }
+
+double EmbreeAnchor::trace(const PrimaryRays& rays, long long* hits_out) {
+    const int threads = impl_->threads;
+    RTCScene scene = impl_->scene;
     const std::size_t count = rays.count();
     std::vector<long long> hits(threads, 0);
     auto worker = [&](int w) {
@@ -113,32 +130,34 @@ AnchorResult embree_intersect_primary(std::span<const Triangle> triangles, const
         }
         hits[w] = h;
     };
-    std::vector<double> times;
-    for (int r = 0; r <= repeat; ++r) {  // r = 0 warms caches and Embree's lazy state
-        start = std::chrono::steady_clock::now();
-        std::vector<std::thread> pool;
-        for (int w = 0; w < threads; ++w) pool.emplace_back(worker, w);
-        for (std::thread& t : pool) t.join();
-        const double ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                .count();
-        if (r > 0) times.push_back(ms);
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<std::thread> pool;
+    for (int w = 0; w < threads; ++w) pool.emplace_back(worker, w);
+    for (std::thread& t : pool) t.join();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (hits_out) {
+        *hits_out = 0;
+        for (const long long h : hits) *hits_out += h;
     }
-    result.trace_ms = median(times);
-    result.rays = static_cast<long long>(count);
-    for (const long long h : hits) result.hits += h;
-    rtcReleaseScene(scene);
-    rtcReleaseDevice(device);
-    return result;
+    return ms;
 }
 
 #else
 
 bool embree_anchor_available() { return false; }
 
-AnchorResult embree_intersect_primary(std::span<const Triangle>, const PrimaryRays&, int, int) {
+struct EmbreeAnchor::Impl {};
+
+EmbreeAnchor::EmbreeAnchor(std::span<const Triangle>, int) {
     throw Error("reel was built without Embree (REEL_WITH_EMBREE=OFF): no CPU anchor");
 }
+
+EmbreeAnchor::~EmbreeAnchor() = default;
+
+double EmbreeAnchor::build_ms() const { return 0; }
+
+double EmbreeAnchor::trace(const PrimaryRays&, long long*) { return 0; }
 
 #endif
 

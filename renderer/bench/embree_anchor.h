@@ -3,6 +3,7 @@
 // the trace kernel shoots (same camera model and sample grid, renderer/tracer.h), on a fixed
 // number of std::threads. Available when reel is built with Embree (REEL_WITH_EMBREE).
 
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -21,16 +22,27 @@ struct PrimaryRays {
 };
 PrimaryRays primary_rays(const TraceParams& params);
 
-struct AnchorResult {
-    double build_ms = 0;  // rtcCommitScene (BVH build, RTC_BUILD_QUALITY_HIGH)
-    double trace_ms = 0;  // median wall time of the rtcIntersect1 pass over all rays
-    long long rays = 0, hits = 0;
-};
-
 bool embree_anchor_available();
 
-// Throws Error when Embree is not built in or fails.
-AnchorResult embree_intersect_primary(std::span<const Triangle> triangles, const PrimaryRays& rays,
-                                      int threads, int repeat);
+// Embree's scene of the triangles (RTC_BUILD_QUALITY_HIGH), built once, and timed passes of
+// rtcIntersect1 over a ray set on `threads` std::threads. One pass per call, so that the
+// benchmark can interleave anchor passes with its own runs and compare neighbours in time:
+// on a shared machine the load then weighs on both alike.
+class EmbreeAnchor {
+  public:
+    // Throws Error when Embree is not built in or fails.
+    EmbreeAnchor(std::span<const Triangle> triangles, int threads);
+    ~EmbreeAnchor();
+    EmbreeAnchor(const EmbreeAnchor&) = delete;
+    EmbreeAnchor& operator=(const EmbreeAnchor&) = delete;
+
+    double build_ms() const;  // rtcCommitScene wall time
+    // Wall milliseconds of one pass over all rays; *hits = the rays that hit.
+    double trace(const PrimaryRays& rays, long long* hits);
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace reel

@@ -193,9 +193,28 @@ void run_trace_bench(const TraceBenchOptions& o) {
             for (std::size_t p = 3; p < image.rgba.size(); p += 4) alpha += image.rgba[p];
             run.hits = alpha * o.spp;
         };
-        for (Run& run : runs) trace_once(run, false);  // compile each feature set once
-        for (int r = 0; r < o.repeat; ++r)
+        // The anchor's passes are interleaved with the runs, one per repetition, so that each
+        // repetition's reel/embree ratio compares neighbours in time (see trace_bench.h).
+        const bool has_gpu = std::any_of(trees.begin(), trees.end(),
+                                         [](const BuiltTree& t) { return t.builder == "gpu"; });
+        std::unique_ptr<EmbreeAnchor> anchor;
+        PrimaryRays anchor_rays;
+        std::vector<double> anchor_ms;
+        long long anchor_hits = 0;
+        if (has_gpu && embree_anchor_available()) {
+            RenderSettings settings;
+            settings.width = o.width;
+            settings.height = o.height;
+            settings.spp = o.spp;
+            anchor_rays = primary_rays(to_trace_params(camera, settings, 0, n));
+            anchor = std::make_unique<EmbreeAnchor>(scene.triangles, o.anchor_threads);
+        }
+        for (Run& run : runs) trace_once(run, false);     // compile each feature set once
+        if (anchor) anchor->trace(anchor_rays, nullptr);  // warms caches and Embree's lazy state
+        for (int r = 0; r < o.repeat; ++r) {
             for (Run& run : runs) trace_once(run, true);
+            if (anchor) anchor_ms.push_back(anchor->trace(anchor_rays, &anchor_hits));
+        }
         scene.lights = lights;
 
         const Run* gpu_runs[3] = {nullptr, nullptr, nullptr};
@@ -236,19 +255,23 @@ void run_trace_bench(const TraceBenchOptions& o) {
                 median(binary_runs[0]->ms), median(binary_runs[1]->ms), median(binary_runs[2]->ms),
                 binary_runs[0]->stats.primary_rays, binary_runs[1]->stats.shadow_rays,
                 binary_runs[2]->stats.shadow_rays, binary_runs[2]->stats.secondary_rays);
-        AnchorResult anchor;
-        double anchor_mrays = kNan, ratio = kNan, agreement = kNan;
-        if (embree_anchor_available()) {
-            RenderSettings settings;
-            settings.width = o.width;
-            settings.height = o.height;
-            settings.spp = o.spp;
-            const TraceParams params = to_trace_params(camera, settings, 0, n);
-            anchor = embree_intersect_primary(scene.triangles, primary_rays(params),
-                                              o.anchor_threads, o.repeat);
-            anchor_mrays = anchor.rays / (anchor.trace_ms * 1e3);
-            ratio = rates.primary / anchor_mrays;
-            agreement = anchor.hits > 0 ? gpu_runs[0]->hits / anchor.hits : kNan;
+        double anchor_trace_ms = kNan, anchor_mrays = kNan, ratio = kNan, agreement = kNan;
+        if (anchor) {
+            anchor_trace_ms = median(anchor_ms);
+            anchor_mrays = static_cast<double>(anchor_rays.count()) / (anchor_trace_ms * 1e3);
+            std::vector<double> ratios;  // primary rate over anchor rate, per repetition
+            for (int r = 0; r < o.repeat; ++r)
+                ratios.push_back(static_cast<double>(sp.primary_rays) / gpu_runs[0]->ms[r] /
+                                 (static_cast<double>(anchor_rays.count()) / anchor_ms[r]));
+            ratio = median(ratios);
+            agreement = anchor_hits > 0 ? gpu_runs[0]->hits / anchor_hits : kNan;
+        }
+        double speedup = kNan;  // bvh4 over binary traversal, primary, per repetition
+        if (binary_runs[0]) {
+            std::vector<double> ratios;
+            for (int r = 0; r < o.repeat; ++r)
+                ratios.push_back(binary_runs[0]->ms[r] / gpu_runs[0]->ms[r]);
+            speedup = median(ratios);
         }
         rays_table.add_row({spec,
                             csv_number(n),
@@ -262,8 +285,8 @@ void run_trace_bench(const TraceBenchOptions& o) {
                             csv_number(sf.primary_rays),
                             csv_number(sf.shadow_rays),
                             csv_number(sf.secondary_rays),
-                            csv_number(anchor.build_ms),
-                            csv_number(anchor.trace_ms),
+                            csv_number(anchor ? anchor->build_ms() : kNan),
+                            csv_number(anchor_trace_ms),
                             csv_number(anchor_mrays),
                             csv_number(ratio),
                             csv_number(agreement),
@@ -272,7 +295,7 @@ void run_trace_bench(const TraceBenchOptions& o) {
                             csv_number(binary.primary),
                             csv_number(binary.shadow),
                             csv_number(binary.secondary),
-                            csv_number(rates.primary / binary.primary),
+                            csv_number(speedup),
                             device_name});
         std::printf(
             "  Mrays/s: primary %.2f, shadow %.2f, secondary %.2f; embree rtcIntersect1 "
@@ -283,7 +306,7 @@ void run_trace_bench(const TraceBenchOptions& o) {
             std::printf(
                 "  binary traversal Mrays/s: primary %.2f, shadow %.2f, secondary %.2f; "
                 "bvh4/binary primary %.3f\n",
-                binary.primary, binary.shadow, binary.secondary, rates.primary / binary.primary);
+                binary.primary, binary.shadow, binary.secondary, speedup);
         std::fflush(stdout);
     }
     rays_table.write(path_in(o.out, "trace.csv"));

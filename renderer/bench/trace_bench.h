@@ -13,11 +13,17 @@
 // Shading is inside each difference, so these are rays shaded per second, not bare traversal.
 // A difference that the machine's noise makes <= 0 is reported as nan.
 //
+// The Embree anchor (embree_anchor.h) runs one pass per repetition right after reel's runs of
+// that repetition; reel_over_anchor is the median over repetitions of (primary rate / anchor
+// rate) within a repetition, so a change of the shared machine's load between repetitions
+// cancels instead of landing on one side (anchor_mrays is from the median anchor pass).
+//
 // Traversal reads the 4-wide layout that the tracer derives from each BVH on the device
 // (renderer/bvh4_layout.h); its conversion time is part of every trace_ms (so of the primary
 // rate, which the Embree ratio uses) and reported alone as layout_ms. With `binary`, the gpu
 // tree is also traced as built (binary traversal), interleaved with the other runs, for the
-// speed-up of the layout measured side by side: binary_*_mrays and bvh4_over_binary.
+// speed-up of the layout measured side by side: binary_*_mrays, and bvh4_over_binary, the
+// median over repetitions of the binary / bvh4 primary time ratio.
 
 #include <string>
 #include <vector>
