@@ -6,7 +6,6 @@
 
 #include "bvh/error.h"
 #include "kernels/shared/bvh4_node.h"
-#include "kernels/shared/primitive.h"
 
 namespace reel {
 namespace {
@@ -22,9 +21,6 @@ constexpr int kNodesPerItem = 4;
 // At most this many groups per level launch (2 per PoCL thread and more, POCL_NOTES.md
 // advice 4); it also sizes the per-item counts that collapse_emit scans.
 constexpr int kMaxGroups = 64;
-// Leaf gather: a few thousand binary nodes per group, up to 16 groups.
-constexpr int kGatherNodesPerGroup = 4096;
-constexpr int kMaxGatherGroups = 16;
 
 int ceil_div(int a, int b) { return (a + b - 1) / b; }
 
@@ -34,12 +30,11 @@ Bvh4Layout::Bvh4Layout(ClContext& cl)
     : cl_(cl),
       plan_(cl.kernel(kProgram, "collapse_plan")),
       emit_(cl.kernel(kProgram, "collapse_emit")),
-      gather_(cl.kernel(kProgram, "gather_leaf_triangles")),
       item_inner_(cl.buffer(kMaxGroups * kGroupSize * sizeof(cl_int))),
       group_inner_(cl.buffer(kMaxGroups * sizeof(cl_int))),
       next_size_(cl.buffer(sizeof(cl_int))) {}
 
-void Bvh4Layout::reserve(int node_count, int triangles) {
+void Bvh4Layout::reserve(int node_count) {
     // Every 4-wide node but the root is an inner binary node, and a binary tree of
     // node_count nodes has (node_count - 1) / 2 inner ones.
     const int capacity = node_count / 2 + 1;
@@ -49,19 +44,18 @@ void Bvh4Layout::reserve(int node_count, int triangles) {
         result_.nodes = cl_.buffer(capacity * sizeof(Bvh4Node));
         node_capacity_ = capacity;
     }
-    if (triangles > triangle_capacity_) {
-        result_.leaf_triangles = cl_.buffer(triangles * sizeof(Triangle));
-        triangle_capacity_ = triangles;
-    }
 }
 
-const DeviceBvh4& Bvh4Layout::convert(const DeviceBvh& bvh, const cl::Buffer& triangles) {
+const DeviceBvh4& Bvh4Layout::convert(const DeviceBvh& bvh) {
     last_ms_ = 0;
     last_levels_ = 0;
     result_.node_count = 0;
-    result_.triangles = bvh.triangles;
     if (bvh.triangles == 0 || bvh.node_count == 0) return result_;
-    reserve(bvh.node_count, bvh.triangles);
+    if (bvh.triangles >= REEL_BVH4_MAX_TRIANGLES)
+        throw Error("tracer: " + std::to_string(bvh.triangles) +
+                    " triangles; the 4-wide trace layout encodes leaves for fewer than " +
+                    std::to_string(REEL_BVH4_MAX_TRIANGLES));
+    reserve(bvh.node_count);
     auto& q = cl_.queue();
     std::vector<cl::Event> events;
 
@@ -77,13 +71,13 @@ const DeviceBvh4& Bvh4Layout::convert(const DeviceBvh& bvh, const cl::Buffer& tr
                                 " nodes has inner nodes (not a tree?)");
         const int groups = std::clamp(ceil_div(size, kGroupSize * kNodesPerItem), 1, kMaxGroups);
         const std::size_t items = static_cast<std::size_t>(groups) * kGroupSize;
-        set_kernel_args(plan_, static_cast<cl_int>(size), queues_[current], bvh.nodes, sets_,
-                        item_inner_, group_inner_);
+        set_kernel_args(plan_, static_cast<cl_int>(size), static_cast<cl_int>(level_base),
+                        queues_[current], bvh.nodes, result_.nodes, sets_, item_inner_,
+                        group_inner_);
         events.push_back(launch_kernel(q, plan_, items, kGroupSize));
         set_kernel_args(emit_, static_cast<cl_int>(size), static_cast<cl_int>(level_base),
                         static_cast<cl_int>(next_base), static_cast<cl_int>(node_capacity_), sets_,
-                        item_inner_, group_inner_, bvh.nodes, result_.nodes, queues_[1 - current],
-                        next_size_);
+                        item_inner_, group_inner_, result_.nodes, queues_[1 - current], next_size_);
         events.push_back(launch_kernel(q, emit_, items, kGroupSize));
         cl_int next = 0;
         check_cl(q.enqueueReadBuffer(next_size_, CL_TRUE, 0, sizeof next, &next),
@@ -94,14 +88,6 @@ const DeviceBvh4& Bvh4Layout::convert(const DeviceBvh& bvh, const cl::Buffer& tr
         ++last_levels_;
     }
     result_.node_count = level_base;
-
-    const int gather_groups =
-        std::clamp(ceil_div(bvh.node_count, kGatherNodesPerGroup), 1, kMaxGatherGroups);
-    set_kernel_args(gather_, static_cast<cl_int>(bvh.node_count), bvh.nodes, bvh.tri_indices,
-                    triangles, result_.leaf_triangles);
-    events.push_back(launch_kernel(q, gather_, static_cast<std::size_t>(gather_groups) * kGroupSize,
-                                   kGroupSize));
-    check_cl(q.finish(), "clFinish(bvh4 layout)");
     for (const cl::Event& e : events) last_ms_ += event_ms(e);
     return result_;
 }

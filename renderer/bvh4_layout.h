@@ -1,12 +1,13 @@
 #pragma once
-// The trace-time layout: a 4-wide BVH and leaf-ordered triangles derived on the device from
-// the builder's binary BVH (kernels/shared/bvh4_node.h, kernels/trace/collapse.cl). The
-// builders keep DESIGN.md's 32-byte binary layout; only traversal reads this one.
+// The trace-time layout: a 4-wide BVH derived on the device from the builder's binary BVH
+// (kernels/shared/bvh4_node.h, kernels/trace/collapse.cl). The builders keep DESIGN.md's
+// 32-byte binary layout; traversal reads this tree plus the binary tree's tri_indices (and
+// its nodes for leaves of more than 15 triangles).
 //
-// Per frame: one collapse_plan + collapse_emit launch pair per level of the 4-wide tree
-// (the host reads back one int per level, the next level's size, as the builder reads its
-// level counters), then one gather launch. No tree data crosses to the host. The result is a
-// function of the binary tree alone (byte-identical for identical input).
+// Per frame: one collapse_plan + collapse_emit launch pair per level of the 4-wide tree;
+// the host reads back one int per level, the next level's size, as the builder reads its
+// level counters. No tree data crosses to the host. The result is a function of the binary
+// tree alone (byte-identical for identical input).
 
 #include <vector>
 
@@ -16,32 +17,30 @@
 namespace reel {
 
 struct DeviceBvh4 {
-    cl::Buffer nodes;           // Bvh4Node[node_count]
-    cl::Buffer leaf_triangles;  // Triangle[triangles], leaf order (bvh4_node.h)
+    cl::Buffer nodes;  // Bvh4Node[node_count]
     int node_count = 0;
-    int triangles = 0;
 };
 
 class Bvh4Layout {
   public:
     explicit Bvh4Layout(ClContext& cl);
 
-    // Derives the layout of `bvh`, built over `triangles` (scene order, on the device). The
-    // returned buffers belong to this object and are overwritten by the next convert().
-    // An empty BVH gives an empty layout. Throws InternalError when the tree is not a tree
-    // (more 4-wide nodes than its inner nodes allow).
-    const DeviceBvh4& convert(const DeviceBvh& bvh, const cl::Buffer& triangles);
+    // Derives the layout of `bvh`. The returned buffer belongs to this object and is
+    // overwritten by the next convert(). An empty BVH gives an empty layout. Throws Error
+    // beyond REEL_BVH4_MAX_TRIANGLES (67M) triangles and InternalError when the tree is not
+    // a tree (more 4-wide nodes than its inner nodes allow).
+    const DeviceBvh4& convert(const DeviceBvh& bvh);
 
     // Device time of the last convert(), from profiling events, and its tree depth.
     double last_ms() const { return last_ms_; }
     int last_levels() const { return last_levels_; }
 
   private:
-    void reserve(int node_count, int triangles);
+    void reserve(int node_count);
 
     ClContext& cl_;
-    cl::Kernel plan_, emit_, gather_;
-    int node_capacity_ = -1, triangle_capacity_ = -1;
+    cl::Kernel plan_, emit_;
+    int node_capacity_ = -1;
     cl::Buffer queues_[2], sets_, item_inner_, group_inner_, next_size_;
     DeviceBvh4 result_;
     double last_ms_ = 0;

@@ -108,17 +108,16 @@ Image Tracer::render(const FrameScene& scene, const cl::Buffer& triangles, const
     const cl::Buffer& counts = reserve(counts_, items * sizeof(cl_uint4));
     // An empty scene still binds valid buffers; the kernel never reads them (triangle_count 0).
     const bool empty = n == 0;
-    const cl::Buffer *nodes = &bvh.nodes, *leaves = &bvh.tri_indices;
+    const cl::Buffer* nodes = &bvh.nodes;
     double layout_ms = 0;
     if (!empty && traversal_ == Traversal::bvh4) {
-        const DeviceBvh4& wide = layout_.convert(bvh, triangles);
-        nodes = &wide.nodes;
-        leaves = &wide.leaf_triangles;
+        nodes = &layout_.convert(bvh).nodes;
         layout_ms = layout_.last_ms();
     }
-    set_kernel_args(kernel, empty ? placeholder_ : triangles, empty ? placeholder_ : *nodes,
-                    empty ? placeholder_ : *leaves, ids, mats, lts, *normals, *uvs, *infos, *texels,
-                    params, image, counts);
+    const cl::Buffer& binary = empty ? placeholder_ : bvh.nodes;
+    set_kernel_args(kernel, empty ? placeholder_ : triangles, empty ? placeholder_ : *nodes, binary,
+                    empty ? placeholder_ : bvh.tri_indices, ids, mats, lts, *normals, *uvs, *infos,
+                    *texels, params, image, counts);
     const cl::Event trace_event = launch_kernel(cl_.queue(), kernel, items, REEL_TRACE_WG);
     set_kernel_args(count_rays_, counts, static_cast<cl_int>(items), totals_);
     const cl::Event count_event =

@@ -8,20 +8,7 @@
  * distance so that it can be skipped when a closer hit has been found meanwhile), and an
  * any-hit variant that returns at the first blocker (shadow rays). */
 
-#include "../shared/bvh_node.h"
-#include "../shared/primitive.h"
-#include "../shared/trace_types.h"
-#include "intersect.h"
-
-typedef BvhNode TraversalNode;
-typedef int TraversalLeaf; /* the reordered triangle index array */
-
-typedef struct SceneGeometry {
-    __global const Triangle* triangles;
-    __global const TraversalNode* nodes;
-    __global const TraversalLeaf* leaves;
-    i32 triangle_count;
-} SceneGeometry;
+/* Included by traverse.h, which defines SceneGeometry. */
 
 /* Entry distance of the ray into the node's box within [0, t_max], or INFINITY on a miss.
  * Zero direction components have inv_dir = +-inf; (bound - org) * inf is NaN only when the
@@ -66,7 +53,7 @@ REEL_INLINE Hit closest_hit(const SceneGeometry* g, const Ray* r, float t_max, i
         const BvhNode n = g->nodes[node];
         if (n.count > 0) {
             for (int i = 0; i < n.count; ++i) {
-                const int prim = g->leaves[n.left_or_first + i];
+                const int prim = g->tri_indices[n.left_or_first + i];
                 intersect_triangle(r, g->triangles[prim], prim, &hit);
             }
         } else {
@@ -119,7 +106,7 @@ REEL_INLINE int any_hit(const SceneGeometry* g, const Ray* r, float t_max, int* 
         const BvhNode n = g->nodes[node];
         if (n.count > 0) {
             for (int i = 0; i < n.count; ++i) {
-                const int prim = g->leaves[n.left_or_first + i];
+                const int prim = g->tri_indices[n.left_or_first + i];
                 if (intersect_triangle(r, g->triangles[prim], prim, &hit)) return 1;
             }
         } else {

@@ -1,26 +1,13 @@
 #ifndef REEL_TRACE_TRAVERSE_BVH4_H
 #define REEL_TRACE_TRAVERSE_BVH4_H
-/* Traversal of the 4-wide trace-time tree (kernels/shared/bvh4_node.h) over leaf-ordered
- * triangles. One node fetch tests four child boxes with float4 arithmetic (PoCL runs each
- * work-item as scalar code, so this in-ray SIMD is the vectorisation there is); the hit
- * children are sorted by entry distance with a branch-free network, the nearest is visited
- * next and the others are pushed far to near, each with its entry distance, so a subtree
- * that starts behind the closest hit so far is popped and dropped without a node fetch. */
+/* Traversal of the 4-wide trace-time tree (kernels/shared/bvh4_node.h). One node fetch tests four
+ * child boxes with float4 arithmetic (PoCL runs each work-item as scalar code, so this in-ray SIMD
+ * is the vectorisation there is); the hit children are sorted by entry distance with a branch-free
+ * network, the nearest is visited next and the others are pushed far to near, each with its entry
+ * distance, so a subtree that starts behind the closest hit so far is popped and dropped without a
+ * node fetch. */
 
-#include "../shared/bvh4_node.h"
-#include "../shared/primitive.h"
-#include "../shared/trace_types.h"
-#include "intersect.h"
-
-typedef Bvh4Node TraversalNode;
-typedef Triangle TraversalLeaf; /* leaf order, see bvh4_node.h */
-
-typedef struct SceneGeometry {
-    __global const Triangle* triangles; /* scene order: shading looks hit.prim up here */
-    __global const TraversalNode* nodes;
-    __global const TraversalLeaf* leaves;
-    i32 triangle_count;
-} SceneGeometry;
+/* Included by traverse.h, which defines SceneGeometry. */
 
 /* Each 4-wide level consumes at least one binary level, so the tree is at most as deep as
  * the builder's depth cap (64, BuildSettings::max_depth); a node defers at most three
@@ -68,6 +55,20 @@ REEL_INLINE float4 bvh4_entry(__global const Bvh4Node* n, const BoxRay* r, float
     leave = select(leave, far_y, far_y < leave);
     leave = select(leave, far_z, far_z < leave);
     return select((float4)(INFINITY), enter, (enter <= leave) & (c != 0));
+}
+
+/* The tri_indices range of the leaf behind link `ref` (< 0), see bvh4_node.h: in the link
+ * itself, or for a big leaf in its binary node. */
+REEL_INLINE void bvh4_leaf_range(const SceneGeometry* g, int ref, int* first, int* count) {
+    const int payload = ~ref, low = payload & 15;
+    if (low != REEL_BVH4_BIG_LEAF) {
+        *first = payload >> 4;
+        *count = low + 1;
+    } else {
+        const BvhNode leaf = g->binary_nodes[payload >> 4];
+        *first = leaf.left_or_first;
+        *count = leaf.count;
+    }
 }
 
 /* One comparator of the sorting network: orders lanes a and b by entry distance. */
@@ -126,10 +127,11 @@ REEL_INLINE Hit closest_hit(const SceneGeometry* g, const Ray* r, float t_max, i
                 continue;
             }
         } else {
-            for (int i = ~ref;; ++i) {
-                const Triangle tri = g->leaves[i];
-                intersect_triangle(r, tri, as_int(tri.v0.w), &hit);
-                if (tri.v1.w == REEL_LEAF_LAST) break;
+            int first, count;
+            bvh4_leaf_range(g, ref, &first, &count);
+            for (int i = first; i < first + count; ++i) {
+                const int prim = g->tri_indices[i];
+                intersect_triangle(r, g->triangles[prim], prim, &hit);
             }
         }
         /* Pop the next subtree that may still hold a closer hit. */
@@ -171,10 +173,11 @@ REEL_INLINE int any_hit(const SceneGeometry* g, const Ray* r, float t_max, int* 
                 sp += t.x != INFINITY;
             }
         } else {
-            for (int i = ~ref;; ++i) {
-                const Triangle tri = g->leaves[i];
-                if (intersect_triangle(r, tri, as_int(tri.v0.w), &hit)) return 1;
-                if (tri.v1.w == REEL_LEAF_LAST) break;
+            int first, count;
+            bvh4_leaf_range(g, ref, &first, &count);
+            for (int i = first; i < first + count; ++i) {
+                const int prim = g->tri_indices[i];
+                if (intersect_triangle(r, g->triangles[prim], prim, &hit)) return 1;
             }
         }
         if (sp == 0) return 0;

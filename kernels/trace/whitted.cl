@@ -11,9 +11,9 @@
  *
  * Feature switches (renderer/scene_upload.cpp decides them per frame): REEL_HAS_NORMALS,
  * REEL_HAS_TEXTURES, REEL_HAS_MIRROR, REEL_HAS_REFRACTION, REEL_HAS_SPECULAR,
- * REEL_HAS_EMISSION, REEL_HAS_POINT, REEL_HAS_SPOT, REEL_HAS_DIRECTIONAL. The traversal
- * layout (traverse.h) decides what `nodes` and `leaves` hold: the 4-wide trace-time tree and
- * leaf-ordered triangles, or with REEL_TRAVERSAL_BINARY the builder's nodes and index array. */
+ * REEL_HAS_EMISSION, REEL_HAS_POINT, REEL_HAS_SPOT, REEL_HAS_DIRECTIONAL. `nodes` is the
+ * tree traverse.h walks: the 4-wide trace-time layout, or with REEL_TRAVERSAL_BINARY the
+ * builder's binary tree, which is `binary_nodes` either way. */
 
 #include "../shared/trace_types.h"
 #include "lights.h"
@@ -130,11 +130,11 @@ REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
  * atomics cost more. */
 __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted(
     __global const Triangle* triangles, __global const TraversalNode* nodes,
-    __global const TraversalLeaf* leaves, __global const u32* material_ids,
-    __global const TraceMaterial* materials, __global const TraceLight* lights,
-    __global const float* normals, __global const float* uvs, __global const TextureInfo* textures,
-    __global const float4* texels, TraceParams params, __global float4* image,
-    __global uint4* counts) {
+    __global const BvhNode* binary_nodes, __global const int* tri_indices,
+    __global const u32* material_ids, __global const TraceMaterial* materials,
+    __global const TraceLight* lights, __global const float* normals, __global const float* uvs,
+    __global const TextureInfo* textures, __global const float4* texels, TraceParams params,
+    __global float4* image, __global uint4* counts) {
     const int lid = (int)get_local_id(0);
     const int group = (int)get_group_id(0);
     const int x = (group % params.tiles_x) * REEL_TRACE_TILE + lid % REEL_TRACE_TILE;
@@ -144,7 +144,8 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted
         SceneGeometry g;
         g.triangles = triangles;
         g.nodes = nodes;
-        g.leaves = leaves;
+        g.binary_nodes = binary_nodes;
+        g.tri_indices = tri_indices;
         g.triangle_count = params.triangle_count;
         SceneShading s;
         s.material_ids = material_ids;

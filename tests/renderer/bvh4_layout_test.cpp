@@ -34,17 +34,18 @@ cl::Buffer upload(ClContext& cl, const void* data, std::size_t bytes) {
     return b;
 }
 
-Built build(const std::vector<Triangle>& tris, const std::string& builder) {
+Built build(const std::vector<Triangle>& tris, const std::string& builder,
+            const BuildSettings& settings = {}) {
     ClContext& cl = test::shared_context();
     Built b;
     const int n = static_cast<int>(tris.size());
     b.triangles = upload(cl, tris.data(), tris.size() * sizeof(Triangle));
     if (builder == "gpu") {
-        b.gpu = std::make_unique<GpuBuilder>(cl, BuildSettings{});
+        b.gpu = std::make_unique<GpuBuilder>(cl, settings);
         b.bvh = b.gpu->build_device(b.triangles, n);
         return b;
     }
-    const Bvh host = make_builder(builder, BuildSettings{}, &cl)->build(tris);
+    const Bvh host = make_builder(builder, settings, &cl)->build(tris);
     b.bvh.nodes = upload(cl, host.nodes.data(), host.nodes.size() * sizeof(BvhNode));
     b.bvh.tri_indices =
         upload(cl, host.tri_indices.data(), host.tri_indices.size() * sizeof(std::uint32_t));
@@ -67,16 +68,6 @@ std::vector<Triangle> sphere_field(int n) {
     return open_sequence("builtin:sphere-field:n=" + std::to_string(n))->evaluate(0.0).triangles;
 }
 
-int as_int(float f) {
-    int i;
-    std::memcpy(&i, &f, sizeof i);
-    return i;
-}
-
-bool same_vertex(const f32x4& a, const f32x4& b) {
-    return std::memcmp(&a, &b, 3 * sizeof(float)) == 0;
-}
-
 bool inside(const f32x4& v, const Bvh4Node& n, int lane) {
     const float c[3] = {v.x, v.y, v.z};
     for (int axis = 0; axis < 3; ++axis) {
@@ -87,20 +78,24 @@ bool inside(const f32x4& v, const Bvh4Node& n, int lane) {
     return true;
 }
 
-// Walks the layout from the root and checks every invariant traversal relies on.
-void expect_valid_layout(const std::vector<Triangle>& tris, const std::string& builder) {
-    const Built b = build(tris, builder);
+// Walks the layout from the root and checks every invariant traversal relies on. Returns
+// the number of big leaves (more than REEL_BVH4_INLINE_COUNT triangles) it met.
+int expect_valid_layout(const std::vector<Triangle>& tris, const std::string& builder,
+                        const BuildSettings& settings = {}) {
+    const Built b = build(tris, builder, settings);
     Bvh4Layout layout(test::shared_context());
-    const DeviceBvh4& d = layout.convert(b.bvh, b.triangles);
+    const DeviceBvh4& d = layout.convert(b.bvh);
     const int n = static_cast<int>(tris.size());
-    ASSERT_GT(d.node_count, 0);
+    EXPECT_GT(d.node_count, 0);
     EXPECT_LE(d.node_count, b.bvh.node_count / 2 + 1);
     const std::vector<Bvh4Node> nodes = download<Bvh4Node>(d.nodes, d.node_count);
-    const std::vector<Triangle> leaf = download<Triangle>(d.leaf_triangles, n);
+    const std::vector<BvhNode> binary = download<BvhNode>(b.bvh.nodes, b.bvh.node_count);
+    const std::vector<int> indices = download<int>(b.bvh.tri_indices, n);
     std::vector<int> node_seen(nodes.size(), 0), prim_seen(tris.size(), 0),
         pos_seen(tris.size(), 0);
     std::vector<int> stack = {0};
-    node_seen[0] = 1;
+    int big_leaves = 0;
+    if (!nodes.empty()) node_seen[0] = 1;
     while (!stack.empty()) {
         const Bvh4Node& node = nodes[stack.back()];
         stack.pop_back();
@@ -112,7 +107,8 @@ void expect_valid_layout(const std::vector<Triangle>& tris, const std::string& b
                 continue;
             }
             if (c > 0) {
-                ASSERT_LT(c, d.node_count);
+                EXPECT_LT(c, d.node_count);
+                if (c >= d.node_count) continue;
                 EXPECT_EQ(node_seen[c]++, 0) << "node " << c << " reached twice";
                 EXPECT_EQ(node.count[k], 0);
                 const Bvh4Node& child = nodes[c];
@@ -127,20 +123,26 @@ void expect_valid_layout(const std::vector<Triangle>& tris, const std::string& b
                 stack.push_back(c);
                 continue;
             }
-            const int first = ~c, count = node.count[k];
-            ASSERT_GT(count, 0);
-            ASSERT_LE(first + count, n);
+            const int payload = ~c;
+            int first = payload >> 4, count = (payload & 15) + 1;
+            if ((payload & 15) == REEL_BVH4_BIG_LEAF) {
+                ++big_leaves;
+                const BvhNode& leaf = binary.at(static_cast<std::size_t>(payload >> 4));
+                EXPECT_GT(leaf.count, REEL_BVH4_INLINE_COUNT);
+                first = leaf.left_or_first;
+                count = leaf.count;
+            }
+            EXPECT_EQ(node.count[k], count);
+            EXPECT_GT(count, 0);
+            EXPECT_LE(first + count, n);
+            if (count <= 0 || first + count > n) continue;
             for (int i = first; i < first + count; ++i) {
                 EXPECT_EQ(pos_seen[i]++, 0) << "position " << i << " in two leaves";
-                const Triangle& t = leaf[i];
-                EXPECT_EQ(t.v1.w == REEL_LEAF_LAST, i == first + count - 1) << "position " << i;
-                const int prim = as_int(t.v0.w);
-                ASSERT_GE(prim, 0);
-                ASSERT_LT(prim, n);
+                const int prim = indices[i];
+                EXPECT_TRUE(prim >= 0 && prim < n) << prim;
+                if (prim < 0 || prim >= n) continue;
                 EXPECT_EQ(prim_seen[prim]++, 0) << "triangle " << prim << " twice";
-                EXPECT_TRUE(same_vertex(t.v0, tris[prim].v0) && same_vertex(t.v1, tris[prim].v1) &&
-                            same_vertex(t.v2, tris[prim].v2))
-                    << "triangle " << prim << " not copied bit for bit";
+                const Triangle& t = tris[prim];
                 EXPECT_TRUE(inside(t.v0, node, k) && inside(t.v1, node, k) && inside(t.v2, node, k))
                     << "triangle " << prim << " outside its leaf box";
             }
@@ -150,7 +152,10 @@ void expect_valid_layout(const std::vector<Triangle>& tris, const std::string& b
     for (int p = 0; p < n; ++p) EXPECT_EQ(prim_seen[p], 1) << "triangle " << p;
     // Wider than binary: a binary tree has node_count / 2 inner nodes, and a 4-wide node
     // absorbs up to three of them; on average it must absorb well over one.
-    if (n > 100) EXPECT_LT(d.node_count, b.bvh.node_count / 3);
+    if (n > 100) {
+        EXPECT_LT(d.node_count, b.bvh.node_count / 3);
+    }
+    return big_leaves;
 }
 
 TEST(Bvh4Layout, DeviceTreeCoversEveryTriangleOnce) {
@@ -165,6 +170,13 @@ TEST(Bvh4Layout, HostBuiltTreesConvertAlike) {
     }
 }
 
+TEST(Bvh4Layout, LeavesOfMoreThanFifteenTrianglesNameTheirBinaryNode) {
+    BuildSettings settings;
+    settings.leaf_size = 24;
+    settings.max_leaf_size = 64;
+    EXPECT_GT(expect_valid_layout(sphere_field(5000), "gpu", settings), 0);
+}
+
 TEST(Bvh4Layout, SmallScenesDownToALeafRoot) {
     const std::vector<Triangle> all = sphere_field(100);
     for (int n : {1, 2, 4, 5, 9, 17}) {
@@ -174,27 +186,20 @@ TEST(Bvh4Layout, SmallScenesDownToALeafRoot) {
 }
 
 TEST(Bvh4Layout, SameTreeGivesTheSameBytes) {
-    const std::vector<Triangle> tris = sphere_field(20000);
-    const Built b = build(tris, "gpu");
+    const Built b = build(sphere_field(20000), "gpu");
     Bvh4Layout layout(test::shared_context());
-    const DeviceBvh4& first = layout.convert(b.bvh, b.triangles);
-    const int count = first.node_count;
-    const std::vector<Bvh4Node> a = download<Bvh4Node>(first.nodes, count);
-    const std::vector<Triangle> ta = download<Triangle>(first.leaf_triangles, first.triangles);
+    const int count = layout.convert(b.bvh).node_count;
+    const std::vector<Bvh4Node> a = download<Bvh4Node>(layout.convert(b.bvh).nodes, count);
     EXPECT_GT(layout.last_levels(), 1);
     EXPECT_GT(layout.last_ms(), 0.0);
-    const DeviceBvh4& second = layout.convert(b.bvh, b.triangles);
-    ASSERT_EQ(second.node_count, count);
-    const std::vector<Bvh4Node> c = download<Bvh4Node>(second.nodes, count);
-    const std::vector<Triangle> tc = download<Triangle>(second.leaf_triangles, second.triangles);
+    ASSERT_EQ(layout.convert(b.bvh).node_count, count);
+    const std::vector<Bvh4Node> c = download<Bvh4Node>(layout.convert(b.bvh).nodes, count);
     EXPECT_EQ(std::memcmp(a.data(), c.data(), a.size() * sizeof(Bvh4Node)), 0);
-    EXPECT_EQ(std::memcmp(ta.data(), tc.data(), ta.size() * sizeof(Triangle)), 0);
 }
 
 TEST(Bvh4Layout, EmptyBvhGivesAnEmptyLayout) {
     Bvh4Layout layout(test::shared_context());
-    const DeviceBvh4& d = layout.convert(DeviceBvh{}, test::shared_context().buffer(16));
-    EXPECT_EQ(d.node_count, 0);
+    EXPECT_EQ(layout.convert(DeviceBvh{}).node_count, 0);
     EXPECT_EQ(layout.last_ms(), 0.0);
 }
 
@@ -224,6 +229,22 @@ TEST(Bvh4Traversal, RendersWhatTheBinaryTraversalRenders) {
     expect_same_image_as_binary(test::shadows_scene(), "shadows");
     expect_same_image_as_binary(test::mirror_scene(), "mirror");
     expect_same_image_as_binary(test::glass_scene(), "glass");
+}
+
+// Big leaves go through the binary node (bvh4_node.h); closest hits and shadows must not care.
+TEST(Bvh4Traversal, BigLeavesRenderLikeTheBinaryTraversal) {
+    const test::TestScene t = test::shadows_scene();
+    BuildSettings settings;
+    settings.leaf_size = 24;
+    settings.max_leaf_size = 64;
+    const Built b = build(t.scene.triangles, "gpu", settings);
+    Tracer wide(test::shared_context()), binary(test::shared_context());
+    binary.set_traversal(Traversal::binary);
+    const Image a = wide.render(t.scene, b.triangles, b.bvh, t.camera, t.settings, nullptr);
+    const Image c = binary.render(t.scene, b.triangles, b.bvh, t.camera, t.settings, nullptr);
+    const test::ImageDiff d = test::compare_images(a, c, 1e-3);
+    EXPECT_LT(d.mean_abs, 1e-5) << test::describe(d);
+    EXPECT_LE(d.pixels_over, 2) << test::describe(d);
 }
 
 }  // namespace
