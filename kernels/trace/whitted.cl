@@ -53,18 +53,19 @@ REEL_INLINE void push_ray(RayStack* st, float3 org, float3 dir, float3 weight, i
 /* Radiance along one primary ray: the whole Whitted ray tree. *coverage gains 1 if the
  * primary ray hit geometry (alpha is the covered fraction of the samples). */
 REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
-                                const TraceParams* params, float3 dir, float* coverage,
+                                const TraceParams* params, const Ray* primary, float* coverage,
                                 int* shadow_rays, int* secondary_rays, int* overflow) {
     const float3 background =
         (float3)(params->background_r, params->background_g, params->background_b);
     float3 colour = (float3)(0.0f);
     RayStack st;
     st.size = 0;
-    push_ray(&st, (float3)(params->eye_x, params->eye_y, params->eye_z), dir, (float3)(1.0f), 0,
-             overflow);
+    push_ray(&st, primary->org, primary->dir, (float3)(1.0f), 0, overflow);
+    int first = 1;
     while (st.size > 0) {
         --st.size;
-        const Ray ray = make_ray(st.org[st.size], st.dir[st.size]);
+        const Ray ray = first ? *primary : make_ray(st.org[st.size], st.dir[st.size]);
+        first = 0;
         const float3 w = st.weight[st.size];
         const int depth = st.depth[st.size];
         const Hit hit = closest_hit(g, &ray, INFINITY, overflow);
@@ -124,10 +125,17 @@ REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
     return colour;
 }
 
-/* counts: one uint4 per work-item (primary, shadow, secondary, overflow), summed by
- * count_rays.cl. Per-item slots instead of a local-memory reduction: a barrier here costs PoCL
- * about 10% of the trace time (private arrays get replicated per work-item), and global
- * atomics cost more. */
+/* Each stratified sample is two phases split by a barrier: first every work-item of the tile
+ * sets up its primary ray (the divisions of the sample position, the normalisation and
+ * make_ray's reciprocals, a chain of about five dependent divisions and a square root) into
+ * local memory, then each traces its own. PoCL runs a group's work-items one after another,
+ * so without the split every ray's setup latency sat on the critical path between two
+ * traversals; as its own barrier-free loop it is straight-line code whose iterations overlap
+ * (1.5x the primary rate at 100K triangles, where traversal is short). The rays are the same
+ * bits as before.
+ *
+ * counts: one uint4 per work-item (primary, shadow, secondary, overflow), summed by
+ * count_rays.cl. Per-item slots instead of a local-memory reduction and global atomics. */
 __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted(
     __global const Triangle* triangles, __global const TraversalNode* nodes,
     __global const BvhNode* binary_nodes, __global const int* tri_indices,
@@ -140,39 +148,47 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted
     const int x = (group % params.tiles_x) * REEL_TRACE_TILE + lid % REEL_TRACE_TILE;
     const int y = (group / params.tiles_x) * REEL_TRACE_TILE + lid / REEL_TRACE_TILE;
     int primary = 0, shadow = 0, secondary = 0, overflow = 0;
-    if (x < params.width && y < params.height) {
-        SceneGeometry g;
-        g.triangles = triangles;
-        g.nodes = nodes;
-        g.binary_nodes = binary_nodes;
-        g.tri_indices = tri_indices;
-        g.triangle_count = params.triangle_count;
-        SceneShading s;
-        s.material_ids = material_ids;
-        s.materials = materials;
-        s.lights = lights;
-        s.normals = normals;
-        s.uvs = uvs;
-        s.textures = textures;
-        s.texels = texels;
-        s.light_count = params.light_count;
-        const float3 forward = (float3)(params.forward_x, params.forward_y, params.forward_z);
-        const float3 right = (float3)(params.right_x, params.right_y, params.right_z);
-        const float3 up = (float3)(params.up_x, params.up_y, params.up_z);
-        float3 colour = (float3)(0.0f);
-        float coverage = 0.0f;
-        for (int j = 0; j < params.samples_y; ++j) {
-            for (int i = 0; i < params.samples_x; ++i) {
-                const float px = (float)x + ((float)i + 0.5f) / (float)params.samples_x;
-                const float py = (float)y + ((float)j + 0.5f) / (float)params.samples_y;
-                const float sx = 2.0f * px / (float)params.width - 1.0f;
-                const float sy = 1.0f - 2.0f * py / (float)params.height;
-                const float3 dir = normalize(forward + sx * right + sy * up);
+    __local Ray primaries[REEL_TRACE_WG];
+    const int inside = x < params.width && y < params.height;
+    SceneGeometry g;
+    g.triangles = triangles;
+    g.nodes = nodes;
+    g.binary_nodes = binary_nodes;
+    g.tri_indices = tri_indices;
+    g.triangle_count = params.triangle_count;
+    SceneShading s;
+    s.material_ids = material_ids;
+    s.materials = materials;
+    s.lights = lights;
+    s.normals = normals;
+    s.uvs = uvs;
+    s.textures = textures;
+    s.texels = texels;
+    s.light_count = params.light_count;
+    const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
+    const float3 forward = (float3)(params.forward_x, params.forward_y, params.forward_z);
+    const float3 right = (float3)(params.right_x, params.right_y, params.right_z);
+    const float3 up = (float3)(params.up_x, params.up_y, params.up_z);
+    float3 colour = (float3)(0.0f);
+    float coverage = 0.0f;
+    for (int j = 0; j < params.samples_y; ++j) {
+        for (int i = 0; i < params.samples_x; ++i) {
+            const float px = (float)x + ((float)i + 0.5f) / (float)params.samples_x;
+            const float py = (float)y + ((float)j + 0.5f) / (float)params.samples_y;
+            const float sx = 2.0f * px / (float)params.width - 1.0f;
+            const float sy = 1.0f - 2.0f * py / (float)params.height;
+            primaries[lid] = make_ray(eye, normalize(forward + sx * right + sy * up));
+            barrier(CLK_LOCAL_MEM_FENCE);
+            if (inside) {
+                const Ray r = primaries[lid];
                 ++primary;
                 colour +=
-                    trace_sample(&g, &s, &params, dir, &coverage, &shadow, &secondary, &overflow);
+                    trace_sample(&g, &s, &params, &r, &coverage, &shadow, &secondary, &overflow);
             }
+            barrier(CLK_LOCAL_MEM_FENCE);
         }
+    }
+    if (inside) {
         const float inv_spp = 1.0f / (float)(params.samples_x * params.samples_y);
         image[y * params.width + x] = (float4)(colour * inv_spp, coverage * inv_spp);
     }
