@@ -5,7 +5,6 @@ find_package(nlohmann_json 3 REQUIRED)
 # independent double-precision reference tracer used by the tests.
 find_package(glm CONFIG REQUIRED)
 add_library(reel_renderer STATIC
-    bvh4_layout.cpp
     exr_writer.cpp
     frame_loop.cpp
     frame_writer.cpp
@@ -22,6 +21,7 @@ add_library(reel_renderer STATIC
     stats_merge.cpp
     tracer.cpp
     version.cpp
+    wide_layout.cpp
     yaml_reader.cpp)
 reel_target_defaults(reel_renderer)
 target_link_libraries(reel_renderer PUBLIC reel_bvh reel_cl glm::glm)

@@ -110,7 +110,7 @@ Image Tracer::render(const FrameScene& scene, const cl::Buffer& triangles, const
     const bool empty = n == 0;
     const cl::Buffer* nodes = &bvh.nodes;
     double layout_ms = 0;
-    if (!empty && traversal_ == Traversal::bvh4) {
+    if (!empty && traversal_ == Traversal::wide) {
         nodes = &layout_.convert(bvh).nodes;
         layout_ms = layout_.last_ms();
     }

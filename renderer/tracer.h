@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "bvh/gpu_builder.h"
-#include "renderer/bvh4_layout.h"
 #include "renderer/cl/context.h"
+#include "renderer/wide_layout.h"
 #include "sequences/frame_scene.h"
 
 namespace reel {
@@ -35,7 +35,7 @@ struct RenderSettings {
 struct TraceStats {
     double trace_ms = 0;   // device time of the trace kernel(s), from profiling events,
                            // layout_ms included
-    double layout_ms = 0;  // device time of the trace-time layout (Bvh4Layout), 0 binary
+    double layout_ms = 0;  // device time of the trace-time layout (WideLayout), 0 binary
     double upload_ms = 0;  // host wall time spent uploading attributes
     long long primary_rays = 0, shadow_rays = 0, secondary_rays = 0;
     long long rays() const { return primary_rays + shadow_rays + secondary_rays; }
@@ -53,9 +53,9 @@ struct TraceAttributeBytes {
     std::size_t normals = 0, uvs = 0, texture_infos = 0, texels = 0;
 };
 
-// What the trace kernel traverses: the 4-wide layout derived from the BVH on the device per
+// What the trace kernel traverses: the 8-wide layout derived from the BVH on the device per
 // render (the default), or the builder's binary BVH as is (the reference it is compared to).
-enum class Traversal { bvh4, binary };
+enum class Traversal { wide, binary };
 
 class Tracer {
   public:
@@ -92,8 +92,8 @@ class Tracer {
     cl::Buffer totals_;  // REEL_COUNTER_COUNT 64-bit ray counts
     GrowingBuffer material_ids_, materials_, lights_, normals_, uvs_, texture_infos_, texels_;
     GrowingBuffer image_, counts_;
-    Traversal traversal_ = Traversal::bvh4;
-    Bvh4Layout layout_;
+    Traversal traversal_ = Traversal::wide;
+    WideLayout layout_;
     std::string defines_;
     TraceAttributeBytes attribute_bytes_;
 };

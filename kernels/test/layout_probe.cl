@@ -1,9 +1,9 @@
 /* Writes sizeof/offsetof of every shared struct as the device compiler sees them, so a test
  * can compare them with the host's (tests/cl/context_test.cpp). */
 #include "../shared/build_params.h"
-#include "../shared/bvh4_node.h"
 #include "../shared/bvh_node.h"
 #include "../shared/primitive.h"
+#include "../shared/wide_node.h"
 
 #define PROBE(expr) out[n++] = (int)(expr)
 #define offsetof(type, member) __builtin_offsetof(type, member)
@@ -23,8 +23,8 @@ __kernel void layout_probe(__global int* out) {
     PROBE(offsetof(BuildParams, k_traversal));
     PROBE(offsetof(BuildParams, small_threshold));
     PROBE(offsetof(BuildParams, top_bins_threshold));
-    PROBE(sizeof(Bvh4Node));
-    PROBE(offsetof(Bvh4Node, child));
-    PROBE(offsetof(Bvh4Node, count));
+    PROBE(sizeof(WideNode));
+    PROBE(offsetof(WideNode, child));
+    PROBE(offsetof(WideNode, count));
     out[n] = -1;
 }

@@ -1,24 +1,24 @@
-/* The trace-time layout of kernels/shared/bvh4_node.h, derived on the device from the
- * builder's binary BVH after every build (renderer/bvh4_layout.cpp runs these), one
- * collapse_plan + collapse_emit pair per level of the 4-wide tree, top down: every queued
- * binary node becomes one Bvh4Node whose children are found by opening, while fewer than
- * four, the inner candidate with the largest surface area (the SAH's measure of how often a
- * ray enters it; Wald, Benthin and Boulos, "Getting Rid of Packets", 2008, collapse a binary
- * SAH tree the same way). Its inner children are queued for the next level.
+/* The trace-time layout of kernels/shared/wide_node.h, derived on the device from the
+ * builder's binary BVH after every build (renderer/wide_layout.cpp runs these), one
+ * collapse_plan + collapse_emit pair per level of the wide tree, top down: every queued
+ * binary node becomes one WideNode whose children are found by opening, while fewer than
+ * REEL_WIDE, the inner candidate with the largest surface area (the SAH's measure of how
+ * often a ray enters it; Wald, Benthin and Boulos, "Getting Rid of Packets", 2008, collapse a
+ * binary SAH tree the same way). Its inner children are queued for the next level.
  *
  * Determinism: a level's nodes are numbered in queue order and its inner children get
  * consecutive next-level slots by an exclusive scan over work-items in group order, so the
  * same binary tree always gives the same bytes. No atomics. Work-items take contiguous
  * chunks (POCL_NOTES.md: strided loops are 3-9x slower on PoCL). */
 
-#include "../shared/bvh4_node.h"
 #include "../shared/bvh_node.h"
+#include "../shared/wide_node.h"
 
 #define REEL_WG_COLLAPSE 64
 
 /* A work-item collapses this many queued nodes side by side, one opening step for all of
  * them at a time: their node loads are independent, so the core overlaps their cache misses
- * instead of waiting for each node's chain of three dependent loads in turn. */
+ * instead of waiting for each node's chain of REEL_WIDE dependent loads in turn. */
 #define REEL_COLLAPSE_BLOCK 8
 
 /* Half the surface area of a node's box: the ranking of the greedy opening. */
@@ -35,15 +35,15 @@ REEL_INLINE void collapse_chunk(int size, int* lo, int* hi) {
     *hi = min(size, *lo + per);
 }
 
-/* For every queued binary node of the level: its children (up to four, by greedy opening;
+/* For every queued binary node of the level: its children (up to REEL_WIDE, by greedy opening;
  * a leaf root, in a scene of at most leaf_size triangles, is its own single child), written
- * as the Bvh4Node's boxes and counts at level_base + queue position. sets[e] keeps per lane
+ * as the WideNode's boxes and counts at level_base + queue position. sets[e] keeps per lane
  * what collapse_emit needs for the child links: the binary id of an inner child (> 0), the
  * final link of a leaf (< 0) or 0 for an empty lane. item_inner / group_inner count the inner
  * children (the next level's nodes) per work-item and per group for collapse_emit's scan. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void collapse_plan(
     const int level_size, const int level_base, __global const int* queue,
-    __global const BvhNode* nodes, __global Bvh4Node* out, __global int4* sets,
+    __global const BvhNode* nodes, __global WideNode* out, __global int8* sets,
     __global int* item_inner, __global int* group_inner) {
     __local int counts[REEL_WG_COLLAPSE];
     int lo, hi;
@@ -51,27 +51,34 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
     int inner_count = 0;
     for (int e0 = lo; e0 < hi; e0 += REEL_COLLAPSE_BLOCK) {
         const int m = min(REEL_COLLAPSE_BLOCK, hi - e0);
-        BvhNode cand[REEL_COLLAPSE_BLOCK][4];
-        int id[REEL_COLLAPSE_BLOCK][4], size[REEL_COLLAPSE_BLOCK];
+        BvhNode cand[REEL_COLLAPSE_BLOCK][REEL_WIDE];
+        /* The ranking of each candidate: half its box area, -1 for leaves (never opened). */
+        float area[REEL_COLLAPSE_BLOCK][REEL_WIDE];
+        int id[REEL_COLLAPSE_BLOCK][REEL_WIDE], size[REEL_COLLAPSE_BLOCK];
         for (int j = 0; j < m; ++j) {
             id[j][0] = queue[e0 + j];
             cand[j][0] = nodes[id[j][0]];
+            area[j][0] = cand[j][0].count == 0 ? 0.0f : -1.0f;
             size[j] = 1;
         }
-        /* Three openings: the root (the only candidate), then the two largest inner ones.
+        /* REEL_WIDE - 1 openings: the root (the only candidate), then the largest inner ones.
          * Ties in area open the lower lane, so the result is a function of the tree. */
-        for (int step = 0; step < 3; ++step) {
+        for (int step = 0; step < REEL_WIDE - 1; ++step) {
+            int pick[REEL_COLLAPSE_BLOCK];
             for (int j = 0; j < m; ++j) {
                 int best = -1;
                 float best_area = -1.0f;
                 for (int k = 0; k < size[j]; ++k) {
-                    if (cand[j][k].count != 0) continue;
-                    const float a = half_area(cand[j][k]);
-                    if (a > best_area) {
-                        best_area = a;
+                    if (area[j][k] > best_area) {
+                        best_area = area[j][k];
                         best = k;
                     }
                 }
+                pick[j] = best;
+            }
+            /* Loads only, so that the misses of the whole block are in flight together. */
+            for (int j = 0; j < m; ++j) {
+                const int best = pick[j];
                 if (best < 0) continue;
                 const int left = cand[j][best].left_or_first, s = size[j];
                 id[j][best] = left;
@@ -80,11 +87,18 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
                 cand[j][s] = nodes[left + 1];
                 size[j] = s + 1;
             }
+            for (int j = 0; j < m; ++j) {
+                const int best = pick[j];
+                if (best < 0) continue;
+                const int s = size[j] - 1;
+                area[j][best] = cand[j][best].count == 0 ? half_area(cand[j][best]) : -1.0f;
+                area[j][s] = cand[j][s].count == 0 ? half_area(cand[j][s]) : -1.0f;
+            }
         }
         for (int j = 0; j < m; ++j) {
-            float b[6][4];
-            int link[4], count[4];
-            for (int k = 0; k < 4; ++k) {
+            float b[6][REEL_WIDE];
+            int link[REEL_WIDE], count[REEL_WIDE];
+            for (int k = 0; k < REEL_WIDE; ++k) {
                 if (k >= size[j]) {
                     b[0][k] = b[2][k] = b[4][k] = INFINITY;
                     b[1][k] = b[3][k] = b[5][k] = -INFINITY;
@@ -101,16 +115,16 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
                 b[5][k] = n.max_z;
                 count[k] = n.count;
                 if (n.count > 0) {
-                    link[k] = ~bvh4_leaf_payload(n.left_or_first, n.count, id[j][k]);
+                    link[k] = ~wide_leaf_payload(n.left_or_first, n.count, id[j][k]);
                 } else {
                     link[k] = id[j][k];
                     ++inner_count;
                 }
             }
-            __global Bvh4Node* o = &out[level_base + e0 + j];
-            for (int i = 0; i < 6; ++i) o->bounds[i] = vload4(0, b[i]);
-            vstore4(vload4(0, count), 0, o->count);
-            sets[e0 + j] = vload4(0, link);
+            __global WideNode* o = &out[level_base + e0 + j];
+            for (int i = 0; i < 6; ++i) vstore8(vload8(0, b[i]), 0, o->bounds[i]);
+            vstore8(vload8(0, count), 0, o->count);
+            sets[e0 + j] = vload8(0, link);
         }
     }
     const int lid = (int)get_local_id(0);
@@ -131,8 +145,8 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
  * then sees the size and throws. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void collapse_emit(
     const int level_size, const int level_base, const int next_base, const int capacity,
-    __global const int4* sets, __global const int* item_inner, __global const int* group_inner,
-    __global Bvh4Node* out, __global int* next_queue, __global int* next_size) {
+    __global const int8* sets, __global const int* item_inner, __global const int* group_inner,
+    __global WideNode* out, __global int* next_queue, __global int* next_size) {
     __local int offsets[REEL_WG_COLLAPSE];
     const int lid = (int)get_local_id(0), group = (int)get_group_id(0);
     if (lid == 0) {
@@ -149,14 +163,14 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
     int lo, hi;
     collapse_chunk(level_size, &lo, &hi);
     for (int e = lo; e < hi; ++e) {
-        int link[4];
-        vstore4(sets[e], 0, link);
-        for (int k = 0; k < 4; ++k) {
+        int link[REEL_WIDE];
+        vstore8(sets[e], 0, link);
+        for (int k = 0; k < REEL_WIDE; ++k) {
             if (link[k] <= 0) continue;
             if (slot < capacity - next_base) next_queue[slot] = link[k];
             link[k] = next_base + slot;
             ++slot;
         }
-        vstore4(vload4(0, link), 0, out[level_base + e].child);
+        vstore8(vload8(0, link), 0, out[level_base + e].child);
     }
 }

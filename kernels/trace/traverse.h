@@ -3,10 +3,10 @@
 /* BVH traversal for the Whitted kernel: closest_hit() (near child first, a private stack whose
  * entries remember their entry distance so that subtrees behind a closer hit are skipped) and
  * any_hit() (shadow rays: the first blocker wins) over a SceneGeometry. Two layouts:
- * - default: the 4-wide trace-time tree that renderer/bvh4_layout derives on the device after
- *   every build (traverse_bvh4.h);
+ * - default: the 8-wide trace-time tree that renderer/wide_layout derives on the device after
+ *   every build (traverse_wide.h);
  * - REEL_TRAVERSAL_BINARY: the builder's binary tree as is (traverse_binary.h), kept as the
- *   reference the 4-wide traversal is compared against (tests, `reel bench trace`).
+ *   reference the wide traversal is compared against (tests, `reel bench trace`).
  * Both give the same hits: the same slab and triangle tests, only visited in another order
  * (so among hits at exactly equal t another triangle may win). */
 
@@ -15,22 +15,22 @@
  * never culled (Ize, "Robust BVH Ray Traversal", JCGT 2(2), 2013). */
 #define REEL_SLAB_FAR_SCALE 1.00000036f
 
-#include "../shared/bvh4_node.h"
 #include "../shared/bvh_node.h"
 #include "../shared/primitive.h"
 #include "../shared/trace_types.h"
+#include "../shared/wide_node.h"
 #include "intersect.h"
 
 #ifdef REEL_TRAVERSAL_BINARY
 typedef BvhNode TraversalNode;
 #else
-typedef Bvh4Node TraversalNode;
+typedef WideNode TraversalNode;
 #endif
 
 typedef struct SceneGeometry {
     __global const Triangle* triangles;   /* scene order: hit.prim indexes it */
     __global const TraversalNode* nodes;  /* what traversal walks */
-    __global const BvhNode* binary_nodes; /* the builder's tree (4-wide: its big leaves) */
+    __global const BvhNode* binary_nodes; /* the builder's tree (wide: its big leaves) */
     __global const int* tri_indices;      /* the builder's leaf ranges index this */
     i32 triangle_count;
 } SceneGeometry;
@@ -38,7 +38,7 @@ typedef struct SceneGeometry {
 #ifdef REEL_TRAVERSAL_BINARY
 #include "traverse_binary.h"
 #else
-#include "traverse_bvh4.h"
+#include "traverse_wide.h"
 #endif
 
 #endif

@@ -1,7 +1,7 @@
 #ifndef REEL_TRACE_TRAVERSE_BINARY_H
 #define REEL_TRACE_TRAVERSE_BINARY_H
 /* Traversal of the builder's binary tree as built (kernels/shared/bvh_node.h), selected by
- * REEL_TRAVERSAL_BINARY: the reference for the 4-wide trace-time layout (traverse_bvh4.h),
+ * REEL_TRAVERSAL_BINARY: the reference for the 8-wide trace-time layout (traverse_wide.h),
  * which `reel bench trace --traversal binary` and the tests compare against. A private stack
  * of REEL_TRAVERSAL_STACK entries, near child first (both children's boxes are tested and the
  * one with the smaller entry distance is visited first; the other is pushed with its entry

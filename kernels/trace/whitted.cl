@@ -12,7 +12,7 @@
  * Feature switches (renderer/scene_upload.cpp decides them per frame): REEL_HAS_NORMALS,
  * REEL_HAS_TEXTURES, REEL_HAS_MIRROR, REEL_HAS_REFRACTION, REEL_HAS_SPECULAR,
  * REEL_HAS_EMISSION, REEL_HAS_POINT, REEL_HAS_SPOT, REEL_HAS_DIRECTIONAL. `nodes` is the
- * tree traverse.h walks: the 4-wide trace-time layout, or with REEL_TRAVERSAL_BINARY the
+ * tree traverse.h walks: the 8-wide trace-time layout, or with REEL_TRAVERSAL_BINARY the
  * builder's binary tree, which is `binary_nodes` either way. */
 
 #include "../shared/trace_types.h"

@@ -38,7 +38,7 @@ constexpr Config kConfigs[] = {
 
 struct Run {
     std::string builder;
-    Traversal traversal = Traversal::bvh4;
+    Traversal traversal = Traversal::wide;
     int config = 0;  // into kConfigs
     std::vector<double> ms, layout_ms;
     TraceStats stats;
@@ -76,7 +76,8 @@ const std::vector<std::string>& trace_csv_columns() {
                                                      "binary_primary_mrays",
                                                      "binary_shadow_mrays",
                                                      "binary_secondary_mrays",
-                                                     "bvh4_over_binary",
+                                                     "reel_over_anchor_no_layout",
+                                                     "wide_over_binary",
                                                      "device"};
     return columns;
 }
@@ -163,7 +164,7 @@ void run_trace_bench(const TraceBenchOptions& o) {
         for (const BuiltTree& t : trees)
             for (int c = 0; c < 3; ++c)
                 if (t.builder == "gpu" || c != 1)
-                    runs.push_back({t.builder, Traversal::bvh4, c, {}, {}, {}, 0});
+                    runs.push_back({t.builder, Traversal::wide, c, {}, {}, {}, 0});
         if (o.binary && std::any_of(trees.begin(), trees.end(),
                                     [](const BuiltTree& t) { return t.builder == "gpu"; }))
             for (int c = 0; c < 3; ++c)
@@ -211,16 +212,20 @@ void run_trace_bench(const TraceBenchOptions& o) {
         }
         for (Run& run : runs) trace_once(run, false);     // compile each feature set once
         if (anchor) anchor->trace(anchor_rays, nullptr);  // warms caches and Embree's lazy state
-        for (int r = 0; r < o.repeat; ++r) {
-            for (Run& run : runs) trace_once(run, true);
-            if (anchor) anchor_ms.push_back(anchor->trace(anchor_rays, &anchor_hits));
-        }
+        for (int r = 0; r < o.repeat; ++r)
+            for (Run& run : runs) {
+                trace_once(run, true);
+                // Right after the run it is compared with: the gpu tree's primary rays.
+                if (anchor && run.builder == "gpu" && run.traversal == Traversal::wide &&
+                    run.config == 0)
+                    anchor_ms.push_back(anchor->trace(anchor_rays, &anchor_hits));
+            }
         scene.lights = lights;
 
         const Run* gpu_runs[3] = {nullptr, nullptr, nullptr};
         const Run* binary_runs[3] = {nullptr, nullptr, nullptr};
         for (const Run& run : runs) {
-            const char* traversal = run.traversal == Traversal::binary ? "binary" : "bvh4";
+            const char* traversal = run.traversal == Traversal::binary ? "binary" : "wide";
             const BuiltTree& tree = *std::find_if(trees.begin(), trees.end(), [&](const auto& t) {
                 return t.builder == run.builder;
             });
@@ -256,17 +261,26 @@ void run_trace_bench(const TraceBenchOptions& o) {
                 binary_runs[0]->stats.primary_rays, binary_runs[1]->stats.shadow_rays,
                 binary_runs[2]->stats.shadow_rays, binary_runs[2]->stats.secondary_rays);
         double anchor_trace_ms = kNan, anchor_mrays = kNan, ratio = kNan, agreement = kNan;
+        double ratio_no_layout = kNan;
         if (anchor) {
             anchor_trace_ms = median(anchor_ms);
             anchor_mrays = static_cast<double>(anchor_rays.count()) / (anchor_trace_ms * 1e3);
-            std::vector<double> ratios;  // primary rate over anchor rate, per repetition
-            for (int r = 0; r < o.repeat; ++r)
-                ratios.push_back(static_cast<double>(sp.primary_rays) / gpu_runs[0]->ms[r] /
-                                 (static_cast<double>(anchor_rays.count()) / anchor_ms[r]));
+            // Primary rate over anchor rate, per repetition; with and without the layout
+            // conversion, which is per BVH like Embree's rtcCommitScene (not timed there).
+            std::vector<double> ratios, ratios_no_layout;
+            const double rays = static_cast<double>(anchor_rays.count());
+            for (int r = 0; r < o.repeat; ++r) {
+                const double primary = static_cast<double>(sp.primary_rays);
+                ratios.push_back(primary / gpu_runs[0]->ms[r] / (rays / anchor_ms[r]));
+                ratios_no_layout.push_back(primary /
+                                           (gpu_runs[0]->ms[r] - gpu_runs[0]->layout_ms[r]) /
+                                           (rays / anchor_ms[r]));
+            }
             ratio = median(ratios);
+            ratio_no_layout = median(ratios_no_layout);
             agreement = anchor_hits > 0 ? gpu_runs[0]->hits / anchor_hits : kNan;
         }
-        double speedup = kNan;  // bvh4 over binary traversal, primary, per repetition
+        double speedup = kNan;  // wide over binary traversal, primary, per repetition
         if (binary_runs[0]) {
             std::vector<double> ratios;
             for (int r = 0; r < o.repeat; ++r)
@@ -295,17 +309,18 @@ void run_trace_bench(const TraceBenchOptions& o) {
                             csv_number(binary.primary),
                             csv_number(binary.shadow),
                             csv_number(binary.secondary),
+                            csv_number(ratio_no_layout),
                             csv_number(speedup),
                             device_name});
         std::printf(
             "  Mrays/s: primary %.2f, shadow %.2f, secondary %.2f; embree rtcIntersect1 "
-            "(%d threads) %.2f; reel/embree %.3f; layout %.2f ms (in trace_ms)\n",
+            "(%d threads) %.2f; reel/embree %.3f (%.3f without the layout's %.2f ms)\n",
             rates.primary, rates.shadow, rates.secondary, o.anchor_threads, anchor_mrays, ratio,
-            layout_ms);
+            ratio_no_layout, layout_ms);
         if (binary_runs[0])
             std::printf(
                 "  binary traversal Mrays/s: primary %.2f, shadow %.2f, secondary %.2f; "
-                "bvh4/binary primary %.3f\n",
+                "wide/binary primary %.3f\n",
                 binary.primary, binary.shadow, binary.secondary, speedup);
         std::fflush(stdout);
     }

@@ -13,17 +13,19 @@
 // Shading is inside each difference, so these are rays shaded per second, not bare traversal.
 // A difference that the machine's noise makes <= 0 is reported as nan.
 //
-// The Embree anchor (embree_anchor.h) runs one pass per repetition right after reel's runs of
-// that repetition; reel_over_anchor is the median over repetitions of (primary rate / anchor
-// rate) within a repetition, so a change of the shared machine's load between repetitions
-// cancels instead of landing on one side (anchor_mrays is from the median anchor pass).
+// The Embree anchor (embree_anchor.h) runs one pass per repetition right after reel's primary
+// run on the gpu tree; reel_over_anchor is the median over repetitions of (primary rate /
+// anchor rate) of those neighbouring runs, so a change of the shared machine's load between
+// repetitions cancels instead of landing on one side (anchor_mrays is from the median anchor
+// pass, so primary_mrays / anchor_mrays can differ from it when the load moved).
 //
-// Traversal reads the 4-wide layout that the tracer derives from each BVH on the device
-// (renderer/bvh4_layout.h); its conversion time is part of every trace_ms (so of the primary
-// rate, which the Embree ratio uses) and reported alone as layout_ms. With `binary`, the gpu
-// tree is also traced as built (binary traversal), interleaved with the other runs, for the
-// speed-up of the layout measured side by side: binary_*_mrays, and bvh4_over_binary, the
-// median over repetitions of the binary / bvh4 primary time ratio.
+// Traversal reads the 8-wide layout that the tracer derives from each BVH on the device
+// (renderer/wide_layout.h); its conversion time is part of every trace_ms (so of the primary
+// rate and of reel_over_anchor) and reported alone as layout_ms; reel_over_anchor_no_layout
+// leaves it out, as Embree's own per-scene build (rtcCommitScene) is left out of its time. With
+// `binary`, the gpu tree is also traced as built (binary traversal), interleaved with the other
+// runs, for the speed-up of the layout measured side by side: binary_*_mrays, and wide_over_binary,
+// the median over repetitions of the binary / wide primary time ratio.
 
 #include <string>
 #include <vector>

@@ -47,7 +47,7 @@ void add_bench_trace_command(CLI::App& bench, int& exit_code) {
         ->capture_default_str();
     cmd->add_flag("--binary", o->binary,
                   "also trace the gpu BVH with the binary traversal (interleaved), for the "
-                  "speed-up of the 4-wide trace layout");
+                  "speed-up of the 8-wide trace layout");
     cmd->add_option("--out", o->out, "folder for trace.csv, trace_builders.csv, machine.csv")
         ->capture_default_str();
     cmd->callback([o, &exit_code] {

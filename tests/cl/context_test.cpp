@@ -12,8 +12,8 @@
 
 #include "kernels/shared/aabb.h"
 #include "kernels/shared/build_params.h"
-#include "kernels/shared/bvh4_node.h"
 #include "kernels/shared/bvh_node.h"
+#include "kernels/shared/wide_node.h"
 
 namespace reel {
 namespace {
@@ -47,9 +47,9 @@ TEST(ClContext, SharedStructLayoutsMatchTheHost) {
                                    int(offsetof(BuildParams, k_traversal)),
                                    int(offsetof(BuildParams, small_threshold)),
                                    int(offsetof(BuildParams, top_bins_threshold)),
-                                   int(sizeof(Bvh4Node)),
-                                   int(offsetof(Bvh4Node, child)),
-                                   int(offsetof(Bvh4Node, count))};
+                                   int(sizeof(WideNode)),
+                                   int(offsetof(WideNode, child)),
+                                   int(offsetof(WideNode, count))};
     for (std::size_t i = 0; i < host.size(); ++i) EXPECT_EQ(device[i], host[i]) << "probe " << i;
     EXPECT_EQ(device[host.size()], -1);
 }

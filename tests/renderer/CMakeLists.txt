@@ -1,7 +1,7 @@
 # The Whitted tracer on PoCL against the double-precision reference tracer, robustness
 # (watertightness, acne, degenerate input) and the per-frame feature switches.
 reel_add_test_binary(reel_renderer_tests
-    SOURCES renderer_fixtures.cpp bvh4_layout_test.cpp scene_upload_test.cpp tracer_test.cpp
-            tracer_robustness_test.cpp demo_clip_test.cpp
+    SOURCES renderer_fixtures.cpp scene_upload_test.cpp tracer_test.cpp
+            tracer_robustness_test.cpp demo_clip_test.cpp wide_layout_test.cpp
     LIBS reel_renderer
     LABELS renderer)

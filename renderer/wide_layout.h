@@ -1,13 +1,13 @@
 #pragma once
-// The trace-time layout: a 4-wide BVH derived on the device from the builder's binary BVH
-// (kernels/shared/bvh4_node.h, kernels/trace/collapse.cl). The builders keep DESIGN.md's
+// The trace-time layout: an 8-wide BVH derived on the device from the builder's binary BVH
+// (kernels/shared/wide_node.h, kernels/trace/collapse.cl). The builders keep DESIGN.md's
 // 32-byte binary layout; traversal reads this tree plus the binary tree's tri_indices (and
 // its nodes for leaves of more than 15 triangles).
 //
-// Per frame: one collapse_plan + collapse_emit launch pair per level of the 4-wide tree;
-// the host reads back one int per level, the next level's size, as the builder reads its
-// level counters. No tree data crosses to the host. The result is a function of the binary
-// tree alone (byte-identical for identical input).
+// Per frame: one collapse_plan + collapse_emit launch pair per level of the wide tree; the
+// host reads back one int per level, the next level's size, as the builder reads its level
+// counters. No tree data crosses to the host. The result is a function of the binary tree
+// alone (byte-identical for identical input).
 
 #include <vector>
 
@@ -16,20 +16,20 @@
 
 namespace reel {
 
-struct DeviceBvh4 {
-    cl::Buffer nodes;  // Bvh4Node[node_count]
+struct DeviceWideBvh {
+    cl::Buffer nodes;  // WideNode[node_count]
     int node_count = 0;
 };
 
-class Bvh4Layout {
+class WideLayout {
   public:
-    explicit Bvh4Layout(ClContext& cl);
+    explicit WideLayout(ClContext& cl);
 
     // Derives the layout of `bvh`. The returned buffer belongs to this object and is
     // overwritten by the next convert(). An empty BVH gives an empty layout. Throws Error
-    // beyond REEL_BVH4_MAX_TRIANGLES (67M) triangles and InternalError when the tree is not
-    // a tree (more 4-wide nodes than its inner nodes allow).
-    const DeviceBvh4& convert(const DeviceBvh& bvh);
+    // beyond REEL_WIDE_MAX_TRIANGLES (67M) triangles and InternalError when the tree is not
+    // a tree (more wide nodes than a binary tree of its size can give).
+    const DeviceWideBvh& convert(const DeviceBvh& bvh);
 
     // Device time of the last convert(), from profiling events, and its tree depth.
     double last_ms() const { return last_ms_; }
@@ -42,7 +42,7 @@ class Bvh4Layout {
     cl::Kernel plan_, emit_;
     int node_capacity_ = -1;
     cl::Buffer queues_[2], sets_, item_inner_, group_inner_, next_size_;
-    DeviceBvh4 result_;
+    DeviceWideBvh result_;
     double last_ms_ = 0;
     int last_levels_ = 0;
 };

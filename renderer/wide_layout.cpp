@@ -1,17 +1,17 @@
-#include "renderer/bvh4_layout.h"
+#include "renderer/wide_layout.h"
 
 #include <algorithm>
 #include <cstddef>
 #include <type_traits>
 
 #include "bvh/error.h"
-#include "kernels/shared/bvh4_node.h"
+#include "kernels/shared/wide_node.h"
 
 namespace reel {
 namespace {
 
-static_assert(std::is_trivially_copyable_v<Bvh4Node>);
-static_assert(offsetof(Bvh4Node, child) == 96 && offsetof(Bvh4Node, count) == 112);
+static_assert(std::is_trivially_copyable_v<WideNode>);
+static_assert(offsetof(WideNode, child) == 192 && offsetof(WideNode, count) == 224);
 
 constexpr const char* kProgram = "trace/collapse.cl";
 constexpr int kGroupSize = 64;  // REEL_WG_COLLAPSE
@@ -26,7 +26,7 @@ int ceil_div(int a, int b) { return (a + b - 1) / b; }
 
 }  // namespace
 
-Bvh4Layout::Bvh4Layout(ClContext& cl)
+WideLayout::WideLayout(ClContext& cl)
     : cl_(cl),
       plan_(cl.kernel(kProgram, "collapse_plan")),
       emit_(cl.kernel(kProgram, "collapse_emit")),
@@ -34,27 +34,30 @@ Bvh4Layout::Bvh4Layout(ClContext& cl)
       group_inner_(cl.buffer(kMaxGroups * sizeof(cl_int))),
       next_size_(cl.buffer(sizeof(cl_int))) {}
 
-void Bvh4Layout::reserve(int node_count) {
-    // Every 4-wide node but the root is an inner binary node, and a binary tree of
-    // node_count nodes has (node_count - 1) / 2 inner ones.
-    const int capacity = node_count / 2 + 1;
+void WideLayout::reserve(int node_count) {
+    // A wide node either opens REEL_WIDE - 1 inner binary nodes (its own root among them)
+    // or stops because all its candidates are leaves, so it has at least two leaf children;
+    // the opened sets of different nodes are disjoint. So there are at most inner / 7 of the
+    // first kind and leaves / 2 of the second (+ slack for a leaf root and rounding).
+    const int inner = node_count / 2, leaves = node_count - inner;
+    const int capacity = inner / (REEL_WIDE - 1) + leaves / 2 + 2;
     if (capacity > node_capacity_) {
         for (cl::Buffer& q : queues_) q = cl_.buffer(capacity * sizeof(cl_int));
-        sets_ = cl_.buffer(capacity * sizeof(cl_int4));
-        result_.nodes = cl_.buffer(capacity * sizeof(Bvh4Node));
+        sets_ = cl_.buffer(static_cast<std::size_t>(capacity) * REEL_WIDE * sizeof(cl_int));
+        result_.nodes = cl_.buffer(static_cast<std::size_t>(capacity) * sizeof(WideNode));
         node_capacity_ = capacity;
     }
 }
 
-const DeviceBvh4& Bvh4Layout::convert(const DeviceBvh& bvh) {
+const DeviceWideBvh& WideLayout::convert(const DeviceBvh& bvh) {
     last_ms_ = 0;
     last_levels_ = 0;
     result_.node_count = 0;
     if (bvh.triangles == 0 || bvh.node_count == 0) return result_;
-    if (bvh.triangles >= REEL_BVH4_MAX_TRIANGLES)
+    if (bvh.triangles >= REEL_WIDE_MAX_TRIANGLES)
         throw Error("tracer: " + std::to_string(bvh.triangles) +
-                    " triangles; the 4-wide trace layout encodes leaves for fewer than " +
-                    std::to_string(REEL_BVH4_MAX_TRIANGLES));
+                    " triangles; the wide trace layout encodes leaves for fewer than " +
+                    std::to_string(REEL_WIDE_MAX_TRIANGLES));
     reserve(bvh.node_count);
     auto& q = cl_.queue();
     std::vector<cl::Event> events;
@@ -66,9 +69,8 @@ const DeviceBvh4& Bvh4Layout::convert(const DeviceBvh& bvh) {
     while (size > 0) {
         const int next_base = level_base + size;
         if (next_base > node_capacity_)
-            throw InternalError("bvh4 layout: more 4-wide nodes than the binary tree of " +
-                                std::to_string(bvh.node_count) +
-                                " nodes has inner nodes (not a tree?)");
+            throw InternalError("wide layout: more wide nodes than the binary tree of " +
+                                std::to_string(bvh.node_count) + " nodes can give (not a tree?)");
         const int groups = std::clamp(ceil_div(size, kGroupSize * kNodesPerItem), 1, kMaxGroups);
         const std::size_t items = static_cast<std::size_t>(groups) * kGroupSize;
         set_kernel_args(plan_, static_cast<cl_int>(size), static_cast<cl_int>(level_base),
