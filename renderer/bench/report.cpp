@@ -173,27 +173,37 @@ std::string trace_section(const std::string& dir) {
          "= extra shadow rays / extra time, secondary = secondary rays / (extra time minus "
          "their shadow rays at the shadow rate). The anchor is Embree rtcIntersect1 on the "
          "same primary rays (same camera and sample grid), BVH quality HIGH, on the listed "
-         "std::threads; its floor-like role: the goal is reel/embree >= 0.5.\n\n";
+         "std::threads, one pass right after each repetition's primary run; reel/embree is the "
+         "median of the per-repetition ratios (the goal is >= 0.5). Traversal reads the 8-wide "
+         "layout derived on the device from each BVH; its conversion (layout ms) is inside "
+         "trace ms and the primary rate, and left out of the second ratio, as Embree's own "
+         "build is left out of its time. wide/binary: speed-up of the 8-wide layout over "
+         "tracing the builder's binary tree (`--binary`).\n\n";
     MdTable md({"scene", "triangles", "image", "primary Mrays/s", "shadow Mrays/s",
                 "secondary Mrays/s", "full frame Mrays/s", "embree Mrays/s (threads)",
-                "reel/embree", "hit agreement"});
+                "reel/embree", "without layout", "layout ms", "wide/binary", "hit agreement"});
     for (std::size_t r = 0; r < t.row_count(); ++r)
         md.add({t.cell(r, "scene"), t.cell(r, "triangles"),
                 t.cell(r, "width") + "x" + t.cell(r, "height") + " spp " + t.cell(r, "spp"),
                 fixed(t.number(r, "primary_mrays")), fixed(t.number(r, "shadow_mrays")),
                 fixed(t.number(r, "secondary_mrays")), fixed(t.number(r, "full_mrays")),
                 fixed(t.number(r, "anchor_mrays")) + " (" + t.cell(r, "anchor_threads") + ")",
-                fixed(t.number(r, "reel_over_anchor"), 3), fixed(t.number(r, "hit_agreement"), 4)});
+                fixed(t.number(r, "reel_over_anchor"), 3),
+                fixed(t.number(r, "reel_over_anchor_no_layout"), 3),
+                fixed(t.number(r, "layout_ms")), fixed(t.number(r, "wide_over_binary"), 3),
+                fixed(t.number(r, "hit_agreement"), 4)});
     s += md.str();
     if (exists_in(dir, "trace_builders.csv")) {
         const CsvTable b = CsvTable::read(path_in(dir, "trace_builders.csv"));
         s +=
             "The same frame traced through each builder's BVH (BVH quality measured by speed):\n\n";
-        MdTable mb({"scene", "builder", "build ms", "SAH", "config", "trace ms", "Mrays/s"});
+        MdTable mb(
+            {"scene", "builder", "traversal", "build ms", "SAH", "config", "trace ms", "Mrays/s"});
         for (std::size_t r = 0; r < b.row_count(); ++r)
-            mb.add({b.cell(r, "scene"), b.cell(r, "builder"), fixed(b.number(r, "build_ms")),
-                    fixed(b.number(r, "sah_cost"), 3), b.cell(r, "config"),
-                    fixed(b.number(r, "trace_ms")), fixed(b.number(r, "mrays_per_s"))});
+            mb.add({b.cell(r, "scene"), b.cell(r, "builder"), b.cell(r, "traversal"),
+                    fixed(b.number(r, "build_ms")), fixed(b.number(r, "sah_cost"), 3),
+                    b.cell(r, "config"), fixed(b.number(r, "trace_ms")),
+                    fixed(b.number(r, "mrays_per_s"))});
         s += mb.str();
     }
     return s + image_link(dir, "trace.png", "trace throughput");
