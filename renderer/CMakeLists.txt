@@ -22,6 +22,7 @@ add_library(reel_renderer STATIC
     device_rig.cpp
     tracer.cpp
     version.cpp
+    wide_layout.cpp
     yaml_reader.cpp)
 reel_target_defaults(reel_renderer)
 target_link_libraries(reel_renderer PUBLIC reel_bvh reel_cl glm::glm)

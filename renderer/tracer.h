@@ -19,6 +19,7 @@
 
 #include "bvh/gpu_builder.h"
 #include "renderer/cl/context.h"
+#include "renderer/wide_layout.h"
 #include "sequences/frame_scene.h"
 
 namespace reel {
@@ -32,7 +33,9 @@ struct RenderSettings {
 };
 
 struct TraceStats {
-    double trace_ms = 0;           // device time of the trace kernel(s), from profiling events
+    double trace_ms = 0;           // device time of the trace kernel(s), from profiling events,
+                                   // layout_ms included
+    double layout_ms = 0;          // device time of the trace-time layout (WideLayout), 0 binary
     double upload_ms = 0;          // host wall time spent uploading attributes
     std::size_t upload_bytes = 0;  // host->device bytes of this frame's attributes and shading
     long long primary_rays = 0, shadow_rays = 0, secondary_rays = 0;
@@ -62,9 +65,16 @@ struct DeviceGeometry {
     bool has_normals = false, has_uvs = false;
 };
 
+// What the trace kernel traverses: the 8-wide layout derived from the BVH on the device per
+// render (the default), or the builder's binary BVH as is (the reference it is compared to).
+enum class Traversal { wide, binary };
+
 class Tracer {
   public:
     explicit Tracer(ClContext& cl);
+
+    void set_traversal(Traversal t) { traversal_ = t; }
+    Traversal traversal() const { return traversal_; }
 
     // `triangles` holds scene.triangles on the device (the builder's input); `bvh` was built
     // over it. The scene's material ids, normals and UVs are uploaded as its features need
@@ -104,6 +114,9 @@ class Tracer {
     GrowingBuffer image_, counts_;
     std::vector<TexturePtr> uploaded_textures_;  // what texture_infos_ and texels_ hold
     std::size_t upload_bytes_ = 0;               // of the render() in progress
+
+    Traversal traversal_ = Traversal::wide;
+    WideLayout layout_;
     std::string defines_;
     TraceAttributeBytes attribute_bytes_;
 };

@@ -12,6 +12,20 @@
 //       (t_F - t_S - (shadow_F - shadow_S) / shadow rate)   (secondary hits cast shadow rays too)
 // Shading is inside each difference, so these are rays shaded per second, not bare traversal.
 // A difference that the machine's noise makes <= 0 is reported as nan.
+//
+// The Embree anchor (embree_anchor.h) runs one pass per repetition right after reel's primary
+// run on the gpu tree; reel_over_anchor is the median over repetitions of (primary rate /
+// anchor rate) of those neighbouring runs, so a change of the shared machine's load between
+// repetitions cancels instead of landing on one side (anchor_mrays is from the median anchor
+// pass, so primary_mrays / anchor_mrays can differ from it when the load moved).
+//
+// Traversal reads the 8-wide layout that the tracer derives from each BVH on the device
+// (renderer/wide_layout.h); its conversion time is part of every trace_ms (so of the primary
+// rate and of reel_over_anchor) and reported alone as layout_ms; reel_over_anchor_no_layout
+// leaves it out, as Embree's own per-scene build (rtcCommitScene) is left out of its time. With
+// `binary`, the gpu tree is also traced as built (binary traversal), interleaved with the other
+// runs, for the speed-up of the layout measured side by side: binary_*_mrays, and wide_over_binary,
+// the median over repetitions of the binary / wide primary time ratio.
 
 #include <string>
 #include <vector>
@@ -28,6 +42,7 @@ struct TraceBenchOptions {
     int width = 640, height = 360, spp = 1, max_depth = 6;
     int repeat = 3;
     int anchor_threads = 2;
+    bool binary = false;  // also trace the gpu tree with the binary traversal
     std::string device = "any";
     std::string out = "out/bench";
 };
