@@ -8,10 +8,14 @@
 
 namespace reel {
 
-GltfSequence::GltfSequence(GltfScene scene)
-    : scene_(std::move(scene)), rig_(make_gltf_rig(scene_.geometry())) {
+GltfSequence::GltfSequence(GltfScene scene) : scene_(std::move(scene)) {
     const FrameScene first = scene_.evaluate(0.0);
     if (!first.camera) fallback_camera_ = framing_camera(first.triangles);
+}
+
+const Rig* GltfSequence::rig() const {
+    std::call_once(rig_once_, [this] { rig_.emplace(make_gltf_rig(scene_.geometry())); });
+    return &*rig_;
 }
 
 FrameScene GltfSequence::evaluate(double time_s) const {

@@ -5,6 +5,7 @@
 // framing_camera() of its first frame, so every glTF renders as it comes.
 
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,7 +20,12 @@ class GltfSequence : public Sequence {
     explicit GltfSequence(GltfScene scene);
 
     FrameScene evaluate(double time_s) const override;
-    const Rig* rig() const override { return &rig_; }
+    // Built on the first call (make_gltf_rig copies every rest vertex), so that `reel info`,
+    // `reel bench` and the host paths, which never ask, do not pay for it. The frame loop asks
+    // from one thread only, but this is a const accessor of a possibly shared sequence, so the
+    // build is guarded by std::call_once; an exception from the build propagates to the caller
+    // and the next call tries again.
+    const Rig* rig() const override;
     FrameScene evaluate_posed(double time_s, RigPose& pose) const override;
     double duration_s() const override { return scene_.duration_s(); }
     // "Box.glb (glTF, animation 0 'Wheels', 1.25 s, 3624 triangles)"; a file with several
@@ -30,7 +36,8 @@ class GltfSequence : public Sequence {
 
   private:
     GltfScene scene_;
-    Rig rig_;
+    mutable std::once_flag rig_once_;
+    mutable std::optional<Rig> rig_;         // set by rig()
     std::optional<Camera> fallback_camera_;  // when the file has no perspective camera
 };
 

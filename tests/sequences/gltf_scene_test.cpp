@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <glm/gtc/constants.hpp>
+#include <thread>
 
 #include "bvh/error.h"
 #include "sequences/gltf_sequence.h"
@@ -253,6 +254,22 @@ TEST(GltfSequence, BoxAnimatedAsASequence) {
               "InterpolationTest.glb (glTF, animation 4 'CubicSpline Rotation', 1.71 s, 110 "
               "triangles)");
     EXPECT_EQ(open_gltf_sequence(test::data_path("gltf/Box/Box.glb"))->duration_s(), 0.0);
+}
+
+// The rig is built on the first rig() call, once: every caller, from any thread, gets the
+// same object, and it describes the whole scene.
+TEST(GltfSequence, RigIsBuiltOnceOnDemand) {
+    const std::unique_ptr<Sequence> seq =
+        open_gltf_sequence(test::data_path("gltf/BoxAnimated/BoxAnimated.glb"));
+    const Rig* from_thread = nullptr;
+    std::thread other([&] { from_thread = seq->rig(); });
+    const Rig* here = seq->rig();
+    other.join();
+    ASSERT_NE(here, nullptr);
+    EXPECT_EQ(from_thread, here);
+    EXPECT_EQ(seq->rig(), here);
+    EXPECT_EQ(here->triangles.size(), 254u);
+    EXPECT_EQ(here->material_ids.size(), 254u);
 }
 
 // The triangle count and the z of every vertex (each scene is flat), or -1 when they differ.
