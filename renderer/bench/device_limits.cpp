@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "bvh/error.h"
 #include "renderer/cl/context.h"
@@ -123,6 +124,12 @@ DeviceLimits write_machine_csv(ClContext& cl, const std::string& dir) {
     machine_table(machine_info(&cl), limits)
         .write((std::filesystem::path(dir) / "machine.csv").string());
     return limits;
+}
+
+void write_host_machine_csv(const std::string& dir) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    machine_table(machine_info(nullptr), DeviceLimits{nan, 0, nan, nan})
+        .write((std::filesystem::path(dir) / "machine.csv").string());
 }
 
 }  // namespace reel

@@ -35,5 +35,8 @@ MachineInfo machine_info(const ClContext* cl);
 CsvTable machine_table(const MachineInfo& machine, const DeviceLimits& limits);
 // Measures and writes DIR/machine.csv; returns the limits.
 DeviceLimits write_machine_csv(ClContext& cl, const std::string& dir);
+// DIR/machine.csv for a run that opened no device (`reel bench scale` without the gpu
+// builder): the CPU only, no device, limits nan (not measured).
+void write_host_machine_csv(const std::string& dir);
 
 }  // namespace reel

@@ -28,6 +28,11 @@ std::string machine_section(const CsvTable& m, Limits& limits) {
     std::string s = "## Machine\n\n";
     s += "- CPU: " + m.cell(0, "cpu_model") + " (" + m.cell(0, "cpu_threads") +
          " logical processors in /proc/cpuinfo)\n";
+    if (m.cell(0, "device").empty())
+        return s +
+               "- OpenCL device: none. The last `reel bench` command that wrote into this "
+               "folder ran no device builder (`reel bench scale` without gpu), so no device "
+               "limits were measured.\n\n";
     s += "- OpenCL device: " + m.cell(0, "device") + " (" + m.cell(0, "device_type") + ")\n";
     s += "- Measured by the last `reel bench` command that wrote into this folder (build.csv "
          "and scale.csv keep the floors of their own runs): copy bandwidth " +

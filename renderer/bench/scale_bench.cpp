@@ -100,7 +100,7 @@ void run_scale_bench(const ScaleOptions& o) {
         if (p.triangles.empty()) throw Error(FileLoc{file}, "no triangles to build over");
         points.push_back(std::move(p));
     }
-    if (points.empty()) throw Error("nothing to measure: give --sizes or --files");
+    if (points.empty()) throw Error("nothing to measure: no --sizes and no --files");
 
     std::unique_ptr<ClContext> cl;
     if (std::find(o.builders.begin(), o.builders.end(), "gpu") != o.builders.end())
@@ -161,8 +161,14 @@ void run_scale_bench(const ScaleOptions& o) {
     if (!o.out.empty()) {
         std::filesystem::create_directories(o.out);
         // The floors of the gpu rows (bandwidth, launch latency), measured now, in this run:
-        // machine.csv holds whichever command ran last, scale.csv keeps its own.
-        const DeviceLimits limits = cl ? write_machine_csv(*cl, o.out) : DeviceLimits{};
+        // machine.csv holds whichever command ran last, scale.csv keeps its own. Without the
+        // gpu builder no device is opened, and machine.csv (which `reel bench report` needs)
+        // names the CPU only, unless the folder has one already: that one measured a device.
+        DeviceLimits limits;
+        if (cl)
+            limits = write_machine_csv(*cl, o.out);
+        else if (!std::filesystem::exists(std::filesystem::path(o.out) / "machine.csv"))
+            write_host_machine_csv(o.out);
         CsvTable table(scale_csv_columns());
         // Ratios against embree and sweep on the same point.
         std::map<const ScalePoint*, double> embree_ms, sweep_sah;
@@ -203,7 +209,6 @@ void run_scale_bench(const ScaleOptions& o) {
         const std::string path = (std::filesystem::path(o.out) / "scale.csv").string();
         table.write(path);
         std::printf("wrote %s\n", path.c_str());
-        // The floors of the gpu rows (bandwidth, launch latency) for `reel bench report`.
         if (plot_scale(o.out))
             std::printf("wrote %s\n", (std::filesystem::path(o.out) / "scale.png").c_str());
     }

@@ -52,6 +52,19 @@ TEST_F(ReportTest, NamesTheMachineAndTheMeasuredLimits) {
     EXPECT_NE(md.find("2.00 us back to back"), std::string::npos);
 }
 
+// `reel bench scale` without the gpu builder opens no device: its machine.csv names the CPU
+// only, and the report says so instead of printing limits nobody measured.
+TEST_F(ReportTest, MachineCsvWithoutADevice) {
+    write_host_machine_csv(dir_);
+    const CsvTable machine = CsvTable::read(path("machine.csv"));
+    ASSERT_EQ(machine.row_count(), 1u);
+    EXPECT_EQ(machine.cell(0, "device"), "");
+    const std::string md = report_markdown(dir_);
+    EXPECT_NE(md.find("- OpenCL device: none."), std::string::npos) << md;
+    EXPECT_NE(md.find("no device limits were measured"), std::string::npos) << md;
+    EXPECT_EQ(md.find("GB/s"), std::string::npos) << md;
+}
+
 TEST_F(ReportTest, BuildTableCarriesFloorsAndRatio) {
     write_machine();
     CsvTable t(build_csv_columns());
