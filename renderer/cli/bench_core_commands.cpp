@@ -1,14 +1,50 @@
 // `reel bench scale|build`: the CLI glue of the benchmarks that need only the builder, the
 // sequences and OpenCL. Shared by `reel` and the minimal `reel-bench-gpu` (bench_gpu_main.cpp).
 
+#include <charconv>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "bvh/builder.h"
+#include "bvh/error.h"
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/scale_bench.h"
 #include "renderer/cli/bench_subcommands.h"
 
 namespace reel {
+namespace {
+
+// --sizes takes triangle counts, or the one word "none" for no procedural points (mesh files
+// only): CLI11 cannot empty a vector option, so the values arrive as text.
+constexpr const char* kNoSizes = "none";
+
+bool parse_size(const std::string& text, int& size) {
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), size);
+    return ec == std::errc() && end == text.data() + text.size();
+}
+
+std::vector<int> parse_sizes(const std::vector<std::string>& texts) {
+    std::vector<int> sizes;
+    if (texts.size() == 1 && texts[0] == kNoSizes) return sizes;
+    for (const std::string& text : texts) {
+        if (text == kNoSizes)
+            throw Error("--sizes: '" + std::string(kNoSizes) +
+                        "' stands alone, not beside triangle counts");
+        int size = 0;
+        REEL_CHECK(parse_size(text, size));  // the option's validator let only these through
+        sizes.push_back(size);
+    }
+    return sizes;
+}
+
+std::string joined(const std::vector<int>& values) {
+    std::string s;
+    for (const int v : values) s += (s.empty() ? "" : ",") + std::to_string(v);
+    return s;
+}
+
+}  // namespace
 
 void add_bench_scale_command(CLI::App& bench, int& exit_code) {
     auto o = std::make_shared<ScaleOptions>();
@@ -16,12 +52,26 @@ void add_bench_scale_command(CLI::App& bench, int& exit_code) {
         "scale", "Build time and SAH cost against triangle count, all builders side by side");
     scale->add_option("--mesh", o->mesh, "the procedural mesh: a builtin with an n key")
         ->capture_default_str();
-    scale->add_option("--sizes", o->sizes, "triangle counts of the procedural mesh")
+    auto sizes = std::make_shared<std::vector<std::string>>();
+    scale
+        ->add_option("--sizes", *sizes,
+                     "triangle counts of the procedural mesh, ','-separated; 'none' for the "
+                     "mesh files (--files) alone")
         ->delimiter(',')
-        ->capture_default_str();
-    scale->add_option("--files", o->files,
-                      "mesh files (.obj, .gltf, .glb; first frame), each one more point at its "
-                      "own triangle count");
+        ->check(CLI::Validator(
+            [](std::string& text) -> std::string {
+                int size = 0;
+                if (text == kNoSizes || parse_size(text, size)) return "";
+                return "expected a triangle count or '" + std::string(kNoSizes) + "', got '" +
+                       text + "'";
+            },
+            "INT|none"))
+        ->default_str(joined(o->sizes));
+    scale
+        ->add_option("--files", o->files,
+                     "mesh files (.obj, .gltf, .glb; first frame), each one more point at its "
+                     "own triangle count; ';'-separated, space-separated or repeated")
+        ->delimiter(';');
     scale->add_option("--builders", o->builders, "builders to compare")
         ->delimiter(',')
         ->check(CLI::IsMember(builder_names()))
@@ -35,7 +85,8 @@ void add_bench_scale_command(CLI::App& bench, int& exit_code) {
         ->check(CLI::IsMember({"gpu", "cpu", "any"}))
         ->capture_default_str();
     scale->add_option("--out", o->out, "folder to write scale.csv into");
-    scale->callback([o, &exit_code] {
+    scale->callback([o, sizes, &exit_code] {
+        if (!sizes->empty()) o->sizes = parse_sizes(*sizes);
         run_scale_bench(*o);
         exit_code = 0;
     });

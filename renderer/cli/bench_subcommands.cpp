@@ -17,7 +17,9 @@ void add_bench_trace_command(CLI::App& bench, int& exit_code) {
     auto o = std::make_shared<TraceBenchOptions>();
     auto* cmd = bench.add_subcommand(
         "trace", "Mrays/s per ray kind, each builder's BVH traced, Embree rtcIntersect1 anchor");
-    cmd->add_option("--scenes", o->scenes, "scene specs, first frame of each")
+    cmd->add_option("--scenes", o->scenes,
+                    "scene specs, first frame of each; ';'-separated, space-separated or "
+                    "repeated")
         ->delimiter(';')
         ->capture_default_str();
     cmd->add_option("--builders", o->builders, "builders whose BVH is traced")

@@ -35,3 +35,29 @@ add_test(NAME bench.scale_missing_file_is_one_line_error COMMAND ${CMAKE_COMMAND
     -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_failure.cmake)
 set_tests_properties(bench.scale_missing_file_is_one_line_error PROPERTIES LABELS "bench;cli"
     TIMEOUT 30)
+
+# Mesh files alone (--sizes none), a host builder only: machine.csv is still written and the
+# report works; --files takes ';' like `bench trace --scenes`, and spaces as before.
+add_test(NAME bench.scale_files_only_host_builder COMMAND ${CMAKE_COMMAND}
+    -DREEL=$<TARGET_FILE:reel> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scale_files_only
+    -DMESH_A=${REEL_SHARED_DATA_DIR}/obj/teapot.obj
+    -DMESH_B=${REEL_SHARED_DATA_DIR}/gltf/Box/Box.glb
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/scale_files_only.cmake)
+set_tests_properties(bench.scale_files_only_host_builder PROPERTIES LABELS "bench;cli"
+    TIMEOUT 60)
+
+# --sizes none and no --files: one line saying there is nothing to measure, exit 1.
+add_test(NAME bench.scale_nothing_to_measure_is_one_line_error COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=bench,scale,--sizes,none"
+    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: nothing to measure" -DEXPECT_ONE_LINE=1
+    -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_failure.cmake)
+set_tests_properties(bench.scale_nothing_to_measure_is_one_line_error PROPERTIES
+    LABELS "bench;cli" TIMEOUT 30)
+
+# 'none' beside triangle counts, or a count that is not a number: one line, exit 1.
+add_test(NAME bench.scale_bad_sizes_is_one_line_error COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=bench,scale,--sizes,1000,none"
+    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: --sizes: 'none' stands alone" -DEXPECT_ONE_LINE=1
+    -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_failure.cmake)
+set_tests_properties(bench.scale_bad_sizes_is_one_line_error PROPERTIES LABELS "bench;cli"
+    TIMEOUT 30)
