@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "renderer/stats_csv.h"
+#include "tests/batch/batch_files.h"
 #include "tests/batch/reel_process.h"
 #include "tests/render_io/temp_dir.h"
 
@@ -54,13 +55,7 @@ std::vector<std::string> rows_without_timings(const std::string& path) {
 
 TEST(Farm, FourShardProcessesEqualOneProcess) {
     TempDir dir;
-    test::write_text(dir / "job.yaml",
-                     "scene: builtin:demo:detail=0.25\n"
-                     "frames: {start: 0, end: " +
-                         std::to_string(kFrames - 1) +
-                         "}\n"
-                         "image: {width: 48, height: 27, spp: 1}\n"
-                         "output: {dir: single}\n");
+    test::write_text(dir / "job.yaml", test::demo_job_yaml(kFrames, 48, 27, 1, "single"));
     const std::string job = dir / "job.yaml";
 
     // One process does everything; its stdout is a file, so progress is plain log lines.

@@ -7,39 +7,24 @@
 
 #include "renderer/frame_loop.h"
 #include "renderer/stats_csv.h"
+#include "tests/batch/batch_files.h"
 #include "tests/render_io/temp_dir.h"
 
 namespace reel {
 namespace {
 
 namespace fs = std::filesystem;
+using test::csv_frames;
 using test::TempDir;
 
 Job tiny_job(const TempDir& dir, int frames) {
-    return parse_job(
-        "scene: builtin:demo:detail=0.25\n"
-        "frames: {start: 0, end: " +
-            std::to_string(frames - 1) +
-            "}\n"
-            "image: {width: 32, height: 18, spp: 1}\n"
-            "output: {dir: out}\n",
-        dir / "job.yaml");
+    return parse_job(test::demo_job_yaml(frames, 32, 18, 1), dir / "job.yaml");
 }
 
 FrameLoopOptions quiet() {
     FrameLoopOptions o;
     o.quiet = true;
     return o;
-}
-
-std::vector<int> csv_frames(const std::string& path) {
-    std::stringstream ss(test::read_text(path));
-    std::string line;
-    std::getline(ss, line);
-    EXPECT_EQ(line, stats_csv_header());
-    std::vector<int> frames;
-    while (std::getline(ss, line)) frames.push_back(std::stoi(line));
-    return frames;
 }
 
 TEST(FrameLoopBatch, ShardRendersItsFramesIntoItsOwnCsv) {

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "renderer/stats_csv.h"
+#include "tests/batch/batch_files.h"
 #include "tests/batch/reel_process.h"
 #include "tests/render_io/temp_dir.h"
 
@@ -21,6 +22,7 @@ namespace reel {
 namespace {
 
 namespace fs = std::filesystem;
+using test::csv_frames;
 using test::ReelProcess;
 using test::TempDir;
 
@@ -36,13 +38,7 @@ TEST(Interrupt, HandlerRecordsTheSignalAndExitCodesFollowTheShell) {
 
 // Enough frames that the render cannot finish between its first frame and the signal.
 void write_job(const TempDir& dir, int frames) {
-    test::write_text(dir / "job.yaml",
-                     "scene: builtin:demo:detail=0.25\n"
-                     "frames: {start: 0, end: " +
-                         std::to_string(frames - 1) +
-                         "}\n"
-                         "image: {width: 64, height: 36, spp: 2}\n"
-                         "output: {dir: out}\n");
+    test::write_text(dir / "job.yaml", test::demo_job_yaml(frames, 64, 36, 2));
 }
 
 bool wait_for(const std::string& path, std::chrono::seconds limit) {
@@ -52,17 +48,6 @@ bool wait_for(const std::string& path, std::chrono::seconds limit) {
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
     return true;
-}
-
-// The frames listed by a CSV, and a check that it is well formed.
-std::vector<int> csv_frames(const std::string& path) {
-    std::stringstream ss(test::read_text(path));
-    std::string line;
-    std::getline(ss, line);
-    EXPECT_EQ(line, stats_csv_header());
-    std::vector<int> frames;
-    while (std::getline(ss, line)) frames.push_back(std::stoi(line));
-    return frames;
 }
 
 std::vector<int> exr_frames(const fs::path& folder) {

@@ -6,6 +6,7 @@
 
 #include "bvh/error.h"
 #include "renderer/stats_csv.h"
+#include "tests/batch/batch_files.h"
 #include "tests/render_io/temp_dir.h"
 
 namespace reel {
@@ -30,16 +31,6 @@ void write_shard(const TempDir& dir, int index, int count, const std::vector<int
                      text);
 }
 
-std::vector<int> frames_of_csv(const std::string& path) {
-    std::stringstream ss(test::read_text(path));
-    std::string line;
-    std::getline(ss, line);
-    EXPECT_EQ(line, stats_csv_header());
-    std::vector<int> frames;
-    while (std::getline(ss, line)) frames.push_back(std::stoi(line));
-    return frames;
-}
-
 std::string merge_error(const TempDir& dir, const StatsMergeOptions& options = {}) {
     try {
         merge_shard_stats(dir.path().string(), options);
@@ -60,7 +51,7 @@ TEST(StatsMerge, CombinesShardsSortedByFrame) {
     EXPECT_EQ(r.path, dir / "stats.csv");
     ASSERT_EQ(r.shard_files.size(), 3u);
     EXPECT_EQ(r.shard_files[1], dir / "stats.shard-1-of-3.csv");
-    EXPECT_EQ(frames_of_csv(r.path), (std::vector<int>{0, 1, 2, 3, 4, 5, 6}));
+    EXPECT_EQ(test::csv_frames(r.path), (std::vector<int>{0, 1, 2, 3, 4, 5, 6}));
     // The shard files stay; no temporary file is left.
     EXPECT_EQ(dir.list().size(), 4u);
 }
@@ -137,7 +128,7 @@ TEST(StatsMerge, RefusesToReplaceStatsCsvUnlessOverwrite) {
     StatsMergeOptions o;
     o.overwrite = true;
     EXPECT_EQ(merge_shard_stats(dir.path().string(), o).rows, 2);
-    EXPECT_EQ(frames_of_csv(dir / "stats.csv"), (std::vector<int>{0, 1}));
+    EXPECT_EQ(test::csv_frames(dir / "stats.csv"), (std::vector<int>{0, 1}));
 }
 
 TEST(StatsMerge, ForeignColumnsAndBadRowsNameFileAndLine) {
