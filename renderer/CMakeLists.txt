@@ -12,6 +12,7 @@ add_library(reel_renderer STATIC
     job.cpp
     job_overrides.cpp
     job_yaml.cpp
+    primary_cast.cpp
     progress.cpp
     reference_tracer.cpp
     scene_info.cpp

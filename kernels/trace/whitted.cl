@@ -16,6 +16,7 @@
  * builder's binary tree, which is `binary_nodes` either way. */
 
 #include "../shared/trace_types.h"
+#include "camera_ray.h"
 #include "lights.h"
 #include "shading.h"
 
@@ -165,19 +166,11 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted
     s.textures = textures;
     s.texels = texels;
     s.light_count = params.light_count;
-    const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
-    const float3 forward = (float3)(params.forward_x, params.forward_y, params.forward_z);
-    const float3 right = (float3)(params.right_x, params.right_y, params.right_z);
-    const float3 up = (float3)(params.up_x, params.up_y, params.up_z);
     float3 colour = (float3)(0.0f);
     float coverage = 0.0f;
     for (int j = 0; j < params.samples_y; ++j) {
         for (int i = 0; i < params.samples_x; ++i) {
-            const float px = (float)x + ((float)i + 0.5f) / (float)params.samples_x;
-            const float py = (float)y + ((float)j + 0.5f) / (float)params.samples_y;
-            const float sx = 2.0f * px / (float)params.width - 1.0f;
-            const float sy = 1.0f - 2.0f * py / (float)params.height;
-            primaries[lid] = make_ray(eye, normalize(forward + sx * right + sy * up));
+            primaries[lid] = camera_ray(&params, x, y, i, j);
             barrier(CLK_LOCAL_MEM_FENCE);
             if (inside) {
                 const Ray r = primaries[lid];

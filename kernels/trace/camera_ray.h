@@ -1,0 +1,24 @@
+#ifndef REEL_TRACE_CAMERA_RAY_H
+#define REEL_TRACE_CAMERA_RAY_H
+/* The primary ray through the centre of cell (i, j) of the samples_x x samples_y stratified
+ * grid of pixel (x, y) (DESIGN.md "Rendering (Whitted)"): the pinhole camera of TraceParams,
+ * row 0 at the top. whitted.cl and cast.cl share it, so both trace the same rays bit for
+ * bit; renderer/bench/embree_anchor.cpp (primary_rays) computes them the same way on the
+ * host for Embree. */
+
+#include "../shared/trace_types.h"
+#include "intersect.h"
+
+REEL_INLINE Ray camera_ray(const TraceParams* p, int x, int y, int i, int j) {
+    const float3 eye = (float3)(p->eye_x, p->eye_y, p->eye_z);
+    const float3 forward = (float3)(p->forward_x, p->forward_y, p->forward_z);
+    const float3 right = (float3)(p->right_x, p->right_y, p->right_z);
+    const float3 up = (float3)(p->up_x, p->up_y, p->up_z);
+    const float px = (float)x + ((float)i + 0.5f) / (float)p->samples_x;
+    const float py = (float)y + ((float)j + 0.5f) / (float)p->samples_y;
+    const float sx = 2.0f * px / (float)p->width - 1.0f;
+    const float sy = 1.0f - 2.0f * py / (float)p->height;
+    return make_ray(eye, normalize(forward + sx * right + sy * up));
+}
+
+#endif
