@@ -97,10 +97,11 @@ EmbreeAnchor::~EmbreeAnchor() = default;
 
 double EmbreeAnchor::build_ms() const { return impl_->build_ms; }
 
-double EmbreeAnchor::trace(const PrimaryRays& rays, long long* hits_out) {
+double EmbreeAnchor::trace(const PrimaryRays& rays, long long* hits_out, std::vector<int>* prims) {
     const int threads = impl_->threads;
     RTCScene scene = impl_->scene;
     const std::size_t count = rays.count();
+    if (prims) prims->assign(count, -1);
     std::vector<long long> hits(threads, 0);
     auto worker = [&](int w) {
         _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
@@ -126,7 +127,9 @@ double EmbreeAnchor::trace(const PrimaryRays& rays, long long* hits_out) {
             rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
             rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
             rtcIntersect1(scene, &context, &rh);
-            h += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+            const bool hit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+            h += hit;
+            if (prims && hit) (*prims)[r] = static_cast<int>(rh.hit.primID);
         }
         hits[w] = h;
     };
@@ -157,7 +160,7 @@ EmbreeAnchor::~EmbreeAnchor() = default;
 
 double EmbreeAnchor::build_ms() const { return 0; }
 
-double EmbreeAnchor::trace(const PrimaryRays&, long long*) { return 0; }
+double EmbreeAnchor::trace(const PrimaryRays&, long long*, std::vector<int>*) { return 0; }
 
 #endif
 

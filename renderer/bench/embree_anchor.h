@@ -37,8 +37,10 @@ class EmbreeAnchor {
     EmbreeAnchor& operator=(const EmbreeAnchor&) = delete;
 
     double build_ms() const;  // rtcCommitScene wall time
-    // Wall milliseconds of one pass over all rays; *hits = the rays that hit.
-    double trace(const PrimaryRays& rays, long long* hits);
+    // Wall milliseconds of one pass over all rays; *hits = the rays that hit. With `prims`,
+    // (*prims)[ray] = Embree's primID (the triangle index) or -1 on a miss; pass it only on
+    // untimed passes, its stores are not part of rtcIntersect1's work.
+    double trace(const PrimaryRays& rays, long long* hits, std::vector<int>* prims = nullptr);
 
   private:
     struct Impl;

@@ -88,10 +88,16 @@ std::string trace_section(const std::string& dir) {
          "layout derived on the device from each BVH; its conversion (layout ms) is inside "
          "trace ms and the primary rate, and left out of the second ratio, as Embree's own "
          "build is left out of its time. wide/binary: speed-up of the 8-wide layout over "
-         "tracing the builder's binary tree (`--binary`).\n\n";
+         "tracing the builder's binary tree (`--binary`).\n\n"
+         "The primary rate above includes what the Whitted kernel does besides traversal "
+         "(shading the hit, the image, the ray counts). The cast columns compare like for "
+         "like: the same primary rays through the same traversal, closest hit only, written "
+         "out per ray as rtcIntersect1 fills its ray-hit record, timed right before the same "
+         "Embree pass; same hit = rays whose triangle (or miss) is the one Embree reports.\n\n";
     MdTable md({"scene", "triangles", "image", "primary Mrays/s", "shadow Mrays/s",
                 "secondary Mrays/s", "full frame Mrays/s", "embree Mrays/s (threads)",
-                "reel/embree", "without layout", "layout ms", "wide/binary", "hit agreement"});
+                "reel/embree", "without layout", "layout ms", "wide/binary", "hit agreement",
+                "cast Mrays/s", "cast/embree", "cast without layout", "same hit"});
     for (std::size_t r = 0; r < t.row_count(); ++r)
         md.add({t.cell(r, "scene"), t.cell(r, "triangles"),
                 t.cell(r, "width") + "x" + t.cell(r, "height") + " spp " + t.cell(r, "spp"),
@@ -101,7 +107,10 @@ std::string trace_section(const std::string& dir) {
                 fixed(t.number(r, "reel_over_anchor"), 3),
                 fixed(t.number(r, "reel_over_anchor_no_layout"), 3),
                 fixed(t.number(r, "layout_ms")), fixed(t.number(r, "wide_over_binary"), 3),
-                fixed(t.number(r, "hit_agreement"), 4)});
+                fixed(t.number(r, "hit_agreement"), 4), fixed(t.number(r, "cast_mrays")),
+                fixed(t.number(r, "cast_over_anchor"), 3),
+                fixed(t.number(r, "cast_over_anchor_no_layout"), 3),
+                fixed(t.number(r, "cast_agreement"), 4)});
     s += md.str();
     if (exists_in(dir, "trace_builders.csv")) {
         const CsvTable b = CsvTable::read(path_in(dir, "trace_builders.csv"));

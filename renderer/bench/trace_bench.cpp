@@ -15,6 +15,7 @@
 #include "renderer/bench/embree_anchor.h"
 #include "renderer/bench/plot.h"
 #include "renderer/cli/median.h"
+#include "renderer/primary_cast.h"
 #include "renderer/scene_upload.h"
 #include "renderer/tracer.h"
 #include "sequences/sequence.h"
@@ -78,6 +79,10 @@ const std::vector<std::string>& trace_csv_columns() {
                                                      "binary_secondary_mrays",
                                                      "reel_over_anchor_no_layout",
                                                      "wide_over_binary",
+                                                     "cast_mrays",
+                                                     "cast_over_anchor",
+                                                     "cast_over_anchor_no_layout",
+                                                     "cast_agreement",
                                                      "device"};
     return columns;
 }
@@ -120,6 +125,7 @@ void run_trace_bench(const TraceBenchOptions& o) {
     write_machine_csv(cl, o.out);
     CsvTable rays_table(trace_csv_columns()), builders_table(trace_builders_csv_columns());
     Tracer tracer(cl);
+    PrimaryCaster caster(cl);
     const std::string device_name = cl.device_description().name;
 
     for (const std::string& spec : o.scenes) {
@@ -202,6 +208,24 @@ void run_trace_bench(const TraceBenchOptions& o) {
         PrimaryRays anchor_rays;
         std::vector<double> anchor_ms;
         long long anchor_hits = 0;
+        // The gpu tree's primary rays cast without shading (renderer/primary_cast.h): the
+        // like-for-like comparison with rtcIntersect1, timed in the same repetitions.
+        const BuiltTree* gpu_tree = nullptr;
+        for (const BuiltTree& t : trees)
+            if (t.builder == "gpu") gpu_tree = &t;
+        RenderSettings cast_settings;
+        cast_settings.width = o.width;
+        cast_settings.height = o.height;
+        cast_settings.spp = o.spp;
+        std::vector<double> cast_ms, cast_layout_ms;
+        auto cast_once = [&](bool timed) {
+            PrimaryHits h = caster.cast(tris, gpu_tree->bvh, camera, cast_settings);
+            if (timed) {
+                cast_ms.push_back(h.cast_ms);
+                cast_layout_ms.push_back(h.layout_ms);
+            }
+            return h;
+        };
         if (has_gpu && embree_anchor_available()) {
             RenderSettings settings;
             settings.width = o.width;
@@ -210,15 +234,31 @@ void run_trace_bench(const TraceBenchOptions& o) {
             anchor_rays = primary_rays(to_trace_params(camera, settings, 0, n));
             anchor = std::make_unique<EmbreeAnchor>(scene.triangles, o.anchor_threads);
         }
-        for (Run& run : runs) trace_once(run, false);     // compile each feature set once
-        if (anchor) anchor->trace(anchor_rays, nullptr);  // warms caches and Embree's lazy state
+        for (Run& run : runs) trace_once(run, false);  // compile each feature set once
+        // Untimed passes: compile and warm caches and Embree's lazy state, and compare the
+        // hits of the cast and of Embree ray by ray.
+        double cast_agreement = kNan;
+        if (gpu_tree) {
+            const PrimaryHits h = cast_once(false);
+            if (anchor) {
+                std::vector<int> embree_prims;
+                anchor->trace(anchor_rays, nullptr, &embree_prims);
+                std::size_t same = 0;
+                for (std::size_t r = 0; r < h.prims.size(); ++r)
+                    same += h.prims[r] == embree_prims.at(r);
+                cast_agreement =
+                    h.prims.empty() ? kNan : static_cast<double>(same) / h.prims.size();
+            }
+        }
         for (int r = 0; r < o.repeat; ++r)
             for (Run& run : runs) {
                 trace_once(run, true);
-                // Right after the run it is compared with: the gpu tree's primary rays.
-                if (anchor && run.builder == "gpu" && run.traversal == Traversal::wide &&
-                    run.config == 0)
-                    anchor_ms.push_back(anchor->trace(anchor_rays, &anchor_hits));
+                // Right after the run it is compared with: the gpu tree's primary rays, then
+                // the same rays cast without shading.
+                if (run.builder == "gpu" && run.traversal == Traversal::wide && run.config == 0) {
+                    cast_once(true);
+                    if (anchor) anchor_ms.push_back(anchor->trace(anchor_rays, &anchor_hits));
+                }
             }
         scene.lights = lights;
 
@@ -262,6 +302,9 @@ void run_trace_bench(const TraceBenchOptions& o) {
                 binary_runs[2]->stats.shadow_rays, binary_runs[2]->stats.secondary_rays);
         double anchor_trace_ms = kNan, anchor_mrays = kNan, ratio = kNan, agreement = kNan;
         double ratio_no_layout = kNan;
+        double cast_ratio = kNan, cast_ratio_no_layout = kNan;
+        const double cast_rays = static_cast<double>(sp.primary_rays);
+        const double cast_mrays = cast_rays / (median(cast_ms) * 1e3);
         if (anchor) {
             anchor_trace_ms = median(anchor_ms);
             anchor_mrays = static_cast<double>(anchor_rays.count()) / (anchor_trace_ms * 1e3);
@@ -278,6 +321,15 @@ void run_trace_bench(const TraceBenchOptions& o) {
             }
             ratio = median(ratios);
             ratio_no_layout = median(ratios_no_layout);
+            std::vector<double> cast_ratios, cast_ratios_no_layout;
+            for (int r = 0; r < o.repeat; ++r) {
+                const double embree_rate = rays / anchor_ms[r];
+                cast_ratios.push_back(cast_rays / cast_ms[r] / embree_rate);
+                cast_ratios_no_layout.push_back(cast_rays / (cast_ms[r] - cast_layout_ms[r]) /
+                                                embree_rate);
+            }
+            cast_ratio = median(cast_ratios);
+            cast_ratio_no_layout = median(cast_ratios_no_layout);
             agreement = anchor_hits > 0 ? gpu_runs[0]->hits / anchor_hits : kNan;
         }
         double speedup = kNan;  // wide over binary traversal, primary, per repetition
@@ -311,12 +363,20 @@ void run_trace_bench(const TraceBenchOptions& o) {
                             csv_number(binary.secondary),
                             csv_number(ratio_no_layout),
                             csv_number(speedup),
+                            csv_number(cast_mrays),
+                            csv_number(cast_ratio),
+                            csv_number(cast_ratio_no_layout),
+                            csv_number(cast_agreement),
                             device_name});
         std::printf(
             "  Mrays/s: primary %.2f, shadow %.2f, secondary %.2f; embree rtcIntersect1 "
             "(%d threads) %.2f; reel/embree %.3f (%.3f without the layout's %.2f ms)\n",
             rates.primary, rates.shadow, rates.secondary, o.anchor_threads, anchor_mrays, ratio,
             ratio_no_layout, layout_ms);
+        std::printf(
+            "  cast (closest hit only) %.2f Mrays/s; cast/embree %.3f (%.3f without the "
+            "layout); same triangle as embree for %.4f of the rays\n",
+            cast_mrays, cast_ratio, cast_ratio_no_layout, cast_agreement);
         if (binary_runs[0])
             std::printf(
                 "  binary traversal Mrays/s: primary %.2f, shadow %.2f, secondary %.2f; "

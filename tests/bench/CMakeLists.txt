@@ -27,6 +27,14 @@ add_test(NAME bench.scale_real_mesh_and_report COMMAND ${CMAKE_COMMAND}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/scale_smoke.cmake)
 set_tests_properties(bench.scale_real_mesh_and_report PROPERTIES LABELS "bench;cli" TIMEOUT 60)
 
+# `reel bench trace` on a tiny scene, both traversals, then the report: trace.csv is one
+# well-formed row, the cast's hits match Embree's ray by ray (when built with Embree).
+add_test(NAME bench.trace_and_report_smoke COMMAND ${CMAKE_COMMAND}
+    -DREEL=$<TARGET_FILE:reel> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/trace_smoke
+    -DWITH_EMBREE=${bench_with_embree}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/trace_smoke.cmake)
+set_tests_properties(bench.trace_and_report_smoke PROPERTIES LABELS "bench;cli" TIMEOUT 60)
+
 # A mesh file that does not exist: one line naming it, exit 1, before anything is built.
 add_test(NAME bench.scale_missing_file_is_one_line_error COMMAND ${CMAKE_COMMAND}
     -DCOMMAND=$<TARGET_FILE:reel>

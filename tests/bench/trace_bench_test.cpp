@@ -54,7 +54,8 @@ TEST(PrimaryRays, OnePerSampleAndTheCentreLooksForward) {
 
 TEST(TraceCsv, ColumnsTheReportReads) {
     for (const char* c : {"scene", "triangles", "primary_mrays", "shadow_mrays", "secondary_mrays",
-                          "anchor_mrays", "reel_over_anchor", "hit_agreement"})
+                          "anchor_mrays", "reel_over_anchor", "hit_agreement", "cast_mrays",
+                          "cast_over_anchor", "cast_over_anchor_no_layout", "cast_agreement"})
         EXPECT_NE(std::find(trace_csv_columns().begin(), trace_csv_columns().end(), c),
                   trace_csv_columns().end())
             << c;
