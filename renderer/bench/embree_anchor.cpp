@@ -1,5 +1,7 @@
 #include "renderer/bench/embree_anchor.h"
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -103,33 +105,42 @@ double EmbreeAnchor::trace(const PrimaryRays& rays, long long* hits_out, std::ve
     const std::size_t count = rays.count();
     if (prims) prims->assign(count, -1);
     std::vector<long long> hits(threads, 0);
+    constexpr std::size_t kChunk = 64;  // rays, one reel work-group's worth at spp 1
+    std::atomic<std::size_t> next{0};
     auto worker = [&](int w) {
         _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
         _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
         RTCIntersectContext context;
         rtcInitIntersectContext(&context);
-        const std::size_t lo = count * w / threads, hi = count * (w + 1) / threads;
         long long h = 0;
-        for (std::size_t r = lo; r < hi; ++r) {
-            RTCRayHit rh;
-            rh.ray.org_x = rays.eye[0];
-            rh.ray.org_y = rays.eye[1];
-            rh.ray.org_z = rays.eye[2];
-            rh.ray.tnear = 0.0f;
-            rh.ray.dir_x = rays.dirs[3 * r];
-            rh.ray.dir_y = rays.dirs[3 * r + 1];
-            rh.ray.dir_z = rays.dirs[3 * r + 2];
-            rh.ray.time = 0.0f;
-            rh.ray.tfar = std::numeric_limits<float>::infinity();
-            rh.ray.mask = 0xFFFFFFFFu;
-            rh.ray.id = 0;
-            rh.ray.flags = 0;
-            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-            rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-            rtcIntersect1(scene, &context, &rh);
-            const bool hit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-            h += hit;
-            if (prims && hit) (*prims)[r] = static_cast<int>(rh.hit.primID);
+        // Chunks of consecutive rays handed out on demand, as PoCL hands out reel's
+        // work-groups: with a fixed half per thread, a vCPU that another job slows for a
+        // while stretches the whole pass, which would flatter reel's ratio.
+        for (;;) {
+            const std::size_t lo = next.fetch_add(kChunk, std::memory_order_relaxed);
+            if (lo >= count) break;
+            const std::size_t hi = std::min(count, lo + kChunk);
+            for (std::size_t r = lo; r < hi; ++r) {
+                RTCRayHit rh;
+                rh.ray.org_x = rays.eye[0];
+                rh.ray.org_y = rays.eye[1];
+                rh.ray.org_z = rays.eye[2];
+                rh.ray.tnear = 0.0f;
+                rh.ray.dir_x = rays.dirs[3 * r];
+                rh.ray.dir_y = rays.dirs[3 * r + 1];
+                rh.ray.dir_z = rays.dirs[3 * r + 2];
+                rh.ray.time = 0.0f;
+                rh.ray.tfar = std::numeric_limits<float>::infinity();
+                rh.ray.mask = 0xFFFFFFFFu;
+                rh.ray.id = 0;
+                rh.ray.flags = 0;
+                rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+                rtcIntersect1(scene, &context, &rh);
+                const bool hit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+                h += hit;
+                if (prims && hit) (*prims)[r] = static_cast<int>(rh.hit.primID);
+            }
         }
         hits[w] = h;
     };
