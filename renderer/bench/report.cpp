@@ -83,8 +83,9 @@ std::string trace_section(const std::string& dir) {
          "= extra shadow rays / extra time, secondary = secondary rays / (extra time minus "
          "their shadow rays at the shadow rate). The anchor is Embree rtcIntersect1 on the "
          "same primary rays (same camera and sample grid), BVH quality HIGH, on the listed "
-         "std::threads, one pass right after each repetition's primary run; reel/embree is the "
-         "median of the per-repetition ratios (the goal is >= 0.5). Traversal reads the 8-wide "
+         "std::threads taking chunks of 64 rays on demand, one pass right after each "
+         "repetition's primary run and cast; reel/embree is the median of the per-repetition "
+         "ratios. Traversal reads the 8-wide "
          "layout derived on the device from each BVH; its conversion (layout ms) is inside "
          "trace ms and the primary rate, and left out of the second ratio, as Embree's own "
          "build is left out of its time. wide/binary: speed-up of the 8-wide layout over "
@@ -93,7 +94,8 @@ std::string trace_section(const std::string& dir) {
          "(shading the hit, the image, the ray counts). The cast columns compare like for "
          "like: the same primary rays through the same traversal, closest hit only, written "
          "out per ray as rtcIntersect1 fills its ray-hit record, timed right before the same "
-         "Embree pass; same hit = rays whose triangle (or miss) is the one Embree reports.\n\n";
+         "Embree pass; cast/embree is the ratio the goal (>= 0.5) is about. Same hit = rays "
+         "whose triangle (or miss) is the one Embree reports.\n\n";
     MdTable md({"scene", "triangles", "image", "primary Mrays/s", "shadow Mrays/s",
                 "secondary Mrays/s", "full frame Mrays/s", "embree Mrays/s (threads)",
                 "reel/embree", "without layout", "layout ms", "wide/binary", "hit agreement",
