@@ -4,10 +4,18 @@
  * grid of pixel (x, y) (DESIGN.md "Rendering (Whitted)"): the pinhole camera of TraceParams,
  * row 0 at the top. whitted.cl and cast.cl share it, so both trace the same rays bit for
  * bit; renderer/bench/embree_anchor.cpp (primary_rays) computes them the same way on the
- * host for Embree. */
+ * host for Embree. tile_pixel() is the pixel each work-item of both kernels takes. */
 
 #include "../shared/trace_types.h"
 #include "intersect.h"
+
+/* The pixel of this work-item: one REEL_TRACE_TILE^2 tile per work-group, tiles in rows. It
+ * may lie past the image's right or bottom edge (partial tiles). */
+REEL_INLINE int2 tile_pixel(const TraceParams* p) {
+    const int lid = (int)get_local_id(0), group = (int)get_group_id(0);
+    return (int2)((group % p->tiles_x) * REEL_TRACE_TILE + lid % REEL_TRACE_TILE,
+                  (group / p->tiles_x) * REEL_TRACE_TILE + lid / REEL_TRACE_TILE);
+}
 
 REEL_INLINE Ray camera_ray(const TraceParams* p, int x, int y, int i, int j) {
     const float3 eye = (float3)(p->eye_x, p->eye_y, p->eye_z);

@@ -21,9 +21,8 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void cast_pr
     __global const BvhNode* binary_nodes, __global const int* tri_indices, TraceParams params,
     __global int2* hits, __global int* overflow) {
     const int lid = (int)get_local_id(0);
-    const int group = (int)get_group_id(0);
-    const int x = (group % params.tiles_x) * REEL_TRACE_TILE + lid % REEL_TRACE_TILE;
-    const int y = (group / params.tiles_x) * REEL_TRACE_TILE + lid / REEL_TRACE_TILE;
+    const int2 pixel = tile_pixel(&params);
+    const int x = pixel.x, y = pixel.y;
     const int inside = x < params.width && y < params.height;
     const int spp = params.samples_x * params.samples_y;
     __local Ray rays[REEL_TRACE_WG];
@@ -33,12 +32,8 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void cast_pr
             rays[lid] = camera_ray(&params, x, y, i, j);
             barrier(CLK_LOCAL_MEM_FENCE);
             if (inside) {
-                SceneGeometry g;
-                g.triangles = triangles;
-                g.nodes = nodes;
-                g.binary_nodes = binary_nodes;
-                g.tri_indices = tri_indices;
-                g.triangle_count = params.triangle_count;
+                const SceneGeometry g = scene_geometry(triangles, nodes, binary_nodes, tri_indices,
+                                                       params.triangle_count);
                 const Ray r = rays[lid];
                 const Hit hit = closest_hit(&g, &r, INFINITY, &overflowed);
                 hits[(y * params.width + x) * spp + j * params.samples_x + i] =

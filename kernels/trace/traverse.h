@@ -35,6 +35,19 @@ typedef struct SceneGeometry {
     i32 triangle_count;
 } SceneGeometry;
 
+REEL_INLINE SceneGeometry scene_geometry(__global const Triangle* triangles,
+                                         __global const TraversalNode* nodes,
+                                         __global const BvhNode* binary_nodes,
+                                         __global const int* tri_indices, i32 triangle_count) {
+    SceneGeometry g;
+    g.triangles = triangles;
+    g.nodes = nodes;
+    g.binary_nodes = binary_nodes;
+    g.tri_indices = tri_indices;
+    g.triangle_count = triangle_count;
+    return g;
+}
+
 #ifdef REEL_TRAVERSAL_BINARY
 #include "traverse_binary.h"
 #else

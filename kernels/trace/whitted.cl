@@ -145,18 +145,13 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted
     __global const TextureInfo* textures, __global const float4* texels, TraceParams params,
     __global float4* image, __global uint4* counts) {
     const int lid = (int)get_local_id(0);
-    const int group = (int)get_group_id(0);
-    const int x = (group % params.tiles_x) * REEL_TRACE_TILE + lid % REEL_TRACE_TILE;
-    const int y = (group / params.tiles_x) * REEL_TRACE_TILE + lid / REEL_TRACE_TILE;
+    const int2 pixel = tile_pixel(&params);
+    const int x = pixel.x, y = pixel.y;
     int primary = 0, shadow = 0, secondary = 0, overflow = 0;
     __local Ray primaries[REEL_TRACE_WG];
     const int inside = x < params.width && y < params.height;
-    SceneGeometry g;
-    g.triangles = triangles;
-    g.nodes = nodes;
-    g.binary_nodes = binary_nodes;
-    g.tri_indices = tri_indices;
-    g.triangle_count = params.triangle_count;
+    const SceneGeometry g =
+        scene_geometry(triangles, nodes, binary_nodes, tri_indices, params.triangle_count);
     SceneShading s;
     s.material_ids = material_ids;
     s.materials = materials;
