@@ -86,8 +86,8 @@ std::vector<glm::dvec3> directions(const TraceParams& p) {
 
 TEST(PrimaryCast, EveryRayFindsTheClosestTriangle) {
     test::TestScene t = test::shadows_scene();
-    t.settings.width = 40;
-    t.settings.height = 24;
+    t.settings.width = 37;  // partial tiles on the right and at the bottom
+    t.settings.height = 21;
     t.settings.spp = 4;
     const DeviceScene d(t.scene);
     PrimaryCaster caster(test::shared_context());
