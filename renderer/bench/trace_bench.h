@@ -26,6 +26,12 @@
 // `binary`, the gpu tree is also traced as built (binary traversal), interleaved with the other
 // runs, for the speed-up of the layout measured side by side: binary_*_mrays, and wide_over_binary,
 // the median over repetitions of the binary / wide primary time ratio.
+//
+// The primary cast (renderer/primary_cast.h) is the like-for-like comparison with
+// rtcIntersect1: the same rays through the same traversal, closest hit only. It runs between
+// reel's primary run and the anchor pass of each repetition: cast_mrays, cast_over_anchor
+// (and _no_layout) as above, and cast_agreement, the share of rays whose triangle (or miss)
+// is Embree's, from one untimed pass of each.
 
 #include <string>
 #include <vector>
