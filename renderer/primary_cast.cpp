@@ -47,9 +47,7 @@ PrimaryHits PrimaryCaster::cast(const cl::Buffer& triangles, const DeviceBvh& bv
     set_kernel_args(kernel, empty ? placeholder_ : triangles, empty ? placeholder_ : *nodes,
                     empty ? placeholder_ : bvh.nodes, empty ? placeholder_ : bvh.tri_indices,
                     params, hits_, overflow_);
-    const int tiles_y = (settings.height + REEL_TRACE_TILE - 1) / REEL_TRACE_TILE;
-    const std::size_t items = static_cast<std::size_t>(params.tiles_x) * tiles_y * REEL_TRACE_WG;
-    const cl::Event event = launch_kernel(q, kernel, items, REEL_TRACE_WG);
+    const cl::Event event = launch_kernel(q, kernel, trace_work_items(params), REEL_TRACE_WG);
 
     std::vector<cl_int2> hits(rays);
     check_cl(q.enqueueReadBuffer(hits_, CL_TRUE, 0, rays * sizeof(cl_int2), hits.data()),

@@ -246,4 +246,9 @@ TraceParams to_trace_params(const Camera& camera, const RenderSettings& settings
     return p;
 }
 
+std::size_t trace_work_items(const TraceParams& params) {
+    const int tiles_y = (params.height + REEL_TRACE_TILE - 1) / REEL_TRACE_TILE;
+    return static_cast<std::size_t>(params.tiles_x) * tiles_y * REEL_TRACE_WG;
+}
+
 }  // namespace reel

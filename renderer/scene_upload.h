@@ -3,6 +3,7 @@
 // and the per-frame feature set that selects the trace program's -D switches ("model only
 // what a scene needs"). The only place where glm meets the kernels' types.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -86,5 +87,9 @@ TraceTextures to_trace_textures(const FrameScene& scene);
 // (position == look_at, non-finite values, fov_y outside (0, 180)).
 TraceParams to_trace_params(const Camera& camera, const RenderSettings& settings, int light_count,
                             int triangle_count);
+
+// Global work size of the trace kernels (whitted.cl, cast.cl) for `params`: one work-group of
+// REEL_TRACE_WG work-items per REEL_TRACE_TILE^2 tile, partial tiles at the edges included.
+std::size_t trace_work_items(const TraceParams& params);
 
 }  // namespace reel

@@ -132,10 +132,8 @@ Image Tracer::render(const FrameScene& scene, const DeviceGeometry& geometry, co
     const double upload_ms = ms_since(upload_start);
 
     const std::size_t pixels = static_cast<std::size_t>(settings.width) * settings.height;
-    const int tiles_y = (settings.height + REEL_TRACE_TILE - 1) / REEL_TRACE_TILE;
-    const std::size_t groups = static_cast<std::size_t>(params.tiles_x) * tiles_y;
     const cl::Buffer& image = reserve(image_, pixels * sizeof(f32x4));
-    const std::size_t items = groups * REEL_TRACE_WG;
+    const std::size_t items = trace_work_items(params);
     const cl::Buffer& counts = reserve(counts_, items * sizeof(cl_uint4));
     // An empty scene still binds valid buffers; the kernel never reads them (triangle_count 0).
     const bool empty = n == 0;

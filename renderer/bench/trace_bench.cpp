@@ -202,36 +202,30 @@ void run_trace_bench(const TraceBenchOptions& o) {
         };
         // The anchor's passes are interleaved with the runs, one per repetition, so that each
         // repetition's reel/embree ratio compares neighbours in time (see trace_bench.h).
-        const bool has_gpu = std::any_of(trees.begin(), trees.end(),
+        const auto gpu_it = std::find_if(trees.begin(), trees.end(),
                                          [](const BuiltTree& t) { return t.builder == "gpu"; });
+        const BuiltTree* gpu_tree = gpu_it == trees.end() ? nullptr : &*gpu_it;
+        RenderSettings primary_settings;  // the primary rays of the anchor and the cast
+        primary_settings.width = o.width;
+        primary_settings.height = o.height;
+        primary_settings.spp = o.spp;
         std::unique_ptr<EmbreeAnchor> anchor;
         PrimaryRays anchor_rays;
         std::vector<double> anchor_ms;
         long long anchor_hits = 0;
         // The gpu tree's primary rays cast without shading (renderer/primary_cast.h): the
         // like-for-like comparison with rtcIntersect1, timed in the same repetitions.
-        const BuiltTree* gpu_tree = nullptr;
-        for (const BuiltTree& t : trees)
-            if (t.builder == "gpu") gpu_tree = &t;
-        RenderSettings cast_settings;
-        cast_settings.width = o.width;
-        cast_settings.height = o.height;
-        cast_settings.spp = o.spp;
         std::vector<double> cast_ms, cast_layout_ms;
         auto cast_once = [&](bool timed) {
-            PrimaryHits h = caster.cast(tris, gpu_tree->bvh, camera, cast_settings);
+            PrimaryHits h = caster.cast(tris, gpu_tree->bvh, camera, primary_settings);
             if (timed) {
                 cast_ms.push_back(h.cast_ms);
                 cast_layout_ms.push_back(h.layout_ms);
             }
             return h;
         };
-        if (has_gpu && embree_anchor_available()) {
-            RenderSettings settings;
-            settings.width = o.width;
-            settings.height = o.height;
-            settings.spp = o.spp;
-            anchor_rays = primary_rays(to_trace_params(camera, settings, 0, n));
+        if (gpu_tree && embree_anchor_available()) {
+            anchor_rays = primary_rays(to_trace_params(camera, primary_settings, 0, n));
             anchor = std::make_unique<EmbreeAnchor>(scene.triangles, o.anchor_threads);
         }
         for (Run& run : runs) trace_once(run, false);  // compile each feature set once
