@@ -11,29 +11,11 @@
 #include <limits>
 #include <vector>
 
-#include "bvh/gpu_builder.h"
 #include "renderer/scene_upload.h"
 #include "renderer_fixtures.h"
 
 namespace reel {
 namespace {
-
-struct DeviceScene {
-    cl::Buffer triangles;
-    GpuBuilder builder;
-    DeviceBvh bvh;
-    explicit DeviceScene(const FrameScene& scene)
-        : triangles(test::shared_context().buffer(
-              std::max<std::size_t>(scene.triangles.size() * sizeof(Triangle), 16))),
-          builder(test::shared_context(), BuildSettings{}) {
-        const int n = static_cast<int>(scene.triangles.size());
-        if (n > 0)
-            check_cl(test::shared_context().queue().enqueueWriteBuffer(
-                         triangles, CL_TRUE, 0, n * sizeof(Triangle), scene.triangles.data()),
-                     "clEnqueueWriteBuffer(test triangles)");
-        bvh = builder.build_device(triangles, n);
-    }
-};
 
 glm::dvec3 vertex(const f32x4& v) { return {v.x, v.y, v.z}; }
 
@@ -89,7 +71,7 @@ TEST(PrimaryCast, EveryRayFindsTheClosestTriangle) {
     t.settings.width = 37;  // partial tiles on the right and at the bottom
     t.settings.height = 21;
     t.settings.spp = 4;
-    const DeviceScene d(t.scene);
+    const test::DeviceScene d = test::build_on_device(t.scene.triangles);
     PrimaryCaster caster(test::shared_context());
     const PrimaryHits hits = caster.cast(d.triangles, d.bvh, t.camera, t.settings);
     const TraceParams p =
@@ -132,7 +114,7 @@ TEST(PrimaryCast, HitsExactlyWhereTheWhittedKernelCovers) {
     for (const test::TestScene& t : {test::shadows_scene(), test::mirror_scene()}) {
         RenderSettings settings = t.settings;
         settings.spp = 1;
-        const DeviceScene d(t.scene);
+        const test::DeviceScene d = test::build_on_device(t.scene.triangles);
         PrimaryCaster caster(test::shared_context());
         const PrimaryHits hits = caster.cast(d.triangles, d.bvh, t.camera, settings);
         Tracer tracer(test::shared_context());
@@ -152,7 +134,7 @@ TEST(PrimaryCast, HitsExactlyWhereTheWhittedKernelCovers) {
 TEST(PrimaryCast, WideAndBinaryTraversalsAgree) {
     test::TestScene t = test::mirror_scene();
     t.settings.spp = 1;
-    const DeviceScene d(t.scene);
+    const test::DeviceScene d = test::build_on_device(t.scene.triangles);
     PrimaryCaster wide(test::shared_context()), binary(test::shared_context());
     binary.set_traversal(Traversal::binary);
     const PrimaryHits a = wide.cast(d.triangles, d.bvh, t.camera, t.settings);
@@ -172,7 +154,7 @@ TEST(PrimaryCast, WideAndBinaryTraversalsAgree) {
 TEST(PrimaryCast, EmptySceneMissesEverywhere) {
     const test::TestScene t = test::shadows_scene();
     FrameScene empty;
-    const DeviceScene d(empty);
+    const test::DeviceScene d = test::build_on_device(empty.triangles);
     PrimaryCaster caster(test::shared_context());
     RenderSettings settings = t.settings;
     settings.width = 9;
@@ -187,7 +169,7 @@ TEST(PrimaryCast, EmptySceneMissesEverywhere) {
 
 TEST(PrimaryCast, InvalidSettingsAreErrors) {
     const test::TestScene t = test::shadows_scene();
-    const DeviceScene d(t.scene);
+    const test::DeviceScene d = test::build_on_device(t.scene.triangles);
     PrimaryCaster caster(test::shared_context());
     RenderSettings settings = t.settings;
     settings.width = 0;

@@ -132,20 +132,26 @@ void SceneBuilder::sphere(glm::dvec3 centre, double radius, int slices, int stac
     }
 }
 
+DeviceScene build_on_device(const std::vector<Triangle>& triangles) {
+    ClContext& cl = shared_context();
+    const int n = static_cast<int>(triangles.size());
+    DeviceScene d;
+    d.triangles = cl.buffer(std::max(n, 1) * sizeof(Triangle), CL_MEM_READ_ONLY);
+    if (n > 0)
+        check_cl(cl.queue().enqueueWriteBuffer(d.triangles, CL_TRUE, 0, n * sizeof(Triangle),
+                                               triangles.data()),
+                 "clEnqueueWriteBuffer(test triangles)");
+    d.builder = std::make_unique<GpuBuilder>(cl, BuildSettings{});
+    d.bvh = d.builder->build_device(d.triangles, n);
+    return d;
+}
+
 Image render_device(const FrameScene& scene, const Camera& camera, const RenderSettings& settings,
                     TraceStats* stats, Tracer* tracer) {
-    ClContext& cl = shared_context();
-    const int n = static_cast<int>(scene.triangles.size());
-    cl::Buffer triangles = cl.buffer(std::max(n, 1) * sizeof(Triangle), CL_MEM_READ_ONLY);
-    if (n > 0)
-        check_cl(cl.queue().enqueueWriteBuffer(triangles, CL_TRUE, 0, n * sizeof(Triangle),
-                                               scene.triangles.data()),
-                 "clEnqueueWriteBuffer(test triangles)");
-    GpuBuilder builder(cl, BuildSettings{});
-    const DeviceBvh bvh = builder.build_device(triangles, n);
-    if (tracer) return tracer->render(scene, triangles, bvh, camera, settings, stats);
-    Tracer local(cl);
-    return local.render(scene, triangles, bvh, camera, settings, stats);
+    const DeviceScene d = build_on_device(scene.triangles);
+    if (tracer) return tracer->render(scene, d.triangles, d.bvh, camera, settings, stats);
+    Tracer local(shared_context());
+    return local.render(scene, d.triangles, d.bvh, camera, settings, stats);
 }
 
 ImageDiff compare_images(const Image& a, const Image& b, double threshold) {

@@ -3,7 +3,9 @@
 // Tracer) and image comparisons. Small on purpose: 2 cores and PoCL run the whole suite.
 
 #include <glm/glm.hpp>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "renderer/reference_tracer.h"
 #include "renderer/tracer.h"
@@ -43,6 +45,15 @@ class SceneBuilder {
 };
 
 Material diffuse(glm::vec3 colour);
+
+// A scene's triangles on the device and a GpuBuilder BVH over them (the builder owns the
+// BVH's buffers, so it lives as long as they are used).
+struct DeviceScene {
+    cl::Buffer triangles;
+    std::unique_ptr<GpuBuilder> builder;
+    DeviceBvh bvh;
+};
+DeviceScene build_on_device(const std::vector<Triangle>& triangles);
 
 // Uploads the triangles, builds the BVH with GpuBuilder and renders with `tracer` (a fresh one
 // when null).
