@@ -10,10 +10,15 @@
  * Both give the same hits: the same slab and triangle tests, only visited in another order
  * (so among hits at exactly equal t another triangle may win). */
 
-/* 1 + 2 * gamma(3) with gamma(n) = n u / (1 - n u), u = 2^-24: the far slab distance scaled up
- * by this bounds the rounding of (bound - org) * inv_dir, so a ray that truly touches a box is
- * never culled (Ize, "Robust BVH Ray Traversal", JCGT 2(2), 2013). */
-#define REEL_SLAB_FAR_SCALE 1.00000036f
+/* Far slab distances are (bound - org) * (inv_dir * REEL_SLAB_FAR_SCALE), so that a ray that
+ * truly touches a box is never culled (Ize, "Robust BVH Ray Traversal", JCGT 2(2), 2013). The
+ * near distance (bound - org) * inv_dir carries three roundings (inv_dir, the difference, the
+ * product), at most a factor (1 + u)^3 too far, u = 2^-24; the far one carries four (the scaled
+ * inverse is rounded too), at most (1 - u)^4 too near. The scale must cover both:
+ * (1 + u)^3 / (1 - u)^4 < 1 + 7.001 u, and the first float above that is 1 + 8u (4 ulp(1)).
+ * Ize's 1 + 2 gamma(3), gamma(n) = n u / (1 - n u), is for scaling the far distance after the
+ * product; scaling the inverse once per ray takes a multiply off every slab test's chain. */
+#define REEL_SLAB_FAR_SCALE 1.00000048f
 
 #include "../shared/bvh_node.h"
 #include "../shared/primitive.h"

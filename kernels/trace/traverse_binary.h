@@ -19,12 +19,12 @@ REEL_INLINE float slab_entry(const Ray* r, BvhNode n, float t_max) {
     const float3 lo = (float3)(n.min_x, n.min_y, n.min_z) - r->org;
     const float3 hi = (float3)(n.max_x, n.max_y, n.max_z) - r->org;
     const float3 inv = r->inv_dir;
-    const float3 t_lo = lo * inv, t_hi = hi * inv;
+    const float3 inv_far = inv * REEL_SLAB_FAR_SCALE;
+    const float3 t_lo = lo * inv, t_hi = hi * inv, f_lo = lo * inv_far, f_hi = hi * inv_far;
     const float3 t_near = (float3)(inv.x < 0.0f ? t_hi.x : t_lo.x, inv.y < 0.0f ? t_hi.y : t_lo.y,
                                    inv.z < 0.0f ? t_hi.z : t_lo.z);
-    const float3 t_far = (float3)(inv.x < 0.0f ? t_lo.x : t_hi.x, inv.y < 0.0f ? t_lo.y : t_hi.y,
-                                  inv.z < 0.0f ? t_lo.z : t_hi.z) *
-                         REEL_SLAB_FAR_SCALE;
+    const float3 t_far = (float3)(inv.x < 0.0f ? f_lo.x : f_hi.x, inv.y < 0.0f ? f_lo.y : f_hi.y,
+                                  inv.z < 0.0f ? f_lo.z : f_hi.z);
     /* a > b ? a : b ignores a NaN in a, like fmax, and is one maxss on x86. */
     float enter = 0.0f, leave = t_max;
     enter = t_near.x > enter ? t_near.x : enter;

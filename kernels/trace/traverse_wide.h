@@ -20,7 +20,7 @@
  * the one it leaves through. This is the choice slab_entry() of traverse_binary.h makes per
  * box, hoisted out of the loop. */
 typedef struct BoxRay {
-    float3 org, inv;
+    float3 org, inv, inv_far; /* inv_far = inv * REEL_SLAB_FAR_SCALE (traverse.h) */
     int near_x, near_y, near_z;
 } BoxRay;
 
@@ -28,6 +28,7 @@ REEL_INLINE BoxRay make_box_ray(const Ray* r) {
     BoxRay b;
     b.org = r->org;
     b.inv = r->inv_dir;
+    b.inv_far = r->inv_dir * REEL_SLAB_FAR_SCALE;
     b.near_x = r->inv_dir.x < 0.0f ? 1 : 0;
     b.near_y = r->inv_dir.y < 0.0f ? 3 : 2;
     b.near_z = r->inv_dir.z < 0.0f ? 5 : 4;
@@ -37,23 +38,20 @@ REEL_INLINE BoxRay make_box_ray(const Ray* r) {
 /* Entry distances into the node's eight boxes within [0, t_max], INFINITY where the box is
  * missed or the lane is empty (child 0: node 0 is the root, never a child). Lane by lane this
  * is slab_entry() of traverse_binary.h with the same rounding: (bound - org) * inv_dir, far
- * distances scaled by REEL_SLAB_FAR_SCALE, and a NaN (origin on the slab plane of a zero
- * direction component) ignored because the compare-selects keep the other operand. The
- * lane mask also keeps a NaN ray, for which every slab is ignored, out of empty lanes.
- * *hit gets the lanes hit (-1) straight from the compare: traversal branches on it, and
- * deriving it again from the returned distances would add a select and a compare to the
- * chain node load -> slab test -> next node, which is what a node visit waits on. */
+ * distances (bound - org) * (inv_dir * REEL_SLAB_FAR_SCALE), and a NaN (origin on the slab plane of
+ * a zero direction component) ignored because the compare-selects keep the other operand. The lane
+ * mask also keeps a NaN ray, for which every slab is ignored, out of empty lanes. *hit gets the
+ * lanes hit (-1) straight from the compare: traversal branches on it, and deriving it again from
+ * the returned distances would add a select and a compare to the chain node load -> slab test ->
+ * next node, which is what a node visit waits on. */
 REEL_INLINE float8 wide_entry(__global const WideNode* n, const BoxRay* r, float t_max, int8 c,
                               int8* hit) {
     const float8 near_x = (vload8(0, n->bounds[r->near_x]) - r->org.x) * r->inv.x;
     const float8 near_y = (vload8(0, n->bounds[r->near_y]) - r->org.y) * r->inv.y;
     const float8 near_z = (vload8(0, n->bounds[r->near_z]) - r->org.z) * r->inv.z;
-    const float8 far_x =
-        ((vload8(0, n->bounds[r->near_x ^ 1]) - r->org.x) * r->inv.x) * REEL_SLAB_FAR_SCALE;
-    const float8 far_y =
-        ((vload8(0, n->bounds[r->near_y ^ 1]) - r->org.y) * r->inv.y) * REEL_SLAB_FAR_SCALE;
-    const float8 far_z =
-        ((vload8(0, n->bounds[r->near_z ^ 1]) - r->org.z) * r->inv.z) * REEL_SLAB_FAR_SCALE;
+    const float8 far_x = (vload8(0, n->bounds[r->near_x ^ 1]) - r->org.x) * r->inv_far.x;
+    const float8 far_y = (vload8(0, n->bounds[r->near_y ^ 1]) - r->org.y) * r->inv_far.y;
+    const float8 far_z = (vload8(0, n->bounds[r->near_z ^ 1]) - r->org.z) * r->inv_far.z;
     float8 enter = (float8)(0.0f), leave = (float8)(t_max);
     enter = select(enter, near_x, near_x > enter);
     enter = select(enter, near_y, near_y > enter);
@@ -117,7 +115,7 @@ REEL_INLINE Hit closest_hit(const SceneGeometry* g, const Ray* r, float t_max, i
                 vstore8(t, 0, tt);
                 vstore8(c, 0, cc);
                 if ((m & (m - 1)) == 0) {
-                    ref = cc[lowest_lane(m)];
+                    ref = n->child[lowest_lane(m)]; /* a load, not a store-forward from cc */
                     continue;
                 }
                 if (sp > REEL_WIDE_STACK - 8) {
