@@ -139,9 +139,9 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
 }
 
 /* The child links of the level's nodes: inner children get the next level's node indices
- * (from next_base, in queue order) and are queued for it. The last group stores the next
- * level's size in *next_size (the host reads it to size the next launches). Nothing is
- * queued past `capacity` nodes: only a graph that is not a tree gets there, and the host
+ * (from next_base, in queue order, and within a node by binary id) and are queued for it. The last
+ * group stores the next level's size in *next_size (the host reads it to size the next launches).
+ * Nothing is queued past `capacity` nodes: only a graph that is not a tree gets there, and the host
  * then sees the size and throws. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void collapse_emit(
     const int level_size, const int level_base, const int next_base, const int capacity,
@@ -163,14 +163,26 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
     int lo, hi;
     collapse_chunk(level_size, &lo, &hi);
     for (int e = lo; e < hi; ++e) {
-        int link[REEL_WIDE];
+        int link[REEL_WIDE], wide[REEL_WIDE];
         vstore8(sets[e], 0, link);
+        /* Inner children get their slots in binary-node order, not lane order: siblings of
+         * the binary tree (adjacent ids, and so are their subtrees) are then neighbours in the
+         * next level's queue, and the next collapse_plan finds their nodes in shared cache
+         * lines. */
+        int pending = 0;
         for (int k = 0; k < REEL_WIDE; ++k) {
-            if (link[k] <= 0) continue;
-            if (slot < capacity - next_base) next_queue[slot] = link[k];
-            link[k] = next_base + slot;
+            wide[k] = link[k];
+            pending += link[k] > 0;
+        }
+        for (; pending > 0; --pending) {
+            int pick = -1;
+            for (int k = 0; k < REEL_WIDE; ++k)
+                if (link[k] > 0 && (pick < 0 || link[k] < link[pick])) pick = k;
+            if (slot < capacity - next_base) next_queue[slot] = link[pick];
+            wide[pick] = next_base + slot;
+            link[pick] = 0;
             ++slot;
         }
-        vstore8(vload8(0, link), 0, out[level_base + e].child);
+        vstore8(vload8(0, wide), 0, out[level_base + e].child);
     }
 }
