@@ -22,10 +22,13 @@ REEL_INLINE Ray camera_ray(const TraceParams* p, int x, int y, int i, int j) {
     const float3 forward = (float3)(p->forward_x, p->forward_y, p->forward_z);
     const float3 right = (float3)(p->right_x, p->right_y, p->right_z);
     const float3 up = (float3)(p->up_x, p->up_y, p->up_z);
-    const float px = (float)x + ((float)i + 0.5f) / (float)p->samples_x;
-    const float py = (float)y + ((float)j + 0.5f) / (float)p->samples_y;
-    const float sx = 2.0f * px / (float)p->width - 1.0f;
-    const float sy = 1.0f - 2.0f * py / (float)p->height;
+    /* x and y side by side: one vector division where the scalar form has two (the same
+     * correctly rounded quotients lane by lane). */
+    const float2 cell = (float2)((float)i + 0.5f, (float)j + 0.5f) /
+                        (float2)((float)p->samples_x, (float)p->samples_y);
+    const float2 pos = (float2)((float)x, (float)y) + cell;
+    const float2 s = 2.0f * pos / (float2)((float)p->width, (float)p->height);
+    const float sx = s.x - 1.0f, sy = 1.0f - s.y;
     return make_ray(eye, normalize(forward + sx * right + sy * up));
 }
 

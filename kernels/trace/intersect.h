@@ -51,7 +51,11 @@ REEL_INLINE Ray make_ray(float3 org, float3 dir) {
     }
     const float dx = kx == 0 ? dir.x : (kx == 1 ? dir.y : dir.z);
     const float dy = ky == 0 ? dir.x : (ky == 1 ? dir.y : dir.z);
-    const float sx = dx / dz, sy = dy / dz, sz = 1.0f / dz;
+    /* One vector division for the shear (the same quotients as dx / dz, dy / dz) and 1 / dz
+     * taken from inv_dir: the set-up of every ray waits on the divider. */
+    const float2 s = (float2)(dx, dy) / (float2)(dz);
+    const float sx = s.x, sy = s.y;
+    const float sz = kz == 0 ? r.inv_dir.x : (kz == 1 ? r.inv_dir.y : r.inv_dir.z);
     r.kx = kx;
     r.ky = ky;
     r.kz = kz;
