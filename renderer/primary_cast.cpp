@@ -11,6 +11,14 @@ namespace {
 
 constexpr const char* kProgram = "trace/cast.cl";
 
+// One work-item per span of REEL_CAST_SPAN pixels of a row (kernels/trace/cast.cl), rounded up
+// to whole work-groups.
+std::size_t cast_work_items(const TraceParams& params) {
+    const std::size_t spans_x = (params.width + REEL_CAST_SPAN - 1) / REEL_CAST_SPAN;
+    const std::size_t items = spans_x * static_cast<std::size_t>(params.height);
+    return (items + REEL_TRACE_WG - 1) / REEL_TRACE_WG * REEL_TRACE_WG;
+}
+
 }  // namespace
 
 PrimaryCaster::PrimaryCaster(ClContext& cl)
@@ -47,7 +55,7 @@ PrimaryHits PrimaryCaster::cast(const cl::Buffer& triangles, const DeviceBvh& bv
     set_kernel_args(kernel, empty ? placeholder_ : triangles, empty ? placeholder_ : *nodes,
                     empty ? placeholder_ : bvh.nodes, empty ? placeholder_ : bvh.tri_indices,
                     params, hits_, overflow_);
-    const cl::Event event = launch_kernel(q, kernel, trace_work_items(params), REEL_TRACE_WG);
+    const cl::Event event = launch_kernel(q, kernel, cast_work_items(params), REEL_TRACE_WG);
 
     std::vector<cl_int2> hits(rays);
     check_cl(q.enqueueReadBuffer(hits_, CL_TRUE, 0, rays * sizeof(cl_int2), hits.data()),

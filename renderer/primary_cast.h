@@ -3,8 +3,9 @@
 // Embree's rtcIntersect1 (kernels/trace/cast.cl). `reel bench trace` times it against Embree
 // on the same rays to compare traversal like for like, since the Whitted kernel's primary
 // rate also pays for shading, the image and the ray counts; tests check its hits ray by ray.
-// The rays are the Whitted kernel's (kernels/trace/camera_ray.h), and so is the traversal:
-// the 8-wide layout derived per call, or the builder's binary tree.
+// The rays are the Whitted kernel's, bit for bit (kernels/trace/camera_ray.h; the cast sets
+// up eight at a time), and so is the traversal: the 8-wide layout derived per call, or the
+// builder's binary tree.
 
 #include <vector>
 

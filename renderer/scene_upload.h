@@ -88,7 +88,7 @@ TraceTextures to_trace_textures(const FrameScene& scene);
 TraceParams to_trace_params(const Camera& camera, const RenderSettings& settings, int light_count,
                             int triangle_count);
 
-// Global work size of the trace kernels (whitted.cl, cast.cl) for `params`: one work-group of
+// Global work size of the Whitted kernel (whitted.cl) for `params`: one work-group of
 // REEL_TRACE_WG work-items per REEL_TRACE_TILE^2 tile, partial tiles at the edges included.
 std::size_t trace_work_items(const TraceParams& params);
 
