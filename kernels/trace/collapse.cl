@@ -51,80 +51,86 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
     int inner_count = 0;
     for (int e0 = lo; e0 < hi; e0 += REEL_COLLAPSE_BLOCK) {
         const int m = min(REEL_COLLAPSE_BLOCK, hi - e0);
-        BvhNode cand[REEL_COLLAPSE_BLOCK][REEL_WIDE];
-        /* The ranking of each candidate: half its box area, -1 for leaves (never opened). */
-        float area[REEL_COLLAPSE_BLOCK][REEL_WIDE];
-        int id[REEL_COLLAPSE_BLOCK][REEL_WIDE], size[REEL_COLLAPSE_BLOCK];
+        /* Per candidate: its binary node, its left child and its rank (half its box area if
+         * inner: the SAH's measure of how often a ray enters it; -1 for a leaf, never
+         * opened). Only what the opening needs; the boxes are read again for the output. */
+        int id[REEL_COLLAPSE_BLOCK][REEL_WIDE], left[REEL_COLLAPSE_BLOCK][REEL_WIDE];
+        float rank[REEL_COLLAPSE_BLOCK][REEL_WIDE];
+        int size[REEL_COLLAPSE_BLOCK], stopped[REEL_COLLAPSE_BLOCK];
         for (int j = 0; j < m; ++j) {
-            id[j][0] = queue[e0 + j];
-            cand[j][0] = nodes[id[j][0]];
-            area[j][0] = cand[j][0].count == 0 ? 0.0f : -1.0f;
+            const int root = queue[e0 + j];
+            const BvhNode n = nodes[root];
+            id[j][0] = root;
+            left[j][0] = n.left_or_first;
+            rank[j][0] = n.count == 0 ? 0.0f : -1.0f;
             size[j] = 1;
+            stopped[j] = 0;
         }
         /* REEL_WIDE - 1 openings: the root (the only candidate), then the largest inner ones.
-         * Ties in area open the lower lane, so the result is a function of the tree. */
-        for (int step = 0; step < REEL_WIDE - 1; ++step) {
+         * Ties in rank open the lower lane, so the result is a function of the tree. A node
+         * whose candidates are all leaves is done; the block stops when all are. */
+        int open = m; /* nodes of the block that may still open a candidate */
+        for (int step = 0; step < REEL_WIDE - 1 && open > 0; ++step) {
             int pick[REEL_COLLAPSE_BLOCK];
             for (int j = 0; j < m; ++j) {
+                pick[j] = -1;
+                if (stopped[j]) continue;
                 int best = -1;
-                float best_area = -1.0f;
+                float best_rank = -1.0f;
                 for (int k = 0; k < size[j]; ++k) {
-                    if (area[j][k] > best_area) {
-                        best_area = area[j][k];
-                        best = k;
-                    }
+                    const float r = rank[j][k];
+                    best = r > best_rank ? k : best;
+                    best_rank = fmax(r, best_rank);
                 }
                 pick[j] = best;
+                if (best < 0) {
+                    stopped[j] = 1;
+                    --open;
+                }
             }
-            /* Loads only, so that the misses of the whole block are in flight together. */
             for (int j = 0; j < m; ++j) {
                 const int best = pick[j];
                 if (best < 0) continue;
-                const int left = cand[j][best].left_or_first, s = size[j];
-                id[j][best] = left;
-                id[j][s] = left + 1;
-                cand[j][best] = nodes[left];
-                cand[j][s] = nodes[left + 1];
+                const int c = left[j][best], s = size[j];
+                const BvhNode l = nodes[c], r = nodes[c + 1];
+                id[j][best] = c;
+                id[j][s] = c + 1;
+                left[j][best] = l.left_or_first;
+                left[j][s] = r.left_or_first;
+                rank[j][best] = l.count == 0 ? half_area(l) : -1.0f;
+                rank[j][s] = r.count == 0 ? half_area(r) : -1.0f;
                 size[j] = s + 1;
-            }
-            for (int j = 0; j < m; ++j) {
-                const int best = pick[j];
-                if (best < 0) continue;
-                const int s = size[j] - 1;
-                area[j][best] = cand[j][best].count == 0 ? half_area(cand[j][best]) : -1.0f;
-                area[j][s] = cand[j][s].count == 0 ? half_area(cand[j][s]) : -1.0f;
             }
         }
         for (int j = 0; j < m; ++j) {
-            float b[6][REEL_WIDE];
-            int link[REEL_WIDE], count[REEL_WIDE];
+            /* Stored lane by lane: a vector load right after scalar stores to the same bytes
+             * would wait for them (no store-to-load forwarding). */
+            __global WideNode* o = &out[level_base + e0 + j];
+            __global int* link = (__global int*)(sets + e0 + j);
             for (int k = 0; k < REEL_WIDE; ++k) {
                 if (k >= size[j]) {
-                    b[0][k] = b[2][k] = b[4][k] = INFINITY;
-                    b[1][k] = b[3][k] = b[5][k] = -INFINITY;
+                    o->bounds[0][k] = o->bounds[2][k] = o->bounds[4][k] = INFINITY;
+                    o->bounds[1][k] = o->bounds[3][k] = o->bounds[5][k] = -INFINITY;
+                    o->count[k] = 0;
                     link[k] = 0;
-                    count[k] = 0;
                     continue;
                 }
-                const BvhNode n = cand[j][k];
-                b[0][k] = n.min_x;
-                b[1][k] = n.max_x;
-                b[2][k] = n.min_y;
-                b[3][k] = n.max_y;
-                b[4][k] = n.min_z;
-                b[5][k] = n.max_z;
-                count[k] = n.count;
+                const int nid = id[j][k];
+                const BvhNode n = nodes[nid];
+                o->bounds[0][k] = n.min_x;
+                o->bounds[1][k] = n.max_x;
+                o->bounds[2][k] = n.min_y;
+                o->bounds[3][k] = n.max_y;
+                o->bounds[4][k] = n.min_z;
+                o->bounds[5][k] = n.max_z;
+                o->count[k] = n.count;
                 if (n.count > 0) {
-                    link[k] = ~wide_leaf_payload(n.left_or_first, n.count, id[j][k]);
+                    link[k] = ~wide_leaf_payload(n.left_or_first, n.count, nid);
                 } else {
-                    link[k] = id[j][k];
+                    link[k] = nid;
                     ++inner_count;
                 }
             }
-            __global WideNode* o = &out[level_base + e0 + j];
-            for (int i = 0; i < 6; ++i) vstore8(vload8(0, b[i]), 0, o->bounds[i]);
-            vstore8(vload8(0, count), 0, o->count);
-            sets[e0 + j] = vload8(0, link);
         }
     }
     const int lid = (int)get_local_id(0);
