@@ -8,7 +8,9 @@
  * differently: a work-item takes a span of REEL_CAST_SPAN adjacent pixels of a row, sets up
  * their rays together in float8 arithmetic (camera_ray_span) and then traces them one after
  * the other. Set-up is a chain of divisions per ray; shared by eight rays it no longer limits
- * the cast, and no barrier is needed to batch it across work-items.
+ * the cast, and no barrier is needed to batch it across work-items. (This suits a CPU
+ * device, where the cast is compared with Embree; a GPU would rather have one ray per
+ * work-item. The Whitted kernel keeps one pixel per work-item for that reason.)
  *
  * hits[ray] = (triangle index or -1, the hit distance's bits) with ray = (y * width + x) *
  * spp + j * samples_x + i, the order of primary_rays() in renderer/bench/embree_anchor.cpp.
