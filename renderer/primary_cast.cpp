@@ -11,23 +11,23 @@ namespace {
 
 constexpr const char* kProgram = "trace/cast.cl";
 
-// One work-item per span of REEL_CAST_SPAN pixels of a row (kernels/trace/cast.cl), rounded up
-// to whole work-groups.
-std::size_t cast_work_items(const TraceParams& params) {
-    const std::size_t spans_x = (params.width + REEL_CAST_SPAN - 1) / REEL_CAST_SPAN;
-    const std::size_t items = spans_x * static_cast<std::size_t>(params.height);
-    return (items + REEL_TRACE_WG - 1) / REEL_TRACE_WG * REEL_TRACE_WG;
-}
-
 }  // namespace
 
 PrimaryCaster::PrimaryCaster(ClContext& cl)
     : cl_(cl),
-      wide_(cl.kernel(kProgram, "cast_primary")),
-      binary_(cl.kernel(kProgram, "cast_primary", "-D REEL_TRAVERSAL_BINARY")),
+      mapping_(default_pixel_mapping(cl.device_description())),
       placeholder_(cl.buffer(16, CL_MEM_READ_ONLY)),
       overflow_(cl.buffer(sizeof(cl_int))),
       layout_(cl) {}
+
+cl::Kernel& PrimaryCaster::kernel_for(Traversal traversal, PixelMapping mapping) {
+    std::string defines = pixel_mapping_define(mapping);
+    if (traversal == Traversal::binary) defines += " -D REEL_TRAVERSAL_BINARY";
+    auto it = kernels_.find(defines);
+    if (it == kernels_.end())
+        it = kernels_.emplace(defines, cl_.kernel(kProgram, "cast_primary", defines)).first;
+    return it->second;
+}
 
 PrimaryHits PrimaryCaster::cast(const cl::Buffer& triangles, const DeviceBvh& bvh,
                                 const Camera& camera, const RenderSettings& settings) {
@@ -51,11 +51,12 @@ PrimaryHits PrimaryCaster::cast(const cl::Buffer& triangles, const DeviceBvh& bv
         nodes = &layout_.convert(bvh).nodes;
         out.layout_ms = layout_.last_ms();
     }
-    cl::Kernel& kernel = traversal_ == Traversal::wide ? wide_ : binary_;
+    cl::Kernel& kernel = kernel_for(traversal_, mapping_);
     set_kernel_args(kernel, empty ? placeholder_ : triangles, empty ? placeholder_ : *nodes,
                     empty ? placeholder_ : bvh.nodes, empty ? placeholder_ : bvh.tri_indices,
                     params, hits_, overflow_);
-    const cl::Event event = launch_kernel(q, kernel, cast_work_items(params), REEL_TRACE_WG);
+    const cl::Event event =
+        launch_kernel(q, kernel, trace_work_items(params, mapping_), REEL_TRACE_WG);
 
     std::vector<cl_int2> hits(rays);
     check_cl(q.enqueueReadBuffer(hits_, CL_TRUE, 0, rays * sizeof(cl_int2), hits.data()),

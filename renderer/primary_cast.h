@@ -3,10 +3,12 @@
 // Embree's rtcIntersect1 (kernels/trace/cast.cl). `reel bench trace` times it against Embree
 // on the same rays to compare traversal like for like, since the Whitted kernel's primary
 // rate also pays for shading, the image and the ray counts; tests check its hits ray by ray.
-// The rays are the Whitted kernel's, bit for bit (kernels/trace/camera_ray.h; the cast sets
-// up eight at a time), and so is the traversal: the 8-wide layout derived per call, or the
-// builder's binary tree.
+// The rays are the Whitted kernel's, bit for bit (kernels/trace/camera_ray.h), and so are the
+// pixel mapping and the traversal: the 8-wide layout derived per call, or the builder's binary
+// tree.
 
+#include <map>
+#include <string>
 #include <vector>
 
 #include "bvh/gpu_builder.h"
@@ -30,6 +32,7 @@ class PrimaryCaster {
     explicit PrimaryCaster(ClContext& cl);
 
     void set_traversal(Traversal t) { traversal_ = t; }
+    void set_pixel_mapping(PixelMapping m) { mapping_ = m; }
 
     // Casts the primary rays of `camera` at settings' size and spp through `bvh`, built over
     // `triangles` (bvh.triangles of them). Throws Error for invalid settings and
@@ -38,9 +41,12 @@ class PrimaryCaster {
                      const RenderSettings& settings);
 
   private:
+    cl::Kernel& kernel_for(Traversal traversal, PixelMapping mapping);
+
     ClContext& cl_;
     Traversal traversal_ = Traversal::wide;
-    cl::Kernel wide_, binary_;
+    PixelMapping mapping_;
+    std::map<std::string, cl::Kernel> kernels_;  // per defines string
     cl::Buffer placeholder_, overflow_, hits_;
     std::size_t hits_capacity_ = 0;
     WideLayout layout_;

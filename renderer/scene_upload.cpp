@@ -246,7 +246,20 @@ TraceParams to_trace_params(const Camera& camera, const RenderSettings& settings
     return p;
 }
 
-std::size_t trace_work_items(const TraceParams& params) {
+PixelMapping default_pixel_mapping(const DeviceDescription& device) {
+    return device.is_cpu ? PixelMapping::spans : PixelMapping::tiles;
+}
+
+std::string pixel_mapping_define(PixelMapping mapping) {
+    return mapping == PixelMapping::spans ? "-D REEL_PIXEL_SPANS" : "";
+}
+
+std::size_t trace_work_items(const TraceParams& params, PixelMapping mapping) {
+    if (mapping == PixelMapping::spans) {
+        const std::size_t spans_x = (params.width + REEL_PIXEL_SPAN - 1) / REEL_PIXEL_SPAN;
+        const std::size_t items = spans_x * static_cast<std::size_t>(params.height);
+        return (items + REEL_TRACE_WG - 1) / REEL_TRACE_WG * REEL_TRACE_WG;
+    }
     const int tiles_y = (params.height + REEL_TRACE_TILE - 1) / REEL_TRACE_TILE;
     return static_cast<std::size_t>(params.tiles_x) * tiles_y * REEL_TRACE_WG;
 }

@@ -88,8 +88,16 @@ TraceTextures to_trace_textures(const FrameScene& scene);
 TraceParams to_trace_params(const Camera& camera, const RenderSettings& settings, int light_count,
                             int triangle_count);
 
-// Global work size of the Whitted kernel (whitted.cl) for `params`: one work-group of
-// REEL_TRACE_WG work-items per REEL_TRACE_TILE^2 tile, partial tiles at the edges included.
-std::size_t trace_work_items(const TraceParams& params);
+// Spans on CPU devices, tiles elsewhere (PixelMapping, renderer/tracer.h).
+PixelMapping default_pixel_mapping(const DeviceDescription& device);
+
+// The -D switch that selects the mapping in the trace kernels ("" for tiles).
+std::string pixel_mapping_define(PixelMapping mapping);
+
+// Global work size of the trace kernels (whitted.cl, cast.cl) for `params`: tiles, one
+// work-group of REEL_TRACE_WG work-items per REEL_TRACE_TILE^2 tile, partial tiles at the edges
+// included; spans, one work-item per REEL_PIXEL_SPAN pixels of a row (a partial span at the
+// right edge), rounded up to whole work-groups of REEL_TRACE_WG.
+std::size_t trace_work_items(const TraceParams& params, PixelMapping mapping);
 
 }  // namespace reel

@@ -28,7 +28,8 @@ Tracer::Tracer(ClContext& cl)
       placeholder_(cl.buffer(16, CL_MEM_READ_ONLY)),
       count_rays_(cl.kernel(kCountProgram, "count_rays")),
       totals_(cl.buffer(REEL_COUNTER_COUNT * sizeof(cl_ulong))),
-      layout_(cl) {}
+      layout_(cl),
+      mapping_(default_pixel_mapping(cl.device_description())) {}
 
 const cl::Buffer& Tracer::reserve(GrowingBuffer& b, std::size_t bytes) {
     if (bytes > b.capacity || b.capacity == 0) {
@@ -101,6 +102,7 @@ Image Tracer::render(const FrameScene& scene, const DeviceGeometry& geometry, co
     const TraceFeatures features = scene_features(scene, geometry.has_normals, geometry.has_uvs);
     defines_ = trace_defines(features, settings.max_depth);
     if (traversal_ == Traversal::binary) defines_ += " -D REEL_TRAVERSAL_BINARY";
+    if (mapping_ == PixelMapping::spans) defines_ += " " + pixel_mapping_define(mapping_);
     cl::Kernel& kernel = kernel_for(defines_);
 
     const auto upload_start = std::chrono::steady_clock::now();
@@ -133,7 +135,7 @@ Image Tracer::render(const FrameScene& scene, const DeviceGeometry& geometry, co
 
     const std::size_t pixels = static_cast<std::size_t>(settings.width) * settings.height;
     const cl::Buffer& image = reserve(image_, pixels * sizeof(f32x4));
-    const std::size_t items = trace_work_items(params);
+    const std::size_t items = trace_work_items(params, mapping_);
     const cl::Buffer& counts = reserve(counts_, items * sizeof(cl_uint4));
     // An empty scene still binds valid buffers; the kernel never reads them (triangle_count 0).
     const bool empty = n == 0;

@@ -69,12 +69,24 @@ struct DeviceGeometry {
 // render (the default), or the builder's binary BVH as is (the reference it is compared to).
 enum class Traversal { wide, binary };
 
+// How the trace kernels (whitted.cl, cast.cl) give pixels to work-items. Both give the same
+// image and the same hits, bit for bit.
+//  tiles: one pixel per work-item, one REEL_TRACE_TILE^2 tile per work-group, so that on a
+//         GPU neighbouring rays of a group share nodes.
+//  spans: REEL_PIXEL_SPAN adjacent pixels of a row per work-item, their primary rays set up
+//         together in float8 (kernels/trace/camera_ray.h). On a CPU device a primary ray's
+//         set-up (divisions and a square root) costs as much as a short traversal; eight
+//         rays share it. The default there (default_pixel_mapping, renderer/scene_upload.h).
+enum class PixelMapping { tiles, spans };
+
 class Tracer {
   public:
     explicit Tracer(ClContext& cl);
 
     void set_traversal(Traversal t) { traversal_ = t; }
     Traversal traversal() const { return traversal_; }
+    void set_pixel_mapping(PixelMapping m) { mapping_ = m; }
+    PixelMapping pixel_mapping() const { return mapping_; }
 
     // `triangles` holds scene.triangles on the device (the builder's input); `bvh` was built
     // over it. The scene's material ids, normals and UVs are uploaded as its features need
@@ -117,6 +129,7 @@ class Tracer {
 
     Traversal traversal_ = Traversal::wide;
     WideLayout layout_;
+    PixelMapping mapping_;
     std::string defines_;
     TraceAttributeBytes attribute_bytes_;
 };

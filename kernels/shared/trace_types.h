@@ -20,9 +20,10 @@
 #define REEL_TRACE_TILE 8
 #define REEL_TRACE_WG 64
 
-/* The primary cast (kernels/trace/cast.cl) gives each work-item a span of this many adjacent
- * pixels of a row, whose rays it sets up together in float8 arithmetic. */
-#define REEL_CAST_SPAN 8
+/* With REEL_PIXEL_SPANS (PixelMapping::spans, renderer/tracer.h) a trace work-item takes a
+ * span of this many adjacent pixels of a row, whose primary rays it sets up together in
+ * float8 arithmetic (camera_ray_span). */
+#define REEL_PIXEL_SPAN 8
 
 /* The builder caps the depth at 64 (BuildSettings::max_depth), and near-first traversal keeps
  * at most one deferred sibling per level, so 64 entries never overflow. */

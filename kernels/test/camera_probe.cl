@@ -1,5 +1,5 @@
 /* Compares camera_ray_span() with camera_ray() bit for bit (tests/renderer/camera_ray_test.cpp):
- * one work-item per span of REEL_CAST_SPAN pixels and per sample, as cast.cl takes them;
+ * one work-item per span of REEL_PIXEL_SPAN pixels and per sample, as cast.cl takes them;
  * mismatches[item] = the number of rays of its span whose fields differ in any bit. */
 #include "../shared/trace_types.h"
 #include "../trace/camera_ray.h"
@@ -17,17 +17,17 @@ REEL_INLINE int same_ray(const Ray* a, const Ray* b) {
 }
 
 __kernel void camera_probe(TraceParams params, __global int* mismatches) {
-    const int spans_x = (params.width + REEL_CAST_SPAN - 1) / REEL_CAST_SPAN;
+    const int spans_x = (params.width + REEL_PIXEL_SPAN - 1) / REEL_PIXEL_SPAN;
     const int spp = params.samples_x * params.samples_y;
     const int item = (int)get_global_id(0);
     const int sample = item % spp, span = item / spp;
     const int i = sample % params.samples_x, j = sample / params.samples_x;
-    const int y = span / spans_x, x0 = (span % spans_x) * REEL_CAST_SPAN;
+    const int y = span / spans_x, x0 = (span % spans_x) * REEL_PIXEL_SPAN;
     if (y >= params.height) return;
-    Ray rays[REEL_CAST_SPAN];
+    Ray rays[REEL_PIXEL_SPAN];
     camera_ray_span(&params, x0, y, i, j, rays);
     int bad = 0;
-    for (int k = 0; k < REEL_CAST_SPAN && x0 + k < params.width; ++k) {
+    for (int k = 0; k < REEL_PIXEL_SPAN && x0 + k < params.width; ++k) {
         const Ray r = camera_ray(&params, x0 + k, y, i, j);
         bad += !same_ray(&r, &rays[k]);
     }

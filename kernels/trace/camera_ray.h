@@ -4,8 +4,8 @@
  * grid of pixel (x, y) (DESIGN.md "Rendering (Whitted)"): the pinhole camera of TraceParams,
  * row 0 at the top. whitted.cl and cast.cl share it, so both trace the same rays bit for
  * bit; renderer/bench/embree_anchor.cpp (primary_rays) computes them the same way on the
- * host for Embree. tile_pixel() is the pixel each work-item of the Whitted kernel takes;
- * camera_ray_span() gives the cast's span of REEL_CAST_SPAN pixels the same rays. */
+ * host for Embree. A work-item of either kernel takes the pixel tile_pixel() or, with
+ * REEL_PIXEL_SPANS, the pixels pixel_span(), whose rays camera_ray_span() sets up together. */
 
 #include "../shared/trace_types.h"
 #include "intersect.h"
@@ -16,6 +16,16 @@ REEL_INLINE int2 tile_pixel(const TraceParams* p) {
     const int lid = (int)get_local_id(0), group = (int)get_group_id(0);
     return (int2)((group % p->tiles_x) * REEL_TRACE_TILE + lid % REEL_TRACE_TILE,
                   (group / p->tiles_x) * REEL_TRACE_TILE + lid / REEL_TRACE_TILE);
+}
+
+/* The span of this work-item with REEL_PIXEL_SPANS: pixels *x0 .. *x0 + count - 1 of row *y,
+ * spans in rows; count is 0 past the image (the launch is rounded up to whole groups). */
+REEL_INLINE int pixel_span(const TraceParams* p, int* x0, int* y) {
+    const int spans_x = (p->width + REEL_PIXEL_SPAN - 1) / REEL_PIXEL_SPAN;
+    const int item = (int)get_global_id(0);
+    *y = item / spans_x;
+    *x0 = (item % spans_x) * REEL_PIXEL_SPAN;
+    return *y < p->height ? min(REEL_PIXEL_SPAN, p->width - *x0) : 0;
 }
 
 REEL_INLINE Ray camera_ray(const TraceParams* p, int x, int y, int i, int j) {
@@ -38,8 +48,8 @@ REEL_INLINE Ray camera_ray(const TraceParams* p, int x, int y, int i, int j) {
  * the same bits; tests/renderer/camera_ray_test.cpp compares them). A ray's set-up is a chain
  * of divisions and a square root that the divider runs one ray at a time; in float8 eight
  * rays share each of them, which made the cast 1.15-1.4x faster (measured side by side). */
-#if REEL_CAST_SPAN != 8
-#error "camera_ray_span() computes REEL_CAST_SPAN rays as float8"
+#if REEL_PIXEL_SPAN != 8
+#error "camera_ray_span() computes REEL_PIXEL_SPAN rays as float8"
 #endif
 REEL_INLINE void camera_ray_span(const TraceParams* p, int x0, int y, int i, int j, Ray* out) {
     const float2 cell = (float2)((float)i + 0.5f, (float)j + 0.5f) /

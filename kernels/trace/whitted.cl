@@ -126,14 +126,16 @@ REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
     return colour;
 }
 
-/* Each stratified sample is two phases split by a barrier: first every work-item of the tile
- * sets up its primary ray (the divisions of the sample position, the normalisation and
- * make_ray's reciprocals, a chain of about five dependent divisions and a square root) into
- * local memory, then each traces its own. PoCL runs a group's work-items one after another,
- * so without the split every ray's setup latency sat on the critical path between two
- * traversals; as its own barrier-free loop it is straight-line code whose iterations overlap
- * (1.5x the primary rate at 100K triangles, where traversal is short). The rays are the same
- * bits as before.
+/* Pixels to work-items (PixelMapping, renderer/tracer.h), the same image either way:
+ * - REEL_PIXEL_SPANS (CPU devices): a work-item shades a span of REEL_PIXEL_SPAN pixels of a
+ *   row; per stratified sample it sets up their primary rays together in float8 arithmetic
+ *   (camera_ray_span: the divisions and square root of eight rays at once) and then traces
+ *   them one after another.
+ * - otherwise one pixel per work-item, one tile per group, and each sample is two phases
+ *   split by a barrier: first every work-item of the tile sets up its primary ray into local
+ *   memory, then each traces its own. PoCL runs a group's work-items one after another, so
+ *   without the split every ray's setup latency sat on the critical path between two
+ *   traversals (as its own loop the set-ups overlap).
  *
  * counts: one uint4 per work-item (primary, shadow, secondary, overflow), summed by
  * count_rays.cl. Per-item slots instead of a local-memory reduction and global atomics. */
@@ -144,12 +146,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted
     __global const TraceLight* lights, __global const float* normals, __global const float* uvs,
     __global const TextureInfo* textures, __global const float4* texels, TraceParams params,
     __global float4* image, __global uint4* counts) {
-    const int lid = (int)get_local_id(0);
-    const int2 pixel = tile_pixel(&params);
-    const int x = pixel.x, y = pixel.y;
     int primary = 0, shadow = 0, secondary = 0, overflow = 0;
-    __local Ray primaries[REEL_TRACE_WG];
-    const int inside = x < params.width && y < params.height;
     const SceneGeometry g =
         scene_geometry(triangles, nodes, binary_nodes, tri_indices, params.triangle_count);
     SceneShading s;
@@ -161,6 +158,35 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted
     s.textures = textures;
     s.texels = texels;
     s.light_count = params.light_count;
+    const float inv_spp = 1.0f / (float)(params.samples_x * params.samples_y);
+#ifdef REEL_PIXEL_SPANS
+    int x0, y;
+    const int span = pixel_span(&params, &x0, &y);
+    float3 colour[REEL_PIXEL_SPAN];
+    float coverage[REEL_PIXEL_SPAN];
+    for (int k = 0; k < REEL_PIXEL_SPAN; ++k) {
+        colour[k] = (float3)(0.0f);
+        coverage[k] = 0.0f;
+    }
+    for (int j = 0; j < params.samples_y && span > 0; ++j) {
+        for (int i = 0; i < params.samples_x; ++i) {
+            Ray rays[REEL_PIXEL_SPAN];
+            camera_ray_span(&params, x0, y, i, j, rays);
+            for (int k = 0; k < span; ++k) {
+                ++primary;
+                colour[k] += trace_sample(&g, &s, &params, &rays[k], &coverage[k], &shadow,
+                                          &secondary, &overflow);
+            }
+        }
+    }
+    for (int k = 0; k < span; ++k)
+        image[y * params.width + x0 + k] = (float4)(colour[k] * inv_spp, coverage[k] * inv_spp);
+#else
+    const int lid = (int)get_local_id(0);
+    const int2 pixel = tile_pixel(&params);
+    const int x = pixel.x, y = pixel.y;
+    __local Ray primaries[REEL_TRACE_WG];
+    const int inside = x < params.width && y < params.height;
     float3 colour = (float3)(0.0f);
     float coverage = 0.0f;
     for (int j = 0; j < params.samples_y; ++j) {
@@ -176,10 +202,8 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted
             barrier(CLK_LOCAL_MEM_FENCE);
         }
     }
-    if (inside) {
-        const float inv_spp = 1.0f / (float)(params.samples_x * params.samples_y);
-        image[y * params.width + x] = (float4)(colour * inv_spp, coverage * inv_spp);
-    }
+    if (inside) image[y * params.width + x] = (float4)(colour * inv_spp, coverage * inv_spp);
+#endif
     counts[get_global_id(0)] =
         (uint4)((uint)primary, (uint)shadow, (uint)secondary, (uint)overflow);
 }

@@ -23,7 +23,7 @@ int mismatches(const Camera& camera, int width, int height, int spp) {
     settings.height = height;
     settings.spp = spp;
     const TraceParams params = to_trace_params(camera, settings, 0, 1);
-    const int spans = (width + REEL_CAST_SPAN - 1) / REEL_CAST_SPAN * height;
+    const int spans = (width + REEL_PIXEL_SPAN - 1) / REEL_PIXEL_SPAN * height;
     const int items = spans * params.samples_x * params.samples_y;
     cl::Kernel probe = cl.kernel("test/camera_probe.cl", "camera_probe");
     cl::Buffer out = cl.buffer(items * sizeof(cl_int));

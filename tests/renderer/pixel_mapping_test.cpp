@@ -1,0 +1,93 @@
+// PixelMapping (renderer/tracer.h): the trace kernels give the same image, ray counts and hits
+// whether a work-item takes one pixel of a tile or a span of REEL_PIXEL_SPAN pixels whose rays
+// it sets up together, bit for bit; and CPU devices get spans by default.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+
+#include "renderer/primary_cast.h"
+#include "renderer/scene_upload.h"
+#include "renderer_fixtures.h"
+#include "sequences/sequence.h"
+
+namespace reel {
+namespace {
+
+void expect_same_render(const FrameScene& scene, const Camera& camera,
+                        const RenderSettings& settings, const std::string& name) {
+    Tracer tiles(test::shared_context()), spans(test::shared_context());
+    tiles.set_pixel_mapping(PixelMapping::tiles);
+    spans.set_pixel_mapping(PixelMapping::spans);
+    TraceStats ts, ss;
+    const Image a = test::render_device(scene, camera, settings, &ts, &tiles);
+    const Image b = test::render_device(scene, camera, settings, &ss, &spans);
+    EXPECT_EQ(spans.last_defines().find("REEL_PIXEL_SPANS") == std::string::npos, false) << name;
+    EXPECT_EQ(tiles.last_defines().find("REEL_PIXEL_SPANS"), std::string::npos) << name;
+    ASSERT_EQ(a.rgba.size(), b.rgba.size()) << name;
+    EXPECT_EQ(std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)), 0)
+        << name << ": " << test::describe(test::compare_images(a, b, 0.0));
+    EXPECT_EQ(ts.primary_rays, ss.primary_rays) << name;
+    EXPECT_EQ(ts.shadow_rays, ss.shadow_rays) << name;
+    EXPECT_EQ(ts.secondary_rays, ss.secondary_rays) << name;
+}
+
+TEST(PixelMapping, TilesAndSpansRenderTheSameImage) {
+    // Widths that leave partial tiles and a partial span; 1 and 4 samples per pixel.
+    for (const auto& [t, name] :
+         {std::pair{test::shadows_scene(), "shadows"}, std::pair{test::mirror_scene(), "mirror"},
+          std::pair{test::glass_scene(), "glass"}}) {
+        RenderSettings settings = t.settings;
+        settings.width = 45;
+        settings.height = 19;
+        settings.spp = 1;
+        expect_same_render(t.scene, t.camera, settings, name);
+        settings.spp = 4;
+        expect_same_render(t.scene, t.camera, settings, std::string(name) + " spp 4");
+    }
+    // The default job's clip: every shading feature, textures, moving geometry.
+    const FrameScene demo = open_sequence("builtin:demo:detail=0.5")->evaluate(0.5);
+    RenderSettings settings;
+    settings.width = 70;
+    settings.height = 40;
+    settings.max_depth = 4;
+    expect_same_render(demo, *demo.camera, settings, "demo");
+}
+
+TEST(PixelMapping, TilesAndSpansCastTheSameHits) {
+    const test::TestScene t = test::mirror_scene();
+    const test::DeviceScene d = test::build_on_device(t.scene.triangles);
+    RenderSettings settings;
+    settings.width = 45;
+    settings.height = 19;
+    settings.spp = 4;
+    PrimaryCaster tiles(test::shared_context()), spans(test::shared_context());
+    tiles.set_pixel_mapping(PixelMapping::tiles);
+    spans.set_pixel_mapping(PixelMapping::spans);
+    const PrimaryHits a = tiles.cast(d.triangles, d.bvh, t.camera, settings);
+    const PrimaryHits b = spans.cast(d.triangles, d.bvh, t.camera, settings);
+    ASSERT_EQ(a.prims.size(), 45u * 19u * 4u);
+    EXPECT_EQ(a.prims, b.prims);
+    ASSERT_EQ(a.t.size(), b.t.size());
+    EXPECT_EQ(std::memcmp(a.t.data(), b.t.data(), a.t.size() * sizeof(float)), 0);
+}
+
+TEST(PixelMapping, CpuDevicesGetSpans) {
+    DeviceDescription cpu, gpu;
+    cpu.is_cpu = true;
+    gpu.is_gpu = true;
+    EXPECT_EQ(default_pixel_mapping(cpu), PixelMapping::spans);
+    EXPECT_EQ(default_pixel_mapping(gpu), PixelMapping::tiles);
+    EXPECT_EQ(pixel_mapping_define(PixelMapping::tiles), "");
+    // Work sizes: whole groups; spans cover every pixel once.
+    RenderSettings settings;
+    settings.width = 45;
+    settings.height = 19;
+    const TraceParams p = to_trace_params(Camera{}, settings, 0, 1);
+    EXPECT_EQ(trace_work_items(p, PixelMapping::tiles), 6u * 3u * REEL_TRACE_WG);
+    EXPECT_EQ(trace_work_items(p, PixelMapping::spans), 64u * 2u);  // 6 * 19 = 114 spans
+}
+
+}  // namespace
+}  // namespace reel
