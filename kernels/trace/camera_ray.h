@@ -80,20 +80,12 @@ REEL_INLINE void camera_ray_span(const TraceParams* p, int x0, int y, int i, int
     const float8 shear_x = d_x / d_z, shear_y = d_y / d_z;
     const float8 shear_z = select(select(iz, iy, kz == (int8)(1)), ix, kz == (int8)(0));
     /* Lane k out to Ray k. */
+    const float8 fields[9] = {dx, dy, dz, ix, iy, iz, shear_x, shear_y, shear_z};
+    const int8 axes[3] = {kx, ky, kz};
     float lanes_f[9][8];
     int lanes_k[3][8];
-    vstore8(dx, 0, lanes_f[0]);
-    vstore8(dy, 0, lanes_f[1]);
-    vstore8(dz, 0, lanes_f[2]);
-    vstore8(ix, 0, lanes_f[3]);
-    vstore8(iy, 0, lanes_f[4]);
-    vstore8(iz, 0, lanes_f[5]);
-    vstore8(shear_x, 0, lanes_f[6]);
-    vstore8(shear_y, 0, lanes_f[7]);
-    vstore8(shear_z, 0, lanes_f[8]);
-    vstore8(kx, 0, lanes_k[0]);
-    vstore8(ky, 0, lanes_k[1]);
-    vstore8(kz, 0, lanes_k[2]);
+    for (int f = 0; f < 9; ++f) vstore8(fields[f], 0, lanes_f[f]);
+    for (int a = 0; a < 3; ++a) vstore8(axes[a], 0, lanes_k[a]);
     const float3 eye = (float3)(p->eye_x, p->eye_y, p->eye_z);
     for (int k = 0; k < 8; ++k) {
         out[k].org = eye;
