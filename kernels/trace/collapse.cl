@@ -169,26 +169,30 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
     int lo, hi;
     collapse_chunk(level_size, &lo, &hi);
     for (int e = lo; e < hi; ++e) {
-        int link[REEL_WIDE], wide[REEL_WIDE];
-        vstore8(sets[e], 0, link);
         /* Inner children get their slots in binary-node order, not lane order: siblings of
          * the binary tree (adjacent ids, and so are their subtrees) are then neighbours in the
          * next level's queue, and the next collapse_plan finds their nodes in shared cache
-         * lines. */
-        int pending = 0;
+         * lines. A child's place is the number of the node's inner children with smaller
+         * ids (ids are distinct). */
+        const int8 links = sets[e];
+        const int8 inner = links > (int8)(0);
+        int link[REEL_WIDE];
+        vstore8(links, 0, link);
+        __global int* child = out[level_base + e].child;
+        int inner_count = 0;
         for (int k = 0; k < REEL_WIDE; ++k) {
-            wide[k] = link[k];
-            pending += link[k] > 0;
+            if (link[k] <= 0) {
+                child[k] = link[k];
+                continue;
+            }
+            const int8 below = inner & (links < (int8)(link[k])); /* -1 per smaller id */
+            const int4 b4 = below.lo + below.hi;
+            const int2 b2 = b4.lo + b4.hi;
+            const int s = slot - (b2.x + b2.y);
+            if (s < capacity - next_base) next_queue[s] = link[k];
+            child[k] = next_base + s;
+            ++inner_count;
         }
-        for (; pending > 0; --pending) {
-            int pick = -1;
-            for (int k = 0; k < REEL_WIDE; ++k)
-                if (link[k] > 0 && (pick < 0 || link[k] < link[pick])) pick = k;
-            if (slot < capacity - next_base) next_queue[slot] = link[pick];
-            wide[pick] = next_base + slot;
-            link[pick] = 0;
-            ++slot;
-        }
-        vstore8(vload8(0, wide), 0, out[level_base + e].child);
+        slot += inner_count;
     }
 }
