@@ -1,6 +1,7 @@
-/* Whitted ray tracing (DESIGN.md "Rendering (Whitted)"): one work-item per pixel, one 8 x 8
- * pixel tile per work-group, a deterministic stratified grid of samples_x * samples_y samples
- * per pixel at the cell centres, averaged (box filter). The shading model is in shading.h.
+/* Whitted ray tracing (DESIGN.md "Rendering (Whitted)"): one work-item per pixel of an 8 x 8
+ * tile per work-group, or with REEL_PIXEL_SPANS per span of eight pixels of a row (see the
+ * kernel below), a deterministic stratified grid of samples_x * samples_y samples per pixel
+ * at the cell centres, averaged (box filter). The shading model is in shading.h.
  *
  * Recursion is unrolled into a private stack of pending rays (origin, direction, weight,
  * depth). A hit at depth d < max_depth pushes at most two children (the reflection, with the
