@@ -1,17 +1,9 @@
 # Runs `reel bench build builtin:sphere-field:n=2000 --frames 0-1` and `reel bench report` on
 # its output folder, then checks that the files exist and are well formed.
+include("${CMAKE_CURRENT_LIST_DIR}/run_reel.cmake")
 file(REMOVE_RECURSE "${OUT}")
-execute_process(COMMAND "${REEL}" bench build builtin:sphere-field:n=2000 --frames 0-1
-                        --repeat 2 --out "${OUT}"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "reel bench build failed (${rc}): ${out}${err}")
-endif()
-execute_process(COMMAND "${REEL}" bench report "${OUT}"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "reel bench report failed (${rc}): ${out}${err}")
-endif()
+run_reel(bench build builtin:sphere-field:n=2000 --frames 0-1 --repeat 2 --out "${OUT}")
+run_reel(bench report "${OUT}")
 
 foreach(name build.csv build_levels.csv machine.csv report.md)
     if(NOT EXISTS "${OUT}/${name}")

@@ -3,14 +3,7 @@
 # the report works and says that no device was measured. --files takes a ';'-separated list
 # like `bench trace --scenes`, and still the space-separated one. A machine.csv that an
 # earlier command measured a device in is kept.
-function(run_reel)
-    execute_process(COMMAND "${REEL}" ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out
-                    ERROR_VARIABLE err)
-    if(NOT rc EQUAL 0)
-        list(JOIN ARGN " " args)
-        message(FATAL_ERROR "reel ${args} failed (${rc}): ${out}${err}")
-    endif()
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/run_reel.cmake")
 
 # Two rows (one per file, one builder) after the header.
 function(expect_two_rows dir)

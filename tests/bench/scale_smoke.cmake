@@ -2,18 +2,10 @@
 # default builders, then `reel bench report`; checks that scale.csv has one row per builder
 # and point, that the file's row names it at its own triangle count, that the ratio to Embree
 # and Mtris/s are there, and that the report holds the side-by-side and paper tables.
+include("${CMAKE_CURRENT_LIST_DIR}/run_reel.cmake")
 file(REMOVE_RECURSE "${OUT}")
-execute_process(COMMAND "${REEL}" bench scale --sizes 1000 --files "${MESH}" --repeat 1
-                        --out "${OUT}"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "reel bench scale failed (${rc}): ${out}${err}")
-endif()
-execute_process(COMMAND "${REEL}" bench report "${OUT}"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "reel bench report failed (${rc}): ${out}${err}")
-endif()
+run_reel(bench scale --sizes 1000 --files "${MESH}" --repeat 1 --out "${OUT}")
+run_reel(bench report "${OUT}")
 
 file(STRINGS "${OUT}/scale.csv" lines)
 list(GET lines 0 header)

@@ -1,18 +1,11 @@
 # Runs `reel bench trace` on a tiny scene (gpu builder, both traversals) and `reel bench
 # report` on its output, then checks trace.csv: one row, every cell of the header, finite
 # rates, and with Embree the cast's hits equal to Embree's for (nearly) every ray.
+include("${CMAKE_CURRENT_LIST_DIR}/run_reel.cmake")
 file(REMOVE_RECURSE "${OUT}")
-execute_process(COMMAND "${REEL}" bench trace --scenes builtin:sphere-field:n=2000
-                        --builders gpu --binary --width 48 --height 27 --repeat 2 --out "${OUT}"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "reel bench trace failed (${rc}): ${out}${err}")
-endif()
-execute_process(COMMAND "${REEL}" bench report "${OUT}"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "reel bench report failed (${rc}): ${out}${err}")
-endif()
+run_reel(bench trace --scenes builtin:sphere-field:n=2000 --builders gpu --binary --width 48
+         --height 27 --repeat 2 --out "${OUT}")
+run_reel(bench report "${OUT}")
 
 file(STRINGS "${OUT}/trace.csv" lines)
 list(LENGTH lines count)
