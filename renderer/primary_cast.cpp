@@ -16,18 +16,10 @@ constexpr const char* kProgram = "trace/cast.cl";
 PrimaryCaster::PrimaryCaster(ClContext& cl)
     : cl_(cl),
       mapping_(default_pixel_mapping(cl.device_description())),
+      cast_(cl, kProgram, "cast_primary"),
       placeholder_(cl.buffer(16, CL_MEM_READ_ONLY)),
       overflow_(cl.buffer(sizeof(cl_int))),
       layout_(cl) {}
-
-cl::Kernel& PrimaryCaster::kernel_for(Traversal traversal, PixelMapping mapping) {
-    std::string defines = pixel_mapping_define(mapping);
-    if (traversal == Traversal::binary) defines += " -D REEL_TRAVERSAL_BINARY";
-    auto it = kernels_.find(defines);
-    if (it == kernels_.end())
-        it = kernels_.emplace(defines, cl_.kernel(kProgram, "cast_primary", defines)).first;
-    return it->second;
-}
 
 PrimaryHits PrimaryCaster::cast(const cl::Buffer& triangles, const DeviceBvh& bvh,
                                 const Camera& camera, const RenderSettings& settings) {
@@ -51,7 +43,7 @@ PrimaryHits PrimaryCaster::cast(const cl::Buffer& triangles, const DeviceBvh& bv
         nodes = &layout_.convert(bvh).nodes;
         out.layout_ms = layout_.last_ms();
     }
-    cl::Kernel& kernel = kernel_for(traversal_, mapping_);
+    cl::Kernel& kernel = cast_.get(traversal_defines(traversal_, mapping_));
     set_kernel_args(kernel, empty ? placeholder_ : triangles, empty ? placeholder_ : *nodes,
                     empty ? placeholder_ : bvh.nodes, empty ? placeholder_ : bvh.tri_indices,
                     params, hits_, overflow_);

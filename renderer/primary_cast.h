@@ -7,12 +7,11 @@
 // pixel mapping and the traversal: the 8-wide layout derived per call, or the builder's binary
 // tree.
 
-#include <map>
-#include <string>
 #include <vector>
 
 #include "bvh/gpu_builder.h"
 #include "renderer/cl/context.h"
+#include "renderer/cl/kernel_variants.h"
 #include "renderer/tracer.h"
 #include "renderer/wide_layout.h"
 
@@ -41,12 +40,10 @@ class PrimaryCaster {
                      const RenderSettings& settings);
 
   private:
-    cl::Kernel& kernel_for(Traversal traversal, PixelMapping mapping);
-
     ClContext& cl_;
     Traversal traversal_ = Traversal::wide;
     PixelMapping mapping_;
-    std::map<std::string, cl::Kernel> kernels_;  // per defines string
+    KernelVariants cast_;
     cl::Buffer placeholder_, overflow_, hits_;
     std::size_t hits_capacity_ = 0;
     WideLayout layout_;

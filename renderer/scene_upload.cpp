@@ -254,6 +254,13 @@ std::string pixel_mapping_define(PixelMapping mapping) {
     return mapping == PixelMapping::spans ? "-D REEL_PIXEL_SPANS" : "";
 }
 
+std::string traversal_defines(Traversal traversal, PixelMapping mapping) {
+    std::string defines;
+    if (traversal == Traversal::binary) defines += " -D REEL_TRAVERSAL_BINARY";
+    if (mapping == PixelMapping::spans) defines += " " + pixel_mapping_define(mapping);
+    return defines;
+}
+
 std::size_t trace_work_items(const TraceParams& params, PixelMapping mapping) {
     if (mapping == PixelMapping::spans) {
         const std::size_t spans_x = (params.width + REEL_PIXEL_SPAN - 1) / REEL_PIXEL_SPAN;

@@ -94,6 +94,10 @@ PixelMapping default_pixel_mapping(const DeviceDescription& device);
 // The -D switch that selects the mapping in the trace kernels ("" for tiles).
 std::string pixel_mapping_define(PixelMapping mapping);
 
+// The -D switches both trace kernels take for `traversal` and `mapping`, each with a leading
+// space ("" for the wide traversal over tiles).
+std::string traversal_defines(Traversal traversal, PixelMapping mapping);
+
 // Global work size of the trace kernels (whitted.cl, cast.cl) for `params`: tiles, one
 // work-group of REEL_TRACE_WG work-items per REEL_TRACE_TILE^2 tile, partial tiles at the edges
 // included; spans, one work-item per REEL_PIXEL_SPAN pixels of a row (a partial span at the

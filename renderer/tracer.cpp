@@ -26,6 +26,7 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 Tracer::Tracer(ClContext& cl)
     : cl_(cl),
       placeholder_(cl.buffer(16, CL_MEM_READ_ONLY)),
+      whitted_(cl, kProgram, "whitted"),
       count_rays_(cl.kernel(kCountProgram, "count_rays")),
       totals_(cl.buffer(REEL_COUNTER_COUNT * sizeof(cl_ulong))),
       layout_(cl),
@@ -48,13 +49,6 @@ const cl::Buffer& Tracer::upload(GrowingBuffer& b, const void* data, std::size_t
         check_cl(cl_.queue().enqueueWriteBuffer(b.buffer, CL_TRUE, 0, bytes, data),
                  std::string("clEnqueueWriteBuffer(") + what + ")");
     return b.buffer;
-}
-
-cl::Kernel& Tracer::kernel_for(const std::string& defines) {
-    auto it = kernels_.find(defines);
-    if (it == kernels_.end())
-        it = kernels_.emplace(defines, cl_.kernel(kProgram, "whitted", defines)).first;
-    return it->second;
 }
 
 Image Tracer::render(const FrameScene& scene, const cl::Buffer& triangles, const DeviceBvh& bvh,
@@ -100,10 +94,9 @@ Image Tracer::render(const FrameScene& scene, const DeviceGeometry& geometry, co
         throw Error("tracer: the BVH holds " + std::to_string(bvh.triangles) +
                     " triangles, the scene " + std::to_string(n));
     const TraceFeatures features = scene_features(scene, geometry.has_normals, geometry.has_uvs);
-    defines_ = trace_defines(features, settings.max_depth);
-    if (traversal_ == Traversal::binary) defines_ += " -D REEL_TRAVERSAL_BINARY";
-    if (mapping_ == PixelMapping::spans) defines_ += " " + pixel_mapping_define(mapping_);
-    cl::Kernel& kernel = kernel_for(defines_);
+    defines_ =
+        trace_defines(features, settings.max_depth) + traversal_defines(traversal_, mapping_);
+    cl::Kernel& kernel = whitted_.get(defines_);
 
     const auto upload_start = std::chrono::steady_clock::now();
     upload_bytes_ = 0;

@@ -13,12 +13,12 @@
 
 #include <cstddef>
 #include <glm/glm.hpp>
-#include <map>
 #include <string>
 #include <vector>
 
 #include "bvh/gpu_builder.h"
 #include "renderer/cl/context.h"
+#include "renderer/cl/kernel_variants.h"
 #include "renderer/wide_layout.h"
 #include "sequences/frame_scene.h"
 
@@ -115,11 +115,10 @@ class Tracer {
     const cl::Buffer& upload(GrowingBuffer& b, const void* data, std::size_t bytes,
                              const char* what);
     const cl::Buffer& reserve(GrowingBuffer& b, std::size_t bytes);
-    cl::Kernel& kernel_for(const std::string& defines);
 
     ClContext& cl_;
     cl::Buffer placeholder_;  // bound to the arguments of attributes a frame does not have
-    std::map<std::string, cl::Kernel> kernels_;  // per defines string
+    KernelVariants whitted_;
     cl::Kernel count_rays_;
     cl::Buffer totals_;  // REEL_COUNTER_COUNT 64-bit ray counts
     GrowingBuffer material_ids_, materials_, lights_, normals_, uvs_, texture_infos_, texels_;

@@ -23,7 +23,7 @@ void expect_same_render(const FrameScene& scene, const Camera& camera,
     TraceStats ts, ss;
     const Image a = test::render_device(scene, camera, settings, &ts, &tiles);
     const Image b = test::render_device(scene, camera, settings, &ss, &spans);
-    EXPECT_EQ(spans.last_defines().find("REEL_PIXEL_SPANS") == std::string::npos, false) << name;
+    EXPECT_NE(spans.last_defines().find("REEL_PIXEL_SPANS"), std::string::npos) << name;
     EXPECT_EQ(tiles.last_defines().find("REEL_PIXEL_SPANS"), std::string::npos) << name;
     ASSERT_EQ(a.rgba.size(), b.rgba.size()) << name;
     EXPECT_EQ(std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)), 0)
