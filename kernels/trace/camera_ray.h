@@ -28,15 +28,25 @@ REEL_INLINE int pixel_span(const TraceParams* p, int* x0, int* y) {
     return *y < p->height ? min(REEL_PIXEL_SPAN, p->width - *x0) : 0;
 }
 
+/* The centre of stratified cell (i, j) within its pixel, x and y side by side: one vector
+ * division where the scalar form has two (the same correctly rounded quotients lane by lane). */
+REEL_INLINE float2 sample_cell(const TraceParams* p, int i, int j) {
+    return (float2)((float)i + 0.5f, (float)j + 0.5f) /
+           (float2)((float)p->samples_x, (float)p->samples_y);
+}
+
+/* The ray's slot in the cast's output and in primary_rays() (renderer/bench/embree_anchor.cpp):
+ * pixel rows top down, pixels left to right, then the pixel's samples row by row. */
+REEL_INLINE int primary_ray_index(const TraceParams* p, int x, int y, int i, int j) {
+    return (y * p->width + x) * (p->samples_x * p->samples_y) + j * p->samples_x + i;
+}
+
 REEL_INLINE Ray camera_ray(const TraceParams* p, int x, int y, int i, int j) {
     const float3 eye = (float3)(p->eye_x, p->eye_y, p->eye_z);
     const float3 forward = (float3)(p->forward_x, p->forward_y, p->forward_z);
     const float3 right = (float3)(p->right_x, p->right_y, p->right_z);
     const float3 up = (float3)(p->up_x, p->up_y, p->up_z);
-    /* x and y side by side: one vector division where the scalar form has two (the same
-     * correctly rounded quotients lane by lane). */
-    const float2 cell = (float2)((float)i + 0.5f, (float)j + 0.5f) /
-                        (float2)((float)p->samples_x, (float)p->samples_y);
+    const float2 cell = sample_cell(p, i, j);
     const float2 pos = (float2)((float)x, (float)y) + cell;
     const float2 s = 2.0f * pos / (float2)((float)p->width, (float)p->height);
     const float sx = s.x - 1.0f, sy = 1.0f - s.y;
@@ -52,8 +62,7 @@ REEL_INLINE Ray camera_ray(const TraceParams* p, int x, int y, int i, int j) {
 #error "camera_ray_span() computes REEL_PIXEL_SPAN rays as float8"
 #endif
 REEL_INLINE void camera_ray_span(const TraceParams* p, int x0, int y, int i, int j, Ray* out) {
-    const float2 cell = (float2)((float)i + 0.5f, (float)j + 0.5f) /
-                        (float2)((float)p->samples_x, (float)p->samples_y);
+    const float2 cell = sample_cell(p, i, j);
     const float8 px = convert_float8((int8)(x0) + (int8)(0, 1, 2, 3, 4, 5, 6, 7)) + cell.x;
     const float py = (float)y + cell.y;
     const float8 sx = 2.0f * px / (float8)((float)p->width) - 1.0f;

@@ -10,8 +10,8 @@
  * - otherwise one pixel per work-item, one tile per group; every work-item of the tile sets
  *   up its ray before any traces (see whitted.cl for why).
  *
- * hits[ray] = (triangle index or -1, the hit distance's bits) with ray = (y * width + x) *
- * spp + j * samples_x + i, the order of primary_rays() in renderer/bench/embree_anchor.cpp.
+ * hits[primary_ray_index()] = (triangle index or -1, the hit distance's bits), the order of
+ * primary_rays() in renderer/bench/embree_anchor.cpp.
  * *overflow is set if any traversal stack overflowed (impossible within the depth cap). */
 
 #include "../shared/trace_types.h"
@@ -22,7 +22,6 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void cast_pr
     __global const Triangle* triangles, __global const TraversalNode* nodes,
     __global const BvhNode* binary_nodes, __global const int* tri_indices, TraceParams params,
     __global int2* hits, __global int* overflow) {
-    const int spp = params.samples_x * params.samples_y;
     const SceneGeometry g =
         scene_geometry(triangles, nodes, binary_nodes, tri_indices, params.triangle_count);
     int overflowed = 0;
@@ -36,8 +35,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void cast_pr
             camera_ray_span(&params, x0, y, i, j, rays);
             for (int k = 0; k < span; ++k) {
                 const Hit hit = closest_hit(&g, &rays[k], INFINITY, &overflowed);
-                hits[(y * params.width + x0 + k) * spp + j * params.samples_x + i] =
-                    (int2)(hit.prim, as_int(hit.t));
+                hits[primary_ray_index(&params, x0 + k, y, i, j)] = (int2)(hit.prim, as_int(hit.t));
             }
         }
     }
@@ -54,8 +52,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void cast_pr
             if (inside) {
                 const Ray r = rays[lid];
                 const Hit hit = closest_hit(&g, &r, INFINITY, &overflowed);
-                hits[(y * params.width + x) * spp + j * params.samples_x + i] =
-                    (int2)(hit.prim, as_int(hit.t));
+                hits[primary_ray_index(&params, x, y, i, j)] = (int2)(hit.prim, as_int(hit.t));
             }
             barrier(CLK_LOCAL_MEM_FENCE);
         }
