@@ -16,6 +16,21 @@
 namespace reel {
 namespace {
 
+// tinygltf's file reader with one check first: the file must be a regular file. tinygltf 2.7
+// sizes its buffer by seeking to the end, and a buffer or image URI that resolves to a folder
+// (found by reel_gltf_fuzzer: a URI of "%%%%..." decodes to the glTF's own folder) seeks to
+// LLONG_MAX there, so it asked for an 8 EiB vector (std::bad_alloc) instead of reporting the
+// URI. tinygltf puts "File read error : <path> : " before the message.
+bool read_regular_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                       void* user_data) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        if (err) *err += "not a regular file";
+        return false;
+    }
+    return tinygltf::ReadWholeFile(out, err, path, user_data);
+}
+
 // Images stay encoded (tinygltf's `as_is`): decoding every image of a file costs more than
 // parsing it, and only base colour textures are ever decoded (gltf_materials.h).
 // `user_data` is the model being loaded. tinygltf 2.7 hands an image's bufferView to this
@@ -51,11 +66,15 @@ bool keep_encoded_image(tinygltf::Image* image, const int index, std::string* er
     return true;
 }
 
+// tinygltf's messages line by line, trimmed. A NUL (a %00 in a URI decodes to one) is written
+// as \0: the messages end up in exception texts, which are printed as C strings.
 std::vector<std::string> split_lines(const std::string& text) {
     std::vector<std::string> out;
     std::istringstream in(text);
     std::string line;
     while (std::getline(in, line)) {
+        for (std::size_t nul = line.find('\0'); nul != std::string::npos; nul = line.find('\0'))
+            line.replace(nul, 1, "\\0");
         const std::size_t first = line.find_first_not_of(" \t\r");
         if (first == std::string::npos) continue;
         out.push_back(line.substr(first, line.find_last_not_of(" \t\r") - first + 1));
@@ -125,6 +144,8 @@ GltfDocument GltfDocument::load(const std::string& path, std::vector<std::string
     if (ext != ".glb" && ext != ".gltf") fail(path, "expected a .gltf or .glb file");
 
     tinygltf::TinyGLTF loader;
+    loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_regular_file,
+                           &tinygltf::WriteWholeFile, nullptr});
     auto model = std::make_unique<tinygltf::Model>();
     loader.SetImageLoader(keep_encoded_image, model.get());
     std::string err, warn;

@@ -301,6 +301,22 @@ TEST(GltfMesh, ErrorsNameTheFile) {
     const std::string empty =
         test::write_gltf(dir, "empty", bin, R"("nodes": [{}], "scenes": [{"nodes": [0]}])");
     EXPECT_EQ(error_of(empty), empty + ": no triangles in scene 0");
+
+    // A buffer URI that names a folder: tinygltf 2.7 sized its read by seeking to the end,
+    // which a folder answers with LLONG_MAX (std::bad_alloc; found by reel_gltf_fuzzer). A %00
+    // in the URI shows as \0 instead of cutting the message off.
+    std::filesystem::create_directory(dir.path() / "folder");
+    for (const std::string& uri : {std::string("folder"), std::string("folder%00x")}) {
+        const std::string folder_uri =
+            dir.write("folder_uri.gltf",
+                      R"({"asset": {"version": "2.0"}, "buffers": [{"uri": ")" + uri +
+                          R"(", "byteLength": 4}], "nodes": [{}], "scenes": [{"nodes": [0]}]})");
+        e = error_of(folder_uri);
+        EXPECT_EQ(e.rfind(folder_uri + ": cannot load glTF: ", 0), 0u) << e;
+        const std::string shown = uri == "folder" ? uri : std::string("folder\\0x");
+        EXPECT_NE(e.find("/" + shown + " : not a regular file"), std::string::npos) << e;
+        EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+    }
 }
 
 }  // namespace
