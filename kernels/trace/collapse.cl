@@ -21,6 +21,29 @@
  * instead of waiting for each node's chain of REEL_WIDE dependent loads in turn. */
 #define REEL_COLLAPSE_BLOCK 8
 
+/* A hint to start loading the cache line at p. The opening below is a chain of dependent
+ * loads (a candidate is only known once its parent is read), so each step waited for its
+ * children's line; prefetching every inner candidate's children as soon as it is known puts
+ * that wait one opening step earlier, where the block's other nodes hide it (measured side by
+ * side at 1M triangles: layout 1.25-1.34x faster). OpenCL C's prefetch() is a no-op on PoCL;
+ * the clang builtin is used where the compiler has it, else nothing. */
+#ifdef __has_builtin
+#if __has_builtin(__builtin_prefetch)
+#define REEL_PREFETCH(p) __builtin_prefetch(p)
+#endif
+#endif
+#ifndef REEL_PREFETCH
+#define REEL_PREFETCH(p) ((void)(p))
+#endif
+
+/* Both lines of the sibling pair at left child c: pairs start at odd indices (the root is
+ * node 0), so the 64 bytes of a 32-byte node pair straddle two cache lines. */
+REEL_INLINE void prefetch_children(__global const BvhNode* nodes, BvhNode n) {
+    if (n.count != 0) return;
+    REEL_PREFETCH(&nodes[n.left_or_first]);
+    REEL_PREFETCH(&nodes[n.left_or_first + 1]);
+}
+
 /* Half the surface area of a node's box: the ranking of the greedy opening. */
 REEL_INLINE float half_area(BvhNode n) {
     const float dx = n.max_x - n.min_x, dy = n.max_y - n.min_y, dz = n.max_z - n.min_z;
@@ -63,6 +86,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
             id[j][0] = root;
             left[j][0] = n.left_or_first;
             rank[j][0] = n.count == 0 ? 0.0f : -1.0f;
+            prefetch_children(nodes, n);
             size[j] = 1;
             stopped[j] = 0;
         }
@@ -99,6 +123,8 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
                 left[j][s] = r.left_or_first;
                 rank[j][best] = l.count == 0 ? half_area(l) : -1.0f;
                 rank[j][s] = r.count == 0 ? half_area(r) : -1.0f;
+                prefetch_children(nodes, l);
+                prefetch_children(nodes, r);
                 size[j] = s + 1;
             }
         }
