@@ -1,5 +1,7 @@
 #include "renderer/cl/context.h"
 
+#include <sys/mman.h>
+
 #include <cstdlib>
 
 #include "renderer/cl/kernel_source.h"
@@ -57,6 +59,12 @@ DeviceDescription describe(const cl::Platform& platform, const cl::Device& devic
     return d;
 }
 
+// REEL_HUGE_PAGES=0 turns the huge-page backing of CPU-device buffers off (to compare).
+bool huge_pages_from_environment() {
+    const char* value = std::getenv("REEL_HUGE_PAGES");
+    return value == nullptr || std::string(value) != "0";
+}
+
 std::optional<std::string> device_override_from_environment() {
     const char* value = std::getenv("REEL_DEVICE");
     if (!value) return std::nullopt;
@@ -94,6 +102,7 @@ ClContext::ClContext(DeviceType requested) {
         choose_device(descriptions, requested, device_override_from_environment());
     entry_ = entries[choice.index];
     warning_ = choice.warning;
+    huge_pages_ = entry_.description.is_cpu && huge_pages_from_environment();
 
     cl_int status = CL_SUCCESS;
     context_ = cl::Context(entry_.device, nullptr, nullptr, nullptr, &status);
@@ -142,9 +151,36 @@ cl::Kernel ClContext::kernel(const std::string& path, const std::string& name,
 }
 
 cl::Buffer ClContext::buffer(std::size_t bytes, cl_mem_flags flags) {
+    if (huge_pages_ && bytes >= kHugePageBytes) return huge_page_buffer(bytes, flags);
     cl_int status = CL_SUCCESS;
     cl::Buffer b(context_, flags, bytes == 0 ? 1 : bytes, nullptr, &status);
     check_cl(status, "clCreateBuffer(" + std::to_string(bytes) + " bytes)");
+    return b;
+}
+
+cl::Buffer ClContext::huge_page_buffer(std::size_t bytes, cl_mem_flags flags) {
+    const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+    void* memory = std::aligned_alloc(kHugePageBytes, rounded);
+    if (memory == nullptr)
+        throw ClError(CL_OUT_OF_HOST_MEMORY,
+                      "aligned_alloc(" + std::to_string(rounded) + " bytes) for a buffer");
+    // Only a hint: where transparent huge pages are off the kernel refuses it (EINVAL) and
+    // the buffer keeps 4 KiB pages, as any other allocation would.
+    madvise(memory, rounded, MADV_HUGEPAGE);
+    cl_int status = CL_SUCCESS;
+    cl::Buffer b(context_, flags | CL_MEM_USE_HOST_PTR, bytes, memory, &status);
+    if (status != CL_SUCCESS) {
+        std::free(memory);
+        check_cl(status, "clCreateBuffer(" + std::to_string(bytes) + " bytes, host memory)");
+    }
+    // The memory lives as long as the buffer: freed once the runtime releases it.
+    status = clSetMemObjectDestructorCallback(
+        b(), [](cl_mem, void* p) { std::free(p); }, memory);
+    if (status != CL_SUCCESS) {
+        b = cl::Buffer();  // released now, so the memory can go
+        std::free(memory);
+        check_cl(status, "clSetMemObjectDestructorCallback");
+    }
     return b;
 }
 

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -146,6 +148,55 @@ TEST(PrimBoundsKernel, NegativeZeroBecomesPositiveZero) {
     const PrimBoundsResult r = run_prim_bounds(cl, tris);
     EXPECT_FALSE(std::signbit(r.boxes[0].lo.x));
     EXPECT_FALSE(std::signbit(r.boxes[0].hi.z));
+}
+
+// What buffer() gave: its flags and, for host memory it uses, that memory's address.
+struct BufferBacking {
+    bool host_memory = false;
+    std::uintptr_t address = 0;
+};
+
+BufferBacking backing_of(const cl::Buffer& b) {
+    BufferBacking k;
+    k.host_memory = (b.getInfo<CL_MEM_FLAGS>() & CL_MEM_USE_HOST_PTR) != 0;
+    k.address = reinterpret_cast<std::uintptr_t>(b.getInfo<CL_MEM_HOST_PTR>());
+    return k;
+}
+
+// Bytes through the device and back: written, copied on the device into a second buffer of the
+// other kind (small, runtime-allocated), read back.
+void expect_round_trip(ClContext& cl, cl::Buffer& big, std::size_t bytes) {
+    std::vector<unsigned char> pattern(bytes), back(bytes, 0);
+    for (std::size_t i = 0; i < bytes; ++i) pattern[i] = static_cast<unsigned char>(i * 131 + 7);
+    cl::Buffer small = cl.buffer(4096);
+    auto& q = cl.queue();
+    ASSERT_EQ(q.enqueueWriteBuffer(big, CL_TRUE, 0, bytes, pattern.data()), CL_SUCCESS);
+    ASSERT_EQ(q.enqueueCopyBuffer(big, small, bytes - 4096, 0, 4096), CL_SUCCESS);
+    ASSERT_EQ(q.enqueueCopyBuffer(small, big, 0, 0, 4096), CL_SUCCESS);
+    ASSERT_EQ(q.enqueueReadBuffer(big, CL_TRUE, 0, bytes, back.data()), CL_SUCCESS);
+    EXPECT_EQ(0, std::memcmp(back.data(), pattern.data() + bytes - 4096, 4096));
+    EXPECT_EQ(0, std::memcmp(back.data() + 4096, pattern.data() + 4096, bytes - 4096));
+}
+
+TEST(ClContext, BigBuffersOnCpuDevicesLiveInHugePageAlignedHostMemory) {
+    constexpr std::size_t kHuge = std::size_t{2} << 20;
+    unsetenv("REEL_HUGE_PAGES");
+    ClContext cl(DeviceType::any);
+    const bool cpu = cl.device_description().is_cpu;
+    cl::Buffer big = cl.buffer(3 * kHuge + 12);  // not a multiple of the page
+    const BufferBacking b = backing_of(big);
+    EXPECT_EQ(b.host_memory, cpu);
+    if (cpu) EXPECT_EQ(b.address % kHuge, 0u) << std::hex << b.address;
+    EXPECT_EQ(big.getInfo<CL_MEM_SIZE>(), 3 * kHuge + 12);  // the size asked for, not rounded
+    EXPECT_FALSE(backing_of(cl.buffer(kHuge - 1)).host_memory);
+    expect_round_trip(cl, big, 3 * kHuge + 12);
+
+    setenv("REEL_HUGE_PAGES", "0", 1);
+    ClContext plain(DeviceType::any);
+    unsetenv("REEL_HUGE_PAGES");
+    cl::Buffer runtime_owned = plain.buffer(3 * kHuge);
+    EXPECT_FALSE(backing_of(runtime_owned).host_memory);
+    expect_round_trip(plain, runtime_owned, 3 * kHuge);
 }
 
 TEST(ClContext, BrokenKernelThrowsWithTheCompilerLog) {
