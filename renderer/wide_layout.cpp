@@ -18,9 +18,12 @@ constexpr int kGroupSize = 64;  // REEL_WG_COLLAPSE
 // A level's work-items take at least this many queued nodes each: levels near the root are
 // a handful of nodes, where one group (one PoCL thread) and no idle launches is cheapest.
 constexpr int kNodesPerItem = 4;
-// At most this many groups per level launch (2 per PoCL thread and more, POCL_NOTES.md
-// advice 4); it also sizes the per-item counts that collapse_emit scans.
-constexpr int kMaxGroups = 64;
+// At most this many groups per level launch; it also sizes the per-item counts that
+// collapse_emit scans. The two big levels of a 1M-triangle tree (30-40K nodes) then give each
+// work-item a few nodes and PoCL's threads many groups to share: 256 measured 1.06-1.08x faster
+// layouts there than 64 and 1.03x than 128 (512: the same as 256); smaller trees never
+// reach 64 groups.
+constexpr int kMaxGroups = 256;
 
 int ceil_div(int a, int b) { return (a + b - 1) / b; }
 
