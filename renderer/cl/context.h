@@ -53,9 +53,9 @@ class ClContext {
     // A device buffer of `bytes` (at least 1, since OpenCL rejects empty buffers). On a CPU
     // device one of at least 2 MiB lives in host memory aligned to 2 MiB and marked for
     // transparent huge pages (madvise; CL_MEM_USE_HOST_PTR), unless REEL_HUGE_PAGES=0: the BVH,
-    // its wide layout and the triangles are read at random by every ray, and with 4 KiB pages
-    // nearly every such read at 1M triangles also misses the TLB. Measured side by side at 1M
-    // triangles: cast 1.03x, wide layout 1.10x. Embree gives its BVH memory the same hint.
+    // its wide layout and the triangles are read at random by every ray: at 1M triangles about
+    // 70 MB, some 18,000 pages of 4 KiB, far more than the TLB covers. Measured side by side
+    // at 1M triangles: cast 1.03x, wide layout 1.10x. Embree gives its BVH memory the same hint.
     cl::Buffer buffer(std::size_t bytes, cl_mem_flags flags = CL_MEM_READ_WRITE);
 
   private:
