@@ -36,8 +36,8 @@
 #define REEL_PREFETCH(p) ((void)(p))
 #endif
 
-/* Both lines of the sibling pair at left child c: pairs start at odd indices (the root is
- * node 0), so the 64 bytes of a 32-byte node pair straddle two cache lines. */
+/* Both lines of the sibling pair below inner node n: the device builder allocates pairs after
+ * the root (node 0), so a pair starts at an odd index and its 64 bytes straddle two lines. */
 REEL_INLINE void prefetch_children(__global const BvhNode* nodes, BvhNode n) {
     if (n.count != 0) return;
     REEL_PREFETCH(&nodes[n.left_or_first]);

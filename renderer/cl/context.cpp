@@ -164,8 +164,8 @@ cl::Buffer ClContext::huge_page_buffer(std::size_t bytes, cl_mem_flags flags) {
     if (memory == nullptr)
         throw ClError(CL_OUT_OF_HOST_MEMORY,
                       "aligned_alloc(" + std::to_string(rounded) + " bytes) for a buffer");
-    // Only a hint: where transparent huge pages are off the kernel refuses it (EINVAL) and
-    // the buffer keeps 4 KiB pages, as any other allocation would.
+    // Only a hint: with transparent huge pages set to 'never' it changes nothing, and a kernel
+    // without them refuses it (EINVAL); the buffer then has 4 KiB pages like any allocation.
     madvise(memory, rounded, MADV_HUGEPAGE);
     cl_int status = CL_SUCCESS;
     cl::Buffer b(context_, flags | CL_MEM_USE_HOST_PTR, bytes, memory, &status);
