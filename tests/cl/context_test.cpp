@@ -186,7 +186,9 @@ TEST(ClContext, BigBuffersOnCpuDevicesLiveInHugePageAlignedHostMemory) {
     cl::Buffer big = cl.buffer(3 * kHuge + 12);  // not a multiple of the page
     const BufferBacking b = backing_of(big);
     EXPECT_EQ(b.host_memory, cpu);
-    if (cpu) EXPECT_EQ(b.address % kHuge, 0u) << std::hex << b.address;
+    if (cpu) {
+        EXPECT_EQ(b.address % kHuge, 0u) << std::hex << b.address;
+    }
     EXPECT_EQ(big.getInfo<CL_MEM_SIZE>(), 3 * kHuge + 12);  // the size asked for, not rounded
     EXPECT_FALSE(backing_of(cl.buffer(kHuge - 1)).host_memory);
     expect_round_trip(cl, big, 3 * kHuge + 12);
