@@ -91,9 +91,6 @@ TraceParams to_trace_params(const Camera& camera, const RenderSettings& settings
 // Spans on CPU devices, tiles elsewhere (PixelMapping, renderer/tracer.h).
 PixelMapping default_pixel_mapping(const DeviceDescription& device);
 
-// The -D switch that selects the mapping in the trace kernels ("" for tiles).
-std::string pixel_mapping_define(PixelMapping mapping);
-
 // The -D switches both trace kernels take for `traversal` and `mapping`, each with a leading
 // space ("" for the wide traversal over tiles).
 std::string traversal_defines(Traversal traversal, PixelMapping mapping);
