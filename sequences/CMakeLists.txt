@@ -6,6 +6,7 @@ find_package(glm REQUIRED)
 
 add_library(reel_sequences STATIC
     builtin_meshes.cpp
+    encoded_image.cpp
     frame_pattern.cpp
     gltf_accessor.cpp
     gltf_animation.cpp
@@ -34,7 +35,9 @@ reel_target_defaults(reel_sequences)
 # headers come in as SYSTEM includes so reel's warning flags do not apply to them.
 find_path(REEL_STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 target_include_directories(reel_sequences SYSTEM PRIVATE ${REEL_STB_INCLUDE_DIR})
+# encoded_image.cpp calls stb_image itself (the header check before a texture is decoded).
+find_library(REEL_STB_LIBRARY stb REQUIRED)
 # glm appears in the public headers (gltf_mesh.h, gltf_accessor.h).
 target_link_libraries(reel_sequences
     PUBLIC glm::glm
-    PRIVATE TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader Threads::Threads)
+    PRIVATE TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader Threads::Threads ${REEL_STB_LIBRARY})

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "bvh/error.h"
+#include "sequences/encoded_image.h"
 
 namespace reel {
 namespace {
@@ -188,6 +189,10 @@ Texture decode_gltf_image(const GltfDocument& doc, int image, bool srgb) {
     tinygltf::Image decoded;
     const tinygltf::Image* img = &in;
     if (in.as_is || in.width <= 0) {
+        if (!in.image.empty()) {
+            if (const auto problem = encoded_image_problem(in.image.data(), in.image.size()))
+                throw Error(FileLoc{doc.path()}, what + " " + *problem);
+        }
         std::string err, warn;
         if (in.image.empty() ||
             !tinygltf::LoadImageData(&decoded, image, &err, &warn, 0, 0, in.image.data(),

@@ -1,6 +1,7 @@
 reel_add_test_binary(reel_sequences_tests
     SOURCES
         builtin_meshes_test.cpp
+        encoded_image_test.cpp
         frame_pattern_test.cpp
         gltf_accessor_test.cpp
         gltf_animation_test.cpp
