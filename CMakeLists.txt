@@ -52,7 +52,6 @@ if(REEL_WITH_EMBREE)
 endif()
 
 add_subdirectory(kernels)
-add_subdirectory(renderer/cl)
 add_subdirectory(bvh)
 add_subdirectory(sequences)
 add_subdirectory(renderer)

@@ -1,9 +1,9 @@
 #include "bvh/builder.h"
 
 #include "bvh/binned_cpu_builder.h"
-#include "bvh/error.h"
 #include "bvh/gpu_builder.h"
 #include "bvh/sweep_builder.h"
+#include "kernels/host/error.h"
 #ifdef REEL_WITH_EMBREE
 #include "bvh/embree_builder.h"
 #endif

@@ -15,7 +15,7 @@
 #include <xmmintrin.h>
 #endif
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "kernels/shared/aabb.h"
 
 namespace reel {

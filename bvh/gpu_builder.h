@@ -10,8 +10,8 @@
 
 #include "bvh/builder.h"
 #include "bvh/gpu_launch_shape.h"
+#include "kernels/host/context.h"
 #include "kernels/shared/build_types.h"
-#include "renderer/cl/context.h"
 
 namespace reel {
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "renderer/cl/device_choice.h"
+#include "kernels/host/device_choice.h"
 
 namespace reel {
 

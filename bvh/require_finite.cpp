@@ -3,7 +3,7 @@
 #include <string>
 
 #include "bvh/builder.h"
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "kernels/shared/aabb.h"
 
 namespace reel {

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "kernels/shared/aabb.h"
 
 namespace reel {

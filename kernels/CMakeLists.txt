@@ -1,10 +1,14 @@
-# Every file under kernels/ (.cl sources and the headers they include, kernels/shared/ among
-# them) is embedded into the binary as a string literal, keyed by its path relative to this
-# folder. The program loader expands #include from that table (or from REEL_KERNEL_DIR on
-# disk), so a build never depends on the working directory.
+# kernels/ is the lowest layer: the device sources, the structs host and device share
+# (shared/), and the host-side OpenCL runtime that compiles and launches them (host/).
+#
+# Every device file (.cl sources and the headers they include, kernels/shared/ among them) is
+# embedded into the binary as a string literal, keyed by its path relative to this folder.
+# The program loader expands #include from that table (or from REEL_KERNEL_DIR on disk), so a
+# build never depends on the working directory. host/ is C++ and is not embedded.
 file(GLOB_RECURSE reel_kernel_files CONFIGURE_DEPENDS
      RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cl ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+list(FILTER reel_kernel_files EXCLUDE REGEX "^host/")
 list(SORT reel_kernel_files)
 
 set(reel_kernel_abs "")
@@ -22,5 +26,7 @@ add_custom_command(
     COMMENT "Embedding OpenCL kernels"
     VERBATIM)
 
-add_library(reel_kernels STATIC ${embedded_cpp} embedded_kernels.h)
+add_library(reel_kernels STATIC ${embedded_cpp} host/embedded_kernels.h)
 reel_target_defaults(reel_kernels)
+
+add_subdirectory(host)

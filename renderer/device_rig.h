@@ -6,7 +6,7 @@
 
 #include <cstddef>
 
-#include "renderer/cl/context.h"
+#include "kernels/host/context.h"
 #include "renderer/tracer.h"
 #include "sequences/rig.h"
 

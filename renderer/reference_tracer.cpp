@@ -5,7 +5,7 @@
 #include <limits>
 #include <numeric>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 
 namespace reel {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "kernels/shared/trace_types.h"
 #include "renderer/scene_upload.h"
 

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "bvh/gpu_builder.h"
-#include "renderer/cl/context.h"
-#include "renderer/cl/kernel_variants.h"
+#include "kernels/host/context.h"
+#include "kernels/host/kernel_variants.h"
 #include "renderer/wide_layout.h"
 #include "sequences/frame_scene.h"
 

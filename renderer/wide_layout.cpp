@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <type_traits>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "kernels/shared/wide_node.h"
 
 namespace reel {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "bvh/gpu_builder.h"
-#include "renderer/cl/context.h"
+#include "kernels/host/context.h"
 
 namespace reel {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "sequences/procedural_meshes.h"
 
 namespace reel {

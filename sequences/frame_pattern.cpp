@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 
 namespace reel {
 namespace {

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 
 namespace reel {
 namespace {

@@ -7,7 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "sequences/gltf_accessor.h"
 
 namespace reel {

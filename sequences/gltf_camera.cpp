@@ -5,7 +5,7 @@
 #include <glm/gtc/constants.hpp>
 #include <string>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 
 namespace reel {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 
 namespace reel {
 namespace {

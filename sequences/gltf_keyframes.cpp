@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 
 namespace reel {
 namespace {

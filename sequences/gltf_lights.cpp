@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 
 namespace reel {
 

@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "sequences/encoded_image.h"
 
 namespace reel {

@@ -10,7 +10,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <sstream>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "sequences/gltf_geometry.h"
 
 namespace reel {

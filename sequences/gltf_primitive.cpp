@@ -6,7 +6,7 @@
 #include <numeric>
 #include <string>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "sequences/gltf_accessor.h"
 
 namespace reel {

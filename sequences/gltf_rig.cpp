@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 
 namespace reel {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <tiny_gltf.h>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "sequences/gltf_extensions.h"
 #include "sequences/gltf_rig.h"
 

@@ -6,7 +6,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <string>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "sequences/gltf_accessor.h"
 
 namespace reel {

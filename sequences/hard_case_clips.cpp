@@ -7,7 +7,7 @@
 #include <limits>
 #include <utility>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "sequences/builtin_meshes.h"
 
 namespace reel {

@@ -4,7 +4,7 @@
 #include <cctype>
 #include <filesystem>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "sequences/builtin_meshes.h"
 #include "sequences/gltf_mesh.h"
 #include "sequences/obj_mesh.h"

@@ -10,7 +10,7 @@
 #include <glm/glm.hpp>
 #include <sstream>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 
 namespace reel {
 namespace {

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <utility>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "sequences/obj_mesh.h"
 
 namespace reel {

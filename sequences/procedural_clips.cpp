@@ -8,7 +8,7 @@
 #include <glm/glm.hpp>
 #include <utility>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "sequences/hard_case_clips.h"
 
 namespace reel {

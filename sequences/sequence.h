@@ -49,7 +49,7 @@ enum class MissingFrames {
 };
 
 // Choices a job makes inside a scene file (the job's `animation`, `gltf_scene`,
-// `camera: {gltf: N}`, `fps` and `frames.missing`); renderer/job.h sequence_options() fills
+// `camera: {gltf: N}`, `fps` and `frames.missing`); renderer/job/job.h sequence_options() fills
 // them from a job.
 struct SequenceOptions {
     std::string animation;  // glTF animation by name or index; "" = the file's first

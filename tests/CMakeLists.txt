@@ -25,14 +25,26 @@ function(reel_add_test_binary name)
         PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
-add_subdirectory(cl)
+# The CMake-level checks of the `reel` executable (exit code, one-line error) share one script.
+set(REEL_EXPECT_FAILURE ${CMAKE_CURRENT_SOURCE_DIR}/support/expect_failure.cmake)
+
+# The folders mirror the source tree (tests/bvh <-> bvh/, tests/renderer/job <-> renderer/job/,
+# ...); each builds one binary labelled after its folder. golden/, hard_cases/ and fuzz/ test
+# the product across layers; support/ holds the helpers the folders share. The label `e2e`
+# marks the slow end-to-end tests (committed golden images, farms of `reel` processes,
+# benchmark runs) that the sanitizer pass skips (.ci/sanitize). It is set per folder (the
+# LABELS directory property), since gtest_discover_tests in CMake 3.25 passes one label only.
+add_subdirectory(support)
+add_subdirectory(kernels/host)
 add_subdirectory(bvh)
 add_subdirectory(sequences)
-add_subdirectory(cli)
 add_subdirectory(renderer)
-add_subdirectory(render_io)
-add_subdirectory(bench)
-add_subdirectory(batch)
+add_subdirectory(renderer/job)
+add_subdirectory(renderer/batch)
+add_subdirectory(renderer/cli)
+add_subdirectory(renderer/cli/processes)
+add_subdirectory(renderer/bench)
 add_subdirectory(golden)
 add_subdirectory(hard_cases)
 add_subdirectory(fuzz)
+

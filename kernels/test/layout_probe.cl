@@ -1,5 +1,5 @@
 /* Writes sizeof/offsetof of every shared struct as the device compiler sees them, so a test
- * can compare them with the host's (tests/cl/context_test.cpp). */
+ * can compare them with the host's (tests/kernels/host/context_test.cpp). */
 #include "../shared/build_params.h"
 #include "../shared/bvh_node.h"
 #include "../shared/primitive.h"

@@ -1,7 +1,7 @@
 /* Closest-hit queries for primary rays, without shading: what Embree's rtcIntersect1 computes.
  * `reel bench trace` times this against rtcIntersect1 on the same rays to compare traversal
  * like for like (the Whitted kernel's primary rate also pays for shading, the image and the
- * ray counts), and tests check its hits ray by ray (renderer/primary_cast.h).
+ * ray counts), and tests check its hits ray by ray (renderer/bench/primary_cast.h).
  *
  * The rays, the traversal and the pixel mapping are whitted.cl's (camera_ray.h, traverse.h,
  * PixelMapping in renderer/tracer.h), so the hits are the ones the Whitted kernel shades:

@@ -1,4 +1,5 @@
-# What `reel bench` measures and reports (renderer/cli/bench_*.cpp is the CLI glue).
+# What `reel bench` measures and reports (renderer/cli/bench_*.cpp is the CLI glue). A tool of
+# the product: it includes renderer/ and below, never renderer/cli.
 # reel_bench_core: the build benchmarks (scale, build), the bytes model, the measured device
 #   limits, CSV and gnuplot plumbing. Needs only the builder, the sequences and OpenCL, so
 #   the minimal reel-bench-gpu can be carried to a bare GPU machine.
@@ -19,6 +20,7 @@ target_link_libraries(reel_bench_core PUBLIC reel_bvh reel_sequences reel_cl)
 add_library(reel_bench STATIC
     embree_anchor.cpp
     image_error.cpp
+    primary_cast.cpp
     report.cpp
     report_text.cpp
     scale_report.cpp

@@ -6,13 +6,13 @@
 #include <filesystem>
 #include <regex>
 
-#include "bvh/error.h"
 #include "bvh/gpu_builder.h"
 #include "bvh/tree_stats.h"
+#include "kernels/host/error.h"
 #include "renderer/bench/bytes_model.h"
 #include "renderer/bench/device_upload.h"
 #include "renderer/bench/plot.h"
-#include "renderer/cli/median.h"
+#include "renderer/median.h"
 #include "sequences/sequence.h"
 
 namespace reel {

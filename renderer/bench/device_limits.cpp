@@ -6,8 +6,8 @@
 #include <fstream>
 #include <limits>
 
-#include "bvh/error.h"
-#include "renderer/cl/context.h"
+#include "kernels/host/context.h"
+#include "kernels/host/error.h"
 
 namespace reel {
 namespace {

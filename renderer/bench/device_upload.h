@@ -7,7 +7,7 @@
 
 #include "bvh/bvh.h"
 #include "bvh/gpu_builder.h"
-#include "renderer/cl/context.h"
+#include "kernels/host/context.h"
 
 namespace reel {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <thread>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 
 #ifdef REEL_WITH_EMBREE
 #include <embree3/rtcore.h>

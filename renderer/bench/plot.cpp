@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 
 namespace reel {
 namespace {

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <functional>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"

@@ -9,17 +9,17 @@
 #include <memory>
 
 #include "bvh/builder.h"
-#include "bvh/error.h"
 #include "bvh/gpu_builder.h"
 #include "bvh/tree_stats.h"
 #include "bvh/validate.h"
+#include "kernels/host/context.h"
+#include "kernels/host/error.h"
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/bytes_model.h"
 #include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
 #include "renderer/bench/plot.h"
-#include "renderer/cl/context.h"
-#include "renderer/cli/median.h"
+#include "renderer/median.h"
 #include "sequences/mesh_input.h"
 
 namespace reel {

@@ -17,7 +17,7 @@
 #include "renderer/bench/image_error.h"
 #include "renderer/bench/pareto.h"
 #include "renderer/bench/plot.h"
-#include "renderer/cli/median.h"
+#include "renderer/median.h"
 #include "renderer/reference_tracer.h"
 #include "sequences/sequence.h"
 

@@ -14,8 +14,8 @@
 #include "renderer/bench/device_upload.h"
 #include "renderer/bench/embree_anchor.h"
 #include "renderer/bench/plot.h"
-#include "renderer/cli/median.h"
-#include "renderer/primary_cast.h"
+#include "renderer/bench/primary_cast.h"
+#include "renderer/median.h"
 #include "renderer/scene_upload.h"
 #include "renderer/tracer.h"
 #include "sequences/sequence.h"
@@ -213,7 +213,7 @@ void run_trace_bench(const TraceBenchOptions& o) {
         PrimaryRays anchor_rays;
         std::vector<double> anchor_ms;
         long long anchor_hits = 0;
-        // The gpu tree's primary rays cast without shading (renderer/primary_cast.h): the
+        // The gpu tree's primary rays cast without shading (renderer/bench/primary_cast.h): the
         // like-for-like comparison with rtcIntersect1, timed in the same repetitions.
         std::vector<double> cast_ms, cast_layout_ms;
         auto cast_once = [&](bool timed) {

@@ -27,7 +27,7 @@
 // runs, for the speed-up of the layout measured side by side: binary_*_mrays, and wide_over_binary,
 // the median over repetitions of the binary / wide primary time ratio.
 //
-// The primary cast (renderer/primary_cast.h) is the like-for-like comparison with
+// The primary cast (renderer/bench/primary_cast.h) is the like-for-like comparison with
 // rtcIntersect1: the same rays through the same traversal, closest hit only. It runs between
 // reel's primary run and the anchor pass of each repetition: cast_mrays, cast_over_anchor
 // (and _no_layout) as above, and cast_agreement, the share of rays whose triangle (or miss)

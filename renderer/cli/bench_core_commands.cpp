@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "bvh/builder.h"
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/scale_bench.h"
 #include "renderer/cli/bench_subcommands.h"

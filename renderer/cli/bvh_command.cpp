@@ -9,9 +9,9 @@
 #include "bvh/builder.h"
 #include "bvh/tree_stats.h"
 #include "bvh/validate.h"
-#include "renderer/cl/context.h"
+#include "kernels/host/context.h"
 #include "renderer/cli/commands.h"
-#include "renderer/cli/median.h"
+#include "renderer/median.h"
 #include "sequences/mesh_input.h"
 
 namespace reel {

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <memory>
 
-#include "renderer/cl/context.h"
+#include "kernels/host/context.h"
 
 namespace reel {
 

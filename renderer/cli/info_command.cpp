@@ -1,5 +1,5 @@
 // `reel info SCENE`: glTF scenes and animations, frames, triangle counts, cameras, lights,
-// materials and the renderer features a scene (or a job's scene) needs (renderer/scene_info.h).
+// materials and the renderer features a scene (or a job's scene) needs (renderer/job/scene_info.h).
 
 #include <cstdio>
 #include <memory>
@@ -7,7 +7,7 @@
 #include <string>
 
 #include "renderer/cli/commands.h"
-#include "renderer/scene_info.h"
+#include "renderer/job/scene_info.h"
 
 namespace reel {
 namespace {

@@ -1,4 +1,4 @@
-// `reel render JOB.yaml`: render a job's frames to EXR files and stats.csv (renderer/frame_loop.h).
+// `reel render JOB.yaml`: render a job's frames to EXR files and stats.csv (renderer/batch/frame_loop.h).
 
 #include <unistd.h>
 
@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "renderer/batch/frame_loop.h"
+#include "renderer/batch/interrupt.h"
+#include "renderer/batch/shard.h"
 #include "renderer/cli/commands.h"
-#include "renderer/frame_loop.h"
-#include "renderer/interrupt.h"
-#include "renderer/job.h"
-#include "renderer/shard.h"
+#include "renderer/job/job.h"
 
 namespace reel {
 namespace {

@@ -1,13 +1,13 @@
 // `reel stats merge OUTDIR`: combine the per-shard statistics files of a sharded render into one
-// stats.csv (renderer/stats_merge.h).
+// stats.csv (renderer/batch/stats_merge.h).
 
 #include <cstdio>
 #include <memory>
 #include <string>
 
+#include "renderer/batch/stats_merge.h"
 #include "renderer/cli/commands.h"
-#include "renderer/job.h"
-#include "renderer/stats_merge.h"
+#include "renderer/job/job.h"
 
 namespace reel {
 namespace {

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <limits>
 
-#include "bvh/error.h"
 #include "bvh/sweep_builder.h"
 #include "bvh/tree_stats.h"
 #include "bvh/validate.h"
 #include "bvh_fixtures.h"
+#include "kernels/host/error.h"
 
 namespace reel {
 namespace {

@@ -7,10 +7,10 @@
 #include <limits>
 #include <numeric>
 
-#include "bvh/error.h"
 #include "bvh/tree_stats.h"
 #include "bvh/validate.h"
 #include "bvh_fixtures.h"
+#include "kernels/host/error.h"
 #include "kernels/shared/aabb.h"
 
 namespace reel {

@@ -7,7 +7,7 @@
 #     cmake --build build-fuzz --target reel_obj_fuzzer reel_gltf_fuzzer reel_job_fuzzer
 add_library(reel_fuzz_entries STATIC fuzz_entries.cpp)
 reel_target_defaults(reel_fuzz_entries)
-target_link_libraries(reel_fuzz_entries PUBLIC reel_renderer)
+target_link_libraries(reel_fuzz_entries PUBLIC reel_job)
 
 reel_add_test_binary(reel_fuzz_regression_tests
     SOURCES fuzz_regression_test.cpp

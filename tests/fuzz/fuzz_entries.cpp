@@ -8,8 +8,8 @@
 #include <fstream>
 #include <string>
 
-#include "bvh/error.h"
-#include "renderer/job.h"
+#include "kernels/host/error.h"
+#include "renderer/job/job.h"
 #include "sequences/gltf_scene.h"
 #include "sequences/obj_mesh.h"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/job.h"
+#include "renderer/job/job.h"
 
 namespace reel::golden {
 

@@ -12,8 +12,8 @@
 #include <ostream>
 
 #include "bvh/builder.h"
-#include "renderer/exr_writer.h"
-#include "renderer/frame_loop.h"
+#include "renderer/batch/exr_writer.h"
+#include "renderer/batch/frame_loop.h"
 #include "renderer/reference_tracer.h"
 #include "tests/golden/golden_clips.h"
 #include "tests/golden/image_compare.h"

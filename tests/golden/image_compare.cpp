@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 
 namespace reel::golden {
 

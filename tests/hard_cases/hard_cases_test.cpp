@@ -18,7 +18,7 @@
 #include "renderer/reference_tracer.h"
 #include "renderer/tracer.h"
 #include "sequences/sequence.h"
-#include "tests/renderer/renderer_fixtures.h"
+#include "tests/support/renderer_fixtures.h"
 
 namespace reel {
 namespace {

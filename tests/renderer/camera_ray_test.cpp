@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "renderer/scene_upload.h"
-#include "renderer_fixtures.h"
+#include "tests/support/renderer_fixtures.h"
 
 namespace reel {
 namespace {

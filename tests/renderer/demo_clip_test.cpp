@@ -6,7 +6,7 @@
 
 #include "renderer/reference_tracer.h"
 #include "renderer/tracer.h"
-#include "renderer_fixtures.h"
+#include "tests/support/renderer_fixtures.h"
 #include "sequences/sequence.h"
 
 namespace reel {

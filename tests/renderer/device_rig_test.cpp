@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "renderer_fixtures.h"
+#include "tests/support/renderer_fixtures.h"
 #include "sequences/gltf_sequence.h"
-#include "tests/sequences/tiny_gltf_writer.h"
+#include "tests/support/tiny_gltf_writer.h"
 
 namespace reel {
 namespace {

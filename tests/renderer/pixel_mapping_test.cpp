@@ -1,15 +1,15 @@
-// PixelMapping (renderer/tracer.h): the trace kernels give the same image, ray counts and hits
+// PixelMapping (renderer/tracer.h): the Whitted kernel gives the same image and ray counts
 // whether a work-item takes one pixel of a tile or a span of REEL_PIXEL_SPAN pixels whose rays
-// it sets up together, bit for bit; and CPU devices get spans by default.
+// it sets up together, bit for bit (tests/renderer/bench/primary_cast_test.cpp checks the same
+// for the cast's hits); and CPU devices get spans by default.
 
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <string>
 
-#include "renderer/primary_cast.h"
 #include "renderer/scene_upload.h"
-#include "renderer_fixtures.h"
+#include "tests/support/renderer_fixtures.h"
 #include "sequences/sequence.h"
 
 namespace reel {
@@ -53,24 +53,6 @@ TEST(PixelMapping, TilesAndSpansRenderTheSameImage) {
     settings.height = 40;
     settings.max_depth = 4;
     expect_same_render(demo, *demo.camera, settings, "demo");
-}
-
-TEST(PixelMapping, TilesAndSpansCastTheSameHits) {
-    const test::TestScene t = test::mirror_scene();
-    const test::DeviceScene d = test::build_on_device(t.scene.triangles);
-    RenderSettings settings;
-    settings.width = 45;
-    settings.height = 19;
-    settings.spp = 4;
-    PrimaryCaster tiles(test::shared_context()), spans(test::shared_context());
-    tiles.set_pixel_mapping(PixelMapping::tiles);
-    spans.set_pixel_mapping(PixelMapping::spans);
-    const PrimaryHits a = tiles.cast(d.triangles, d.bvh, t.camera, settings);
-    const PrimaryHits b = spans.cast(d.triangles, d.bvh, t.camera, settings);
-    ASSERT_EQ(a.prims.size(), 45u * 19u * 4u);
-    EXPECT_EQ(a.prims, b.prims);
-    ASSERT_EQ(a.t.size(), b.t.size());
-    EXPECT_EQ(std::memcmp(a.t.data(), b.t.data(), a.t.size() * sizeof(float)), 0);
 }
 
 TEST(PixelMapping, CpuDevicesGetSpans) {

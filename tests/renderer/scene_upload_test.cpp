@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <type_traits>
 
-#include "renderer_fixtures.h"
+#include "tests/support/renderer_fixtures.h"
 
 namespace reel {
 namespace {

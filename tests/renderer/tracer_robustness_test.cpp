@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "renderer/tracer.h"
-#include "renderer_fixtures.h"
+#include "tests/support/renderer_fixtures.h"
 
 namespace reel {
 namespace {

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "renderer/reference_tracer.h"
-#include "renderer_fixtures.h"
+#include "tests/support/renderer_fixtures.h"
 
 namespace reel {
 namespace {

@@ -14,7 +14,7 @@
 
 #include "bvh/builder.h"
 #include "kernels/shared/wide_node.h"
-#include "renderer_fixtures.h"
+#include "tests/support/renderer_fixtures.h"
 #include "sequences/sequence.h"
 
 namespace reel {

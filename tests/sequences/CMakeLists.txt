@@ -13,5 +13,6 @@ reel_add_test_binary(reel_sequences_tests
         obj_mesh_test.cpp
         obj_sequence_test.cpp
         procedural_meshes_test.cpp
+        sequence_test.cpp
     LIBS reel_sequences
     LABELS sequences)

@@ -2,9 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "sequences/mesh_input.h"
-#include "tests/sequences/test_files.h"
+#include "tests/support/scratch_dir.h"
+#include "tests/support/data_path.h"
 
 namespace reel {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "bvh/error.h"
-#include "tests/sequences/test_files.h"
+#include "kernels/host/error.h"
+#include "tests/support/scratch_dir.h"
 
 namespace reel {
 namespace {

@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "sequences/gltf_mesh.h"
-#include "tests/sequences/test_files.h"
-#include "tests/sequences/tiny_gltf_writer.h"
+#include "tests/support/scratch_dir.h"
+#include "tests/support/tiny_gltf_writer.h"
 
 namespace reel {
 namespace {

@@ -6,11 +6,13 @@
 #include <functional>
 #include <glm/gtc/constants.hpp>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "sequences/gltf_node_tree.h"
 #include "sequences/gltf_scene.h"
-#include "tests/sequences/test_files.h"
-#include "tests/sequences/tiny_gltf_writer.h"
+#include "tests/support/scratch_dir.h"
+#include "tests/support/data_path.h"
+#include "tests/sequences/triangle_checks.h"
+#include "tests/support/tiny_gltf_writer.h"
 
 namespace reel {
 namespace {

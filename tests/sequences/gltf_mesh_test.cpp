@@ -4,9 +4,11 @@
 
 #include <array>
 
-#include "bvh/error.h"
-#include "tests/sequences/test_files.h"
-#include "tests/sequences/tiny_gltf_writer.h"
+#include "kernels/host/error.h"
+#include "tests/support/scratch_dir.h"
+#include "tests/support/data_path.h"
+#include "tests/sequences/triangle_checks.h"
+#include "tests/support/tiny_gltf_writer.h"
 
 namespace reel {
 namespace {

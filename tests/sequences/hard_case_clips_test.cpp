@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "sequences/builtin_meshes.h"
 #include "sequences/sequence.h"
 

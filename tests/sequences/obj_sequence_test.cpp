@@ -8,10 +8,10 @@
 #include <cstring>
 #include <functional>
 
-#include "bvh/error.h"
+#include "kernels/host/error.h"
 #include "sequences/obj_mesh.h"
-#include "tests/sequences/obj_sequence_files.h"
-#include "tests/sequences/test_files.h"
+#include "tests/support/obj_sequence_files.h"
+#include "tests/support/scratch_dir.h"
 
 namespace reel {
 namespace {

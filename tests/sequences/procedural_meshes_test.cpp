@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "sequences/mesh_input.h"
-#include "tests/sequences/test_files.h"
+#include "tests/sequences/triangle_checks.h"
 
 namespace reel {
 namespace {

@@ -1,0 +1,209 @@
+#include "kernels/host/context.h"
+
+#include <sys/mman.h>
+
+#include <cstdlib>
+
+#include "kernels/host/kernel_source.h"
+
+// LeakSanitizer and PoCL, in AddressSanitizer builds only (REEL_SANITIZE, .ci/sanitize).
+// PoCL 3.1 never frees about 5 MB in about 9000 allocations made by libpocl and its
+// JIT-compiled kernels; LSan reports them at exit and fails every process that built a kernel.
+// So a process that has loaded the OpenCL platforms skips LSan's end-of-process check, and
+// every other process (the loader tests, the fuzzers, CLI runs that never touch a device)
+// keeps it. LSan calls __lsan_is_turned_off() in that check and nowhere else (CheckForLeaks in
+// compiler-rt 14, Debian 12's clang), so the value it sees is the one at exit.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define REEL_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define REEL_ASAN 1
+#endif
+#ifdef REEL_ASAN
+#include <sanitizer/lsan_interface.h>
+
+#include <atomic>
+
+namespace {
+std::atomic<bool> opencl_platforms_loaded{false};
+}
+extern "C" int __lsan_is_turned_off() { return opencl_platforms_loaded ? 1 : 0; }
+#endif
+
+namespace reel {
+namespace {
+
+DeviceDescription describe(const cl::Platform& platform, const cl::Device& device) {
+    DeviceDescription d;
+    d.platform = platform.getInfo<CL_PLATFORM_NAME>();
+    d.name = device.getInfo<CL_DEVICE_NAME>();
+    const cl_device_type type = device.getInfo<CL_DEVICE_TYPE>();
+    d.is_gpu = (type & CL_DEVICE_TYPE_GPU) != 0;
+    d.is_cpu = (type & CL_DEVICE_TYPE_CPU) != 0;
+    d.compute_units = device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
+    d.global_mem_bytes = device.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
+    d.local_mem_bytes = device.getInfo<CL_DEVICE_LOCAL_MEM_SIZE>();
+    d.max_alloc_bytes = device.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>();
+    d.max_work_group_size = device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
+    d.version = device.getInfo<CL_DEVICE_VERSION>();
+    d.opencl_c_version = device.getInfo<CL_DEVICE_OPENCL_C_VERSION>();
+    d.driver_version = device.getInfo<CL_DRIVER_VERSION>();
+    d.correctly_rounded_divide_sqrt =
+        (device.getInfo<CL_DEVICE_SINGLE_FP_CONFIG>() & CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT) != 0;
+    // getInfo strings may carry the C terminator; keep names printable.
+    for (std::string* s :
+         {&d.platform, &d.name, &d.version, &d.opencl_c_version, &d.driver_version})
+        while (!s->empty() && s->back() == '\0') s->pop_back();
+    return d;
+}
+
+// REEL_HUGE_PAGES=0 turns the huge-page backing of CPU-device buffers off (to compare).
+bool huge_pages_from_environment() {
+    const char* value = std::getenv("REEL_HUGE_PAGES");
+    return value == nullptr || std::string(value) != "0";
+}
+
+std::optional<std::string> device_override_from_environment() {
+    const char* value = std::getenv("REEL_DEVICE");
+    if (!value) return std::nullopt;
+    return std::string(value);
+}
+
+}  // namespace
+
+std::vector<ClDeviceEntry> enumerate_cl_devices() {
+#ifdef REEL_ASAN
+    opencl_platforms_loaded = true;
+#endif
+    std::vector<cl::Platform> platforms;
+    const cl_int status = cl::Platform::get(&platforms);
+    // The ICD loader reports "no platforms" as an error code; that is an empty list to us.
+    if (status == CL_PLATFORM_NOT_FOUND_KHR || platforms.empty()) return {};
+    check_cl(status, "clGetPlatformIDs");
+    std::vector<ClDeviceEntry> entries;
+    for (const auto& platform : platforms) {
+        std::vector<cl::Device> devices;
+        const cl_int dstatus = platform.getDevices(CL_DEVICE_TYPE_ALL, &devices);
+        if (dstatus == CL_DEVICE_NOT_FOUND) continue;
+        check_cl(dstatus, "clGetDeviceIDs");
+        for (const auto& device : devices)
+            entries.push_back({platform, device, describe(platform, device)});
+    }
+    return entries;
+}
+
+ClContext::ClContext(DeviceType requested) {
+    std::vector<ClDeviceEntry> entries = enumerate_cl_devices();
+    std::vector<DeviceDescription> descriptions;
+    for (const auto& e : entries) descriptions.push_back(e.description);
+    const DeviceChoice choice =
+        choose_device(descriptions, requested, device_override_from_environment());
+    entry_ = entries[choice.index];
+    warning_ = choice.warning;
+    huge_pages_ = entry_.description.is_cpu && huge_pages_from_environment();
+
+    cl_int status = CL_SUCCESS;
+    context_ = cl::Context(entry_.device, nullptr, nullptr, nullptr, &status);
+    check_cl(status, "clCreateContext(" + entry_.description.name + ")");
+    queue_ = cl::CommandQueue(context_, entry_.device, CL_QUEUE_PROFILING_ENABLE, &status);
+    check_cl(status, "clCreateCommandQueue(" + entry_.description.name + ")");
+}
+
+std::string ClContext::build_options(const std::string& defines) const {
+    // OpenCL C 1.2 is what PoCL offers; NVIDIA and AMD accept it too. The divide option
+    // makes float division match the host's IEEE result, which keeps device-built BVHs
+    // byte-identical to the binned-cpu builder's.
+    std::string options = "-cl-std=CL1.2";
+    if (entry_.description.correctly_rounded_divide_sqrt)
+        options += " -cl-fp32-correctly-rounded-divide-sqrt";
+    if (!defines.empty()) options += " " + defines;
+    return options;
+}
+
+const cl::Program& ClContext::program(const std::string& path, const std::string& defines) {
+    const std::string options = build_options(defines);
+    const std::string key = path + "\n" + options;
+    if (auto it = programs_.find(key); it != programs_.end()) return it->second;
+
+    const std::string source = expand_kernel_source(path);
+    cl_int status = CL_SUCCESS;
+    cl::Program program(context_, source, false, &status);
+    check_cl(status, "clCreateProgramWithSource(" + path + ")");
+    status = program.build(std::vector<cl::Device>{entry_.device}, options.c_str());
+    if (status != CL_SUCCESS) {
+        std::string log;
+        program.getBuildInfo(entry_.device, CL_PROGRAM_BUILD_LOG, &log);
+        while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
+        throw ClBuildError("kernel " + path + " failed to compile (" + cl_error_name(status) +
+                           ", options: " + options + "); build log:\n" + log);
+    }
+    return programs_.emplace(key, std::move(program)).first->second;
+}
+
+cl::Kernel ClContext::kernel(const std::string& path, const std::string& name,
+                             const std::string& defines) {
+    cl_int status = CL_SUCCESS;
+    cl::Kernel k(program(path, defines), name.c_str(), &status);
+    check_cl(status, "clCreateKernel(" + path + ": " + name + ")");
+    return k;
+}
+
+cl::Buffer ClContext::buffer(std::size_t bytes, cl_mem_flags flags) {
+    if (huge_pages_ && bytes >= kHugePageBytes) return huge_page_buffer(bytes, flags);
+    cl_int status = CL_SUCCESS;
+    cl::Buffer b(context_, flags, bytes == 0 ? 1 : bytes, nullptr, &status);
+    check_cl(status, "clCreateBuffer(" + std::to_string(bytes) + " bytes)");
+    return b;
+}
+
+cl::Buffer ClContext::huge_page_buffer(std::size_t bytes, cl_mem_flags flags) {
+    const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+    void* memory = std::aligned_alloc(kHugePageBytes, rounded);
+    if (memory == nullptr)
+        throw ClError(CL_OUT_OF_HOST_MEMORY,
+                      "aligned_alloc(" + std::to_string(rounded) + " bytes) for a buffer");
+    // Only a hint: with transparent huge pages set to 'never' it changes nothing, and a kernel
+    // without them refuses it (EINVAL); the buffer then has 4 KiB pages like any allocation.
+    madvise(memory, rounded, MADV_HUGEPAGE);
+    cl_int status = CL_SUCCESS;
+    cl::Buffer b(context_, flags | CL_MEM_USE_HOST_PTR, bytes, memory, &status);
+    if (status != CL_SUCCESS) {
+        std::free(memory);
+        check_cl(status, "clCreateBuffer(" + std::to_string(bytes) + " bytes, host memory)");
+    }
+    // The memory lives as long as the buffer: freed once the runtime releases it.
+    status = clSetMemObjectDestructorCallback(
+        b(), [](cl_mem, void* p) { std::free(p); }, memory);
+    if (status != CL_SUCCESS) {
+        b = cl::Buffer();  // released now, so the memory can go
+        std::free(memory);
+        check_cl(status, "clSetMemObjectDestructorCallback");
+    }
+    return b;
+}
+
+cl::Event launch_kernel(cl::CommandQueue& queue, const cl::Kernel& kernel, std::size_t global,
+                        std::size_t local) {
+    const std::size_t rounded = (global + local - 1) / local * local;
+    cl::Event event;
+    const cl_int status = queue.enqueueNDRangeKernel(kernel, cl::NullRange,
+                                                     cl::NDRange(rounded == 0 ? local : rounded),
+                                                     cl::NDRange(local), nullptr, &event);
+    if (status != CL_SUCCESS)
+        check_cl(status,
+                 "clEnqueueNDRangeKernel(" + kernel.getInfo<CL_KERNEL_FUNCTION_NAME>() + ")");
+    return event;
+}
+
+double event_ms(const cl::Event& event) {
+    cl_ulong start = 0, end = 0;
+    check_cl(event.getProfilingInfo(CL_PROFILING_COMMAND_START, &start),
+             "clGetEventProfilingInfo(START)");
+    check_cl(event.getProfilingInfo(CL_PROFILING_COMMAND_END, &end),
+             "clGetEventProfilingInfo(END)");
+    return static_cast<double>(end - start) * 1e-6;
+}
+
+}  // namespace reel

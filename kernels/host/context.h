@@ -1,0 +1,97 @@
+#pragma once
+// The OpenCL context object: the chosen device, one in-order profiling queue, and the
+// programs compiled for it (cached per source file and option string). It is the only
+// piece of long-lived mutable state in reel; builders and the renderer borrow it.
+
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kernels/host/check.h"
+#include "kernels/host/device_choice.h"
+#include "kernels/host/opencl.h"
+
+namespace reel {
+
+struct ClDeviceEntry {
+    cl::Platform platform;
+    cl::Device device;
+    DeviceDescription description;
+};
+
+// Every device of every platform, in platform order. An ICD loader with no platforms
+// gives an empty list, not an error.
+std::vector<ClDeviceEntry> enumerate_cl_devices();
+
+class ClContext {
+  public:
+    // Picks the device by choose_device() with REEL_DEVICE from the environment.
+    explicit ClContext(DeviceType requested = DeviceType::any);
+
+    ClContext(const ClContext&) = delete;
+    ClContext& operator=(const ClContext&) = delete;
+
+    const DeviceDescription& device_description() const { return entry_.description; }
+    const std::string& warning() const { return warning_; }  // non-empty after a fallback
+
+    const cl::Context& context() const { return context_; }
+    const cl::Device& device() const { return entry_.device; }
+    cl::CommandQueue& queue() { return queue_; }
+
+    // kernels/<path> compiled with reel's fixed options (FP contraction off, correctly
+    // rounded divide where the device has it) plus `defines`; cached per (path, defines).
+    // Throws ClBuildError with the compiler's full log when the source does not compile.
+    const cl::Program& program(const std::string& path, const std::string& defines = "");
+    cl::Kernel kernel(const std::string& path, const std::string& name,
+                      const std::string& defines = "");
+
+    // The option string a program is built with; part of the cache key.
+    std::string build_options(const std::string& defines) const;
+
+    // A device buffer of `bytes` (at least 1, since OpenCL rejects empty buffers). On a CPU
+    // device one of at least 2 MiB lives in host memory aligned to 2 MiB and marked for
+    // transparent huge pages (madvise; CL_MEM_USE_HOST_PTR), unless REEL_HUGE_PAGES=0: the BVH,
+    // its wide layout and the triangles are read at random by every ray: at 1M triangles about
+    // 70 MB, some 18,000 pages of 4 KiB, far more than the TLB covers. Measured side by side
+    // at 1M triangles: cast 1.03x, wide layout 1.10x. Embree gives its BVH memory the same hint.
+    cl::Buffer buffer(std::size_t bytes, cl_mem_flags flags = CL_MEM_READ_WRITE);
+
+  private:
+    // The huge-page size of x86-64 Linux; see buffer().
+    static constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+    cl::Buffer huge_page_buffer(std::size_t bytes, cl_mem_flags flags);
+
+    ClDeviceEntry entry_;
+    bool huge_pages_ = false;
+    std::string warning_;
+    cl::Context context_;
+    cl::CommandQueue queue_;
+    std::map<std::string, cl::Program> programs_;
+};
+
+// Sets every argument of `kernel` in order, naming the kernel and argument on failure.
+template <typename... Args>
+void set_kernel_args(cl::Kernel& kernel, const Args&... args) {
+    cl_uint index = 0;
+    auto set_one = [&](const auto& arg) {
+        const cl_int status = kernel.setArg(index, arg);
+        if (status != CL_SUCCESS)
+            check_cl(status, "clSetKernelArg(" + kernel.getInfo<CL_KERNEL_FUNCTION_NAME>() +
+                                 ", arg " + std::to_string(index) + ")");
+        ++index;
+    };
+    (set_one(args), ...);
+}
+
+// Enqueues a 1-D launch of `global` work-items (rounded up to a multiple of `local`; the
+// kernel guards its tail) with an explicit local size, since PoCL JIT-compiles once per
+// distinct local size (POCL_NOTES.md). Returns the profiling event.
+cl::Event launch_kernel(cl::CommandQueue& queue, const cl::Kernel& kernel, std::size_t global,
+                        std::size_t local);
+
+// Start-to-end device time of a completed, profiled command, in milliseconds.
+double event_ms(const cl::Event& event);
+
+}  // namespace reel

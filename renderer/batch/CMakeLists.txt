@@ -1,0 +1,15 @@
+# reel_batch: rendering a job's frames unattended: the frame loop and its writer thread, EXR
+# and PNG frames (OpenImageIO) written through a temporary name, stats.csv, shards and their
+# merge, the progress line and the signal handling that makes Ctrl-C resumable.
+add_library(reel_batch STATIC
+    exr_writer.cpp
+    frame_loop.cpp
+    frame_writer.cpp
+    interrupt.cpp
+    progress.cpp
+    shard.cpp
+    stats_csv.cpp
+    stats_merge.cpp)
+reel_target_defaults(reel_batch)
+target_link_libraries(reel_batch PUBLIC reel_job reel_renderer
+    PRIVATE OpenImageIO::OpenImageIO Threads::Threads)

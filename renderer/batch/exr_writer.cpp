@@ -1,0 +1,125 @@
+#include "renderer/batch/exr_writer.h"
+
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <system_error>
+
+#include "kernels/host/error.h"
+
+namespace reel {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Removes the temporary file unless it was renamed into place.
+class TemporaryFile {
+  public:
+    explicit TemporaryFile(std::string path) : path_(std::move(path)) {}
+    ~TemporaryFile() {
+        std::error_code ignored;
+        if (!committed_) fs::remove(path_, ignored);
+    }
+    TemporaryFile(const TemporaryFile&) = delete;
+    TemporaryFile& operator=(const TemporaryFile&) = delete;
+
+    const std::string& path() const { return path_; }
+
+    // Atomically replaces `destination` (POSIX rename within one folder).
+    void commit(const std::string& destination) {
+        std::error_code ec;
+        fs::rename(path_, destination, ec);
+        if (ec)
+            throw Error(FileLoc{destination},
+                        "cannot rename the finished file into place: " + ec.message());
+        committed_ = true;
+    }
+
+  private:
+    std::string path_;
+    bool committed_ = false;
+};
+
+void check_destination(const std::string& path) {
+    const fs::path parent = fs::path(path).parent_path();
+    if (!parent.empty() && !fs::is_directory(parent))
+        throw Error(FileLoc{path}, "the output folder does not exist");
+}
+
+void check_image(const Image& image, const std::string& path) {
+    if (image.width <= 0 || image.height <= 0 ||
+        image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
+        throw InternalError("internal error: " + path + ": image of " +
+                            std::to_string(image.width) + "x" + std::to_string(image.height) +
+                            " has " + std::to_string(image.rgba.size()) +
+                            " floats, not 4 per pixel");
+}
+
+// Opens `format`'s writer on `temp`, writes `pixels` of `type`, closes; throws on failure.
+void write_file(const char* format, const std::string& temp, const std::string& path,
+                const OIIO::ImageSpec& spec, OIIO::TypeDesc type, const void* pixels) {
+    auto out = OIIO::ImageOutput::create(format);
+    if (!out)
+        throw Error(FileLoc{path},
+                    std::string("OpenImageIO has no ") + format + " writer: " + OIIO::geterror());
+    if (!out->open(temp, spec) || !out->write_image(type, pixels) || !out->close())
+        throw Error(FileLoc{path}, "cannot write: " + out->geterror());
+}
+
+}  // namespace
+
+std::string temporary_path(const std::string& path) {
+    return path + ".tmp-" + std::to_string(::getpid());
+}
+
+void write_exr(const std::string& path, const Image& image,
+               const std::vector<ExrAttribute>& attributes, const ExrWriteOptions& options) {
+    check_image(image, path);
+    check_destination(path);
+    if (!options.overwrite && fs::exists(path))
+        throw Error(
+            FileLoc{path},
+            "the frame exists already (use --overwrite to replace it or --resume to skip it)");
+
+    OIIO::ImageSpec spec(image.width, image.height, 4,
+                         options.half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+    spec.channelnames = {"R", "G", "B", "A"};
+    spec.alpha_channel = 3;
+    spec.attribute("compression", "zip");
+    spec.attribute("oiio:ColorSpace", "Linear");
+    for (const ExrAttribute& a : attributes) {
+        std::visit([&](const auto& v) { spec.attribute(a.name, v); }, a.value);
+    }
+    TemporaryFile temp(temporary_path(path));
+    write_file("openexr", temp.path(), path, spec, OIIO::TypeDesc::FLOAT, image.rgba.data());
+    temp.commit(path);
+}
+
+float linear_to_srgb(float linear) {
+    const float c = linear > 0.0f ? std::min(linear, 1.0f) : 0.0f;  // NaN -> 0
+    return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+void write_png_preview(const std::string& path, const Image& image) {
+    check_image(image, path);
+    check_destination(path);
+    // RGB only: misses already carry the background colour, so the preview shows the frame as
+    // rendered; with alpha, viewers would show the background as transparent.
+    const std::size_t pixels = image.rgba.size() / 4;
+    std::vector<std::uint8_t> rgb(pixels * 3);
+    for (std::size_t p = 0; p < pixels; ++p)
+        for (int c = 0; c < 3; ++c)
+            rgb[3 * p + c] = static_cast<std::uint8_t>(
+                std::lround(linear_to_srgb(image.rgba[4 * p + c]) * 255.0f));
+    OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    TemporaryFile temp(temporary_path(path));
+    write_file("png", temp.path(), path, spec, OIIO::TypeDesc::UINT8, rgb.data());
+    temp.commit(path);
+}
+
+}  // namespace reel

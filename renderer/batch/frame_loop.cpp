@@ -1,0 +1,397 @@
+#include "renderer/batch/frame_loop.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <set>
+
+#include "bvh/builder.h"
+#include "bvh/gpu_builder.h"
+#include "bvh/tree_stats.h"
+#include "kernels/host/context.h"
+#include "kernels/host/error.h"
+#include "renderer/batch/exr_writer.h"
+#include "renderer/batch/frame_writer.h"
+#include "renderer/batch/progress.h"
+#include "renderer/batch/stats_csv.h"
+#include "renderer/device_rig.h"
+#include "renderer/median.h"
+#include "renderer/tracer.h"
+#include "renderer/version.h"
+
+namespace reel {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double ms_between(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+std::string format(const char* fmt, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, fmt, v);
+    return buf;
+}
+
+// A device buffer reused across frames, grown when a frame needs more.
+struct DeviceArray {
+    cl::Buffer buffer;
+    std::size_t capacity = 0;
+
+    const cl::Buffer& upload(ClContext& cl, const void* data, std::size_t bytes, const char* what) {
+        if (bytes > capacity || capacity == 0) {
+            capacity = std::max<std::size_t>(bytes, 16);
+            buffer = cl.buffer(capacity, CL_MEM_READ_ONLY);
+        }
+        if (bytes > 0)
+            check_cl(cl.queue().enqueueWriteBuffer(buffer, CL_TRUE, 0, bytes, data),
+                     std::string("clEnqueueWriteBuffer(") + what + ")");
+        return buffer;
+    }
+};
+
+// What the main thread hands to the writer for one frame.
+struct FrameOutput {
+    int frame = 0;
+    Image image;
+    Bvh bvh;  // nodes only (tree statistics); see build_frame()
+    FrameStats stats;
+    double render_ms = 0;  // main-thread wall time of the frame
+};
+
+// The per-frame device work: upload (or pose), build, trace.
+class FrameRenderer {
+  public:
+    // With a rig (Sequence::rig()), frames are posed on the device and render() takes the
+    // pose; the rig's static arrays are uploaded here, once.
+    FrameRenderer(const Job& job, ClContext& cl, const Rig* rig) : job_(job), cl_(cl), tracer_(cl) {
+        if (job.builder == "gpu")
+            gpu_ = std::make_unique<GpuBuilder>(cl, job.bvh);
+        else
+            host_ = make_builder(job.builder, job.bvh, &cl);
+        if (rig) {
+            rig_ = std::make_unique<DeviceRig>(cl, *rig);
+            pending_upload_bytes_ = rig_->static_bytes();
+        }
+    }
+
+    // `pose` is the frame's rig pose when there is a rig; `scene` then has no geometry arrays
+    // (Sequence::evaluate_posed).
+    FrameOutput render(const FrameScene& scene, const RigPose* pose, FrameOutput out) {
+        REEL_CHECK((rig_ != nullptr) == (pose != nullptr));
+        long long upload_bytes = static_cast<long long>(pending_upload_bytes_);
+        pending_upload_bytes_ = 0;
+        DeviceGeometry geometry;
+        if (rig_) {
+            RigStats rs;
+            geometry = rig_->pose(*pose, &rs);
+            out.stats.pose_ms = rs.pose_ms;
+            upload_bytes += static_cast<long long>(rs.upload_bytes);
+        } else {
+            const std::size_t bytes = scene.triangles.size() * sizeof(Triangle);
+            geometry.triangles = triangles_.upload(cl_, scene.triangles.data(), bytes, "triangles");
+            geometry.count = static_cast<int>(scene.triangles.size());
+            upload_bytes += static_cast<long long>(bytes);
+        }
+        out.stats.triangles = geometry.count;
+        const DeviceBvh bvh = build(scene, geometry, out);
+        const Camera camera = resolve_camera(job_, scene);
+        TraceStats ts;
+        out.image = rig_ ? tracer_.render(scene, geometry, bvh, camera, job_.render, &ts)
+                         : tracer_.render(scene, geometry.triangles, bvh, camera, job_.render, &ts);
+        out.stats.upload_bytes = upload_bytes + static_cast<long long>(ts.upload_bytes);
+        out.stats.trace_ms = ts.trace_ms;
+        out.stats.primary_rays = ts.primary_rays;
+        out.stats.shadow_rays = ts.shadow_rays;
+        out.stats.secondary_rays = ts.secondary_rays;
+        out.stats.rays = ts.rays();
+        out.stats.mrays_per_s = ts.trace_ms > 0 ? ts.rays() / (ts.trace_ms * 1e3) : 0.0;
+        return out;
+    }
+
+  private:
+    DeviceBvh build(const FrameScene& scene, const DeviceGeometry& geometry, FrameOutput& out) {
+        const int n = geometry.count;
+        if (n == 0) return DeviceBvh{};  // the tracer binds placeholders for an empty scene
+        if (gpu_) {
+            DeviceBvh bvh = gpu_->build_device(geometry.triangles, n);
+            const BuildTimings& t = gpu_->last_timings();
+            out.stats.build_ms = t.device_ms;
+            out.stats.build_large_ms = t.large_ms;
+            out.stats.build_medium_ms = t.medium_ms;
+            out.stats.build_small_ms = t.small_ms;
+            out.stats.build_bin_ms = t.bin_ms;
+            out.stats.build_split_ms = t.split_ms;
+            out.stats.build_partition_ms = t.partition_ms;
+            // The CSV's tree columns are computed on the host from the downloaded nodes
+            // (node_count x 32 bytes, about 1/3 of the triangle upload): simple and exact, at
+            // the cost of one read-back per frame. A device-side reduction could replace it.
+            out.bvh.nodes.resize(static_cast<std::size_t>(bvh.node_count));
+            if (bvh.node_count > 0)
+                check_cl(cl_.queue().enqueueReadBuffer(bvh.nodes, CL_TRUE, 0,
+                                                       out.bvh.nodes.size() * sizeof(BvhNode),
+                                                       out.bvh.nodes.data()),
+                         "clEnqueueReadBuffer(bvh nodes)");
+            return bvh;
+        }
+        // A host reference builder: build on the host, then upload the tree for tracing. A
+        // posed rig's triangles are read back first (reference builders are for comparison,
+        // not speed).
+        std::span<const Triangle> triangles = scene.triangles;
+        if (rig_) {
+            posed_triangles_.resize(static_cast<std::size_t>(n));
+            check_cl(cl_.queue().enqueueReadBuffer(geometry.triangles, CL_TRUE, 0,
+                                                   posed_triangles_.size() * sizeof(Triangle),
+                                                   posed_triangles_.data()),
+                     "clEnqueueReadBuffer(posed triangles)");
+            triangles = posed_triangles_;
+        }
+        out.bvh = host_->build(triangles);
+        out.stats.build_ms = host_->last_timings().total_ms;
+        DeviceBvh bvh;
+        bvh.nodes = nodes_.upload(cl_, out.bvh.nodes.data(), out.bvh.nodes.size() * sizeof(BvhNode),
+                                  "bvh nodes");
+        bvh.tri_indices = indices_.upload(cl_, out.bvh.tri_indices.data(),
+                                          out.bvh.tri_indices.size() * sizeof(std::uint32_t),
+                                          "bvh triangle indices");
+        bvh.node_count = static_cast<int>(out.bvh.nodes.size());
+        bvh.triangles = n;
+        out.bvh.tri_indices.clear();  // the statistics need only the nodes
+        return bvh;
+    }
+
+    const Job& job_;
+    ClContext& cl_;
+    Tracer tracer_;
+    std::unique_ptr<GpuBuilder> gpu_;
+    std::unique_ptr<Builder> host_;
+    std::unique_ptr<DeviceRig> rig_;
+    std::size_t pending_upload_bytes_ = 0;   // the rig's static arrays, counted in frame 1
+    std::vector<Triangle> posed_triangles_;  // host builders with a rig
+    DeviceArray triangles_, nodes_, indices_;
+};
+
+std::vector<ExrAttribute> frame_attributes(const Job& job, const FrameStats& s) {
+    const BuildSettings& b = job.bvh;
+    return {{"Software", std::string("reel ") + reel_version()},
+            {"reel:version", std::string(reel_version())},
+            {"reel:job", job.path},
+            {"reel:scene", job.scene},
+            {"reel:frame", s.frame},
+            {"reel:time_s", static_cast<float>(s.time_s)},
+            {"reel:spp", job.render.spp},
+            {"reel:builder", job.builder},
+            {"reel:bins", b.bins},
+            {"reel:leaf_size", b.leaf_size},
+            {"reel:max_leaf_size", b.max_leaf_size},
+            {"reel:k_traversal", b.k_traversal},
+            {"reel:k_intersect", b.k_intersect},
+            {"reel:triangles", s.triangles},
+            {"reel:build_ms", static_cast<float>(s.build_ms)},
+            {"reel:trace_ms", static_cast<float>(s.trace_ms)},
+            {"reel:sah_cost", static_cast<float>(s.sah_cost)},
+            {"reel:device", s.device}};
+}
+
+}  // namespace
+
+std::string FrameLoopSummary::line() const {
+    std::string s = "rendered " + std::to_string(rendered) + " of " + std::to_string(frames) +
+                    " frames (" + std::to_string(skipped) + " skipped" +
+                    (left > 0 ? ", " + std::to_string(left) + " left" : "") + ") in " +
+                    format("%.1f", total_s) + " s";
+    if (rendered > 0)
+        s += ": mean build " + format("%.1f", mean_build_ms) + " ms, trace " +
+             format("%.1f", mean_trace_ms) + " ms, frame " + format("%.1f", mean_total_ms) +
+             " ms on " + device;
+    return s;
+}
+
+std::string FrameLoopSummary::text() const {
+    std::string s = line() + "\n";
+    if (rendered == 0) return s;
+    auto row = [&](const char* what, double mean, double med, double max) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "  %s ms: mean %.1f  median %.1f  max %.1f\n", what, mean,
+                      med, max);
+        s += buf;
+    };
+    row("build", mean_build_ms, median_build_ms, max_build_ms);
+    row("trace", mean_trace_ms, median_trace_ms, max_trace_ms);
+    s += "  mean SAH cost " + format("%.2f", mean_sah_cost) + "\n";
+    return s;
+}
+
+Camera resolve_camera(const Job& job, const FrameScene& scene) {
+    if (job.camera.pose) return *job.camera.pose;
+    // camera: {gltf: N} was handed to the sequence (SequenceOptions), so the scene's camera is
+    // the chosen one.
+    if (scene.camera) return *scene.camera;
+    return framing_camera(scene.triangles);
+}
+
+std::unique_ptr<Sequence> open_job_sequence(const Job& job, std::vector<std::string>* warnings) {
+    // The job's animation, camera: {gltf: N}, fps and frames.missing (job.h).
+    const SequenceOptions options = sequence_options(job);
+    try {
+        return open_sequence(job.scene, options, warnings);
+    } catch (const InternalError&) {
+        throw;
+    } catch (const Error& e) {
+        throw Error(job.scene_loc, e.what());
+    }
+}
+
+FrameLoopSummary render_job(const Job& job, const FrameLoopOptions& options) {
+    std::vector<std::string> scene_warnings;
+    const std::unique_ptr<Sequence> sequence = open_job_sequence(job, &scene_warnings);
+    if (options.warnings)
+        for (const std::string& w : scene_warnings)
+            std::fprintf(options.warnings, "warning: %s: %s\n", job.scene.c_str(), w.c_str());
+    return render_job(job, *sequence, options);
+}
+
+FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
+                            const FrameLoopOptions& options) {
+    const Clock::time_point loop_start = Clock::now();
+    std::vector<int> frames = job_frame_list(job, sequence.duration_s());
+    if (options.shard) frames = shard_frames(frames, *options.shard);
+    FrameLoopSummary summary;
+    summary.frames = static_cast<int>(frames.size());
+    summary.stats_path =
+        options.shard
+            ? (fs::path(job.output.dir) / shard_stats_name(job.output.stats, *options.shard))
+                  .string()
+            : stats_path(job);
+
+    // Decide every frame's fate before rendering anything.
+    std::vector<int> todo;
+    for (const int f : frames) {
+        const std::string path = frame_path(job, f);
+        if (!fs::exists(path)) {
+            todo.push_back(f);
+        } else if (options.resume) {
+            ++summary.skipped;
+        } else if (options.overwrite) {
+            todo.push_back(f);
+        } else {
+            throw Error(FileLoc{path},
+                        "the frame exists already; use --overwrite to replace it "
+                        "or --resume to render only missing frames");
+        }
+    }
+    std::error_code ec;
+    fs::create_directories(job.output.dir, ec);
+    for (const int f : todo) fs::create_directories(fs::path(frame_path(job, f)).parent_path(), ec);
+    if (!fs::is_directory(job.output.dir))
+        throw Error(FileLoc{job.output.dir, 0, 0, "output.dir"},
+                    "cannot create the output folder" + (ec ? ": " + ec.message() : ""));
+
+    // The CSV keeps rows of frames that exist and are not rendered again now; a shard's CSV
+    // keeps only the shard's frames, so that shard files never overlap when merged.
+    const std::set<int> todo_set(todo.begin(), todo.end());
+    const std::set<int> frame_set(frames.begin(), frames.end());
+    fs::create_directories(fs::path(summary.stats_path).parent_path(), ec);
+    StatsCsv csv(summary.stats_path, [&](int f) {
+        return !todo_set.count(f) && (!options.shard || frame_set.count(f)) &&
+               fs::exists(frame_path(job, f));
+    });
+    for (const std::string& w : csv.warnings())
+        std::fprintf(options.warnings, "warning: %s\n", w.c_str());
+
+    if (!todo.empty()) {
+        ClContext cl(job.device);
+        if (!cl.warning().empty())
+            std::fprintf(options.warnings, "warning: %s\n", cl.warning().c_str());
+        summary.device = cl.device_description().name;
+        const Rig* rig = sequence.rig();
+        FrameRenderer renderer(job, cl, rig);
+        // Filled by the writer thread only, read after writer.finish() joined it.
+        std::vector<double> build_ms, trace_ms, sah_costs;
+        Progress progress(options.log, options.tty, options.quiet, static_cast<int>(todo.size()));
+        int pushed = 0;
+        {
+            FrameWriter writer(options.queue_capacity);
+            for (const int f : todo) {
+                if (options.stop && options.stop->load() != 0) {
+                    summary.stop_signal = options.stop->load();
+                    break;
+                }
+                const Clock::time_point start = Clock::now();
+                FrameOutput out;
+                out.frame = f;
+                out.stats.frame = f;
+                out.stats.time_s = f / job.fps;
+                out.stats.device = summary.device;
+                RigPose pose;
+                FrameScene scene = rig ? sequence.evaluate_posed(out.stats.time_s, pose)
+                                       : sequence.evaluate(out.stats.time_s);
+                scene.lights.insert(scene.lights.end(), job.lights.begin(), job.lights.end());
+                out = renderer.render(scene, rig ? &pose : nullptr, std::move(out));
+                out.render_ms = ms_between(start, Clock::now());
+
+                auto output = std::make_shared<FrameOutput>(std::move(out));
+                writer.push([&, output] {
+                    const Clock::time_point write_start = Clock::now();
+                    FrameStats& s = output->stats;
+                    const TreeStats tree = tree_stats(output->bvh, job.bvh);
+                    s.sah_cost = tree.sah_cost;
+                    s.nodes = tree.nodes;
+                    s.leaves = tree.leaves;
+                    s.max_depth = tree.max_depth;
+                    s.max_leaf_tris = tree.max_leaf_tris;
+                    const std::string path = frame_path(job, output->frame);
+                    // Without --overwrite the frame did not exist when the loop started; if
+                    // another process wrote it since, this refuses rather than clobbers.
+                    write_exr(path, output->image, frame_attributes(job, s),
+                              ExrWriteOptions{job.output.half, options.overwrite});
+                    if (job.output.preview)
+                        write_png_preview(fs::path(path).replace_extension(".png").string(),
+                                          output->image);
+                    s.total_ms = output->render_ms + ms_between(write_start, Clock::now());
+                    csv.append(s);
+                    build_ms.push_back(s.build_ms);
+                    trace_ms.push_back(s.trace_ms);
+                    sah_costs.push_back(s.sah_cost);
+                    progress.frame_done(s);
+                });
+                ++pushed;
+            }
+            // Frames already rendered are written even when the loop stopped early: they are
+            // complete, and the user's wait for them is not wasted.
+            writer.finish();
+            progress.finish();
+        }
+        summary.rendered = pushed;
+        summary.left = static_cast<int>(todo.size()) - pushed;
+        if (summary.left == 0) summary.stop_signal = 0;  // stopped with nothing left to do
+        if (pushed > 0) {
+            auto mean = [](const std::vector<double>& v) {
+                double sum = 0;
+                for (const double x : v) sum += x;
+                return sum / static_cast<double>(v.size());
+            };
+            summary.mean_build_ms = mean(build_ms);
+            summary.median_build_ms = median(build_ms);
+            summary.max_build_ms = *std::max_element(build_ms.begin(), build_ms.end());
+            summary.mean_trace_ms = mean(trace_ms);
+            summary.median_trace_ms = median(trace_ms);
+            summary.max_trace_ms = *std::max_element(trace_ms.begin(), trace_ms.end());
+            summary.mean_sah_cost = mean(sah_costs);
+        }
+    }
+    csv.close();
+    summary.total_s = ms_between(loop_start, Clock::now()) / 1e3;
+    if (summary.rendered > 0) summary.mean_total_ms = summary.total_s * 1e3 / summary.rendered;
+    if (!options.quiet) {
+        std::fprintf(options.log, "%s", summary.text().c_str());
+        std::fflush(options.log);
+    }
+    return summary;
+}
+
+}  // namespace reel

@@ -1,0 +1,6 @@
+# The host-side OpenCL runtime: device choice, the embedded sources and #include expansion,
+# the context, its program cache and buffers.
+reel_add_test_binary(reel_kernels_host_tests
+    SOURCES device_choice_test.cpp kernel_source_test.cpp context_test.cpp
+    LIBS reel_cl
+    LABELS kernels)

@@ -1,0 +1,118 @@
+// stats.csv: columns, rows flushed per frame, kept rows of earlier runs, order.
+
+#include "renderer/batch/stats_csv.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "tests/support/scratch_dir.h"
+
+namespace reel {
+namespace {
+
+using test::ScratchDir;
+
+std::vector<std::string> lines_of(const std::string& path) {
+    std::stringstream ss(test::read_text(path));
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(ss, line);) lines.push_back(line);
+    return lines;
+}
+
+FrameStats stats_of(int frame) {
+    FrameStats s;
+    s.frame = frame;
+    s.time_s = frame / 24.0;
+    s.triangles = 1000 + frame;
+    s.build_ms = 1.5;
+    s.trace_ms = 20.25;
+    s.total_ms = 30;
+    s.primary_rays = 100;
+    s.shadow_rays = 150;
+    s.secondary_rays = 50;
+    s.rays = 300;
+    s.mrays_per_s = 300 / (20.25 * 1e3);
+    s.sah_cost = 12.5;
+    s.nodes = 501;
+    s.leaves = 251;
+    s.max_depth = 17;
+    s.max_leaf_tris = 4;
+    s.device = "cpu";
+    s.build_large_ms = 0.5;
+    s.build_medium_ms = 0.25;
+    s.build_small_ms = 0.75;
+    s.build_bin_ms = 0.125;
+    s.build_split_ms = 0.0625;
+    s.build_partition_ms = 1.25;
+    s.pose_ms = 0.375;
+    s.upload_bytes = 4096;
+    return s;
+}
+
+TEST(StatsCsv, HeaderHasTheDesignColumnsFirst) {
+    EXPECT_EQ(stats_csv_header(),
+              "frame,time_s,triangles,build_ms,trace_ms,total_ms,rays,mrays_per_s,sah_cost,nodes,"
+              "leaves,max_depth,max_leaf_tris,device,build_large_ms,build_medium_ms,"
+              "build_small_ms,primary_rays,shadow_rays,secondary_rays,build_bin_ms,"
+              "build_split_ms,build_partition_ms,pose_ms,upload_bytes");
+}
+
+TEST(StatsCsv, RowsAreFormattedAndQuoted) {
+    EXPECT_EQ(to_csv_row(stats_of(3)),
+              "3,0.125,1003,1.500,20.250,30.000,300,0.015,12.500000,501,251,17,4,cpu,0.500,0.250,"
+              "0.750,100,150,50,0.125,0.062,1.250,0.375,4096");
+    FrameStats s = stats_of(0);
+    s.device = "GPU \"X\", rev 2";
+    const std::string row = to_csv_row(s);
+    EXPECT_NE(row.find(",\"GPU \"\"X\"\", rev 2\","), std::string::npos) << row;
+}
+
+TEST(StatsCsv, WritesHeaderThenOneFlushedRowPerFrame) {
+    ScratchDir dir;
+    const std::string path = dir / "stats.csv";
+    StatsCsv csv(path, [](int) { return true; });
+    EXPECT_EQ(lines_of(path), std::vector<std::string>{stats_csv_header()});
+    csv.append(stats_of(0));
+    EXPECT_EQ(lines_of(path).size(), 2u);  // on disk before close()
+    csv.append(stats_of(1));
+    csv.close();
+    EXPECT_EQ(lines_of(path), (std::vector<std::string>{stats_csv_header(), to_csv_row(stats_of(0)),
+                                                        to_csv_row(stats_of(1))}));
+    EXPECT_EQ(dir.list(), std::vector<std::string>{"stats.csv"});
+}
+
+TEST(StatsCsv, KeepsOnlyTheRowsTheCallerVouchesForAndSortsByFrame) {
+    ScratchDir dir;
+    const std::string path = dir / "stats.csv";
+    test::write_text(path, stats_csv_header() + "\n" + to_csv_row(stats_of(0)) + "\n" +
+                               to_csv_row(stats_of(1)) + "\n" + to_csv_row(stats_of(2)) + "\n" +
+                               "garbage\n");
+    {
+        StatsCsv csv(path, [](int f) { return f != 1; });
+        EXPECT_TRUE(csv.warnings().empty());
+        EXPECT_EQ(lines_of(path),
+                  (std::vector<std::string>{stats_csv_header(), to_csv_row(stats_of(0)),
+                                            to_csv_row(stats_of(2))}));
+        FrameStats again = stats_of(1);
+        again.triangles = 7;
+        csv.append(again);  // out of order: sorted when closed
+    }
+    FrameStats again = stats_of(1);
+    again.triangles = 7;
+    EXPECT_EQ(lines_of(path),
+              (std::vector<std::string>{stats_csv_header(), to_csv_row(stats_of(0)),
+                                        to_csv_row(again), to_csv_row(stats_of(2))}));
+}
+
+TEST(StatsCsv, DropsRowsOfAFileWithOtherColumns) {
+    ScratchDir dir;
+    const std::string path = dir / "stats.csv";
+    test::write_text(path, "frame,foo\n0,1\n");
+    StatsCsv csv(path, [](int) { return true; });
+    ASSERT_EQ(csv.warnings().size(), 1u);
+    EXPECT_EQ(lines_of(path), std::vector<std::string>{stats_csv_header()});
+}
+
+}  // namespace
+}  // namespace reel

@@ -1,0 +1,90 @@
+#include "renderer/bench/csv_table.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "kernels/host/error.h"
+#include "renderer/bench/build_bench.h"
+#include "renderer/bench/speed_error.h"
+
+namespace reel {
+namespace {
+
+std::string temp_path(const char* name) {
+    return (std::filesystem::temp_directory_path() /
+            ("reel_bench_test_" + std::to_string(::getpid())) / name)
+        .string();
+}
+
+TEST(CsvTable, RoundTripQuotesCommasAndQuotes) {
+    CsvTable t({"scene", "ms"});
+    t.add_row({"builtin:clip:a=1,b=2", csv_number(1.5)});
+    t.add_row({"say \"hi\"", csv_number(2)});
+    const std::string path = temp_path("round_trip.csv");
+    t.write(path);
+    const CsvTable back = CsvTable::read(path);
+    ASSERT_EQ(back.row_count(), 2u);
+    EXPECT_EQ(back.cell(0, "scene"), "builtin:clip:a=1,b=2");
+    EXPECT_EQ(back.cell(1, "scene"), "say \"hi\"");
+    EXPECT_DOUBLE_EQ(back.number(0, "ms"), 1.5);
+}
+
+TEST(CsvTable, RaggedRowIsAnErrorNamingTheLine) {
+    const std::string path = temp_path("ragged.csv");
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+    std::ofstream(path) << "a,b\n1,2\n3\n";
+    try {
+        CsvTable::read(path);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("ragged.csv:3"), std::string::npos) << e.what();
+    }
+}
+
+TEST(CsvTable, MissingColumnAndBadNumberAreErrors) {
+    CsvTable t({"a"});
+    t.add_row({"x"});
+    EXPECT_THROW(t.column("b"), Error);
+    EXPECT_THROW(t.number(0, "a"), Error);
+    EXPECT_THROW(t.add_row({"1", "2"}), InternalError);
+}
+
+TEST(CsvNumber, NonFiniteAndIntegers) {
+    EXPECT_EQ(csv_number(std::nan("")), "nan");
+    EXPECT_EQ(csv_number(1e300 * 1e300), "inf");
+    EXPECT_EQ(csv_number(12345678), "12345678");
+    EXPECT_EQ(csv_number(0.25), "0.25");
+}
+
+TEST(BuildCsv, ColumnsArePinned) {
+    const std::vector<std::string> expected = {
+        "frame",           "time_s",           "triangles",      "build_ms",  "build_ms_min",
+        "device_ms",       "host_overhead_ms", "large_ms",       "medium_ms", "small_ms",
+        "bin_ms",          "split_ms",         "partition_ms",   "other_ms",  "launches",
+        "levels",          "bytes_moved",      "sah_cost",       "nodes",     "bytes_floor_ms",
+        "launch_floor_ms", "floor_ms",         "ratio_to_floor", "device"};
+    EXPECT_EQ(build_csv_columns(), expected);
+    EXPECT_EQ(build_levels_csv_columns().front(), "frame");
+    EXPECT_EQ(build_levels_csv_columns().back(), "bytes");
+}
+
+TEST(SpeedErrorCsv, MarksTheParetoColumn) {
+    EXPECT_EQ(speed_error_bvh_columns().back(), "pareto");
+    EXPECT_EQ(speed_error_image_columns().back(), "pareto");
+}
+
+TEST(BuildFloors, BytesOverBandwidthPlusLaunchesTimesLatency) {
+    DeviceLimits l;
+    l.copy_gb_per_s = 10;  // 10 GB/s = 1e7 bytes per ms
+    l.launch_us = 2;
+    const BuildFloors f = build_floors(5e7, 100, l);
+    EXPECT_DOUBLE_EQ(f.bytes_ms, 5);
+    EXPECT_DOUBLE_EQ(f.launch_ms, 0.2);
+    EXPECT_DOUBLE_EQ(f.total_ms(), 5.2);
+}
+
+}  // namespace
+}  // namespace reel

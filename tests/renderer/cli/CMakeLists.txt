@@ -1,0 +1,162 @@
+# The `reel` executable from the outside: exit codes and one-line errors (through
+# support/expect_failure.cmake), dry runs, every example job, the Slurm script under a fake
+# Slurm environment. processes/ runs it as child processes the way a farm does.
+
+add_test(NAME cli.help COMMAND reel --help)
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "devices" LABELS cli)
+
+add_test(NAME cli.devices_lists_a_device COMMAND reel devices)
+set_tests_properties(cli.devices_lists_a_device PROPERTIES
+    PASS_REGULAR_EXPRESSION "reel would use \\[[0-9]+\\]" LABELS cli)
+
+# REEL_DEVICE naming nothing must fail with one line that names the request.
+add_test(NAME cli.unknown_device_fails COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel> -DARGS=devices -DENV=REEL_DEVICE=nonexistent
+    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: REEL_DEVICE='nonexistent' matches no OpenCL"
+    -DEXPECT_ONE_LINE=1
+    -P ${REEL_EXPECT_FAILURE})
+set_tests_properties(cli.unknown_device_fails PROPERTIES LABELS cli)
+
+add_test(NAME cli.unknown_command_is_usage_error COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel> -DARGS=no-such-command -DEXPECT_EXIT=2
+    "-DEXPECT_STDERR=subcommand|no-such-command"
+    -P ${REEL_EXPECT_FAILURE})
+set_tests_properties(cli.unknown_command_is_usage_error PROPERTIES LABELS cli)
+
+# A kernel that does not compile (REEL_KERNEL_DIR pointing at a broken source) must end in a
+# clean error that shows the compiler's log, not a crash. (PoCL's compiler also prints
+# "1 error generated." on stderr by itself, so the line is not anchored.)
+set(broken_kernels ${CMAKE_CURRENT_BINARY_DIR}/broken_kernels)
+file(MAKE_DIRECTORY ${broken_kernels}/build)
+file(WRITE ${broken_kernels}/build/gpu_builder.cl
+    "__kernel void prim_bounds(__global int* x) { x[0] = this_is_not_declared; }\n")
+add_test(NAME cli.broken_kernel_shows_build_log COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=bvh,builtin:sphere-field:n=100"
+    -DENV=REEL_KERNEL_DIR=${broken_kernels} -DEXPECT_EXIT=1
+    "-DEXPECT_STDERR=error: kernel build/gpu_builder.cl failed to compile.*this_is_not_declared"
+    -P ${REEL_EXPECT_FAILURE})
+set_tests_properties(cli.broken_kernel_shows_build_log PROPERTIES LABELS cli)
+
+add_test(NAME cli.bvh_unknown_builtin_is_one_line_error COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=bvh,builtin:no-such-mesh" -DEXPECT_EXIT=1
+    "-DEXPECT_STDERR=^error: .*no-such-mesh" -DEXPECT_ONE_LINE=1
+    -P ${REEL_EXPECT_FAILURE})
+set_tests_properties(cli.bvh_unknown_builtin_is_one_line_error PROPERTIES LABELS cli)
+
+add_test(NAME cli.bvh_missing_file_is_one_line_error COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=bvh,/nonexistent/mesh.obj" -DEXPECT_EXIT=1
+    "-DEXPECT_STDERR=^error: .*/nonexistent/mesh.obj" -DEXPECT_ONE_LINE=1
+    -P ${REEL_EXPECT_FAILURE})
+set_tests_properties(cli.bvh_missing_file_is_one_line_error PROPERTIES LABELS cli)
+
+add_test(NAME cli.bvh_bad_bins_is_one_line_error COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=bvh,builtin:sphere-field:n=100,--bins,2"
+    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: bvh.bins must be 4..64" -DEXPECT_ONE_LINE=1
+    -P ${REEL_EXPECT_FAILURE})
+set_tests_properties(cli.bvh_bad_bins_is_one_line_error PROPERTIES LABELS cli)
+
+# reel bvh on a real asset: valid, and JSON that names the stages.
+add_test(NAME cli.bvh_json_on_an_asset COMMAND reel bvh
+    ${PROJECT_SOURCE_DIR}/../shared/data/obj/bunny.obj --json --repeat 1)
+set_tests_properties(cli.bvh_json_on_an_asset PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "\"small_ms\".*\"valid\": true")
+
+# reel info: glTF animations, a builtin clip's features, an OBJ sequence job, JSON, errors.
+add_test(NAME cli.info_box_animated COMMAND reel info
+    ${PROJECT_SOURCE_DIR}/../shared/data/gltf/BoxAnimated/BoxAnimated.glb)
+set_tests_properties(cli.info_box_animated PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+    "frames +89 at 24 fps.*triangles +254 per frame, sampled at 50 of 89 frames.*rotation LINEAR")
+add_test(NAME cli.info_interpolation_test_json COMMAND reel info --json --fps 30
+    ${PROJECT_SOURCE_DIR}/../shared/data/gltf/InterpolationTest/InterpolationTest.glb)
+set_tests_properties(cli.info_interpolation_test_json PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+    "\"fps\": 30.0.*\"name\": \"CubicSpline Scale\".*\"interpolation\": \"CUBICSPLINE\"")
+add_test(NAME cli.info_builtin_clip_defines COMMAND reel info builtin:demo:detail=0.1)
+set_tests_properties(cli.info_builtin_clip_defines PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+    "defines +-D REEL_HAS_NORMALS -D REEL_HAS_MIRROR -D REEL_HAS_REFRACTION")
+add_test(NAME cli.info_obj_sequence_job COMMAND reel info
+    ${PROJECT_SOURCE_DIR}/configs/obj-sequence/job.yaml)
+set_tests_properties(cli.info_obj_sequence_job PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+    "OBJ sequence, files 1..12.*frames +12 at 12 fps.*\\(frames 1..12\\).*mirror")
+add_test(NAME cli.info_missing_pattern_is_one_line_error COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=info,${CMAKE_CURRENT_BINARY_DIR}/f_%04d.obj"
+    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: .*f_%04d.obj: no file matches the frame pattern"
+    -DEXPECT_ONE_LINE=1 -P ${REEL_EXPECT_FAILURE})
+set_tests_properties(cli.info_missing_pattern_is_one_line_error PROPERTIES LABELS cli)
+
+# `reel render` from the outside: exit codes and one-line errors, dry runs.
+add_test(NAME cli.render_schema_error_is_one_line COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=render,${PROJECT_SOURCE_DIR}/configs/demo.yaml,--set,image.width=0"
+    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: --set image.width=0: image.width: must be 1..16384"
+    -DEXPECT_ONE_LINE=1 -P ${REEL_EXPECT_FAILURE})
+add_test(NAME cli.render_resume_excludes_overwrite COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=render,${PROJECT_SOURCE_DIR}/configs/demo.yaml,--resume,--overwrite"
+    -DEXPECT_EXIT=2 "-DEXPECT_STDERR=excludes" -P ${REEL_EXPECT_FAILURE})
+add_test(NAME cli.render_dry_run_lists_frames
+    COMMAND reel render ${PROJECT_SOURCE_DIR}/configs/demo.yaml --dry-run --frames 3-9:3)
+set_tests_properties(cli.render_dry_run_lists_frames PROPERTIES
+    PASS_REGULAR_EXPRESSION "frames: {start: 3, end: 9, step: 3, missing: error}.*# 3 frames: 3, 6, 9")
+# gltf_scene from --set: the dry run writes it back and opens that scene; a scene the file does
+# not have, or a chosen scene for an input that is not glTF, is one line naming the job's scene.
+add_test(NAME cli.render_dry_run_shows_gltf_scene
+    COMMAND reel render ${PROJECT_SOURCE_DIR}/configs/box-animated.yaml --dry-run
+        --set gltf_scene=0)
+set_tests_properties(cli.render_dry_run_shows_gltf_scene PROPERTIES
+    PASS_REGULAR_EXPRESSION "\nanimation: 0\ngltf_scene: 0\n.*# scene: BoxAnimated.glb .glTF,")
+add_test(NAME cli.render_unknown_gltf_scene_is_one_line COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel>
+    "-DARGS=render,${PROJECT_SOURCE_DIR}/configs/box-animated.yaml,--dry-run,--set,gltf_scene=Night"
+    -DEXPECT_EXIT=1
+    "-DEXPECT_STDERR=^error: .*box-animated.yaml:[0-9]+:[0-9]+: scene: .*BoxAnimated.glb: no scene 'Night' .scenes: 0 .unnamed.."
+    -DEXPECT_ONE_LINE=1 -P ${REEL_EXPECT_FAILURE})
+add_test(NAME cli.render_gltf_scene_of_a_builtin_is_one_line COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel>
+    "-DARGS=render,${PROJECT_SOURCE_DIR}/configs/demo.yaml,--dry-run,--set,gltf_scene=1"
+    -DEXPECT_EXIT=1
+    "-DEXPECT_STDERR=^error: .*demo.yaml:[0-9]+:[0-9]+: scene: builtin:demo: has no glTF scene '1'"
+    -DEXPECT_ONE_LINE=1 -P ${REEL_EXPECT_FAILURE})
+set_tests_properties(cli.render_schema_error_is_one_line cli.render_resume_excludes_overwrite
+    cli.render_dry_run_lists_frames cli.render_dry_run_shows_gltf_scene
+    cli.render_unknown_gltf_scene_is_one_line cli.render_gltf_scene_of_a_builtin_is_one_line
+    PROPERTIES LABELS cli)
+
+# configs/farm/slurm-array.sh under a fake Slurm environment, with `echo` as reel: task 2 of a
+# 0-3 array renders shard 2/4 with --resume and passes extra arguments on; a non-0-based array
+# is refused.
+set(slurm_script ${PROJECT_SOURCE_DIR}/configs/farm/slurm-array.sh)
+add_test(NAME cli.slurm_array_task_is_its_shard COMMAND ${CMAKE_COMMAND} -E env
+    REEL=echo SLURM_ARRAY_TASK_ID=2 SLURM_ARRAY_TASK_MIN=0 SLURM_ARRAY_TASK_MAX=3
+    SLURM_ARRAY_TASK_COUNT=4 bash ${slurm_script} shot.yaml --set image.spp=16)
+set_tests_properties(cli.slurm_array_task_is_its_shard PROPERTIES
+    PASS_REGULAR_EXPRESSION "^render shot.yaml --shard 2/4 --resume --set image.spp=16\n$")
+add_test(NAME cli.slurm_array_must_start_at_0 COMMAND ${CMAKE_COMMAND} -E env
+    REEL=echo SLURM_ARRAY_TASK_ID=2 SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_MAX=4
+    bash ${slurm_script} shot.yaml)
+set_tests_properties(cli.slurm_array_must_start_at_0 PROPERTIES WILL_FAIL TRUE)
+
+# Every example job in configs/ is valid and its scene opens (a dry run renders nothing).
+file(GLOB example_jobs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/*.yaml)
+foreach(job IN LISTS example_jobs)
+    get_filename_component(name ${job} NAME_WE)
+    add_test(NAME cli.example_job_${name} COMMAND reel render ${job} --dry-run)
+    set_tests_properties(cli.example_job_${name} PROPERTIES
+        PASS_REGULAR_EXPRESSION "# [0-9]+ frames: ")
+    list(APPEND example_job_tests cli.example_job_${name})
+endforeach()
+
+# reel stats merge from the outside: a one-line error and exit code 1.
+add_test(NAME cli.merge_without_shards_is_one_line COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=stats,merge,${CMAKE_CURRENT_BINARY_DIR}"
+    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: .*no shard statistics files" -DEXPECT_ONE_LINE=1
+    -P ${REEL_EXPECT_FAILURE})
+add_test(NAME cli.bad_shard_is_one_line COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=$<TARGET_FILE:reel>
+    "-DARGS=render,${PROJECT_SOURCE_DIR}/configs/demo.yaml,--shard,4/4,--dry-run"
+    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: --shard: the shard index is 0-based"
+    -DEXPECT_ONE_LINE=1 -P ${REEL_EXPECT_FAILURE})
+add_test(NAME cli.dry_run_lists_the_shard COMMAND reel render
+    ${PROJECT_SOURCE_DIR}/configs/demo.yaml --dry-run --shard 1/4 --shard-mode blocks)
+set_tests_properties(cli.dry_run_lists_the_shard PROPERTIES PASS_REGULAR_EXPRESSION
+    "# shard 1 of 4 \\(blocks\\) of 48 frames; statistics in stats.shard-1-of-4.csv\n# 12 frames: 12, 13, ")
+set_tests_properties(cli.slurm_array_task_is_its_shard cli.slurm_array_must_start_at_0
+    cli.merge_without_shards_is_one_line cli.bad_shard_is_one_line
+    cli.dry_run_lists_the_shard ${example_job_tests} PROPERTIES LABELS cli)

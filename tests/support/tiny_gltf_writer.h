@@ -1,0 +1,113 @@
+#pragma once
+// Builds small glTF files for the loader tests: a binary buffer written beside a JSON file.
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "tests/support/scratch_dir.h"
+
+namespace reel::test {
+
+// The bytes of one .bin buffer. Each add_* returns the byte offset of what it appended and
+// pads to 4 bytes afterwards.
+class BinaryBuffer {
+  public:
+    template <typename T>
+    std::size_t add(const std::vector<T>& values) {
+        const std::size_t offset = bytes_.size();
+        bytes_.resize(offset + values.size() * sizeof(T));
+        if (!values.empty())
+            std::memcpy(bytes_.data() + offset, values.data(), values.size() * sizeof(T));
+        while (bytes_.size() % 4 != 0) bytes_.push_back('\0');
+        return offset;
+    }
+    const std::string& bytes() const { return bytes_; }
+
+  private:
+    std::string bytes_;
+};
+
+// Writes name.bin and name.gltf into dir; `json_body` is everything inside the top-level
+// object except "asset" and "buffers". Returns the .gltf path.
+inline std::string write_gltf(const ScratchDir& dir, const std::string& name,
+                              const BinaryBuffer& buffer, const std::string& json_body) {
+    dir.write(name + ".bin", buffer.bytes());
+    return dir.write(name + ".gltf",
+                     "{\"asset\": {\"version\": \"2.0\"},\n\"buffers\": [{\"uri\": \"" + name +
+                         ".bin\", \"byteLength\": " + std::to_string(buffer.bytes().size()) +
+                         "}],\n" + json_body + "}\n");
+}
+
+// One triangle with NORMAL and TEXCOORD_0 drawn by a mirroring node (scale -2, 1, 1), and the
+// same positions without attributes or material drawn by a second node at z = 5; with
+// `plain_instance`, a third node draws the first mesh again, unmirrored, at x = 3. The host
+// path's expected values are in gltf_geometry_test.cpp; device_rig_test.cpp poses the file on
+// the device against the host path.
+inline std::string write_mirroring_gltf(const ScratchDir& dir, bool plain_instance = false) {
+    BinaryBuffer bin;
+    const std::size_t pos = bin.add(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+    const float s = 0.70710678f;
+    const std::size_t nrm = bin.add(std::vector<float>{s, s, 0, s, s, 0, 0, 0, 1});
+    const std::size_t uv = bin.add(std::vector<float>{0, 0, 1, 0, 0, 1});
+    const std::string third = plain_instance ? R"(, {"mesh": 0, "translation": [3, 0, 0]})" : "";
+    return write_gltf(dir, "mirroring", bin,
+                      R"(
+"bufferViews": [
+  {"buffer": 0, "byteOffset": )" +
+                          std::to_string(pos) + R"(, "byteLength": 36},
+  {"buffer": 0, "byteOffset": )" +
+                          std::to_string(nrm) + R"(, "byteLength": 36},
+  {"buffer": 0, "byteOffset": )" +
+                          std::to_string(uv) + R"(, "byteLength": 24}],
+"accessors": [
+  {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+  {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"},
+  {"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC2"}],
+"materials": [{"name": "only"}],
+"meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2},
+                            "material": 0}]},
+           {"primitives": [{"attributes": {"POSITION": 0}}]}],
+"nodes": [{"mesh": 0, "scale": [-2, 1, 1]}, {"mesh": 1, "translation": [0, 0, 5]})" +
+                          third + R"(],
+"scenes": [{"nodes": [0, 1)" +
+                          (plain_instance ? std::string(", 2") : std::string()) + R"(]}]
+)");
+}
+
+// Two scenes that show different meshes: scene 0 "Day" a triangle at z = 0, scene 1 "Night" a
+// quad (two triangles) at z = 5. `default_scene` is the file's "scene"; `names` false leaves
+// the scenes unnamed. Written as `name`.gltf and `name`.bin, so one ScratchDir (its path is
+// per test, not per instance) can hold several.
+inline std::string write_two_scene_gltf(const ScratchDir& dir, const std::string& name,
+                                        int default_scene, bool names = true) {
+    BinaryBuffer bin;
+    const std::size_t tri = bin.add(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+    const std::size_t quad = bin.add(std::vector<float>{0, 0, 5, 1, 0, 5, 1, 1, 5, 0, 1, 5});
+    const std::size_t indices = bin.add(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3});
+    const std::string day = names ? R"("name": "Day", )" : "";
+    const std::string night = names ? R"("name": "Night", )" : "";
+    return write_gltf(dir, name, bin,
+                      R"(
+"bufferViews": [
+  {"buffer": 0, "byteOffset": )" +
+                          std::to_string(tri) + R"(, "byteLength": 36},
+  {"buffer": 0, "byteOffset": )" +
+                          std::to_string(quad) + R"(, "byteLength": 48},
+  {"buffer": 0, "byteOffset": )" +
+                          std::to_string(indices) + R"(, "byteLength": 12}],
+"accessors": [
+  {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+  {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
+  {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}],
+"meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]},
+           {"primitives": [{"attributes": {"POSITION": 1}, "indices": 2}]}],
+"nodes": [{"mesh": 0}, {"mesh": 1}],
+"scenes": [{)" + day + R"("nodes": [0]}, {)" +
+                          night + R"("nodes": [1]}],
+"scene": )" + std::to_string(default_scene) +
+                          "\n");
+}
+
+}  // namespace reel::test
