@@ -48,3 +48,23 @@ add_subdirectory(golden)
 add_subdirectory(hard_cases)
 add_subdirectory(fuzz)
 
+# Includes point down the layers (support/check_layers.cmake says which). The second test runs
+# the check over a small tree written here, whose files each include one layer too high, and
+# expects every one of them named.
+add_test(NAME layers.includes_point_down COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_layers.cmake)
+set(layer_fixture ${CMAKE_CURRENT_BINARY_DIR}/layer_fixture)
+file(WRITE ${layer_fixture}/bvh/builder.h "#include \"renderer/tracer.h\"\n")
+file(WRITE ${layer_fixture}/sequences/mesh.cpp "#include \"bvh/builder.h\"\n")
+file(WRITE ${layer_fixture}/kernels/shared/node.h "#include \"../host/context.h\"\n")
+file(WRITE ${layer_fixture}/kernels/host/context.h "#include \"kernels/shared/node.h\"\n")
+file(WRITE ${layer_fixture}/renderer/bench/trace.cpp "#include \"renderer/cli/main.h\"\n")
+file(WRITE ${layer_fixture}/renderer/tracer.h "#include \"renderer/bench/trace.h\"\n")
+add_test(NAME layers.an_upward_include_is_named COMMAND ${CMAKE_COMMAND}
+    -DCOMMAND=${CMAKE_COMMAND}
+    "-DARGS=-DROOT=${layer_fixture},-P,${CMAKE_CURRENT_SOURCE_DIR}/support/check_layers.cmake"
+    -DEXPECT_EXIT=1
+    "-DEXPECT_STDERR=5 include.s. point up a layer:.*bvh/builder.h:1: includes renderer/tracer.h .renderer., above bvh.*kernels/shared/node.h:1: includes kernels/host/context.h.*renderer/bench/trace.cpp:1: includes renderer/cli/main.h.*renderer/tracer.h:1: includes renderer/bench/trace.h.*sequences/mesh.cpp:1: includes bvh/builder.h"
+    -P ${REEL_EXPECT_FAILURE})
+set_tests_properties(layers.includes_point_down layers.an_upward_include_is_named PROPERTIES
+    LABELS layers)
