@@ -4,6 +4,8 @@ add_library(reel_bvh STATIC
     binned_cpu_builder.cpp
     build_settings.cpp
     builder.cpp
+    builder_adapters.cpp
+    device_bvh.cpp
     gpu_builder.cpp
     gpu_launch_shape.cpp
     require_finite.cpp

@@ -101,11 +101,14 @@ void GpuBuilder::check_status(const LevelCounters& c, int level) const {
                         std::to_string(level));
 }
 
-DeviceBvh GpuBuilder::build_device(const cl::Buffer& triangles, int n) {
+DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
+    const cl::Buffer& triangles = input.buffer;
+    const int n = input.count;
     const auto start = std::chrono::steady_clock::now();
     launches_.clear();
     levels_.clear();
     timings_ = {};
+    timings_.on_device = true;
     reserve(n);
     DeviceBvh result{nodes_, out_indices_, 0, n};
     if (n == 0) return result;
@@ -219,32 +222,6 @@ void GpuBuilder::collect_timings() {
         }
     }
     timings_.launches = static_cast<int>(launches_.size());
-}
-
-Bvh GpuBuilder::build(std::span<const Triangle> triangles) {
-    const int n = static_cast<int>(triangles.size());
-    auto& q = cl_.queue();
-    cl::Buffer input = cl_.buffer(std::max<std::size_t>(1, triangles.size_bytes()),
-                                  CL_MEM_READ_ONLY);
-    if (n > 0)
-        check_cl(q.enqueueWriteBuffer(input, CL_FALSE, 0, triangles.size_bytes(),
-                                      triangles.data()),
-                 "clEnqueueWriteBuffer(triangles)");
-    const DeviceBvh d = build_device(input, n);
-    const BuildTimings device_timings = timings_;
-    Bvh bvh;
-    bvh.nodes.resize(d.node_count);
-    bvh.tri_indices.resize(n);
-    if (n > 0) {
-        check_cl(q.enqueueReadBuffer(d.nodes, CL_FALSE, 0, d.node_count * sizeof(BvhNode),
-                                     bvh.nodes.data()),
-                 "clEnqueueReadBuffer(nodes)");
-        check_cl(q.enqueueReadBuffer(d.tri_indices, CL_TRUE, 0, n * sizeof(std::uint32_t),
-                                     bvh.tri_indices.data()),
-                 "clEnqueueReadBuffer(triangle indices)");
-    }
-    timings_ = device_timings;
-    return bvh;
 }
 
 }  // namespace reel

@@ -15,33 +15,21 @@
 
 namespace reel {
 
-// A BVH that stays on the device (the renderer traces it in place).
-struct DeviceBvh {
-    cl::Buffer nodes;        // BvhNode[node_count]
-    cl::Buffer tri_indices;  // int[triangles]
-    int node_count = 0;
-    int triangles = 0;
-};
-
-class GpuBuilder : public Builder {
+class GpuBuilder : public DeviceBuilder {
   public:
     GpuBuilder(ClContext& cl, const BuildSettings& settings);
     GpuBuilder(ClContext& cl, const BuildSettings& settings, const GpuLaunchShape& shape);
 
-    const char* name() const override { return "gpu"; }
+    const char* name() const override { return kDeviceBuilder; }
 
-    // Uploads, builds, downloads: for tests and `reel bvh`.
-    Bvh build(std::span<const Triangle> triangles) override;
-
-    // The per-frame path: `triangles` already on the device. The returned buffers belong
-    // to the builder and are overwritten by the next build.
-    DeviceBvh build_device(const cl::Buffer& triangles, int n);
+    // Builds over the triangles in triangles.buffer (the host copy is not read). No triangle
+    // data crosses to the host.
+    DeviceBvh build(const DeviceTriangles& triangles) override;
 
     const GpuLaunchShape& launch_shape() const { return shape_; }
 
-    // The counters of every level of the last build, in level order (what `reel bench build`
-    // turns into bytes moved per level).
-    const std::vector<LevelCounters>& last_levels() const { return levels_; }
+    // The counters of every level of the last build, in level order.
+    std::span<const LevelCounters> last_levels() const override { return levels_; }
 
   private:
     enum class Stage { large, medium, small, other };

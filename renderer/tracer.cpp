@@ -32,23 +32,10 @@ Tracer::Tracer(ClContext& cl)
       layout_(cl),
       mapping_(default_pixel_mapping(cl.device_description())) {}
 
-const cl::Buffer& Tracer::reserve(GrowingBuffer& b, std::size_t bytes) {
-    if (bytes > b.capacity || b.capacity == 0) {
-        // Half again as much as before, so a slowly growing animation reallocates rarely.
-        b.capacity = std::max<std::size_t>({bytes, b.capacity + b.capacity / 2, 16});
-        b.buffer = cl_.buffer(b.capacity);
-    }
-    return b.buffer;
-}
-
 const cl::Buffer& Tracer::upload(GrowingBuffer& b, const void* data, std::size_t bytes,
                                  const char* what) {
-    reserve(b, bytes);
     upload_bytes_ += bytes;
-    if (bytes > 0)
-        check_cl(cl_.queue().enqueueWriteBuffer(b.buffer, CL_TRUE, 0, bytes, data),
-                 std::string("clEnqueueWriteBuffer(") + what + ")");
-    return b.buffer;
+    return b.upload(cl_, data, bytes, what);
 }
 
 Image Tracer::render(const FrameScene& scene, const cl::Buffer& triangles, const DeviceBvh& bvh,
@@ -68,12 +55,12 @@ Image Tracer::render(const FrameScene& scene, const cl::Buffer& triangles, const
         geometry.normals = upload(normals_, scene.normals.data(),
                                   scene.normals.size() * sizeof(glm::vec3), "normals");
         geometry.has_normals = true;
-        attribute_bytes_.normals = normals_.capacity;
+        attribute_bytes_.normals = normals_.capacity();
     }
     if (features.textures) {
         geometry.uvs = upload(uvs_, scene.uvs.data(), scene.uvs.size() * sizeof(glm::vec2), "uvs");
         geometry.has_uvs = true;
-        attribute_bytes_.uvs = uvs_.capacity;
+        attribute_bytes_.uvs = uvs_.capacity();
     }
     const double upload_ms = ms_since(upload_start);
     const std::size_t attribute_bytes = upload_bytes_;
@@ -117,19 +104,19 @@ Image Tracer::render(const FrameScene& scene, const DeviceGeometry& geometry, co
                    "texture infos");
             upload(texels_, tex.texels.data(), tex.texels.size() * sizeof(f32x4), "texels");
             uploaded_textures_ = scene.textures;
-            attribute_bytes_.texture_infos = texture_infos_.capacity;
-            attribute_bytes_.texels = texels_.capacity;
+            attribute_bytes_.texture_infos = texture_infos_.capacity();
+            attribute_bytes_.texels = texels_.capacity();
         }
         uvs = &geometry.uvs;
-        infos = &texture_infos_.buffer;
-        texels = &texels_.buffer;
+        infos = &texture_infos_.buffer();
+        texels = &texels_.buffer();
     }
     const double upload_ms = ms_since(upload_start);
 
     const std::size_t pixels = static_cast<std::size_t>(settings.width) * settings.height;
-    const cl::Buffer& image = reserve(image_, pixels * sizeof(f32x4));
+    const cl::Buffer& image = image_.reserve(cl_, pixels * sizeof(f32x4));
     const std::size_t items = trace_work_items(params, mapping_);
-    const cl::Buffer& counts = reserve(counts_, items * sizeof(cl_uint4));
+    const cl::Buffer& counts = counts_.reserve(cl_, items * sizeof(cl_uint4));
     // An empty scene still binds valid buffers; the kernel never reads them (triangle_count 0).
     const bool empty = n == 0;
     const cl::Buffer* nodes = &bvh.nodes;

@@ -16,8 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "bvh/gpu_builder.h"
+#include "bvh/device_bvh.h"
 #include "kernels/host/context.h"
+#include "kernels/host/growing_buffer.h"
 #include "kernels/host/kernel_variants.h"
 #include "renderer/wide_layout.h"
 #include "sequences/frame_scene.h"
@@ -107,14 +108,9 @@ class Tracer {
     const TraceAttributeBytes& attribute_bytes() const { return attribute_bytes_; }
 
   private:
-    // A device buffer that only ever grows, reused across frames.
-    struct GrowingBuffer {
-        cl::Buffer buffer;
-        std::size_t capacity = 0;
-    };
+    // GrowingBuffer::upload, counted in upload_bytes_.
     const cl::Buffer& upload(GrowingBuffer& b, const void* data, std::size_t bytes,
                              const char* what);
-    const cl::Buffer& reserve(GrowingBuffer& b, std::size_t bytes);
 
     ClContext& cl_;
     cl::Buffer placeholder_;  // bound to the arguments of attributes a frame does not have

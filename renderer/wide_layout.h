@@ -11,7 +11,7 @@
 
 #include <vector>
 
-#include "bvh/gpu_builder.h"
+#include "bvh/device_bvh.h"
 #include "kernels/host/context.h"
 
 namespace reel {

@@ -6,6 +6,7 @@ add_library(reel_cl STATIC
     check.cpp
     context.cpp
     device_choice.cpp
+    growing_buffer.cpp
     kernel_source.cpp)
 reel_target_defaults(reel_cl)
 target_link_libraries(reel_cl PUBLIC OpenCL::OpenCL reel_kernels)

@@ -8,10 +8,10 @@
 #include <set>
 
 #include "bvh/builder.h"
-#include "bvh/gpu_builder.h"
 #include "bvh/tree_stats.h"
 #include "kernels/host/context.h"
 #include "kernels/host/error.h"
+#include "kernels/host/growing_buffer.h"
 #include "renderer/batch/exr_writer.h"
 #include "renderer/batch/frame_writer.h"
 #include "renderer/batch/progress.h"
@@ -37,28 +37,11 @@ std::string format(const char* fmt, double v) {
     return buf;
 }
 
-// A device buffer reused across frames, grown when a frame needs more.
-struct DeviceArray {
-    cl::Buffer buffer;
-    std::size_t capacity = 0;
-
-    const cl::Buffer& upload(ClContext& cl, const void* data, std::size_t bytes, const char* what) {
-        if (bytes > capacity || capacity == 0) {
-            capacity = std::max<std::size_t>(bytes, 16);
-            buffer = cl.buffer(capacity, CL_MEM_READ_ONLY);
-        }
-        if (bytes > 0)
-            check_cl(cl.queue().enqueueWriteBuffer(buffer, CL_TRUE, 0, bytes, data),
-                     std::string("clEnqueueWriteBuffer(") + what + ")");
-        return buffer;
-    }
-};
-
 // What the main thread hands to the writer for one frame.
 struct FrameOutput {
     int frame = 0;
     Image image;
-    Bvh bvh;  // nodes only (tree statistics); see build_frame()
+    Bvh bvh;  // nodes only (tree statistics); see FrameRenderer::build()
     FrameStats stats;
     double render_ms = 0;  // main-thread wall time of the frame
 };
@@ -68,11 +51,8 @@ class FrameRenderer {
   public:
     // With a rig (Sequence::rig()), frames are posed on the device and render() takes the
     // pose; the rig's static arrays are uploaded here, once.
-    FrameRenderer(const Job& job, ClContext& cl, const Rig* rig) : job_(job), cl_(cl), tracer_(cl) {
-        if (job.builder == "gpu")
-            gpu_ = std::make_unique<GpuBuilder>(cl, job.bvh);
-        else
-            host_ = make_builder(job.builder, job.bvh, &cl);
+    FrameRenderer(const Job& job, ClContext& cl, const Rig* rig)
+        : job_(job), cl_(cl), tracer_(cl), builder_(make_device_builder(job.builder, job.bvh, cl)) {
         if (rig) {
             rig_ = std::make_unique<DeviceRig>(cl, *rig);
             pending_upload_bytes_ = rig_->static_bytes();
@@ -114,65 +94,38 @@ class FrameRenderer {
     }
 
   private:
+    // Any builder, device or host (bvh/builder.h): a host builder reads the scene's triangles,
+    // or a posed rig's read back from the device.
     DeviceBvh build(const FrameScene& scene, const DeviceGeometry& geometry, FrameOutput& out) {
         const int n = geometry.count;
         if (n == 0) return DeviceBvh{};  // the tracer binds placeholders for an empty scene
-        if (gpu_) {
-            DeviceBvh bvh = gpu_->build_device(geometry.triangles, n);
-            const BuildTimings& t = gpu_->last_timings();
-            out.stats.build_ms = t.device_ms;
-            out.stats.build_large_ms = t.large_ms;
-            out.stats.build_medium_ms = t.medium_ms;
-            out.stats.build_small_ms = t.small_ms;
-            out.stats.build_bin_ms = t.bin_ms;
-            out.stats.build_split_ms = t.split_ms;
-            out.stats.build_partition_ms = t.partition_ms;
-            // The CSV's tree columns are computed on the host from the downloaded nodes
-            // (node_count x 32 bytes, about 1/3 of the triangle upload): simple and exact, at
-            // the cost of one read-back per frame. A device-side reduction could replace it.
-            out.bvh.nodes.resize(static_cast<std::size_t>(bvh.node_count));
-            if (bvh.node_count > 0)
-                check_cl(cl_.queue().enqueueReadBuffer(bvh.nodes, CL_TRUE, 0,
-                                                       out.bvh.nodes.size() * sizeof(BvhNode),
-                                                       out.bvh.nodes.data()),
-                         "clEnqueueReadBuffer(bvh nodes)");
-            return bvh;
-        }
-        // A host reference builder: build on the host, then upload the tree for tracing. A
-        // posed rig's triangles are read back first (reference builders are for comparison,
-        // not speed).
-        std::span<const Triangle> triangles = scene.triangles;
-        if (rig_) {
-            posed_triangles_.resize(static_cast<std::size_t>(n));
-            check_cl(cl_.queue().enqueueReadBuffer(geometry.triangles, CL_TRUE, 0,
-                                                   posed_triangles_.size() * sizeof(Triangle),
-                                                   posed_triangles_.data()),
-                     "clEnqueueReadBuffer(posed triangles)");
-            triangles = posed_triangles_;
-        }
-        out.bvh = host_->build(triangles);
-        out.stats.build_ms = host_->last_timings().total_ms;
-        DeviceBvh bvh;
-        bvh.nodes = nodes_.upload(cl_, out.bvh.nodes.data(), out.bvh.nodes.size() * sizeof(BvhNode),
-                                  "bvh nodes");
-        bvh.tri_indices = indices_.upload(cl_, out.bvh.tri_indices.data(),
-                                          out.bvh.tri_indices.size() * sizeof(std::uint32_t),
-                                          "bvh triangle indices");
-        bvh.node_count = static_cast<int>(out.bvh.nodes.size());
-        bvh.triangles = n;
-        out.bvh.tri_indices.clear();  // the statistics need only the nodes
+        DeviceTriangles input;
+        input.buffer = geometry.triangles;
+        input.count = n;
+        if (!rig_) input.host = scene.triangles;
+        const DeviceBvh bvh = builder_->build(input);
+        const BuildTimings& t = builder_->last_timings();
+        out.stats.build_ms = t.reported_ms();
+        out.stats.build_large_ms = t.large_ms;
+        out.stats.build_medium_ms = t.medium_ms;
+        out.stats.build_small_ms = t.small_ms;
+        out.stats.build_bin_ms = t.bin_ms;
+        out.stats.build_split_ms = t.split_ms;
+        out.stats.build_partition_ms = t.partition_ms;
+        // The CSV's tree columns are computed on the host from the downloaded nodes
+        // (node_count x 32 bytes, about 1/3 of the triangle upload): simple and exact, at
+        // the cost of one read-back per frame. A device-side reduction could replace it.
+        out.bvh = download(cl_, bvh, BvhParts::nodes);
         return bvh;
     }
 
     const Job& job_;
     ClContext& cl_;
     Tracer tracer_;
-    std::unique_ptr<GpuBuilder> gpu_;
-    std::unique_ptr<Builder> host_;
+    std::unique_ptr<DeviceBuilder> builder_;
     std::unique_ptr<DeviceRig> rig_;
-    std::size_t pending_upload_bytes_ = 0;   // the rig's static arrays, counted in frame 1
-    std::vector<Triangle> posed_triangles_;  // host builders with a rig
-    DeviceArray triangles_, nodes_, indices_;
+    std::size_t pending_upload_bytes_ = 0;  // the rig's static arrays, counted in frame 1
+    GrowingBuffer triangles_;               // the frame's triangles, unless a rig poses them
 };
 
 std::vector<ExrAttribute> frame_attributes(const Job& job, const FrameStats& s) {

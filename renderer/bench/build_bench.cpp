@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <regex>
 
-#include "bvh/gpu_builder.h"
+#include "bvh/builder.h"
 #include "bvh/tree_stats.h"
 #include "kernels/host/error.h"
 #include "renderer/bench/bytes_model.h"
@@ -84,7 +84,7 @@ void run_build_bench(const BuildBenchOptions& o) {
                 cl.device_description().name.c_str(), limits.copy_gb_per_s, limits.launch_us,
                 limits.launch_sync_us);
 
-    GpuBuilder builder(cl, o.settings);
+    const auto builder = make_device_builder(kDeviceBuilder, o.settings, cl);
     CsvTable table(build_csv_columns()), levels_table(build_levels_csv_columns());
     std::printf("%6s %10s %9s %9s %9s %9s %9s %8s %6s %10s %8s %7s\n", "frame", "triangles",
                 "build_ms", "device", "large", "medium", "small", "launches", "levels", "MB moved",
@@ -94,16 +94,15 @@ void run_build_bench(const BuildBenchOptions& o) {
         const double time_s = frame / o.fps;
         const FrameScene scene = sequence->evaluate(time_s);
         const int n = static_cast<int>(scene.triangles.size());
-        const cl::Buffer tris = upload_bytes(
-            cl, scene.triangles.data(), scene.triangles.size() * sizeof(Triangle), "triangles");
-        if (!warmed) builder.build_device(tris, n);  // JIT per local size (POCL_NOTES.md)
+        const DeviceTriangles input = upload_triangles(cl, scene.triangles);
+        if (!warmed) builder->build(input);  // JIT per local size (POCL_NOTES.md)
         warmed = true;
         std::vector<BuildTimings> runs;
         std::vector<double> totals;
         DeviceBvh bvh;
         for (int r = 0; r < o.repeat; ++r) {
-            bvh = builder.build_device(tris, n);
-            runs.push_back(builder.last_timings());
+            bvh = builder->build(input);
+            runs.push_back(builder->last_timings());
             totals.push_back(runs.back().total_ms);
         }
         // Report the run whose total is the median, so its breakdown adds up.
@@ -113,15 +112,8 @@ void run_build_bench(const BuildBenchOptions& o) {
                   [&](std::size_t a, std::size_t b) { return totals[a] < totals[b]; });
         const BuildTimings& t = runs[order[order.size() / 2]];
 
-        Bvh host;
-        host.nodes.resize(static_cast<std::size_t>(bvh.node_count));
-        if (bvh.node_count > 0)
-            check_cl(
-                cl.queue().enqueueReadBuffer(
-                    bvh.nodes, CL_TRUE, 0, host.nodes.size() * sizeof(BvhNode), host.nodes.data()),
-                "clEnqueueReadBuffer(bvh nodes)");
-        const double sah = sah_cost(host, o.settings);
-        const std::vector<LevelWork> work = level_work(builder.last_levels());
+        const double sah = sah_cost(download(cl, bvh, BvhParts::nodes), o.settings);
+        const std::vector<LevelWork> work = level_work(builder->last_levels());
         const BuildTraffic traffic = estimate_build_traffic(n, bvh.node_count, work, o.settings);
         const BuildFloors floors = build_floors(traffic.total_bytes, t.launches, limits);
         const double ratio = floors.total_ms() > 0 ? t.total_ms / floors.total_ms() : 0;
@@ -149,7 +141,7 @@ void run_build_bench(const BuildBenchOptions& o) {
                        csv_number(floors.total_ms()),
                        csv_number(ratio),
                        cl.device_description().name});
-        const auto& counters = builder.last_levels();
+        const std::span<const LevelCounters> counters = builder->last_levels();
         for (std::size_t l = 0; l < counters.size(); ++l) {
             const LevelCounters& c = counters[l];
             levels_table.add_row(

@@ -2,21 +2,15 @@
 
 namespace reel {
 
-cl::Buffer upload_bytes(ClContext& cl, const void* data, std::size_t bytes, const char* what) {
-    cl::Buffer buffer = cl.buffer(bytes);
-    if (bytes > 0)
-        check_cl(cl.queue().enqueueWriteBuffer(buffer, CL_TRUE, 0, bytes, data),
-                 std::string("clEnqueueWriteBuffer(") + what + ")");
-    return buffer;
-}
-
-DeviceBvh upload_bvh(ClContext& cl, const Bvh& bvh, int triangles) {
-    DeviceBvh d;
-    d.nodes = upload_bytes(cl, bvh.nodes.data(), bvh.nodes.size() * sizeof(BvhNode), "bvh nodes");
-    d.tri_indices = upload_bytes(cl, bvh.tri_indices.data(),
-                                 bvh.tri_indices.size() * sizeof(std::uint32_t), "bvh indices");
-    d.node_count = static_cast<int>(bvh.nodes.size());
-    d.triangles = triangles;
+DeviceTriangles upload_triangles(ClContext& cl, std::span<const Triangle> triangles) {
+    DeviceTriangles d;
+    d.buffer = cl.buffer(triangles.size_bytes());
+    if (!triangles.empty())
+        check_cl(cl.queue().enqueueWriteBuffer(d.buffer, CL_TRUE, 0, triangles.size_bytes(),
+                                               triangles.data()),
+                 "clEnqueueWriteBuffer(triangles)");
+    d.count = static_cast<int>(triangles.size());
+    d.host = triangles;
     return d;
 }
 

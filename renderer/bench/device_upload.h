@@ -1,19 +1,15 @@
 #pragma once
-// Host arrays to fresh device buffers, for the benchmarks (not the per-frame hot path: the
-// frame loop reuses its buffers, a benchmark uploads once per frame outside the timings).
+// A frame's triangles in a fresh device buffer, for the benchmarks (not the per-frame hot path:
+// the frame loop reuses its buffers, a benchmark uploads once per frame outside the timings).
 
 #include <span>
-#include <vector>
 
-#include "bvh/bvh.h"
-#include "bvh/gpu_builder.h"
+#include "bvh/builder.h"
 #include "kernels/host/context.h"
 
 namespace reel {
 
-cl::Buffer upload_bytes(ClContext& cl, const void* data, std::size_t bytes, const char* what);
-
-// A host-built tree in device buffers, as the tracer takes the gpu builder's.
-DeviceBvh upload_bvh(ClContext& cl, const Bvh& bvh, int triangles);
+// The triangles on the device with their host copy beside them, as a DeviceBuilder takes them.
+DeviceTriangles upload_triangles(ClContext& cl, std::span<const Triangle> triangles);
 
 }  // namespace reel

@@ -9,7 +9,7 @@
 
 #include <vector>
 
-#include "bvh/gpu_builder.h"
+#include "bvh/device_bvh.h"
 #include "kernels/host/context.h"
 #include "kernels/host/kernel_variants.h"
 #include "renderer/tracer.h"

@@ -9,7 +9,6 @@
 #include <memory>
 
 #include "bvh/builder.h"
-#include "bvh/gpu_builder.h"
 #include "bvh/tree_stats.h"
 #include "bvh/validate.h"
 #include "kernels/host/context.h"
@@ -58,7 +57,7 @@ std::string ratio_text(double r) {
 std::vector<std::string> default_bench_builders() {
     const std::vector<std::string> known = builder_names();
     std::vector<std::string> builders;
-    for (const char* name : {"gpu", "binned-cpu", "sweep", "embree", "embree-medium"})
+    for (const char* name : {kDeviceBuilder, "binned-cpu", "sweep", "embree", "embree-medium"})
         if (std::find(known.begin(), known.end(), name) != known.end()) builders.push_back(name);
     return builders;
 }
@@ -103,7 +102,7 @@ void run_scale_bench(const ScaleOptions& o) {
     if (points.empty()) throw Error("nothing to measure: no --sizes and no --files");
 
     std::unique_ptr<ClContext> cl;
-    if (std::find(o.builders.begin(), o.builders.end(), "gpu") != o.builders.end())
+    if (std::any_of(o.builders.begin(), o.builders.end(), builder_needs_device))
         cl = std::make_unique<ClContext>(parse_device_type(o.device));
     if (cl && !cl->warning().empty()) std::fprintf(stderr, "warning: %s\n", cl->warning().c_str());
     std::vector<ScaleRow> rows;
@@ -125,10 +124,11 @@ void run_scale_bench(const ScaleOptions& o) {
             const Bvh bvh = builders.back()->build(tris);  // warm-up, and the BVH we judge
             row.sah = sah_cost(bvh, BuildSettings{});
             row.valid = validate(bvh, tris, BuildSettings{}).ok;
-            if (const auto* gpu = dynamic_cast<const GpuBuilder*>(builders.back().get())) {
+            const std::span<const LevelCounters> levels = builders.back()->last_levels();
+            if (!levels.empty()) {
                 row.bytes = estimate_build_traffic(static_cast<long long>(tris.size()),
                                                    static_cast<long long>(bvh.nodes.size()),
-                                                   level_work(gpu->last_levels()), BuildSettings{})
+                                                   level_work(levels), BuildSettings{})
                                 .total_bytes;
             }
             point_rows.push_back(row);
@@ -200,7 +200,7 @@ void run_scale_bench(const ScaleOptions& o) {
                  csv_number(row.last.levels),
                  csv_number(row.last.launches),
                  row.valid ? "1" : "0",
-                 row.builder == "gpu" && cl ? cl->device_description().name : "host",
+                 row.last.on_device ? cl->device_description().name : "host",
                  csv_number(row.bytes),
                  csv_number(has_floor ? floors.bytes_ms : kNan),
                  csv_number(has_floor ? floors.launch_ms : kNan),

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "bvh/builder.h"
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
@@ -98,12 +99,12 @@ std::string side_by_side_table(const CsvTable& t, const std::vector<Point>& poin
     };
     std::vector<std::string> header = {"mesh", "triangles"};
     for (const std::string& b : builders) header.push_back(b + " ms");
-    const bool gpu = has("gpu");
+    const bool gpu = has(kDeviceBuilder);
     std::vector<std::string> ratio_to;  // the Embree qualities present
     for (const char* e : {"embree", "embree-medium"})
         if (gpu && has(e)) ratio_to.push_back(e);
     std::vector<std::string> sah_of;  // builders whose SAH is set against sweep's
-    for (const char* b : {"gpu", "embree", "embree-medium"})
+    for (const char* b : {kDeviceBuilder, "embree", "embree-medium"})
         if (has("sweep") && has(b)) sah_of.push_back(b);
     if (gpu) header.push_back("gpu Mtris/s");
     for (const std::string& e : ratio_to) header.push_back("gpu time / " + e);
@@ -121,10 +122,11 @@ std::string side_by_side_table(const CsvTable& t, const std::vector<Point>& poin
         };
         for (const std::string& b : builders) row.push_back(p.rows.count(b) ? fixed(ms(b)) : "-");
         if (gpu)
-            row.push_back(p.rows.count("gpu") ? fixed(t.number(p.rows.at("gpu"), "mtris_per_s"))
-                                              : "-");
+            row.push_back(p.rows.count(kDeviceBuilder)
+                              ? fixed(t.number(p.rows.at(kDeviceBuilder), "mtris_per_s"))
+                              : "-");
         for (const std::string& e : ratio_to) {
-            const double r = ms("gpu") / ms(e);
+            const double r = ms(kDeviceBuilder) / ms(e);
             row.push_back(std::isfinite(r) ? fixed(r, 2) : "-");
         }
         for (const std::string& b : sah_of) {
@@ -154,14 +156,14 @@ std::string paper_table(const CsvTable& t, const std::vector<Point>& points,
         const Point* best = nullptr;
         double best_distance = std::log(kComparableSizeFactor);
         for (const Point& p : points) {
-            if (!p.rows.count("gpu") || p.triangles <= 0) continue;
+            if (!p.rows.count(kDeviceBuilder) || p.triangles <= 0) continue;
             const double d = std::abs(std::log(static_cast<double>(p.triangles) / f.triangles));
             if (d <= best_distance) best = &p, best_distance = d;
         }
         std::vector<std::string> row = {count_text(f.triangles), fixed(f.build_ms, 0),
                                         fixed(f.triangles / (f.build_ms * 1e3))};
         if (best) {
-            const std::size_t r = best->rows.at("gpu");
+            const std::size_t r = best->rows.at(kDeviceBuilder);
             const auto e = best->rows.find("embree");
             row.insert(
                 row.end(),

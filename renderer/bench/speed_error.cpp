@@ -9,7 +9,6 @@
 #include <memory>
 
 #include "bvh/builder.h"
-#include "bvh/gpu_builder.h"
 #include "bvh/tree_stats.h"
 #include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
@@ -37,22 +36,12 @@ Camera camera_of(const FrameScene& scene) {
     return scene.camera ? *scene.camera : framing_camera(scene.triangles);
 }
 
-Bvh download_nodes(ClContext& cl, const DeviceBvh& d) {
-    Bvh host;
-    host.nodes.resize(static_cast<std::size_t>(d.node_count));
-    if (d.node_count > 0)
-        check_cl(cl.queue().enqueueReadBuffer(
-                     d.nodes, CL_TRUE, 0, host.nodes.size() * sizeof(BvhNode), host.nodes.data()),
-                 "clEnqueueReadBuffer(bvh nodes)");
-    return host;
-}
-
 void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
     const FrameScene scene = open_sequence(o.bvh_scene)->evaluate(0.0);
     const int n = static_cast<int>(scene.triangles.size());
     const Camera camera = camera_of(scene);
-    const cl::Buffer tris = upload_bytes(cl, scene.triangles.data(),
-                                         scene.triangles.size() * sizeof(Triangle), "triangles");
+    const DeviceTriangles input = upload_triangles(cl, scene.triangles);
+    const cl::Buffer& tris = input.buffer;
     RenderSettings render;
     render.width = o.bvh_width;
     render.height = o.bvh_height;
@@ -77,18 +66,18 @@ void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
             s.top_bins = bins;
             s.leaf_size = leaf;
             s.max_leaf_size = std::max(s.max_leaf_size, leaf);
-            GpuBuilder builder(cl, s);
-            DeviceBvh bvh = builder.build_device(tris, n);  // warm-up (JIT)
+            const auto builder = make_device_builder(kDeviceBuilder, s, cl);
+            DeviceBvh bvh = builder->build(input);  // warm-up (JIT)
             std::vector<double> build_ms, trace_ms;
             TraceStats stats;
             tracer.render(scene, tris, bvh, camera, render, &stats);  // warm-up
             for (int r = 0; r < o.repeat; ++r) {
-                bvh = builder.build_device(tris, n);
-                build_ms.push_back(builder.last_timings().total_ms);
+                bvh = builder->build(input);
+                build_ms.push_back(builder->last_timings().total_ms);
                 tracer.render(scene, tris, bvh, camera, render, &stats);
                 trace_ms.push_back(stats.trace_ms);
             }
-            const double sah = sah_cost(download_nodes(cl, bvh), s);
+            const double sah = sah_cost(download(cl, bvh, BvhParts::nodes), s);
             rows.push_back({bins, leaf, median(build_ms), sah, median(trace_ms)});
             std::printf("  bins %2d leaf %d: build %8.2f ms  sah %9.3f (%+.2f%%)  trace %8.2f ms\n",
                         bins, leaf, rows.back().build_ms, sah, 100 * (sah / sweep_sah[leaf] - 1),
@@ -129,10 +118,10 @@ void image_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
     const Image reference = render_reference(scene, camera, render);
     const double reference_ms = ms_since(start);
 
-    const cl::Buffer tris = upload_bytes(cl, scene.triangles.data(),
-                                         scene.triangles.size() * sizeof(Triangle), "triangles");
-    GpuBuilder builder(cl, BuildSettings{});
-    builder.build_device(tris, n);  // warm-up (JIT)
+    const DeviceTriangles input = upload_triangles(cl, scene.triangles);
+    const cl::Buffer& tris = input.buffer;
+    const auto builder = make_device_builder(kDeviceBuilder, BuildSettings{}, cl);
+    builder->build(input);  // warm-up (JIT)
     struct Row {
         std::string tracer;
         int spp;
@@ -145,11 +134,11 @@ void image_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
         std::vector<double> frame_ms;
         Image image;
         TraceStats stats;
-        DeviceBvh bvh = builder.build_device(tris, n);
+        DeviceBvh bvh = builder->build(input);
         tracer.render(scene, tris, bvh, camera, render, &stats);  // warm-up (JIT)
         for (int r = 0; r < o.repeat; ++r) {
-            bvh = builder.build_device(tris, n);
-            const double build_ms = builder.last_timings().total_ms;
+            bvh = builder->build(input);
+            const double build_ms = builder->last_timings().total_ms;
             image = tracer.render(scene, tris, bvh, camera, render, &stats);
             frame_ms.push_back(build_ms + stats.trace_ms);
         }

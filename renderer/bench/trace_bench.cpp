@@ -8,7 +8,6 @@
 #include <memory>
 
 #include "bvh/builder.h"
-#include "bvh/gpu_builder.h"
 #include "bvh/tree_stats.h"
 #include "renderer/bench/device_limits.h"
 #include "renderer/bench/device_upload.h"
@@ -48,6 +47,7 @@ struct Run {
 
 struct BuiltTree {
     std::string builder;
+    std::unique_ptr<DeviceBuilder> owner;  // holds bvh's buffers while the runs interleave
     DeviceBvh bvh;
     double build_ms = 0, sah = 0;
 };
@@ -132,36 +132,23 @@ void run_trace_bench(const TraceBenchOptions& o) {
         FrameScene scene = open_sequence(spec)->evaluate(0.0);
         const int n = static_cast<int>(scene.triangles.size());
         const Camera camera = scene.camera ? *scene.camera : framing_camera(scene.triangles);
-        const cl::Buffer tris = upload_bytes(
-            cl, scene.triangles.data(), scene.triangles.size() * sizeof(Triangle), "triangles");
+        const DeviceTriangles input = upload_triangles(cl, scene.triangles);
+        const cl::Buffer& tris = input.buffer;
         std::printf("# %s: %d triangles, %dx%d, spp %d\n", spec.c_str(), n, o.width, o.height,
                     o.spp);
         std::fflush(stdout);
 
         // Each builder's tree of the same frame, in device buffers the tracer reads alike.
-        GpuBuilder gpu(cl, BuildSettings{});
         std::vector<BuiltTree> trees;
         for (const std::string& name : o.builders) {
             BuiltTree t;
             t.builder = name;
-            Bvh host;
-            if (name == "gpu") {
-                gpu.build_device(tris, n);  // warm-up (JIT)
-                t.bvh = gpu.build_device(tris, n);
-                t.build_ms = gpu.last_timings().total_ms;
-                host.nodes.resize(static_cast<std::size_t>(t.bvh.node_count));
-                if (t.bvh.node_count > 0)
-                    check_cl(cl.queue().enqueueReadBuffer(t.bvh.nodes, CL_TRUE, 0,
-                                                          host.nodes.size() * sizeof(BvhNode),
-                                                          host.nodes.data()),
-                             "clEnqueueReadBuffer(bvh nodes)");
-            } else {
-                const std::unique_ptr<Builder> b = make_builder(name, BuildSettings{}, &cl);
-                host = b->build(scene.triangles);
-                t.build_ms = b->last_timings().total_ms;
-                t.bvh = upload_bvh(cl, host, n);
-            }
-            t.sah = sah_cost(host, BuildSettings{});
+            t.owner = make_device_builder(name, BuildSettings{}, cl);
+            t.bvh = t.owner->build(input);
+            if (t.owner->last_timings().on_device)
+                t.bvh = t.owner->build(input);  // the first build compiled the kernels (JIT)
+            t.build_ms = t.owner->last_timings().total_ms;
+            t.sah = sah_cost(download(cl, t.bvh, BvhParts::nodes), BuildSettings{});
             trees.push_back(std::move(t));
         }
 
@@ -169,12 +156,12 @@ void run_trace_bench(const TraceBenchOptions& o) {
         std::vector<Run> runs;
         for (const BuiltTree& t : trees)
             for (int c = 0; c < 3; ++c)
-                if (t.builder == "gpu" || c != 1)
+                if (t.builder == kDeviceBuilder || c != 1)
                     runs.push_back({t.builder, Traversal::wide, c, {}, {}, {}, 0});
         if (o.binary && std::any_of(trees.begin(), trees.end(),
-                                    [](const BuiltTree& t) { return t.builder == "gpu"; }))
+                                    [](const BuiltTree& t) { return t.builder == kDeviceBuilder; }))
             for (int c = 0; c < 3; ++c)
-                runs.push_back({"gpu", Traversal::binary, c, {}, {}, {}, 0});
+                runs.push_back({kDeviceBuilder, Traversal::binary, c, {}, {}, {}, 0});
         auto trace_once = [&](Run& run, bool timed) {
             const Config& c = kConfigs[run.config];
             RenderSettings settings;
@@ -202,8 +189,9 @@ void run_trace_bench(const TraceBenchOptions& o) {
         };
         // The anchor's passes are interleaved with the runs, one per repetition, so that each
         // repetition's reel/embree ratio compares neighbours in time (see trace_bench.h).
-        const auto gpu_it = std::find_if(trees.begin(), trees.end(),
-                                         [](const BuiltTree& t) { return t.builder == "gpu"; });
+        const auto gpu_it = std::find_if(trees.begin(), trees.end(), [](const BuiltTree& t) {
+            return t.builder == kDeviceBuilder;
+        });
         const BuiltTree* gpu_tree = gpu_it == trees.end() ? nullptr : &*gpu_it;
         RenderSettings primary_settings;  // the primary rays of the anchor and the cast
         primary_settings.width = o.width;
@@ -249,7 +237,8 @@ void run_trace_bench(const TraceBenchOptions& o) {
                 trace_once(run, true);
                 // Right after the run it is compared with: the gpu tree's primary rays, then
                 // the same rays cast without shading.
-                if (run.builder == "gpu" && run.traversal == Traversal::wide && run.config == 0) {
+                if (run.builder == kDeviceBuilder && run.traversal == Traversal::wide &&
+                    run.config == 0) {
                     cast_once(true);
                     if (anchor) anchor_ms.push_back(anchor->trace(anchor_rays, &anchor_hits));
                 }
@@ -276,7 +265,7 @@ void run_trace_bench(const TraceBenchOptions& o) {
                 "%7.2f Mrays/s\n",
                 run.builder.c_str(), traversal, kConfigs[run.config].name, tree.build_ms, tree.sah,
                 ms, median(run.layout_ms), ms > 0 ? run.stats.rays() / (ms * 1e3) : 0.0);
-            if (run.builder == "gpu")
+            if (run.builder == kDeviceBuilder)
                 (run.traversal == Traversal::binary ? binary_runs : gpu_runs)[run.config] = &run;
         }
         if (!gpu_runs[0]) continue;  // the ray-kind split is measured on the gpu builder's tree

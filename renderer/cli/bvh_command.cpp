@@ -19,7 +19,7 @@ namespace {
 
 struct BvhOptions {
     std::string mesh;
-    std::string builder = "gpu";
+    std::string builder = kDeviceBuilder;
     std::string device = "any";
     BuildSettings settings;
     int repeat = 5;
@@ -30,7 +30,7 @@ void run_bvh(const BvhOptions& o) {
     o.settings.validate();
     const std::vector<Triangle> triangles = load_triangles(o.mesh);
     std::unique_ptr<ClContext> cl;
-    if (o.builder == "gpu") {
+    if (builder_needs_device(o.builder)) {
         cl = std::make_unique<ClContext>(parse_device_type(o.device));
         if (!cl->warning().empty()) std::fprintf(stderr, "warning: %s\n", cl->warning().c_str());
     }

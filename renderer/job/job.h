@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bvh/build_settings.h"
+#include "bvh/builder.h"
 #include "kernels/host/device_choice.h"
 #include "renderer/tracer.h"
 #include "sequences/frame_scene.h"
@@ -57,7 +58,7 @@ struct Job {
     JobCamera camera;
     RenderSettings render;        // image.{width,height,spp} and render.{max_depth,...}
     std::vector<Light> lights;    // added to the scene's own lights; cone angles in radians
-    std::string builder = "gpu";  // bvh.builder: gpu, or a host reference builder
+    std::string builder = kDeviceBuilder;  // bvh.builder: gpu, or a host reference builder
     BuildSettings bvh;
     DeviceType device = DeviceType::any;  // device.type
     JobOutput output;

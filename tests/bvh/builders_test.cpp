@@ -20,14 +20,14 @@
 #include "bvh/validate.h"
 #include "sequences/builtin_meshes.h"
 #include "sequences/mesh_input.h"
+#include "tests/bvh/device_builder_fixtures.h"
 
 namespace reel {
 namespace {
 
-ClContext& shared_context() {
-    static ClContext cl(DeviceType::any);
-    return cl;
-}
+using test::gpu_builder;
+using test::same_bytes;
+using test::shared_context;
 
 std::vector<std::string> test_meshes() {
     std::vector<std::string> specs;
@@ -45,11 +45,6 @@ std::vector<std::string> test_meshes() {
     }
     specs.push_back("builtin:sphere-field:n=40000");
     return specs;
-}
-
-bool same_bytes(const Bvh& a, const Bvh& b) {
-    return a.nodes.size() == b.nodes.size() && a.tri_indices == b.tri_indices &&
-           std::memcmp(a.nodes.data(), b.nodes.data(), a.nodes.size() * sizeof(BvhNode)) == 0;
 }
 
 class EveryBuilder : public ::testing::TestWithParam<std::string> {};
@@ -83,7 +78,7 @@ TEST_P(EveryBuilder, ValidAndWithinFivePercentOfSweep) {
     }
     EXPECT_TRUE(same_bytes(built["gpu"], built["binned-cpu"]));
 
-    GpuBuilder staged_gpu(shared_context(), staged);
+    DownloadingBuilder staged_gpu = gpu_builder(staged);
     const auto staged_cpu = make_builder("binned-cpu", staged);
     const Bvh g = staged_gpu.build(tris);
     EXPECT_TRUE(validate(g, tris, staged).ok);
@@ -102,7 +97,7 @@ INSTANTIATE_TEST_SUITE_P(Meshes, EveryBuilder, ::testing::ValuesIn(test_meshes()
 TEST(GpuBuilderScale, MillionTrianglesMatchBinnedCpu) {
     const std::vector<Triangle> tris = load_triangles("builtin:sphere-field:n=1000000");
     const BuildSettings settings;
-    GpuBuilder gpu(shared_context(), settings);
+    DownloadingBuilder gpu = gpu_builder(settings);
     const Bvh g = gpu.build(tris);
     const ValidationReport r = validate(g, tris, settings);
     EXPECT_TRUE(r.ok) << to_string(r);

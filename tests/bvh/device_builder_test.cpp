@@ -11,14 +11,14 @@
 #include "bvh/gpu_builder.h"
 #include "bvh/tree_stats.h"
 #include "bvh/validate.h"
+#include "tests/bvh/device_builder_fixtures.h"
 
 namespace reel {
 namespace {
 
-ClContext& shared_context() {
-    static ClContext cl(DeviceType::any);  // one PoCL context for the whole binary
-    return cl;
-}
+using test::gpu_builder;
+using test::same_bytes;
+using test::shared_context;
 
 Triangle tri(float x, float y, float z, float s) {
     return Triangle{{x, y, z, 0}, {x + s, y, z, 0}, {x, y + s, z + 0.5f * s, 0}};
@@ -35,11 +35,6 @@ std::vector<Triangle> random_soup(int n, unsigned seed, float extent = 100.0f, f
         t.v2 = {cx + off(rng), cy + off(rng), cz + off(rng), 0};
     }
     return tris;
-}
-
-bool same_bytes(const Bvh& a, const Bvh& b) {
-    return a.nodes.size() == b.nodes.size() && a.tri_indices == b.tri_indices &&
-           std::memcmp(a.nodes.data(), b.nodes.data(), a.nodes.size() * sizeof(BvhNode)) == 0;
 }
 
 // Small stage thresholds and slices so that modest inputs exercise all three stages, the
@@ -61,7 +56,7 @@ BuildSettings stage_settings() {
 
 void expect_matches_binned_cpu(const std::vector<Triangle>& tris, const BuildSettings& settings,
                                const GpuLaunchShape& shape) {
-    GpuBuilder gpu(shared_context(), settings, shape);
+    DownloadingBuilder gpu = gpu_builder(settings, shape);
     BinnedCpuBuilder cpu(settings);
     const Bvh g = gpu.build(tris);
     const Bvh c = cpu.build(tris);
@@ -107,7 +102,7 @@ TEST(GpuBuilder, MatchesBinnedCpuWithTheGpuShape) {
 
 TEST(GpuBuilder, SameInputGivesByteIdenticalBvh) {
     const std::vector<Triangle> tris = random_soup(30000, 4);
-    GpuBuilder gpu(shared_context(), stage_settings(), small_slices());
+    DownloadingBuilder gpu = gpu_builder(stage_settings(), small_slices());
     const Bvh a = gpu.build(tris);
     const Bvh b = gpu.build(tris);
     EXPECT_TRUE(same_bytes(a, b));
@@ -121,7 +116,7 @@ TEST(GpuBuilder, TinyInputs) {
 }
 
 TEST(GpuBuilder, EmptyInputGivesEmptyBvh) {
-    GpuBuilder gpu(shared_context(), BuildSettings{});
+    DownloadingBuilder gpu = gpu_builder(BuildSettings{});
     const Bvh b = gpu.build({});
     EXPECT_TRUE(b.nodes.empty());
     EXPECT_TRUE(b.tri_indices.empty());
@@ -130,7 +125,7 @@ TEST(GpuBuilder, EmptyInputGivesEmptyBvh) {
 TEST(GpuBuilder, AllTrianglesIdenticalSplitByIdMedian) {
     const std::vector<Triangle> tris(3000, tri(1, 2, 3, 0.5f));
     expect_matches_binned_cpu(tris, stage_settings(), small_slices());
-    GpuBuilder gpu(shared_context(), BuildSettings{});
+    DownloadingBuilder gpu = gpu_builder(BuildSettings{});
     const ValidationReport r = validate(gpu.build(tris), tris, BuildSettings{});
     EXPECT_TRUE(r.ok);
     EXPECT_LE(r.max_leaf_tris, BuildSettings{}.max_leaf_size);
@@ -176,7 +171,7 @@ TEST(GpuBuilder, StageBoundaryCounts) {
 TEST(GpuBuilder, RejectsNonFiniteVertices) {
     std::vector<Triangle> tris = random_soup(1000, 11);
     tris[613].v2.x = std::numeric_limits<float>::quiet_NaN();
-    GpuBuilder gpu(shared_context(), BuildSettings{});
+    DownloadingBuilder gpu = gpu_builder(BuildSettings{});
     try {
         gpu.build(tris);
         FAIL() << "expected an error";
@@ -186,7 +181,7 @@ TEST(GpuBuilder, RejectsNonFiniteVertices) {
 }
 
 TEST(GpuBuilder, ReportsStageTimingsAndLaunches) {
-    GpuBuilder gpu(shared_context(), stage_settings(), small_slices());
+    DownloadingBuilder gpu = gpu_builder(stage_settings(), small_slices());
     gpu.build(random_soup(20000, 12));
     const BuildTimings& t = gpu.last_timings();
     EXPECT_GT(t.large_ms, 0.0);
@@ -198,7 +193,7 @@ TEST(GpuBuilder, ReportsStageTimingsAndLaunches) {
 }
 
 TEST(GpuBuilder, BuffersAreReusedAcrossSizes) {
-    GpuBuilder gpu(shared_context(), stage_settings(), small_slices());
+    DownloadingBuilder gpu = gpu_builder(stage_settings(), small_slices());
     const std::vector<Triangle> big = random_soup(8000, 13), small = random_soup(700, 14);
     BinnedCpuBuilder cpu(stage_settings());
     EXPECT_TRUE(same_bytes(gpu.build(big), cpu.build(big)));

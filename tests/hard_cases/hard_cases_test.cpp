@@ -13,7 +13,7 @@
 #include <cmath>
 #include <random>
 
-#include "bvh/gpu_builder.h"
+#include "bvh/builder.h"
 #include "bvh/validate.h"
 #include "renderer/reference_tracer.h"
 #include "renderer/tracer.h"
@@ -36,8 +36,8 @@ struct Bar {
 constexpr Bar kReferenceBar{1e-3, 1e-3};
 
 void expect_valid_bvh(const std::string& name, const FrameScene& scene) {
-    GpuBuilder builder(test::shared_context(), BuildSettings{});
-    const Bvh bvh = builder.build(scene.triangles);
+    const Bvh bvh = make_builder(kDeviceBuilder, BuildSettings{}, &test::shared_context())
+                        ->build(scene.triangles);
     const ValidationReport report = validate(bvh, scene.triangles, BuildSettings{});
     EXPECT_TRUE(report.ok) << name << ": " << to_string(report);
 }
@@ -138,8 +138,8 @@ TEST(HardCases, SliversMatchReference) {
 
 // Two coplanar quads of different colours overlapping (z-fighting), on top of builtin:coplanar's
 // random triangles in z = 0: whichever triangle wins a tie, the choice is the same on every
-// render (GpuBuilder is deterministic and so is traversal), and no pixel of the overlap is a
-// hole.
+// render (the device builder is deterministic and so is traversal), and no pixel of the overlap is
+// a hole.
 TEST(HardCases, CoplanarOverlapsAreDeterministic) {
     FrameScene scene = open_sequence("builtin:coplanar:n=2000")->evaluate(0.0);
     test::SceneBuilder b(scene);

@@ -14,44 +14,15 @@
 
 #include "bvh/builder.h"
 #include "kernels/shared/wide_node.h"
-#include "tests/support/renderer_fixtures.h"
 #include "sequences/sequence.h"
+#include "tests/support/renderer_fixtures.h"
 
 namespace reel {
 namespace {
 
-struct Built {
-    cl::Buffer triangles;
-    DeviceBvh bvh;
-    std::unique_ptr<GpuBuilder> gpu;  // owns bvh's buffers when the builder is gpu
-};
-
-cl::Buffer upload(ClContext& cl, const void* data, std::size_t bytes) {
-    cl::Buffer b = cl.buffer(std::max<std::size_t>(bytes, 16));
-    if (bytes > 0)
-        check_cl(cl.queue().enqueueWriteBuffer(b, CL_TRUE, 0, bytes, data),
-                 "clEnqueueWriteBuffer(test data)");
-    return b;
-}
-
-Built build(const std::vector<Triangle>& tris, const std::string& builder,
-            const BuildSettings& settings = {}) {
-    ClContext& cl = test::shared_context();
-    Built b;
-    const int n = static_cast<int>(tris.size());
-    b.triangles = upload(cl, tris.data(), tris.size() * sizeof(Triangle));
-    if (builder == "gpu") {
-        b.gpu = std::make_unique<GpuBuilder>(cl, settings);
-        b.bvh = b.gpu->build_device(b.triangles, n);
-        return b;
-    }
-    const Bvh host = make_builder(builder, settings, &cl)->build(tris);
-    b.bvh.nodes = upload(cl, host.nodes.data(), host.nodes.size() * sizeof(BvhNode));
-    b.bvh.tri_indices =
-        upload(cl, host.tri_indices.data(), host.tri_indices.size() * sizeof(std::uint32_t));
-    b.bvh.node_count = static_cast<int>(host.nodes.size());
-    b.bvh.triangles = n;
-    return b;
+test::DeviceScene build(const std::vector<Triangle>& tris, const std::string& builder,
+                        const BuildSettings& settings = {}) {
+    return test::build_on_device(tris, builder, settings);
 }
 
 template <typename T>
@@ -80,7 +51,7 @@ bool inside(const f32x4& v, const WideNode& n, int lane) {
 // the number of big leaves (more than REEL_WIDE_INLINE_COUNT triangles) it met.
 int expect_valid_layout(const std::vector<Triangle>& tris, const std::string& builder,
                         const BuildSettings& settings = {}) {
-    const Built b = build(tris, builder, settings);
+    const test::DeviceScene b = build(tris, builder, settings);
     WideLayout layout(test::shared_context());
     const DeviceWideBvh& d = layout.convert(b.bvh);
     const int n = static_cast<int>(tris.size());
@@ -158,7 +129,7 @@ int expect_valid_layout(const std::vector<Triangle>& tris, const std::string& bu
 }
 
 TEST(WideLayout, DeviceTreeCoversEveryTriangleOnce) {
-    expect_valid_layout(sphere_field(20000), "gpu");
+    expect_valid_layout(sphere_field(20000), kDeviceBuilder);
 }
 
 TEST(WideLayout, HostBuiltTreesConvertAlike) {
@@ -173,19 +144,19 @@ TEST(WideLayout, LeavesOfMoreThanFifteenTrianglesNameTheirBinaryNode) {
     BuildSettings settings;
     settings.leaf_size = 24;
     settings.max_leaf_size = 64;
-    EXPECT_GT(expect_valid_layout(sphere_field(5000), "gpu", settings), 0);
+    EXPECT_GT(expect_valid_layout(sphere_field(5000), kDeviceBuilder, settings), 0);
 }
 
 TEST(WideLayout, SmallScenesDownToALeafRoot) {
     const std::vector<Triangle> all = sphere_field(100);
     for (int n : {1, 2, 4, 5, 9, 17}) {
         SCOPED_TRACE(n);
-        expect_valid_layout(std::vector<Triangle>(all.begin(), all.begin() + n), "gpu");
+        expect_valid_layout(std::vector<Triangle>(all.begin(), all.begin() + n), kDeviceBuilder);
     }
 }
 
 TEST(WideLayout, SameTreeGivesTheSameBytes) {
-    const Built b = build(sphere_field(20000), "gpu");
+    const test::DeviceScene b = build(sphere_field(20000), kDeviceBuilder);
     WideLayout layout(test::shared_context());
     const int count = layout.convert(b.bvh).node_count;
     const std::vector<WideNode> a = download<WideNode>(layout.convert(b.bvh).nodes, count);
@@ -236,7 +207,7 @@ TEST(WideTraversal, BigLeavesRenderLikeTheBinaryTraversal) {
     BuildSettings settings;
     settings.leaf_size = 24;
     settings.max_leaf_size = 64;
-    const Built b = build(t.scene.triangles, "gpu", settings);
+    const test::DeviceScene b = build(t.scene.triangles, kDeviceBuilder, settings);
     Tracer wide(test::shared_context()), binary(test::shared_context());
     binary.set_traversal(Traversal::binary);
     const Image a = wide.render(t.scene, b.triangles, b.bvh, t.camera, t.settings, nullptr);

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "bvh/gpu_builder.h"
+#include "bvh/builder.h"
 
 namespace reel::test {
 namespace {
@@ -40,11 +40,6 @@ Texture tile_texture(bool repeat) {
 }
 
 }  // namespace
-
-ClContext& shared_context() {
-    static ClContext cl(DeviceType::any);
-    return cl;
-}
 
 Material diffuse(glm::vec3 colour) {
     Material m;
@@ -132,7 +127,8 @@ void SceneBuilder::sphere(glm::dvec3 centre, double radius, int slices, int stac
     }
 }
 
-DeviceScene build_on_device(const std::vector<Triangle>& triangles) {
+DeviceScene build_on_device(const std::vector<Triangle>& triangles, const std::string& builder,
+                            const BuildSettings& settings) {
     ClContext& cl = shared_context();
     const int n = static_cast<int>(triangles.size());
     DeviceScene d;
@@ -141,8 +137,8 @@ DeviceScene build_on_device(const std::vector<Triangle>& triangles) {
         check_cl(cl.queue().enqueueWriteBuffer(d.triangles, CL_TRUE, 0, n * sizeof(Triangle),
                                                triangles.data()),
                  "clEnqueueWriteBuffer(test triangles)");
-    d.builder = std::make_unique<GpuBuilder>(cl, BuildSettings{});
-    d.bvh = d.builder->build_device(d.triangles, n);
+    d.builder = make_device_builder(builder, settings, cl);
+    d.bvh = d.builder->build({d.triangles, n, triangles});
     return d;
 }
 

@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "bvh/builder.h"
 #include "renderer/reference_tracer.h"
 #include "renderer/tracer.h"
 #include "sequences/frame_scene.h"
+#include "tests/support/shared_context.h"
 
 namespace reel::test {
-
-ClContext& shared_context();  // one PoCL context for the whole binary
 
 // Appends geometry to a scene. Every triangle gets vertex normals (the face normal for flat
 // shapes) and UVs; call drop_normals/drop_uvs for scenes that should not have them.
@@ -46,17 +46,19 @@ class SceneBuilder {
 
 Material diffuse(glm::vec3 colour);
 
-// A scene's triangles on the device and a GpuBuilder BVH over them (the builder owns the
+// A scene's triangles on the device and a BVH over them by any builder (the builder owns the
 // BVH's buffers, so it lives as long as they are used).
 struct DeviceScene {
     cl::Buffer triangles;
-    std::unique_ptr<GpuBuilder> builder;
+    std::unique_ptr<DeviceBuilder> builder;
     DeviceBvh bvh;
 };
-DeviceScene build_on_device(const std::vector<Triangle>& triangles);
+DeviceScene build_on_device(const std::vector<Triangle>& triangles,
+                            const std::string& builder = kDeviceBuilder,
+                            const BuildSettings& settings = {});
 
-// Uploads the triangles, builds the BVH with GpuBuilder and renders with `tracer` (a fresh one
-// when null).
+// Uploads the triangles, builds the BVH with the device builder and renders with `tracer` (a
+// fresh one when null).
 Image render_device(const FrameScene& scene, const Camera& camera, const RenderSettings& settings,
                     TraceStats* stats = nullptr, Tracer* tracer = nullptr);
 
