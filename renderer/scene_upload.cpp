@@ -250,11 +250,8 @@ PixelMapping default_pixel_mapping(const DeviceDescription& device) {
     return device.is_cpu ? PixelMapping::spans : PixelMapping::tiles;
 }
 
-std::string traversal_defines(Traversal traversal, PixelMapping mapping) {
-    std::string defines;
-    if (traversal == Traversal::binary) defines += " -D REEL_TRAVERSAL_BINARY";
-    if (mapping == PixelMapping::spans) defines += " -D REEL_PIXEL_SPANS";
-    return defines;
+std::string pixel_mapping_defines(PixelMapping mapping) {
+    return mapping == PixelMapping::spans ? " -D REEL_PIXEL_SPANS" : "";
 }
 
 std::size_t trace_work_items(const TraceParams& params, PixelMapping mapping) {

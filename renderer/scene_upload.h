@@ -91,9 +91,8 @@ TraceParams to_trace_params(const Camera& camera, const RenderSettings& settings
 // Spans on CPU devices, tiles elsewhere (PixelMapping, renderer/tracer.h).
 PixelMapping default_pixel_mapping(const DeviceDescription& device);
 
-// The -D switches both trace kernels take for `traversal` and `mapping`, each with a leading
-// space ("" for the wide traversal over tiles).
-std::string traversal_defines(Traversal traversal, PixelMapping mapping);
+// The -D switch both trace kernels take for `mapping`, with a leading space ("" for tiles).
+std::string pixel_mapping_defines(PixelMapping mapping);
 
 // Global work size of the trace kernels (whitted.cl, cast.cl) for `params`: tiles, one
 // work-group of REEL_TRACE_WG work-items per REEL_TRACE_TILE^2 tile, partial tiles at the edges

@@ -82,7 +82,7 @@ Image Tracer::render(const FrameScene& scene, const DeviceGeometry& geometry, co
                     " triangles, the scene " + std::to_string(n));
     const TraceFeatures features = scene_features(scene, geometry.has_normals, geometry.has_uvs);
     defines_ =
-        trace_defines(features, settings.max_depth) + traversal_defines(traversal_, mapping_);
+        trace_defines(features, settings.max_depth) + pixel_mapping_defines(mapping_);
     cl::Kernel& kernel = whitted_.get(defines_);
 
     const auto upload_start = std::chrono::steady_clock::now();
@@ -119,15 +119,15 @@ Image Tracer::render(const FrameScene& scene, const DeviceGeometry& geometry, co
     const cl::Buffer& counts = counts_.reserve(cl_, items * sizeof(cl_uint4));
     // An empty scene still binds valid buffers; the kernel never reads them (triangle_count 0).
     const bool empty = n == 0;
-    const cl::Buffer* nodes = &bvh.nodes;
+    const cl::Buffer* nodes = &placeholder_;
     double layout_ms = 0;
-    if (!empty && traversal_ == Traversal::wide) {
+    if (!empty) {
         nodes = &layout_.convert(bvh).nodes;
         layout_ms = layout_.last_ms();
     }
     const cl::Buffer& binary = empty ? placeholder_ : bvh.nodes;
-    set_kernel_args(kernel, empty ? placeholder_ : geometry.triangles,
-                    empty ? placeholder_ : *nodes, binary, empty ? placeholder_ : bvh.tri_indices,
+    set_kernel_args(kernel, empty ? placeholder_ : geometry.triangles, *nodes, binary,
+                    empty ? placeholder_ : bvh.tri_indices,
                     empty ? placeholder_ : geometry.material_ids, mats, lts, *normals, *uvs, *infos,
                     *texels, params, image, counts);
     const cl::Event trace_event = launch_kernel(cl_.queue(), kernel, items, REEL_TRACE_WG);

@@ -36,7 +36,7 @@ struct RenderSettings {
 struct TraceStats {
     double trace_ms = 0;           // device time of the trace kernel(s), from profiling events,
                                    // layout_ms included
-    double layout_ms = 0;          // device time of the trace-time layout (WideLayout), 0 binary
+    double layout_ms = 0;          // device time of the trace-time layout (WideLayout)
     double upload_ms = 0;          // host wall time spent uploading attributes
     std::size_t upload_bytes = 0;  // host->device bytes of this frame's attributes and shading
     long long primary_rays = 0, shadow_rays = 0, secondary_rays = 0;
@@ -66,10 +66,6 @@ struct DeviceGeometry {
     bool has_normals = false, has_uvs = false;
 };
 
-// What the trace kernel traverses: the 8-wide layout derived from the BVH on the device per
-// render (the default), or the builder's binary BVH as is (the reference it is compared to).
-enum class Traversal { wide, binary };
-
 // How the trace kernels (whitted.cl, cast.cl) give pixels to work-items. Both give the same
 // image and the same hits, bit for bit.
 //  tiles: one pixel per work-item, one REEL_TRACE_TILE^2 tile per work-group, so that on a
@@ -84,8 +80,6 @@ class Tracer {
   public:
     explicit Tracer(ClContext& cl);
 
-    void set_traversal(Traversal t) { traversal_ = t; }
-    Traversal traversal() const { return traversal_; }
     void set_pixel_mapping(PixelMapping m) { mapping_ = m; }
     PixelMapping pixel_mapping() const { return mapping_; }
 
@@ -122,7 +116,6 @@ class Tracer {
     std::vector<TexturePtr> uploaded_textures_;  // what texture_infos_ and texels_ hold
     std::size_t upload_bytes_ = 0;               // of the render() in progress
 
-    Traversal traversal_ = Traversal::wide;
     WideLayout layout_;
     PixelMapping mapping_;
     std::string defines_;

@@ -25,10 +25,6 @@
  * float8 arithmetic (camera_ray_span). */
 #define REEL_PIXEL_SPAN 8
 
-/* The builder caps the depth at 64 (BuildSettings::max_depth), and near-first traversal keeps
- * at most one deferred sibling per level, so 64 entries never overflow. */
-#define REEL_TRAVERSAL_STACK 64
-
 /* Ray counters: one uint4 per work-item from whitted.cl, summed into REEL_COUNTER_COUNT 64-bit
  * totals by count_rays.cl. Integer sums: exact, deterministic, no atomics. */
 #define REEL_COUNTER_PRIMARY 0

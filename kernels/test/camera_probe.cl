@@ -1,5 +1,5 @@
 /* Compares camera_ray_span() with camera_ray() bit for bit (tests/renderer/camera_ray_test.cpp):
- * one work-item per span of REEL_PIXEL_SPAN pixels and per sample, as cast.cl takes them;
+ * one work-item per span of REEL_PIXEL_SPAN pixels and per sample, as bench/cast.cl takes them;
  * mismatches[item] = the number of rays of its span whose fields differ in any bit. */
 #include "../shared/trace_types.h"
 #include "../trace/camera_ray.h"

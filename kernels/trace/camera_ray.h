@@ -2,7 +2,7 @@
 #define REEL_TRACE_CAMERA_RAY_H
 /* The primary ray through the centre of cell (i, j) of the samples_x x samples_y stratified
  * grid of pixel (x, y) (DESIGN.md "Rendering (Whitted)"): the pinhole camera of TraceParams,
- * row 0 at the top. whitted.cl and cast.cl share it, so both trace the same rays bit for
+ * row 0 at the top. whitted.cl and bench/cast.cl share it, so both trace the same rays bit for
  * bit; renderer/bench/embree_anchor.cpp (primary_rays) computes them the same way on the
  * host for Embree. A work-item of either kernel takes the pixel tile_pixel() or, with
  * REEL_PIXEL_SPANS, the pixels pixel_span(), whose rays camera_ray_span() sets up together. */

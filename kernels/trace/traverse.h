@@ -1,14 +1,13 @@
 #ifndef REEL_TRACE_TRAVERSE_H
 #define REEL_TRACE_TRAVERSE_H
-/* BVH traversal for the Whitted kernel: closest_hit() (near child first, a private stack whose
+/* BVH traversal for the trace kernels: closest_hit() (near child first, a private stack whose
  * entries remember their entry distance so that subtrees behind a closer hit are skipped) and
- * any_hit() (shadow rays: the first blocker wins) over a SceneGeometry. Two layouts:
- * - default: the 8-wide trace-time tree that renderer/wide_layout derives on the device after
- *   every build (traverse_wide.h);
- * - REEL_TRAVERSAL_BINARY: the builder's binary tree as is (traverse_binary.h), kept as the
- *   reference the wide traversal is compared against (tests, `reel bench trace`).
- * Both give the same hits: the same slab and triangle tests, only visited in another order
- * (so among hits at exactly equal t another triangle may win). */
+ * any_hit() (shadow rays: the first blocker wins) over a SceneGeometry, whose nodes are the
+ * 8-wide trace-time tree that renderer/wide_layout derives on the device after every build
+ * (traverse_wide.h). Traversing the builder's binary tree as built measured 1.76-2.12x slower
+ * per primary ray on PoCL, the layout's time included (`reel bench trace`, 2026-12-18), and was
+ * removed. The hits depend on the tree only among triangles hit at exactly the same t:
+ * the closest t is the same for every builder's tree (tests/renderer/wide_layout_test.cpp). */
 
 /* Far slab distances are (bound - org) * (inv_dir * REEL_SLAB_FAR_SCALE), so that a ray that
  * truly touches a box is never culled (Ize, "Robust BVH Ray Traversal", JCGT 2(2), 2013). The
@@ -26,22 +25,16 @@
 #include "../shared/wide_node.h"
 #include "intersect.h"
 
-#ifdef REEL_TRAVERSAL_BINARY
-typedef BvhNode TraversalNode;
-#else
-typedef WideNode TraversalNode;
-#endif
-
 typedef struct SceneGeometry {
     __global const Triangle* triangles;   /* scene order: hit.prim indexes it */
-    __global const TraversalNode* nodes;  /* what traversal walks */
-    __global const BvhNode* binary_nodes; /* the builder's tree (wide: its big leaves) */
+    __global const WideNode* nodes;       /* what traversal walks */
+    __global const BvhNode* binary_nodes; /* the builder's tree, for its big leaves */
     __global const int* tri_indices;      /* the builder's leaf ranges index this */
     i32 triangle_count;
 } SceneGeometry;
 
 REEL_INLINE SceneGeometry scene_geometry(__global const Triangle* triangles,
-                                         __global const TraversalNode* nodes,
+                                         __global const WideNode* nodes,
                                          __global const BvhNode* binary_nodes,
                                          __global const int* tri_indices, i32 triangle_count) {
     SceneGeometry g;
@@ -53,10 +46,6 @@ REEL_INLINE SceneGeometry scene_geometry(__global const Triangle* triangles,
     return g;
 }
 
-#ifdef REEL_TRAVERSAL_BINARY
-#include "traverse_binary.h"
-#else
 #include "traverse_wide.h"
-#endif
 
 #endif

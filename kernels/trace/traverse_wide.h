@@ -17,8 +17,7 @@
 /* The ray as the slab tests use it, with each axis' entry plane picked once per ray by the
  * sign of the direction (Williams et al., "An Efficient and Robust Ray-Box Intersection
  * Algorithm", 2005): bounds[near_x] is the plane the ray enters through, bounds[near_x ^ 1]
- * the one it leaves through. This is the choice slab_entry() of traverse_binary.h makes per
- * box, hoisted out of the loop. */
+ * the one it leaves through. Picked once per ray, not per box. */
 typedef struct BoxRay {
     float3 org, inv, inv_far; /* inv_far = inv * REEL_SLAB_FAR_SCALE (traverse.h) */
     int near_x, near_y, near_z;
@@ -36,10 +35,11 @@ REEL_INLINE BoxRay make_box_ray(const Ray* r) {
 }
 
 /* Entry distances into the node's eight boxes within [0, t_max], INFINITY where the box is
- * missed or the lane is empty (child 0: node 0 is the root, never a child). Lane by lane this
- * is slab_entry() of traverse_binary.h with the same rounding: (bound - org) * inv_dir, far
- * distances (bound - org) * (inv_dir * REEL_SLAB_FAR_SCALE), and a NaN (origin on the slab plane of
- * a zero direction component) ignored because the compare-selects keep the other operand. The lane
+ * missed or the lane is empty (child 0: node 0 is the root, never a child). Near distances are
+ * (bound - org) * inv_dir, far distances (bound - org) * (inv_dir * REEL_SLAB_FAR_SCALE). A zero
+ * direction component has inv_dir = +-inf, and (bound - org) * inf is NaN only when the origin
+ * lies on that slab plane: the compare-selects keep the other operand for a NaN, which is
+ * exactly "ignore this axis" (the ray lies in the slab for every t). The lane
  * mask also keeps a NaN ray, for which every slab is ignored, out of empty lanes. *hit gets the
  * lanes hit (-1) straight from the compare: traversal branches on it, and deriving it again from
  * the returned distances would add a select and a compare to the chain node load -> slab test ->

@@ -13,8 +13,8 @@
  * Feature switches (renderer/scene_upload.cpp decides them per frame): REEL_HAS_NORMALS,
  * REEL_HAS_TEXTURES, REEL_HAS_MIRROR, REEL_HAS_REFRACTION, REEL_HAS_SPECULAR,
  * REEL_HAS_EMISSION, REEL_HAS_POINT, REEL_HAS_SPOT, REEL_HAS_DIRECTIONAL. `nodes` is the
- * tree traverse.h walks: the 8-wide trace-time layout, or with REEL_TRAVERSAL_BINARY the
- * builder's binary tree, which is `binary_nodes` either way. */
+ * 8-wide trace-time layout that traverse.h walks, `binary_nodes` the builder's tree (for the
+ * leaves of more than REEL_WIDE_INLINE_COUNT triangles, kernels/shared/wide_node.h). */
 
 #include "../shared/trace_types.h"
 #include "camera_ray.h"
@@ -141,7 +141,7 @@ REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
  * counts: one uint4 per work-item (primary, shadow, secondary, overflow), summed by
  * count_rays.cl. Per-item slots instead of a local-memory reduction and global atomics. */
 __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted(
-    __global const Triangle* triangles, __global const TraversalNode* nodes,
+    __global const Triangle* triangles, __global const WideNode* nodes,
     __global const BvhNode* binary_nodes, __global const int* tri_indices,
     __global const u32* material_ids, __global const TraceMaterial* materials,
     __global const TraceLight* lights, __global const float* normals, __global const float* uvs,

@@ -9,7 +9,7 @@
 namespace reel {
 namespace {
 
-constexpr const char* kProgram = "trace/cast.cl";
+constexpr const char* kProgram = "bench/cast.cl";
 
 }  // namespace
 
@@ -38,13 +38,13 @@ PrimaryHits PrimaryCaster::cast(const cl::Buffer& triangles, const DeviceBvh& bv
 
     PrimaryHits out;
     const bool empty = n == 0;
-    const cl::Buffer* nodes = &bvh.nodes;
-    if (!empty && traversal_ == Traversal::wide) {
+    const cl::Buffer* nodes = &placeholder_;
+    if (!empty) {
         nodes = &layout_.convert(bvh).nodes;
         out.layout_ms = layout_.last_ms();
     }
-    cl::Kernel& kernel = cast_.get(traversal_defines(traversal_, mapping_));
-    set_kernel_args(kernel, empty ? placeholder_ : triangles, empty ? placeholder_ : *nodes,
+    cl::Kernel& kernel = cast_.get(pixel_mapping_defines(mapping_));
+    set_kernel_args(kernel, empty ? placeholder_ : triangles, *nodes,
                     empty ? placeholder_ : bvh.nodes, empty ? placeholder_ : bvh.tri_indices,
                     params, hits_, overflow_);
     const cl::Event event =

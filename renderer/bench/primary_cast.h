@@ -1,11 +1,10 @@
 #pragma once
 // Closest-hit queries for a frame's primary rays on the device, without shading: the work of
-// Embree's rtcIntersect1 (kernels/trace/cast.cl). `reel bench trace` times it against Embree
+// Embree's rtcIntersect1 (kernels/bench/cast.cl). `reel bench trace` times it against Embree
 // on the same rays to compare traversal like for like, since the Whitted kernel's primary
 // rate also pays for shading, the image and the ray counts; tests check its hits ray by ray.
 // The rays are the Whitted kernel's, bit for bit (kernels/trace/camera_ray.h), and so are the
-// pixel mapping and the traversal: the 8-wide layout derived per call, or the builder's binary
-// tree.
+// pixel mapping and the traversal of the 8-wide layout, derived per call.
 
 #include <vector>
 
@@ -23,14 +22,13 @@ struct PrimaryHits {
     std::vector<int> prims;  // triangle index, -1 on a miss
     std::vector<float> t;    // hit distance along the unit direction, +inf on a miss
     double cast_ms = 0;      // device time, layout_ms included (as the tracer's trace_ms)
-    double layout_ms = 0;    // device time of the 8-wide layout, 0 for the binary traversal
+    double layout_ms = 0;    // device time of the 8-wide layout (0 for an empty scene)
 };
 
 class PrimaryCaster {
   public:
     explicit PrimaryCaster(ClContext& cl);
 
-    void set_traversal(Traversal t) { traversal_ = t; }
     void set_pixel_mapping(PixelMapping m) { mapping_ = m; }
 
     // Casts the primary rays of `camera` at settings' size and spp through `bvh`, built over
@@ -41,7 +39,6 @@ class PrimaryCaster {
 
   private:
     ClContext& cl_;
-    Traversal traversal_ = Traversal::wide;
     PixelMapping mapping_;
     KernelVariants cast_;
     cl::Buffer placeholder_, overflow_, hits_;

@@ -88,8 +88,7 @@ std::string trace_section(const std::string& dir) {
          "ratios. Traversal reads the 8-wide "
          "layout derived on the device from each BVH; its conversion (layout ms) is inside "
          "trace ms and the primary rate, and left out of the second ratio, as Embree's own "
-         "build is left out of its time. wide/binary: speed-up of the 8-wide layout over "
-         "tracing the builder's binary tree (`--binary`).\n\n"
+         "build is left out of its time.\n\n"
          "The primary rate above includes what the Whitted kernel does besides traversal "
          "(shading the hit, the image, the ray counts). The cast columns compare like for "
          "like: the same primary rays through the same traversal, closest hit only, written "
@@ -98,7 +97,7 @@ std::string trace_section(const std::string& dir) {
          "whose triangle (or miss) is the one Embree reports.\n\n";
     MdTable md({"scene", "triangles", "image", "primary Mrays/s", "shadow Mrays/s",
                 "secondary Mrays/s", "full frame Mrays/s", "embree Mrays/s (threads)",
-                "reel/embree", "without layout", "layout ms", "wide/binary", "hit agreement",
+                "reel/embree", "without layout", "layout ms", "hit agreement",
                 "cast Mrays/s", "cast/embree", "cast without layout", "same hit"});
     for (std::size_t r = 0; r < t.row_count(); ++r)
         md.add({t.cell(r, "scene"), t.cell(r, "triangles"),
@@ -108,7 +107,7 @@ std::string trace_section(const std::string& dir) {
                 fixed(t.number(r, "anchor_mrays")) + " (" + t.cell(r, "anchor_threads") + ")",
                 fixed(t.number(r, "reel_over_anchor"), 3),
                 fixed(t.number(r, "reel_over_anchor_no_layout"), 3),
-                fixed(t.number(r, "layout_ms")), fixed(t.number(r, "wide_over_binary"), 3),
+                fixed(t.number(r, "layout_ms")),
                 fixed(t.number(r, "hit_agreement"), 4), fixed(t.number(r, "cast_mrays")),
                 fixed(t.number(r, "cast_over_anchor"), 3),
                 fixed(t.number(r, "cast_over_anchor_no_layout"), 3),
@@ -118,10 +117,9 @@ std::string trace_section(const std::string& dir) {
         const CsvTable b = CsvTable::read(path_in(dir, "trace_builders.csv"));
         s +=
             "The same frame traced through each builder's BVH (BVH quality measured by speed):\n\n";
-        MdTable mb(
-            {"scene", "builder", "traversal", "build ms", "SAH", "config", "trace ms", "Mrays/s"});
+        MdTable mb({"scene", "builder", "build ms", "SAH", "config", "trace ms", "Mrays/s"});
         for (std::size_t r = 0; r < b.row_count(); ++r)
-            mb.add({b.cell(r, "scene"), b.cell(r, "builder"), b.cell(r, "traversal"),
+            mb.add({b.cell(r, "scene"), b.cell(r, "builder"),
                     fixed(b.number(r, "build_ms")), fixed(b.number(r, "sah_cost"), 3),
                     b.cell(r, "config"), fixed(b.number(r, "trace_ms")),
                     fixed(b.number(r, "mrays_per_s"))});

@@ -38,7 +38,6 @@ constexpr Config kConfigs[] = {
 
 struct Run {
     std::string builder;
-    Traversal traversal = Traversal::wide;
     int config = 0;  // into kConfigs
     std::vector<double> ms, layout_ms;
     TraceStats stats;
@@ -74,11 +73,7 @@ const std::vector<std::string>& trace_csv_columns() {
                                                      "hit_agreement",
                                                      "anchor_threads",
                                                      "layout_ms",
-                                                     "binary_primary_mrays",
-                                                     "binary_shadow_mrays",
-                                                     "binary_secondary_mrays",
                                                      "reel_over_anchor_no_layout",
-                                                     "wide_over_binary",
                                                      "cast_mrays",
                                                      "cast_over_anchor",
                                                      "cast_over_anchor_no_layout",
@@ -89,7 +84,7 @@ const std::vector<std::string>& trace_csv_columns() {
 
 const std::vector<std::string>& trace_builders_csv_columns() {
     static const std::vector<std::string> columns = {
-        "scene",       "triangles",      "builder",    "traversal",    "build_ms",
+        "scene",       "triangles",      "builder",    "build_ms",
         "sah_cost",    "config",         "trace_ms",   "trace_ms_min", "primary_rays",
         "shadow_rays", "secondary_rays", "mrays_per_s"};
     return columns;
@@ -157,11 +152,7 @@ void run_trace_bench(const TraceBenchOptions& o) {
         for (const BuiltTree& t : trees)
             for (int c = 0; c < 3; ++c)
                 if (t.builder == kDeviceBuilder || c != 1)
-                    runs.push_back({t.builder, Traversal::wide, c, {}, {}, {}, 0});
-        if (o.binary && std::any_of(trees.begin(), trees.end(),
-                                    [](const BuiltTree& t) { return t.builder == kDeviceBuilder; }))
-            for (int c = 0; c < 3; ++c)
-                runs.push_back({kDeviceBuilder, Traversal::binary, c, {}, {}, {}, 0});
+                    runs.push_back({t.builder, c, {}, {}, {}, 0});
         auto trace_once = [&](Run& run, bool timed) {
             const Config& c = kConfigs[run.config];
             RenderSettings settings;
@@ -177,7 +168,6 @@ void run_trace_bench(const TraceBenchOptions& o) {
                 return t.builder == run.builder;
             });
             TraceStats stats;
-            tracer.set_traversal(run.traversal);
             const Image image = tracer.render(scene, tris, tree.bvh, camera, settings, &stats);
             if (!timed) return;
             run.ms.push_back(stats.trace_ms);
@@ -237,8 +227,7 @@ void run_trace_bench(const TraceBenchOptions& o) {
                 trace_once(run, true);
                 // Right after the run it is compared with: the gpu tree's primary rays, then
                 // the same rays cast without shading.
-                if (run.builder == kDeviceBuilder && run.traversal == Traversal::wide &&
-                    run.config == 0) {
+                if (run.builder == kDeviceBuilder && run.config == 0) {
                     cast_once(true);
                     if (anchor) anchor_ms.push_back(anchor->trace(anchor_rays, &anchor_hits));
                 }
@@ -246,27 +235,24 @@ void run_trace_bench(const TraceBenchOptions& o) {
         scene.lights = lights;
 
         const Run* gpu_runs[3] = {nullptr, nullptr, nullptr};
-        const Run* binary_runs[3] = {nullptr, nullptr, nullptr};
         for (const Run& run : runs) {
-            const char* traversal = run.traversal == Traversal::binary ? "binary" : "wide";
             const BuiltTree& tree = *std::find_if(trees.begin(), trees.end(), [&](const auto& t) {
                 return t.builder == run.builder;
             });
             const double ms = median(run.ms);
             builders_table.add_row(
-                {spec, csv_number(n), run.builder, traversal, csv_number(tree.build_ms),
+                {spec, csv_number(n), run.builder, csv_number(tree.build_ms),
                  csv_number(tree.sah), kConfigs[run.config].name, csv_number(ms),
                  csv_number(*std::min_element(run.ms.begin(), run.ms.end())),
                  csv_number(run.stats.primary_rays), csv_number(run.stats.shadow_rays),
                  csv_number(run.stats.secondary_rays),
                  csv_number(ms > 0 ? run.stats.rays() / (ms * 1e3) : kNan)});
             std::printf(
-                "  %-11s %-6s %-8s build %9.2f ms  sah %9.3f  trace %9.2f ms (layout %6.2f)  "
+                "  %-13s %-8s build %9.2f ms  sah %9.3f  trace %9.2f ms (layout %6.2f)  "
                 "%7.2f Mrays/s\n",
-                run.builder.c_str(), traversal, kConfigs[run.config].name, tree.build_ms, tree.sah,
+                run.builder.c_str(), kConfigs[run.config].name, tree.build_ms, tree.sah,
                 ms, median(run.layout_ms), ms > 0 ? run.stats.rays() / (ms * 1e3) : 0.0);
-            if (run.builder == kDeviceBuilder)
-                (run.traversal == Traversal::binary ? binary_runs : gpu_runs)[run.config] = &run;
+            if (run.builder == kDeviceBuilder) gpu_runs[run.config] = &run;
         }
         if (!gpu_runs[0]) continue;  // the ray-kind split is measured on the gpu builder's tree
         const TraceStats& sp = gpu_runs[0]->stats;
@@ -277,12 +263,6 @@ void run_trace_bench(const TraceBenchOptions& o) {
         const RayRates rates = derive_ray_rates(tp, ts, tf, sp.primary_rays, ss.shadow_rays,
                                                 sf.shadow_rays, sf.secondary_rays);
         const double layout_ms = median(gpu_runs[0]->layout_ms);
-        RayRates binary{kNan, kNan, kNan};
-        if (binary_runs[0])
-            binary = derive_ray_rates(
-                median(binary_runs[0]->ms), median(binary_runs[1]->ms), median(binary_runs[2]->ms),
-                binary_runs[0]->stats.primary_rays, binary_runs[1]->stats.shadow_rays,
-                binary_runs[2]->stats.shadow_rays, binary_runs[2]->stats.secondary_rays);
         double anchor_trace_ms = kNan, anchor_mrays = kNan, ratio = kNan, agreement = kNan;
         double ratio_no_layout = kNan;
         double cast_ratio = kNan, cast_ratio_no_layout = kNan;
@@ -315,13 +295,6 @@ void run_trace_bench(const TraceBenchOptions& o) {
             cast_ratio_no_layout = median(cast_ratios_no_layout);
             agreement = anchor_hits > 0 ? gpu_runs[0]->hits / anchor_hits : kNan;
         }
-        double speedup = kNan;  // wide over binary traversal, primary, per repetition
-        if (binary_runs[0]) {
-            std::vector<double> ratios;
-            for (int r = 0; r < o.repeat; ++r)
-                ratios.push_back(binary_runs[0]->ms[r] / gpu_runs[0]->ms[r]);
-            speedup = median(ratios);
-        }
         rays_table.add_row({spec,
                             csv_number(n),
                             csv_number(o.width),
@@ -341,11 +314,7 @@ void run_trace_bench(const TraceBenchOptions& o) {
                             csv_number(agreement),
                             csv_number(o.anchor_threads),
                             csv_number(layout_ms),
-                            csv_number(binary.primary),
-                            csv_number(binary.shadow),
-                            csv_number(binary.secondary),
                             csv_number(ratio_no_layout),
-                            csv_number(speedup),
                             csv_number(cast_mrays),
                             csv_number(cast_ratio),
                             csv_number(cast_ratio_no_layout),
@@ -360,11 +329,6 @@ void run_trace_bench(const TraceBenchOptions& o) {
             "  cast (closest hit only) %.2f Mrays/s; cast/embree %.3f (%.3f without the "
             "layout); same triangle as embree for %.4f of the rays\n",
             cast_mrays, cast_ratio, cast_ratio_no_layout, cast_agreement);
-        if (binary_runs[0])
-            std::printf(
-                "  binary traversal Mrays/s: primary %.2f, shadow %.2f, secondary %.2f; "
-                "wide/binary primary %.3f\n",
-                binary.primary, binary.shadow, binary.secondary, speedup);
         std::fflush(stdout);
     }
     rays_table.write(path_in(o.out, "trace.csv"));

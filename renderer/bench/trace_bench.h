@@ -22,10 +22,7 @@
 // Traversal reads the 8-wide layout that the tracer derives from each BVH on the device
 // (renderer/wide_layout.h); its conversion time is part of every trace_ms (so of the primary
 // rate and of reel_over_anchor) and reported alone as layout_ms; reel_over_anchor_no_layout
-// leaves it out, as Embree's own per-scene build (rtcCommitScene) is left out of its time. With
-// `binary`, the gpu tree is also traced as built (binary traversal), interleaved with the other
-// runs, for the speed-up of the layout measured side by side: binary_*_mrays, and wide_over_binary,
-// the median over repetitions of the binary / wide primary time ratio.
+// leaves it out, as Embree's own per-scene build (rtcCommitScene) is left out of its time.
 //
 // The primary cast (renderer/bench/primary_cast.h) is the like-for-like comparison with
 // rtcIntersect1: the same rays through the same traversal, closest hit only. It runs between
@@ -48,7 +45,6 @@ struct TraceBenchOptions {
     int width = 640, height = 360, spp = 1, max_depth = 6;
     int repeat = 3;
     int anchor_threads = 2;
-    bool binary = false;  // also trace the gpu tree with the binary traversal
     std::string device = "any";
     std::string out = "out/bench";
 };

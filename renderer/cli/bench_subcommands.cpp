@@ -47,9 +47,6 @@ void add_bench_trace_command(CLI::App& bench, int& exit_code) {
     cmd->add_option("--device", o->device, "device.type")
         ->check(CLI::IsMember({"gpu", "cpu", "any"}))
         ->capture_default_str();
-    cmd->add_flag("--binary", o->binary,
-                  "also trace the gpu BVH with the binary traversal (interleaved), for the "
-                  "speed-up of the 8-wide trace layout");
     cmd->add_option("--out", o->out, "folder for trace.csv, trace_builders.csv, machine.csv")
         ->capture_default_str();
     cmd->callback([o, &exit_code] {

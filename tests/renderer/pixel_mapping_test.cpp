@@ -61,7 +61,8 @@ TEST(PixelMapping, CpuDevicesGetSpans) {
     gpu.is_gpu = true;
     EXPECT_EQ(default_pixel_mapping(cpu), PixelMapping::spans);
     EXPECT_EQ(default_pixel_mapping(gpu), PixelMapping::tiles);
-    EXPECT_EQ(traversal_defines(Traversal::wide, PixelMapping::tiles), "");
+    EXPECT_EQ(pixel_mapping_defines(PixelMapping::tiles), "");
+    EXPECT_EQ(pixel_mapping_defines(PixelMapping::spans), " -D REEL_PIXEL_SPANS");
     // Work sizes: whole groups; spans cover every pixel once.
     RenderSettings settings;
     settings.width = 45;

@@ -1,12 +1,13 @@
 // The trace-time 8-wide layout (renderer/wide_layout.h) derived on the device: a tree over
 // every triangle exactly once with boxes that hold their subtrees, byte-identical on repeat,
-// for device- and host-built binary trees; and the traversal over it renders what the
-// binary traversal of the builder's tree renders.
+// for device- and host-built binary trees; and the traversal over it renders the same image
+// whichever builder's tree it was derived from.
 
 #include "renderer/wide_layout.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -173,48 +174,57 @@ TEST(WideLayout, EmptyBvhGivesAnEmptyLayout) {
     EXPECT_EQ(layout.last_ms(), 0.0);
 }
 
-// The wide traversal runs the same slab and triangle tests as the binary one, only in
-// another order, so the images agree except where two triangles are hit at exactly the same
-// t (shared edges) and the other one wins.
-void expect_same_image_as_binary(const test::TestScene& t, const char* name) {
-    Tracer wide(test::shared_context()), binary(test::shared_context());
-    binary.set_traversal(Traversal::binary);
-    TraceStats ws, bs;
-    const Image a = test::render_device(t.scene, t.camera, t.settings, &ws, &wide);
-    const Image b = test::render_device(t.scene, t.camera, t.settings, &bs, &binary);
-    EXPECT_NE(binary.last_defines().find("REEL_TRAVERSAL_BINARY"), std::string::npos);
-    EXPECT_EQ(wide.last_defines().find("REEL_TRAVERSAL_BINARY"), std::string::npos);
-    EXPECT_GT(ws.layout_ms, 0.0);
-    EXPECT_EQ(bs.layout_ms, 0.0);
+// Closest hits depend on the tree only among triangles hit at exactly the same t (shared
+// edges): the same frame rendered over every builder's tree, and over one with leaves of more
+// than REEL_WIDE_INLINE_COUNT triangles (read through their binary node), must agree but for
+// a pixel or two.
+void expect_same_image(const Image& a, const Image& b, const TraceStats& as, const TraceStats& bs,
+                       const std::string& name) {
     const test::ImageDiff d = test::compare_images(a, b, 1e-3);
-    std::printf("[ %s ] wide vs binary traversal: %s\n", name, test::describe(d).c_str());
+    std::printf("[ %s ] %s\n", name.c_str(), test::describe(d).c_str());
     EXPECT_LT(d.mean_abs, 1e-5) << name;
     EXPECT_LE(d.pixels_over, 2) << name;
-    EXPECT_EQ(ws.primary_rays, bs.primary_rays);
-    EXPECT_NEAR(double(ws.shadow_rays), double(bs.shadow_rays), 4);
-    EXPECT_NEAR(double(ws.secondary_rays), double(bs.secondary_rays), 4);
+    EXPECT_EQ(as.primary_rays, bs.primary_rays) << name;
+    EXPECT_NEAR(double(as.shadow_rays), double(bs.shadow_rays), 4) << name;
+    EXPECT_NEAR(double(as.secondary_rays), double(bs.secondary_rays), 4) << name;
 }
 
-TEST(WideTraversal, RendersWhatTheBinaryTraversalRenders) {
-    expect_same_image_as_binary(test::shadows_scene(), "shadows");
-    expect_same_image_as_binary(test::mirror_scene(), "mirror");
-    expect_same_image_as_binary(test::glass_scene(), "glass");
+Image render_over(const test::TestScene& t, const test::DeviceScene& d, TraceStats* stats) {
+    Tracer tracer(test::shared_context());
+    const Image image = tracer.render(t.scene, d.triangles, d.bvh, t.camera, t.settings, stats);
+    EXPECT_GT(stats->layout_ms, 0.0);
+    return image;
 }
 
-// Big leaves go through the binary node (wide_node.h); closest hits and shadows must not care.
-TEST(WideTraversal, BigLeavesRenderLikeTheBinaryTraversal) {
+TEST(WideTraversal, EveryBuildersTreeRendersTheSameImage) {
+    for (const auto& [t, name] :
+         {std::pair{test::shadows_scene(), "shadows"}, std::pair{test::mirror_scene(), "mirror"},
+          std::pair{test::glass_scene(), "glass"}}) {
+        TraceStats gs;
+        const Image g = render_over(t, build(t.scene.triangles, kDeviceBuilder), &gs);
+        for (const std::string& builder : builder_names()) {
+            if (builder == kDeviceBuilder) continue;
+            TraceStats bs;
+            const Image b = render_over(t, build(t.scene.triangles, builder), &bs);
+            expect_same_image(g, b, gs, bs, std::string(name) + " gpu vs " + builder);
+        }
+    }
+}
+
+TEST(WideTraversal, BigLeavesRenderLikeSmallOnes) {
     const test::TestScene t = test::shadows_scene();
-    BuildSettings settings;
-    settings.leaf_size = 24;
-    settings.max_leaf_size = 64;
-    const test::DeviceScene b = build(t.scene.triangles, kDeviceBuilder, settings);
-    Tracer wide(test::shared_context()), binary(test::shared_context());
-    binary.set_traversal(Traversal::binary);
-    const Image a = wide.render(t.scene, b.triangles, b.bvh, t.camera, t.settings, nullptr);
-    const Image c = binary.render(t.scene, b.triangles, b.bvh, t.camera, t.settings, nullptr);
-    const test::ImageDiff d = test::compare_images(a, c, 1e-3);
-    EXPECT_LT(d.mean_abs, 1e-5) << test::describe(d);
-    EXPECT_LE(d.pixels_over, 2) << test::describe(d);
+    BuildSettings big;
+    big.leaf_size = 24;
+    big.max_leaf_size = 64;
+    const test::DeviceScene d = build(t.scene.triangles, kDeviceBuilder, big);
+    const std::vector<BvhNode> nodes = download<BvhNode>(d.bvh.nodes, d.bvh.node_count);
+    EXPECT_TRUE(std::any_of(nodes.begin(), nodes.end(), [](const BvhNode& n) {
+        return n.count > REEL_WIDE_INLINE_COUNT;
+    })) << "no leaf is read through its binary node";
+    TraceStats ss, bs;
+    const Image small = render_over(t, build(t.scene.triangles, kDeviceBuilder), &ss);
+    const Image b = render_over(t, d, &bs);
+    expect_same_image(small, b, ss, bs, "leaves of 4 vs 24");
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ add_test(NAME bench.scale_real_mesh_and_report COMMAND ${CMAKE_COMMAND}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/scale_smoke.cmake)
 set_tests_properties(bench.scale_real_mesh_and_report PROPERTIES LABELS "bench;cli;e2e" TIMEOUT 60)
 
-# `reel bench trace` on a tiny scene, both traversals, then the report: trace.csv is one
+# `reel bench trace` on a tiny scene, then the report: trace.csv is one
 # well-formed row, the cast's hits match Embree's ray by ray (when built with Embree).
 add_test(NAME bench.trace_and_report_smoke COMMAND ${CMAKE_COMMAND}
     -DREEL=$<TARGET_FILE:reel> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/trace_smoke

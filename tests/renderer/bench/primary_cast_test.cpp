@@ -1,7 +1,7 @@
 // PrimaryCaster (renderer/bench/primary_cast.h): closest hits of the primary rays without shading.
 // Each ray's hit is checked against a brute-force double-precision search over every
-// triangle, against the Whitted kernel's coverage of the same rays, and between the wide and
-// the binary traversal.
+// triangle, against the Whitted kernel's coverage of the same rays, and across the trees of
+// every builder.
 
 #include "renderer/bench/primary_cast.h"
 
@@ -10,8 +10,11 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "bvh/builder.h"
 #include "renderer/scene_upload.h"
 #include "tests/support/renderer_fixtures.h"
 
@@ -132,24 +135,35 @@ TEST(PrimaryCast, HitsExactlyWhereTheWhittedKernelCovers) {
     }
 }
 
-TEST(PrimaryCast, WideAndBinaryTraversalsAgree) {
+// The same rays through every builder's tree, and through one whose leaves hold more than
+// REEL_WIDE_INLINE_COUNT triangles: the same slab and triangle tests over other boxes, so the
+// same closest distance for every ray, and the same triangle but where two are hit at
+// exactly that distance.
+TEST(PrimaryCast, ClosestHitsDoNotDependOnTheTree) {
     test::TestScene t = test::mirror_scene();
     t.settings.spp = 1;
-    const test::DeviceScene d = test::build_on_device(t.scene.triangles);
-    PrimaryCaster wide(test::shared_context()), binary(test::shared_context());
-    binary.set_traversal(Traversal::binary);
-    const PrimaryHits a = wide.cast(d.triangles, d.bvh, t.camera, t.settings);
-    const PrimaryHits b = binary.cast(d.triangles, d.bvh, t.camera, t.settings);
-    EXPECT_EQ(b.layout_ms, 0.0);
-    ASSERT_EQ(a.prims.size(), b.prims.size());
-    int other_triangle = 0;
-    for (std::size_t r = 0; r < a.prims.size(); ++r) {
-        // The same slab and triangle tests in another order: the same distance always, and
-        // the same triangle except between two hit at exactly that distance.
-        EXPECT_EQ(a.t[r], b.t[r]) << "ray " << r;
-        other_triangle += a.prims[r] != b.prims[r];
+    PrimaryCaster caster(test::shared_context());
+    const test::DeviceScene g = test::build_on_device(t.scene.triangles);
+    const PrimaryHits reference = caster.cast(g.triangles, g.bvh, t.camera, t.settings);
+    std::vector<std::pair<std::string, BuildSettings>> trees;
+    for (const std::string& builder : builder_names())
+        if (builder != kDeviceBuilder) trees.push_back({builder, {}});
+    BuildSettings big;
+    big.leaf_size = 24;
+    big.max_leaf_size = 64;
+    trees.push_back({kDeviceBuilder, big});
+    for (const auto& [builder, settings] : trees) {
+        SCOPED_TRACE(builder + " leaf " + std::to_string(settings.leaf_size));
+        const test::DeviceScene d = test::build_on_device(t.scene.triangles, builder, settings);
+        const PrimaryHits h = caster.cast(d.triangles, d.bvh, t.camera, t.settings);
+        ASSERT_EQ(h.prims.size(), reference.prims.size());
+        int other_triangle = 0;
+        for (std::size_t r = 0; r < h.prims.size(); ++r) {
+            EXPECT_EQ(h.t[r], reference.t[r]) << "ray " << r;
+            other_triangle += h.prims[r] != reference.prims[r];
+        }
+        EXPECT_LE(other_triangle, 2);
     }
-    EXPECT_LE(other_triangle, 2);
 }
 
 TEST(PrimaryCast, TilesAndSpansCastTheSameHits) {

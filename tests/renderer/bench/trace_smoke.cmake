@@ -1,9 +1,9 @@
-# Runs `reel bench trace` on a tiny scene (gpu builder, both traversals) and `reel bench
+# Runs `reel bench trace` on a tiny scene (gpu builder) and `reel bench
 # report` on its output, then checks trace.csv: one row, every cell of the header, finite
 # rates, and with Embree the cast's hits equal to Embree's for (nearly) every ray.
 include("${CMAKE_CURRENT_LIST_DIR}/../../support/run_reel.cmake")
 file(REMOVE_RECURSE "${OUT}")
-run_reel(bench trace --scenes builtin:sphere-field:n=2000 --builders gpu --binary --width 48
+run_reel(bench trace --scenes builtin:sphere-field:n=2000 --builders gpu --width 48
          --height 27 --repeat 2 --out "${OUT}")
 run_reel(bench report "${OUT}")
 
@@ -29,7 +29,7 @@ function(cell name var)
     list(GET cells ${i} value)
     set(${var} "${value}" PARENT_SCOPE)
 endfunction()
-foreach(name primary_mrays cast_mrays binary_primary_mrays layout_ms)
+foreach(name primary_mrays cast_mrays layout_ms)
     cell(${name} value)
     if(NOT value MATCHES "^[0-9.]+(e[-+]?[0-9]+)?$" OR value EQUAL 0)
         message(FATAL_ERROR "trace.csv: ${name} = '${value}', expected a positive number")

@@ -15,11 +15,11 @@
  * *overflow is set if any traversal stack overflowed (impossible within the depth cap). */
 
 #include "../shared/trace_types.h"
-#include "camera_ray.h"
-#include "traverse.h"
+#include "../trace/camera_ray.h"
+#include "../trace/traverse.h"
 
 __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void cast_primary(
-    __global const Triangle* triangles, __global const TraversalNode* nodes,
+    __global const Triangle* triangles, __global const WideNode* nodes,
     __global const BvhNode* binary_nodes, __global const int* tri_indices, TraceParams params,
     __global int2* hits, __global int* overflow) {
     const SceneGeometry g =
