@@ -10,7 +10,6 @@ namespace reel {
 namespace {
 
 constexpr const char* kProgram = "build/gpu_builder.cl";
-constexpr std::size_t kBounds6Bytes = 48;  // struct Bounds6 in kernels/build/prim_bounds.cl
 
 int ceil_div(int a, int b) { return (a + b - 1) / b; }
 
@@ -54,7 +53,7 @@ void GpuBuilder::reserve(int n) {
     const std::size_t node_capacity = 2 * static_cast<std::size_t>(cap);
 
     boxes_ = cl_.buffer(cap * sizeof(Aabb));
-    bounds_partials_ = cl_.buffer(shape_.bounds_groups * kBounds6Bytes);
+    bounds_partials_ = cl_.buffer(shape_.bounds_groups * sizeof(Bounds6));
     root_box_ = cl_.buffer(sizeof(Aabb));
     root_centroids_ = cl_.buffer(sizeof(Aabb));
     for (int i = 0; i < 2; ++i) {

@@ -32,7 +32,7 @@ typedef struct {
     float scale[3];
 } BinMapping3;
 
-inline BinMapping3 bin_mapping_for(Aabb centroids, int nb) {
+REEL_INLINE BinMapping3 bin_mapping_for(Aabb centroids, int nb) {
     BinMapping3 m;
     m.lo[0] = centroids.lo.x;
     m.lo[1] = centroids.lo.y;
@@ -43,7 +43,7 @@ inline BinMapping3 bin_mapping_for(Aabb centroids, int nb) {
     return m;
 }
 
-inline void bin_add(__local Bin* bin, Aabb box, f32x4 c) {
+REEL_INLINE void bin_add(__local Bin* bin, Aabb box, f32x4 c) {
     bin->box = aabb_union(bin->box, box);
     bin->centroids = aabb_grow_point(bin->centroids, c);
     bin->count += 1;
@@ -54,7 +54,7 @@ inline void bin_add(__local Bin* bin, Aabb box, f32x4 c) {
  * merged bins in scratch[0 .. 3 * nb) and the id range in ids[0]. scratch holds
  * wg * 3 * nb bins: row w is work-item w's own bins (local memory is plain RAM on CPU
  * devices, so this costs what private bins would, without the copy). */
-inline void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
+REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
                             int end, int nb, __local Bin* scratch, __local BinHeader* ids,
                             BinMapping3 m) {
     const int lid = (int)get_local_id(0);
@@ -103,16 +103,16 @@ inline void bin_group_share(__global const Aabb* boxes, __global const int* indi
  * atomic_min/atomic_max give exactly the bits a sequential min/max would: the result equals
  * the per-work-item variant's, bit for bit. Local memory no longer grows with the group
  * size, which is what lets a GPU run the paper's wide groups. */
-inline int float_order_key(float f) {
+REEL_INLINE int float_order_key(float f) {
     const int i = as_int(f);
     return i >= 0 ? i : i ^ 0x7FFFFFFF;
 }
 
-inline float float_from_order_key(int k) { return as_float(k >= 0 ? k : k ^ 0x7FFFFFFF); }
+REEL_INLINE float float_from_order_key(int k) { return as_float(k >= 0 ? k : k ^ 0x7FFFFFFF); }
 
 #define REEL_BIN_INTS 20 /* sizeof(Bin) / 4: box lo/hi, centroid lo/hi (float4 each), count */
 
-inline void bin_add_atomic(__local int* bin, Aabb box, f32x4 c) {
+REEL_INLINE void bin_add_atomic(__local int* bin, Aabb box, f32x4 c) {
     atomic_min(&bin[0], float_order_key(box.lo.x));
     atomic_min(&bin[1], float_order_key(box.lo.y));
     atomic_min(&bin[2], float_order_key(box.lo.z));
@@ -128,7 +128,7 @@ inline void bin_add_atomic(__local int* bin, Aabb box, f32x4 c) {
     atomic_inc(&bin[16]);
 }
 
-inline void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
+REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
                             int end, int nb, __local Bin* scratch, __local BinHeader* ids,
                             BinMapping3 m) {
     const int lid = (int)get_local_id(0);
@@ -168,7 +168,7 @@ inline void bin_group_share(__global const Aabb* boxes, __global const int* indi
 }
 #endif
 
-inline BinHeader bin_header_merge(BinHeader a, BinHeader b) {
+REEL_INLINE BinHeader bin_header_merge(BinHeader a, BinHeader b) {
     BinHeader r;
     r.id_lo = min(a.id_lo, b.id_lo);
     r.id_hi = max(a.id_hi, b.id_hi);

@@ -7,7 +7,7 @@
 #include "../shared/bvh_node.h"
 #include "../shared/primitive.h"
 
-inline void write_node_box(__global BvhNode* node, Aabb box) {
+REEL_INLINE void write_node_box(__global BvhNode* node, Aabb box) {
     node->min_x = box.lo.x;
     node->min_y = box.lo.y;
     node->min_z = box.lo.z;
@@ -16,7 +16,7 @@ inline void write_node_box(__global BvhNode* node, Aabb box) {
     node->max_z = box.hi.z;
 }
 
-inline void write_node_links(__global BvhNode* node, int left_or_first, int count) {
+REEL_INLINE void write_node_links(__global BvhNode* node, int left_or_first, int count) {
     node->left_or_first = left_or_first;
     node->count = count;
 }

@@ -10,7 +10,7 @@
  * leaf pass sorts each leaf's indices. */
 
 /* This work-item's left and right counts over its share of indices[begin, end). */
-inline int2 count_sides(SplitDecision d, float lo, float scale, int nb,
+REEL_INLINE int2 count_sides(SplitDecision d, float lo, float scale, int nb,
                         __global const Aabb* boxes, __global const int* indices, int begin,
                         int end) {
     int nl = 0, nr = 0;
@@ -22,7 +22,7 @@ inline int2 count_sides(SplitDecision d, float lo, float scale, int nb,
 }
 
 /* Writes this work-item's share: left ids from out_l up, right ids from out_r up. */
-inline void scatter_sides(SplitDecision d, float lo, float scale, int nb,
+REEL_INLINE void scatter_sides(SplitDecision d, float lo, float scale, int nb,
                           __global const Aabb* boxes, __global const int* indices_in, int begin,
                           int end, __global int* indices_out, int out_l, int out_r) {
     GROUP_LOOP_BEGIN(i, begin, end)
@@ -34,7 +34,7 @@ inline void scatter_sides(SplitDecision d, float lo, float scale, int nb,
     GROUP_LOOP_END
 }
 
-inline void partition_share(const int g, __global const GroupMap* groups,
+REEL_INLINE void partition_share(const int g, __global const GroupMap* groups,
                             __global const StageTask* stage_tasks, __global const BuildTask* tasks,
                             __global const SplitDecision* decisions, __global const Aabb* boxes,
                             __global const int* indices_in, __global int* indices_out,

@@ -9,7 +9,7 @@
 
 /* Exclusive scan of one int per work-item, in place; returns the total, which it keeps in
  * values[REEL_WG_PLAN]. Serial over the group (it is small) in work-item 0. */
-inline int scan_group(__local int* values) {
+REEL_INLINE int scan_group(__local int* values) {
     barrier(CLK_LOCAL_MEM_FENCE);
     if (get_local_id(0) == 0) {
         int sum = 0;
@@ -26,13 +26,13 @@ inline int scan_group(__local int* values) {
     return total;
 }
 
-inline int stage_of(int count, BuildParams p) {
+REEL_INLINE int stage_of(int count, BuildParams p) {
     return count > p.large_threshold ? 0 : (count >= p.small_threshold ? 1 : 2);
 }
 
 /* Lays out the stages of `task_count` tasks; large stage tasks come first in stage_tasks and
  * their groups first in the group map, so each stage is one contiguous launch. */
-inline void plan_tasks(__global const BuildTask* tasks, const int task_count, const BuildParams p,
+REEL_INLINE void plan_tasks(__global const BuildTask* tasks, const int task_count, const BuildParams p,
                        __global StageTask* stage_tasks, __global GroupMap* groups,
                        __global GroupMap* reduce_map, __global int* small_tasks,
                        __global LevelCounters* counters, const int task_capacity,

@@ -3,25 +3,21 @@
  * partial) and reduce_bounds (one group over the G partials). Min/max are exact, so the
  * result does not depend on the reduction order. */
 #include "../shared/aabb.h"
+#include "../shared/build_types.h"
 #include "group_loop.h"
 
 #ifndef REEL_WG
 #define REEL_WG 64
 #endif
 
-typedef struct {
-    float lo[6]; /* box lo xyz, centroid lo xyz */
-    float hi[6];
-} Bounds6;
-
-inline void bounds6_empty(Bounds6* b) {
+REEL_INLINE void bounds6_empty(Bounds6* b) {
     for (int k = 0; k < 6; ++k) {
         b->lo[k] = INFINITY;
         b->hi[k] = -INFINITY;
     }
 }
 
-inline void bounds6_grow(Bounds6* b, Aabb box, f32x4 c) {
+REEL_INLINE void bounds6_grow(Bounds6* b, Aabb box, f32x4 c) {
     b->lo[0] = fmin(b->lo[0], box.lo.x); b->hi[0] = fmax(b->hi[0], box.hi.x);
     b->lo[1] = fmin(b->lo[1], box.lo.y); b->hi[1] = fmax(b->hi[1], box.hi.y);
     b->lo[2] = fmin(b->lo[2], box.lo.z); b->hi[2] = fmax(b->hi[2], box.hi.z);
@@ -32,7 +28,7 @@ inline void bounds6_grow(Bounds6* b, Aabb box, f32x4 c) {
 
 /* Tree reduction of one Bounds6 per work-item through local memory; the result lands in
  * scratch[0]. Fixed log2(REEL_WG) iterations. */
-inline void bounds6_reduce_group(__local Bounds6* scratch, Bounds6 mine) {
+REEL_INLINE void bounds6_reduce_group(__local Bounds6* scratch, Bounds6 mine) {
     const int lid = (int)get_local_id(0);
     scratch[lid] = mine;
     barrier(CLK_LOCAL_MEM_FENCE);

@@ -3,7 +3,7 @@
  * iteration"), writes the node's box, and runs the SAH split search over all three axes on
  * the device. The partition cursors start at both ends of the node's range. */
 
-inline void split_stage_task(const int stage_index, __global const StageTask* stage_tasks,
+REEL_INLINE void split_stage_task(const int stage_index, __global const StageTask* stage_tasks,
                              __global const BuildTask* tasks, __global const Bin* group_partials,
                              __global const BinHeader* group_ids, __global const Bin* reduced,
                              __global const BinHeader* reduced_ids, const BuildParams params,

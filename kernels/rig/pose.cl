@@ -19,7 +19,7 @@ typedef struct Affine {
     float4 r0, r1, r2;
 } Affine;
 
-inline Affine load_matrix(__global const RigMatrix* m) {
+REEL_INLINE Affine load_matrix(__global const RigMatrix* m) {
     Affine a;
     a.r0 = m->r0;
     a.r1 = m->r1;
@@ -27,25 +27,25 @@ inline Affine load_matrix(__global const RigMatrix* m) {
     return a;
 }
 
-inline float3 apply_point(const Affine* m, float3 p) {
+REEL_INLINE float3 apply_point(const Affine* m, float3 p) {
     const float4 p1 = (float4)(p, 1.0f);
     return (float3)(dot(m->r0, p1), dot(m->r1, p1), dot(m->r2, p1));
 }
 
 /* Columns of the upper 3 x 3 (rows are stored). */
-inline float3 column(const Affine* m, int c) {
+REEL_INLINE float3 column(const Affine* m, int c) {
     return c == 0 ? (float3)(m->r0.x, m->r1.x, m->r2.x)
                   : c == 1 ? (float3)(m->r0.y, m->r1.y, m->r2.y)
                            : (float3)(m->r0.z, m->r1.z, m->r2.z);
 }
 
-inline float determinant3(const Affine* m) {
+REEL_INLINE float determinant3(const Affine* m) {
     return dot(column(m, 0), cross(column(m, 1), column(m, 2)));
 }
 
 /* The cofactor matrix is det(m) times the inverse transpose; times sign(det) it maps normals
  * the right way round without dividing by a determinant that may be 0. Zero stays zero. */
-inline float3 transform_normal(const Affine* m, float3 n) {
+REEL_INLINE float3 transform_normal(const Affine* m, float3 n) {
     const float3 c0 = column(m, 0), c1 = column(m, 1), c2 = column(m, 2);
     const float3 x = cross(c1, c2), y = cross(c2, c0), z = cross(c0, c1);
     const float3 r = (dot(c0, x) < 0.0f ? -1.0f : 1.0f) * (x * n.x + y * n.y + z * n.z);
@@ -105,7 +105,7 @@ __kernel void pose_vertices(RigParams params, __global const RigPiece* pieces,
 #endif
 }
 
-inline float3 face_normal(float3 a, float3 b, float3 c) {
+REEL_INLINE float3 face_normal(float3 a, float3 b, float3 c) {
     const float3 n = cross(b - a, c - a);
     const float len = length(n);
     return len > 0.0f ? n / len : (float3)(0.0f, 0.0f, 1.0f);

@@ -5,6 +5,14 @@
 
 #include "primitive.h"
 
+/* One group's partial bounds of step 0 (kernels/build/prim_bounds.cl): the box and the centroid
+ * box of its triangles, as 6 lows then 6 highs, so that the reductions run one loop over k.
+ * The host only sizes the partials' buffer with it. */
+typedef struct Bounds6 {
+    float lo[6]; /* box lo xyz, centroid lo xyz */
+    float hi[6]; /* box hi xyz, centroid hi xyz */
+} Bounds6;
+
 /* A node still to be split: its triangles are indices[begin, begin + count) of the level's
  * index buffer; `centroids` bounds their centroids (the binning range). */
 typedef struct BuildTask {
@@ -65,6 +73,7 @@ typedef struct LevelCounters {
 #define REEL_STATUS_GROUP_OVERFLOW 2
 #define REEL_STATUS_NODE_OVERFLOW 3
 
+REEL_STATIC_ASSERT(sizeof(Bounds6) == 48, bounds6_is_48_bytes);
 REEL_STATIC_ASSERT(sizeof(BuildTask) == 48, build_task_is_48_bytes);
 REEL_STATIC_ASSERT(sizeof(SplitDecision) == 80, split_decision_is_80_bytes);
 REEL_STATIC_ASSERT(sizeof(StageTask) == 32, stage_task_is_32_bytes);

@@ -1,6 +1,7 @@
 /* Writes sizeof/offsetof of every shared struct as the device compiler sees them, so a test
  * can compare them with the host's (tests/kernels/host/context_test.cpp). */
 #include "../shared/build_params.h"
+#include "../shared/build_types.h"
 #include "../shared/bvh_node.h"
 #include "../shared/primitive.h"
 #include "../shared/wide_node.h"
@@ -26,5 +27,7 @@ __kernel void layout_probe(__global int* out) {
     PROBE(sizeof(WideNode));
     PROBE(offsetof(WideNode, child));
     PROBE(offsetof(WideNode, count));
+    PROBE(sizeof(Bounds6));
+    PROBE(offsetof(Bounds6, hi));
     out[n] = -1;
 }

@@ -14,6 +14,7 @@
 
 #include "kernels/shared/aabb.h"
 #include "kernels/shared/build_params.h"
+#include "kernels/shared/build_types.h"
 #include "kernels/shared/bvh_node.h"
 #include "kernels/shared/wide_node.h"
 
@@ -51,7 +52,9 @@ TEST(ClContext, SharedStructLayoutsMatchTheHost) {
                                    int(offsetof(BuildParams, top_bins_threshold)),
                                    int(sizeof(WideNode)),
                                    int(offsetof(WideNode, child)),
-                                   int(offsetof(WideNode, count))};
+                                   int(offsetof(WideNode, count)),
+                                   int(sizeof(Bounds6)),
+                                   int(offsetof(Bounds6, hi))};
     for (std::size_t i = 0; i < host.size(); ++i) EXPECT_EQ(device[i], host[i]) << "probe " << i;
     EXPECT_EQ(device[host.size()], -1);
 }
