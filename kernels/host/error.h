@@ -33,13 +33,28 @@ inline std::string to_string(const FileLoc& loc) {
 
 class Error : public std::runtime_error {
   public:
-    explicit Error(const std::string& message) : std::runtime_error(message) {}
+    explicit Error(const std::string& message) : std::runtime_error(message), detail_(message) {}
     Error(const FileLoc& loc, const std::string& message)
-        : std::runtime_error(to_string(loc) + ": " + message), loc_(loc) {}
+        : std::runtime_error(to_string(loc) + ": " + message), loc_(loc), detail_(message) {}
+
+    // An error about one setting that the thrower knows only by its key, with no file to
+    // point into: what() reads "<key> <detail>" ("bvh.bins must be 4..64 (got 2)"), and a
+    // reader that knows where the key sits in its file puts that location in front of
+    // detail() (renderer/job/job.cpp).
+    static Error about_key(const std::string& key, const std::string& detail) {
+        return Error(key + " " + detail, FileLoc({}, 0, 0, key), detail);
+    }
+
     const FileLoc& loc() const { return loc_; }
+    // What was wrong, without the location in front of it.
+    const std::string& detail() const { return detail_; }
 
   private:
+    Error(const std::string& what, FileLoc loc, std::string detail)
+        : std::runtime_error(what), loc_(std::move(loc)), detail_(std::move(detail)) {}
+
     FileLoc loc_;
+    std::string detail_;
 };
 
 // A broken invariant inside reel: a bug, not bad input.

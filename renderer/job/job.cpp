@@ -21,7 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using job_schema::all_paths;
 using job_schema::find_section;
-using job_schema::kBvhKeys;
 using job_schema::kLightKeys;
 using job_schema::kTopKeys;
 
@@ -202,21 +201,22 @@ class JobParser {
     YAML::Node root_;
 };
 
-// BuildSettings::validate() names the key ("bvh.bins must be 4..64 (got 2)"); this puts the
-// file location of that key in front.
+// BuildSettings::validate() names the key it rejects (Error::about_key: loc().key is
+// "bvh.bins"); this puts the file location of that key in front of what was wrong. A key the
+// job does not set (a default that another value makes invalid) points at the bvh section.
 void validate_bvh(const BuildSettings& s, const YamlReader& r, const YAML::Node& root) {
     try {
         s.validate();
     } catch (const Error& e) {
-        const std::string message = e.what();
-        for (const char* key : kBvhKeys) {
-            const std::string prefix = std::string("bvh.") + key + " ";
-            if (message.rfind(prefix, 0) != 0) continue;
-            const YAML::Node bvh = root["bvh"];
-            const YAML::Node node = bvh && bvh[key] ? bvh[key] : bvh ? bvh : root;
-            r.fail(node, std::string("bvh.") + key, message.substr(prefix.size()));
+        constexpr std::string_view kSection = "bvh.";
+        const std::string& key = e.loc().key;
+        const YAML::Node bvh = root["bvh"];
+        if (key.rfind(kSection, 0) == 0) {
+            const std::string field = key.substr(kSection.size());
+            const YAML::Node node = bvh && bvh[field] ? bvh[field] : bvh ? bvh : root;
+            r.fail(node, key, e.detail());
         }
-        throw Error(r.loc(root["bvh"] ? root["bvh"] : root, "bvh"), message);
+        throw Error(r.loc(bvh ? bvh : root, "bvh"), e.what());
     }
 }
 
