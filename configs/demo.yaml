@@ -41,8 +41,21 @@ lights: []                     # extra lights, added to the clip's spot and sun,
 #      inner_cone: 20, outer_cone: 30}                                           # degrees
 #   - {type: directional, direction: [0.3, -1, 0.2], intensity: 1.5}            # lux
 
-# The per-frame BVH: rebuilt from scratch on the device every frame (binned SAH).
-bvh: {builder: gpu, bins: 16, leaf_size: 4, k_traversal: 1.0, k_intersect: 1.0}
+# The per-frame BVH: rebuilt from scratch on the device every frame (binned SAH). Every key is
+# optional; the values shown are the defaults.
+bvh:
+  builder: gpu                 # gpu (the device builder) or a host reference builder:
+                               # binned-cpu | sweep | embree | embree-medium
+  bins: 16                     # bins per axis over a node's centroid bounds, 4..64
+  top_bins: 64                 # bins per axis for nodes of more than top_bins_threshold
+  top_bins_threshold: 4096     #   triangles, where few nodes decide most of the SAH cost
+  leaf_size: 4                 # a node of at most this many triangles is always a leaf
+  max_leaf_size: 16            # SAH may stop splitting only at or below this size
+  k_traversal: 1.0             # SAH cost of visiting an inner node
+  k_intersect: 1.0             # SAH cost of one ray/triangle test
+  small_threshold: 256         # nodes below this many triangles take the small stage
+  large_threshold: 32768       # nodes above this many triangles take the large stage
+  max_depth: 64                # depth cap (root = 0): deeper nodes become leaves
 
 device: {type: any}            # gpu | cpu | any (prefers a GPU); gpu/cpu fall back with a warning
 

@@ -187,6 +187,8 @@ class JobParser {
                     r_.get_double(n[key], std::string("bvh.") + key, -1e30, 1e30));
         };
         int_key("bins", s.bins);
+        int_key("top_bins", s.top_bins);
+        int_key("top_bins_threshold", s.top_bins_threshold);
         int_key("leaf_size", s.leaf_size);
         int_key("max_leaf_size", s.max_leaf_size);
         float_key("k_traversal", s.k_traversal);

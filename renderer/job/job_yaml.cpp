@@ -105,6 +105,8 @@ std::string job_to_yaml(const Job& job) {
     out << YAML::Key << "bvh" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "builder" << YAML::Value << job.builder;
     out << YAML::Key << "bins" << YAML::Value << b.bins;
+    out << YAML::Key << "top_bins" << YAML::Value << b.top_bins;
+    out << YAML::Key << "top_bins_threshold" << YAML::Value << b.top_bins_threshold;
     out << YAML::Key << "leaf_size" << YAML::Value << b.leaf_size;
     out << YAML::Key << "max_leaf_size" << YAML::Value << b.max_leaf_size;
     out << YAML::Key << "k_traversal" << YAML::Value << clean(b.k_traversal);

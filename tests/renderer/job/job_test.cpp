@@ -78,7 +78,9 @@ lights:
   - {type: spot, position: [0, 5, 0], direction: [0, -2, 0], color: [1, 0.5, 0.25],
      intensity: 100, inner_cone: 10, outer_cone: 20}
   - {type: directional, direction: [0, -1, 0], intensity: 2}
-bvh: {builder: binned-cpu, bins: 32, leaf_size: 2, k_traversal: 1.5, k_intersect: 2}
+bvh: {builder: binned-cpu, bins: 32, top_bins: 48, top_bins_threshold: 2048, leaf_size: 2,
+      max_leaf_size: 8, k_traversal: 1.5, k_intersect: 2, large_threshold: 40000,
+      small_threshold: 128, max_depth: 48}
 device: {type: cpu}
 output: {dir: renders, pattern: "f%d.exr", stats: s.csv, half: false, preview: yes}
 )");
@@ -103,7 +105,15 @@ output: {dir: renders, pattern: "f%d.exr", stats: s.csv, half: false, preview: y
     EXPECT_EQ(job.lights[1].type, LightType::directional);
     EXPECT_EQ(job.builder, "binned-cpu");
     EXPECT_EQ(job.bvh.bins, 32);
+    EXPECT_EQ(job.bvh.top_bins, 48);
+    EXPECT_EQ(job.bvh.top_bins_threshold, 2048);
+    EXPECT_EQ(job.bvh.leaf_size, 2);
+    EXPECT_EQ(job.bvh.max_leaf_size, 8);
     EXPECT_EQ(job.bvh.k_traversal, 1.5f);
+    EXPECT_EQ(job.bvh.k_intersect, 2.0f);
+    EXPECT_EQ(job.bvh.large_threshold, 40000);
+    EXPECT_EQ(job.bvh.small_threshold, 128);
+    EXPECT_EQ(job.bvh.max_depth, 48);
     EXPECT_EQ(job.device, DeviceType::cpu);
     EXPECT_EQ(job.output.dir, "/jobs/renders");
     EXPECT_FALSE(job.output.half);
@@ -180,6 +190,11 @@ TEST(Job, BvhSettingsAreCheckedByBuildSettingsValidate) {
     EXPECT_NE(job_error("scene: builtin:demo\nbvh: {k_intersect: 0}\n")
                   .find("/jobs/job.yaml:2:20: bvh.k_intersect: must be a positive"),
               std::string::npos);
+    EXPECT_EQ(job_error("scene: builtin:demo\nbvh: {top_bins: 100}\n"),
+              "/jobs/job.yaml:2:17: bvh.top_bins: must be 4..64 (got 100)");
+    // A default that another key makes invalid is named, and the section is pointed at.
+    EXPECT_EQ(job_error("scene: builtin:demo\nbvh: {leaf_size: 20}\n"),
+              "/jobs/job.yaml:2:6: bvh.max_leaf_size: must be 20..1024 (got 16)");
     EXPECT_NE(job_error("scene: builtin:demo\nbvh: {builder: gpuu}\n")
                   .find("2:16: bvh.builder: must be one of gpu, binned-cpu"),
               std::string::npos);
@@ -347,7 +362,7 @@ frames: {start: 1, end: 5, missing: hold}
 camera: {position: [1, 2, 3], look_at: [0, 0.25, 0], fov_y: 33}
 render: {background: [0.1, 0.2, 0.3]}
 lights: [{type: spot, position: [0, 4, 0], direction: [0, -1, 0], inner_cone: 12.5, outer_cone: 30}]
-bvh: {bins: 8, k_traversal: 0.7}
+bvh: {bins: 8, top_bins: 32, k_traversal: 0.7}
 output: {dir: out/x, preview: true}
 )");
     const std::string yaml = job_to_yaml(a);
@@ -358,6 +373,7 @@ output: {dir: out/x, preview: true}
     EXPECT_EQ(b.render.background, a.render.background);
     EXPECT_EQ(b.lights.at(0).inner_cone, a.lights.at(0).inner_cone);
     EXPECT_EQ(b.bvh.k_traversal, 0.7f);
+    EXPECT_EQ(b.bvh.top_bins, 32);
     EXPECT_NE(yaml.find("inner_cone: 12.5"), std::string::npos) << yaml;
 }
 
