@@ -25,8 +25,9 @@ std::string quoted(const std::string& s) {
     return q + "\"";
 }
 
-// The frame number at the start of a row, or -1.
-int row_frame(const std::string& row) {
+}  // namespace
+
+int csv_row_frame(const std::string& row) {
     int frame = -1;
     std::size_t used = 0;
     try {
@@ -36,8 +37,6 @@ int row_frame(const std::string& row) {
     }
     return used < row.size() && row[used] == ',' && frame >= 0 ? frame : -1;
 }
-
-}  // namespace
 
 const std::vector<std::string>& stats_csv_columns() {
     static const std::vector<std::string> columns = {
@@ -97,7 +96,7 @@ StatsCsv::StatsCsv(std::string path, const std::function<bool(int)>& keep)
                                 "its rows are dropped");
         } else {
             while (std::getline(in, line)) {
-                const int frame = row_frame(line);
+                const int frame = csv_row_frame(line);
                 if (frame >= 0 && keep(frame)) rows_[frame] = line;
             }
         }

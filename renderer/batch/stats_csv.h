@@ -40,6 +40,8 @@ struct FrameStats {
 const std::vector<std::string>& stats_csv_columns();
 std::string stats_csv_header();               // the columns joined by commas, no newline
 std::string to_csv_row(const FrameStats& s);  // no newline; text fields quoted as RFC 4180 needs
+// The frame number a row starts with (a non-negative integer, then a comma), or -1.
+int csv_row_frame(const std::string& row);
 
 class StatsCsv {
   public:

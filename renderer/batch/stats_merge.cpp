@@ -87,17 +87,6 @@ void check_shard_set(const std::vector<ShardFile>& files, const fs::path& folder
     }
 }
 
-int parse_frame(const std::string& row) {
-    std::size_t used = 0;
-    int frame = -1;
-    try {
-        frame = std::stoi(row, &used);
-    } catch (const std::exception&) {
-        return -1;
-    }
-    return used < row.size() && row[used] == ',' && frame >= 0 ? frame : -1;
-}
-
 // The frames from `first` to `last` with the gcd of the gaps between `present` frames.
 std::vector<int> inferred_frames(const std::set<int>& present) {
     int step = 0;
@@ -208,7 +197,7 @@ StatsMergeResult merge_shard_stats(const std::string& dir, const StatsMergeOptio
                         "reel that wrote it");
         for (int number = 2; std::getline(in, line); ++number) {
             if (line.empty()) continue;
-            const int frame = parse_frame(line);
+            const int frame = csv_row_frame(line);
             if (frame < 0) throw Error(FileLoc{path, number}, "not a statistics row");
             owners[frame].push_back(i);
             rows.emplace(frame, line);

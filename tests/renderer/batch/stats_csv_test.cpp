@@ -68,6 +68,18 @@ TEST(StatsCsv, RowsAreFormattedAndQuoted) {
     EXPECT_NE(row.find(",\"GPU \"\"X\"\", rev 2\","), std::string::npos) << row;
 }
 
+TEST(StatsCsv, RowFrameIsTheLeadingNumberBeforeAComma) {
+    FrameStats stats;
+    stats.frame = 12;
+    EXPECT_EQ(csv_row_frame(to_csv_row(stats)), 12);
+    EXPECT_EQ(csv_row_frame("0,1.5"), 0);
+    EXPECT_EQ(csv_row_frame("12"), -1);  // no other field
+    EXPECT_EQ(csv_row_frame("-3,x"), -1);
+    EXPECT_EQ(csv_row_frame("frame,time_s"), -1);
+    EXPECT_EQ(csv_row_frame("99999999999,x"), -1);  // beyond int
+    EXPECT_EQ(csv_row_frame(""), -1);
+}
+
 TEST(StatsCsv, WritesHeaderThenOneFlushedRowPerFrame) {
     ScratchDir dir;
     const std::string path = dir / "stats.csv";
