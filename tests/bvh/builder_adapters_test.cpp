@@ -9,6 +9,7 @@
 #include "bvh/validate.h"
 #include "tests/bvh/bvh_fixtures.h"
 #include "tests/bvh/device_builder_fixtures.h"
+#include "tests/support/error_text.h"
 
 namespace reel {
 namespace {
@@ -67,14 +68,8 @@ TEST(BuilderAdapters, TimingsSayWhereTheBuildRan) {
 TEST(BuilderAdapters, UnknownNamesAreErrorsListingTheKnownOnes) {
     for (auto make : {+[] { make_builder("octree", BuildSettings{}, &shared_context()); },
                       +[] { make_device_builder("octree", BuildSettings{}, shared_context()); }}) {
-        try {
-            make();
-            FAIL() << "expected an error";
-        } catch (const Error& e) {
-            EXPECT_NE(std::string(e.what()).find("unknown builder 'octree' (known: gpu, "),
-                      std::string::npos)
-                << e.what();
-        }
+        const std::string e = test::error_text(make);
+        EXPECT_NE(e.find("unknown builder 'octree' (known: gpu, "), std::string::npos) << e;
     }
     EXPECT_THROW(make_builder(kDeviceBuilder, BuildSettings{}, nullptr), InternalError);
 }

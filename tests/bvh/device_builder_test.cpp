@@ -12,6 +12,7 @@
 #include "bvh/tree_stats.h"
 #include "bvh/validate.h"
 #include "tests/bvh/device_builder_fixtures.h"
+#include "tests/support/error_text.h"
 
 namespace reel {
 namespace {
@@ -172,12 +173,8 @@ TEST(GpuBuilder, RejectsNonFiniteVertices) {
     std::vector<Triangle> tris = random_soup(1000, 11);
     tris[613].v2.x = std::numeric_limits<float>::quiet_NaN();
     DownloadingBuilder gpu = gpu_builder(BuildSettings{});
-    try {
-        gpu.build(tris);
-        FAIL() << "expected an error";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("triangle 613"), std::string::npos) << e.what();
-    }
+    const std::string e = test::error_text([&] { gpu.build(tris); });
+    EXPECT_NE(e.find("triangle 613"), std::string::npos) << e;
 }
 
 TEST(GpuBuilder, ReportsStageTimingsAndLaunches) {

@@ -10,6 +10,7 @@
 #include "bvh/validate.h"
 #include "bvh_fixtures.h"
 #include "kernels/host/error.h"
+#include "tests/support/error_text.h"
 
 namespace reel {
 namespace {
@@ -90,26 +91,19 @@ TEST(EmbreeBuilder, DepthCapMatchesOurs) {
     s.max_leaf_size = 16;
     const Bvh bvh = build_valid(random_soup(2000, 14), s, Quality::high);
     EXPECT_EQ(tree_stats(bvh, s).max_depth, 7);
-    // 2100 do not fit, and Embree has no oversized-leaf fallback at the cap: an Error.
+    // 2100 do not fit 8 levels of leaves <= 16, and Embree has no oversized-leaf fallback at
+    // the cap: an Error.
     EmbreeBuilder builder(s, Quality::high);
-    try {
-        builder.build(random_soup(2100, 15));
-        FAIL() << "no error although 2100 triangles do not fit 8 levels of leaves <= 16";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("depth limit reached"), std::string::npos) << e.what();
-    }
+    const std::string e = test::error_text([&] { builder.build(random_soup(2100, 15)); });
+    EXPECT_NE(e.find("depth limit reached"), std::string::npos) << e;
 }
 
 TEST(EmbreeBuilder, RejectsNonFiniteTriangles) {
     auto tris = random_soup(10, 9);
     tris[3].v0.x = std::numeric_limits<float>::infinity();
     EmbreeBuilder builder(BuildSettings{}, Quality::high);
-    try {
-        builder.build(tris);
-        FAIL() << "no error for an infinite vertex";
-    } catch (const Error& e) {
-        EXPECT_STREQ(e.what(), "triangle 3 has a non-finite vertex (nan or inf)");
-    }
+    EXPECT_EQ(test::error_text([&] { builder.build(tris); }),
+              "triangle 3 has a non-finite vertex (nan or inf)");
 }
 
 TEST(EmbreeBuilder, RecordsBuildTime) {

@@ -12,6 +12,7 @@
 #include "bvh_fixtures.h"
 #include "kernels/host/error.h"
 #include "kernels/shared/aabb.h"
+#include "tests/support/error_text.h"
 
 namespace reel {
 namespace {
@@ -214,12 +215,8 @@ TEST(SweepBuilder, RejectsNonFiniteTriangles) {
     tris[5].v1.y = std::numeric_limits<float>::quiet_NaN();
     tris[7].v2.z = std::numeric_limits<float>::infinity();
     SweepBuilder builder{BuildSettings{}};
-    try {
-        builder.build(tris);
-        FAIL() << "no error for a NaN vertex";
-    } catch (const Error& e) {
-        EXPECT_STREQ(e.what(), "triangle 5 has a non-finite vertex (nan or inf)");
-    }
+    EXPECT_EQ(test::error_text([&] { builder.build(tris); }),  // the NaN vertex
+              "triangle 5 has a non-finite vertex (nan or inf)");
     tris[5] = tris[4];
     EXPECT_THROW(builder.build(tris), Error);  // the infinite vertex
 }

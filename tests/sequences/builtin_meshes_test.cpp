@@ -2,23 +2,17 @@
 
 #include <gtest/gtest.h>
 
-#include "kernels/host/error.h"
 #include "sequences/mesh_input.h"
-#include "tests/support/scratch_dir.h"
 #include "tests/support/data_path.h"
+#include "tests/support/error_text.h"
+#include "tests/support/scratch_dir.h"
 
 namespace reel {
 namespace {
 
+// The message load_triangles() rejects `spec` with.
 std::string error_of(const std::string& spec) {
-    try {
-        load_triangles(spec);
-    } catch (const InternalError& e) {
-        return std::string("internal: ") + e.what();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
+    return test::error_text([&] { load_triangles(spec); });
 }
 
 TEST(BuiltinSpec, CatalogueNamesEveryMesh) {

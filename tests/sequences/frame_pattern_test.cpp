@@ -2,19 +2,15 @@
 
 #include <gtest/gtest.h>
 
-#include "kernels/host/error.h"
+#include "tests/support/error_text.h"
 #include "tests/support/scratch_dir.h"
 
 namespace reel {
 namespace {
 
+// The message FramePattern::parse() rejects `pattern` with.
 std::string pattern_error(const std::string& pattern) {
-    try {
-        FramePattern::parse(pattern);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
+    return test::error_text([&] { FramePattern::parse(pattern); });
 }
 
 TEST(FramePattern, PrintfFieldsExpandAsPrintfDoes) {

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "kernels/host/error.h"
 #include "sequences/gltf_mesh.h"
+#include "tests/support/error_text.h"
 #include "tests/support/scratch_dir.h"
 #include "tests/support/tiny_gltf_writer.h"
 
@@ -51,13 +51,9 @@ class GltfAccessor : public ::testing::Test {
         doc_ = std::make_unique<GltfDocument>(GltfDocument::load(path_));
     }
 
+    // The message `read` fails with on this fixture's document.
     std::string error_of(void (*read)(const GltfDocument&, const std::string&)) const {
-        try {
-            read(*doc_, path_);
-        } catch (const Error& e) {
-            return e.what();
-        }
-        return "no error";
+        return test::error_text([&] { read(*doc_, path_); });
     }
 
     test::ScratchDir dir_;

@@ -3,15 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
 #include <glm/gtc/constants.hpp>
 
-#include "kernels/host/error.h"
 #include "sequences/gltf_node_tree.h"
 #include "sequences/gltf_scene.h"
-#include "tests/support/scratch_dir.h"
-#include "tests/support/data_path.h"
 #include "tests/sequences/triangle_checks.h"
+#include "tests/support/data_path.h"
+#include "tests/support/error_text.h"
+#include "tests/support/scratch_dir.h"
 #include "tests/support/tiny_gltf_writer.h"
 
 namespace reel {
@@ -30,17 +29,6 @@ double z_angle(const glm::dmat4& m) { return std::atan2(m[0][1], m[0][0]); }
 void expect_angle(double actual, double expected, double tolerance = 1e-6) {
     const double d = std::remainder(actual - expected, 2.0 * kPi);
     EXPECT_NEAR(d, 0.0, tolerance) << "actual " << actual << ", expected " << expected;
-}
-
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InternalError& e) {
-        return std::string("internal: ") + e.what();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
 }
 
 TEST(GltfAnimation, AnimatedTriangleRotatesAboutZWithShortestPathSlerp) {
@@ -231,25 +219,25 @@ TEST(GltfAnimation, BoxAnimatedTranslatesAndRotatesTheShortWay) {
 
 TEST(GltfAnimation, UnknownAnimationNamesTheFileAndListsTheAnimations) {
     const GltfDocument doc = load("gltf/InterpolationTest/InterpolationTest.glb");
-    const std::string e = error_of([&] { find_gltf_animation(doc, "Bounce"); });
+    const std::string e = test::error_text([&] { find_gltf_animation(doc, "Bounce"); });
     EXPECT_EQ(e, doc.path() +
                      ": no animation 'Bounce' (animations: 0 'Step Scale', 1 'Linear Scale', "
                      "2 'CubicSpline Scale', 3 'Step Rotation', 4 'CubicSpline Rotation', "
                      "5 'Linear Rotation', 6 'Step Translation', 7 'CubicSpline Translation', "
                      "8 'Linear Translation')");
-    EXPECT_EQ(error_of([&] {
+    EXPECT_EQ(test::error_text([&] {
                   find_gltf_animation(doc, "9");
               }).rfind(doc.path() + ": no animation '9' (", 0),
               0u);
     GltfSceneOptions options;
     options.animation = "Bounce";
-    EXPECT_EQ(error_of([&] { GltfScene::open(doc.path(), options); }), e);
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(doc.path(), options); }), e);
 
     const GltfDocument box = load("gltf/Box/Box.glb");
-    EXPECT_EQ(error_of([&] { find_gltf_animation(box, "0"); }),
+    EXPECT_EQ(test::error_text([&] { find_gltf_animation(box, "0"); }),
               box.path() + ": no animation '0': the file has none");
     const std::string unnamed = test::data_path("gltf/SimpleSkin/SimpleSkin.gltf");
-    EXPECT_EQ(error_of([&] { find_gltf_animation(GltfDocument::load(unnamed), "walk"); }),
+    EXPECT_EQ(test::error_text([&] { find_gltf_animation(GltfDocument::load(unnamed), "walk"); }),
               unnamed + ": no animation 'walk' (animations: 0 (unnamed))");
 }
 
@@ -295,14 +283,14 @@ TEST(GltfAnimation, CorruptSamplersAreClearErrors) {
     // 3 input times, 2 output values.
     const std::string short_output =
         write_animated(dir, "short", {0, 1, 2}, {0, 0, 0, 1, 1, 1}, "LINEAR", "VEC3", 2);
-    EXPECT_EQ(error_of([&] { GltfScene::open(short_output); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(short_output); }),
               short_output +
                   ": animation 0 'slide': channel 0 (node 0 translation): sampler 0 has 3 input "
                   "times but 2 output values (expected 3)");
     // CUBICSPLINE needs 3 values per keyframe.
     const std::string cubic =
         write_animated(dir, "cubic", {0, 1}, {0, 0, 0, 1, 1, 1}, "CUBICSPLINE", "VEC3", 2);
-    EXPECT_EQ(error_of([&] { GltfScene::open(cubic); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(cubic); }),
               cubic +
                   ": animation 0 'slide': channel 0 (node 0 translation): sampler 0 has 2 input "
                   "times but 2 output values (expected 6: in-tangent, value and out-tangent per "
@@ -310,22 +298,22 @@ TEST(GltfAnimation, CorruptSamplersAreClearErrors) {
     const std::string backwards = write_animated(dir, "backwards", {0, 2, 1},
                                                  std::vector<float>(9, 0.0f), "LINEAR", "VEC3", 3);
     EXPECT_EQ(
-        error_of([&] { GltfScene::open(backwards); }),
+        test::error_text([&] { GltfScene::open(backwards); }),
         backwards + ": animation 0 'slide': channel 0: keyframe times decrease at keyframe 2");
     const std::string wrong_type =
         write_animated(dir, "type", {0, 1}, std::vector<float>(8, 0.0f), "LINEAR", "VEC4", 2);
-    EXPECT_EQ(error_of([&] { GltfScene::open(wrong_type); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(wrong_type); }),
               wrong_type +
                   ": animation 0 'slide': channel 0 (node 0 translation): sampler output has 4 "
                   "components per element, expected 3");
     const std::string bad_mode =
         write_animated(dir, "mode", {0, 1}, std::vector<float>(6, 0.0f), "BOUNCE", "VEC3", 2);
-    EXPECT_EQ(error_of([&] { GltfScene::open(bad_mode); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(bad_mode); }),
               bad_mode + ": animation 0 'slide': channel 0: unknown interpolation 'BOUNCE'");
     // An output accessor that claims more values than its buffer view holds.
     const std::string overrun =
         write_animated(dir, "overrun", {0, 1}, std::vector<float>(3, 0.0f), "LINEAR", "VEC3", 2);
-    EXPECT_EQ(error_of([&] { GltfScene::open(overrun); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(overrun); }),
               overrun + ": accessor 2: data needs bytes 0..24 of bufferView 2, which has 12");
     // A well-formed one for contrast.
     const std::string good =

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <functional>
 
-#include "kernels/host/error.h"
 #include "sequences/gltf_animation.h"
 #include "sequences/gltf_scene.h"
-#include "tests/support/scratch_dir.h"
-#include "tests/support/data_path.h"
 #include "tests/sequences/triangle_checks.h"
+#include "tests/support/data_path.h"
+#include "tests/support/error_text.h"
+#include "tests/support/scratch_dir.h"
 #include "tests/support/tiny_gltf_writer.h"
 
 namespace reel {
@@ -94,17 +94,6 @@ std::vector<Triangle> first_joint_rest(const GltfDocument& doc) {
                           const std::vector<glm::dmat4>& globals) {
         return gltf_joint_matrices(g.skins().at(inst.skin), globals)[0];
     });
-}
-
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InternalError& e) {
-        return std::string("internal: ") + e.what();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
 }
 
 TEST(GltfSkinning, SimpleSkinBendsAtTheSecondJoint) {
@@ -191,7 +180,7 @@ TEST(GltfSkinning, JointIndexOutsideTheSkinIsAnError) {
 "nodes": [{"mesh": 0, "skin": 0}, {"children": [2]}, {"translation": [0, 5, 0]}],
 "scenes": [{"nodes": [0, 1]}]
 )");
-    EXPECT_EQ(error_of([&] { GltfScene::open(path); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(path); }),
               path + ": mesh 0 primitive 0: joint index 3 out of range (skin 0 has 2 joints)");
 }
 
@@ -354,13 +343,13 @@ TEST(GltfNodeTree, BrokenHierarchiesAreErrors) {
     };
     const std::string cycle =
         write("cycle", R"([{"children": [1]}, {"children": [2]}, {"children": [1]}])");
-    EXPECT_EQ(error_of([&] { GltfNodeTree::build(GltfDocument::load(cycle)); }),
+    EXPECT_EQ(test::error_text([&] { GltfNodeTree::build(GltfDocument::load(cycle)); }),
               cycle + ": node 1 is a child of both node 0 and node 2");
     const std::string loop = write("loop", R"([{}, {"children": [2]}, {"children": [1]}])");
-    EXPECT_EQ(error_of([&] { GltfNodeTree::build(GltfDocument::load(loop)); }),
+    EXPECT_EQ(test::error_text([&] { GltfNodeTree::build(GltfDocument::load(loop)); }),
               loop + ": node 1 is part of a cycle");
     const std::string missing = write("missing", R"([{"children": [7]}])");
-    EXPECT_EQ(error_of([&] { GltfNodeTree::build(GltfDocument::load(missing)); }),
+    EXPECT_EQ(test::error_text([&] { GltfNodeTree::build(GltfDocument::load(missing)); }),
               missing + ": node 0: child 7 does not exist (1 nodes)");
 }
 

@@ -5,9 +5,10 @@
 #include <array>
 
 #include "kernels/host/error.h"
-#include "tests/support/scratch_dir.h"
-#include "tests/support/data_path.h"
 #include "tests/sequences/triangle_checks.h"
+#include "tests/support/data_path.h"
+#include "tests/support/error_text.h"
+#include "tests/support/scratch_dir.h"
 #include "tests/support/tiny_gltf_writer.h"
 
 namespace reel {
@@ -15,15 +16,9 @@ namespace {
 
 using Vec = std::array<float, 3>;
 
+// The message load_gltf_triangles() rejects `path` with.
 std::string error_of(const std::string& path) {
-    try {
-        load_gltf_triangles(path);
-    } catch (const InternalError& e) {
-        return std::string("internal: ") + e.what();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
+    return test::error_text([&] { load_gltf_triangles(path); });
 }
 
 void expect_vertex(const f32x4& v, const Vec& p, float tolerance = 0.0f) {

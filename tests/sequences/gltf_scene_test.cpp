@@ -3,15 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
 #include <glm/gtc/constants.hpp>
 #include <thread>
 
-#include "kernels/host/error.h"
 #include "sequences/gltf_sequence.h"
-#include "tests/support/scratch_dir.h"
-#include "tests/support/data_path.h"
 #include "tests/sequences/triangle_checks.h"
+#include "tests/support/data_path.h"
+#include "tests/support/error_text.h"
+#include "tests/support/scratch_dir.h"
 #include "tests/support/tiny_gltf_writer.h"
 
 namespace reel {
@@ -21,17 +20,6 @@ void expect_near(const glm::vec3& actual, const glm::vec3& expected, float toler
     EXPECT_NEAR(actual.x, expected.x, tolerance);
     EXPECT_NEAR(actual.y, expected.y, tolerance);
     EXPECT_NEAR(actual.z, expected.z, tolerance);
-}
-
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InternalError& e) {
-        return std::string("internal: ") + e.what();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
 }
 
 bool contains(const std::vector<std::string>& warnings, const std::string& text) {
@@ -60,11 +48,11 @@ TEST(GltfCamera, CamerasGltfPerspectiveCameraAndOrthographicWarning) {
 
     GltfSceneOptions ortho;
     ortho.camera = 1;
-    EXPECT_EQ(error_of([&] { GltfScene::open(path, ortho); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(path, ortho); }),
               path + ": camera 1 is orthographic; reel renders perspective cameras");
     GltfSceneOptions missing;
     missing.camera = 5;
-    EXPECT_EQ(error_of([&] { GltfScene::open(path, missing); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(path, missing); }),
               path + ": camera 5 does not exist (2 cameras)");
 }
 
@@ -229,7 +217,7 @@ TEST(GltfMaterials, UnsupportedRequiredExtensionIsAnError) {
     const std::string path = write_rig(
         dir,
         R"(, "KHR_draco_mesh_compression"], "extensionsRequired": ["KHR_draco_mesh_compression")");
-    EXPECT_EQ(error_of([&] { GltfScene::open(path); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(path); }),
               path +
                   ": requires glTF extensions that reel does not support: "
                   "KHR_draco_mesh_compression");
@@ -329,18 +317,21 @@ TEST(GltfScene, UnknownSceneNamesTheFileAndListsTheScenes) {
     EXPECT_EQ(find_gltf_scene(doc, "Night"), 1);
     EXPECT_EQ(find_gltf_scene(doc, "0"), 0);
     const std::string listed = " (scenes: 0 'Day', 1 'Night')";
-    EXPECT_EQ(error_of([&] { find_gltf_scene(doc, "Dusk"); }), path + ": no scene 'Dusk'" + listed);
-    EXPECT_EQ(error_of([&] { find_gltf_scene(doc, "2"); }), path + ": no scene '2'" + listed);
-    EXPECT_EQ(error_of([&] { find_gltf_scene(doc, "-1"); }), path + ": no scene '-1'" + listed);
+    EXPECT_EQ(test::error_text([&] { find_gltf_scene(doc, "Dusk"); }),
+              path + ": no scene 'Dusk'" + listed);
+    EXPECT_EQ(test::error_text([&] { find_gltf_scene(doc, "2"); }),
+              path + ": no scene '2'" + listed);
+    EXPECT_EQ(test::error_text([&] { find_gltf_scene(doc, "-1"); }),
+              path + ": no scene '-1'" + listed);
     GltfSceneOptions options;
     options.scene = "Dusk";
-    EXPECT_EQ(error_of([&] { GltfScene::open(path, options); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(path, options); }),
               path + ": no scene 'Dusk'" + listed);
 
     // Unnamed scenes are listed as such, and an empty selector never matches their "" name.
     const std::string unnamed = test::write_two_scene_gltf(dir, "unnamed", 0, false);
     const GltfDocument unnamed_doc = GltfDocument::load(unnamed);
-    EXPECT_EQ(error_of([&] { find_gltf_scene(unnamed_doc, ""); }),
+    EXPECT_EQ(test::error_text([&] { find_gltf_scene(unnamed_doc, ""); }),
               unnamed + ": no scene '' (scenes: 0 (unnamed), 1 (unnamed))");
 
     // A file without "scenes" (it shows every root node) has nothing to choose.
@@ -354,7 +345,7 @@ TEST(GltfScene, UnknownSceneNamesTheFileAndListsTheScenes) {
 )");
     EXPECT_EQ(GltfScene::open(none).triangle_count(), 1u);
     options.scene = "0";
-    EXPECT_EQ(error_of([&] { GltfScene::open(none, options); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(none, options); }),
               none + ": no scene '0': the file has none");
 }
 

@@ -2,22 +2,16 @@
 
 #include <gtest/gtest.h>
 
-#include "kernels/host/error.h"
-#include "tests/support/scratch_dir.h"
 #include "tests/support/data_path.h"
+#include "tests/support/error_text.h"
+#include "tests/support/scratch_dir.h"
 
 namespace reel {
 namespace {
 
+// The message load_obj_triangles() rejects `path` with.
 std::string error_of(const std::string& path) {
-    try {
-        load_obj_triangles(path);
-    } catch (const InternalError& e) {
-        return std::string("internal: ") + e.what();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
+    return test::error_text([&] { load_obj_triangles(path); });
 }
 
 void expect_vertex(const f32x4& v, float x, float y, float z) {

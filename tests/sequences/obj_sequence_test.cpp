@@ -6,10 +6,9 @@
 
 #include <algorithm>
 #include <cstring>
-#include <functional>
 
-#include "kernels/host/error.h"
 #include "sequences/obj_mesh.h"
+#include "tests/support/error_text.h"
 #include "tests/support/obj_sequence_files.h"
 #include "tests/support/scratch_dir.h"
 
@@ -22,17 +21,6 @@ bool same_scene(const FrameScene& a, const FrameScene& b) {
                        a.triangles.size() * sizeof(Triangle)) == 0 &&
            a.material_ids == b.material_ids && a.normals == b.normals &&
            a.materials.size() == b.materials.size();
-}
-
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InternalError& e) {
-        return std::string("internal: ") + e.what();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
 }
 
 // ---- .mtl mapping ---------------------------------------------------------------------------
@@ -188,14 +176,15 @@ TEST(ObjSequence, OpenSequenceDispatchesPatternsWithTheJobsFps) {
     EXPECT_NE(seq->description().find("OBJ sequence, files 0..2"), std::string::npos);
     // Bad patterns and empty matches name the pattern.
     const std::string bad = (dir.path() / "frame_%s.obj").string();
-    EXPECT_EQ(error_of([&] { open_sequence(bad); }).rfind(bad + ": bad frame pattern", 0), 0u);
+    EXPECT_EQ(test::error_text([&] { open_sequence(bad); }).rfind(bad + ": bad frame pattern", 0),
+              0u);
     const std::string none = (dir.path() / "other_%04d.obj").string();
-    EXPECT_EQ(error_of([&] { open_sequence(none); }),
+    EXPECT_EQ(test::error_text([&] { open_sequence(none); }),
               none + ": no file matches the frame pattern (e.g. " +
                   (dir.path() / "other_0000.obj").string() + ", " +
                   (dir.path() / "other_0001.obj").string() + ")");
     const std::string no_folder = (dir.path() / "nowhere" / "f_%04d.obj").string();
-    EXPECT_NE(error_of([&] { open_sequence(no_folder); }).find("no such folder"),
+    EXPECT_NE(test::error_text([&] { open_sequence(no_folder); }).find("no such folder"),
               std::string::npos);
 }
 
@@ -210,13 +199,17 @@ TEST(ObjSequence, MissingFrameIsAnErrorNamingTheFile) {
               std::string::npos)
         << warnings[0];
     const std::string missing = (dir.path() / "frame_0003.obj").string();
-    EXPECT_EQ(error_of([&] { seq.evaluate(3 / 24.0); }).rfind(missing + ": no such file", 0), 0u);
+    EXPECT_EQ(
+        test::error_text([&] { seq.evaluate(3 / 24.0); }).rfind(missing + ": no such file", 0), 0u);
     // Before the first file: the error says where the files start.
-    EXPECT_NE(error_of([&] { seq.evaluate(0.0); }).find("set frames.start: 1"), std::string::npos);
-    EXPECT_NE(error_of([&] { seq.evaluate(0.0); }).find("frame_0000.obj"), std::string::npos);
-    // After the last file.
-    EXPECT_NE(error_of([&] { seq.evaluate(5 / 24.0); }).find("frame_0005.obj: no such file"),
+    EXPECT_NE(test::error_text([&] { seq.evaluate(0.0); }).find("set frames.start: 1"),
               std::string::npos);
+    EXPECT_NE(test::error_text([&] { seq.evaluate(0.0); }).find("frame_0000.obj"),
+              std::string::npos);
+    // After the last file.
+    EXPECT_NE(
+        test::error_text([&] { seq.evaluate(5 / 24.0); }).find("frame_0005.obj: no such file"),
+        std::string::npos);
     // Frames with files still render, before and after the failure.
     EXPECT_FLOAT_EQ(seq.evaluate(4 / 24.0).triangles[0].v0.x, 1.0f);
 }
@@ -243,7 +236,8 @@ TEST(ObjSequence, HoldReusesThePreviousFile) {
     EXPECT_FLOAT_EQ(seq.evaluate(5 / 24.0).triangles[0].v0.x, 1.25f);
     EXPECT_FLOAT_EQ(seq.evaluate(7 / 24.0).triangles[0].v0.x, 1.25f);  // past the end: the last
     // Nothing earlier than the first file to hold.
-    EXPECT_NE(error_of([&] { seq.evaluate(0.0); }).find("set frames.start: 1"), std::string::npos);
+    EXPECT_NE(test::error_text([&] { seq.evaluate(0.0); }).find("set frames.start: 1"),
+              std::string::npos);
 }
 
 TEST(ObjSequence, PrefetchGivesTheSameFramesAsSequentialLoading) {
@@ -273,7 +267,7 @@ TEST(ObjSequence, PrefetchedLoadErrorsSurfaceOnTheirOwnFrame) {
     const ObjSequence seq((dir.path() / "frame_%04d.obj").string(), {});
     EXPECT_NO_THROW(seq.evaluate(0.0));
     EXPECT_NO_THROW(seq.evaluate(1 / 24.0));  // starts prefetching file 2
-    const std::string e = error_of([&] { seq.evaluate(2 / 24.0); });
+    const std::string e = test::error_text([&] { seq.evaluate(2 / 24.0); });
     EXPECT_EQ(e.rfind((dir.path() / "frame_0002.obj").string() + ":4: face vertex index 9", 0), 0u)
         << e;
     EXPECT_FLOAT_EQ(seq.evaluate(3 / 24.0).triangles[0].v0.x, 0.75f);
@@ -287,8 +281,9 @@ TEST(ObjSequence, BrokenFirstFileFailsWhenOpened) {
     test::ScratchDir dir;
     dir.write("s_1.obj", "v 0 0 0\n");
     const std::string pattern = (dir.path() / "s_%d.obj").string();
-    EXPECT_NE(error_of([&] { const ObjSequence seq(pattern, {}); }).find("s_1.obj: no triangles"),
-              std::string::npos);
+    EXPECT_NE(
+        test::error_text([&] { const ObjSequence seq(pattern, {}); }).find("s_1.obj: no triangles"),
+        std::string::npos);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "kernels/host/error.h"
 #include "sequences/procedural_clips.h"
+#include "tests/support/error_text.h"
 
 namespace reel {
 namespace {
@@ -87,13 +88,8 @@ TEST(DemoClip, SpecKeysAreParsedStrictly) {
     EXPECT_EQ(open_sequence("builtin:demo:duration=4,detail=0.1")->duration_s(), 4.0);
     EXPECT_EQ(fine->duration_s(), 2.0);
     EXPECT_NE(fine->description().find("builtin:demo"), std::string::npos);
-    try {
-        open_sequence("builtin:demo:detial=2");
-        FAIL() << "no error";
-    } catch (const Error& e) {
-        EXPECT_EQ(std::string(e.what()),
-                  "builtin:demo:detial=2: unknown key 'detial' (keys: detail, duration)");
-    }
+    EXPECT_EQ(test::error_text([] { open_sequence("builtin:demo:detial=2"); }),
+              "builtin:demo:detial=2: unknown key 'detial' (keys: detail, duration)");
     EXPECT_THROW(open_sequence("builtin:demo:detail=abc"), Error);
     EXPECT_THROW(open_sequence("builtin:demo:detail=1000"), Error);
     EXPECT_THROW(open_sequence("builtin:demo:detail=1,detail=2"), Error);
@@ -133,25 +129,18 @@ TEST(OpenSequence, OpensMeshFiles) {
 
 TEST(OpenSequence, RejectsChoicesTheSceneCannotHonour) {
     EXPECT_NO_THROW(open_sequence("builtin:demo", SequenceOptions{"", 0}));
-    try {
-        open_sequence("builtin:demo", SequenceOptions{"", 2});
-        FAIL() << "no error";
-    } catch (const Error& e) {
-        EXPECT_EQ(std::string(e.what()), "builtin:demo: has no camera 2 (only its own camera, 0)");
-    }
+    EXPECT_EQ(test::error_text([] {
+                  open_sequence("builtin:demo", SequenceOptions{"", 2});
+              }),
+              "builtin:demo: has no camera 2 (only its own camera, 0)");
     EXPECT_THROW(open_sequence("builtin:wave", SequenceOptions{"walk", -1}), Error);
     // A glTF scene chosen for an input that is not a glTF file: a builtin clip, an OBJ file.
     const std::string teapot = std::string(REEL_SHARED_DATA_DIR) + "/obj/teapot.obj";
     for (const std::string& spec : {std::string("builtin:wave"), teapot}) {
         SequenceOptions scene;
         scene.scene = "1";
-        try {
-            open_sequence(spec, scene);
-            ADD_FAILURE() << spec << ": no error";
-        } catch (const Error& e) {
-            EXPECT_EQ(std::string(e.what()),
-                      spec + ": has no glTF scene '1' (scenes are chosen in glTF files only)");
-        }
+        EXPECT_EQ(test::error_text([&] { open_sequence(spec, scene); }),
+                  spec + ": has no glTF scene '1' (scenes are chosen in glTF files only)");
     }
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "kernels/host/error.h"
+#include "tests/support/error_text.h"
 
 namespace reel {
 namespace {
@@ -43,15 +44,11 @@ TEST(DeviceChoice, OverrideMatchesSubstringCaseInsensitively) {
 }
 
 TEST(DeviceChoice, OverrideWithoutMatchNamesRequestAndListsDevices) {
-    try {
-        choose_device(kCpuThenGpu, DeviceType::any, std::string("nonexistent"));
-        FAIL() << "expected an error";
-    } catch (const Error& e) {
-        const std::string what = e.what();
-        EXPECT_NE(what.find("REEL_DEVICE='nonexistent'"), std::string::npos) << what;
-        EXPECT_NE(what.find("pthread-cpu"), std::string::npos) << what;
-        EXPECT_NE(what.find("NVIDIA H100"), std::string::npos) << what;
-    }
+    const std::string what = test::error_text(
+        [] { choose_device(kCpuThenGpu, DeviceType::any, std::string("nonexistent")); });
+    EXPECT_NE(what.find("REEL_DEVICE='nonexistent'"), std::string::npos) << what;
+    EXPECT_NE(what.find("pthread-cpu"), std::string::npos) << what;
+    EXPECT_NE(what.find("NVIDIA H100"), std::string::npos) << what;
 }
 
 TEST(DeviceChoice, NoDevicesIsAnError) {

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "kernels/host/error.h"
+#include "tests/support/error_text.h"
 
 namespace reel {
 namespace {
@@ -63,13 +64,9 @@ TEST(KernelSource, KernelDirOverridesEmbeddedTable) {
 TEST(KernelSource, MissingIncludeNamesIncluder) {
     ScratchKernelDir dir;
     dir.write("sub/a.cl", "#include \"missing.h\"\n");
-    try {
-        expand_kernel_source("sub/a.cl");
-        FAIL() << "expected an error";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("sub/a.cl"), std::string::npos);
-        EXPECT_NE(std::string(e.what()).find("missing.h"), std::string::npos);
-    }
+    const std::string e = test::error_text([] { expand_kernel_source("sub/a.cl"); });
+    EXPECT_NE(e.find("sub/a.cl"), std::string::npos);
+    EXPECT_NE(e.find("missing.h"), std::string::npos);
 }
 
 TEST(KernelSource, IncludeCycleStops) {

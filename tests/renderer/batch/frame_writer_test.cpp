@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "kernels/host/error.h"
+#include "tests/support/error_text.h"
 
 namespace reel {
 namespace {
@@ -32,19 +33,15 @@ TEST(FrameWriter, AnErrorReachesTheProducer) {
     std::atomic<int> ran{0};
     FrameWriter writer(1);
     writer.push([] { throw Error("disk full"); });
-    bool thrown = false;
-    try {
-        // The error surfaces on one of the next pushes at the latest on finish().
-        for (int i = 0; i < 100; ++i) {
-            writer.push([&] { ++ran; });
-            std::this_thread::sleep_for(std::chrono::milliseconds(1));
-        }
-        writer.finish();
-    } catch (const Error& e) {
-        thrown = true;
-        EXPECT_EQ(std::string(e.what()), "disk full");
-    }
-    EXPECT_TRUE(thrown);
+    // The error surfaces on one of the next pushes at the latest on finish().
+    EXPECT_EQ(test::error_text([&] {
+                  for (int i = 0; i < 100; ++i) {
+                      writer.push([&] { ++ran; });
+                      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                  }
+                  writer.finish();
+              }),
+              "disk full");
     EXPECT_EQ(ran.load(), 0);              // nothing runs after a failure
     EXPECT_THROW(writer.finish(), Error);  // and it stays reported
 }

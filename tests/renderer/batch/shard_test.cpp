@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "kernels/host/error.h"
+#include "tests/support/error_text.h"
 
 namespace reel {
 namespace {
@@ -33,11 +34,8 @@ TEST(Shard, RejectsMalformedAndOutOfRangeShards) {
             EXPECT_EQ(e.loc().path, "--shard") << bad;
         }
     }
-    try {
-        parse_shard("4/4");
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("0-based"), std::string::npos) << e.what();
-    }
+    const std::string e = test::error_text([] { parse_shard("4/4"); });
+    EXPECT_NE(e.find("0-based"), std::string::npos) << e;
     EXPECT_THROW(parse_shard_mode("stripes"), Error);
     EXPECT_EQ(parse_shard_mode("blocks"), ShardMode::blocks);
     EXPECT_STREQ(shard_mode_name(ShardMode::round_robin), "round-robin");

@@ -7,6 +7,7 @@
 #include "kernels/host/error.h"
 #include "renderer/batch/stats_csv.h"
 #include "tests/support/demo_job.h"
+#include "tests/support/error_text.h"
 #include "tests/support/scratch_dir.h"
 
 namespace reel {
@@ -31,14 +32,9 @@ void write_shard(const ScratchDir& dir, int index, int count, const std::vector<
                      text);
 }
 
+// The message merge_shard_stats() refuses `dir` with; a failure and "" when it merges.
 std::string merge_error(const ScratchDir& dir, const StatsMergeOptions& options = {}) {
-    try {
-        merge_shard_stats(dir.path().string(), options);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "merged";
-    return "";
+    return test::error_text([&] { merge_shard_stats(dir.path().string(), options); });
 }
 
 TEST(StatsMerge, CombinesShardsSortedByFrame) {

@@ -9,6 +9,7 @@
 #include "kernels/host/error.h"
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/speed_error.h"
+#include "tests/support/error_text.h"
 
 namespace reel {
 namespace {
@@ -36,12 +37,8 @@ TEST(CsvTable, RaggedRowIsAnErrorNamingTheLine) {
     const std::string path = temp_path("ragged.csv");
     std::filesystem::create_directories(std::filesystem::path(path).parent_path());
     std::ofstream(path) << "a,b\n1,2\n3\n";
-    try {
-        CsvTable::read(path);
-        FAIL() << "no error";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("ragged.csv:3"), std::string::npos) << e.what();
-    }
+    const std::string e = test::error_text([&] { CsvTable::read(path); });
+    EXPECT_NE(e.find("ragged.csv:3"), std::string::npos) << e;
 }
 
 TEST(CsvTable, MissingColumnAndBadNumberAreErrors) {

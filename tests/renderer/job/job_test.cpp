@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "tests/support/error_text.h"
 #include "tests/support/scratch_dir.h"
 
 namespace reel {
@@ -14,15 +15,10 @@ namespace {
 namespace fs = std::filesystem;
 using test::ScratchDir;
 
-// The message of the Error parse_job() throws, or "" when it accepts the job.
+// The message of the Error parse_job() throws; a failure and "" when it accepts the job.
 std::string job_error(const std::string& yaml, const std::vector<std::string>& sets = {},
                       const std::string& path = "/jobs/job.yaml") {
-    try {
-        parse_job(yaml, path, sets);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
+    return test::error_text([&] { parse_job(yaml, path, sets); });
 }
 
 Job job_of(const std::string& yaml, const std::vector<std::string>& sets = {}) {
@@ -322,22 +318,14 @@ TEST(Job, RelativePathsResolveAgainstTheJobFolder) {
     // escaped as std::filesystem::filesystem_error: found by reel_job_fuzzer).
     const std::string long_name(300, 'a');
     test::write_text(job_file, "scene: " + long_name + ".obj\n");
-    try {
-        load_job(job_file);
-        FAIL() << "no error";
-    } catch (const Error& e) {
-        EXPECT_EQ(std::string(e.what()), job_file + ":1:8: scene: File name too long: " +
-                                             (dir.path() / "jobs" / (long_name + ".obj")).string());
-    }
+    EXPECT_EQ(test::error_text([&] { load_job(job_file); }),
+              job_file + ":1:8: scene: File name too long: " +
+                  (dir.path() / "jobs" / (long_name + ".obj")).string());
 }
 
 TEST(Job, LoadJobNamesAMissingFile) {
-    try {
-        load_job("/nonexistent/job.yaml");
-        FAIL() << "no error";
-    } catch (const Error& e) {
-        EXPECT_EQ(std::string(e.what()), "/nonexistent/job.yaml: cannot open the job file");
-    }
+    EXPECT_EQ(test::error_text([] { load_job("/nonexistent/job.yaml"); }),
+              "/nonexistent/job.yaml: cannot open the job file");
 }
 
 TEST(Job, ResolvedYamlParsesBackToTheSameJob) {

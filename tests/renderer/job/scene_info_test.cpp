@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "kernels/host/error.h"
-#include "tests/support/scratch_dir.h"
+#include "tests/support/error_text.h"
 #include "tests/support/obj_sequence_files.h"
+#include "tests/support/scratch_dir.h"
 #include "tests/support/tiny_gltf_writer.h"
 
 namespace reel {
@@ -108,13 +108,9 @@ TEST(SceneInfo, ObjSequenceGapsFailUnlessTheJobHolds) {
     test::ScratchDir dir;
     test::write_obj_sequence(dir.path(), {2, 3, 5}, test::padded_frame_name);
     const std::string pattern = dir / "frame_%04d.obj";
-    try {
-        scene_info(pattern);  // frame 4 has no file and frames.missing is error
-        FAIL() << "no error";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("frame_0004.obj: no such file"), std::string::npos)
-            << e.what();
-    }
+    // Frame 4 has no file and frames.missing is error.
+    const std::string gap = test::error_text([&] { scene_info(pattern); });
+    EXPECT_NE(gap.find("frame_0004.obj: no such file"), std::string::npos) << gap;
     test::write_text(dir / "job.yaml",
                      "scene: frame_####.obj\nframes: {start: 2, missing: hold}\nfps: 12\n");
     const SceneInfo held = scene_info(dir / "job.yaml");
@@ -132,23 +128,13 @@ TEST(SceneInfo, ObjSequenceGapsFailUnlessTheJobHolds) {
 TEST(SceneInfo, JobErrorsPointAtTheScene) {
     test::ScratchDir dir;
     test::write_text(dir / "job.yaml", "scene: builtin:demo:detial=2\n");
-    try {
-        scene_info(dir / "job.yaml");
-        FAIL() << "no error";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("job.yaml:1:8: scene: "), std::string::npos)
-            << e.what();
-    }
+    const std::string e = test::error_text([&] { scene_info(dir / "job.yaml"); });
+    EXPECT_NE(e.find("job.yaml:1:8: scene: "), std::string::npos) << e;
 }
 
-// The error scene_info() throws for `input`, or "no error".
+// The error scene_info() throws for `input`.
 std::string info_error(const std::string& input) {
-    try {
-        scene_info(input);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
+    return test::error_text([&] { scene_info(input); });
 }
 
 TEST(SceneInfo, GltfJobShowsItsChosenSceneAndListsTheScenes) {
