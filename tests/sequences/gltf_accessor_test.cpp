@@ -24,16 +24,17 @@ class GltfAccessor : public ::testing::Test {
         const std::size_t joints = bin.add(std::vector<std::uint16_t>{1, 2, 3, 4, 5, 6, 7, 8});
         // MAT2 of bytes: each 2-byte column padded to 4 bytes.
         const std::size_t mat2 = bin.add(std::vector<std::uint8_t>{1, 2, 0, 0, 3, 4, 0, 0});
-        auto view = [](std::size_t offset, std::size_t length) {
-            return "{\"buffer\": 0, \"byteOffset\": " + std::to_string(offset) +
-                   ", \"byteLength\": " + std::to_string(length) + "}";
-        };
         path_ = test::write_gltf(dir_, "accessors", bin,
-                                 "\"bufferViews\": [" + view(dense, 48) + ", " +
-                                     view(sparse_idx, 8) + ", " + view(sparse_val, 24) + ", " +
-                                     view(u8_idx, 2) + ", " + view(u8_norm, 3) + ", " +
-                                     view(i16_norm, 6) + ", " + view(joints, 16) + ", " +
-                                     view(mat2, 8) + "],\n" + R"("accessors": [
+                                 test::buffer_views({{dense, 48},
+                                                     {sparse_idx, 8},
+                                                     {sparse_val, 24},
+                                                     {u8_idx, 2},
+                                                     {u8_norm, 3},
+                                                     {i16_norm, 6},
+                                                     {joints, 16},
+                                                     {mat2, 8}}) +
+                                     R"(,
+"accessors": [
   {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
    "sparse": {"count": 2, "indices": {"bufferView": 1, "componentType": 5125},
               "values": {"bufferView": 2}}},

@@ -253,14 +253,7 @@ std::string write_animated(const test::ScratchDir& dir, const std::string& name,
     const std::size_t out = bin.add(values);
     return test::write_gltf(
         dir, name, bin,
-        R"(
-"bufferViews": [
-  {"buffer": 0, "byteOffset": )" +
-            std::to_string(tri) + R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" +
-            std::to_string(in) + R"(, "byteLength": )" + std::to_string(4 * times.size()) + R"(},
-  {"buffer": 0, "byteOffset": )" +
-            std::to_string(out) + R"(, "byteLength": )" + std::to_string(4 * values.size()) + R"(}],
+        test::buffer_views({{tri, 36}, {in, 4 * times.size()}, {out, 4 * values.size()}}) + R"(,
 "accessors": [
   {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
   {"bufferView": 1, "componentType": 5126, "count": )" +

@@ -166,11 +166,8 @@ TEST(GltfSkinning, JointIndexOutsideTheSkinIsAnError) {
     const std::size_t joints =
         bin.add(std::vector<std::uint8_t>{0, 0, 0, 0, 0, 0, 0, 0, 3, 0, 0, 0});
     const std::size_t weights = bin.add(std::vector<float>{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});
-    const std::string path = test::write_gltf(dir, "joints", bin, R"(
-"bufferViews": [
-  {"buffer": 0, "byteOffset": )" + std::to_string(pos) + R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" + std::to_string(joints) + R"(, "byteLength": 12},
-  {"buffer": 0, "byteOffset": )" + std::to_string(weights) + R"(, "byteLength": 48}],
+    const std::string path = test::write_gltf(
+        dir, "joints", bin, test::buffer_views({{pos, 36}, {joints, 12}, {weights, 48}}) + R"(,
 "accessors": [
   {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
   {"bufferView": 1, "componentType": 5121, "count": 3, "type": "VEC4"},
@@ -193,11 +190,8 @@ TEST(GltfSkinning, MissingInverseBindMatricesAreIdentity) {
     // Normalized unsigned bytes: 255 = 1, and (128, 127) sums to 1 after normalising.
     const std::size_t weights =
         bin.add(std::vector<std::uint8_t>{255, 0, 0, 0, 128, 127, 0, 0, 255, 0, 0, 0});
-    const std::string path = test::write_gltf(dir, "no_ibm", bin, R"(
-"bufferViews": [
-  {"buffer": 0, "byteOffset": )" + std::to_string(pos) + R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" + std::to_string(joints) + R"(, "byteLength": 24},
-  {"buffer": 0, "byteOffset": )" + std::to_string(weights) + R"(, "byteLength": 12}],
+    const std::string path = test::write_gltf(
+        dir, "no_ibm", bin, test::buffer_views({{pos, 36}, {joints, 24}, {weights, 12}}) + R"(,
 "accessors": [
   {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
   {"bufferView": 1, "componentType": 5123, "count": 3, "type": "VEC4"},

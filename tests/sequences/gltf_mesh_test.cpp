@@ -118,19 +118,10 @@ TEST(GltfMesh, ConvertsStripsAndFansAndSkipsPointsAndLines) {
     const std::size_t fan = bin.add(std::vector<std::uint16_t>{0, 1, 2, 3, 4});
     const std::size_t loose = bin.add(std::vector<float>{7, 7, 7, 8, 8, 8, 9, 9, 9});
     const std::size_t list = bin.add(std::vector<std::uint32_t>{4, 3, 2});
-    const std::string path = test::write_gltf(dir, "modes", bin,
-                                              R"(
-"bufferViews": [
-  {"buffer": 0, "byteOffset": )" + std::to_string(positions) +
-                                                  R"(, "byteLength": 80, "byteStride": 16},
-  {"buffer": 0, "byteOffset": )" + std::to_string(strip) +
-                                                  R"(, "byteLength": 5},
-  {"buffer": 0, "byteOffset": )" + std::to_string(fan) +
-                                                  R"(, "byteLength": 10},
-  {"buffer": 0, "byteOffset": )" + std::to_string(loose) +
-                                                  R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" + std::to_string(list) +
-                                                  R"(, "byteLength": 12}],
+    const std::string path = test::write_gltf(
+        dir, "modes", bin,
+        test::buffer_views({{positions, 80, 16}, {strip, 5}, {fan, 10}, {loose, 36}, {list, 12}}) +
+            R"(,
 "accessors": [
   {"bufferView": 0, "componentType": 5126, "count": 5, "type": "VEC3"},
   {"bufferView": 1, "componentType": 5121, "count": 5, "type": "SCALAR"},
@@ -181,10 +172,8 @@ TEST(GltfMesh, WalksTrsAndMatrixHierarchyOfTheDefaultScene) {
     test::BinaryBuffer bin;
     const std::size_t tri = bin.add(std::vector<float>{1, 0, 0, 0, 1, 0, 0, 0, 1});
     const std::size_t other = bin.add(std::vector<float>{50, 50, 50, 51, 50, 50, 50, 51, 50});
-    const std::string path = test::write_gltf(dir, "trs", bin, R"(
-"bufferViews": [
-  {"buffer": 0, "byteOffset": )" + std::to_string(tri) + R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" + std::to_string(other) + R"(, "byteLength": 36}],
+    const std::string path =
+        test::write_gltf(dir, "trs", bin, test::buffer_views({{tri, 36}, {other, 36}}) + R"(,
 "accessors": [
   {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
   {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"}],
@@ -212,10 +201,8 @@ TEST(GltfMesh, MorphTargetsUseMeshOrNodeWeights) {
     test::BinaryBuffer bin;
     const std::size_t base = bin.add(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
     const std::size_t delta = bin.add(std::vector<float>{0, 0, 2, 0, 0, 2, 0, 0, 2});
-    const std::string path = test::write_gltf(dir, "morph", bin, R"(
-"bufferViews": [
-  {"buffer": 0, "byteOffset": )" + std::to_string(base) + R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" + std::to_string(delta) + R"(, "byteLength": 36}],
+    const std::string path =
+        test::write_gltf(dir, "morph", bin, test::buffer_views({{base, 36}, {delta, 36}}) + R"(,
 "accessors": [
   {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
   {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"}],
@@ -265,9 +252,8 @@ TEST(GltfMesh, ErrorsNameTheFile) {
     test::BinaryBuffer bin;
     bin.add(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
     const std::size_t idx = bin.add(std::vector<std::uint16_t>{0, 1, 7});
-    const std::string index_range = test::write_gltf(dir, "index", bin, R"(
-"bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
-                {"buffer": 0, "byteOffset": )" + std::to_string(idx) + R"(, "byteLength": 6}],
+    const std::string index_range =
+        test::write_gltf(dir, "index", bin, test::buffer_views({{0, 36}, {idx, 6}}) + R"(,
 "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
               {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}],
 "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],

@@ -102,14 +102,7 @@ std::string write_rig(const test::ScratchDir& dir, const std::string& extra_json
     const std::size_t times = bin.add(std::vector<float>{0, 2});
     const std::size_t slide = bin.add(std::vector<float>{0, 0, 10, 4, 0, 10});
     return test::write_gltf(dir, "rig", bin,
-                            R"(
-"bufferViews": [
-  {"buffer": 0, "byteOffset": )" +
-                                std::to_string(tri) + R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" +
-                                std::to_string(times) + R"(, "byteLength": 8},
-  {"buffer": 0, "byteOffset": )" +
-                                std::to_string(slide) + R"(, "byteLength": 24}],
+                            test::buffer_views({{tri, 36}, {times, 8}, {slide, 24}}) + R"(,
 "accessors": [
   {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
   {"bufferView": 1, "componentType": 5126, "count": 2, "type": "SCALAR"},

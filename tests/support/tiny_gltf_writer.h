@@ -29,6 +29,28 @@ class BinaryBuffer {
     std::string bytes_;
 };
 
+// One bufferView over buffer 0, the only buffer write_gltf writes. Stride 0 leaves "byteStride"
+// out (tightly packed).
+struct BufferView {
+    std::size_t offset = 0;
+    std::size_t length = 0;
+    std::size_t stride = 0;
+};
+
+// The "bufferViews" member of a json_body, one view per entry in order (accessors name them by
+// position), so tests spell out only the offsets and lengths that differ.
+inline std::string buffer_views(const std::vector<BufferView>& views) {
+    std::string json = "\"bufferViews\": [";
+    for (std::size_t i = 0; i < views.size(); ++i) {
+        json += std::string(i == 0 ? "\n  " : ",\n  ") +
+                "{\"buffer\": 0, \"byteOffset\": " + std::to_string(views[i].offset) +
+                ", \"byteLength\": " + std::to_string(views[i].length);
+        if (views[i].stride != 0) json += ", \"byteStride\": " + std::to_string(views[i].stride);
+        json += "}";
+    }
+    return json + "]";
+}
+
 // Writes name.bin and name.gltf into dir; `json_body` is everything inside the top-level
 // object except "asset" and "buffers". Returns the .gltf path.
 inline std::string write_gltf(const ScratchDir& dir, const std::string& name,
@@ -53,14 +75,7 @@ inline std::string write_mirroring_gltf(const ScratchDir& dir, bool plain_instan
     const std::size_t uv = bin.add(std::vector<float>{0, 0, 1, 0, 0, 1});
     const std::string third = plain_instance ? R"(, {"mesh": 0, "translation": [3, 0, 0]})" : "";
     return write_gltf(dir, "mirroring", bin,
-                      R"(
-"bufferViews": [
-  {"buffer": 0, "byteOffset": )" +
-                          std::to_string(pos) + R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" +
-                          std::to_string(nrm) + R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" +
-                          std::to_string(uv) + R"(, "byteLength": 24}],
+                      buffer_views({{pos, 36}, {nrm, 36}, {uv, 24}}) + R"(,
 "accessors": [
   {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
   {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"},
@@ -89,14 +104,7 @@ inline std::string write_two_scene_gltf(const ScratchDir& dir, const std::string
     const std::string day = names ? R"("name": "Day", )" : "";
     const std::string night = names ? R"("name": "Night", )" : "";
     return write_gltf(dir, name, bin,
-                      R"(
-"bufferViews": [
-  {"buffer": 0, "byteOffset": )" +
-                          std::to_string(tri) + R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" +
-                          std::to_string(quad) + R"(, "byteLength": 48},
-  {"buffer": 0, "byteOffset": )" +
-                          std::to_string(indices) + R"(, "byteLength": 12}],
+                      buffer_views({{tri, 36}, {quad, 48}, {indices, 12}}) + R"(,
 "accessors": [
   {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
   {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
