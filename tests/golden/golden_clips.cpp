@@ -42,86 +42,72 @@ constexpr Tolerance kRegression{0.01f, 0.001, 0.1f};
 // 0.5), so a wrong colour, light or texture anywhere fails.
 constexpr Tolerance kReference{0.02f, 0.001, 0.25f};
 
+// Every clip is held to the same two bars.
+GoldenClip clip(const std::string& name, const std::string& job_yaml) {
+    return {name, job_yaml, kRegression, kReference};
+}
+
+// InterpolationTest.glb holds one animation per interpolation mode and property; a clip picks
+// one by name.
+std::string interpolation_job(const std::string& animation) {
+    return job(asset("InterpolationTest/InterpolationTest.glb"), "start: 0, end: 30, step: 10", 96,
+               64, 1, "animation: \"" + animation + "\"\n");
+}
+
 }  // namespace
 
 const std::vector<GoldenClip>& golden_clips() {
     static const std::vector<GoldenClip> clips = {
         // Node TRS animation (rotation + translation of two boxes), 3.7 s.
-        {"box_animated",
-         job(asset("BoxAnimated/BoxAnimated.glb"), "start: 0, end: 66, step: 22", 96, 64, 2),
-         kRegression, kReference},
+        clip("box_animated",
+             job(asset("BoxAnimated/BoxAnimated.glb"), "start: 0, end: 66, step: 22", 96, 64, 2)),
         // Rotation keyframes, textured base colour, 2 s.
-        {"animated_cube",
-         job(asset("AnimatedCube/AnimatedCube.gltf"), "start: 0, end: 36, step: 12", 64, 64, 2),
-         kRegression, kReference},
+        clip("animated_cube", job(asset("AnimatedCube/AnimatedCube.gltf"),
+                                  "start: 0, end: 36, step: 12", 64, 64, 2)),
         // Morph-target weights, 4.2 s.
-        {"animated_morph_cube",
-         job(asset("AnimatedMorphCube/AnimatedMorphCube.glb"), "start: 0, end: 75, step: 25", 64,
-             64, 2),
-         kRegression, kReference},
+        clip("animated_morph_cube", job(asset("AnimatedMorphCube/AnimatedMorphCube.glb"),
+                                        "start: 0, end: 75, step: 25", 64, 64, 2)),
         // One triangle rotating (0.25 s steps), 1 s.
-        {"animated_triangle",
-         job(asset("AnimatedTriangle/AnimatedTriangle.gltf"), "start: 0, end: 18, step: 6", 64, 64,
-             1),
-         kRegression, kReference},
+        clip("animated_triangle", job(asset("AnimatedTriangle/AnimatedTriangle.gltf"),
+                                      "start: 0, end: 18, step: 6", 64, 64, 1)),
         // Skinned, textured character walking, 2 s.
-        {"cesium_man",
-         job(asset("CesiumMan/CesiumMan.glb"), "start: 0, end: 36, step: 12", 96, 64, 2),
-         kRegression, kReference},
+        clip("cesium_man",
+             job(asset("CesiumMan/CesiumMan.glb"), "start: 0, end: 36, step: 12", 96, 64, 2)),
         // Wheel rotation on a textured truck, 1.25 s.
-        {"cesium_milk_truck",
-         job(asset("CesiumMilkTruck/CesiumMilkTruck.glb"), "start: 0, end: 24, step: 8", 160, 90,
-             2),
-         kRegression, kReference},
+        clip("cesium_milk_truck", job(asset("CesiumMilkTruck/CesiumMilkTruck.glb"),
+                                      "start: 0, end: 24, step: 8", 160, 90, 2)),
         // One clip per interpolation mode: STEP, LINEAR (slerp) and CUBICSPLINE.
-        {"interpolation_step_scale",
-         job(asset("InterpolationTest/InterpolationTest.glb"), "start: 0, end: 30, step: 10", 96,
-             64, 1, "animation: \"Step Scale\"\n"),
-         kRegression, kReference},
-        {"interpolation_linear_rotation",
-         job(asset("InterpolationTest/InterpolationTest.glb"), "start: 0, end: 30, step: 10", 96,
-             64, 1, "animation: \"Linear Rotation\"\n"),
-         kRegression, kReference},
-        {"interpolation_cubic_translation",
-         job(asset("InterpolationTest/InterpolationTest.glb"), "start: 0, end: 30, step: 10", 96,
-             64, 1, "animation: \"CubicSpline Translation\"\n"),
-         kRegression, kReference},
+        clip("interpolation_step_scale", interpolation_job("Step Scale")),
+        clip("interpolation_linear_rotation", interpolation_job("Linear Rotation")),
+        clip("interpolation_cubic_translation", interpolation_job("CubicSpline Translation")),
         // Skinning with a joint hierarchy, 1.25 s.
-        {"rigged_figure",
-         job(asset("RiggedFigure/RiggedFigure.glb"), "start: 0, end: 24, step: 8", 64, 96, 2),
-         kRegression, kReference},
+        clip("rigged_figure",
+             job(asset("RiggedFigure/RiggedFigure.glb"), "start: 0, end: 24, step: 8", 64, 96, 2)),
         // Two-joint skinned cylinder, 2.1 s.
-        {"rigged_simple",
-         job(asset("RiggedSimple/RiggedSimple.glb"), "start: 0, end: 45, step: 15", 64, 96, 2),
-         kRegression, kReference},
+        clip("rigged_simple",
+             job(asset("RiggedSimple/RiggedSimple.glb"), "start: 0, end: 45, step: 15", 64, 96, 2)),
         // Morph weights on one triangle, 4 s.
-        {"simple_morph",
-         job(asset("SimpleMorph/SimpleMorph.gltf"), "start: 0, end: 72, step: 24", 64, 64, 1),
-         kRegression, kReference},
+        clip("simple_morph",
+             job(asset("SimpleMorph/SimpleMorph.gltf"), "start: 0, end: 72, step: 24", 64, 64, 1)),
         // A skinned strip, 5.5 s.
-        {"simple_skin",
-         job(asset("SimpleSkin/SimpleSkin.gltf"), "start: 0, end: 120, step: 40", 64, 64, 1),
-         kRegression, kReference},
+        clip("simple_skin",
+             job(asset("SimpleSkin/SimpleSkin.gltf"), "start: 0, end: 120, step: 40", 64, 64, 1)),
         // The default job's clip at low detail: mirror, glass, spot + sun, emission, 2 s loop.
-        {"demo", job("builtin:demo:detail=0.1", "start: 0, end: 36, step: 12", 128, 72, 2),
-         kRegression, kReference},
+        clip("demo", job("builtin:demo:detail=0.1", "start: 0, end: 36, step: 12", 128, 72, 2)),
         // Animated builtin meshes (grey Lambert, framing camera, default light).
-        {"wave", job("builtin:wave:n=2000", "start: 0, end: 36, step: 12", 96, 64, 2), kRegression,
-         kReference},
+        clip("wave", job("builtin:wave:n=2000", "start: 0, end: 36, step: 12", 96, 64, 2)),
         // Bounds grow by 1e6 over 1 s (frame 24): the camera frames each frame's bounds.
-        {"explode", job("builtin:explode:n=2000", "start: 0, end: 24, step: 8", 96, 64, 2),
-         kRegression, kReference},
+        clip("explode", job("builtin:explode:n=2000", "start: 0, end: 24, step: 8", 96, 64, 2)),
         // Per-frame OBJ files with their .mtl: vertex normals, Kd, Ks/Ns highlights and an
         // illum 3 mirror; a new mesh is loaded for every frame (files 1, 4, 7, 10; the files
         // start at 1, as exporters write them). The example job's point light beside the
         // sequence's default key light, so the shadows of two lights cross. A camera of its
         // own: the framing camera frames the 8 x 8 ground, where the blob is 20 pixels wide.
-        {"obj_sequence",
-         job(repo_file("configs/obj-sequence/frames/blob_####.obj"), "start: 1, end: 10, step: 3",
-             96, 54, 2,
-             "camera: {position: [0.8, 2.6, 4.6], look_at: [0.8, 0.9, 0], fov_y: 40}\n"
-             "lights:\n  - {type: point, position: [3, 5, 4], intensity: 40}\n"),
-         kRegression, kReference},
+        clip("obj_sequence",
+             job(repo_file("configs/obj-sequence/frames/blob_####.obj"),
+                 "start: 1, end: 10, step: 3", 96, 54, 2,
+                 "camera: {position: [0.8, 2.6, 4.6], look_at: [0.8, 0.9, 0], fov_y: 40}\n"
+                 "lights:\n  - {type: point, position: [3, 5, 4], intensity: 40}\n")),
     };
     return clips;
 }
