@@ -114,15 +114,9 @@ TEST(TracerRobustness, NoLightLeaksIntoAClosedBox) {
         b.box(glm::dvec3(0.0), glm::dvec3(s), 0.0, id, 5);
         b.drop_normals();
         b.drop_uvs();
-        Light light;
-        light.type = LightType::point;
-        light.position = glm::vec3(glm::dvec3(3.0, 2.0, 2.5) * s);
-        light.intensity = static_cast<float>(1e3 * s * s);
-        Light sun;
-        sun.type = LightType::directional;
-        sun.direction = glm::normalize(glm::vec3(-1.0f, -0.8f, -0.6f));
-        sun.intensity = 50.0f;
-        scene.lights = {light, sun};
+        scene.lights = {test::point_light(glm::vec3(glm::dvec3(3.0, 2.0, 2.5) * s),
+                                          static_cast<float>(1e3 * s * s)),
+                        test::sun_light({-1.0f, -0.8f, -0.6f}, 50.0f)};
         // Looking at the walls that face the light from inside: their shadow rays all have to
         // cross the near walls.
         const View views[] = {

@@ -24,6 +24,29 @@ glm::dvec3 rotate_y(glm::dvec3 v, double yaw) {
 
 double radians(double degrees) { return degrees * kPi / 180.0; }
 
+// Where a reference scene is seen from and how it is rendered. All three render 128 x 80 at
+// 4 spp (small on purpose, see the header), so only these differ.
+struct View {
+    glm::vec3 position;
+    glm::vec3 look_at;
+    float fov_y;
+    int max_depth;
+    float ambient;
+    glm::vec3 background;
+};
+
+void set_view(TestScene& t, const View& v) {
+    t.camera.position = v.position;
+    t.camera.look_at = v.look_at;
+    t.camera.fov_y = v.fov_y;
+    t.settings.width = 128;
+    t.settings.height = 80;
+    t.settings.spp = 4;
+    t.settings.max_depth = v.max_depth;
+    t.settings.ambient = v.ambient;
+    t.settings.background = v.background;
+}
+
 // A 4 x 4 RGBA texture of distinct colours (bilinear filtering shows between them).
 Texture tile_texture(bool repeat) {
     Texture t;
@@ -40,6 +63,23 @@ Texture tile_texture(bool repeat) {
 }
 
 }  // namespace
+
+Light point_light(glm::vec3 position, float intensity, glm::vec3 color) {
+    Light l;
+    l.type = LightType::point;
+    l.position = position;
+    l.intensity = intensity;
+    l.color = color;
+    return l;
+}
+
+Light sun_light(glm::vec3 toward, float intensity) {
+    Light l;
+    l.type = LightType::directional;
+    l.direction = glm::normalize(toward);
+    l.intensity = intensity;
+    return l;
+}
 
 Material diffuse(glm::vec3 colour) {
     Material m;
@@ -215,11 +255,7 @@ TestScene shadows_scene() {
     b.drop_normals();
     b.drop_uvs();
 
-    Light point;
-    point.type = LightType::point;
-    point.position = {2.2f, 3.5f, 2.4f};
-    point.intensity = 14.0f;
-    point.color = {1.0f, 0.9f, 0.8f};
+    const Light point = point_light({2.2f, 3.5f, 2.4f}, 14.0f, {1.0f, 0.9f, 0.8f});
     Light spot;
     spot.type = LightType::spot;
     spot.position = {-2.5f, 4.0f, -1.5f};
@@ -228,21 +264,14 @@ TestScene shadows_scene() {
     spot.inner_cone = static_cast<float>(radians(12));
     spot.outer_cone = static_cast<float>(radians(22));
     spot.color = {0.6f, 0.8f, 1.0f};
-    Light sun;
-    sun.type = LightType::directional;
-    sun.direction = glm::normalize(glm::vec3(-0.4f, -1.0f, -0.55f));
-    sun.intensity = 0.9f;
-    t.scene.lights = {point, spot, sun};
+    t.scene.lights = {point, spot, sun_light({-0.4f, -1.0f, -0.55f}, 0.9f)};
 
-    t.camera.position = {0.35f, 3.1f, 6.4f};
-    t.camera.look_at = {0.0f, 0.4f, 0.0f};
-    t.camera.fov_y = 42.0f;
-    t.settings.width = 128;
-    t.settings.height = 80;
-    t.settings.spp = 4;
-    t.settings.max_depth = 4;
-    t.settings.ambient = 0.05f;
-    t.settings.background = {0.1f, 0.12f, 0.2f};
+    set_view(t, {.position = {0.35f, 3.1f, 6.4f},
+                 .look_at = {0.0f, 0.4f, 0.0f},
+                 .fov_y = 42.0f,
+                 .max_depth = 4,
+                 .ambient = 0.05f,
+                 .background = {0.1f, 0.12f, 0.2f}});
     return t;
 }
 
@@ -277,25 +306,15 @@ TestScene mirror_scene() {
     b.box({2.0, 0.41, 1.0}, {0.4, 0.4, 0.4}, radians(-35), tex_clamp, 1, 1.6);
     b.box({0.6, 0.31, -2.2}, {0.3, 0.3, 0.3}, radians(10), green);
 
-    Light point;
-    point.type = LightType::point;
-    point.position = {3.0f, 5.0f, 3.0f};
-    point.intensity = 45.0f;
-    Light sun;
-    sun.type = LightType::directional;
-    sun.direction = glm::normalize(glm::vec3(0.5f, -1.0f, -0.3f));
-    sun.intensity = 0.8f;
-    t.scene.lights = {point, sun};
+    t.scene.lights = {point_light({3.0f, 5.0f, 3.0f}, 45.0f),
+                      sun_light({0.5f, -1.0f, -0.3f}, 0.8f)};
 
-    t.camera.position = {0.6f, 2.3f, 6.2f};
-    t.camera.look_at = {0.0f, 0.9f, 0.0f};
-    t.camera.fov_y = 45.0f;
-    t.settings.width = 128;
-    t.settings.height = 80;
-    t.settings.spp = 4;
-    t.settings.max_depth = 5;
-    t.settings.ambient = 0.04f;
-    t.settings.background = {0.3f, 0.4f, 0.6f};
+    set_view(t, {.position = {0.6f, 2.3f, 6.2f},
+                 .look_at = {0.0f, 0.9f, 0.0f},
+                 .fov_y = 45.0f,
+                 .max_depth = 5,
+                 .ambient = 0.04f,
+                 .background = {0.3f, 0.4f, 0.6f}});
     return t;
 }
 
@@ -326,26 +345,16 @@ TestScene glass_scene() {
     b.box({0.2, 0.35, -2.0}, {1.8, 0.35, 0.25}, 0.0, orange);
     b.box({-2.6, 0.21, -0.6}, {0.2, 0.2, 0.2}, radians(15), emissive);
 
-    Light point;
-    point.type = LightType::point;
-    point.position = {-2.0f, 4.5f, 3.5f};
-    point.intensity = 40.0f;
-    Light sun;
-    sun.type = LightType::directional;
-    sun.direction = glm::normalize(glm::vec3(0.3f, -1.0f, -0.6f));
-    sun.intensity = 0.7f;
-    t.scene.lights = {point, sun};
+    t.scene.lights = {point_light({-2.0f, 4.5f, 3.5f}, 40.0f),
+                      sun_light({0.3f, -1.0f, -0.6f}, 0.7f)};
 
     // Low and close: the glass is seen at grazing angles.
-    t.camera.position = {0.3f, 1.35f, 4.6f};
-    t.camera.look_at = {0.1f, 0.6f, 0.0f};
-    t.camera.fov_y = 48.0f;
-    t.settings.width = 128;
-    t.settings.height = 80;
-    t.settings.spp = 4;
-    t.settings.max_depth = 6;
-    t.settings.ambient = 0.05f;
-    t.settings.background = {0.5f, 0.6f, 0.75f};
+    set_view(t, {.position = {0.3f, 1.35f, 4.6f},
+                 .look_at = {0.1f, 0.6f, 0.0f},
+                 .fov_y = 48.0f,
+                 .max_depth = 6,
+                 .ambient = 0.05f,
+                 .background = {0.5f, 0.6f, 0.75f}});
     return t;
 }
 

@@ -46,6 +46,11 @@ class SceneBuilder {
 
 Material diffuse(glm::vec3 colour);
 
+// The two lights most test scenes use. `toward` is the way the sun's light travels; it is
+// normalised here, so callers may pass any length.
+Light point_light(glm::vec3 position, float intensity, glm::vec3 color = glm::vec3(1.0f));
+Light sun_light(glm::vec3 toward, float intensity);
+
 // A scene's triangles on the device and a BVH over them by any builder (the builder owns the
 // BVH's buffers, so it lives as long as they are used).
 struct DeviceScene {
