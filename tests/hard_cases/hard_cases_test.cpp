@@ -129,10 +129,7 @@ TEST(HardCases, FarFromOriginAndTinyMatchReference) {
 // allow for those (a 96x64 image at 2 spp has 12288 silhouette-dominated samples).
 TEST(HardCases, SliversMatchReference) {
     const FrameScene scene = open_sequence("builtin:slivers:n=3000")->evaluate(0.0);
-    RenderSettings rs;
-    rs.width = 96;
-    rs.height = 64;
-    rs.spp = 2;
+    RenderSettings rs{.width = 96, .height = 64, .spp = 2};
     expect_sound("slivers", scene, own_camera(scene), rs, {3e-3, 0.01});
 }
 
@@ -156,10 +153,7 @@ TEST(HardCases, CoplanarOverlapsAreDeterministic) {
     cam.position = {0.3f, -0.4f, 2.0f};
     cam.look_at = {0.0f, 0.0f, 0.0f};
     cam.fov_y = 40.0f;
-    RenderSettings rs;
-    rs.width = 80;
-    rs.height = 80;
-    rs.spp = 2;
+    RenderSettings rs{.width = 80, .height = 80, .spp = 2};
     expect_valid_bvh("coplanar", scene);
     const Image a = test::render_device(scene, cam, rs);
     const Image b2 = test::render_device(scene, cam, rs);  // fresh builder and tracer
@@ -191,11 +185,7 @@ TEST(HardCases, RaysThroughSharedVerticesFindNoHoles) {
         }
         b.drop_normals();
         b.drop_uvs();
-        RenderSettings rs;
-        rs.width = rs.height = 63;
-        rs.spp = 1;
-        rs.max_depth = 0;
-        rs.ambient = 0.0f;
+        RenderSettings rs{.width = 63, .height = 63, .spp = 1, .max_depth = 0, .ambient = 0.0f};
         Camera cam;
         cam.position = {0.0f, 0.0f, 3.0f};
         cam.look_at = {0.0f, 0.0f, 0.0f};
@@ -247,12 +237,7 @@ TEST(HardCases, DegenerateTrianglesMixedInAreIgnored) {
         }
         mixed.material_ids.push_back(0);
     }
-    RenderSettings rs;
-    rs.width = 64;
-    rs.height = 64;
-    rs.spp = 2;
-    rs.max_depth = 0;
-    rs.ambient = 0.0f;
+    RenderSettings rs{.width = 64, .height = 64, .spp = 2, .max_depth = 0, .ambient = 0.0f};
     Camera cam;
     cam.position = {0.1f, 0.2f, -0.3f};
     cam.look_at = {1.0f, 0.1f, 0.4f};
@@ -287,10 +272,7 @@ TEST(HardCases, MirrorBoxStopsAtMaxDepth) {
     cam.position = {-0.2f, -0.1f, 0.5f};
     cam.look_at = {0.5f, 0.2f, -1.0f};
     cam.fov_y = 70.0f;
-    RenderSettings rs;
-    rs.width = 48;
-    rs.height = 32;
-    rs.spp = 1;
+    RenderSettings rs{.width = 48, .height = 32, .spp = 1};
     for (const int depth : {1, 6, 16}) {
         rs.max_depth = depth;
         TraceStats stats;
@@ -320,10 +302,7 @@ TEST(HardCases, CameraInsideGeometryMatchesReference) {
 // only (zero-area triangles are never hit), alpha 0 everywhere.
 TEST(HardCases, AllTrianglesAtOnePointShowBackground) {
     const FrameScene scene = open_sequence("builtin:one-point:n=5000")->evaluate(0.0);
-    RenderSettings rs;
-    rs.width = 32;
-    rs.height = 24;
-    rs.spp = 1;
+    RenderSettings rs{.width = 32, .height = 24, .spp = 1};
     expect_valid_bvh("one_point", scene);
     const Image img = test::render_device(scene, own_camera(scene), rs);
     ASSERT_TRUE(test::all_finite(img));
@@ -336,10 +315,7 @@ TEST(HardCases, AllTrianglesAtOnePointShowBackground) {
 // and agreement with the reference at the start, halfway and at the full 1e6 growth.
 TEST(HardCases, ExplodingMeshStaysSoundAsBoundsGrowByAMillion) {
     const auto clip = open_sequence("builtin:explode:n=3000");
-    RenderSettings rs;
-    rs.width = 80;
-    rs.height = 48;
-    rs.spp = 2;
+    RenderSettings rs{.width = 80, .height = 48, .spp = 2};
     for (const double t : {0.0, 0.5, 1.0}) {
         const FrameScene scene = clip->evaluate(t);
         expect_sound("explode_t" + std::to_string(t), scene, own_camera(scene), rs, {3e-3, 0.01});

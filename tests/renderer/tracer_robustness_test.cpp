@@ -74,11 +74,7 @@ TEST(TracerRobustness, ClosedMeshesShowNoBackgroundAtAnyScale) {
         {"inside, off-centre", {-0.3, 0.2, 0.4}, {1, -0.5, 0.3}, {0, 1, 0}, 80, 96, 64},
         {"outside, towards a corner", {1.25, 1.25, 1.25}, {0, 0, 0}, {0, 1, 0}, 30, 96, 64},
     };
-    RenderSettings rs;
-    rs.spp = 1;
-    rs.max_depth = 0;
-    rs.ambient = 0.0f;
-    rs.background = {1.0f, 0.0f, 1.0f};
+    RenderSettings rs{.spp = 1, .max_depth = 0, .background = {1.0f, 0.0f, 1.0f}, .ambient = 0.0f};
     Tracer tracer(test::shared_context());
     for (const bool sphere : {true, false}) {
         for (const double s : kScales) {
@@ -100,12 +96,7 @@ TEST(TracerRobustness, ClosedMeshesShowNoBackgroundAtAnyScale) {
 // A closed box lit from outside: from inside, no shadow ray may escape through the walls'
 // shared edges, so every pixel is exactly ambient * albedo.
 TEST(TracerRobustness, NoLightLeaksIntoAClosedBox) {
-    RenderSettings rs;
-    rs.width = 65;
-    rs.height = 65;
-    rs.spp = 1;
-    rs.max_depth = 0;
-    rs.ambient = 0.25f;
+    RenderSettings rs{.width = 65, .height = 65, .spp = 1, .max_depth = 0, .ambient = 0.25f};
     Tracer tracer(test::shared_context());
     for (const double s : kScales) {
         FrameScene scene;
@@ -138,12 +129,7 @@ TEST(TracerRobustness, NoLightLeaksIntoAClosedBox) {
 // Both a plane through the origin (where the offset is set by the triangles' size alone) and
 // one far from it (where the hit point's ULPs add to it; offset_ray.h).
 TEST(TracerRobustness, NoShadowAcneAtGrazingLight) {
-    RenderSettings rs;
-    rs.width = 96;
-    rs.height = 64;
-    rs.spp = 1;
-    rs.max_depth = 0;
-    rs.ambient = 0.0f;
+    RenderSettings rs{.width = 96, .height = 64, .spp = 1, .max_depth = 0, .ambient = 0.0f};
     Tracer tracer(test::shared_context());
     const glm::dvec3 normal = glm::normalize(glm::dvec3(0.08, 1.0, -0.05));
     const glm::dvec3 t1 = glm::normalize(glm::cross(normal, glm::dvec3(0, 0, 1)));

@@ -20,34 +20,33 @@ std::vector<std::string> lines_of(const std::string& path) {
     return lines;
 }
 
+// Every column set, each to a value whose formatting the row test can tell apart.
 FrameStats stats_of(int frame) {
-    FrameStats s;
-    s.frame = frame;
-    s.time_s = frame / 24.0;
-    s.triangles = 1000 + frame;
-    s.build_ms = 1.5;
-    s.trace_ms = 20.25;
-    s.total_ms = 30;
-    s.primary_rays = 100;
-    s.shadow_rays = 150;
-    s.secondary_rays = 50;
-    s.rays = 300;
-    s.mrays_per_s = 300 / (20.25 * 1e3);
-    s.sah_cost = 12.5;
-    s.nodes = 501;
-    s.leaves = 251;
-    s.max_depth = 17;
-    s.max_leaf_tris = 4;
-    s.device = "cpu";
-    s.build_large_ms = 0.5;
-    s.build_medium_ms = 0.25;
-    s.build_small_ms = 0.75;
-    s.build_bin_ms = 0.125;
-    s.build_split_ms = 0.0625;
-    s.build_partition_ms = 1.25;
-    s.pose_ms = 0.375;
-    s.upload_bytes = 4096;
-    return s;
+    return {.frame = frame,
+            .time_s = frame / 24.0,
+            .triangles = 1000 + frame,
+            .build_ms = 1.5,
+            .trace_ms = 20.25,
+            .total_ms = 30,
+            .rays = 300,
+            .mrays_per_s = 300 / (20.25 * 1e3),
+            .sah_cost = 12.5,
+            .nodes = 501,
+            .leaves = 251,
+            .max_depth = 17,
+            .max_leaf_tris = 4,
+            .device = "cpu",
+            .build_large_ms = 0.5,
+            .build_medium_ms = 0.25,
+            .build_small_ms = 0.75,
+            .build_bin_ms = 0.125,
+            .build_split_ms = 0.0625,
+            .build_partition_ms = 1.25,
+            .primary_rays = 100,
+            .shadow_rays = 150,
+            .secondary_rays = 50,
+            .pose_ms = 0.375,
+            .upload_bytes = 4096};
 }
 
 TEST(StatsCsv, HeaderHasTheDesignColumnsFirst) {
