@@ -22,6 +22,18 @@ GltfDocument load(const std::string& relative) {
     return GltfDocument::load(test::data_path(relative));
 }
 
+// InterpolationTest.glb animates each property once per interpolation mode, in animations
+// named "Step <property>", "Linear <property>" and "CubicSpline <property>".
+struct ModeAnimations {
+    GltfAnimation step, linear, cubic;
+};
+ModeAnimations animations_by_mode(const GltfDocument& doc, const std::string& property) {
+    auto prepare = [&](const std::string& mode) {
+        return GltfAnimation::prepare(doc, find_gltf_animation(doc, mode + " " + property));
+    };
+    return {prepare("Step"), prepare("Linear"), prepare("CubicSpline")};
+}
+
 // The rotation angle about +z of a local transform whose rotation is about z.
 double z_angle(const glm::dmat4& m) { return std::atan2(m[0][1], m[0][0]); }
 
@@ -89,11 +101,7 @@ TEST(GltfAnimation, InterpolationTestListsNineNamedClips) {
 TEST(GltfAnimation, ScaleStepLinearAndCubicSplineDifferBetweenKeyframes) {
     // Nodes 0, 3, 4 scale 1 -> .5 between keyframes 0 and 1; the cubic spline's tangents are 0.
     const GltfDocument doc = load("gltf/InterpolationTest/InterpolationTest.glb");
-    const GltfAnimation step = GltfAnimation::prepare(doc, find_gltf_animation(doc, "Step Scale"));
-    const GltfAnimation linear =
-        GltfAnimation::prepare(doc, find_gltf_animation(doc, "Linear Scale"));
-    const GltfAnimation cubic =
-        GltfAnimation::prepare(doc, find_gltf_animation(doc, "CubicSpline Scale"));
+    const auto [step, linear, cubic] = animations_by_mode(doc, "Scale");
     auto scale_at = [&](const GltfAnimation& a, int node, double t) {
         return gltf_pose_at(doc, &a, t).local_transforms[node][0][0];
     };
@@ -124,12 +132,7 @@ TEST(GltfAnimation, ScaleStepLinearAndCubicSplineDifferBetweenKeyframes) {
 
 TEST(GltfAnimation, RotationStepSlerpAndCubicSplineMatchHandComputedValues) {
     const GltfDocument doc = load("gltf/InterpolationTest/InterpolationTest.glb");
-    const GltfAnimation step =
-        GltfAnimation::prepare(doc, find_gltf_animation(doc, "Step Rotation"));
-    const GltfAnimation linear =
-        GltfAnimation::prepare(doc, find_gltf_animation(doc, "Linear Rotation"));
-    const GltfAnimation cubic =
-        GltfAnimation::prepare(doc, find_gltf_animation(doc, "CubicSpline Rotation"));
+    const auto [step, linear, cubic] = animations_by_mode(doc, "Rotation");
     auto angle_at = [&](const GltfAnimation& a, int node, double t) {
         return z_angle(gltf_pose_at(doc, &a, t).local_transforms[node]);
     };
@@ -159,12 +162,7 @@ TEST(GltfAnimation, RotationStepSlerpAndCubicSplineMatchHandComputedValues) {
 
 TEST(GltfAnimation, TranslationChannelsClampAndKeepRestParts) {
     const GltfDocument doc = load("gltf/InterpolationTest/InterpolationTest.glb");
-    const GltfAnimation step =
-        GltfAnimation::prepare(doc, find_gltf_animation(doc, "Step Translation"));
-    const GltfAnimation linear =
-        GltfAnimation::prepare(doc, find_gltf_animation(doc, "Linear Translation"));
-    const GltfAnimation cubic =
-        GltfAnimation::prepare(doc, find_gltf_animation(doc, "CubicSpline Translation"));
+    const auto [step, linear, cubic] = animations_by_mode(doc, "Translation");
     auto y_at = [&](const GltfAnimation& a, int node, double t) {
         return gltf_pose_at(doc, &a, t).local_transforms[node][3][1];
     };
