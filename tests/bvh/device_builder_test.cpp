@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
-#include <random>
 
 #include "bvh/binned_cpu_builder.h"
 #include "bvh/gpu_builder.h"
@@ -13,29 +12,18 @@
 #include "bvh/validate.h"
 #include "tests/bvh/device_builder_fixtures.h"
 #include "tests/support/error_text.h"
+#include "tests/support/random_triangles.h"
 
 namespace reel {
 namespace {
 
 using test::gpu_builder;
+using test::random_triangles;
 using test::same_bytes;
 using test::shared_context;
 
 Triangle tri(float x, float y, float z, float s) {
     return Triangle{{x, y, z, 0}, {x + s, y, z, 0}, {x, y + s, z + 0.5f * s, 0}};
-}
-
-std::vector<Triangle> random_soup(int n, unsigned seed, float extent = 100.0f, float size = 1.0f) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> pos(-extent, extent), off(-size, size);
-    std::vector<Triangle> tris(n);
-    for (auto& t : tris) {
-        const float cx = pos(rng), cy = pos(rng), cz = pos(rng);
-        t.v0 = {cx + off(rng), cy + off(rng), cz + off(rng), 0};
-        t.v1 = {cx + off(rng), cy + off(rng), cz + off(rng), 0};
-        t.v2 = {cx + off(rng), cy + off(rng), cz + off(rng), 0};
-    }
-    return tris;
 }
 
 // Small stage thresholds and slices so that modest inputs exercise all three stages, the
@@ -70,11 +58,11 @@ void expect_matches_binned_cpu(const std::vector<Triangle>& tris, const BuildSet
 }
 
 TEST(GpuBuilder, MatchesBinnedCpuOnRandomSoupThroughAllStages) {
-    expect_matches_binned_cpu(random_soup(20000, 1), stage_settings(), small_slices());
+    expect_matches_binned_cpu(random_triangles(20000, 1), stage_settings(), small_slices());
 }
 
 TEST(GpuBuilder, MatchesBinnedCpuWithDefaultShape) {
-    const std::vector<Triangle> tris = random_soup(70000, 2);
+    const std::vector<Triangle> tris = random_triangles(70000, 2);
     expect_matches_binned_cpu(tris, BuildSettings{},
                               GpuLaunchShape::for_device(shared_context().device_description()));
 }
@@ -82,7 +70,7 @@ TEST(GpuBuilder, MatchesBinnedCpuWithDefaultShape) {
 TEST(GpuBuilder, MatchesBinnedCpuWithStridedLoops) {
     GpuLaunchShape shape = small_slices();
     shape.strided_loops = true;
-    expect_matches_binned_cpu(random_soup(5000, 3), stage_settings(), shape);
+    expect_matches_binned_cpu(random_triangles(5000, 3), stage_settings(), shape);
 }
 
 // The GPU shape (strided loops, wide groups, one bin set per group updated with local
@@ -94,15 +82,15 @@ TEST(GpuBuilder, MatchesBinnedCpuWithTheGpuShape) {
     GpuLaunchShape shape = GpuLaunchShape::for_device(gpu_like);
     ASSERT_TRUE(shape.shared_bin_atomics);
     ASSERT_TRUE(shape.strided_loops);
-    expect_matches_binned_cpu(random_soup(4000, 15), stage_settings(), shape);
+    expect_matches_binned_cpu(random_triangles(4000, 15), stage_settings(), shape);
     shape.tris_per_group_large = 300;
     shape.tris_per_group_medium = 100;
     shape.reduce_fanin = 4;
-    expect_matches_binned_cpu(random_soup(3000, 16), stage_settings(), shape);
+    expect_matches_binned_cpu(random_triangles(3000, 16), stage_settings(), shape);
 }
 
 TEST(GpuBuilder, SameInputGivesByteIdenticalBvh) {
-    const std::vector<Triangle> tris = random_soup(30000, 4);
+    const std::vector<Triangle> tris = random_triangles(30000, 4);
     DownloadingBuilder gpu = gpu_builder(stage_settings(), small_slices());
     const Bvh a = gpu.build(tris);
     const Bvh b = gpu.build(tris);
@@ -112,7 +100,7 @@ TEST(GpuBuilder, SameInputGivesByteIdenticalBvh) {
 TEST(GpuBuilder, TinyInputs) {
     for (int n : {1, 2, 3, 4, 5, 17}) {
         SCOPED_TRACE(n);
-        expect_matches_binned_cpu(random_soup(n, 10 + n), BuildSettings{}, small_slices());
+        expect_matches_binned_cpu(random_triangles(n, 10 + n), BuildSettings{}, small_slices());
     }
 }
 
@@ -148,13 +136,15 @@ TEST(GpuBuilder, EveryTriangleOnOnePoint) {
 }
 
 TEST(GpuBuilder, FlatAxisAndExtremeScales) {
-    std::vector<Triangle> flat = random_soup(3000, 5);
+    std::vector<Triangle> flat = random_triangles(3000, 5);
     for (auto& t : flat) t.v0.z = t.v1.z = t.v2.z = 0.0f;
     expect_matches_binned_cpu(flat, stage_settings(), small_slices());
-    expect_matches_binned_cpu(random_soup(3000, 6, 1e7f, 1e3f), stage_settings(), small_slices());
-    expect_matches_binned_cpu(random_soup(3000, 7, 1e-7f, 1e-9f), stage_settings(), small_slices());
-    std::vector<Triangle> mixed = random_soup(1500, 8, 1e7f, 1e5f);
-    const std::vector<Triangle> small = random_soup(1500, 9, 1e-7f, 1e-8f);
+    expect_matches_binned_cpu(random_triangles(3000, 6, 1e7f, 1e3f), stage_settings(),
+                              small_slices());
+    expect_matches_binned_cpu(random_triangles(3000, 7, 1e-7f, 1e-9f), stage_settings(),
+                              small_slices());
+    std::vector<Triangle> mixed = random_triangles(1500, 8, 1e7f, 1e5f);
+    const std::vector<Triangle> small = random_triangles(1500, 9, 1e-7f, 1e-8f);
     mixed.insert(mixed.end(), small.begin(), small.end());
     expect_matches_binned_cpu(mixed, stage_settings(), small_slices());
 }
@@ -164,13 +154,13 @@ TEST(GpuBuilder, StageBoundaryCounts) {
     for (int n : {255, 256, 257, 32767, 32768, 32769}) {
         SCOPED_TRACE(n);
         expect_matches_binned_cpu(
-            random_soup(n, 100 + n), defaults,
+            random_triangles(n, 100 + n), defaults,
             GpuLaunchShape::for_device(shared_context().device_description()));
     }
 }
 
 TEST(GpuBuilder, RejectsNonFiniteVertices) {
-    std::vector<Triangle> tris = random_soup(1000, 11);
+    std::vector<Triangle> tris = random_triangles(1000, 11);
     tris[613].v2.x = std::numeric_limits<float>::quiet_NaN();
     DownloadingBuilder gpu = gpu_builder(BuildSettings{});
     const std::string e = test::error_text([&] { gpu.build(tris); });
@@ -179,7 +169,7 @@ TEST(GpuBuilder, RejectsNonFiniteVertices) {
 
 TEST(GpuBuilder, ReportsStageTimingsAndLaunches) {
     DownloadingBuilder gpu = gpu_builder(stage_settings(), small_slices());
-    gpu.build(random_soup(20000, 12));
+    gpu.build(random_triangles(20000, 12));
     const BuildTimings& t = gpu.last_timings();
     EXPECT_GT(t.large_ms, 0.0);
     EXPECT_GT(t.medium_ms, 0.0);
@@ -191,7 +181,7 @@ TEST(GpuBuilder, ReportsStageTimingsAndLaunches) {
 
 TEST(GpuBuilder, BuffersAreReusedAcrossSizes) {
     DownloadingBuilder gpu = gpu_builder(stage_settings(), small_slices());
-    const std::vector<Triangle> big = random_soup(8000, 13), small = random_soup(700, 14);
+    const std::vector<Triangle> big = random_triangles(8000, 13), small = random_triangles(700, 14);
     BinnedCpuBuilder cpu(stage_settings());
     EXPECT_TRUE(same_bytes(gpu.build(big), cpu.build(big)));
     EXPECT_TRUE(same_bytes(gpu.build(small), cpu.build(small)));

@@ -10,12 +10,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <random>
 
 #include "kernels/shared/aabb.h"
 #include "kernels/shared/build_params.h"
 #include "kernels/shared/bvh_node.h"
 #include "kernels/shared/wide_node.h"
+#include "tests/support/random_triangles.h"
 
 namespace reel {
 namespace {
@@ -54,19 +54,6 @@ TEST(ClContext, SharedStructLayoutsMatchTheHost) {
                                    int(offsetof(WideNode, count))};
     for (std::size_t i = 0; i < host.size(); ++i) EXPECT_EQ(device[i], host[i]) << "probe " << i;
     EXPECT_EQ(device[host.size()], -1);
-}
-
-std::vector<Triangle> random_triangles(int n, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> pos(-100.0f, 100.0f), off(-1.0f, 1.0f);
-    std::vector<Triangle> tris(n);
-    for (auto& t : tris) {
-        const float cx = pos(rng), cy = pos(rng), cz = pos(rng);
-        t.v0 = {cx + off(rng), cy + off(rng), cz + off(rng), 0};
-        t.v1 = {cx + off(rng), cy + off(rng), cz + off(rng), 0};
-        t.v2 = {cx + off(rng), cy + off(rng), cz + off(rng), 0};
-    }
-    return tris;
 }
 
 // Runs prim_bounds + reduce_bounds; returns {boxes, root box, root centroid box, first_bad}.
@@ -113,7 +100,7 @@ bool same_box(const Aabb& a, const Aabb& b) {
 
 TEST(PrimBoundsKernel, MatchesHostBoxesAndRootBoundsExactly) {
     ClContext cl(DeviceType::any);
-    const std::vector<Triangle> tris = random_triangles(10007, 1);
+    const std::vector<Triangle> tris = test::random_triangles(10007, 1);
     const PrimBoundsResult r = run_prim_bounds(cl, tris);
     Aabb root{{INFINITY, INFINITY, INFINITY, 0}, {-INFINITY, -INFINITY, -INFINITY, 0}};
     Aabb cent = root;
@@ -133,7 +120,7 @@ TEST(PrimBoundsKernel, MatchesHostBoxesAndRootBoundsExactly) {
 
 TEST(PrimBoundsKernel, ReportsTheFirstNonFiniteTriangle) {
     ClContext cl(DeviceType::any);
-    std::vector<Triangle> tris = random_triangles(500, 2);
+    std::vector<Triangle> tris = test::random_triangles(500, 2);
     tris[321].v1.y = NAN;
     tris[77].v2.z = INFINITY;
     EXPECT_EQ(run_prim_bounds(cl, tris).first_bad, 77);
