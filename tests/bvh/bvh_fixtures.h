@@ -4,6 +4,7 @@
 // Deterministic on every platform: a fixed-seed mt19937 turned into floats by hand, since
 // std::uniform_real_distribution differs between standard libraries.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -55,6 +56,13 @@ inline std::vector<std::string> hard_case_names() {
             "needles",      "spread_1e7",  "offset_1e7", "tiny_1e-7",     "mixed_scales",
             "extreme_1e30", "denormal",    "soup_255",   "soup_256",      "soup_257",
             "soup_1000",    "soup_10000"};
+}
+
+// A hard case's name as a test parameter name, which may hold only letters, digits and '_':
+// "tiny_1e-7" -> "tiny_1em7".
+inline std::string hard_case_test_name(std::string name) {
+    std::replace(name.begin(), name.end(), '-', 'm');
+    return name;
 }
 
 inline std::vector<Triangle> hard_case(const std::string& name) {

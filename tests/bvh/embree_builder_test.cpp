@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <limits>
 
 #include "bvh/sweep_builder.h"
@@ -59,11 +58,7 @@ TEST_P(EmbreeHardCase, BuildsValidTree) {
 }
 
 INSTANTIATE_TEST_SUITE_P(HardCases, EmbreeHardCase, testing::ValuesIn(test::hard_case_names()),
-                         [](const auto& info) {
-                             std::string n = info.param;
-                             std::replace(n.begin(), n.end(), '-', 'm');
-                             return n;
-                         });
+                         [](const auto& info) { return test::hard_case_test_name(info.param); });
 
 TEST(EmbreeBuilder, RespectsLeafSizes) {
     BuildSettings s;

@@ -86,11 +86,7 @@ TEST_P(SweepHardCase, BuildsValidTree) {
 }
 
 INSTANTIATE_TEST_SUITE_P(HardCases, SweepHardCase, testing::ValuesIn(test::hard_case_names()),
-                         [](const auto& info) {
-                             std::string n = info.param;
-                             std::replace(n.begin(), n.end(), '-', 'm');
-                             return n;
-                         });
+                         [](const auto& info) { return test::hard_case_test_name(info.param); });
 
 TEST(SweepBuilder, IdenticalTrianglesSplitByIndexMedian) {
     const auto tris = hard_case("identical");  // 100 copies: SAH never gains
