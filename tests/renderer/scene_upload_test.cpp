@@ -62,8 +62,13 @@ TEST(Tracer, CompilesOnlyTheFeaturesAFrameUses) {
     plain.settings.width = 32;
     plain.settings.height = 24;
     plain.settings.spp = 1;
-    test::render_device(plain.scene, plain.camera, plain.settings, nullptr, &tracer);
-    const std::string d = tracer.last_defines();
+    // Renders a scene with this tracer at the plain scene's settings and returns the defines it
+    // compiled with; the tracer's attribute buffers stay for the checks that follow.
+    auto render = [&](const test::TestScene& t) {
+        test::render_device(t.scene, t.camera, plain.settings, nullptr, &tracer);
+        return tracer.last_defines();
+    };
+    const std::string d = render(plain);
     for (const char* off : {"REEL_HAS_TEXTURES", "REEL_HAS_REFRACTION", "REEL_HAS_NORMALS",
                             "REEL_HAS_MIRROR", "REEL_HAS_EMISSION", "REEL_RAY_STACK"})
         EXPECT_FALSE(has(d, off)) << off << " in '" << d << "'";
@@ -74,21 +79,17 @@ TEST(Tracer, CompilesOnlyTheFeaturesAFrameUses) {
     EXPECT_EQ(tracer.attribute_bytes().uvs, 0u);
     EXPECT_EQ(tracer.attribute_bytes().texels, 0u);
 
-    test::TestScene glass = test::glass_scene();  // normals and UVs, no texture
-    glass.settings = plain.settings;
-    test::render_device(glass.scene, glass.camera, glass.settings, nullptr, &tracer);
-    EXPECT_TRUE(has(tracer.last_defines(), "REEL_HAS_REFRACTION"));
-    EXPECT_TRUE(has(tracer.last_defines(), "REEL_HAS_NORMALS"));
-    EXPECT_FALSE(has(tracer.last_defines(), "REEL_HAS_TEXTURES"));
+    const std::string glass = render(test::glass_scene());  // normals and UVs, no texture
+    EXPECT_TRUE(has(glass, "REEL_HAS_REFRACTION"));
+    EXPECT_TRUE(has(glass, "REEL_HAS_NORMALS"));
+    EXPECT_FALSE(has(glass, "REEL_HAS_TEXTURES"));
     EXPECT_GT(tracer.attribute_bytes().normals, 0u);
     EXPECT_EQ(tracer.attribute_bytes().uvs, 0u);  // UVs exist but nothing samples them
 
-    test::TestScene mirror = test::mirror_scene();  // textures
-    mirror.settings = plain.settings;
-    test::render_device(mirror.scene, mirror.camera, mirror.settings, nullptr, &tracer);
-    EXPECT_TRUE(has(tracer.last_defines(), "REEL_HAS_TEXTURES"));
-    EXPECT_TRUE(has(tracer.last_defines(), "REEL_HAS_MIRROR"));
-    EXPECT_FALSE(has(tracer.last_defines(), "REEL_HAS_REFRACTION"));
+    const std::string mirror = render(test::mirror_scene());  // textures
+    EXPECT_TRUE(has(mirror, "REEL_HAS_TEXTURES"));
+    EXPECT_TRUE(has(mirror, "REEL_HAS_MIRROR"));
+    EXPECT_FALSE(has(mirror, "REEL_HAS_REFRACTION"));
     EXPECT_GT(tracer.attribute_bytes().uvs, 0u);
     EXPECT_GT(tracer.attribute_bytes().texels, 0u);
 }
