@@ -28,6 +28,27 @@ endfunction()
 # The CMake-level checks of the `reel` executable (exit code, one-line error) share one script.
 set(REEL_EXPECT_FAILURE ${CMAKE_CURRENT_SOURCE_DIR}/support/expect_failure.cmake)
 
+# reel_add_failure_test(name [COMMAND exe] ARGS a,b,... [ENV NAME=value] EXIT code STDERR regex
+# [ONE_LINE]): runs `exe` (default: reel) through that script, which checks the exit code, that
+# stderr matches the regex and, with ONE_LINE, that it is a single line. One function instead
+# of spelling the script's -D variables out in every such test.
+function(reel_add_failure_test name)
+    cmake_parse_arguments(ARG "ONE_LINE" "COMMAND;ARGS;ENV;EXIT;STDERR" "" ${ARGN})
+    if(NOT ARG_COMMAND)
+        set(ARG_COMMAND $<TARGET_FILE:reel>)
+    endif()
+    set(optional)
+    if(DEFINED ARG_ENV)
+        list(APPEND optional -DENV=${ARG_ENV})
+    endif()
+    if(ARG_ONE_LINE)
+        list(APPEND optional -DEXPECT_ONE_LINE=1)
+    endif()
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DCOMMAND=${ARG_COMMAND} "-DARGS=${ARG_ARGS}"
+        -DEXPECT_EXIT=${ARG_EXIT} "-DEXPECT_STDERR=${ARG_STDERR}" ${optional}
+        -P ${REEL_EXPECT_FAILURE})
+endfunction()
+
 # The folders mirror the source tree (tests/bvh <-> bvh/, tests/renderer/job <-> renderer/job/,
 # ...); each builds one binary labelled after its folder. golden/, hard_cases/ and fuzz/ test
 # the product across layers; support/ holds the helpers the folders share. The label `e2e`
@@ -60,11 +81,9 @@ file(WRITE ${layer_fixture}/kernels/shared/node.h "#include \"../host/context.h\
 file(WRITE ${layer_fixture}/kernels/host/context.h "#include \"kernels/shared/node.h\"\n")
 file(WRITE ${layer_fixture}/renderer/bench/trace.cpp "#include \"renderer/cli/main.h\"\n")
 file(WRITE ${layer_fixture}/renderer/tracer.h "#include \"renderer/bench/trace.h\"\n")
-add_test(NAME layers.an_upward_include_is_named COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=${CMAKE_COMMAND}
-    "-DARGS=-DROOT=${layer_fixture},-P,${CMAKE_CURRENT_SOURCE_DIR}/support/check_layers.cmake"
-    -DEXPECT_EXIT=1
-    "-DEXPECT_STDERR=5 include.s. point up a layer:.*bvh/builder.h:1: includes renderer/tracer.h .renderer., above bvh.*kernels/shared/node.h:1: includes kernels/host/context.h.*renderer/bench/trace.cpp:1: includes renderer/cli/main.h.*renderer/tracer.h:1: includes renderer/bench/trace.h.*sequences/mesh.cpp:1: includes bvh/builder.h"
-    -P ${REEL_EXPECT_FAILURE})
+reel_add_failure_test(layers.an_upward_include_is_named
+    COMMAND ${CMAKE_COMMAND}
+    ARGS "-DROOT=${layer_fixture},-P,${CMAKE_CURRENT_SOURCE_DIR}/support/check_layers.cmake"
+    EXIT 1 STDERR "5 include.s. point up a layer:.*bvh/builder.h:1: includes renderer/tracer.h .renderer., above bvh.*kernels/shared/node.h:1: includes kernels/host/context.h.*renderer/bench/trace.cpp:1: includes renderer/cli/main.h.*renderer/tracer.h:1: includes renderer/bench/trace.h.*sequences/mesh.cpp:1: includes bvh/builder.h")
 set_tests_properties(layers.includes_point_down layers.an_upward_include_is_named PROPERTIES
     LABELS layers)

@@ -37,11 +37,9 @@ add_test(NAME bench.trace_and_report_smoke COMMAND ${CMAKE_COMMAND}
 set_tests_properties(bench.trace_and_report_smoke PROPERTIES LABELS "bench;cli;e2e" TIMEOUT 60)
 
 # A mesh file that does not exist: one line naming it, exit 1, before anything is built.
-add_test(NAME bench.scale_missing_file_is_one_line_error COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=$<TARGET_FILE:reel>
-    "-DARGS=bench,scale,--sizes,1000,--files,${REEL_SHARED_DATA_DIR}/obj/teapot.obj,/nonexistent/mesh.obj"
-    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: .*/nonexistent/mesh.obj" -DEXPECT_ONE_LINE=1
-    -P ${REEL_EXPECT_FAILURE})
+reel_add_failure_test(bench.scale_missing_file_is_one_line_error
+    ARGS "bench,scale,--sizes,1000,--files,${REEL_SHARED_DATA_DIR}/obj/teapot.obj,/nonexistent/mesh.obj"
+    EXIT 1 STDERR "^error: .*/nonexistent/mesh.obj" ONE_LINE)
 set_tests_properties(bench.scale_missing_file_is_one_line_error PROPERTIES LABELS "bench;cli"
     TIMEOUT 30)
 
@@ -56,17 +54,15 @@ set_tests_properties(bench.scale_files_only_host_builder PROPERTIES LABELS "benc
     TIMEOUT 60)
 
 # --sizes none and no --files: one line saying there is nothing to measure, exit 1.
-add_test(NAME bench.scale_nothing_to_measure_is_one_line_error COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=bench,scale,--sizes,none"
-    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: nothing to measure" -DEXPECT_ONE_LINE=1
-    -P ${REEL_EXPECT_FAILURE})
+reel_add_failure_test(bench.scale_nothing_to_measure_is_one_line_error
+    ARGS "bench,scale,--sizes,none"
+    EXIT 1 STDERR "^error: nothing to measure" ONE_LINE)
 set_tests_properties(bench.scale_nothing_to_measure_is_one_line_error PROPERTIES
     LABELS "bench;cli" TIMEOUT 30)
 
 # 'none' beside triangle counts, or a count that is not a number: one line, exit 1.
-add_test(NAME bench.scale_bad_sizes_is_one_line_error COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=bench,scale,--sizes,1000,none"
-    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: --sizes: 'none' stands alone" -DEXPECT_ONE_LINE=1
-    -P ${REEL_EXPECT_FAILURE})
+reel_add_failure_test(bench.scale_bad_sizes_is_one_line_error
+    ARGS "bench,scale,--sizes,1000,none"
+    EXIT 1 STDERR "^error: --sizes: 'none' stands alone" ONE_LINE)
 set_tests_properties(bench.scale_bad_sizes_is_one_line_error PROPERTIES LABELS "bench;cli"
     TIMEOUT 30)

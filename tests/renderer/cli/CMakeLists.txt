@@ -10,17 +10,15 @@ set_tests_properties(cli.devices_lists_a_device PROPERTIES
     PASS_REGULAR_EXPRESSION "reel would use \\[[0-9]+\\]" LABELS cli)
 
 # REEL_DEVICE naming nothing must fail with one line that names the request.
-add_test(NAME cli.unknown_device_fails COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=$<TARGET_FILE:reel> -DARGS=devices -DENV=REEL_DEVICE=nonexistent
-    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: REEL_DEVICE='nonexistent' matches no OpenCL"
-    -DEXPECT_ONE_LINE=1
-    -P ${REEL_EXPECT_FAILURE})
+reel_add_failure_test(cli.unknown_device_fails
+    ARGS devices
+    ENV REEL_DEVICE=nonexistent
+    EXIT 1 STDERR "^error: REEL_DEVICE='nonexistent' matches no OpenCL" ONE_LINE)
 set_tests_properties(cli.unknown_device_fails PROPERTIES LABELS cli)
 
-add_test(NAME cli.unknown_command_is_usage_error COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=$<TARGET_FILE:reel> -DARGS=no-such-command -DEXPECT_EXIT=2
-    "-DEXPECT_STDERR=subcommand|no-such-command"
-    -P ${REEL_EXPECT_FAILURE})
+reel_add_failure_test(cli.unknown_command_is_usage_error
+    ARGS no-such-command
+    EXIT 2 STDERR "subcommand|no-such-command")
 set_tests_properties(cli.unknown_command_is_usage_error PROPERTIES LABELS cli)
 
 # A kernel that does not compile (REEL_KERNEL_DIR pointing at a broken source) must end in a
@@ -30,29 +28,25 @@ set(broken_kernels ${CMAKE_CURRENT_BINARY_DIR}/broken_kernels)
 file(MAKE_DIRECTORY ${broken_kernels}/build)
 file(WRITE ${broken_kernels}/build/gpu_builder.cl
     "__kernel void prim_bounds(__global int* x) { x[0] = this_is_not_declared; }\n")
-add_test(NAME cli.broken_kernel_shows_build_log COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=bvh,builtin:sphere-field:n=100"
-    -DENV=REEL_KERNEL_DIR=${broken_kernels} -DEXPECT_EXIT=1
-    "-DEXPECT_STDERR=error: kernel build/gpu_builder.cl failed to compile.*this_is_not_declared"
-    -P ${REEL_EXPECT_FAILURE})
+reel_add_failure_test(cli.broken_kernel_shows_build_log
+    ARGS "bvh,builtin:sphere-field:n=100"
+    ENV REEL_KERNEL_DIR=${broken_kernels}
+    EXIT 1 STDERR "error: kernel build/gpu_builder.cl failed to compile.*this_is_not_declared")
 set_tests_properties(cli.broken_kernel_shows_build_log PROPERTIES LABELS cli)
 
-add_test(NAME cli.bvh_unknown_builtin_is_one_line_error COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=bvh,builtin:no-such-mesh" -DEXPECT_EXIT=1
-    "-DEXPECT_STDERR=^error: .*no-such-mesh" -DEXPECT_ONE_LINE=1
-    -P ${REEL_EXPECT_FAILURE})
+reel_add_failure_test(cli.bvh_unknown_builtin_is_one_line_error
+    ARGS "bvh,builtin:no-such-mesh"
+    EXIT 1 STDERR "^error: .*no-such-mesh" ONE_LINE)
 set_tests_properties(cli.bvh_unknown_builtin_is_one_line_error PROPERTIES LABELS cli)
 
-add_test(NAME cli.bvh_missing_file_is_one_line_error COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=bvh,/nonexistent/mesh.obj" -DEXPECT_EXIT=1
-    "-DEXPECT_STDERR=^error: .*/nonexistent/mesh.obj" -DEXPECT_ONE_LINE=1
-    -P ${REEL_EXPECT_FAILURE})
+reel_add_failure_test(cli.bvh_missing_file_is_one_line_error
+    ARGS "bvh,/nonexistent/mesh.obj"
+    EXIT 1 STDERR "^error: .*/nonexistent/mesh.obj" ONE_LINE)
 set_tests_properties(cli.bvh_missing_file_is_one_line_error PROPERTIES LABELS cli)
 
-add_test(NAME cli.bvh_bad_bins_is_one_line_error COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=bvh,builtin:sphere-field:n=100,--bins,2"
-    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: bvh.bins must be 4..64" -DEXPECT_ONE_LINE=1
-    -P ${REEL_EXPECT_FAILURE})
+reel_add_failure_test(cli.bvh_bad_bins_is_one_line_error
+    ARGS "bvh,builtin:sphere-field:n=100,--bins,2"
+    EXIT 1 STDERR "^error: bvh.bins must be 4..64" ONE_LINE)
 set_tests_properties(cli.bvh_bad_bins_is_one_line_error PROPERTIES LABELS cli)
 
 # reel bvh on a real asset: valid, and JSON that names the stages.
@@ -77,20 +71,18 @@ add_test(NAME cli.info_obj_sequence_job COMMAND reel info
     ${PROJECT_SOURCE_DIR}/configs/obj-sequence/job.yaml)
 set_tests_properties(cli.info_obj_sequence_job PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
     "OBJ sequence, files 1..12.*frames +12 at 12 fps.*\\(frames 1..12\\).*mirror")
-add_test(NAME cli.info_missing_pattern_is_one_line_error COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=info,${CMAKE_CURRENT_BINARY_DIR}/f_%04d.obj"
-    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: .*f_%04d.obj: no file matches the frame pattern"
-    -DEXPECT_ONE_LINE=1 -P ${REEL_EXPECT_FAILURE})
+reel_add_failure_test(cli.info_missing_pattern_is_one_line_error
+    ARGS "info,${CMAKE_CURRENT_BINARY_DIR}/f_%04d.obj"
+    EXIT 1 STDERR "^error: .*f_%04d.obj: no file matches the frame pattern" ONE_LINE)
 set_tests_properties(cli.info_missing_pattern_is_one_line_error PROPERTIES LABELS cli)
 
 # `reel render` from the outside: exit codes and one-line errors, dry runs.
-add_test(NAME cli.render_schema_error_is_one_line COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=render,${PROJECT_SOURCE_DIR}/configs/demo.yaml,--set,image.width=0"
-    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: --set image.width=0: image.width: must be 1..16384"
-    -DEXPECT_ONE_LINE=1 -P ${REEL_EXPECT_FAILURE})
-add_test(NAME cli.render_resume_excludes_overwrite COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=render,${PROJECT_SOURCE_DIR}/configs/demo.yaml,--resume,--overwrite"
-    -DEXPECT_EXIT=2 "-DEXPECT_STDERR=excludes" -P ${REEL_EXPECT_FAILURE})
+reel_add_failure_test(cli.render_schema_error_is_one_line
+    ARGS "render,${PROJECT_SOURCE_DIR}/configs/demo.yaml,--set,image.width=0"
+    EXIT 1 STDERR "^error: --set image.width=0: image.width: must be 1..16384" ONE_LINE)
+reel_add_failure_test(cli.render_resume_excludes_overwrite
+    ARGS "render,${PROJECT_SOURCE_DIR}/configs/demo.yaml,--resume,--overwrite"
+    EXIT 2 STDERR "excludes")
 add_test(NAME cli.render_dry_run_lists_frames
     COMMAND reel render ${PROJECT_SOURCE_DIR}/configs/demo.yaml --dry-run --frames 3-9:3)
 set_tests_properties(cli.render_dry_run_lists_frames PROPERTIES
@@ -102,18 +94,12 @@ add_test(NAME cli.render_dry_run_shows_gltf_scene
         --set gltf_scene=0)
 set_tests_properties(cli.render_dry_run_shows_gltf_scene PROPERTIES
     PASS_REGULAR_EXPRESSION "\nanimation: 0\ngltf_scene: 0\n.*# scene: BoxAnimated.glb .glTF,")
-add_test(NAME cli.render_unknown_gltf_scene_is_one_line COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=$<TARGET_FILE:reel>
-    "-DARGS=render,${PROJECT_SOURCE_DIR}/configs/box-animated.yaml,--dry-run,--set,gltf_scene=Night"
-    -DEXPECT_EXIT=1
-    "-DEXPECT_STDERR=^error: .*box-animated.yaml:[0-9]+:[0-9]+: scene: .*BoxAnimated.glb: no scene 'Night' .scenes: 0 .unnamed.."
-    -DEXPECT_ONE_LINE=1 -P ${REEL_EXPECT_FAILURE})
-add_test(NAME cli.render_gltf_scene_of_a_builtin_is_one_line COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=$<TARGET_FILE:reel>
-    "-DARGS=render,${PROJECT_SOURCE_DIR}/configs/demo.yaml,--dry-run,--set,gltf_scene=1"
-    -DEXPECT_EXIT=1
-    "-DEXPECT_STDERR=^error: .*demo.yaml:[0-9]+:[0-9]+: scene: builtin:demo: has no glTF scene '1'"
-    -DEXPECT_ONE_LINE=1 -P ${REEL_EXPECT_FAILURE})
+reel_add_failure_test(cli.render_unknown_gltf_scene_is_one_line
+    ARGS "render,${PROJECT_SOURCE_DIR}/configs/box-animated.yaml,--dry-run,--set,gltf_scene=Night"
+    EXIT 1 STDERR "^error: .*box-animated.yaml:[0-9]+:[0-9]+: scene: .*BoxAnimated.glb: no scene 'Night' .scenes: 0 .unnamed.." ONE_LINE)
+reel_add_failure_test(cli.render_gltf_scene_of_a_builtin_is_one_line
+    ARGS "render,${PROJECT_SOURCE_DIR}/configs/demo.yaml,--dry-run,--set,gltf_scene=1"
+    EXIT 1 STDERR "^error: .*demo.yaml:[0-9]+:[0-9]+: scene: builtin:demo: has no glTF scene '1'" ONE_LINE)
 set_tests_properties(cli.render_schema_error_is_one_line cli.render_resume_excludes_overwrite
     cli.render_dry_run_lists_frames cli.render_dry_run_shows_gltf_scene
     cli.render_unknown_gltf_scene_is_one_line cli.render_gltf_scene_of_a_builtin_is_one_line
@@ -144,15 +130,12 @@ foreach(job IN LISTS example_jobs)
 endforeach()
 
 # reel stats merge from the outside: a one-line error and exit code 1.
-add_test(NAME cli.merge_without_shards_is_one_line COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=$<TARGET_FILE:reel> "-DARGS=stats,merge,${CMAKE_CURRENT_BINARY_DIR}"
-    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: .*no shard statistics files" -DEXPECT_ONE_LINE=1
-    -P ${REEL_EXPECT_FAILURE})
-add_test(NAME cli.bad_shard_is_one_line COMMAND ${CMAKE_COMMAND}
-    -DCOMMAND=$<TARGET_FILE:reel>
-    "-DARGS=render,${PROJECT_SOURCE_DIR}/configs/demo.yaml,--shard,4/4,--dry-run"
-    -DEXPECT_EXIT=1 "-DEXPECT_STDERR=^error: --shard: the shard index is 0-based"
-    -DEXPECT_ONE_LINE=1 -P ${REEL_EXPECT_FAILURE})
+reel_add_failure_test(cli.merge_without_shards_is_one_line
+    ARGS "stats,merge,${CMAKE_CURRENT_BINARY_DIR}"
+    EXIT 1 STDERR "^error: .*no shard statistics files" ONE_LINE)
+reel_add_failure_test(cli.bad_shard_is_one_line
+    ARGS "render,${PROJECT_SOURCE_DIR}/configs/demo.yaml,--shard,4/4,--dry-run"
+    EXIT 1 STDERR "^error: --shard: the shard index is 0-based" ONE_LINE)
 add_test(NAME cli.dry_run_lists_the_shard COMMAND reel render
     ${PROJECT_SOURCE_DIR}/configs/demo.yaml --dry-run --shard 1/4 --shard-mode blocks)
 set_tests_properties(cli.dry_run_lists_the_shard PROPERTIES PASS_REGULAR_EXPRESSION
