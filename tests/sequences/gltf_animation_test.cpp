@@ -3,15 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
 #include <glm/gtc/constants.hpp>
 
-#include "kernels/host/error.h"
 #include "sequences/gltf_node_tree.h"
 #include "sequences/gltf_scene.h"
-#include "tests/support/scratch_dir.h"
-#include "tests/support/data_path.h"
 #include "tests/sequences/triangle_checks.h"
+#include "tests/support/data_path.h"
+#include "tests/support/error_text.h"
+#include "tests/support/scratch_dir.h"
 #include "tests/support/tiny_gltf_writer.h"
 
 namespace reel {
@@ -23,6 +22,18 @@ GltfDocument load(const std::string& relative) {
     return GltfDocument::load(test::data_path(relative));
 }
 
+// InterpolationTest.glb animates each property once per interpolation mode, in animations
+// named "Step <property>", "Linear <property>" and "CubicSpline <property>".
+struct ModeAnimations {
+    GltfAnimation step, linear, cubic;
+};
+ModeAnimations animations_by_mode(const GltfDocument& doc, const std::string& property) {
+    auto prepare = [&](const std::string& mode) {
+        return GltfAnimation::prepare(doc, find_gltf_animation(doc, mode + " " + property));
+    };
+    return {prepare("Step"), prepare("Linear"), prepare("CubicSpline")};
+}
+
 // The rotation angle about +z of a local transform whose rotation is about z.
 double z_angle(const glm::dmat4& m) { return std::atan2(m[0][1], m[0][0]); }
 
@@ -30,17 +41,6 @@ double z_angle(const glm::dmat4& m) { return std::atan2(m[0][1], m[0][0]); }
 void expect_angle(double actual, double expected, double tolerance = 1e-6) {
     const double d = std::remainder(actual - expected, 2.0 * kPi);
     EXPECT_NEAR(d, 0.0, tolerance) << "actual " << actual << ", expected " << expected;
-}
-
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InternalError& e) {
-        return std::string("internal: ") + e.what();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
 }
 
 TEST(GltfAnimation, AnimatedTriangleRotatesAboutZWithShortestPathSlerp) {
@@ -101,11 +101,7 @@ TEST(GltfAnimation, InterpolationTestListsNineNamedClips) {
 TEST(GltfAnimation, ScaleStepLinearAndCubicSplineDifferBetweenKeyframes) {
     // Nodes 0, 3, 4 scale 1 -> .5 between keyframes 0 and 1; the cubic spline's tangents are 0.
     const GltfDocument doc = load("gltf/InterpolationTest/InterpolationTest.glb");
-    const GltfAnimation step = GltfAnimation::prepare(doc, find_gltf_animation(doc, "Step Scale"));
-    const GltfAnimation linear =
-        GltfAnimation::prepare(doc, find_gltf_animation(doc, "Linear Scale"));
-    const GltfAnimation cubic =
-        GltfAnimation::prepare(doc, find_gltf_animation(doc, "CubicSpline Scale"));
+    const auto [step, linear, cubic] = animations_by_mode(doc, "Scale");
     auto scale_at = [&](const GltfAnimation& a, int node, double t) {
         return gltf_pose_at(doc, &a, t).local_transforms[node][0][0];
     };
@@ -136,12 +132,7 @@ TEST(GltfAnimation, ScaleStepLinearAndCubicSplineDifferBetweenKeyframes) {
 
 TEST(GltfAnimation, RotationStepSlerpAndCubicSplineMatchHandComputedValues) {
     const GltfDocument doc = load("gltf/InterpolationTest/InterpolationTest.glb");
-    const GltfAnimation step =
-        GltfAnimation::prepare(doc, find_gltf_animation(doc, "Step Rotation"));
-    const GltfAnimation linear =
-        GltfAnimation::prepare(doc, find_gltf_animation(doc, "Linear Rotation"));
-    const GltfAnimation cubic =
-        GltfAnimation::prepare(doc, find_gltf_animation(doc, "CubicSpline Rotation"));
+    const auto [step, linear, cubic] = animations_by_mode(doc, "Rotation");
     auto angle_at = [&](const GltfAnimation& a, int node, double t) {
         return z_angle(gltf_pose_at(doc, &a, t).local_transforms[node]);
     };
@@ -171,12 +162,7 @@ TEST(GltfAnimation, RotationStepSlerpAndCubicSplineMatchHandComputedValues) {
 
 TEST(GltfAnimation, TranslationChannelsClampAndKeepRestParts) {
     const GltfDocument doc = load("gltf/InterpolationTest/InterpolationTest.glb");
-    const GltfAnimation step =
-        GltfAnimation::prepare(doc, find_gltf_animation(doc, "Step Translation"));
-    const GltfAnimation linear =
-        GltfAnimation::prepare(doc, find_gltf_animation(doc, "Linear Translation"));
-    const GltfAnimation cubic =
-        GltfAnimation::prepare(doc, find_gltf_animation(doc, "CubicSpline Translation"));
+    const auto [step, linear, cubic] = animations_by_mode(doc, "Translation");
     auto y_at = [&](const GltfAnimation& a, int node, double t) {
         return gltf_pose_at(doc, &a, t).local_transforms[node][3][1];
     };
@@ -231,25 +217,25 @@ TEST(GltfAnimation, BoxAnimatedTranslatesAndRotatesTheShortWay) {
 
 TEST(GltfAnimation, UnknownAnimationNamesTheFileAndListsTheAnimations) {
     const GltfDocument doc = load("gltf/InterpolationTest/InterpolationTest.glb");
-    const std::string e = error_of([&] { find_gltf_animation(doc, "Bounce"); });
+    const std::string e = test::error_text([&] { find_gltf_animation(doc, "Bounce"); });
     EXPECT_EQ(e, doc.path() +
                      ": no animation 'Bounce' (animations: 0 'Step Scale', 1 'Linear Scale', "
                      "2 'CubicSpline Scale', 3 'Step Rotation', 4 'CubicSpline Rotation', "
                      "5 'Linear Rotation', 6 'Step Translation', 7 'CubicSpline Translation', "
                      "8 'Linear Translation')");
-    EXPECT_EQ(error_of([&] {
+    EXPECT_EQ(test::error_text([&] {
                   find_gltf_animation(doc, "9");
               }).rfind(doc.path() + ": no animation '9' (", 0),
               0u);
     GltfSceneOptions options;
     options.animation = "Bounce";
-    EXPECT_EQ(error_of([&] { GltfScene::open(doc.path(), options); }), e);
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(doc.path(), options); }), e);
 
     const GltfDocument box = load("gltf/Box/Box.glb");
-    EXPECT_EQ(error_of([&] { find_gltf_animation(box, "0"); }),
+    EXPECT_EQ(test::error_text([&] { find_gltf_animation(box, "0"); }),
               box.path() + ": no animation '0': the file has none");
     const std::string unnamed = test::data_path("gltf/SimpleSkin/SimpleSkin.gltf");
-    EXPECT_EQ(error_of([&] { find_gltf_animation(GltfDocument::load(unnamed), "walk"); }),
+    EXPECT_EQ(test::error_text([&] { find_gltf_animation(GltfDocument::load(unnamed), "walk"); }),
               unnamed + ": no animation 'walk' (animations: 0 (unnamed))");
 }
 
@@ -265,14 +251,7 @@ std::string write_animated(const test::ScratchDir& dir, const std::string& name,
     const std::size_t out = bin.add(values);
     return test::write_gltf(
         dir, name, bin,
-        R"(
-"bufferViews": [
-  {"buffer": 0, "byteOffset": )" +
-            std::to_string(tri) + R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" +
-            std::to_string(in) + R"(, "byteLength": )" + std::to_string(4 * times.size()) + R"(},
-  {"buffer": 0, "byteOffset": )" +
-            std::to_string(out) + R"(, "byteLength": )" + std::to_string(4 * values.size()) + R"(}],
+        test::buffer_views({{tri, 36}, {in, 4 * times.size()}, {out, 4 * values.size()}}) + R"(,
 "accessors": [
   {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
   {"bufferView": 1, "componentType": 5126, "count": )" +
@@ -295,14 +274,14 @@ TEST(GltfAnimation, CorruptSamplersAreClearErrors) {
     // 3 input times, 2 output values.
     const std::string short_output =
         write_animated(dir, "short", {0, 1, 2}, {0, 0, 0, 1, 1, 1}, "LINEAR", "VEC3", 2);
-    EXPECT_EQ(error_of([&] { GltfScene::open(short_output); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(short_output); }),
               short_output +
                   ": animation 0 'slide': channel 0 (node 0 translation): sampler 0 has 3 input "
                   "times but 2 output values (expected 3)");
     // CUBICSPLINE needs 3 values per keyframe.
     const std::string cubic =
         write_animated(dir, "cubic", {0, 1}, {0, 0, 0, 1, 1, 1}, "CUBICSPLINE", "VEC3", 2);
-    EXPECT_EQ(error_of([&] { GltfScene::open(cubic); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(cubic); }),
               cubic +
                   ": animation 0 'slide': channel 0 (node 0 translation): sampler 0 has 2 input "
                   "times but 2 output values (expected 6: in-tangent, value and out-tangent per "
@@ -310,22 +289,22 @@ TEST(GltfAnimation, CorruptSamplersAreClearErrors) {
     const std::string backwards = write_animated(dir, "backwards", {0, 2, 1},
                                                  std::vector<float>(9, 0.0f), "LINEAR", "VEC3", 3);
     EXPECT_EQ(
-        error_of([&] { GltfScene::open(backwards); }),
+        test::error_text([&] { GltfScene::open(backwards); }),
         backwards + ": animation 0 'slide': channel 0: keyframe times decrease at keyframe 2");
     const std::string wrong_type =
         write_animated(dir, "type", {0, 1}, std::vector<float>(8, 0.0f), "LINEAR", "VEC4", 2);
-    EXPECT_EQ(error_of([&] { GltfScene::open(wrong_type); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(wrong_type); }),
               wrong_type +
                   ": animation 0 'slide': channel 0 (node 0 translation): sampler output has 4 "
                   "components per element, expected 3");
     const std::string bad_mode =
         write_animated(dir, "mode", {0, 1}, std::vector<float>(6, 0.0f), "BOUNCE", "VEC3", 2);
-    EXPECT_EQ(error_of([&] { GltfScene::open(bad_mode); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(bad_mode); }),
               bad_mode + ": animation 0 'slide': channel 0: unknown interpolation 'BOUNCE'");
     // An output accessor that claims more values than its buffer view holds.
     const std::string overrun =
         write_animated(dir, "overrun", {0, 1}, std::vector<float>(3, 0.0f), "LINEAR", "VEC3", 2);
-    EXPECT_EQ(error_of([&] { GltfScene::open(overrun); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(overrun); }),
               overrun + ": accessor 2: data needs bytes 0..24 of bufferView 2, which has 12");
     // A well-formed one for contrast.
     const std::string good =

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <functional>
 
-#include "kernels/host/error.h"
 #include "sequences/gltf_animation.h"
 #include "sequences/gltf_scene.h"
-#include "tests/support/scratch_dir.h"
-#include "tests/support/data_path.h"
 #include "tests/sequences/triangle_checks.h"
+#include "tests/support/data_path.h"
+#include "tests/support/error_text.h"
+#include "tests/support/scratch_dir.h"
 #include "tests/support/tiny_gltf_writer.h"
 
 namespace reel {
@@ -96,17 +96,6 @@ std::vector<Triangle> first_joint_rest(const GltfDocument& doc) {
     });
 }
 
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InternalError& e) {
-        return std::string("internal: ") + e.what();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
-}
-
 TEST(GltfSkinning, SimpleSkinBendsAtTheSecondJoint) {
     // Joint 0 (node 1) stays at the origin, joint 1 (node 2) sits at y = 1 with inverse bind
     // translate(0, -1, 0) and rotates about z; at 1 s its rotation is keyframe 2, 90 degrees.
@@ -177,11 +166,8 @@ TEST(GltfSkinning, JointIndexOutsideTheSkinIsAnError) {
     const std::size_t joints =
         bin.add(std::vector<std::uint8_t>{0, 0, 0, 0, 0, 0, 0, 0, 3, 0, 0, 0});
     const std::size_t weights = bin.add(std::vector<float>{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});
-    const std::string path = test::write_gltf(dir, "joints", bin, R"(
-"bufferViews": [
-  {"buffer": 0, "byteOffset": )" + std::to_string(pos) + R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" + std::to_string(joints) + R"(, "byteLength": 12},
-  {"buffer": 0, "byteOffset": )" + std::to_string(weights) + R"(, "byteLength": 48}],
+    const std::string path = test::write_gltf(
+        dir, "joints", bin, test::buffer_views({{pos, 36}, {joints, 12}, {weights, 48}}) + R"(,
 "accessors": [
   {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
   {"bufferView": 1, "componentType": 5121, "count": 3, "type": "VEC4"},
@@ -191,7 +177,7 @@ TEST(GltfSkinning, JointIndexOutsideTheSkinIsAnError) {
 "nodes": [{"mesh": 0, "skin": 0}, {"children": [2]}, {"translation": [0, 5, 0]}],
 "scenes": [{"nodes": [0, 1]}]
 )");
-    EXPECT_EQ(error_of([&] { GltfScene::open(path); }),
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(path); }),
               path + ": mesh 0 primitive 0: joint index 3 out of range (skin 0 has 2 joints)");
 }
 
@@ -204,11 +190,8 @@ TEST(GltfSkinning, MissingInverseBindMatricesAreIdentity) {
     // Normalized unsigned bytes: 255 = 1, and (128, 127) sums to 1 after normalising.
     const std::size_t weights =
         bin.add(std::vector<std::uint8_t>{255, 0, 0, 0, 128, 127, 0, 0, 255, 0, 0, 0});
-    const std::string path = test::write_gltf(dir, "no_ibm", bin, R"(
-"bufferViews": [
-  {"buffer": 0, "byteOffset": )" + std::to_string(pos) + R"(, "byteLength": 36},
-  {"buffer": 0, "byteOffset": )" + std::to_string(joints) + R"(, "byteLength": 24},
-  {"buffer": 0, "byteOffset": )" + std::to_string(weights) + R"(, "byteLength": 12}],
+    const std::string path = test::write_gltf(
+        dir, "no_ibm", bin, test::buffer_views({{pos, 36}, {joints, 24}, {weights, 12}}) + R"(,
 "accessors": [
   {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
   {"bufferView": 1, "componentType": 5123, "count": 3, "type": "VEC4"},
@@ -354,13 +337,13 @@ TEST(GltfNodeTree, BrokenHierarchiesAreErrors) {
     };
     const std::string cycle =
         write("cycle", R"([{"children": [1]}, {"children": [2]}, {"children": [1]}])");
-    EXPECT_EQ(error_of([&] { GltfNodeTree::build(GltfDocument::load(cycle)); }),
+    EXPECT_EQ(test::error_text([&] { GltfNodeTree::build(GltfDocument::load(cycle)); }),
               cycle + ": node 1 is a child of both node 0 and node 2");
     const std::string loop = write("loop", R"([{}, {"children": [2]}, {"children": [1]}])");
-    EXPECT_EQ(error_of([&] { GltfNodeTree::build(GltfDocument::load(loop)); }),
+    EXPECT_EQ(test::error_text([&] { GltfNodeTree::build(GltfDocument::load(loop)); }),
               loop + ": node 1 is part of a cycle");
     const std::string missing = write("missing", R"([{"children": [7]}])");
-    EXPECT_EQ(error_of([&] { GltfNodeTree::build(GltfDocument::load(missing)); }),
+    EXPECT_EQ(test::error_text([&] { GltfNodeTree::build(GltfDocument::load(missing)); }),
               missing + ": node 0: child 7 does not exist (1 nodes)");
 }
 
