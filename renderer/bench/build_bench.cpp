@@ -18,10 +18,6 @@
 namespace reel {
 namespace {
 
-std::string path_in(const std::string& dir, const char* name) {
-    return (std::filesystem::path(dir) / name).string();
-}
-
 // "A", "A-B" or "A-B:step" (inclusive), as `reel render --frames`; "" = every frame of the
 // scene: round(duration * fps) frames from 0, at least one.
 std::vector<int> frame_list(const BuildBenchOptions& o, double duration_s) {

@@ -117,6 +117,10 @@ CsvTable CsvTable::read(const std::string& path) {
     return table;
 }
 
+std::string path_in(const std::string& dir, const char* name) {
+    return (std::filesystem::path(dir) / name).string();
+}
+
 std::string csv_number(double value) {
     if (!std::isfinite(value)) return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
     char buf[32];

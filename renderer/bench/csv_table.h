@@ -38,6 +38,10 @@ class CsvTable {
     std::string source_ = "csv";
 };
 
+// DIR/NAME as a path string: the files a bench writes into its --out folder and the report
+// reads back.
+std::string path_in(const std::string& dir, const char* name);
+
 // Numbers as the CSVs store them: up to 6 significant digits, no locale.
 std::string csv_number(double value);
 std::string csv_number(long long value);

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "renderer/bench/csv_table.h"
+
 namespace reel {
 
 std::string fixed(double v, int digits) {
@@ -12,10 +14,6 @@ std::string fixed(double v, int digits) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", digits, v);
     return buf;
-}
-
-std::string path_in(const std::string& dir, const char* name) {
-    return (std::filesystem::path(dir) / name).string();
 }
 
 bool exists_in(const std::string& dir, const char* name) {

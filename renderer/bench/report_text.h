@@ -10,8 +10,7 @@ namespace reel {
 // `v` with `digits` decimals; "n/a" for NaN, "inf"/"-inf" for infinities.
 std::string fixed(double v, int digits = 2);
 
-// DIR/NAME as a path string, and whether it exists.
-std::string path_in(const std::string& dir, const char* name);
+// Whether DIR/NAME exists.
 bool exists_in(const std::string& dir, const char* name);
 
 // A markdown image line for DIR/PNG when the file exists, else "".

@@ -23,10 +23,6 @@
 namespace reel {
 namespace {
 
-std::string path_in(const std::string& dir, const char* name) {
-    return (std::filesystem::path(dir) / name).string();
-}
-
 double ms_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
         .count();

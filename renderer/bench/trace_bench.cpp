@@ -24,10 +24,6 @@ namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
-std::string path_in(const std::string& dir, const char* name) {
-    return (std::filesystem::path(dir) / name).string();
-}
-
 struct Config {
     const char* name;
     bool lights;
