@@ -7,7 +7,6 @@
 
 #include <exception>
 #include <functional>
-#include <source_location>
 #include <string>
 
 #include "kernels/host/error.h"
@@ -20,26 +19,28 @@ namespace reel::test {
 //  - an InternalError (a reel bug, not bad input): a failure and the message prefixed
 //    "internal: ", so it can never pass for the user-facing text;
 //  - any other exception: a failure and "".
-// The failure names the caller's line (`where`), not this header's.
+// The failure names the caller's file and line, not this header's. (__builtin_FILE/LINE as
+// default arguments rather than std::source_location: clang 14, the sanitizer build's
+// compiler, cannot compile libstdc++ 12's <source_location>.)
 // Tests that also check Error::loc() or an exception subtype keep their own try/catch.
-inline std::string error_text(const std::function<void()>& f,
-                              const std::source_location& where = std::source_location::current()) {
+inline std::string error_text(const std::function<void()>& f, const char* file = __builtin_FILE(),
+                              int line = __builtin_LINE()) {
     try {
         f();
     } catch (const InternalError& e) {
-        ADD_FAILURE_AT(where.file_name(), where.line())
+        ADD_FAILURE_AT(file, line)
             << "internal error instead of a user-facing one: " << e.what();
         return std::string("internal: ") + e.what();
     } catch (const Error& e) {
         return e.what();
     } catch (const std::exception& e) {
-        ADD_FAILURE_AT(where.file_name(), where.line()) << "not a reel::Error: " << e.what();
+        ADD_FAILURE_AT(file, line) << "not a reel::Error: " << e.what();
         return "";
     } catch (...) {
-        ADD_FAILURE_AT(where.file_name(), where.line()) << "threw something not a std::exception";
+        ADD_FAILURE_AT(file, line) << "threw something not a std::exception";
         return "";
     }
-    ADD_FAILURE_AT(where.file_name(), where.line()) << "no error thrown";
+    ADD_FAILURE_AT(file, line) << "no error thrown";
     return "";
 }
 
