@@ -7,6 +7,7 @@
 
 #include "kernels/shared/aabb.h"
 #include "kernels/shared/sah.h"
+#include "kernels/shared/subtree.h"
 
 namespace reel {
 namespace {
@@ -73,11 +74,44 @@ Bvh BinnedCpuBuilder::build(std::span<const Triangle> triangles) {
         std::sort(bvh.tri_indices.begin() + begin, bvh.tri_indices.begin() + begin + count);
     };
 
-    // Level order, tasks in order, children as adjacent pairs: the device's numbering.
+    // A small task's whole subtree (kernels/shared/subtree.h), as the device's small stage
+    // builds it: its root at the task's node, the rest appended in the subtree's own order.
+    std::vector<Aabb> ref_boxes;
+    std::vector<i32> ref_ids;
+    std::vector<BvhNode> scratch;
+    std::vector<Bin> bins(3 * std::max(settings_.bins, settings_.top_bins));
+    auto build_small = [&](const BuildTask& t) {
+        ref_boxes.resize(t.count);
+        ref_ids.resize(t.count);
+        scratch.resize(2 * static_cast<std::size_t>(t.count));
+        for (int k = 0; k < t.count; ++k) {
+            ref_ids[k] = static_cast<i32>(bvh.tri_indices[t.begin + k]);
+            ref_boxes[k] = boxes[ref_ids[k]];
+        }
+        // tri_indices holds std::uint32_t; i32 is its signed counterpart, which may alias it.
+        i32* leaf_ids = reinterpret_cast<i32*>(bvh.tri_indices.data() + t.begin);
+        const int used =
+            build_subtree(ref_boxes.data(), ref_ids.data(), t.count, t.centroids, t.depth, t.begin,
+                          params, scratch.data(), leaf_ids, bins.data());
+        const int base = static_cast<int>(bvh.nodes.size());
+        bvh.nodes.resize(base + used - 1);
+        for (int j = 0; j < used; ++j) {
+            BvhNode node = scratch[j];
+            if (node.count == 0) node.left_or_first = base + node.left_or_first - 1;
+            bvh.nodes[j == 0 ? t.node : base + j - 1] = node;
+        }
+    };
+
+    // Level order, tasks in order, children as adjacent pairs and small subtrees in their
+    // task's place: the device's numbering.
     std::vector<BuildTask> tasks = {BuildTask{0, 0, n, 0, root_centroids}}, next;
     for (; !tasks.empty(); ++timings_.levels) {
         next.clear();
         for (const BuildTask& t : tasks) {
+            if (t.count < settings_.small_threshold) {
+                build_small(t);
+                continue;
+            }
             std::uint32_t* range = bvh.tri_indices.data() + t.begin;
             const int nbins = bins_for_count(t.count, params);
             const NodeBins nb = bin_node(boxes, range, t.count, t.centroids, nbins);

@@ -36,7 +36,8 @@ GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings, const GpuLa
     split_medium_ = k("split_medium");
     partition_large_ = k("partition_large");
     partition_medium_ = k("partition_medium");
-    build_small_ = k("build_small");
+    build_subtrees_ = k("build_subtrees");
+    place_subtrees_ = k("place_subtrees");
     finalize_leaves_ = k("finalize_leaves");
 }
 
@@ -69,6 +70,10 @@ void GpuBuilder::reserve(int n) {
     groups_ = cl_.buffer(group_capacity_ * sizeof(GroupMap));
     reduce_map_ = cl_.buffer(reduce_capacity * sizeof(GroupMap));
     small_tasks_ = cl_.buffer(task_capacity_ * sizeof(int));
+    subtree_nodes_ = cl_.buffer(task_capacity_ * sizeof(int));
+    subtree_base_ = cl_.buffer(task_capacity_ * sizeof(int));
+    ref_boxes_ = cl_.buffer(cap * sizeof(Aabb));
+    scratch_nodes_ = cl_.buffer(node_capacity * sizeof(BvhNode));
     partials_ = cl_.buffer(std::size_t(group_capacity_) * bins3 * sizeof(Bin));
     partial_ids_ = cl_.buffer(group_capacity_ * sizeof(BinHeader));
     reduced_ = cl_.buffer(std::size_t(reduce_capacity) * bins3 * sizeof(Bin));
@@ -177,14 +182,25 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
                    Kind::partition);
         }
         if (c.small_tasks > 0) {
-            set_kernel_args(build_small_, small_tasks_, tasks, params, boxes_, in, out, nodes_,
-                            decisions_, cursors_);
-            launch(build_small_, c.small_tasks, shape_.wg_small, Stage::small, Kind::bin);
+            // The subtree's ids are reordered in `out` at the task's own range, which no
+            // other task of this level or the next one uses.
+            set_kernel_args(build_subtrees_, small_tasks_, c.small_tasks, tasks, params, boxes_, in,
+                            ref_boxes_, out, scratch_nodes_, out_indices_, decisions_,
+                            subtree_nodes_);
+            launch(build_subtrees_, ceil_div(c.small_tasks, shape_.wg_small), shape_.wg_small,
+                   Stage::small, Kind::bin);
         }
-        set_kernel_args(emit_level_, tasks, decisions_, cursors_, p, nodes_, node_aux_,
-                        node_capacity, tasks_[1 - p], params, stage_tasks_, groups_, reduce_map_,
-                        small_tasks_, counters_, task_capacity_, group_capacity_);
+        set_kernel_args(emit_level_, tasks, decisions_, cursors_, subtree_nodes_, subtree_base_, p,
+                        nodes_, node_aux_, node_capacity, tasks_[1 - p], params, stage_tasks_,
+                        groups_, reduce_map_, small_tasks_, counters_, task_capacity_,
+                        group_capacity_);
         launch(emit_level_, 1, shape_.wg_plan, Stage::other, Kind::other);
+        if (c.small_tasks > 0) {
+            set_kernel_args(place_subtrees_, c.tasks, tasks, decisions_, subtree_nodes_,
+                            subtree_base_, scratch_nodes_, nodes_, node_aux_);
+            launch(place_subtrees_, ceil_div(c.tasks, shape_.wg_plan), shape_.wg_plan, Stage::small,
+                   Kind::other);
+        }
         c = read_counters();
     }
     check_status(c, level);

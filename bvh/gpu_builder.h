@@ -53,7 +53,8 @@ class GpuBuilder : public DeviceBuilder {
 
     cl::Kernel prim_bounds_, reduce_bounds_, plan_root_, emit_level_;
     cl::Kernel bin_large_, bin_medium_, reduce_large_, split_large_, split_medium_;
-    cl::Kernel partition_large_, partition_medium_, build_small_, finalize_leaves_;
+    cl::Kernel partition_large_, partition_medium_, build_subtrees_, place_subtrees_;
+    cl::Kernel finalize_leaves_;
 
     // Sized for the largest frame so far (capacity_), never per level.
     int capacity_ = -1;
@@ -62,6 +63,7 @@ class GpuBuilder : public DeviceBuilder {
     std::array<cl::Buffer, 2> indices_, tasks_;
     cl::Buffer out_indices_, nodes_, node_aux_, decisions_, cursors_;
     cl::Buffer stage_tasks_, groups_, reduce_map_, small_tasks_;
+    cl::Buffer subtree_nodes_, subtree_base_, ref_boxes_, scratch_nodes_;  // the small stage
     cl::Buffer partials_, partial_ids_, reduced_, reduced_ids_, counters_, first_bad_;
 
     std::vector<Launch> launches_;

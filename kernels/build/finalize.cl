@@ -1,7 +1,8 @@
 /* finalize_leaves: one work-item per node after the last level. Copies each leaf's indices
- * from whichever ping-pong buffer its level left them in (node_aux bit 0) into the output
+ * from whichever ping-pong buffer its level left them in (REEL_AUX_PARITY) into the output
  * array, sorted, so the output is byte-identical however the partition's atomics were
- * ordered; and computes the boxes of leaves made at emission (node_aux bit 1). */
+ * ordered; and computes the boxes of leaves made at emission (REEL_AUX_NEEDS_BOX). The
+ * leaves of small subtrees are final already (REEL_AUX_FINAL). */
 
 __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void finalize_leaves(
     const int node_count, __global BvhNode* nodes, __global const int* node_aux,
@@ -12,7 +13,8 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void finalize
     const int count = nodes[i].count;
     if (count == 0) return;
     const int first = nodes[i].left_or_first, aux = node_aux[i];
-    __global const int* src = (aux & 1) ? indices1 : indices0;
+    if (aux & REEL_AUX_FINAL) return;
+    __global const int* src = (aux & REEL_AUX_PARITY) ? indices1 : indices0;
     for (int k = 0; k < count; ++k) { /* insertion sort while copying */
         const int id = src[first + k];
         int j = k;
@@ -22,7 +24,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void finalize
         }
         out[first + j] = id;
     }
-    if (aux & 2) {
+    if (aux & REEL_AUX_NEEDS_BOX) {
         Aabb box = aabb_empty();
         for (int k = 0; k < count; ++k) box = aabb_union(box, boxes[out[first + k]]);
         write_node_box(&nodes[i], box);

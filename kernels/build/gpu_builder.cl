@@ -16,6 +16,6 @@
 #include "reduce_bins.cl"
 #include "split.cl"
 #include "partition.cl"
-#include "build_small.cl"
+#include "subtree.cl"
 #include "plan.cl"
 #include "finalize.cl"

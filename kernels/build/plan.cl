@@ -40,12 +40,14 @@ REEL_INLINE void plan_tasks(__global const BuildTask* tasks, const int task_coun
     const int lid = (int)get_local_id(0);
     const int per = REEL_CEIL_DIV(task_count, REEL_WG_PLAN);
     const int lo = min(task_count, lid * per), hi = min(task_count, lo + per);
-    /* large, medium, small tasks; large, medium, reduce groups; triangles of all tasks */
-    int c[7] = {0, 0, 0, 0, 0, 0, 0};
+    /* large, medium, small tasks; large, medium, reduce groups; triangles of all tasks, of
+     * the small ones */
+    int c[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     for (int i = lo; i < hi; ++i) {
         const int n = tasks[i].count, s = stage_of(n, p);
         c[s] += 1;
         c[6] += n;
+        if (s == 2) c[7] += n;
         if (s == 0) {
             const int gl = REEL_CEIL_DIV(n, REEL_TPG_LARGE);
             c[3] += gl;
@@ -54,8 +56,8 @@ REEL_INLINE void plan_tasks(__global const BuildTask* tasks, const int task_coun
             c[4] += REEL_CEIL_DIV(n, REEL_TPG_MEDIUM);
         }
     }
-    int base[7], total[7];
-    for (int k = 0; k < 7; ++k) {
+    int base[8], total[8];
+    for (int k = 0; k < 8; ++k) {
         scan[lid] = c[k];
         total[k] = scan_group(scan);
         base[k] = scan[lid];
@@ -114,6 +116,7 @@ REEL_INLINE void plan_tasks(__global const BuildTask* tasks, const int task_coun
         counters->medium_groups = total[4];
         counters->reduce_groups = total[5];
         counters->triangles = total[6];
+        counters->small_triangles = total[7];
         if (overflow) counters->status = REEL_STATUS_GROUP_OVERFLOW;
         if (task_count > task_capacity) counters->status = REEL_STATUS_TASK_OVERFLOW;
     }
@@ -145,34 +148,42 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void plan_roo
                task_capacity, group_capacity, scan);
 }
 
-/* Children of every split task, in task order: pair (left, right) at nodes[base + 2 * rank].
- * A child of at most leaf_size triangles is a leaf at once (its box is filled in by
- * finalize_leaves, node_aux bit 1); a larger one becomes a task of the next level. */
+/* Node slots of every task of the level, in task order: a split task's children as a pair
+ * at the next free slots; a small task's subtree (built by build_subtrees) its node count
+ * minus its root, which place_subtrees fills. A child of at most leaf_size triangles is a
+ * leaf at once (its box filled in by finalize_leaves); a larger one becomes a task of the
+ * next level. So nodes are numbered as the binned-cpu builder numbers them: level by level,
+ * tasks in order. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_level(
     __global const BuildTask* tasks, __global const SplitDecision* decisions,
-    __global const int* cursors, const int parity_in, __global BvhNode* nodes,
-    __global int* node_aux, const int node_capacity, __global BuildTask* next_tasks,
-    REEL_PLAN_ARGS) {
+    __global const int* cursors, __global const int* subtree_nodes, __global int* subtree_base,
+    const int parity_in, __global BvhNode* nodes, __global int* node_aux,
+    const int node_capacity, __global BuildTask* next_tasks, REEL_PLAN_ARGS) {
     __local int scan[REEL_WG_PLAN + 1];
     const int lid = (int)get_local_id(0);
     const int task_count = counters->tasks, node_base = counters->nodes;
     const int per = REEL_CEIL_DIV(task_count, REEL_WG_PLAN);
     const int lo = min(task_count, lid * per), hi = min(task_count, lo + per);
-    int splits = 0, children = 0;
+    int slots = 0, children = 0;
     for (int i = lo; i < hi; ++i) {
-        if (decisions[i].mode == REEL_SPLIT_LEAF) continue;
+        const int mode = decisions[i].mode;
+        if (mode == REEL_SPLIT_LEAF) continue;
+        if (mode == REEL_SPLIT_SUBTREE) {
+            slots += subtree_nodes[i] - 1;
+            continue;
+        }
         const int nl = cursors[2 * i] - tasks[i].begin, nr = tasks[i].count - nl;
-        splits += 1;
+        slots += 2;
         children += (nl > params.leaf_size) + (nr > params.leaf_size);
     }
-    scan[lid] = splits;
-    const int total_splits = scan_group(scan);
-    int pair = node_base + 2 * scan[lid];
+    scan[lid] = slots;
+    const int total_slots = scan_group(scan);
+    int slot = node_base + scan[lid];
     scan[lid] = children;
     const int total_children = scan_group(scan);
     int child_task = scan[lid];
     const int overflow =
-        node_base + 2 * total_splits > node_capacity || total_children > task_capacity;
+        node_base + total_slots > node_capacity || total_children > task_capacity;
     for (int i = lo; i < hi && !overflow; ++i) {
         const BuildTask t = tasks[i];
         const SplitDecision d = decisions[i];
@@ -181,6 +192,13 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_lev
             node_aux[t.node] = parity_in;
             continue;
         }
+        if (d.mode == REEL_SPLIT_SUBTREE) {
+            subtree_base[i] = slot;
+            slot += subtree_nodes[i] - 1;
+            continue;
+        }
+        const int pair = slot;
+        slot += 2;
         write_node_links(&nodes[t.node], pair, 0);
         const int nl = cursors[2 * i] - t.begin;
         for (int side = 0; side < 2; ++side) {
@@ -189,7 +207,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_lev
             const int count = side == 0 ? nl : t.count - nl;
             if (count <= params.leaf_size) {
                 write_node_links(&nodes[node], begin, count);
-                node_aux[node] = (1 - parity_in) | 2;
+                node_aux[node] = (1 - parity_in) | REEL_AUX_NEEDS_BOX;
                 continue;
             }
             BuildTask c;
@@ -200,11 +218,10 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_lev
             c.centroids = side == 0 ? d.left_centroids : d.right_centroids;
             next_tasks[child_task++] = c;
         }
-        pair += 2;
     }
     barrier(CLK_GLOBAL_MEM_FENCE);
     if (lid == 0) {
-        counters->nodes = node_base + 2 * total_splits;
+        counters->nodes = node_base + total_slots;
         if (overflow)
             counters->status = total_children > task_capacity ? REEL_STATUS_TASK_OVERFLOW
                                                               : REEL_STATUS_NODE_OVERFLOW;

@@ -26,9 +26,14 @@ REEL_STATIC_ASSERT(sizeof(BuildParams) == 48, build_params_is_48_bytes);
 /* How many bins a node of `count` triangles is binned into. The nodes near the root decide
  * most of the SAH cost and are few, so finer bins there cost little: measured on
  * TransmissionRoughnessTest, 16 bins everywhere give SAH 16.78, 64 bins above 4096
- * triangles 15.87 (Embree 15.86, full sweep 13.90). */
+ * triangles 15.87 (Embree 15.86, full sweep 13.90). Small nodes get fewer bins, 4 + count /
+ * 20 (Embree's BinMapping, kernels/builders/heuristic_binning.h): a node of 40 triangles has
+ * little to gain from 16 positions per axis, and below a few hundred triangles the per-node
+ * cost of clearing and sweeping the bins is most of a node's work. */
 REEL_INLINE i32 bins_for_count(i32 count, BuildParams p) {
-    return count > p.top_bins_threshold ? p.top_bins : p.bins;
+    if (count > p.top_bins_threshold) return p.top_bins;
+    const i32 scaled = 4 + count / 20;
+    return scaled < p.bins ? scaled : p.bins;
 }
 
 #endif

@@ -26,6 +26,12 @@ typedef struct BuildTask {
 #define REEL_SPLIT_LEAF 0   /* the task becomes a leaf */
 #define REEL_SPLIT_SAH 1    /* bin index along `axis` < `position` goes left */
 #define REEL_SPLIT_INDEX 2  /* triangle id <= `position` goes left (all centroids equal) */
+#define REEL_SPLIT_SUBTREE 3 /* a small task, its whole subtree built (shared/subtree.h) */
+
+/* node_aux, per node, what finalize_leaves does with a leaf: */
+#define REEL_AUX_PARITY 1    /* its ids are in the second ping-pong index buffer, not the first */
+#define REEL_AUX_NEEDS_BOX 2 /* made at emission without bins: its box is still to compute */
+#define REEL_AUX_FINAL 4     /* a subtree's leaf: ids already in the output, box set */
 
 typedef struct SplitDecision {
     i32 mode;
@@ -65,7 +71,7 @@ typedef struct LevelCounters {
     i32 first_bad;           /* lowest index of a non-finite triangle, or n */
     i32 status;              /* REEL_STATUS_* */
     i32 triangles;           /* sum of the level's task counts (reel bench's bytes model) */
-    i32 pad1;
+    i32 small_triangles;     /* the part of them in small tasks (finished as subtrees) */
 } LevelCounters;
 
 #define REEL_STATUS_OK 0

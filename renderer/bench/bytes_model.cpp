@@ -12,7 +12,8 @@ std::vector<LevelWork> level_work(std::span<const LevelCounters> levels) {
     std::vector<LevelWork> out;
     out.reserve(levels.size());
     for (const LevelCounters& c : levels)
-        out.push_back({c.triangles, c.tasks, c.large_groups, c.medium_groups, c.reduce_groups});
+        out.push_back({c.triangles, c.small_triangles, c.tasks, c.large_groups, c.medium_groups,
+                       c.reduce_groups});
     return out;
 }
 
@@ -28,11 +29,16 @@ BuildTraffic estimate_build_traffic(long long triangles, long long nodes,
     t.finalize_bytes = kFinalizeBytesPerNode * static_cast<double>(nodes) +
                        kFinalizeBytesPerTriangle * static_cast<double>(triangles);
     t.total_bytes = t.bounds_bytes + t.finalize_bytes;
+    const double nodes_per_triangle =
+        triangles > 0 ? static_cast<double>(nodes) / static_cast<double>(triangles) : 0.0;
     for (const LevelWork& l : levels) {
         const long long mean_count = l.tasks > 0 ? l.triangles / l.tasks : 0;
         const double medium_partial =
             partial_bins_bytes(bins_for_count(static_cast<i32>(mean_count), params));
-        const double bytes = kLevelBytesPerTriangle * static_cast<double>(l.triangles) +
+        const double small = static_cast<double>(l.small_triangles);
+        const double bytes = kLevelBytesPerTriangle * (static_cast<double>(l.triangles) - small) +
+                             kSubtreeBytesPerTriangle * small +
+                             kSubtreeBytesPerNode * nodes_per_triangle * small +
                              l.large_groups * (2 * large_partial + kGroupMapBytes) +
                              l.medium_groups * (2 * medium_partial + kGroupMapBytes) +
                              l.reduce_groups * 2 * large_partial + l.tasks * kTaskBytes;

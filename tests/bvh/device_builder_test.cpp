@@ -104,6 +104,32 @@ TEST(GpuBuilder, TinyInputs) {
     }
 }
 
+// Under small_threshold the root is a small task: the whole tree is one subtree, built in one
+// level by one work-item (kernels/shared/subtree.h), numbered depth-first with the left child
+// first, so a walk in that order meets the inner nodes' pairs in increasing order.
+TEST(GpuBuilder, SmallInputIsOneSubtreeNumberedDepthFirst) {
+    const BuildSettings settings;
+    const std::vector<Triangle> tris = random_triangles(settings.small_threshold - 1, 31);
+    DownloadingBuilder gpu = gpu_builder(settings);
+    const Bvh bvh = gpu.build(tris);
+    EXPECT_EQ(gpu.last_timings().levels, 1);
+    EXPECT_TRUE(validate(bvh, tris, settings).ok);
+    std::vector<int> stack = {0};
+    int last_pair = 0, inner = 0;
+    while (!stack.empty()) {
+        const BvhNode& n = bvh.nodes.at(stack.back());
+        stack.pop_back();
+        if (n.count > 0) continue;
+        ++inner;
+        EXPECT_EQ(n.left_or_first, last_pair + 1) << "pairs follow the depth-first order";
+        last_pair = n.left_or_first + 1;
+        stack.push_back(n.left_or_first + 1);
+        stack.push_back(n.left_or_first);
+    }
+    EXPECT_GT(inner, 10);
+    EXPECT_EQ(static_cast<std::size_t>(2 * inner + 1), bvh.nodes.size());
+}
+
 TEST(GpuBuilder, EmptyInputGivesEmptyBvh) {
     DownloadingBuilder gpu = gpu_builder(BuildSettings{});
     const Bvh b = gpu.build({});

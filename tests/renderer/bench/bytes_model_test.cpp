@@ -6,23 +6,25 @@ namespace reel {
 namespace {
 
 // 1000 triangles: the root as one medium task (one group, 16 bins: 1000 <= 4096), then two
-// small tasks; 7 nodes. Worked by hand from the model in bytes_model.h.
+// small tasks, each finished as a subtree; 7 nodes. Worked by hand from the model in
+// bytes_model.h.
 TEST(BytesModel, HandComputedTinyBuild) {
-    const std::vector<LevelWork> levels = {{1000, 1, 0, 1, 0}, {1000, 2, 0, 0, 0}};
+    const std::vector<LevelWork> levels = {{1000, 0, 1, 0, 1, 0}, {1000, 1000, 2, 0, 0, 0}};
     const BuildTraffic t = estimate_build_traffic(1000, 7, levels, BuildSettings{});
     EXPECT_DOUBLE_EQ(t.bounds_bytes, 84000);    // 1000 x (48 + 32 + 4)
     EXPECT_DOUBLE_EQ(t.finalize_bytes, 40252);  // 7 x 36 + 1000 x 40
     ASSERT_EQ(t.level_bytes.size(), 2u);
     // 112 x 1000 + 1 group x (2 x (3 x 16 x 80 + 16) + 48) + 1 task x 360
     EXPECT_DOUBLE_EQ(t.level_bytes[0], 112000 + 7760 + 360);
-    EXPECT_DOUBLE_EQ(t.level_bytes[1], 112000 + 2 * 360);
-    EXPECT_DOUBLE_EQ(t.total_bytes, 84000 + 40252 + 120120 + 112720);
+    // 76 x 1000 + 96 x (7 nodes / 1000 triangles) x 1000 + 2 tasks x 360
+    EXPECT_DOUBLE_EQ(t.level_bytes[1], 76000 + 672 + 2 * 360);
+    EXPECT_DOUBLE_EQ(t.total_bytes, 84000 + 40252 + 120120 + 77392);
 }
 
 // A large node (40000 > 32768 triangles) bins with top_bins (64) in its 3 groups and 1
 // reduction group.
 TEST(BytesModel, LargeNodesUseTopBins) {
-    const std::vector<LevelWork> levels = {{40000, 1, 3, 0, 1}};
+    const std::vector<LevelWork> levels = {{40000, 0, 1, 3, 0, 1}};
     const BuildTraffic t = estimate_build_traffic(40000, 1, levels, BuildSettings{});
     const double partial64 = 3 * 64 * 80 + 16;
     EXPECT_DOUBLE_EQ(partial_bins_bytes(64), partial64);
@@ -34,12 +36,14 @@ TEST(BytesModel, LevelWorkTakesTheCounters) {
     LevelCounters c{};
     c.tasks = 3;
     c.triangles = 900;
+    c.small_triangles = 300;
     c.large_groups = 1;
     c.medium_groups = 2;
     c.reduce_groups = 1;
     const std::vector<LevelWork> w = level_work(std::vector<LevelCounters>{c});
     ASSERT_EQ(w.size(), 1u);
     EXPECT_EQ(w[0].triangles, 900);
+    EXPECT_EQ(w[0].small_triangles, 300);
     EXPECT_EQ(w[0].tasks, 3);
     EXPECT_EQ(w[0].large_groups, 1);
     EXPECT_EQ(w[0].medium_groups, 2);

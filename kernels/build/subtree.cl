@@ -1,0 +1,62 @@
+/* The small stage (nodes under small_threshold triangles): each node's whole subtree in one
+ * work-item, by build_subtree() of kernels/shared/subtree.h, which the binned-cpu builder
+ * runs too. Two launches per level:
+ *  - build_subtrees, before emit_level: copies the node's boxes and ids once into a
+ *    contiguous run (boxes into ref_boxes, ids into the other ping-pong buffer, both at the
+ *    node's own range, which no other task of the level touches), builds the subtree into
+ *    scratch_nodes at 2 * begin (a subtree over n triangles has at most 2n - 1 nodes, so the
+ *    tasks' regions are disjoint) and writes the leaves' sorted ids straight into the final
+ *    index array; emit_level then reserves the subtree's node slots in its ordered scan;
+ *  - place_subtrees, after emit_level: copies each subtree to its slots, local child links
+ *    made global, and marks its leaves final for finalize_leaves.
+ * One work-item per task and no atomics: the result is the same bytes on every run. */
+
+#include "../shared/subtree.h"
+
+__kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_subtrees(
+    __global const int* small_tasks, const int small_count, __global const BuildTask* tasks,
+    const BuildParams params, __global const Aabb* boxes, __global const int* indices_in,
+    __global Aabb* ref_boxes, __global int* ref_ids, __global BvhNode* scratch_nodes,
+    __global int* out_indices, __global SplitDecision* decisions, __global int* subtree_nodes) {
+    __local Bin bins[REEL_WG_SMALL * REEL_BINS3];
+    const int k = (int)get_global_id(0);
+    if (k >= small_count) return; /* the last group's tail; no barrier follows */
+    const int task = small_tasks[k];
+    const BuildTask t = tasks[task];
+    for (int i = t.begin; i < t.begin + t.count; ++i) {
+        const int id = indices_in[i];
+        ref_boxes[i] = boxes[id];
+        ref_ids[i] = id;
+    }
+    subtree_nodes[task] = build_subtree(
+        ref_boxes + t.begin, ref_ids + t.begin, t.count, t.centroids, t.depth, t.begin, params,
+        scratch_nodes + 2 * t.begin, out_indices + t.begin,
+        bins + (int)get_local_id(0) * REEL_BINS3);
+    SplitDecision d;
+    d.mode = REEL_SPLIT_SUBTREE;
+    d.axis = d.position = 0;
+    d.left_count = t.count;
+    d.left_centroids = d.right_centroids = t.centroids;
+    decisions[task] = d;
+}
+
+/* One work-item per task of the level; the subtree tasks among them copy their nodes: local
+ * node 0 to the task's node, local node j > 0 to subtree_base + j - 1. */
+__kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void place_subtrees(
+    const int task_count, __global const BuildTask* tasks,
+    __global const SplitDecision* decisions, __global const int* subtree_nodes,
+    __global const int* subtree_base, __global const BvhNode* scratch_nodes,
+    __global BvhNode* nodes, __global int* node_aux) {
+    const int i = (int)get_global_id(0);
+    if (i >= task_count || decisions[i].mode != REEL_SPLIT_SUBTREE) return;
+    const BuildTask t = tasks[i];
+    const int used = subtree_nodes[i], base = subtree_base[i];
+    __global const BvhNode* src = scratch_nodes + 2 * t.begin;
+    for (int j = 0; j < used; ++j) {
+        BvhNode n = src[j];
+        if (n.count == 0) n.left_or_first = base + n.left_or_first - 1;
+        const int dst = j == 0 ? t.node : base + j - 1;
+        nodes[dst] = n;
+        node_aux[dst] = REEL_AUX_FINAL;
+    }
+}

@@ -1,0 +1,171 @@
+#ifndef REEL_SHARED_SUBTREE_H
+#define REEL_SHARED_SUBTREE_H
+/* The small stage: a node of fewer than small_threshold triangles is finished in one go, its
+ * whole subtree built by one work-item (kernels/build/subtree.cl) or by the binned-cpu builder,
+ * which call this very function, so the two agree by construction. The level-by-level stages
+ * pay per node and per level for what is cheap here: the node's triangles are copied once
+ * into a contiguous array of boxes and ids, every split below works on that copy (in cache on
+ * a CPU), and no task queue, emission pass or launch is needed per level.
+ *
+ * The same decisions as the level stages: bins over the node's centroid bounds
+ * (bins_for_count), choose_split() (kernels/shared/sah.h), a child of at most leaf_size
+ * triangles a leaf at once, the depth cap. Numbering: the subtree's root is node 0 of `nodes`;
+ * a node that splits gets the next free pair when it is taken from the stack, and the left
+ * child is taken first (depth-first, so children sit near their parents). Inner nodes link to
+ * local indices; subtree_place() in kernels/build/subtree.cl (and the host builder) move them
+ * to their final slots. Leaves give positions in the final triangle index array: first +
+ * offset, their ids written there sorted (the copy's order is that of the partition that
+ * made the node, which need not be deterministic; a leaf's set of triangles is). */
+
+#include "aabb.h"
+#include "bin.h"
+#include "bin_mapping.h"
+#include "build_params.h"
+#include "bvh_node.h"
+#include "sah.h"
+
+/* A node of the subtree still to be processed: boxes/ids[lo, lo + count). */
+typedef struct SubtreeItem {
+    i32 node; /* local index */
+    i32 lo;
+    i32 count;
+    i32 depth;
+    Aabb centroids;
+} SubtreeItem;
+
+REEL_INLINE void subtree_set_box(REEL_GLOBAL BvhNode* n, Aabb b) {
+    n->min_x = b.lo.x;
+    n->min_y = b.lo.y;
+    n->min_z = b.lo.z;
+    n->max_x = b.hi.x;
+    n->max_y = b.hi.y;
+    n->max_z = b.hi.z;
+}
+
+/* A leaf over boxes/ids[lo, lo + count): its box and its ids, sorted, at leaf_ids[lo..]. */
+REEL_INLINE void subtree_leaf(REEL_GLOBAL BvhNode* n, REEL_GLOBAL const Aabb* boxes,
+                              REEL_GLOBAL const i32* ids, i32 lo, i32 count, i32 first,
+                              REEL_GLOBAL i32* leaf_ids, int set_box) {
+    Aabb box = aabb_empty();
+    for (i32 k = 0; k < count; ++k) {
+        const i32 id = ids[lo + k];
+        if (set_box) box = aabb_union(box, boxes[lo + k]);
+        i32 j = k; /* insertion sort while copying */
+        while (j > 0 && leaf_ids[lo + j - 1] > id) {
+            leaf_ids[lo + j] = leaf_ids[lo + j - 1];
+            --j;
+        }
+        leaf_ids[lo + j] = id;
+    }
+    if (set_box) subtree_set_box(n, box);
+    n->left_or_first = first + lo;
+    n->count = count;
+}
+
+/* Builds the subtree over boxes/ids[0, count) (ids are triangle ids, boxes their boxes; both
+ * are reordered in place) whose root has centroid bounds `centroids` and sits at `depth` of
+ * the whole tree. Writes nodes[0 .. used) and leaf_ids[0, count); `bins` holds 3 *
+ * bins_for_count(count) bins of scratch. Returns the number of nodes used. */
+REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids, i32 count,
+                              Aabb centroids, i32 depth, i32 first, BuildParams p,
+                              REEL_GLOBAL BvhNode* nodes, REEL_GLOBAL i32* leaf_ids,
+                              REEL_BINS_SPACE Bin* bins) {
+    /* Depth-first with the left child on top: at most one pending right sibling per level
+     * below the root, and the depth cap bounds the levels. */
+    SubtreeItem stack[REEL_MAX_DEPTH_LIMIT + 1];
+    i32 sp = 0, used = 1;
+    stack[sp].node = 0;
+    stack[sp].lo = 0;
+    stack[sp].count = count;
+    stack[sp].depth = depth;
+    stack[sp].centroids = centroids;
+    ++sp;
+    while (sp > 0) {
+        const SubtreeItem it = stack[--sp];
+        REEL_GLOBAL BvhNode* node = &nodes[it.node];
+        if (it.count <= p.leaf_size) {
+            subtree_leaf(node, boxes, ids, it.lo, it.count, first, leaf_ids, 1);
+            continue;
+        }
+        const i32 nb = bins_for_count(it.count, p);
+        const float origin[3] = {it.centroids.lo.x, it.centroids.lo.y, it.centroids.lo.z};
+        const float scale[3] = {bin_scale(it.centroids.lo.x, it.centroids.hi.x, nb),
+                                bin_scale(it.centroids.lo.y, it.centroids.hi.y, nb),
+                                bin_scale(it.centroids.lo.z, it.centroids.hi.z, nb)};
+        for (i32 b = 0; b < 3 * nb; ++b) bins[b] = bin_empty();
+        BinHeader range;
+        range.id_lo = 0x7FFFFFFF;
+        range.id_hi = -0x7FFFFFFF - 1;
+        range.pad0 = range.pad1 = 0;
+        for (i32 k = it.lo; k < it.lo + it.count; ++k) {
+            const Aabb box = boxes[k];
+            const f32x4 c = aabb_centroid(box);
+            for (i32 axis = 0; axis < 3; ++axis) {
+                REEL_BINS_SPACE Bin* bin =
+                    &bins[axis * nb +
+                          bin_index(f32x4_axis(c, axis), origin[axis], scale[axis], nb)];
+                bin->box = aabb_union(bin->box, box);
+                bin->count += 1;
+            }
+            const i32 id = ids[k];
+            range.id_lo = id < range.id_lo ? id : range.id_lo;
+            range.id_hi = id > range.id_hi ? id : range.id_hi;
+        }
+        const Aabb box = bins_total_box(bins, nb);
+        subtree_set_box(node, box);
+        const SplitDecision d =
+            choose_split(bins, nb, range, box, it.centroids, it.count, it.depth, p);
+        if (d.mode == REEL_SPLIT_LEAF) {
+            subtree_leaf(node, boxes, ids, it.lo, it.count, first, leaf_ids, 0);
+            continue;
+        }
+        /* Partition in place: left ids to the front, keeping both arrays in step. Every
+         * triangle is classified once, so the children's centroid bounds are gathered here
+         * rather than kept per bin (which would double the binning's read-modify-writes):
+         * exact min/max over the same centroids, so the same bits choose_split() would give. */
+        const float lo = origin[d.axis], sc = scale[d.axis];
+        Aabb left_centroids = aabb_empty(), right_centroids = aabb_empty();
+        i32 i = it.lo, j = it.lo + it.count - 1;
+        while (i <= j) {
+            const f32x4 c = aabb_centroid(boxes[i]);
+            if (goes_left(d, c, ids[i], lo, sc, nb)) {
+                left_centroids = aabb_grow_point(left_centroids, c);
+                ++i;
+                continue;
+            }
+            right_centroids = aabb_grow_point(right_centroids, c);
+            const Aabb tb = boxes[i];
+            boxes[i] = boxes[j];
+            boxes[j] = tb;
+            const i32 ti = ids[i];
+            ids[i] = ids[j];
+            ids[j] = ti;
+            --j;
+        }
+        const i32 nl = i - it.lo;
+        if (d.mode != REEL_SPLIT_SAH) { /* index median: the children keep the node's bounds */
+            left_centroids = d.left_centroids;
+            right_centroids = d.right_centroids;
+        }
+        const i32 pair = used;
+        used += 2;
+        node->left_or_first = pair;
+        node->count = 0;
+        /* Right first onto the stack, so the left child is taken (and numbered) next. */
+        stack[sp].node = pair + 1;
+        stack[sp].lo = it.lo + nl;
+        stack[sp].count = it.count - nl;
+        stack[sp].depth = it.depth + 1;
+        stack[sp].centroids = right_centroids;
+        ++sp;
+        stack[sp].node = pair;
+        stack[sp].lo = it.lo;
+        stack[sp].count = nl;
+        stack[sp].depth = it.depth + 1;
+        stack[sp].centroids = left_centroids;
+        ++sp;
+    }
+    return used;
+}
+
+#endif
