@@ -11,6 +11,7 @@ add_library(reel_bench_core STATIC
     csv_table.cpp
     device_limits.cpp
     device_upload.cpp
+    embree_scene.cpp
     pareto.cpp
     plot.cpp
     scale_bench.cpp)

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "kernels/host/error.h"
+#include "renderer/bench/embree_scene.h"
 
 #ifdef REEL_WITH_EMBREE
 #include <embree3/rtcore.h>
@@ -46,53 +47,15 @@ PrimaryRays primary_rays(const TraceParams& p) {
 bool embree_anchor_available() { return true; }
 
 struct EmbreeAnchor::Impl {
-    RTCDevice device = nullptr;
-    RTCScene scene = nullptr;
+    explicit Impl(int threads_) : scene(threads_), threads(threads_) {}
+    EmbreeScene scene;
     int threads = 1;
     double build_ms = 0;
-    ~Impl() {
-        if (scene) rtcReleaseScene(scene);
-        if (device) rtcReleaseDevice(device);
-    }
 };
 
 EmbreeAnchor::EmbreeAnchor(std::span<const Triangle> triangles, int threads)
-    : impl_(std::make_unique<Impl>()) {
-    // DESIGN.md: Embree wants flush-to-zero and denormals-are-zero on every calling thread.
-    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
-    impl_->threads = threads;
-    const std::string config = "threads=" + std::to_string(threads);
-    impl_->device = rtcNewDevice(config.c_str());
-    if (!impl_->device) throw Error("embree: rtcNewDevice failed");
-    impl_->scene = rtcNewScene(impl_->device);
-    RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    const std::size_t n = triangles.size();
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-        geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
-    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), n));
-    if (!v || !idx) {
-        rtcReleaseGeometry(geom);
-        throw Error("embree: cannot allocate the geometry buffers");
-    }
-    for (std::size_t t = 0; t < n; ++t) {
-        const f32x4* vs[3] = {&triangles[t].v0, &triangles[t].v1, &triangles[t].v2};
-        for (int k = 0; k < 3; ++k) {
-            v[9 * t + 3 * k + 0] = vs[k]->x;
-            v[9 * t + 3 * k + 1] = vs[k]->y;
-            v[9 * t + 3 * k + 2] = vs[k]->z;
-            idx[3 * t + k] = static_cast<unsigned>(3 * t + k);
-        }
-    }
-    rtcCommitGeometry(geom);
-    rtcAttachGeometry(impl_->scene, geom);
-    rtcReleaseGeometry(geom);
-    rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
-    const auto start = std::chrono::steady_clock::now();
-    rtcCommitScene(impl_->scene);
-    impl_->build_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    : impl_(std::make_unique<Impl>(threads)) {
+    impl_->build_ms = impl_->scene.build(triangles, EmbreeScene::Quality::high);
 }
 
 EmbreeAnchor::~EmbreeAnchor() = default;
@@ -101,7 +64,7 @@ double EmbreeAnchor::build_ms() const { return impl_->build_ms; }
 
 double EmbreeAnchor::trace(const PrimaryRays& rays, long long* hits_out, std::vector<int>* prims) {
     const int threads = impl_->threads;
-    RTCScene scene = impl_->scene;
+    RTCScene scene = impl_->scene.scene();
     const std::size_t count = rays.count();
     if (prims) prims->assign(count, -1);
     std::vector<long long> hits(threads, 0);

@@ -17,6 +17,7 @@
 #include "renderer/bench/bytes_model.h"
 #include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
+#include "renderer/bench/embree_scene.h"
 #include "renderer/bench/plot.h"
 #include "renderer/median.h"
 #include "sequences/mesh_input.h"
@@ -40,10 +41,32 @@ struct ScaleRow {
     std::string builder;
     std::vector<double> ms;
     BuildTimings last;
-    double sah = 0;
+    double sah = kNan;  // nan for the embree-scene anchor, whose tree reel cannot read
     double bytes = 0;  // modelled bytes moved per build (gpu only, renderer/bench/bytes_model.h)
     bool valid = false;
+    bool has_tree = true;
 };
+
+// One contender of a point: a builder (make_builder) or Embree's own scene build, which has
+// a time and no tree reel can judge (renderer/bench/embree_scene.h).
+struct Contender {
+    std::unique_ptr<Builder> builder;
+    std::unique_ptr<EmbreeScene> scene;
+
+    // One build; its timings (the scene's: wall time of rtcCommitScene).
+    BuildTimings build(std::span<const Triangle> tris, Bvh* tree) {
+        if (scene) {
+            BuildTimings t;
+            t.total_ms = scene->build(tris, EmbreeScene::Quality::scene_default);
+            return t;
+        }
+        const Bvh bvh = builder->build(tris);
+        if (tree) *tree = bvh;
+        return builder->last_timings();
+    }
+};
+
+std::string csv_valid(const ScaleRow& row) { return row.has_tree ? (row.valid ? "1" : "0") : ""; }
 
 std::string ratio_text(double r) {
     if (!std::isfinite(r)) return "-";
@@ -62,16 +85,42 @@ std::vector<std::string> default_bench_builders() {
     return builders;
 }
 
+std::vector<std::string> scale_contender_names() {
+    std::vector<std::string> names = builder_names();
+    if (embree_scene_available()) names.push_back(kEmbreeSceneAnchor);
+    return names;
+}
+
+std::vector<std::string> default_scale_builders() {
+    std::vector<std::string> builders = default_bench_builders();
+    if (embree_scene_available()) builders.push_back(kEmbreeSceneAnchor);
+    return builders;
+}
+
 const std::vector<std::string>& scale_csv_columns() {
-    static const std::vector<std::string> columns = {
-        "mesh",           "source",          "triangles",
-        "builder",        "build_ms_median", "build_ms_min",
-        "mtris_per_s",    "ratio_to_embree", "sah_cost",
-        "sah_over_sweep", "device_ms",       "large_ms",
-        "medium_ms",      "small_ms",        "levels",
-        "launches",       "valid",           "device",
-        "bytes_moved",    "bytes_floor_ms",  "launch_floor_ms",
-        "ratio_to_floor"};
+    static const std::vector<std::string> columns = {"mesh",
+                                                     "source",
+                                                     "triangles",
+                                                     "builder",
+                                                     "build_ms_median",
+                                                     "build_ms_min",
+                                                     "mtris_per_s",
+                                                     "ratio_to_embree",
+                                                     "ratio_to_embree_scene",
+                                                     "sah_cost",
+                                                     "sah_over_sweep",
+                                                     "device_ms",
+                                                     "large_ms",
+                                                     "medium_ms",
+                                                     "small_ms",
+                                                     "levels",
+                                                     "launches",
+                                                     "valid",
+                                                     "device",
+                                                     "bytes_moved",
+                                                     "bytes_floor_ms",
+                                                     "launch_floor_ms",
+                                                     "ratio_to_floor"};
     return columns;
 }
 
@@ -106,25 +155,36 @@ void run_scale_bench(const ScaleOptions& o) {
         cl = std::make_unique<ClContext>(parse_device_type(o.device));
     if (cl && !cl->warning().empty()) std::fprintf(stderr, "warning: %s\n", cl->warning().c_str());
     std::vector<ScaleRow> rows;
-    std::printf("%10s  %-14s %10s %10s %9s %10s %9s %9s %6s  %s\n", "triangles", "builder",
-                "build_ms", "min_ms", "Mtris/s", "sah_cost", "sah/sweep", "t/embree", "valid",
-                "mesh");
+    std::printf("%10s  %-14s %10s %10s %9s %10s %9s %9s %9s %6s  %s\n", "triangles", "builder",
+                "build_ms", "min_ms", "Mtris/s", "sah_cost", "sah/sweep", "t/embree", "t/scene",
+                "valid", "mesh");
     for (ScalePoint& point : points) {
         if (point.source == "procedural") point.triangles = load_triangles(point.spec);
         const std::vector<Triangle>& tris = point.triangles;
-        std::vector<std::unique_ptr<Builder>> builders;
+        std::vector<Contender> contenders;
         std::vector<ScaleRow> point_rows;
         for (const std::string& name : o.builders) {
             if (name == "sweep" && static_cast<long long>(tris.size()) > o.sweep_limit) continue;
-            builders.push_back(make_builder(name, BuildSettings{}, cl.get()));
+            Contender c;
+            if (name == kEmbreeSceneAnchor)
+                c.scene = std::make_unique<EmbreeScene>();
+            else
+                c.builder = make_builder(name, BuildSettings{}, cl.get());
             ScaleRow row;
             row.point = &point;
             row.triangles = static_cast<int>(tris.size());
             row.builder = name;
-            const Bvh bvh = builders.back()->build(tris);  // warm-up, and the BVH we judge
-            row.sah = sah_cost(bvh, BuildSettings{});
-            row.valid = validate(bvh, tris, BuildSettings{}).ok;
-            const std::span<const LevelCounters> levels = builders.back()->last_levels();
+            row.has_tree = c.builder != nullptr;
+            Bvh bvh;
+            c.build(tris, &bvh);  // warm-up, and the BVH we judge
+            contenders.push_back(std::move(c));
+            if (row.has_tree) {
+                row.sah = sah_cost(bvh, BuildSettings{});
+                row.valid = validate(bvh, tris, BuildSettings{}).ok;
+            }
+            const std::span<const LevelCounters> levels =
+                row.has_tree ? contenders.back().builder->last_levels()
+                             : std::span<const LevelCounters>{};
             if (!levels.empty()) {
                 row.bytes = estimate_build_traffic(static_cast<long long>(tris.size()),
                                                    static_cast<long long>(bvh.nodes.size()),
@@ -134,25 +194,26 @@ void run_scale_bench(const ScaleOptions& o) {
             point_rows.push_back(row);
         }
         for (int r = 0; r < o.repeat; ++r) {
-            for (std::size_t b = 0; b < builders.size(); ++b) {
-                builders[b]->build(tris);
-                point_rows[b].ms.push_back(builders[b]->last_timings().total_ms);
-                point_rows[b].last = builders[b]->last_timings();
+            for (std::size_t b = 0; b < contenders.size(); ++b) {
+                point_rows[b].last = contenders[b].build(tris, nullptr);
+                point_rows[b].ms.push_back(point_rows[b].last.total_ms);
             }
         }
-        double sweep_sah = 0, embree_ms = 0;
+        double sweep_sah = 0, embree_ms = 0, scene_ms = 0;
         for (const ScaleRow& row : point_rows) {
             if (row.builder == "sweep") sweep_sah = row.sah;
             if (row.builder == "embree") embree_ms = median(row.ms);
+            if (row.builder == kEmbreeSceneAnchor) scene_ms = median(row.ms);
         }
         for (const ScaleRow& row : point_rows) {
             const double ms = median(row.ms);
-            std::printf("%10d  %-14s %10.2f %10.2f %9.2f %10.3f %9s %9s %6s  %s\n", row.triangles,
-                        row.builder.c_str(), ms, *std::min_element(row.ms.begin(), row.ms.end()),
-                        row.triangles / (ms * 1e3), row.sah,
-                        ratio_text(sweep_sah > 0 ? row.sah / sweep_sah : kNan).c_str(),
+            std::printf("%10d  %-14s %10.2f %10.2f %9.2f %10.3f %9s %9s %9s %6s  %s\n",
+                        row.triangles, row.builder.c_str(), ms,
+                        *std::min_element(row.ms.begin(), row.ms.end()), row.triangles / (ms * 1e3),
+                        row.sah, ratio_text(sweep_sah > 0 ? row.sah / sweep_sah : kNan).c_str(),
                         ratio_text(embree_ms > 0 ? ms / embree_ms : kNan).c_str(),
-                        row.valid ? "yes" : "NO", point.mesh.c_str());
+                        ratio_text(scene_ms > 0 ? ms / scene_ms : kNan).c_str(),
+                        row.has_tree ? (row.valid ? "yes" : "NO") : "-", point.mesh.c_str());
             rows.push_back(row);
         }
         std::fflush(stdout);
@@ -170,10 +231,11 @@ void run_scale_bench(const ScaleOptions& o) {
         else if (!std::filesystem::exists(std::filesystem::path(o.out) / "machine.csv"))
             write_host_machine_csv(o.out);
         CsvTable table(scale_csv_columns());
-        // Ratios against embree and sweep on the same point.
-        std::map<const ScalePoint*, double> embree_ms, sweep_sah;
+        // Ratios against embree, Embree's scene build and sweep on the same point.
+        std::map<const ScalePoint*, double> embree_ms, scene_ms, sweep_sah;
         for (const ScaleRow& row : rows) {
             if (row.builder == "embree") embree_ms[row.point] = median(row.ms);
+            if (row.builder == kEmbreeSceneAnchor) scene_ms[row.point] = median(row.ms);
             if (row.builder == "sweep") sweep_sah[row.point] = row.sah;
         }
         for (const ScaleRow& row : rows) {
@@ -181,6 +243,7 @@ void run_scale_bench(const ScaleOptions& o) {
             const BuildFloors floors = build_floors(row.bytes, row.last.launches, limits);
             const bool has_floor = row.bytes > 0 && floors.total_ms() > 0;
             const auto e = embree_ms.find(row.point);
+            const auto es = scene_ms.find(row.point);
             const auto s = sweep_sah.find(row.point);
             table.add_row(
                 {row.point->mesh,
@@ -191,6 +254,7 @@ void run_scale_bench(const ScaleOptions& o) {
                  csv_number(*std::min_element(row.ms.begin(), row.ms.end())),
                  csv_number(row.triangles / (ms * 1e3)),
                  csv_number(e != embree_ms.end() && e->second > 0 ? ms / e->second : kNan),
+                 csv_number(es != scene_ms.end() && es->second > 0 ? ms / es->second : kNan),
                  csv_number(row.sah),
                  csv_number(s != sweep_sah.end() && s->second > 0 ? row.sah / s->second : kNan),
                  csv_number(row.last.device_ms),
@@ -199,7 +263,7 @@ void run_scale_bench(const ScaleOptions& o) {
                  csv_number(row.last.small_ms),
                  csv_number(row.last.levels),
                  csv_number(row.last.launches),
-                 row.valid ? "1" : "0",
+                 csv_valid(row),
                  row.last.on_device ? cl->device_description().name : "host",
                  csv_number(row.bytes),
                  csv_number(has_floor ? floors.bytes_ms : kNan),
@@ -213,7 +277,7 @@ void run_scale_bench(const ScaleOptions& o) {
             std::printf("wrote %s\n", (std::filesystem::path(o.out) / "scale.png").c_str());
     }
     for (const ScaleRow& row : rows)
-        if (!row.valid)
+        if (row.has_tree && !row.valid)
             throw Error("the " + row.builder + " BVH over " + row.point->spec + " (" +
                         std::to_string(row.triangles) + " triangles) is invalid");
 }

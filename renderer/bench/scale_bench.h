@@ -3,8 +3,8 @@
 // side in one run (interleaved repetitions, so a noisy machine slows all builders alike).
 // The points are a procedural size sweep (a builtin mesh with an n key) and, beside it, real
 // mesh files, each one point at its own triangle count.
-// Writes scale.csv (with Mtris/s, the ratio to Embree HIGH and the gpu builder's modelled
-// bytes moved), machine.csv and scale.png.
+// Writes scale.csv (with Mtris/s, the ratios to Embree's rtcBuildBVH at HIGH and to its scene
+// build, and the gpu builder's modelled bytes moved), machine.csv and scale.png.
 
 #include <string>
 #include <vector>
@@ -16,11 +16,18 @@ namespace reel {
 // with Embree.
 std::vector<std::string> default_bench_builders();
 
+// `reel bench scale` also times Embree's own scene build, rtcCommitScene ("embree-scene",
+// renderer/bench/embree_scene.h), the build an Embree user gets: the speed anchor. It has a
+// time and no tree, so its rows have no SAH and no validity. These are every builder's name
+// and the anchor's, and the default list (the anchor after default_bench_builders()).
+std::vector<std::string> scale_contender_names();
+std::vector<std::string> default_scale_builders();
+
 struct ScaleOptions {
     std::string mesh = "builtin:sphere-field";  // procedural: a builtin with an n key
     std::vector<int> sizes = {1000, 10000, 100000, 1000000, 4000000};
     std::vector<std::string> files;  // .obj/.gltf/.glb, each a point at its own size
-    std::vector<std::string> builders = default_bench_builders();
+    std::vector<std::string> builders = default_scale_builders();
     int repeat = 3;
     int sweep_limit = 1100000;  // sweep is the quality oracle, not a contender: skip it above
     std::string device = "any";
@@ -29,7 +36,8 @@ struct ScaleOptions {
 
 // The columns of scale.csv (the tests pin them). `source` is "procedural" or "file";
 // `ratio_to_embree` is this builder's median build time over Embree HIGH's on the same mesh
-// (nan when embree did not run); `sah_over_sweep` likewise against the sweep oracle; the
+// (nan when embree did not run), `ratio_to_embree_scene` over Embree's scene build's;
+// `sah_over_sweep` likewise against the sweep oracle; the
 // gpu rows' floors (bytes_floor_ms, launch_floor_ms, ratio_to_floor) use the device limits
 // measured in the same run (nan on the host builders' rows).
 const std::vector<std::string>& scale_csv_columns();

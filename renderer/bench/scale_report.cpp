@@ -8,6 +8,7 @@
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
+#include "renderer/bench/embree_scene.h"
 #include "renderer/bench/report_text.h"
 
 namespace reel {
@@ -48,6 +49,7 @@ std::string all_rows_table(const CsvTable& t, double gb_per_s, double launch_us)
     const bool own_floors = t.has_column("ratio_to_floor");
     std::vector<std::string> header = {"mesh", "triangles", "builder", "build ms", "Mtris/s"};
     if (t.has_column("ratio_to_embree")) header.push_back("x embree");
+    if (t.has_column("ratio_to_embree_scene")) header.push_back("x embree-scene");
     header.push_back("SAH");
     if (t.has_column("sah_over_sweep")) header.push_back("SAH / sweep");
     for (const char* h : {"launches", "levels", "device"}) header.push_back(h);
@@ -61,6 +63,8 @@ std::string all_rows_table(const CsvTable& t, double gb_per_s, double launch_us)
                                         fixed(t.number(r, "mtris_per_s"))};
         if (t.has_column("ratio_to_embree"))
             row.push_back(fixed(t.number(r, "ratio_to_embree"), 3));
+        if (t.has_column("ratio_to_embree_scene"))
+            row.push_back(fixed(t.number(r, "ratio_to_embree_scene"), 3));
         row.push_back(fixed(t.number(r, "sah_cost"), 3));
         if (t.has_column("sah_over_sweep")) row.push_back(fixed(t.number(r, "sah_over_sweep"), 4));
         for (const char* c : {"launches", "levels", "device"}) row.push_back(t.cell(r, c));
@@ -100,8 +104,8 @@ std::string side_by_side_table(const CsvTable& t, const std::vector<Point>& poin
     std::vector<std::string> header = {"mesh", "triangles"};
     for (const std::string& b : builders) header.push_back(b + " ms");
     const bool gpu = has(kDeviceBuilder);
-    std::vector<std::string> ratio_to;  // the Embree qualities present
-    for (const char* e : {"embree", "embree-medium"})
+    std::vector<std::string> ratio_to;  // the Embree builds present, the scene build first
+    for (const char* e : {kEmbreeSceneAnchor, "embree", "embree-medium"})
         if (gpu && has(e)) ratio_to.push_back(e);
     std::vector<std::string> sah_of;  // builders whose SAH is set against sweep's
     for (const char* b : {kDeviceBuilder, "embree", "embree-medium"})
@@ -194,8 +198,12 @@ std::string scale_report_section(const std::string& dir, double gb_per_s, double
     const std::vector<Point> points = points_of(t);
     std::string s = "## Build time against triangle count (`reel bench scale`)\n\n";
     s += "Median build time of the repetitions, every builder on the same mesh in interleaved "
-         "runs. *x embree*: build time over Embree HIGH's on the same mesh; *SAH / sweep*: SAH "
-         "cost over the full-sweep oracle's (skipped above its size limit).\n\n";
+         "runs. *embree-scene* is Embree's own scene build (one triangle geometry, "
+         "rtcCommitScene at the scene's default quality, every hardware thread): the build an "
+         "Embree user gets, timed only, since reel cannot read its tree. *embree* and "
+         "*embree-medium* are rtcBuildBVH into reel's node layout. *x embree*, *x embree-scene*: "
+         "build time over theirs on the same mesh; *SAH / sweep*: SAH cost over the full-sweep "
+         "oracle's (skipped above its size limit).\n\n";
     s += "### Side by side\n\n" + side_by_side_table(t, points);
     s += "### Every row\n\n";
     if (t.has_column("bytes_moved")) s += floors_text();

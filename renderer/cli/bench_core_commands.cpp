@@ -72,9 +72,12 @@ void add_bench_scale_command(CLI::App& bench, int& exit_code) {
                      "mesh files (.obj, .gltf, .glb; first frame), each one more point at its "
                      "own triangle count; ';'-separated, space-separated or repeated")
         ->delimiter(';');
-    scale->add_option("--builders", o->builders, "builders to compare")
+    scale
+        ->add_option("--builders", o->builders,
+                     "builders to compare, and embree-scene: Embree's own scene build "
+                     "(rtcCommitScene), timed only")
         ->delimiter(',')
-        ->check(CLI::IsMember(builder_names()))
+        ->check(CLI::IsMember(scale_contender_names()))
         ->capture_default_str();
     scale->add_option("--repeat", o->repeat, "timed builds per builder after a warm-up")
         ->check(CLI::Range(1, 100))

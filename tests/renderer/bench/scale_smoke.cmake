@@ -1,7 +1,8 @@
 # Runs `reel bench scale` on a tiny procedural size and a real mesh file (MESH) with the
 # default builders, then `reel bench report`; checks that scale.csv has one row per builder
-# and point, that the file's row names it at its own triangle count, that the ratio to Embree
-# and Mtris/s are there, and that the report holds the side-by-side and paper tables.
+# and point, that the file's row names it at its own triangle count, that the ratios to
+# Embree and Mtris/s are there, that Embree's scene build (embree-scene) has a time and no
+# tree, and that the report holds the side-by-side and paper tables.
 include("${CMAKE_CURRENT_LIST_DIR}/../../support/run_reel.cmake")
 file(REMOVE_RECURSE "${OUT}")
 run_reel(bench scale --sizes 1000 --files "${MESH}" --repeat 1 --out "${OUT}")
@@ -9,7 +10,7 @@ run_reel(bench report "${OUT}")
 
 file(STRINGS "${OUT}/scale.csv" lines)
 list(GET lines 0 header)
-if(NOT header MATCHES "^mesh,source,triangles,builder,build_ms_median,build_ms_min,mtris_per_s,ratio_to_embree,")
+if(NOT header MATCHES "^mesh,source,triangles,builder,build_ms_median,build_ms_min,mtris_per_s,ratio_to_embree,ratio_to_embree_scene,sah_cost,")
     message(FATAL_ERROR "unexpected scale.csv header: ${header}")
 endif()
 # The default builders, each on both points: embree and embree-medium when built with Embree.
@@ -18,7 +19,11 @@ if(WITH_EMBREE)
     list(APPEND builders embree embree-medium)
 endif()
 list(LENGTH builders n_builders)
-math(EXPR expected "2 * ${n_builders} + 1")
+set(rows_per_point ${n_builders})
+if(WITH_EMBREE)
+    math(EXPR rows_per_point "${n_builders} + 1")  # and the embree-scene anchor
+endif()
+math(EXPR expected "2 * ${rows_per_point} + 1")
 list(LENGTH lines count)
 if(NOT count EQUAL expected)
     message(FATAL_ERROR "scale.csv has ${count} lines, expected ${expected}:\n${lines}")
@@ -36,6 +41,10 @@ endforeach()
 if(WITH_EMBREE AND NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},embree,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,1,")
     message(FATAL_ERROR "the embree row's ratio to embree is not 1:\n${csv}")
 endif()
+# The anchor: a time, its ratio to itself 1, no SAH and no validity (reel cannot read its tree).
+if(WITH_EMBREE AND NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},embree-scene,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,1,nan,nan,[^\n]*,,host,")
+    message(FATAL_ERROR "the embree-scene row is not a timed anchor without a tree:\n${csv}")
+endif()
 
 file(READ "${OUT}/report.md" report)
 foreach(needle "## Build time against triangle count" "### Side by side" "gpu Mtris/s"
@@ -46,6 +55,10 @@ foreach(needle "## Build time against triangle count" "### Side by side" "gpu Mt
     endif()
 endforeach()
 if(WITH_EMBREE)
+    string(FIND "${report}" "gpu time / embree-scene" at)
+    if(at EQUAL -1)
+        message(FATAL_ERROR "report.md lacks the ratio to embree-scene:\n${report}")
+    endif()
     string(FIND "${report}" "gpu time / embree-medium" at)
     if(at EQUAL -1)
         message(FATAL_ERROR "report.md lacks the ratio to embree-medium:\n${report}")
