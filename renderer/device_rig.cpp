@@ -25,21 +25,23 @@ cl::Buffer upload_static(ClContext& cl, const std::vector<T>& v, const char* wha
     return b;
 }
 
-std::string rig_defines(const Rig& rig) {
+}  // namespace
+
+std::string rig_defines(bool normals, bool uvs) {
     std::string d;
-    if (rig.has_normals()) d += "-D REEL_RIG_NORMALS";
-    if (rig.has_uvs()) d += std::string(d.empty() ? "" : " ") + "-D REEL_RIG_UVS";
+    if (normals) d += "-D REEL_RIG_NORMALS";
+    if (uvs) d += std::string(d.empty() ? "" : " ") + "-D REEL_RIG_UVS";
     return d;
 }
-
-}  // namespace
 
 DeviceRig::DeviceRig(ClContext& cl, const Rig& rig)
     : cl_(cl),
       matrix_count_(rig.matrix_count),
       weight_count_(rig.weight_count),
-      pose_vertices_(cl.kernel(kProgram, "pose_vertices", rig_defines(rig))),
-      assemble_triangles_(cl.kernel(kProgram, "assemble_triangles", rig_defines(rig))) {
+      pose_vertices_(
+          cl.kernel(kProgram, "pose_vertices", rig_defines(rig.has_normals(), rig.has_uvs()))),
+      assemble_triangles_(cl.kernel(kProgram, "assemble_triangles",
+                                    rig_defines(rig.has_normals(), rig.has_uvs()))) {
     REEL_CHECK(rig.output_vertices() <= UINT32_MAX && rig.triangles.size() <= INT32_MAX);
     REEL_CHECK(rig.material_ids.size() == rig.triangles.size());
     params_.output_vertices = static_cast<u32>(rig.output_vertices());

@@ -5,6 +5,7 @@
 // builder reads, plus the vertex normals and UVs the tracer reads.
 
 #include <cstddef>
+#include <string>
 
 #include "kernels/host/context.h"
 #include "renderer/tracer.h"
@@ -16,6 +17,9 @@ struct RigStats {
     double pose_ms = 0;            // device time of the posing kernels, from profiling events
     std::size_t upload_bytes = 0;  // host->device bytes of the pose
 };
+
+// The -D switches of kernels/rig/pose.cl for a rig with (or without) normals and UVs.
+std::string rig_defines(bool normals, bool uvs);
 
 class DeviceRig {
   public:

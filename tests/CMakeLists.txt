@@ -56,6 +56,7 @@ endfunction()
 # benchmark runs) that the sanitizer pass skips (.ci/sanitize). It is set per folder (the
 # LABELS directory property), since gtest_discover_tests in CMake 3.25 passes one label only.
 add_subdirectory(support)
+add_subdirectory(kernels)
 add_subdirectory(kernels/host)
 add_subdirectory(bvh)
 add_subdirectory(sequences)

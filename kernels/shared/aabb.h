@@ -44,7 +44,7 @@ REEL_INLINE Aabb aabb_empty(void) {
 /* Unions are the builder's inner loop. On the device they are float4 min/max (one
  * instruction per side); the host does the same per component. With NaN rejected up front
  * and zeros canonical, both give the same bits. */
-#ifdef __OPENCL_VERSION__
+#ifdef REEL_OPENCL_C
 REEL_INLINE Aabb aabb_union(Aabb a, Aabb b) {
     Aabb r;
     r.lo = fmin(a.lo, b.lo);

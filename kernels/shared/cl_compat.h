@@ -4,7 +4,13 @@
  * boundary is built only from these same-size types, so one definition serves both sides:
  * no float3 (12 bytes on the host, 16 on the device), no bool, size_t, pointers or enums. */
 
-#ifdef __OPENCL_VERSION__
+/* OpenCL C, as a runtime compiles it (__OPENCL_VERSION__) or as clang does offline for
+ * nvptx64/amdgcn, which defines only __OPENCL_C_VERSION__ (tests/kernels/offline_compile_test). */
+#if defined(__OPENCL_VERSION__) || defined(__OPENCL_C_VERSION__)
+#define REEL_OPENCL_C 1
+#endif
+
+#ifdef REEL_OPENCL_C
 /* OpenCL C may contract a*b+c into an fma by default; the host is built with
  * -ffp-contract=off, and both must round alike for byte-identical builds. */
 #pragma OPENCL FP_CONTRACT OFF
