@@ -90,9 +90,10 @@ Bvh BinnedCpuBuilder::build(std::span<const Triangle> triangles) {
         }
         // tri_indices holds std::uint32_t; i32 is its signed counterpart, which may alias it.
         i32* leaf_ids = reinterpret_cast<i32*>(bvh.tri_indices.data() + t.begin);
+        i32 deepest = 0;  // tree_stats() finds the depth on the host
         const int used =
             build_subtree(ref_boxes.data(), ref_ids.data(), t.count, t.centroids, t.depth, t.begin,
-                          params, scratch.data(), leaf_ids, bins.data());
+                          params, scratch.data(), leaf_ids, bins.data(), &deepest);
         const int base = static_cast<int>(bvh.nodes.size());
         bvh.nodes.resize(base + used - 1);
         for (int j = 0; j < used; ++j) {

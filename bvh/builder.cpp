@@ -58,7 +58,7 @@ std::unique_ptr<DeviceBuilder> make_device_builder(const std::string& name,
                                                    const BuildSettings& settings, ClContext& cl) {
     if (name == kDeviceBuilder) return std::make_unique<GpuBuilder>(cl, settings);
     if (auto host = make_host_builder(name, settings))
-        return std::make_unique<UploadingBuilder>(cl, std::move(host));
+        return std::make_unique<UploadingBuilder>(cl, std::move(host), settings);
     throw_unknown_builder(name);
 }
 

@@ -14,6 +14,7 @@
 #include "bvh/build_settings.h"
 #include "bvh/bvh.h"
 #include "bvh/device_bvh.h"
+#include "bvh/tree_stats.h"
 #include "kernels/shared/build_types.h"
 #include "kernels/shared/primitive.h"
 
@@ -77,6 +78,10 @@ class DeviceBuilder {
     const BuildTimings& last_timings() const { return timings_; }
     // As Builder::last_levels().
     virtual std::span<const LevelCounters> last_levels() const { return {}; }
+    // tree_stats() of the last build's tree, without its nodes crossing to the host where the
+    // builder can help it (the device builder reduces them on the device). Computed on
+    // demand, outside last_timings().
+    virtual TreeStats last_tree_stats() = 0;
 
   protected:
     BuildTimings timings_;

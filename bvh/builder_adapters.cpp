@@ -17,8 +17,9 @@ Bvh DownloadingBuilder::build(std::span<const Triangle> triangles) {
     return download(cl_, bvh);
 }
 
-UploadingBuilder::UploadingBuilder(ClContext& cl, std::unique_ptr<Builder> host)
-    : cl_(cl), host_(std::move(host)) {}
+UploadingBuilder::UploadingBuilder(ClContext& cl, std::unique_ptr<Builder> host,
+                                   const BuildSettings& settings)
+    : cl_(cl), host_(std::move(host)), settings_(settings) {}
 
 DeviceBvh UploadingBuilder::build(const DeviceTriangles& triangles) {
     std::span<const Triangle> host = triangles.host;
@@ -30,9 +31,11 @@ DeviceBvh UploadingBuilder::build(const DeviceTriangles& triangles) {
             "clEnqueueReadBuffer(triangles)");
         host = read_back_;
     }
-    const Bvh bvh = host_->build(host);
+    last_ = host_->build(host);
     timings_ = host_->last_timings();
-    return upload(cl_, bvh, nodes_, indices_);
+    return upload(cl_, last_, nodes_, indices_);
 }
+
+TreeStats UploadingBuilder::last_tree_stats() { return tree_stats(last_, settings_); }
 
 }  // namespace reel

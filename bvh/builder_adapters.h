@@ -33,14 +33,17 @@ class DownloadingBuilder : public Builder {
 // references to compare against, so the read-back and upload are not counted.
 class UploadingBuilder : public DeviceBuilder {
   public:
-    UploadingBuilder(ClContext& cl, std::unique_ptr<Builder> host);
+    UploadingBuilder(ClContext& cl, std::unique_ptr<Builder> host, const BuildSettings& settings);
 
     const char* name() const override { return host_->name(); }
     DeviceBvh build(const DeviceTriangles& triangles) override;
+    TreeStats last_tree_stats() override;  // from the host tree it kept
 
   private:
     ClContext& cl_;
     std::unique_ptr<Builder> host_;
+    BuildSettings settings_;  // the host builder's, for the SAH weights
+    Bvh last_;
     std::vector<Triangle> read_back_;
     GrowingBuffer nodes_, indices_;
 };

@@ -10,6 +10,7 @@ namespace reel {
 namespace {
 
 constexpr const char* kProgram = "build/gpu_builder.cl";
+constexpr const char* kStatsProgram = "build/tree_stats.cl";
 
 int ceil_div(int a, int b) { return (a + b - 1) / b; }
 
@@ -39,6 +40,11 @@ GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings, const GpuLa
     build_subtrees_ = k("build_subtrees");
     place_subtrees_ = k("place_subtrees");
     finalize_leaves_ = k("finalize_leaves");
+    if (cl_.device_description().fp64) {
+        tree_stats_ = cl_.kernel(kStatsProgram, "tree_stats", shape_.tree_stats_defines());
+        sah_partials_ = cl_.buffer(shape_.bounds_groups * sizeof(double));
+        count_partials_ = cl_.buffer(shape_.bounds_groups * sizeof(cl_int4));
+    }
 }
 
 void GpuBuilder::reserve(int n) {
@@ -115,6 +121,8 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
     timings_.on_device = true;
     reserve(n);
     DeviceBvh result{nodes_, out_indices_, 0, n};
+    last_ = result;
+    last_max_depth_ = 0;
     if (n == 0) return result;
 
     auto& q = cl_.queue();
@@ -186,7 +194,7 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
             // other task of this level or the next one uses.
             set_kernel_args(build_subtrees_, small_tasks_, c.small_tasks, tasks, params, boxes_, in,
                             ref_boxes_, out, scratch_nodes_, out_indices_, decisions_,
-                            subtree_nodes_);
+                            subtree_nodes_, counters_);
             launch(build_subtrees_, ceil_div(c.small_tasks, shape_.wg_small), shape_.wg_small,
                    Stage::small, Kind::bin);
         }
@@ -216,7 +224,41 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
             .count();
     result.node_count = c.nodes;
+    last_ = result;
+    last_max_depth_ = c.max_depth;
     return result;
+}
+
+TreeStats GpuBuilder::last_tree_stats() {
+    TreeStats s;
+    if (last_.node_count == 0) return s;
+    if (!tree_stats_()) {
+        s = tree_stats(download(cl_, last_, BvhParts::nodes), settings_);
+        return s;
+    }
+    const int groups = shape_.bounds_groups;
+    const int per_group = ceil_div(last_.node_count, groups);
+    set_kernel_args(tree_stats_, last_.node_count, per_group, last_.nodes, settings_.k_traversal,
+                    settings_.k_intersect, sah_partials_, count_partials_);
+    launch_kernel(cl_.queue(), tree_stats_, std::size_t(groups) * shape_.wg_plan, shape_.wg_plan);
+    std::vector<double> sah(groups);
+    std::vector<cl_int4> counts(groups);
+    auto& q = cl_.queue();
+    check_cl(q.enqueueReadBuffer(sah_partials_, CL_FALSE, 0, groups * sizeof(double), sah.data()),
+             "clEnqueueReadBuffer(tree stats)");
+    check_cl(
+        q.enqueueReadBuffer(count_partials_, CL_TRUE, 0, groups * sizeof(cl_int4), counts.data()),
+        "clEnqueueReadBuffer(tree stats)");
+    s.nodes = last_.node_count;
+    s.max_depth = last_max_depth_;
+    for (int g = 0; g < groups; ++g) {  // in group order: the same bits every time
+        s.sah_cost += sah[g];
+        s.leaves += counts[g].s[0];
+        s.triangles += counts[g].s[1];
+        s.max_leaf_tris = std::max(s.max_leaf_tris, static_cast<int>(counts[g].s[2]));
+    }
+    s.avg_leaf_tris = s.leaves > 0 ? static_cast<double>(s.triangles) / s.leaves : 0.0;
+    return s;
 }
 
 void GpuBuilder::collect_timings() {

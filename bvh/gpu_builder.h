@@ -31,6 +31,10 @@ class GpuBuilder : public DeviceBuilder {
     // The counters of every level of the last build, in level order.
     std::span<const LevelCounters> last_levels() const override { return levels_; }
 
+    // Reduced over the nodes on the device (kernels/build/tree_stats.cl) where it has
+    // cl_khr_fp64, else from the downloaded nodes.
+    TreeStats last_tree_stats() override;
+
   private:
     enum class Stage { large, medium, small, other };
     enum class Kind { bin, split, partition, other };
@@ -55,6 +59,7 @@ class GpuBuilder : public DeviceBuilder {
     cl::Kernel bin_large_, bin_medium_, reduce_large_, split_large_, split_medium_;
     cl::Kernel partition_large_, partition_medium_, build_subtrees_, place_subtrees_;
     cl::Kernel finalize_leaves_;
+    cl::Kernel tree_stats_;  // null without cl_khr_fp64
 
     // Sized for the largest frame so far (capacity_), never per level.
     int capacity_ = -1;
@@ -64,6 +69,10 @@ class GpuBuilder : public DeviceBuilder {
     cl::Buffer out_indices_, nodes_, node_aux_, decisions_, cursors_;
     cl::Buffer stage_tasks_, groups_, reduce_map_, small_tasks_;
     cl::Buffer subtree_nodes_, subtree_base_, ref_boxes_, scratch_nodes_;  // the small stage
+    cl::Buffer sah_partials_, count_partials_;  // tree_stats, one record per group
+
+    DeviceBvh last_;          // the last build's tree (the buffers above)
+    int last_max_depth_ = 0;  // its deepest leaf, from the level counters
     cl::Buffer partials_, partial_ids_, reduced_, reduced_ids_, counters_, first_bad_;
 
     std::vector<Launch> launches_;

@@ -58,4 +58,9 @@ std::string GpuLaunchShape::defines(int bins_max) const {
     return d;
 }
 
+std::string GpuLaunchShape::tree_stats_defines() const {
+    return "-D REEL_WG_STATS=" + std::to_string(wg_plan) +
+           (strided_loops ? " -D REEL_STRIDED_LOOPS" : "");
+}
+
 }  // namespace reel

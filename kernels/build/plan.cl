@@ -184,12 +184,14 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_lev
     int child_task = scan[lid];
     const int overflow =
         node_base + total_slots > node_capacity || total_children > task_capacity;
+    int deepest = 0; /* of this work-item's leaves; one atomic_max per work-item below */
     for (int i = lo; i < hi && !overflow; ++i) {
         const BuildTask t = tasks[i];
         const SplitDecision d = decisions[i];
         if (d.mode == REEL_SPLIT_LEAF) {
             write_node_links(&nodes[t.node], t.begin, t.count);
             node_aux[t.node] = parity_in;
+            deepest = max(deepest, t.depth);
             continue;
         }
         if (d.mode == REEL_SPLIT_SUBTREE) {
@@ -208,6 +210,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_lev
             if (count <= params.leaf_size) {
                 write_node_links(&nodes[node], begin, count);
                 node_aux[node] = (1 - parity_in) | REEL_AUX_NEEDS_BOX;
+                deepest = max(deepest, t.depth + 1);
                 continue;
             }
             BuildTask c;
@@ -219,6 +222,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_lev
             next_tasks[child_task++] = c;
         }
     }
+    if (deepest > 0) atomic_max(&counters->max_depth, deepest);
     barrier(CLK_GLOBAL_MEM_FENCE);
     if (lid == 0) {
         counters->nodes = node_base + total_slots;

@@ -17,7 +17,8 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_s
     __global const int* small_tasks, const int small_count, __global const BuildTask* tasks,
     const BuildParams params, __global const Aabb* boxes, __global const int* indices_in,
     __global Aabb* ref_boxes, __global int* ref_ids, __global BvhNode* scratch_nodes,
-    __global int* out_indices, __global SplitDecision* decisions, __global int* subtree_nodes) {
+    __global int* out_indices, __global SplitDecision* decisions, __global int* subtree_nodes,
+    __global LevelCounters* counters) {
     __local Bin bins[REEL_WG_SMALL * REEL_BINS3];
     const int k = (int)get_global_id(0);
     if (k >= small_count) return; /* the last group's tail; no barrier follows */
@@ -28,10 +29,12 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_s
         ref_boxes[i] = boxes[id];
         ref_ids[i] = id;
     }
+    int deepest = 0;
     subtree_nodes[task] = build_subtree(
         ref_boxes + t.begin, ref_ids + t.begin, t.count, t.centroids, t.depth, t.begin, params,
         scratch_nodes + 2 * t.begin, out_indices + t.begin,
-        bins + (int)get_local_id(0) * REEL_BINS3);
+        bins + (int)get_local_id(0) * REEL_BINS3, &deepest);
+    atomic_max(&counters->max_depth, deepest); /* a max: the same whatever the order */
     SplitDecision d;
     d.mode = REEL_SPLIT_SUBTREE;
     d.axis = d.position = 0;

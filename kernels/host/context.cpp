@@ -52,6 +52,7 @@ DeviceDescription describe(const cl::Platform& platform, const cl::Device& devic
     d.driver_version = device.getInfo<CL_DRIVER_VERSION>();
     d.correctly_rounded_divide_sqrt =
         (device.getInfo<CL_DEVICE_SINGLE_FP_CONFIG>() & CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT) != 0;
+    d.fp64 = device.getInfo<CL_DEVICE_EXTENSIONS>().find("cl_khr_fp64") != std::string::npos;
     // getInfo strings may carry the C terminator; keep names printable.
     for (std::string* s :
          {&d.platform, &d.name, &d.version, &d.opencl_c_version, &d.driver_version})

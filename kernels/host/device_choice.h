@@ -28,6 +28,7 @@ struct DeviceDescription {
     std::string opencl_c_version;    // CL_DEVICE_OPENCL_C_VERSION
     std::string driver_version;
     bool correctly_rounded_divide_sqrt = false;
+    bool fp64 = false;  // cl_khr_fp64: double in kernels (the device-side tree statistics)
 };
 
 struct DeviceChoice {

@@ -72,6 +72,8 @@ typedef struct LevelCounters {
     i32 status;              /* REEL_STATUS_* */
     i32 triangles;           /* sum of the level's task counts (reel bench's bytes model) */
     i32 small_triangles;     /* the part of them in small tasks (finished as subtrees) */
+    i32 max_depth;           /* deepest leaf so far, root = 0 (atomic_max: order-independent) */
+    i32 pad0, pad1, pad2;
 } LevelCounters;
 
 #define REEL_STATUS_OK 0
@@ -84,6 +86,6 @@ REEL_STATIC_ASSERT(sizeof(BuildTask) == 48, build_task_is_48_bytes);
 REEL_STATIC_ASSERT(sizeof(SplitDecision) == 80, split_decision_is_80_bytes);
 REEL_STATIC_ASSERT(sizeof(StageTask) == 32, stage_task_is_32_bytes);
 REEL_STATIC_ASSERT(sizeof(GroupMap) == 16, group_map_is_16_bytes);
-REEL_STATIC_ASSERT(sizeof(LevelCounters) == 48, level_counters_is_48_bytes);
+REEL_STATIC_ASSERT(sizeof(LevelCounters) == 64, level_counters_is_64_bytes);
 
 #endif

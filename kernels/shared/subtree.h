@@ -65,15 +65,17 @@ REEL_INLINE void subtree_leaf(REEL_GLOBAL BvhNode* n, REEL_GLOBAL const Aabb* bo
 /* Builds the subtree over boxes/ids[0, count) (ids are triangle ids, boxes their boxes; both
  * are reordered in place) whose root has centroid bounds `centroids` and sits at `depth` of
  * the whole tree. Writes nodes[0 .. used) and leaf_ids[0, count); `bins` holds 3 *
- * bins_for_count(count) bins of scratch. Returns the number of nodes used. */
+ * bins_for_count(count) bins of scratch. Returns the number of nodes used; *deepest gets the
+ * depth of its deepest leaf in the whole tree. */
 REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids, i32 count,
                               Aabb centroids, i32 depth, i32 first, BuildParams p,
                               REEL_GLOBAL BvhNode* nodes, REEL_GLOBAL i32* leaf_ids,
-                              REEL_BINS_SPACE Bin* bins) {
+                              REEL_BINS_SPACE Bin* bins, i32* deepest) {
     /* Depth-first with the left child on top: at most one pending right sibling per level
      * below the root, and the depth cap bounds the levels. */
     SubtreeItem stack[REEL_MAX_DEPTH_LIMIT + 1];
     i32 sp = 0, used = 1;
+    *deepest = depth;
     stack[sp].node = 0;
     stack[sp].lo = 0;
     stack[sp].count = count;
@@ -83,6 +85,7 @@ REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids, i32
     while (sp > 0) {
         const SubtreeItem it = stack[--sp];
         REEL_GLOBAL BvhNode* node = &nodes[it.node];
+        if (it.depth > *deepest) *deepest = it.depth; /* only leaves end a path */
         if (it.count <= p.leaf_size) {
             subtree_leaf(node, boxes, ids, it.lo, it.count, first, leaf_ids, 1);
             continue;

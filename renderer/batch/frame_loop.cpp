@@ -41,7 +41,7 @@ std::string format(const char* fmt, double v) {
 struct FrameOutput {
     int frame = 0;
     Image image;
-    Bvh bvh;  // nodes only (tree statistics); see FrameRenderer::build()
+    TreeStats tree;  // of the frame's BVH, for stats.csv; see FrameRenderer::build()
     FrameStats stats;
     double render_ms = 0;  // main-thread wall time of the frame
 };
@@ -112,10 +112,10 @@ class FrameRenderer {
         out.stats.build_bin_ms = t.bin_ms;
         out.stats.build_split_ms = t.split_ms;
         out.stats.build_partition_ms = t.partition_ms;
-        // The CSV's tree columns are computed on the host from the downloaded nodes
-        // (node_count x 32 bytes, about 1/3 of the triangle upload): simple and exact, at
-        // the cost of one read-back per frame. A device-side reduction could replace it.
-        out.bvh = download(cl_, bvh, BvhParts::nodes);
+        // The CSV's tree columns: reduced over the nodes on the device for the device
+        // builder (a few numbers cross instead of node_count x 32 bytes), from the host tree
+        // for a host builder.
+        out.tree = builder_->last_tree_stats();
         return bvh;
     }
 
@@ -291,7 +291,7 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                 writer.push([&, output] {
                     const Clock::time_point write_start = Clock::now();
                     FrameStats& s = output->stats;
-                    const TreeStats tree = tree_stats(output->bvh, job.bvh);
+                    const TreeStats& tree = output->tree;
                     s.sah_cost = tree.sah_cost;
                     s.nodes = tree.nodes;
                     s.leaves = tree.leaves;

@@ -108,7 +108,7 @@ void run_build_bench(const BuildBenchOptions& o) {
                   [&](std::size_t a, std::size_t b) { return totals[a] < totals[b]; });
         const BuildTimings& t = runs[order[order.size() / 2]];
 
-        const double sah = sah_cost(download(cl, bvh, BvhParts::nodes), o.settings);
+        const double sah = builder->last_tree_stats().sah_cost;
         const std::vector<LevelWork> work = level_work(builder->last_levels());
         const BuildTraffic traffic = estimate_build_traffic(n, bvh.node_count, work, o.settings);
         const BuildFloors floors = build_floors(traffic.total_bytes, t.launches, limits);

@@ -73,7 +73,7 @@ void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
                 tracer.render(scene, tris, bvh, camera, render, &stats);
                 trace_ms.push_back(stats.trace_ms);
             }
-            const double sah = sah_cost(download(cl, bvh, BvhParts::nodes), s);
+            const double sah = builder->last_tree_stats().sah_cost;
             rows.push_back({bins, leaf, median(build_ms), sah, median(trace_ms)});
             std::printf("  bins %2d leaf %d: build %8.2f ms  sah %9.3f (%+.2f%%)  trace %8.2f ms\n",
                         bins, leaf, rows.back().build_ms, sah, 100 * (sah / sweep_sah[leaf] - 1),

@@ -139,7 +139,7 @@ void run_trace_bench(const TraceBenchOptions& o) {
             if (t.owner->last_timings().on_device)
                 t.bvh = t.owner->build(input);  // the first build compiled the kernels (JIT)
             t.build_ms = t.owner->last_timings().total_ms;
-            t.sah = sah_cost(download(cl, t.bvh, BvhParts::nodes), BuildSettings{});
+            t.sah = t.owner->last_tree_stats().sah_cost;
             trees.push_back(std::move(t));
         }
 

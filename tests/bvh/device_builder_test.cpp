@@ -10,6 +10,7 @@
 #include "bvh/gpu_builder.h"
 #include "bvh/tree_stats.h"
 #include "bvh/validate.h"
+#include "kernels/host/growing_buffer.h"
 #include "tests/bvh/device_builder_fixtures.h"
 #include "tests/support/error_text.h"
 #include "tests/support/random_triangles.h"
@@ -128,6 +129,41 @@ TEST(GpuBuilder, SmallInputIsOneSubtreeNumberedDepthFirst) {
     }
     EXPECT_GT(inner, 10);
     EXPECT_EQ(static_cast<std::size_t>(2 * inner + 1), bvh.nodes.size());
+}
+
+// The tree statistics reduced on the device equal the host's over the downloaded tree: the
+// counts exactly, the SAH cost but for the order of its sum (depth-first on the host).
+void expect_device_stats_match(const std::vector<Triangle>& tris, const BuildSettings& settings,
+                               const std::string& name) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(shared_context().device_description().fp64) << "PoCL has cl_khr_fp64";
+    GpuBuilder gpu(shared_context(), settings);
+    GrowingBuffer buffer;
+    DeviceTriangles input;
+    input.buffer = buffer.upload(shared_context(), tris.data(), tris.size() * sizeof(Triangle),
+                                 "test triangles");
+    input.count = static_cast<int>(tris.size());
+    const DeviceBvh d = gpu.build(input);
+    const TreeStats device = gpu.last_tree_stats();
+    const TreeStats host = tree_stats(download(shared_context(), d), settings);
+    EXPECT_EQ(device.nodes, host.nodes);
+    EXPECT_EQ(device.leaves, host.leaves);
+    EXPECT_EQ(device.triangles, host.triangles);
+    EXPECT_EQ(device.triangles, static_cast<int>(tris.size()));
+    EXPECT_EQ(device.max_depth, host.max_depth);
+    EXPECT_EQ(device.max_leaf_tris, host.max_leaf_tris);
+    EXPECT_DOUBLE_EQ(device.avg_leaf_tris, host.avg_leaf_tris);
+    EXPECT_NEAR(device.sah_cost, host.sah_cost, 1e-12 * host.sah_cost);
+    EXPECT_EQ(gpu.last_tree_stats().sah_cost, device.sah_cost) << "the same bits again";
+}
+
+TEST(GpuBuilder, TreeStatisticsOnTheDeviceMatchTheHost) {
+    expect_device_stats_match(random_triangles(20000, 41), stage_settings(), "all stages");
+    expect_device_stats_match(random_triangles(300, 42), BuildSettings{}, "one medium split");
+    expect_device_stats_match(random_triangles(1, 43), BuildSettings{}, "a leaf root");
+    // Every triangle on one point: a zero root area, ratios taken as 1; deep index splits.
+    expect_device_stats_match(std::vector<Triangle>(3000, tri(1, 2, 3, 0)), BuildSettings{},
+                              "one point");
 }
 
 TEST(GpuBuilder, EmptyInputGivesEmptyBvh) {

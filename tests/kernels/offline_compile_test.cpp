@@ -5,7 +5,8 @@
 // them with, so a kernel or a switch that stops compiling on a GPU fails here, on PoCL's
 // machine. Variants:
 //  - the builder (kernels/build/gpu_builder.cl): the CPU and the GPU launch shape, for every
-//    bin count from 4 to 64 (the larger of bvh.bins and bvh.top_bins sizes its arrays);
+//    bin count from 4 to 64 (the larger of bvh.bins and bvh.top_bins sizes its arrays), and
+//    its tree statistics (kernels/build/tree_stats.cl) in both shapes;
 //  - the Whitted kernel: no feature, every feature alone, all of them, each at max_depth 0
 //    and 6, in both pixel mappings; the ray counter; the 8-wide layout; the bench's cast in
 //    both pixel mappings; the rig's pose kernels with and without normals and UVs.
@@ -120,10 +121,13 @@ DeviceDescription gpu_device() {
 
 TEST(OfflineCompile, EveryBuilderVariantCompilesForNvidiaAndAmd) {
     std::vector<Variant> variants;
-    for (const DeviceDescription& device : {cpu_device(), gpu_device()})
+    for (const DeviceDescription& device : {cpu_device(), gpu_device()}) {
         for (int bins_max = 4; bins_max <= REEL_MAX_BINS; ++bins_max)
             variants.push_back({"build/gpu_builder.cl",
                                 GpuLaunchShape::for_device(device, bins_max).defines(bins_max)});
+        variants.push_back(
+            {"build/tree_stats.cl", GpuLaunchShape::for_device(device).tree_stats_defines()});
+    }
     expect_all_compile(variants);
 }
 
