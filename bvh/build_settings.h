@@ -10,7 +10,7 @@ namespace reel {
 
 struct BuildSettings {
     int bins = 16;             // bins per axis over the node's centroid bounds, 4..64 (fewer for
-                               // nodes under 20 * (bins - 4) triangles: bins_for_count())
+                               // nodes under 12 * (bins - 4) triangles: bins_for_count())
     int leaf_size = 4;         // a node of at most this many triangles is always a leaf
     int max_leaf_size = 16;    // SAH may stop splitting only at or below this size
     float k_traversal = 1.0f;  // SAH cost of visiting an inner node (K_T)

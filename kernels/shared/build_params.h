@@ -27,12 +27,14 @@ REEL_STATIC_ASSERT(sizeof(BuildParams) == 48, build_params_is_48_bytes);
  * most of the SAH cost and are few, so finer bins there cost little: measured on
  * TransmissionRoughnessTest, 16 bins everywhere give SAH 16.78, 64 bins above 4096
  * triangles 15.87 (Embree 15.86, full sweep 13.90). Small nodes get fewer bins, 4 + count /
- * 20 (Embree's BinMapping, kernels/builders/heuristic_binning.h): a node of 40 triangles has
- * little to gain from 16 positions per axis, and below a few hundred triangles the per-node
- * cost of clearing and sweeping the bins is most of a node's work. */
+ * 12, after Embree's BinMapping (kernels/builders/heuristic_binning.h: 4 + count / 20): a node
+ * of 40 triangles has little to gain from 16 positions per axis, and below a few hundred
+ * triangles clearing and sweeping the bins is most of a node's work. Measured: the small
+ * stage 1.7x faster at 1M triangles; with / 12 rather than / 20 as fast, and SAH over the
+ * sweep oracle 1.015 instead of 1.017 on dragon_res3 (1.012 with 16 bins). */
 REEL_INLINE i32 bins_for_count(i32 count, BuildParams p) {
     if (count > p.top_bins_threshold) return p.top_bins;
-    const i32 scaled = 4 + count / 20;
+    const i32 scaled = 4 + count / 12;
     return scaled < p.bins ? scaled : p.bins;
 }
 
