@@ -68,6 +68,8 @@ void GpuBuilder::reserve(int n) {
         tasks_[i] = cl_.buffer(task_capacity_ * sizeof(BuildTask));
     }
     out_indices_ = cl_.buffer(cap * sizeof(int));
+    sides_ = cl_.buffer(cap);
+    bin_of_ = cl_.buffer(cap * sizeof(cl_uchar4));
     nodes_ = cl_.buffer(node_capacity * sizeof(BvhNode));
     node_aux_ = cl_.buffer(node_capacity * sizeof(int));
     decisions_ = cl_.buffer(task_capacity_ * sizeof(SplitDecision));
@@ -159,7 +161,7 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
         const cl::Buffer& tasks = tasks_[p];
         if (c.large_groups > 0) {
             set_kernel_args(bin_large_, 0, groups_, stage_tasks_, tasks, boxes_, in, partials_,
-                            partial_ids_, params);
+                            partial_ids_, bin_of_, params);
             launch(bin_large_, c.large_groups, shape_.wg_large_medium, Stage::large, Kind::bin);
             set_kernel_args(reduce_large_, reduce_map_, partials_, partial_ids_, reduced_,
                             reduced_ids_, stage_tasks_, tasks, params);
@@ -170,13 +172,13 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
             launch(split_large_, c.large_tasks, shape_.wg_large_medium, Stage::large,
                    Kind::split);
             set_kernel_args(partition_large_, 0, groups_, stage_tasks_, tasks, decisions_,
-                            boxes_, in, out, cursors_, params);
+                            bin_of_, in, out, sides_, cursors_, params);
             launch(partition_large_, c.large_groups, shape_.wg_large_medium, Stage::large,
                    Kind::partition);
         }
         if (c.medium_groups > 0) {
             set_kernel_args(bin_medium_, c.large_groups, groups_, stage_tasks_, tasks, boxes_, in,
-                            partials_, partial_ids_, params);
+                            partials_, partial_ids_, bin_of_, params);
             launch(bin_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium,
                    Kind::bin);
             set_kernel_args(split_medium_, c.large_tasks, stage_tasks_, tasks, partials_,
@@ -185,7 +187,7 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
             launch(split_medium_, c.medium_tasks, shape_.wg_large_medium, Stage::medium,
                    Kind::split);
             set_kernel_args(partition_medium_, c.large_groups, groups_, stage_tasks_, tasks,
-                            decisions_, boxes_, in, out, cursors_, params);
+                            decisions_, bin_of_, in, out, sides_, cursors_, params);
             launch(partition_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium,
                    Kind::partition);
         }

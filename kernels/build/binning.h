@@ -56,7 +56,7 @@ REEL_INLINE void bin_add(__local Bin* bin, Aabb box, f32x4 c) {
  * devices, so this costs what private bins would, without the copy). */
 REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
                             int end, int nb, __local Bin* scratch, __local BinHeader* ids,
-                            BinMapping3 m) {
+                            BinMapping3 m, __global uchar4* bin_of) {
     const int lid = (int)get_local_id(0);
     const int wg = (int)get_local_size(0);
     const int nb3 = 3 * nb;
@@ -70,9 +70,13 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
         const int id = indices[i];
         const Aabb box = boxes[id];
         const f32x4 c = aabb_centroid(box);
-        bin_add(&mine[bin_index(c.x, m.lo[0], m.scale[0], nb)], box, c);
-        bin_add(&mine[nb + bin_index(c.y, m.lo[1], m.scale[1], nb)], box, c);
-        bin_add(&mine[2 * nb + bin_index(c.z, m.lo[2], m.scale[2], nb)], box, c);
+        const int bx = bin_index(c.x, m.lo[0], m.scale[0], nb);
+        const int by = bin_index(c.y, m.lo[1], m.scale[1], nb);
+        const int bz = bin_index(c.z, m.lo[2], m.scale[2], nb);
+        bin_of[i] = (uchar4)((uchar)bx, (uchar)by, (uchar)bz, (uchar)0);
+        bin_add(&mine[bx], box, c);
+        bin_add(&mine[nb + by], box, c);
+        bin_add(&mine[2 * nb + bz], box, c);
         id_range.id_lo = min(id_range.id_lo, id);
         id_range.id_hi = max(id_range.id_hi, id);
     GROUP_LOOP_END
@@ -130,7 +134,7 @@ REEL_INLINE void bin_add_atomic(__local int* bin, Aabb box, f32x4 c) {
 
 REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
                             int end, int nb, __local Bin* scratch, __local BinHeader* ids,
-                            BinMapping3 m) {
+                            BinMapping3 m, __global uchar4* bin_of) {
     const int lid = (int)get_local_id(0);
     const int wg = (int)get_local_size(0);
     const int nb3 = 3 * nb;
@@ -151,11 +155,13 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
         const int id = indices[i];
         const Aabb box = boxes[id];
         const f32x4 c = aabb_centroid(box);
-        bin_add_atomic(&bins[bin_index(c.x, m.lo[0], m.scale[0], nb) * REEL_BIN_INTS], box, c);
-        bin_add_atomic(&bins[(nb + bin_index(c.y, m.lo[1], m.scale[1], nb)) * REEL_BIN_INTS],
-                       box, c);
-        bin_add_atomic(&bins[(2 * nb + bin_index(c.z, m.lo[2], m.scale[2], nb)) * REEL_BIN_INTS],
-                       box, c);
+        const int bx = bin_index(c.x, m.lo[0], m.scale[0], nb);
+        const int by = bin_index(c.y, m.lo[1], m.scale[1], nb);
+        const int bz = bin_index(c.z, m.lo[2], m.scale[2], nb);
+        bin_of[i] = (uchar4)((uchar)bx, (uchar)by, (uchar)bz, (uchar)0);
+        bin_add_atomic(&bins[bx * REEL_BIN_INTS], box, c);
+        bin_add_atomic(&bins[(nb + by) * REEL_BIN_INTS], box, c);
+        bin_add_atomic(&bins[(2 * nb + bz) * REEL_BIN_INTS], box, c);
         atomic_min(&id_range[0], id);
         atomic_max(&id_range[1], id);
     GROUP_LOOP_END

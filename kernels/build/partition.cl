@@ -9,25 +9,37 @@
  * exact min/max/count merges, the index-median fallback splits by id value, and the final
  * leaf pass sorts each leaf's indices. */
 
-/* This work-item's left and right counts over its share of indices[begin, end). */
-REEL_INLINE int2 count_sides(SplitDecision d, float lo, float scale, int nb,
-                        __global const Aabb* boxes, __global const int* indices, int begin,
-                        int end) {
+/* This work-item's left and right counts over its share of indices[begin, end), each
+ * triangle's side kept in sides[i] (1 = left) for the scatter. The sides come from the bins
+ * the binning pass kept per triangle (bin_of; goes_left() of kernels/shared/sah.h, which
+ * recomputes the same bin from the centroid, without the gather), or from the id for an
+ * index-median split: no box is read again this level. */
+REEL_INLINE int2 count_sides(SplitDecision d, __global const uchar4* bin_of,
+                             __global const int* indices, int begin, int end,
+                             __global uchar* sides) {
     int nl = 0, nr = 0;
     GROUP_LOOP_BEGIN(i, begin, end)
-        const int id = indices[i];
-        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, nb)) ++nl; else ++nr;
+        int left;
+        if (d.mode == REEL_SPLIT_INDEX) {
+            left = indices[i] <= d.position;
+        } else {
+            const uchar4 b = bin_of[i];
+            left = (d.axis == 0 ? b.x : (d.axis == 1 ? b.y : b.z)) < d.position;
+        }
+        sides[i] = (uchar)left;
+        nl += left;
+        nr += 1 - left;
     GROUP_LOOP_END
     return (int2)(nl, nr);
 }
 
 /* Writes this work-item's share: left ids from out_l up, right ids from out_r up. */
-REEL_INLINE void scatter_sides(SplitDecision d, float lo, float scale, int nb,
-                          __global const Aabb* boxes, __global const int* indices_in, int begin,
-                          int end, __global int* indices_out, int out_l, int out_r) {
+REEL_INLINE void scatter_sides(__global const uchar* sides, __global const int* indices_in,
+                               int begin, int end, __global int* indices_out, int out_l,
+                               int out_r) {
     GROUP_LOOP_BEGIN(i, begin, end)
         const int id = indices_in[i];
-        if (goes_left(d, aabb_centroid(boxes[id]), id, lo, scale, nb))
+        if (sides[i])
             indices_out[out_l++] = id;
         else
             indices_out[out_r++] = id;
@@ -36,21 +48,19 @@ REEL_INLINE void scatter_sides(SplitDecision d, float lo, float scale, int nb,
 
 REEL_INLINE void partition_share(const int g, __global const GroupMap* groups,
                             __global const StageTask* stage_tasks, __global const BuildTask* tasks,
-                            __global const SplitDecision* decisions, __global const Aabb* boxes,
+                            __global const SplitDecision* decisions,
+                            __global const uchar4* bin_of,
                             __global const int* indices_in, __global int* indices_out,
-                            __global int* cursors, __local int* left_counts,
+                            __global uchar* side_of, __global int* cursors, __local int* left_counts,
                             __local int* right_counts, __local int* bases,
                             const BuildParams params) {
     const GroupMap gm = groups[g];
     const int task = stage_tasks[gm.stage_task].task;
     const SplitDecision d = decisions[task];
     if (d.mode == REEL_SPLIT_LEAF) return; /* uniform per group: no barrier is skipped unevenly */
-    const int nb = bins_for_count(tasks[task].count, params);
-    const BinMapping3 m = bin_mapping_for(tasks[task].centroids, nb);
-    const float lo = m.lo[d.axis], scale = m.scale[d.axis];
     const int lid = (int)get_local_id(0), wg = (int)get_local_size(0);
 
-    const int2 sides = count_sides(d, lo, scale, nb, boxes, indices_in, gm.begin, gm.end);
+    const int2 sides = count_sides(d, bin_of, indices_in, gm.begin, gm.end, side_of);
     left_counts[lid] = sides.x;
     right_counts[lid] = sides.y;
     barrier(CLK_LOCAL_MEM_FENCE);
@@ -68,21 +78,21 @@ REEL_INLINE void partition_share(const int g, __global const GroupMap* groups,
         bases[1] = sr ? atomic_sub(&cursors[2 * task + 1], sr) - sr : 0;
     }
     barrier(CLK_LOCAL_MEM_FENCE);
-    scatter_sides(d, lo, scale, nb, boxes, indices_in, gm.begin, gm.end, indices_out,
-                  bases[0] + left_counts[lid], bases[1] + right_counts[lid]);
+    scatter_sides(side_of, indices_in, gm.begin, gm.end, indices_out, bases[0] + left_counts[lid],
+                  bases[1] + right_counts[lid]);
 }
 
 #define REEL_DEFINE_PARTITION_KERNEL(name)                                                  \
     __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(             \
         const int group_offset, __global const GroupMap* groups,                            \
         __global const StageTask* stage_tasks, __global const BuildTask* tasks,             \
-        __global const SplitDecision* decisions, __global const Aabb* boxes,                \
-        __global const int* indices_in, __global int* indices_out, __global int* cursors,   \
-        const BuildParams params) {                                                         \
+        __global const SplitDecision* decisions, __global const uchar4* bin_of,             \
+        __global const int* indices_in, __global int* indices_out, __global uchar* sides,   \
+        __global int* cursors, const BuildParams params) {                                  \
         __local int left_counts[REEL_WG_LM], right_counts[REEL_WG_LM], bases[2];           \
         partition_share(group_offset + (int)get_group_id(0), groups, stage_tasks, tasks,    \
-                        decisions, boxes, indices_in, indices_out, cursors, left_counts,    \
-                        right_counts, bases, params);                                       \
+                        decisions, bin_of, indices_in, indices_out, sides, cursors,         \
+                        left_counts, right_counts, bases, params);                          \
     }
 
 REEL_DEFINE_PARTITION_KERNEL(partition_large)

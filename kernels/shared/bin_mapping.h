@@ -21,4 +21,27 @@ REEL_INLINE i32 bin_index(float centroid, float lo, float scale, i32 bins) {
     return b < 0 ? 0 : (b > bins - 1 ? bins - 1 : b);
 }
 
+/* bin_index() on x, y and z at once (w ignored): per lane the same subtraction, product,
+ * truncation toward zero and clamp, hence the same bins; on the device one float4 pass. */
+typedef struct BinIndex3 {
+    i32 x, y, z;
+} BinIndex3;
+
+REEL_INLINE BinIndex3 bin_index3(f32x4 centroid, f32x4 lo, f32x4 scale, i32 bins) {
+    BinIndex3 r;
+#ifdef REEL_OPENCL_C
+    /* convert_int4 rounds toward zero, as the scalar cast does; the values are in
+     * [0, 0.99 * bins] (or 0 on an invalid axis, scale 0). */
+    const int4 b = clamp(convert_int4((centroid - lo) * scale), (int4)(0), (int4)(bins - 1));
+    r.x = b.x;
+    r.y = b.y;
+    r.z = b.z;
+#else
+    r.x = bin_index(centroid.x, lo.x, scale.x, bins);
+    r.y = bin_index(centroid.y, lo.y, scale.y, bins);
+    r.z = bin_index(centroid.z, lo.z, scale.z, bins);
+#endif
+    return r;
+}
+
 #endif

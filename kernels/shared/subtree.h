@@ -91,10 +91,12 @@ REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids, i32
             continue;
         }
         const i32 nb = bins_for_count(it.count, p);
-        const float origin[3] = {it.centroids.lo.x, it.centroids.lo.y, it.centroids.lo.z};
-        const float scale[3] = {bin_scale(it.centroids.lo.x, it.centroids.hi.x, nb),
-                                bin_scale(it.centroids.lo.y, it.centroids.hi.y, nb),
-                                bin_scale(it.centroids.lo.z, it.centroids.hi.z, nb)};
+        const f32x4 origin = it.centroids.lo;
+        f32x4 scale = it.centroids.lo;
+        scale.x = bin_scale(it.centroids.lo.x, it.centroids.hi.x, nb);
+        scale.y = bin_scale(it.centroids.lo.y, it.centroids.hi.y, nb);
+        scale.z = bin_scale(it.centroids.lo.z, it.centroids.hi.z, nb);
+        scale.w = 0.0f;
         for (i32 b = 0; b < 3 * nb; ++b) bins[b] = bin_empty();
         BinHeader range;
         range.id_lo = 0x7FFFFFFF;
@@ -103,13 +105,16 @@ REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids, i32
         for (i32 k = it.lo; k < it.lo + it.count; ++k) {
             const Aabb box = boxes[k];
             const f32x4 c = aabb_centroid(box);
-            for (i32 axis = 0; axis < 3; ++axis) {
-                REEL_BINS_SPACE Bin* bin =
-                    &bins[axis * nb +
-                          bin_index(f32x4_axis(c, axis), origin[axis], scale[axis], nb)];
-                bin->box = aabb_union(bin->box, box);
-                bin->count += 1;
-            }
+            const BinIndex3 b = bin_index3(c, origin, scale, nb);
+            REEL_BINS_SPACE Bin* bx = &bins[b.x];
+            REEL_BINS_SPACE Bin* by = &bins[nb + b.y];
+            REEL_BINS_SPACE Bin* bz = &bins[2 * nb + b.z];
+            bx->box = aabb_union(bx->box, box);
+            bx->count += 1;
+            by->box = aabb_union(by->box, box);
+            by->count += 1;
+            bz->box = aabb_union(bz->box, box);
+            bz->count += 1;
             const i32 id = ids[k];
             range.id_lo = id < range.id_lo ? id : range.id_lo;
             range.id_hi = id > range.id_hi ? id : range.id_hi;
@@ -126,7 +131,7 @@ REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids, i32
          * triangle is classified once, so the children's centroid bounds are gathered here
          * rather than kept per bin (which would double the binning's read-modify-writes):
          * exact min/max over the same centroids, so the same bits choose_split() would give. */
-        const float lo = origin[d.axis], sc = scale[d.axis];
+        const float lo = f32x4_axis(origin, d.axis), sc = f32x4_axis(scale, d.axis);
         Aabb left_centroids = aabb_empty(), right_centroids = aabb_empty();
         i32 i = it.lo, j = it.lo + it.count - 1;
         while (i <= j) {
