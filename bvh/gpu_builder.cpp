@@ -59,12 +59,12 @@ void GpuBuilder::reserve(int n) {
     const int bins3 = 3 * std::max(settings_.bins, settings_.top_bins);
     const std::size_t node_capacity = 2 * static_cast<std::size_t>(cap);
 
-    boxes_ = cl_.buffer(cap * sizeof(Aabb));
     bounds_partials_ = cl_.buffer(shape_.bounds_groups * sizeof(Bounds6));
     root_box_ = cl_.buffer(sizeof(Aabb));
     root_centroids_ = cl_.buffer(sizeof(Aabb));
     for (int i = 0; i < 2; ++i) {
         indices_[i] = cl_.buffer(cap * sizeof(int));
+        boxes_[i] = cl_.buffer(cap * sizeof(Aabb));
         tasks_[i] = cl_.buffer(task_capacity_ * sizeof(BuildTask));
     }
     out_indices_ = cl_.buffer(cap * sizeof(int));
@@ -80,7 +80,6 @@ void GpuBuilder::reserve(int n) {
     small_tasks_ = cl_.buffer(task_capacity_ * sizeof(int));
     subtree_nodes_ = cl_.buffer(task_capacity_ * sizeof(int));
     subtree_base_ = cl_.buffer(task_capacity_ * sizeof(int));
-    ref_boxes_ = cl_.buffer(cap * sizeof(Aabb));
     scratch_nodes_ = cl_.buffer(node_capacity * sizeof(BvhNode));
     partials_ = cl_.buffer(std::size_t(group_capacity_) * bins3 * sizeof(Bin));
     partial_ids_ = cl_.buffer(group_capacity_ * sizeof(BinHeader));
@@ -136,7 +135,7 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
     check_cl(q.enqueueFillBuffer(first_bad_, n, 0, sizeof(int)), "clEnqueueFillBuffer(first_bad)");
 
     const int per_group = ceil_div(n, shape_.bounds_groups);
-    set_kernel_args(prim_bounds_, triangles, n, per_group, boxes_, indices_[0], bounds_partials_,
+    set_kernel_args(prim_bounds_, triangles, n, per_group, boxes_[0], indices_[0], bounds_partials_,
                     first_bad_);
     launch(prim_bounds_, shape_.bounds_groups, shape_.wg_plan, Stage::other, Kind::other);
     set_kernel_args(reduce_bounds_, bounds_partials_, shape_.bounds_groups, root_box_,
@@ -158,9 +157,10 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
             throw InternalError("gpu builder: more levels than the depth cap allows");
         const int p = level & 1;
         const cl::Buffer &in = indices_[p], &out = indices_[1 - p];
+        const cl::Buffer &boxes_in = boxes_[p], &boxes_out = boxes_[1 - p];
         const cl::Buffer& tasks = tasks_[p];
         if (c.large_groups > 0) {
-            set_kernel_args(bin_large_, 0, groups_, stage_tasks_, tasks, boxes_, in, partials_,
+            set_kernel_args(bin_large_, 0, groups_, stage_tasks_, tasks, boxes_in, in, partials_,
                             partial_ids_, bin_of_, params);
             launch(bin_large_, c.large_groups, shape_.wg_large_medium, Stage::large, Kind::bin);
             set_kernel_args(reduce_large_, reduce_map_, partials_, partial_ids_, reduced_,
@@ -172,12 +172,12 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
             launch(split_large_, c.large_tasks, shape_.wg_large_medium, Stage::large,
                    Kind::split);
             set_kernel_args(partition_large_, 0, groups_, stage_tasks_, tasks, decisions_,
-                            bin_of_, in, out, sides_, cursors_, params);
+                            bin_of_, in, out, boxes_in, boxes_out, sides_, cursors_, params);
             launch(partition_large_, c.large_groups, shape_.wg_large_medium, Stage::large,
                    Kind::partition);
         }
         if (c.medium_groups > 0) {
-            set_kernel_args(bin_medium_, c.large_groups, groups_, stage_tasks_, tasks, boxes_, in,
+            set_kernel_args(bin_medium_, c.large_groups, groups_, stage_tasks_, tasks, boxes_in, in,
                             partials_, partial_ids_, bin_of_, params);
             launch(bin_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium,
                    Kind::bin);
@@ -187,16 +187,16 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
             launch(split_medium_, c.medium_tasks, shape_.wg_large_medium, Stage::medium,
                    Kind::split);
             set_kernel_args(partition_medium_, c.large_groups, groups_, stage_tasks_, tasks,
-                            decisions_, bin_of_, in, out, sides_, cursors_, params);
+                            decisions_, bin_of_, in, out, boxes_in, boxes_out, sides_, cursors_,
+                            params);
             launch(partition_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium,
                    Kind::partition);
         }
         if (c.small_tasks > 0) {
-            // The subtree's ids are reordered in `out` at the task's own range, which no
-            // other task of this level or the next one uses.
-            set_kernel_args(build_subtrees_, small_tasks_, c.small_tasks, tasks, params, boxes_, in,
-                            ref_boxes_, out, scratch_nodes_, out_indices_, decisions_,
-                            subtree_nodes_, counters_);
+            // In place: a small task's range of `in` and `boxes_in` is read by it alone.
+            set_kernel_args(build_subtrees_, small_tasks_, c.small_tasks, tasks, params, boxes_in,
+                            in, scratch_nodes_, out_indices_, decisions_, subtree_nodes_,
+                            counters_);
             launch(build_subtrees_, ceil_div(c.small_tasks, shape_.wg_small), shape_.wg_small,
                    Stage::small, Kind::bin);
         }
@@ -216,7 +216,7 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
     check_status(c, level);
 
     set_kernel_args(finalize_leaves_, c.nodes, nodes_, node_aux_, indices_[0], indices_[1],
-                    boxes_, out_indices_);
+                    boxes_[0], boxes_[1], out_indices_);
     launch(finalize_leaves_, ceil_div(c.nodes, shape_.wg_plan), shape_.wg_plan, Stage::other,
            Kind::other);
     check_cl(q.finish(), "clFinish(gpu build)");

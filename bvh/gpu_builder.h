@@ -64,12 +64,14 @@ class GpuBuilder : public DeviceBuilder {
     // Sized for the largest frame so far (capacity_), never per level.
     int capacity_ = -1;
     int task_capacity_ = 0, group_capacity_ = 0;
-    cl::Buffer boxes_, bounds_partials_, root_box_, root_centroids_;
-    std::array<cl::Buffer, 2> indices_, tasks_;
+    cl::Buffer bounds_partials_, root_box_, root_centroids_;
+    // Ping-pong by level: triangle ids and their boxes in the same order (boxes_[p][i] is the
+    // box of indices_[p][i]), so that every pass reads both in order.
+    std::array<cl::Buffer, 2> indices_, boxes_, tasks_;
     cl::Buffer out_indices_, nodes_, node_aux_, decisions_, cursors_;
     cl::Buffer bin_of_, sides_;  // per index position: its bins (x, y, z), its side (1 = left)
     cl::Buffer stage_tasks_, groups_, reduce_map_, small_tasks_;
-    cl::Buffer subtree_nodes_, subtree_base_, ref_boxes_, scratch_nodes_;  // the small stage
+    cl::Buffer subtree_nodes_, subtree_base_, scratch_nodes_;  // the small stage
     cl::Buffer sah_partials_, count_partials_;  // tree_stats, one record per group
 
     DeviceBvh last_;          // the last build's tree (the buffers above)

@@ -50,7 +50,8 @@ REEL_INLINE void bin_add(__local Bin* bin, Aabb box, f32x4 c) {
 }
 
 #ifndef REEL_BIN_SHARED_ATOMICS
-/* Bins indices[begin, end) (this group's share) into 3 * nb bins and leaves the group's
+/* Bins indices[begin, end) (this group's share; boxes[i] is the box of triangle indices[i])
+ * into 3 * nb bins and leaves the group's
  * merged bins in scratch[0 .. 3 * nb) and the id range in ids[0]. scratch holds
  * wg * 3 * nb bins: row w is work-item w's own bins (local memory is plain RAM on CPU
  * devices, so this costs what private bins would, without the copy). */
@@ -68,7 +69,7 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
     id_range.pad0 = id_range.pad1 = 0;
     GROUP_LOOP_BEGIN(i, begin, end)
         const int id = indices[i];
-        const Aabb box = boxes[id];
+        const Aabb box = boxes[i]; /* boxes travel with their ids: read in order */
         const f32x4 c = aabb_centroid(box);
         const int bx = bin_index(c.x, m.lo[0], m.scale[0], nb);
         const int by = bin_index(c.y, m.lo[1], m.scale[1], nb);
@@ -153,7 +154,7 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
     barrier(CLK_LOCAL_MEM_FENCE);
     GROUP_LOOP_BEGIN(i, begin, end)
         const int id = indices[i];
-        const Aabb box = boxes[id];
+        const Aabb box = boxes[i]; /* boxes travel with their ids: read in order */
         const f32x4 c = aabb_centroid(box);
         const int bx = bin_index(c.x, m.lo[0], m.scale[0], nb);
         const int by = bin_index(c.y, m.lo[1], m.scale[1], nb);

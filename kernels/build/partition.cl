@@ -33,16 +33,17 @@ REEL_INLINE int2 count_sides(SplitDecision d, __global const uchar4* bin_of,
     return (int2)(nl, nr);
 }
 
-/* Writes this work-item's share: left ids from out_l up, right ids from out_r up. */
+/* Writes this work-item's share: left ids and their boxes from out_l up, right ones from out_r
+ * up. The boxes move with the ids, so that every pass of the next level reads them in order:
+ * two sequential output streams per work-item instead of a gather by id per triangle. */
 REEL_INLINE void scatter_sides(__global const uchar* sides, __global const int* indices_in,
-                               int begin, int end, __global int* indices_out, int out_l,
+                               __global const Aabb* boxes_in, int begin, int end,
+                               __global int* indices_out, __global Aabb* boxes_out, int out_l,
                                int out_r) {
     GROUP_LOOP_BEGIN(i, begin, end)
-        const int id = indices_in[i];
-        if (sides[i])
-            indices_out[out_l++] = id;
-        else
-            indices_out[out_r++] = id;
+        const int dst = sides[i] ? out_l++ : out_r++;
+        indices_out[dst] = indices_in[i];
+        boxes_out[dst] = boxes_in[i];
     GROUP_LOOP_END
 }
 
@@ -51,6 +52,7 @@ REEL_INLINE void partition_share(const int g, __global const GroupMap* groups,
                             __global const SplitDecision* decisions,
                             __global const uchar4* bin_of,
                             __global const int* indices_in, __global int* indices_out,
+                            __global const Aabb* boxes_in, __global Aabb* boxes_out,
                             __global uchar* side_of, __global int* cursors, __local int* left_counts,
                             __local int* right_counts, __local int* bases,
                             const BuildParams params) {
@@ -78,8 +80,8 @@ REEL_INLINE void partition_share(const int g, __global const GroupMap* groups,
         bases[1] = sr ? atomic_sub(&cursors[2 * task + 1], sr) - sr : 0;
     }
     barrier(CLK_LOCAL_MEM_FENCE);
-    scatter_sides(side_of, indices_in, gm.begin, gm.end, indices_out, bases[0] + left_counts[lid],
-                  bases[1] + right_counts[lid]);
+    scatter_sides(side_of, indices_in, boxes_in, gm.begin, gm.end, indices_out, boxes_out,
+                  bases[0] + left_counts[lid], bases[1] + right_counts[lid]);
 }
 
 #define REEL_DEFINE_PARTITION_KERNEL(name)                                                  \
@@ -87,11 +89,13 @@ REEL_INLINE void partition_share(const int g, __global const GroupMap* groups,
         const int group_offset, __global const GroupMap* groups,                            \
         __global const StageTask* stage_tasks, __global const BuildTask* tasks,             \
         __global const SplitDecision* decisions, __global const uchar4* bin_of,             \
-        __global const int* indices_in, __global int* indices_out, __global uchar* sides,   \
+        __global const int* indices_in, __global int* indices_out,                          \
+        __global const Aabb* boxes_in, __global Aabb* boxes_out, __global uchar* sides,     \
         __global int* cursors, const BuildParams params) {                                  \
         __local int left_counts[REEL_WG_LM], right_counts[REEL_WG_LM], bases[2];           \
         partition_share(group_offset + (int)get_group_id(0), groups, stage_tasks, tasks,    \
-                        decisions, bin_of, indices_in, indices_out, sides, cursors,         \
+                        decisions, bin_of, indices_in, indices_out, boxes_in, boxes_out,    \
+                        sides, cursors,                                                     \
                         left_counts, right_counts, bases, params);                          \
     }
 

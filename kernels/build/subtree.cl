@@ -1,12 +1,12 @@
 /* The small stage (nodes under small_threshold triangles): each node's whole subtree in one
  * work-item, by build_subtree() of kernels/shared/subtree.h, which the binned-cpu builder
  * runs too. Two launches per level:
- *  - build_subtrees, before emit_level: copies the node's boxes and ids once into a
- *    contiguous run (boxes into ref_boxes, ids into the other ping-pong buffer, both at the
- *    node's own range, which no other task of the level touches), builds the subtree into
- *    scratch_nodes at 2 * begin (a subtree over n triangles has at most 2n - 1 nodes, so the
- *    tasks' regions are disjoint) and writes the leaves' sorted ids straight into the final
- *    index array; emit_level then reserves the subtree's node slots in its ordered scan;
+ *  - build_subtrees, before emit_level: builds the subtree over the node's ids and boxes in
+ *    place, in the level's input buffers at the node's own range (no other task reads it, at
+ *    this level or later: the leaves' sorted ids go straight into the final index array),
+ *    into scratch_nodes at 2 * begin (a subtree over n triangles has at most 2n - 1 nodes, so
+ *    the tasks' regions are disjoint); emit_level then reserves the subtree's node slots in
+ *    its ordered scan;
  *  - place_subtrees, after emit_level: copies each subtree to its slots, local child links
  *    made global, and marks its leaves final for finalize_leaves.
  * One work-item per task and no atomics: the result is the same bytes on every run. */
@@ -15,8 +15,8 @@
 
 __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_subtrees(
     __global const int* small_tasks, const int small_count, __global const BuildTask* tasks,
-    const BuildParams params, __global const Aabb* boxes, __global const int* indices_in,
-    __global Aabb* ref_boxes, __global int* ref_ids, __global BvhNode* scratch_nodes,
+    const BuildParams params, __global Aabb* boxes, __global int* indices,
+    __global BvhNode* scratch_nodes,
     __global int* out_indices, __global SplitDecision* decisions, __global int* subtree_nodes,
     __global LevelCounters* counters) {
     __local Bin bins[REEL_WG_SMALL * REEL_BINS3];
@@ -24,14 +24,9 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_s
     if (k >= small_count) return; /* the last group's tail; no barrier follows */
     const int task = small_tasks[k];
     const BuildTask t = tasks[task];
-    for (int i = t.begin; i < t.begin + t.count; ++i) {
-        const int id = indices_in[i];
-        ref_boxes[i] = boxes[id];
-        ref_ids[i] = id;
-    }
     int deepest = 0;
     subtree_nodes[task] = build_subtree(
-        ref_boxes + t.begin, ref_ids + t.begin, t.count, t.centroids, t.depth, t.begin, params,
+        boxes + t.begin, indices + t.begin, t.count, t.centroids, t.depth, t.begin, params,
         scratch_nodes + 2 * t.begin, out_indices + t.begin,
         bins + (int)get_local_id(0) * REEL_BINS3, &deepest);
     atomic_max(&counters->max_depth, deepest); /* a max: the same whatever the order */

@@ -111,6 +111,18 @@ void add_bvh_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--leaf", o->settings.leaf_size, "leaf size")->capture_default_str();
     cmd->add_option("--max-leaf", o->settings.max_leaf_size, "largest leaf SAH may keep")
         ->capture_default_str();
+    cmd->add_option("--top-bins", o->settings.top_bins,
+                    "bins per axis above --top-bins-threshold triangles")
+        ->capture_default_str();
+    cmd->add_option("--top-bins-threshold", o->settings.top_bins_threshold,
+                    "nodes of more triangles bin with --top-bins")
+        ->capture_default_str();
+    cmd->add_option("--small-threshold", o->settings.small_threshold,
+                    "nodes of fewer triangles are finished as whole subtrees")
+        ->capture_default_str();
+    cmd->add_option("--large-threshold", o->settings.large_threshold,
+                    "nodes of more triangles take the large stage")
+        ->capture_default_str();
     cmd->add_option("--repeat", o->repeat, "timed builds after one warm-up (median reported)")
         ->capture_default_str()
         ->check(CLI::Range(1, 1000));
