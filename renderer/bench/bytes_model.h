@@ -6,16 +6,17 @@
 // What each pass touches (kernels/build/, struct sizes from kernels/shared/):
 // - prim_bounds, once: read each Triangle (48 B), write its Aabb (32 B) and index (4 B).
 // - per level, over the triangles of its large and medium tasks (LevelCounters::triangles
-//   minus small_triangles): binning reads index + box (36 B); the partition's count pass reads
-//   them again (36 B) and its scatter pass reads them a third time and writes the index
-//   (40 B): 112 B per triangle. Tasks that the SAH turns into leaves skip the partition, so
-//   this is an upper bound.
-// - per level, over the triangles of its small tasks, each finished as a whole subtree
-//   (kernels/build/subtree.cl): index + box read once (36 B) and copied into a contiguous run
-//   (36 B), which every split below works on in cache, and the final index written (4 B):
-//   76 B per triangle; each subtree node is written to scratch, read and written to its slot
-//   (96 B). The subtrees' nodes are not counted per level; the model gives them the nodes'
-//   share of the small triangles (nodes x small triangles / triangles).
+//   minus small_triangles), ids and boxes both in index order: binning reads index + box
+//   (36 B) and writes the triangle's three bins (4 B); the partition's count pass reads the
+//   bins (4 B) and writes the side (1 B); its scatter reads side, index and box (37 B) and
+//   writes index and box (36 B): 118 B per triangle. Tasks that the SAH turns into leaves
+//   skip the partition, so this is an upper bound.
+// - per level, over the triangles of its small tasks, each finished as a whole subtree in
+//   place (kernels/build/subtree.cl): index + box read once (36 B), every split below working
+//   in cache, and the final index written (4 B): 40 B per triangle; each subtree node is
+//   written to scratch, read and written to its slot (96 B). The subtrees' nodes are not
+//   counted per level; the model gives them the nodes' share of the small triangles (nodes x
+//   small triangles / triangles).
 // - per level, per work-group of the large and medium stages: its partial bins (3 axes x
 //   bins x 80 B + a 16 B header) written once and read once by the merge, plus its group
 //   map record (16 B) written by planning and read by bin and partition; per cross-group
@@ -27,7 +28,7 @@
 //   its two cursors (8 B): 360 B.
 // - finalize_leaves, once: read every node and its aux word (36 B); per triangle read the
 //   level's index, write the output index, and read its box for emitted leaves (40 B).
-// Small-stage work-groups merge in local memory, which the model does not count.
+// The subtree stage's work inside a subtree stays in cache and is not counted.
 
 #include <span>
 #include <vector>
@@ -56,8 +57,8 @@ struct BuildTraffic {
 };
 
 // Per-triangle and per-record byte counts of the model (see above), for tests and the report.
-constexpr double kLevelBytesPerTriangle = 112;
-constexpr double kSubtreeBytesPerTriangle = 76;
+constexpr double kLevelBytesPerTriangle = 118;
+constexpr double kSubtreeBytesPerTriangle = 40;
 constexpr double kSubtreeBytesPerNode = 96;
 constexpr double kTaskBytes = 360;
 constexpr double kGroupMapBytes = 3 * 16;
