@@ -9,16 +9,15 @@ namespace {
 
 void require_range(const char* key, int value, int lo, int hi) {
     if (value < lo || value > hi)
-        throw Error::about_key(std::string("bvh.") + key,
-                               "must be " + std::to_string(lo) + ".." + std::to_string(hi) +
-                                   " (got " + std::to_string(value) + ")");
+        throw Error::about_key(std::string("bvh.") + key, "must be " + std::to_string(lo) + ".." +
+                                                              std::to_string(hi) + " (got " +
+                                                              std::to_string(value) + ")");
 }
 
 void require_positive(const char* key, float value) {
     if (!(value > 0.0f) || !std::isfinite(value))
-        throw Error::about_key(std::string("bvh.") + key,
-                               "must be a positive finite number (got " +
-                                   std::to_string(value) + ")");
+        throw Error::about_key(std::string("bvh.") + key, "must be a positive finite number (got " +
+                                                              std::to_string(value) + ")");
 }
 
 }  // namespace

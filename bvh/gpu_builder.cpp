@@ -171,8 +171,8 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
                             reduced_, reduced_ids_, params, nodes_, decisions_, cursors_);
             launch(split_large_, c.large_tasks, shape_.wg_large_medium, Stage::large,
                    Kind::split);
-            set_kernel_args(partition_large_, 0, groups_, stage_tasks_, tasks, decisions_,
-                            bin_of_, in, out, boxes_in, boxes_out, sides_, cursors_, params);
+            set_kernel_args(partition_large_, 0, groups_, stage_tasks_, tasks, decisions_, bin_of_,
+                            in, out, boxes_in, boxes_out, sides_, cursors_, params);
             launch(partition_large_, c.large_groups, shape_.wg_large_medium, Stage::large,
                    Kind::partition);
         }

@@ -72,7 +72,7 @@ class GpuBuilder : public DeviceBuilder {
     cl::Buffer bin_of_, sides_;  // per index position: its bins (x, y, z), its side (1 = left)
     cl::Buffer stage_tasks_, groups_, reduce_map_, small_tasks_;
     cl::Buffer subtree_nodes_, subtree_base_, scratch_nodes_;  // the small stage
-    cl::Buffer sah_partials_, count_partials_;  // tree_stats, one record per group
+    cl::Buffer sah_partials_, count_partials_;                 // tree_stats, one record per group
 
     DeviceBvh last_;          // the last build's tree (the buffers above)
     int last_max_depth_ = 0;  // its deepest leaf, from the level counters

@@ -81,8 +81,7 @@ Image Tracer::render(const FrameScene& scene, const DeviceGeometry& geometry, co
         throw Error("tracer: the BVH holds " + std::to_string(bvh.triangles) +
                     " triangles, the scene " + std::to_string(n));
     const TraceFeatures features = scene_features(scene, geometry.has_normals, geometry.has_uvs);
-    defines_ =
-        trace_defines(features, settings.max_depth) + pixel_mapping_defines(mapping_);
+    defines_ = trace_defines(features, settings.max_depth) + pixel_mapping_defines(mapping_);
     cl::Kernel& kernel = whitted_.get(defines_);
 
     const auto upload_start = std::chrono::steady_clock::now();

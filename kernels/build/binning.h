@@ -56,8 +56,8 @@ REEL_INLINE void bin_add(__local Bin* bin, Aabb box, f32x4 c) {
  * wg * 3 * nb bins: row w is work-item w's own bins (local memory is plain RAM on CPU
  * devices, so this costs what private bins would, without the copy). */
 REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
-                            int end, int nb, __local Bin* scratch, __local BinHeader* ids,
-                            BinMapping3 m, __global uchar4* bin_of) {
+                                 int end, int nb, __local Bin* scratch, __local BinHeader* ids,
+                                 BinMapping3 m, __global uchar4* bin_of) {
     const int lid = (int)get_local_id(0);
     const int wg = (int)get_local_size(0);
     const int nb3 = 3 * nb;
@@ -134,8 +134,8 @@ REEL_INLINE void bin_add_atomic(__local int* bin, Aabb box, f32x4 c) {
 }
 
 REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
-                            int end, int nb, __local Bin* scratch, __local BinHeader* ids,
-                            BinMapping3 m, __global uchar4* bin_of) {
+                                 int end, int nb, __local Bin* scratch, __local BinHeader* ids,
+                                 BinMapping3 m, __global uchar4* bin_of) {
     const int lid = (int)get_local_id(0);
     const int wg = (int)get_local_size(0);
     const int nb3 = 3 * nb;

@@ -24,8 +24,8 @@ struct DeviceDescription {
     unsigned long long local_mem_bytes = 0;
     unsigned long long max_alloc_bytes = 0;
     std::size_t max_work_group_size = 0;
-    std::string version;             // CL_DEVICE_VERSION
-    std::string opencl_c_version;    // CL_DEVICE_OPENCL_C_VERSION
+    std::string version;           // CL_DEVICE_VERSION
+    std::string opencl_c_version;  // CL_DEVICE_OPENCL_C_VERSION
     std::string driver_version;
     bool correctly_rounded_divide_sqrt = false;
     bool fp64 = false;  // cl_khr_fp64: double in kernels (the device-side tree statistics)

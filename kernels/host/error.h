@@ -15,9 +15,9 @@ struct FileLoc {
         : path(std::move(path_)), line(line_), column(column_), key(std::move(key_)) {}
 
     std::string path;
-    int line = 0;    // 1-based; 0 when unknown
-    int column = 0;  // 1-based; 0 when unknown
-    std::string key; // YAML key path such as "image.width", when the file is a job
+    int line = 0;     // 1-based; 0 when unknown
+    int column = 0;   // 1-based; 0 when unknown
+    std::string key;  // YAML key path such as "image.width", when the file is a job
 };
 
 // "job.yaml:3:7: image.width"
@@ -71,7 +71,7 @@ class InternalError : public Error {
 }  // namespace reel
 
 // Always on, also in release builds: invariants guard against silently wrong frames.
-#define REEL_CHECK(cond)                                                            \
-    do {                                                                            \
-        if (!(cond)) ::reel::throw_internal_error(__FILE__, __LINE__, #cond);       \
+#define REEL_CHECK(cond)                                                      \
+    do {                                                                      \
+        if (!(cond)) ::reel::throw_internal_error(__FILE__, __LINE__, #cond); \
     } while (0)

@@ -80,9 +80,8 @@ const std::vector<std::string>& trace_csv_columns() {
 
 const std::vector<std::string>& trace_builders_csv_columns() {
     static const std::vector<std::string> columns = {
-        "scene",       "triangles",      "builder",    "build_ms",
-        "sah_cost",    "config",         "trace_ms",   "trace_ms_min", "primary_rays",
-        "shadow_rays", "secondary_rays", "mrays_per_s"};
+        "scene",    "triangles",    "builder",      "build_ms",    "sah_cost",       "config",
+        "trace_ms", "trace_ms_min", "primary_rays", "shadow_rays", "secondary_rays", "mrays_per_s"};
     return columns;
 }
 
@@ -236,18 +235,18 @@ void run_trace_bench(const TraceBenchOptions& o) {
                 return t.builder == run.builder;
             });
             const double ms = median(run.ms);
-            builders_table.add_row(
-                {spec, csv_number(n), run.builder, csv_number(tree.build_ms),
-                 csv_number(tree.sah), kConfigs[run.config].name, csv_number(ms),
-                 csv_number(*std::min_element(run.ms.begin(), run.ms.end())),
-                 csv_number(run.stats.primary_rays), csv_number(run.stats.shadow_rays),
-                 csv_number(run.stats.secondary_rays),
-                 csv_number(ms > 0 ? run.stats.rays() / (ms * 1e3) : kNan)});
+            builders_table.add_row({spec, csv_number(n), run.builder, csv_number(tree.build_ms),
+                                    csv_number(tree.sah), kConfigs[run.config].name, csv_number(ms),
+                                    csv_number(*std::min_element(run.ms.begin(), run.ms.end())),
+                                    csv_number(run.stats.primary_rays),
+                                    csv_number(run.stats.shadow_rays),
+                                    csv_number(run.stats.secondary_rays),
+                                    csv_number(ms > 0 ? run.stats.rays() / (ms * 1e3) : kNan)});
             std::printf(
                 "  %-13s %-8s build %9.2f ms  sah %9.3f  trace %9.2f ms (layout %6.2f)  "
                 "%7.2f Mrays/s\n",
-                run.builder.c_str(), kConfigs[run.config].name, tree.build_ms, tree.sah,
-                ms, median(run.layout_ms), ms > 0 ? run.stats.rays() / (ms * 1e3) : 0.0);
+                run.builder.c_str(), kConfigs[run.config].name, tree.build_ms, tree.sah, ms,
+                median(run.layout_ms), ms > 0 ? run.stats.rays() / (ms * 1e3) : 0.0);
             if (run.builder == kDeviceBuilder) gpu_runs[run.config] = &run;
         }
         if (!gpu_runs[0]) continue;  // the ray-kind split is measured on the gpu builder's tree

@@ -56,8 +56,8 @@ struct Job {
     MissingFrames missing_frames = MissingFrames::error;
     double fps = 24.0;  // frame f is evaluated at time f / fps seconds
     JobCamera camera;
-    RenderSettings render;        // image.{width,height,spp} and render.{max_depth,...}
-    std::vector<Light> lights;    // added to the scene's own lights; cone angles in radians
+    RenderSettings render;      // image.{width,height,spp} and render.{max_depth,...}
+    std::vector<Light> lights;  // added to the scene's own lights; cone angles in radians
     std::string builder = kDeviceBuilder;  // bvh.builder: gpu, or a host reference builder
     BuildSettings bvh;
     DeviceType device = DeviceType::any;  // device.type

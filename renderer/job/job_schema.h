@@ -24,9 +24,9 @@ inline constexpr const char* kRenderKeys[] = {"max_depth", "background", "ambien
 inline constexpr const char* kLightKeys[] = {"type",      "position",   "direction", "color",
                                              "intensity", "inner_cone", "outer_cone"};
 inline constexpr const char* kBvhKeys[] = {
-    "builder",     "bins",          "top_bins",        "top_bins_threshold",
-    "leaf_size",   "max_leaf_size", "k_traversal",     "k_intersect",
-    "large_threshold", "small_threshold", "max_depth"};
+    "builder",       "bins",        "top_bins",    "top_bins_threshold", "leaf_size",
+    "max_leaf_size", "k_traversal", "k_intersect", "large_threshold",    "small_threshold",
+    "max_depth"};
 inline constexpr const char* kDeviceKeys[] = {"type"};
 inline constexpr const char* kOutputKeys[] = {"dir", "pattern", "stats", "half", "preview"};
 

@@ -68,14 +68,13 @@ void expect_all_compile(const std::vector<Variant>& variants) {
             const std::string log = dir / ("log_" + std::to_string(jobs.size()) + ".txt");
             // The options ClContext::build_options() gives a device with a correctly rounded
             // divide, as NVIDIA's and AMD's report.
-            jobs.push_back({std::string(REEL_OFFLINE_CLANG) + " -x cl -cl-std=CL1.2 " +
-                                "-Xclang -finclude-default-header " +
-                                "-cl-fp32-correctly-rounded-divide-sqrt " + t.flags + " " +
-                                variants[i].defines + " -o /dev/null " + sources[i] + " 2> " +
-                                log,
-                            log,
-                            variants[i].program + " for " + t.name + " with '" +
-                                variants[i].defines + "'"});
+            jobs.push_back(
+                {std::string(REEL_OFFLINE_CLANG) + " -x cl -cl-std=CL1.2 " +
+                     "-Xclang -finclude-default-header " +
+                     "-cl-fp32-correctly-rounded-divide-sqrt " + t.flags + " " +
+                     variants[i].defines + " -o /dev/null " + sources[i] + " 2> " + log,
+                 log,
+                 variants[i].program + " for " + t.name + " with '" + variants[i].defines + "'"});
         }
     std::mutex failures_mutex;
     std::vector<std::string> failures;
@@ -145,8 +144,8 @@ TEST(OfflineCompile, TraceLayoutAndPoseProgramsCompileForNvidiaAndAmd) {
     for (const PixelMapping mapping : {PixelMapping::tiles, PixelMapping::spans}) {
         for (const TraceFeatures& f : feature_sets)
             for (const int max_depth : {0, 6})
-                variants.push_back({"trace/whitted.cl", trace_defines(f, max_depth) +
-                                                            pixel_mapping_defines(mapping)});
+                variants.push_back({"trace/whitted.cl",
+                                    trace_defines(f, max_depth) + pixel_mapping_defines(mapping)});
         variants.push_back({"bench/cast.cl", pixel_mapping_defines(mapping)});
     }
     variants.push_back({"trace/count_rays.cl", ""});

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "renderer/scene_upload.h"
-#include "tests/support/renderer_fixtures.h"
 #include "sequences/sequence.h"
+#include "tests/support/renderer_fixtures.h"
 
 namespace reel {
 namespace {

@@ -28,8 +28,7 @@ inline std::string error_text(const std::function<void()>& f, const char* file =
     try {
         f();
     } catch (const InternalError& e) {
-        ADD_FAILURE_AT(file, line)
-            << "internal error instead of a user-facing one: " << e.what();
+        ADD_FAILURE_AT(file, line) << "internal error instead of a user-facing one: " << e.what();
         return std::string("internal: ") + e.what();
     } catch (const Error& e) {
         return e.what();

@@ -1,5 +1,5 @@
-// The Ctrl-C / SIGTERM handler in process (tests/renderer/cli/processes/interrupt_test.cpp interrupts a
-// `reel render` child process).
+// The Ctrl-C / SIGTERM handler in process (tests/renderer/cli/processes/interrupt_test.cpp
+// interrupts a `reel render` child process).
 
 #include "renderer/batch/interrupt.h"
 
