@@ -20,13 +20,6 @@ inline Aabb node_box(const BvhNode& n) {
     return Aabb{{n.min_x, n.min_y, n.min_z, 0.0f}, {n.max_x, n.max_y, n.max_z, 0.0f}};
 }
 
-inline void set_node_box(BvhNode& n, const Aabb& box) {
-    n.min_x = box.lo.x;
-    n.min_y = box.lo.y;
-    n.min_z = box.lo.z;
-    n.max_x = box.hi.x;
-    n.max_y = box.hi.y;
-    n.max_z = box.hi.z;
-}
+inline void set_node_box(BvhNode& n, const Aabb& box) { bvh_node_set_box(&n, box); }
 
 }  // namespace reel

@@ -28,6 +28,6 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void finalize
     if (aux & REEL_AUX_NEEDS_BOX) {
         Aabb box = aabb_empty();
         for (int k = 0; k < count; ++k) box = aabb_union(box, src_boxes[first + k]);
-        write_node_box(&nodes[i], box);
+        bvh_node_set_box(&nodes[i], box);
     }
 }

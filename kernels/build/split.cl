@@ -28,7 +28,7 @@ REEL_INLINE void split_stage_task(const int stage_index, __global const StageTas
         for (int p = first + 1; p < first + n; ++p)
             id_range = bin_header_merge(id_range, src_ids[p]);
         const Aabb box = bins_total_box(merged, nb);
-        write_node_box(&nodes[t.node], box);
+        bvh_node_set_box(&nodes[t.node], box);
         decisions[st.task] =
             choose_split(merged, nb, id_range, box, t.centroids, t.count, t.depth, params);
         cursors[2 * st.task] = t.begin;

@@ -5,7 +5,7 @@
  * count >  0: leaf of `count` triangles starting at left_or_first in the reordered
  *             triangle index array. Node 0 is the root. */
 
-#include "cl_compat.h"
+#include "primitive.h"
 
 typedef struct BvhNode {
     float min_x, min_y, min_z;
@@ -17,5 +17,16 @@ typedef struct BvhNode {
 REEL_STATIC_ASSERT(sizeof(BvhNode) == 32, bvh_node_is_32_bytes);
 
 REEL_INLINE i32 bvh_node_is_leaf(BvhNode node) { return node.count > 0; }
+
+/* Only the box: a node's box and its links are written at different times (by the pass that
+ * merges its bins, and by the one that emits its level). */
+REEL_INLINE void bvh_node_set_box(REEL_GLOBAL BvhNode* n, Aabb b) {
+    n->min_x = b.lo.x;
+    n->min_y = b.lo.y;
+    n->min_z = b.lo.z;
+    n->max_x = b.hi.x;
+    n->max_y = b.hi.y;
+    n->max_z = b.hi.z;
+}
 
 #endif

@@ -33,15 +33,6 @@ typedef struct SubtreeItem {
     Aabb centroids;
 } SubtreeItem;
 
-REEL_INLINE void subtree_set_box(REEL_GLOBAL BvhNode* n, Aabb b) {
-    n->min_x = b.lo.x;
-    n->min_y = b.lo.y;
-    n->min_z = b.lo.z;
-    n->max_x = b.hi.x;
-    n->max_y = b.hi.y;
-    n->max_z = b.hi.z;
-}
-
 /* A leaf over boxes/ids[lo, lo + count): its box and its ids, sorted, at leaf_ids[lo..]. */
 REEL_INLINE void subtree_leaf(REEL_GLOBAL BvhNode* n, REEL_GLOBAL const Aabb* boxes,
                               REEL_GLOBAL const i32* ids, i32 lo, i32 count, i32 first,
@@ -57,7 +48,7 @@ REEL_INLINE void subtree_leaf(REEL_GLOBAL BvhNode* n, REEL_GLOBAL const Aabb* bo
         }
         leaf_ids[lo + j] = id;
     }
-    if (set_box) subtree_set_box(n, box);
+    if (set_box) bvh_node_set_box(n, box);
     n->left_or_first = first + lo;
     n->count = count;
 }
@@ -120,7 +111,7 @@ REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids, i32
             range.id_hi = id > range.id_hi ? id : range.id_hi;
         }
         const Aabb box = bins_total_box(bins, nb);
-        subtree_set_box(node, box);
+        bvh_node_set_box(node, box);
         const SplitDecision d =
             choose_split(bins, nb, range, box, it.centroids, it.count, it.depth, p);
         if (d.mode == REEL_SPLIT_LEAF) {
