@@ -4,7 +4,7 @@
 # (or `reel_golden_update CLIP...` for some clips). See README.md here.
 add_library(reel_golden_clips STATIC golden_clips.cpp image_compare.cpp)
 reel_target_defaults(reel_golden_clips)
-target_link_libraries(reel_golden_clips PUBLIC reel_batch OpenImageIO::OpenImageIO)
+target_link_libraries(reel_golden_clips PUBLIC reel_batch reel_compare OpenImageIO::OpenImageIO)
 target_compile_definitions(reel_golden_clips PRIVATE
     REEL_SHARED_DATA_DIR="${REEL_SHARED_DATA_DIR}"
     REEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

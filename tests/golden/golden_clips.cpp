@@ -31,7 +31,7 @@ std::string job(const std::string& scene, const std::string& frames, int width, 
 // render is deterministic (measured: byte-identical EXRs), so the margin is only for PoCL on
 // another CPU or LLVM version, where a math built-in (sqrt, pow in the highlight, the texture
 // filter) may round differently by an ulp: 0.01 is ten half-float steps at 1.0.
-constexpr Tolerance kRegression{0.01f, 0.001, 0.1f};
+const CompareThresholds kRegression = tolerance(0.01, 0.001, 0.1);
 // The device (float, Woop-Benthin-Wald watertight test, offsets from an error bound) against
 // the double-precision reference (Moeller-Trumbore, relative offsets), through the half-float
 // golden. Measured on every clip: no pixel over 0.02, max error 1.2e-3 (demo) but for one
@@ -40,7 +40,7 @@ constexpr Tolerance kRegression{0.01f, 0.001, 0.1f};
 // bar); at most 0.1% may, for silhouette samples whose hit flips between float and double,
 // and those may be off by at most a quarter (half a sample at 2 spp of an edge of contrast
 // 0.5), so a wrong colour, light or texture anywhere fails.
-constexpr Tolerance kReference{0.02f, 0.001, 0.25f};
+const CompareThresholds kReference = tolerance(0.02, 0.001, 0.25);
 
 // Every clip is held to the same two bars.
 GoldenClip clip(const std::string& name, const std::string& job_yaml) {

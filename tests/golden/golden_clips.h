@@ -8,26 +8,29 @@
 #include <string>
 #include <vector>
 
+#include "renderer/compare/image_difference.h"
 #include "renderer/job/job.h"
 
 namespace reel::golden {
 
-// When two images count as the same: a pixel differs when any channel (RGBA) is off by more
-// than `pixel_threshold`; the images differ when more than `max_fraction` of the pixels
-// differ or any channel is off by more than `max_error`.
-struct Tolerance {
-    float pixel_threshold = 0.01f;
-    double max_fraction = 0.001;
-    float max_error = 0.1f;
-};
+// When two images count as the same (renderer/compare/image_difference.h): a pixel differs
+// when any channel (RGBA) is off by more than `pixel_threshold`; the images differ when more
+// than `max_fraction` of the pixels differ or any channel is off by more than `max_error`.
+inline CompareThresholds tolerance(double pixel_threshold, double max_fraction, double max_error) {
+    CompareThresholds t;
+    t.pixel_threshold = pixel_threshold;
+    t.max_pixel_fraction = max_fraction;
+    t.max_abs = max_error;
+    return t;
+}
 
 struct GoldenClip {
     std::string name;      // folder under images/ and the test's parameter name
     std::string job_yaml;  // a job file without output: section (scene, frames, image, ...)
     // Re-render with the gpu builder against the committed golden (regressions).
-    Tolerance golden;
+    CompareThresholds golden;
     // The golden's middle frame against render_reference() (float device vs double CPU).
-    Tolerance reference;
+    CompareThresholds reference;
 };
 
 // The catalogue, in a fixed order.

@@ -35,7 +35,7 @@ const std::string kGoldenRoot = std::string(REEL_SOURCE_DIR) + "/tests/golden";
 // tie with different materials moves its pixel by one sample (1/spp <= 1/2 at the clips' spp).
 // Measured on every clip with gpu, binned-cpu, sweep and embree: byte-identical images. So:
 // at most 0.1% of the pixels off by more than 0.01, none by more than half a sample.
-constexpr Tolerance kBuilderTolerance{0.01f, 0.001, 0.5f};
+const CompareThresholds kBuilderTolerance = tolerance(0.01, 0.001, 0.5);
 
 fs::path fresh_out_dir(const std::string& test, const GoldenClip& clip) {
     const fs::path dir = fs::path(REEL_GOLDEN_OUT_DIR) / test / clip.name;
@@ -53,7 +53,7 @@ FrameLoopOptions quiet() {
 
 std::string diff_path(const Job& job, int frame) {
     std::string p = frame_path(job, frame);
-    return p.replace(p.size() - 4, 4, ".diff.exr");
+    return p.replace(p.size() - 4, 4, ".diff.png");
 }
 
 int middle_frame(const Job& job) {
@@ -71,8 +71,8 @@ TEST_P(Golden, MatchesCommittedImages) {
         const std::string golden = golden_path(kGoldenRoot, clip, f);
         ASSERT_TRUE(fs::exists(golden))
             << golden << " is missing: render it with the golden-update target";
-        const CompareOutcome c = compare(read_image(frame_path(job, f)), read_image(golden),
-                                         clip.golden, diff_path(job, f));
+        const CompareOutcome c = compare(read_float_image(frame_path(job, f)),
+                                         read_float_image(golden), clip.golden, diff_path(job, f));
         std::printf("[ %s ] frame %d vs golden: %s\n", clip.name.c_str(), f, c.summary.c_str());
         EXPECT_TRUE(c.same) << clip.name << " frame " << f << ": " << c.summary;
     }
@@ -88,7 +88,7 @@ TEST_P(Golden, AgreesWithReferenceTracer) {
     scene.lights.insert(scene.lights.end(), job.lights.begin(), job.lights.end());
     const Image reference = render_reference(scene, resolve_camera(job, scene), job.render);
     const CompareOutcome c =
-        compare(to_image_buf(reference), read_image(golden_path(kGoldenRoot, clip, f)),
+        compare(to_image_buf(reference), read_float_image(golden_path(kGoldenRoot, clip, f)),
                 clip.reference, diff_path(job, f));
     std::printf("[ %s ] frame %d, reference vs golden: %s\n", clip.name.c_str(), f,
                 c.summary.c_str());
@@ -109,12 +109,12 @@ TEST_P(Golden, DoesNotDependOnTheBuilder) {
         return job;
     };
     const Job gpu = render("gpu");
-    const OIIO::ImageBuf expected = read_image(frame_path(gpu, f));
+    const OIIO::ImageBuf expected = read_float_image(frame_path(gpu, f));
     for (const std::string& builder : builder_names()) {
         if (builder == "gpu") continue;
         const Job job = render(builder);
-        const CompareOutcome c =
-            compare(read_image(frame_path(job, f)), expected, kBuilderTolerance, diff_path(job, f));
+        const CompareOutcome c = compare(read_float_image(frame_path(job, f)), expected,
+                                         kBuilderTolerance, diff_path(job, f));
         std::printf("[ %s ] frame %d, %s vs gpu: %s\n", clip.name.c_str(), f, builder.c_str(),
                     c.summary.c_str());
         EXPECT_TRUE(c.same) << clip.name << " frame " << f << ", " << builder
@@ -136,8 +136,8 @@ TEST_P(Golden, CommittedFramesShowTheAnimation) {
     int differing = 0;
     for (std::size_t i = 0; i + 1 < frames.size(); ++i) {
         const CompareOutcome c =
-            compare(read_image(golden_path(kGoldenRoot, clip, frames[i + 1])),
-                    read_image(golden_path(kGoldenRoot, clip, frames[i])), clip.golden);
+            compare(read_float_image(golden_path(kGoldenRoot, clip, frames[i + 1])),
+                    read_float_image(golden_path(kGoldenRoot, clip, frames[i])), clip.golden);
         std::printf("[ %s ] golden frame %d vs %d: %s\n", clip.name.c_str(), frames[i + 1],
                     frames[i], c.summary.c_str());
         differing += !c.same;

@@ -46,7 +46,7 @@ std::uintmax_t update(const GoldenClip& clip, const fs::path& root, const fs::pa
     fs::create_directories(folder);
     std::uintmax_t bytes = 0;
     for (const int f : golden_frames(job)) {
-        const Image image = to_image(read_image(frame_path(job, f)));
+        const Image image = to_image(read_float_image(frame_path(job, f)));
         const std::string path = golden_path(root.string(), clip, f);
         write_exr(path, image, {{"reel:golden_clip", clip.name}, {"reel:frame", f}},
                   ExrWriteOptions{true, true});

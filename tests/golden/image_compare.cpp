@@ -1,56 +1,24 @@
 #include "tests/golden/image_compare.h"
 
-#include <OpenImageIO/imagebufalgo.h>
+#include <vector>
 
-#include <cstdio>
-
-#include "kernels/host/error.h"
+#include "renderer/compare/difference_image.h"
 
 namespace reel::golden {
 
 CompareOutcome compare(const OIIO::ImageBuf& actual, const OIIO::ImageBuf& expected,
-                       const Tolerance& tolerance, const std::string& diff_path) {
+                       const CompareThresholds& thresholds, const std::string& diff_path) {
+    const ImageDifference d = measure_difference(actual, expected, thresholds.pixel_threshold);
+    const std::vector<std::string> failures = threshold_failures(d, thresholds);
     CompareOutcome out;
-    const OIIO::ImageSpec& a = actual.spec();
-    const OIIO::ImageSpec& e = expected.spec();
-    if (a.width != e.width || a.height != e.height || a.nchannels != e.nchannels) {
-        out.summary = "size differs: " + std::to_string(a.width) + "x" + std::to_string(a.height) +
-                      "x" + std::to_string(a.nchannels) + " vs " + std::to_string(e.width) + "x" +
-                      std::to_string(e.height) + "x" + std::to_string(e.nchannels);
-        return out;
-    }
-    // nfail counts pixels with any channel over failthresh (OIIO's per-pixel count).
-    const OIIO::ImageBufAlgo::CompareResults r = OIIO::ImageBufAlgo::compare(
-        actual, expected, tolerance.pixel_threshold, tolerance.pixel_threshold);
-    const double pixels = double(a.width) * a.height;
-    const double fraction = double(r.nfail) / pixels;
-    out.same = !r.error && fraction <= tolerance.max_fraction && r.maxerror <= tolerance.max_error;
-    char text[256];
-    std::snprintf(text, sizeof text,
-                  "%zu of %.0f pixels (%.3g%%) over %g (allowed %.3g%%), max error %.4g at (%d, "
-                  "%d) (allowed %g), mean error %.3g",
-                  r.nfail, pixels, 100.0 * fraction, tolerance.pixel_threshold,
-                  100.0 * tolerance.max_fraction, r.maxerror, r.maxx, r.maxy, tolerance.max_error,
-                  r.meanerror);
-    out.summary = text;
-    // OIIO also sets `error` when pixels fail; only an error without failing pixels is news.
-    if (r.error && r.nfail == 0 && r.maxerror <= tolerance.max_error)
-        out.summary += " (compare failed: " + actual.geterror() + ")";
-    if (!out.same && !diff_path.empty()) {
-        const OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(actual, expected);
-        if (diff.write(diff_path, OIIO::TypeDesc::FLOAT))
-            out.summary += "; difference image: " + diff_path;
-        else
-            out.summary += "; could not write " + diff_path + ": " + diff.geterror();
+    out.same = failures.empty();
+    out.summary = difference_summary(d);
+    for (const std::string& f : failures) out.summary += "; " + f;
+    if (!out.same && !diff_path.empty() && d.mismatch.empty()) {
+        write_difference_image(actual, expected, diff_path, 0);
+        out.summary += "; difference image: " + diff_path;
     }
     return out;
-}
-
-OIIO::ImageBuf read_image(const std::string& path) {
-    OIIO::ImageBuf buf(path);
-    if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-        throw Error(path + ": cannot read image: " + buf.geterror());
-    return buf;
 }
 
 OIIO::ImageBuf to_image_buf(const Image& image) {

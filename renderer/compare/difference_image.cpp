@@ -1,0 +1,40 @@
+#include "renderer/compare/difference_image.h"
+
+#include <OpenImageIO/imagebufalgo.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <system_error>
+
+#include "kernels/host/error.h"
+
+namespace reel {
+
+double write_difference_image(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b,
+                              const std::string& path, double scale) {
+    namespace iba = OIIO::ImageBufAlgo;
+    const OIIO::ImageBuf diff = iba::fixNonFinite(iba::absdiff(a, b), iba::NONFINITE_BLACK);
+    const OIIO::ImageBuf largest = iba::maxchan(diff);
+    if (scale <= 0) {
+        const iba::PixelStats stats = iba::computePixelStats(largest);
+        scale = stats.max.empty() ? 0.0 : stats.max[0];
+    }
+    // All-equal images: any scale shows black; 1 keeps the division finite.
+    const float gain = scale > 0 ? static_cast<float>(1.0 / scale) : 1.0f;
+    const OIIO::ImageBuf picture =
+        iba::color_map(iba::clamp(iba::mul(largest, gain), 0.0f, 1.0f), 0, "inferno");
+    if (picture.has_error())
+        throw Error(path + ": cannot draw the difference: " + picture.geterror());
+    const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
+    if (!picture.write(temporary, OIIO::TypeDesc::UINT8, "png")) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw Error(path + ": cannot write the difference image: " + picture.geterror());
+    }
+    std::error_code ec;
+    std::filesystem::rename(temporary, path, ec);
+    if (ec) throw Error(path + ": cannot write the difference image: " + ec.message());
+    return scale;
+}
+
+}  // namespace reel

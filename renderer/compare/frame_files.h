@@ -1,0 +1,24 @@
+#pragma once
+// Finding the frames of a render's output folder by number, so that two folders (two renders,
+// or a render and its goldens) are compared frame by frame however their files are named.
+
+#include <map>
+#include <string>
+
+namespace reel {
+
+// Frame number -> path.
+using FrameFiles = std::map<int, std::string>;
+
+// The frame number a file name ends in before ".exr" ("frame_0012.exr" -> 12,
+// "shot.-3.exr" -> -3); false when it ends in no number.
+bool frame_number_of(const std::string& file_name, int& frame);
+
+// Every EXR in `dir` that is a frame: named by `pattern` (a job's output.pattern such as
+// "frame_%04d.exr") when it is not empty, else any name ending in a frame number. Temporaries
+// ("*.exr.tmp-PID", written by the frame writer) are not frames. Throws Error naming `dir` when
+// it is not a readable folder, when it holds no frame, or when two files carry the same number
+// (two sequences in one folder: pass the pattern).
+FrameFiles frames_in_folder(const std::string& dir, const std::string& pattern = "");
+
+}  // namespace reel
