@@ -39,5 +39,6 @@ target_compile_definitions(reel_renderer PRIVATE REEL_VERSION="${PROJECT_VERSION
 add_subdirectory(job)
 add_subdirectory(batch)
 add_subdirectory(compare)
+add_subdirectory(golden)
 add_subdirectory(bench)
 add_subdirectory(cli)

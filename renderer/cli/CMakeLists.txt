@@ -5,13 +5,15 @@ add_executable(reel
     bench_core_commands.cpp
     bench_subcommands.cpp
     bvh_command.cpp
+    compare_command.cpp
     devices_command.cpp
+    golden_command.cpp
     info_command.cpp
     render_command.cpp
     stats_command.cpp)
 reel_target_defaults(reel)
 target_compile_definitions(reel PRIVATE REEL_VERSION="${PROJECT_VERSION}")
-target_link_libraries(reel PRIVATE reel_batch reel_job reel_bench reel_bvh reel_sequences reel_cl
+target_link_libraries(reel PRIVATE reel_golden reel_compare reel_batch reel_job reel_bench reel_bvh reel_sequences reel_cl
     CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The build benchmarks alone, for a GPU machine without packages: no OpenImageIO, yaml-cpp or

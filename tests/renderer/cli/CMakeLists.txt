@@ -143,3 +143,27 @@ set_tests_properties(cli.dry_run_lists_the_shard PROPERTIES PASS_REGULAR_EXPRESS
 set_tests_properties(cli.slurm_array_task_is_its_shard cli.slurm_array_must_start_at_0
     cli.merge_without_shards_is_one_line cli.bad_shard_is_one_line
     cli.dry_run_lists_the_shard ${example_job_tests} PROPERTIES LABELS cli)
+
+# reel compare and reel golden from the outside: the exit code scripts and CI read (0 same,
+# 1 different) and one-line errors for bad paths and missing goldens.
+set(wave_goldens ${PROJECT_SOURCE_DIR}/tests/golden/images/wave)
+add_test(NAME cli.compare_same_folders_exit_0 COMMAND reel compare ${wave_goldens} ${wave_goldens})
+set_tests_properties(cli.compare_same_folders_exit_0 PROPERTIES
+    PASS_REGULAR_EXPRESSION "same: 4 frames within the thresholds")
+reel_add_failure_test(cli.compare_different_frames_exit_1
+    ARGS compare,${wave_goldens}/frame_0000.exr,${wave_goldens}/frame_0012.exr EXIT 1 STDERR "^$")
+reel_add_failure_test(cli.compare_missing_side_is_one_line
+    ARGS compare,${wave_goldens},${wave_goldens}/none EXIT 1 STDERR "^error: .*/none: no such file or folder\n$"
+    ONE_LINE)
+reel_add_failure_test(cli.compare_file_against_folder_is_one_line
+    ARGS compare,${wave_goldens},${wave_goldens}/frame_0000.exr EXIT 1
+    STDERR "^error: .*frame_0000.exr: is a file but .* is a folder" ONE_LINE)
+reel_add_failure_test(cli.golden_check_without_record_is_one_line
+    ARGS golden,check,${PROJECT_SOURCE_DIR}/configs/demo.yaml,${wave_goldens} EXIT 1
+    STDERR "^error: .*/wave/golden.yaml: no golden manifest; record the goldens first" ONE_LINE)
+reel_add_failure_test(cli.compare_bad_threshold_is_usage_error
+    ARGS compare,a,b,--max-pixel-fraction,2 EXIT 2 STDERR "max-pixel-fraction")
+set_tests_properties(cli.compare_same_folders_exit_0 cli.compare_different_frames_exit_1
+    cli.compare_missing_side_is_one_line cli.compare_file_against_folder_is_one_line
+    cli.golden_check_without_record_is_one_line cli.compare_bad_threshold_is_usage_error
+    PROPERTIES LABELS cli)
