@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <glm/glm.hpp>
+#include <limits>
 #include <sstream>
 
 #include "kernels/host/error.h"
@@ -67,6 +68,40 @@ int first_bad_face_line(const std::string& path, std::size_t total_vertices, std
     return 0;
 }
 
+// tinyobjloader reads a coordinate it cannot parse ("zero", "nan", "NaN") as 0 or NaN without a
+// word, and one beyond float range (1e39) as Inf; reel re-reads the vertex lines and names the
+// first such line. strtod would accept "nan" and "inf", so those are refused by name.
+// Throws Error(file:line) for the first `v` line with a coordinate that is not a finite float,
+// or with fewer than three coordinates.
+void check_vertex_lines(const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    for (int line_number = 1; std::getline(in, line); ++line_number) {
+        std::istringstream tokens(line);
+        std::string command;
+        if (!(tokens >> command) || command != "v") continue;
+        int coordinates = 0;
+        for (std::string token; tokens >> token; ++coordinates) {
+            if (token[0] == '#') break;
+            const char* begin = token.c_str();
+            char* end = nullptr;
+            const double value = std::strtod(begin, &end);
+            const bool number =
+                end != begin && *end == '\0' && token.find_first_of("nNiI") == std::string::npos;
+            if (!number)
+                throw Error(FileLoc{path, line_number},
+                            "vertex coordinate '" + token + "' is not a number");
+            if (!std::isfinite(value) || std::fabs(value) > std::numeric_limits<float>::max())
+                throw Error(FileLoc{path, line_number},
+                            "vertex coordinate " + token + " is beyond the float range");
+        }
+        if (coordinates < 3)
+            throw Error(
+                FileLoc{path, line_number},
+                "a vertex needs x y z (got " + std::to_string(coordinates) + " coordinates)");
+    }
+}
+
 [[noreturn]] void throw_bad_index(const std::string& path, std::size_t vertex_count) {
     std::string detail;
     const int line = first_bad_face_line(path, vertex_count, &detail);
@@ -104,6 +139,7 @@ ParsedObj parse_obj(const std::string& path, std::vector<std::string>* warnings)
         throw Error(loc, "cannot parse OBJ: " + (message.empty() ? "unknown error" : message));
     }
 
+    check_vertex_lines(path);
     obj.vertex_count = obj.attrib.vertices.size() / 3;
     const std::vector<std::string> messages = split_messages(warn + "\n" + err);
     for (const std::string& m : messages) {

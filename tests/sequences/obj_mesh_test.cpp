@@ -112,5 +112,29 @@ TEST(ObjMesh, ParseErrorsAndEmptyFilesNameThePath) {
     EXPECT_EQ(error_of(blank), blank + ": no triangles (0 vertices)");
 }
 
+TEST(ObjMesh, AVertexThatIsNotAFiniteFloatNamesFileAndLine) {
+    test::ScratchDir dir;
+    const std::string faces = "f 1 2 3\n";
+    struct Case {
+        const char* vertex;
+        const char* message;
+    };
+    for (const Case& c : {Case{"v 1 nan 0", "vertex coordinate 'nan' is not a number"},
+                          Case{"v NaN 0 0", "vertex coordinate 'NaN' is not a number"},
+                          Case{"v 1 zero 0", "vertex coordinate 'zero' is not a number"},
+                          Case{"v inf 0 0", "vertex coordinate 'inf' is not a number"},
+                          Case{"v 1 2,5 0", "vertex coordinate '2,5' is not a number"},
+                          Case{"v 1e39 0 0", "vertex coordinate 1e39 is beyond the float range"},
+                          Case{"v 1 2", "a vertex needs x y z (got 2 coordinates)"}}) {
+        const std::string path = dir.write(
+            "bad.obj", "# a comment\nv 0 0 0\n" + std::string(c.vertex) + "\nv 0 1 0\n" + faces);
+        EXPECT_EQ(error_of(path), path + ":3: " + c.message) << c.vertex;
+    }
+    // What is fine: exponents, signs, a w coordinate, vertex colours, a trailing comment.
+    const std::string good =
+        dir.write("good.obj", "v -1.5e-3 +2 0.0 1.0\nv 1 0 0 0.5 0.5 0.5\nv 0 1 0 # top\n" + faces);
+    EXPECT_EQ(load_obj_triangles(good).size(), 1u);
+}
+
 }  // namespace
 }  // namespace reel
