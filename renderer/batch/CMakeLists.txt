@@ -8,6 +8,7 @@ add_library(reel_batch STATIC
     interrupt.cpp
     progress.cpp
     shard.cpp
+    stale_temporaries.cpp
     stats_csv.cpp
     stats_merge.cpp)
 reel_target_defaults(reel_batch)

@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "kernels/host/error.h"
+#include "renderer/batch/stale_temporaries.h"
 
 namespace reel {
 namespace {
@@ -73,7 +74,7 @@ void write_file(const char* format, const std::string& temp, const std::string& 
 }  // namespace
 
 std::string temporary_path(const std::string& path) {
-    return path + ".tmp-" + std::to_string(::getpid());
+    return path + ".tmp-" + temporary_host_name() + "-" + std::to_string(::getpid());
 }
 
 void write_exr(const std::string& path, const Image& image,

@@ -37,8 +37,9 @@ void write_png_preview(const std::string& path, const Image& image);
 // The sRGB encoding of one linear value in [0, 1] (IEC 61966-2-1).
 float linear_to_srgb(float linear);
 
-// The temporary name a file is written under before the rename: "<path>.tmp-<pid>", in the
-// same folder so that the rename never crosses file systems.
+// The temporary name a file is written under before the rename: "<path>.tmp-<host>-<pid>", in
+// the same folder so that the rename never crosses file systems, and naming its writer so that
+// `--resume` can tell a killed render's leftovers from a live one's (stale_temporaries.h).
 std::string temporary_path(const std::string& path);
 
 }  // namespace reel

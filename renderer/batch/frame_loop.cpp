@@ -15,6 +15,7 @@
 #include "renderer/batch/exr_writer.h"
 #include "renderer/batch/frame_writer.h"
 #include "renderer/batch/progress.h"
+#include "renderer/batch/stale_temporaries.h"
 #include "renderer/batch/stats_csv.h"
 #include "renderer/device_rig.h"
 #include "renderer/median.h"
@@ -211,8 +212,9 @@ FrameLoopSummary render_job(const Job& job, const FrameLoopOptions& options) {
 FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                             const FrameLoopOptions& options) {
     const Clock::time_point loop_start = Clock::now();
-    std::vector<int> frames = job_frame_list(job, sequence.duration_s());
-    if (options.shard) frames = shard_frames(frames, *options.shard);
+    const std::vector<int> job_frames = job_frame_list(job, sequence.duration_s());
+    const std::vector<int> frames =
+        options.shard ? shard_frames(job_frames, *options.shard) : job_frames;
     FrameLoopSummary summary;
     summary.frames = static_cast<int>(frames.size());
     summary.stats_path =
@@ -220,6 +222,23 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
             ? (fs::path(job.output.dir) / shard_stats_name(job.output.stats, *options.shard))
                   .string()
             : stats_path(job);
+
+    // A resumed render first clears what killed ones left: temporaries of any frame of the job
+    // (a dead shard's too) whose writer is gone, never a live shard's.
+    if (options.resume) {
+        std::vector<std::string> targets;
+        for (const int f : job_frames) {
+            targets.push_back(frame_path(job, f));
+            targets.push_back(fs::path(targets.back()).replace_extension(".png").string());
+        }
+        const StaleTemporaries stale = remove_stale_temporaries(targets);
+        if (options.warnings) {
+            for (const std::string& line : stale.removed)
+                std::fprintf(options.warnings, "warning: %s\n", line.c_str());
+            for (const std::string& line : stale.kept)
+                std::fprintf(options.warnings, "warning: %s\n", line.c_str());
+        }
+    }
 
     // Decide every frame's fate before rendering anything.
     std::vector<int> todo;

@@ -3,8 +3,9 @@
 // frame in flight (FrameLoopOptions::stop), so that every frame on disk is whole, the CSV is
 // flushed and the user is told how to resume; a second signal of the same kind kills the process
 // at once (the default action), for a user who does not want to wait for a slow frame. Even
-// then no partial frame appears under a frame's name: frames are written to <name>.tmp-<pid> and
-// renamed (exr_writer.h), and only such a temporary file can remain.
+// then no partial frame appears under a frame's name: frames are written to
+// <name>.tmp-<host>-<pid> and renamed (exr_writer.h), and only such a temporary file can
+// remain, which `--resume` removes (stale_temporaries.h).
 
 #include <atomic>
 

@@ -10,6 +10,7 @@ reel_add_test_binary(reel_batch_tests
         interrupt_test.cpp
         progress_test.cpp
         shard_test.cpp
+        stale_temporaries_test.cpp
         stats_csv_test.cpp
         stats_merge_test.cpp
     LIBS reel_batch OpenImageIO::OpenImageIO

@@ -1,0 +1,35 @@
+#pragma once
+// Temporaries that a killed render left behind. Frames are written to "<frame>.tmp-<host>-<pid>"
+// and renamed (exr_writer.h), so `kill -9` or a power cut can leave only such a file, never a
+// partial frame; `reel render --resume` removes them. A temporary is removed only when it was
+// written on this host by a process that no longer exists: one of a live process (another
+// shard rendering into the same folder) or of another machine (a farm's shared folder, whose
+// processes this one cannot see) is left alone.
+
+#include <string>
+#include <vector>
+
+namespace reel {
+
+// This machine's host name as it appears in temporary names ('-' and '/' kept out of it, so
+// that the name parses back): gethostname(), "localhost" when that fails.
+std::string temporary_host_name();
+
+// The parts of a temporary's name: "<target>.tmp-<host>-<pid>"; false for any other name.
+struct TemporaryName {
+    std::string target;  // the file it was to become
+    std::string host;
+    long pid = 0;
+};
+bool parse_temporary_name(const std::string& path, TemporaryName& name);
+
+struct StaleTemporaries {
+    std::vector<std::string> removed;  // with the reason, one line each
+    std::vector<std::string> kept;     // the same, for temporaries left alone
+};
+
+// Looks beside every target (a frame's EXR or PNG path) for its temporaries and removes those
+// whose writer is gone.
+StaleTemporaries remove_stale_temporaries(const std::vector<std::string>& targets);
+
+}  // namespace reel
