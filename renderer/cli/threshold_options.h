@@ -27,6 +27,11 @@ inline void add_threshold_options(CLI::App* cmd, ThresholdOverrides& t) {
         ->group(group);
     cmd->add_option("--min-psnr", t.min_psnr, "fail when the PSNR (peak 1.0) is below this, in dB")
         ->group(group);
+    cmd->add_option("--max-perceptual-fraction", t.max_perceptual_fraction,
+                    "fail when more than this fraction (0..1) of the pixels differ visibly by "
+                    "Yee's perceptual metric (OIIO compare_Yee; slower, measured only when given)")
+        ->check(CLI::Range(0.0, 1.0))
+        ->group(group);
     cmd->add_option("--max-nonfinite", t.max_nonfinite,
                     "fail when either image has more NaN/Inf samples than this")
         ->group(group);

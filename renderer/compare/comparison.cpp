@@ -91,7 +91,7 @@ Comparison compare_frames(const std::string& a, const FrameFiles& frames_a, cons
         f.b = in_b->second;
         const OIIO::ImageBuf image_a = read_float_image(f.a);
         const OIIO::ImageBuf image_b = read_float_image(f.b);
-        f.difference = measure_difference(image_a, image_b, options.thresholds.pixel_threshold);
+        f.difference = measure_difference(image_a, image_b, options.thresholds);
         f.failures = threshold_failures(f.difference, options.thresholds);
         if (!options.diff_dir.empty() && f.difference.mismatch.empty()) {
             f.difference_image =
@@ -184,7 +184,9 @@ nlohmann::json comparison_json(const Comparison& c) {
                 {"nan_a", d.nonfinite_a.nan},
                 {"inf_a", d.nonfinite_a.inf},
                 {"nan_b", d.nonfinite_b.nan},
-                {"inf_b", d.nonfinite_b.inf}};
+                {"inf_b", d.nonfinite_b.inf},
+                {"perceptual_pixels", d.perceptual_pixels ? nlohmann::json(*d.perceptual_pixels)
+                                                          : nlohmann::json(nullptr)}};
             row.update(measures);
         }
         if (!f.difference_image.empty()) {
@@ -202,6 +204,7 @@ nlohmann::json comparison_json(const Comparison& c) {
               {"max_abs", optional_json(t.max_abs)},
               {"max_rmse", optional_json(t.max_rmse)},
               {"min_psnr", optional_json(t.min_psnr)},
+              {"max_perceptual_fraction", optional_json(t.max_perceptual_fraction)},
               {"max_nonfinite", t.max_nonfinite}}},
             {"frames", std::move(frames)},
             {"only_in_a", frames_json(c.only_in_a)},

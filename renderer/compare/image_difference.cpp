@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imagebufalgo.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -34,7 +35,7 @@ std::string format(const char* fmt, double value) {
 }  // namespace
 
 ImageDifference measure_difference(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b,
-                                   double pixel_threshold) {
+                                   double pixel_threshold, bool perceptual) {
     ImageDifference d;
     d.pixel_threshold = pixel_threshold;
     const OIIO::ImageSpec& sa = a.spec();
@@ -52,8 +53,18 @@ ImageDifference measure_difference(const OIIO::ImageBuf& a, const OIIO::ImageBuf
     d.nonfinite_b = count_nonfinite(b);
     const float threshold = static_cast<float>(pixel_threshold);
     // nfail counts pixels with any channel over the fail threshold (OIIO's per-pixel count).
-    const OIIO::ImageBufAlgo::CompareResults r = OIIO::ImageBufAlgo::compare(
-        finite_copy(a, d.nonfinite_a), finite_copy(b, d.nonfinite_b), threshold, threshold);
+    const OIIO::ImageBuf finite_a = finite_copy(a, d.nonfinite_a);
+    const OIIO::ImageBuf finite_b = finite_copy(b, d.nonfinite_b);
+    const OIIO::ImageBufAlgo::CompareResults r =
+        OIIO::ImageBufAlgo::compare(finite_a, finite_b, threshold, threshold);
+    if (perceptual) {
+        OIIO::ImageBufAlgo::CompareResults yee;
+        const OIIO::ROI rgb(0, d.width, 0, d.height, 0, 1, 0, std::min(d.channels, 3));
+        const int failed =
+            OIIO::ImageBufAlgo::compare_Yee(finite_a, finite_b, yee, 100.0f, 45.0f, rgb);
+        if (failed < 0) throw Error("perceptual comparison failed: " + finite_a.geterror());
+        d.perceptual_pixels = static_cast<std::size_t>(failed);
+    }
     d.rmse = r.rms_error;
     d.mean_abs = r.meanerror;
     d.max_abs = r.maxerror;
@@ -70,8 +81,14 @@ CompareThresholds with_overrides(CompareThresholds t, const ThresholdOverrides& 
     if (o.max_abs) t.max_abs = o.max_abs;
     if (o.max_rmse) t.max_rmse = o.max_rmse;
     if (o.min_psnr) t.min_psnr = o.min_psnr;
+    if (o.max_perceptual_fraction) t.max_perceptual_fraction = o.max_perceptual_fraction;
     if (o.max_nonfinite) t.max_nonfinite = *o.max_nonfinite;
     return t;
+}
+
+ImageDifference measure_difference(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b,
+                                   const CompareThresholds& t) {
+    return measure_difference(a, b, t.pixel_threshold, t.max_perceptual_fraction.has_value());
 }
 
 std::vector<std::string> threshold_failures(const ImageDifference& d, const CompareThresholds& t) {
@@ -91,6 +108,12 @@ std::vector<std::string> threshold_failures(const ImageDifference& d, const Comp
                            format("%g", *t.max_abs));
     if (t.max_rmse && d.rmse > *t.max_rmse)
         failures.push_back("rmse " + format("%.4g", d.rmse) + " > " + format("%g", *t.max_rmse));
+    if (t.max_perceptual_fraction && d.perceptual_pixels &&
+        double(*d.perceptual_pixels) / double(d.pixels()) > *t.max_perceptual_fraction)
+        failures.push_back(
+            format("%.4g%%", 100.0 * double(*d.perceptual_pixels) / double(d.pixels())) +
+            " of the pixels perceptibly different (Yee) > " +
+            format("%.4g%%", 100.0 * *t.max_perceptual_fraction));
     if (t.min_psnr && d.psnr < *t.min_psnr)
         failures.push_back("psnr " + format("%.2f", d.psnr) + " dB < " + format("%g", *t.min_psnr) +
                            " dB");
@@ -106,6 +129,8 @@ std::string difference_summary(const ImageDifference& d) {
                   d.pixels_over, d.pixels(), 100.0 * d.fraction_over(), d.pixel_threshold,
                   d.max_abs, d.max_x, d.max_y, d.rmse, d.psnr);
     std::string s = text;
+    if (d.perceptual_pixels)
+        s += ", " + std::to_string(*d.perceptual_pixels) + " pixels perceptibly different (Yee)";
     for (const auto& [side, counts] : {std::pair{"A", d.nonfinite_a}, {"B", d.nonfinite_b}})
         if (counts.total())
             s += std::string(", ") + side + ": " + std::to_string(counts.nan) + " NaN " +

@@ -37,6 +37,9 @@ struct ImageDifference {
     std::size_t pixels_over = 0;
     double pixel_threshold = 0;
     NonFiniteCounts nonfinite_a, nonfinite_b;
+    // Pixels that Yee's perceptual metric (OIIO's compare_Yee: luminance 100 cd/m2, a 45 degree
+    // field of view) finds visibly different; measured only when asked, as it is much slower.
+    std::optional<std::size_t> perceptual_pixels;
 
     std::size_t pixels() const { return std::size_t(width) * std::size_t(height); }
     double fraction_over() const { return pixels() ? double(pixels_over) / double(pixels()) : 0; }
@@ -51,19 +54,26 @@ struct CompareThresholds {
     std::optional<double> max_abs;                   // largest channel difference
     std::optional<double> max_rmse;
     std::optional<double> min_psnr;
-    std::size_t max_nonfinite = 0;  // NaN/Inf samples allowed in either image
+    std::optional<double> max_perceptual_fraction;  // of the pixels Yee's metric finds different
+    std::size_t max_nonfinite = 0;                  // NaN/Inf samples allowed in either image
 };
 
 // Limits given on a command line; each replaces only its own field.
 struct ThresholdOverrides {
-    std::optional<double> pixel_threshold, max_pixel_fraction, max_abs, max_rmse, min_psnr;
+    std::optional<double> pixel_threshold, max_pixel_fraction, max_abs, max_rmse, min_psnr,
+        max_perceptual_fraction;
     std::optional<std::size_t> max_nonfinite;
 };
 CompareThresholds with_overrides(CompareThresholds thresholds, const ThresholdOverrides& o);
 
-// Both images as float; any channel count, but the two must agree.
+// Both images as float; any channel count, but the two must agree. `perceptual` adds
+// perceptual_pixels (RGB channels only).
 ImageDifference measure_difference(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b,
-                                   double pixel_threshold);
+                                   double pixel_threshold, bool perceptual = false);
+
+// The same, measuring what `t` judges (its pixel threshold; Yee's metric when it has a limit).
+ImageDifference measure_difference(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b,
+                                   const CompareThresholds& t);
 
 // What is over the limits, one phrase each ("rmse 0.021 > 0.01"); empty when the images pass.
 std::vector<std::string> threshold_failures(const ImageDifference& d, const CompareThresholds& t);

@@ -24,8 +24,9 @@ constexpr std::array kManifestKeys = {"reel_version", "recorded_utc", "job",    
                                       "sets",         "frames",       "pattern", "device",
                                       "builder",      "thresholds"};
 constexpr std::array kFrameKeys = {"start", "end", "step", "list"};
-constexpr std::array kThresholdKeys = {"pixel_threshold", "max_pixel_fraction", "max_abs",
-                                       "max_rmse",        "min_psnr",           "max_nonfinite"};
+constexpr std::array kThresholdKeys = {
+    "pixel_threshold", "max_pixel_fraction",      "max_abs",      "max_rmse",
+    "min_psnr",        "max_perceptual_fraction", "max_nonfinite"};
 
 std::uint64_t fnv1a(std::uint64_t hash, const std::string& bytes) {
     for (const unsigned char c : bytes) hash = (hash ^ c) * 0x100000001b3ull;
@@ -88,6 +89,7 @@ void write_golden_manifest(const std::string& path, const GoldenManifest& m) {
     emit_optional(out, "max_abs", t.max_abs);
     emit_optional(out, "max_rmse", t.max_rmse);
     emit_optional(out, "min_psnr", t.min_psnr);
+    emit_optional(out, "max_perceptual_fraction", t.max_perceptual_fraction);
     out << YAML::Key << "max_nonfinite" << YAML::Value << t.max_nonfinite;
     out << YAML::EndMap << YAML::EndMap;
 
@@ -167,6 +169,8 @@ GoldenManifest read_golden_manifest(const std::string& path) {
     m.thresholds.max_abs = read_optional(r, t["max_abs"], "thresholds.max_abs", 0, inf);
     m.thresholds.max_rmse = read_optional(r, t["max_rmse"], "thresholds.max_rmse", 0, inf);
     m.thresholds.min_psnr = read_optional(r, t["min_psnr"], "thresholds.min_psnr", -inf, inf);
+    m.thresholds.max_perceptual_fraction =
+        read_optional(r, t["max_perceptual_fraction"], "thresholds.max_perceptual_fraction", 0, 1);
     if (t["max_nonfinite"])
         m.thresholds.max_nonfinite =
             static_cast<std::size_t>(r.get_int(t["max_nonfinite"], "thresholds.max_nonfinite", 0,

@@ -8,7 +8,7 @@ namespace reel::golden {
 
 CompareOutcome compare(const OIIO::ImageBuf& actual, const OIIO::ImageBuf& expected,
                        const CompareThresholds& thresholds, const std::string& diff_path) {
-    const ImageDifference d = measure_difference(actual, expected, thresholds.pixel_threshold);
+    const ImageDifference d = measure_difference(actual, expected, thresholds);
     const std::vector<std::string> failures = threshold_failures(d, thresholds);
     CompareOutcome out;
     out.same = failures.empty();

@@ -117,6 +117,27 @@ TEST(ImageDifference, NonFiniteSamplesAreCountedNotAveraged) {
     EXPECT_TRUE(threshold_failures(d, t).empty());
 }
 
+// On rendered frames: Yee's metric models masking and adaptation, and finds nothing in
+// synthetic flat images (measured: a 0.2/0.8 checker against flat 0.2 gives 0 pixels).
+TEST(ImageDifference, YeesMetricIsMeasuredOnlyWhenJudged) {
+    const std::string wave = std::string(REEL_SOURCE_DIR) + "/tests/golden/images/wave/";
+    const OIIO::ImageBuf first = read_float_image(wave + "frame_0000.exr");
+    const OIIO::ImageBuf later = read_float_image(wave + "frame_0012.exr");
+    CompareThresholds t;
+    EXPECT_FALSE(measure_difference(first, later, t).perceptual_pixels.has_value());
+    t.max_perceptual_fraction = 0.01;
+    EXPECT_EQ(measure_difference(first, first, t).perceptual_pixels, 0u);
+    const ImageDifference d = measure_difference(first, later, t);
+    ASSERT_TRUE(d.perceptual_pixels.has_value());
+    EXPECT_GT(*d.perceptual_pixels, 0u);
+    EXPECT_LT(*d.perceptual_pixels, d.pixels_over);  // fewer than a numeric bar finds
+    t.pixel_threshold = 1e6;  // nothing but the perceptual limit can fail
+    const auto failures = threshold_failures(measure_difference(first, later, t), t);
+    ASSERT_EQ(failures.size(), 1u);
+    EXPECT_NE(failures[0].find("perceptibly different (Yee) > 1%"), std::string::npos)
+        << failures[0];
+}
+
 TEST(ImageDifference, OtherSizesAreAMismatchNotAMeasure) {
     const ImageDifference d = measure_difference(flat(4, 4, 0), flat(4, 2, 0), 0.01);
     EXPECT_EQ(d.mismatch, "size differs: 4x4x4 vs 4x2x4");
