@@ -51,10 +51,12 @@ endfunction()
 
 # The folders mirror the source tree (tests/bvh <-> bvh/, tests/renderer/job <-> renderer/job/,
 # ...); each builds one binary labelled after its folder. golden/, hard_cases/ and fuzz/ test
-# the product across layers; support/ holds the helpers the folders share. The label `e2e`
-# marks the slow end-to-end tests (committed golden images, farms of `reel` processes,
-# benchmark runs) that the sanitizer pass skips (.ci/sanitize). It is set per folder (the
-# LABELS directory property), since gtest_discover_tests in CMake 3.25 passes one label only.
+# the product across layers; support/ holds the helpers the folders share. configs/farm/
+# (<-> configs/farm/) builds no binary: a script runs slurm-array.sh under a real single-node
+# Slurm (label slurm). The label `e2e` marks the slow end-to-end tests (committed golden
+# images, farms of `reel` processes, the Slurm cluster, benchmark runs) that the sanitizer
+# pass skips (.ci/sanitize). It is set per folder (the LABELS directory property), since
+# gtest_discover_tests in CMake 3.25 passes one label only.
 add_subdirectory(support)
 add_subdirectory(kernels)
 add_subdirectory(kernels/host)
@@ -69,6 +71,7 @@ add_subdirectory(renderer/bench)
 add_subdirectory(golden)
 add_subdirectory(hard_cases)
 add_subdirectory(fuzz)
+add_subdirectory(configs/farm)
 
 # Includes point down the layers (support/check_layers.cmake says which). The second test runs
 # the check over a small tree written here, whose files each include one layer too high, and
