@@ -24,7 +24,7 @@ scratch=${3:?$usage}
 # The job: 16 frames of the demo clip, 4 per task. 480x270 at 16 spp takes about 0.5 s a frame
 # on two cores, and twice that with two tasks sharing them: slow enough that the requeue,
 # sent as soon as the task's first frame is on disk, lands while it still has frames to render,
-# and quick enough for the whole test to take about half a minute.
+# and quick enough for the whole test to take about 40 s.
 frames=16
 tasks=4
 requeued_task=1          # shard 1 of 4 renders frames 1, 5, 9, 13 (round-robin)
