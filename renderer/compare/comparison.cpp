@@ -93,7 +93,8 @@ Comparison compare_frames(const std::string& a, const FrameFiles& frames_a, cons
         const OIIO::ImageBuf image_b = read_float_image(f.b);
         f.difference = measure_difference(image_a, image_b, options.thresholds);
         f.failures = threshold_failures(f.difference, options.thresholds);
-        if (!options.diff_dir.empty() && f.difference.mismatch.empty()) {
+        const bool wanted = !options.diff_failing_only || !f.failures.empty();
+        if (!options.diff_dir.empty() && wanted && f.difference.mismatch.empty()) {
             f.difference_image =
                 (fs::path(options.diff_dir) / (fs::path(f.a).stem().string() + ".diff.png"))
                     .string();

@@ -18,6 +18,7 @@ struct CompareOptions {
     std::string diff_dir;   // "" none; else a false-colour difference PNG per compared frame
     double diff_scale = 0;  // the difference shown at the top of the colour map; <= 0: each
                             // frame's own largest difference
+    bool diff_failing_only = false;  // difference images only for frames that fail
 };
 
 struct FrameComparison {

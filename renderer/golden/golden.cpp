@@ -191,8 +191,11 @@ GoldenCheckResult check_goldens(const GoldenCheckOptions& o) {
     for (const int f : frames) rendered.emplace(f, frame_path(job, f));
     CompareOptions compare;
     compare.thresholds = with_overrides(m.thresholds, o.thresholds);
+    // Difference images of the frames that drift, beside the render kept for them; all of
+    // them when asked for with a folder.
     compare.diff_dir =
         o.diff_dir.empty() ? (fs::path(result.render_dir) / "diff").string() : absolute(o.diff_dir);
+    compare.diff_failing_only = o.diff_dir.empty();
     result.comparison = compare_frames(result.render_dir, rendered, dir, goldens, compare);
     result.notes = record_notes(m, golden_job_hash(o.job, sets), summary.device, job.builder);
 

@@ -51,8 +51,10 @@ struct GoldenCheckOptions {
     std::vector<std::string> sets;  // applied after the recorded ones
     ThresholdOverrides thresholds;  // over the manifest's
     std::string out;                // the fresh render's folder; "" a scratch folder of its own
-    std::string diff_dir;           // difference images; "" <render folder>/diff
-    bool keep = false;              // keep the render folder when the check passes
+    // Difference images of every frame into this folder; "" those of the drifting frames only,
+    // into <render folder>/diff.
+    std::string diff_dir;
+    bool keep = false;  // keep the render folder when the check passes
     bool quiet = false;
     bool tty = false;
     std::FILE* log = stdout;

@@ -86,6 +86,7 @@ TEST_F(GoldenWorkflow, TheSameRenderPassesAndLeavesNothingBehind) {
     EXPECT_TRUE(r.notes.empty());
     EXPECT_FALSE(r.render_kept);
     EXPECT_FALSE(fs::exists(r.render_dir));
+    for (const FrameComparison& f : r.comparison.frames) EXPECT_EQ(f.difference_image, "");
 }
 
 TEST_F(GoldenWorkflow, ADrivingChangeNamesTheFramesThatDrift) {
