@@ -12,6 +12,7 @@ add_library(reel_bench_core STATIC
     device_limits.cpp
     device_upload.cpp
     embree_scene.cpp
+    gpu_time_model.cpp
     pareto.cpp
     plot.cpp
     scale_bench.cpp)

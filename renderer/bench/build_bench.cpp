@@ -11,6 +11,7 @@
 #include "kernels/host/error.h"
 #include "renderer/bench/bytes_model.h"
 #include "renderer/bench/device_upload.h"
+#include "renderer/bench/gpu_time_model.h"
 #include "renderer/bench/plot.h"
 #include "renderer/median.h"
 #include "sequences/sequence.h"
@@ -82,6 +83,8 @@ void run_build_bench(const BuildBenchOptions& o) {
 
     const auto builder = make_device_builder(kDeviceBuilder, o.settings, cl);
     CsvTable table(build_csv_columns()), levels_table(build_levels_csv_columns());
+    CsvTable model_table(gpu_model_csv_columns());
+    const GpuSpec* gpu = o.gpu_model.empty() ? nullptr : &gpu_spec(o.gpu_model);
     std::printf("%6s %10s %9s %9s %9s %9s %9s %8s %6s %10s %8s %7s\n", "frame", "triangles",
                 "build_ms", "device", "large", "medium", "small", "launches", "levels", "MB moved",
                 "floor_ms", "x_floor");
@@ -149,10 +152,24 @@ void run_build_bench(const BuildBenchOptions& o) {
         std::printf("%6d %10d %9.2f %9.2f %9.2f %9.2f %9.2f %8d %6d %10.1f %8.2f %7.1f\n", frame, n,
                     t.total_ms, t.device_ms, t.large_ms, t.medium_ms, t.small_ms, t.launches,
                     t.levels, traffic.total_bytes / 1e6, floors.total_ms(), ratio);
+        if (gpu) {
+            const GpuBuildPrediction p = predict_gpu_build(*gpu, work, traffic, o.settings);
+            std::printf(
+                "       predicted on %s: %.2f ms (memory %.2f, launches %.2f, planning "
+                "%.2f, host syncs %.2f, subtrees %.2f; goal < %.0f ms at 1M)\n",
+                gpu->title.c_str(), p.total_ms(), p.memory_ms, p.launch_ms, p.planning_ms,
+                p.sync_ms, p.subtree_ms, kGpuBuildGoalMs);
+            model_table.add_row(gpu_model_csv_row(o.scene, frame, n, *gpu, p, t.total_ms,
+                                                  cl.device_description().name));
+        }
         std::fflush(stdout);
     }
     table.write(path_in(o.out, "build.csv"));
     levels_table.write(path_in(o.out, "build_levels.csv"));
+    if (gpu) {
+        model_table.write(path_in(o.out, "gpu_model.csv"));
+        std::printf("wrote %s\n", path_in(o.out, "gpu_model.csv").c_str());
+    }
     std::printf("wrote %s, %s, %s\n", path_in(o.out, "build.csv").c_str(),
                 path_in(o.out, "build_levels.csv").c_str(), path_in(o.out, "machine.csv").c_str());
     if (plot_build(o.out))

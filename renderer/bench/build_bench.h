@@ -2,7 +2,8 @@
 // `reel bench build SCENE`: per frame of an animation, the device build's time per stage and
 // per kernel kind (OpenCL profiling events), its host overhead, launches, levels, the bytes
 // the build moves (bytes_model.h) and the tree's SAH cost; with the floors of
-// device_limits.h beside them. Writes build.csv, build_levels.csv, machine.csv, build.png.
+// device_limits.h beside them. Writes build.csv, build_levels.csv, machine.csv, build.png, and
+// with a GPU model gpu_model.csv (the prediction of gpu_time_model.h per frame).
 
 #include <string>
 
@@ -20,6 +21,9 @@ struct BuildBenchOptions {
     std::string device = "any";
     std::string out = "out/bench";
     BuildSettings settings;
+    // Also predict each frame's build on this GPU (gpu_time_model.h: known_gpus()) and write
+    // gpu_model.csv; "" none.
+    std::string gpu_model;
 };
 
 // The columns of build.csv and build_levels.csv (the tests pin them).

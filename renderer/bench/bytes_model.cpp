@@ -13,7 +13,7 @@ std::vector<LevelWork> level_work(std::span<const LevelCounters> levels) {
     out.reserve(levels.size());
     for (const LevelCounters& c : levels)
         out.push_back({c.triangles, c.small_triangles, c.tasks, c.large_groups, c.medium_groups,
-                       c.reduce_groups});
+                       c.reduce_groups, c.large_tasks, c.medium_tasks, c.small_tasks});
     return out;
 }
 

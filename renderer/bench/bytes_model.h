@@ -40,11 +40,12 @@ namespace reel {
 
 // The part of LevelCounters the model needs.
 struct LevelWork {
-    long long triangles = 0;  // sum of the level's task counts
+    long long triangles = 0;        // sum of the level's task counts
     long long small_triangles = 0;  // the part of them in small tasks
     int tasks = 0;
     int large_groups = 0, medium_groups = 0;
     int reduce_groups = 0;  // cross-group reduction work-groups (large stage)
+    int large_tasks = 0, medium_tasks = 0, small_tasks = 0;  // per stage (gpu_time_model.h)
 };
 
 std::vector<LevelWork> level_work(std::span<const LevelCounters> levels);

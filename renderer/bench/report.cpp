@@ -1,5 +1,6 @@
 #include "renderer/bench/report.h"
 
+#include <cmath>
 #include <fstream>
 #include <functional>
 
@@ -7,6 +8,7 @@
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
+#include "renderer/bench/gpu_time_model.h"
 #include "renderer/bench/plot.h"
 #include "renderer/bench/report_text.h"
 #include "renderer/bench/scale_bench.h"
@@ -75,6 +77,48 @@ std::string build_section(const std::string& dir, const Limits&) {
     return s + image_link(dir, "build.png", "build time per frame");
 }
 
+// gpu_model.csv (`reel bench build|scale --gpu-model`): the predicted build on a named GPU,
+// its terms, the assumptions, and the verdict at the point nearest 1M triangles.
+std::string gpu_model_section(const std::string& dir) {
+    const CsvTable t = CsvTable::read(path_in(dir, "gpu_model.csv"));
+    std::string s = "## Predicted device build on a GPU (`--gpu-model`)\n\n";
+    if (t.row_count() == 0) return s + "No rows.\n\n";
+    const GpuSpec& gpu = gpu_spec(t.cell(0, "gpu"));
+    s += "A model, not a measurement: no GPU has run reel yet (tests/gpu/bench-on-device.sh "
+         "writes this file from a real run beside the prediction). Per level of the build "
+         "measured here (same split decisions on any device), from renderer/bench/"
+         "gpu_time_model.h:\n\n" +
+         gpu_model_assumptions(gpu) + "\n";
+    MdTable md({"scene", "frame", "triangles", "memory ms", "launches ms", "planning ms",
+                "host syncs ms", "subtrees ms", "launches", "levels", "predicted ms",
+                "measured here ms"});
+    std::size_t nearest = 0;
+    for (std::size_t r = 0; r < t.row_count(); ++r) {
+        md.add({t.cell(r, "scene"), t.cell(r, "frame"), t.cell(r, "triangles"),
+                fixed(t.number(r, "memory_ms"), 3), fixed(t.number(r, "launch_ms"), 3),
+                fixed(t.number(r, "planning_ms"), 3), fixed(t.number(r, "sync_ms"), 3),
+                fixed(t.number(r, "subtree_ms"), 3), t.cell(r, "launches"), t.cell(r, "levels"),
+                fixed(t.number(r, "predicted_ms"), 2), fixed(t.number(r, "measured_ms"), 1)});
+        if (std::abs(t.number(r, "triangles") - 1e6) <
+            std::abs(t.number(nearest, "triangles") - 1e6))
+            nearest = r;
+    }
+    s += md.str();
+    const double n = t.number(nearest, "triangles"), predicted = t.number(nearest, "predicted_ms");
+    if (n >= 0.8e6 && n <= 1.25e6)
+        s += "At " + fixed(n, 0) + " triangles the model predicts " + fixed(predicted, 2) +
+             " ms on the " + gpu.title + " against the goal of < " + fixed(kGpuBuildGoalMs, 0) +
+             " ms: " +
+             (predicted < kGpuBuildGoalMs ? "inside it, if the assumptions hold." : "over it.") +
+             " Measured on this machine's device the same build took " +
+             fixed(t.number(nearest, "measured_ms"), 1) + " ms (" +
+             t.cell(nearest, "measured_device") + ").\n\n";
+    else
+        s += "No point near 1M triangles: run `reel bench scale --sizes 1000000 --gpu-model " +
+             gpu.name + "` for the goal's comparison.\n\n";
+    return s;
+}
+
 std::string trace_section(const std::string& dir) {
     std::string s = "## Trace (`reel bench trace`)\n\n";
     const CsvTable t = CsvTable::read(path_in(dir, "trace.csv"));
@@ -97,8 +141,8 @@ std::string trace_section(const std::string& dir) {
          "whose triangle (or miss) is the one Embree reports.\n\n";
     MdTable md({"scene", "triangles", "image", "primary Mrays/s", "shadow Mrays/s",
                 "secondary Mrays/s", "full frame Mrays/s", "embree Mrays/s (threads)",
-                "reel/embree", "without layout", "layout ms", "hit agreement",
-                "cast Mrays/s", "cast/embree", "cast without layout", "same hit"});
+                "reel/embree", "without layout", "layout ms", "hit agreement", "cast Mrays/s",
+                "cast/embree", "cast without layout", "same hit"});
     for (std::size_t r = 0; r < t.row_count(); ++r)
         md.add({t.cell(r, "scene"), t.cell(r, "triangles"),
                 t.cell(r, "width") + "x" + t.cell(r, "height") + " spp " + t.cell(r, "spp"),
@@ -107,9 +151,8 @@ std::string trace_section(const std::string& dir) {
                 fixed(t.number(r, "anchor_mrays")) + " (" + t.cell(r, "anchor_threads") + ")",
                 fixed(t.number(r, "reel_over_anchor"), 3),
                 fixed(t.number(r, "reel_over_anchor_no_layout"), 3),
-                fixed(t.number(r, "layout_ms")),
-                fixed(t.number(r, "hit_agreement"), 4), fixed(t.number(r, "cast_mrays")),
-                fixed(t.number(r, "cast_over_anchor"), 3),
+                fixed(t.number(r, "layout_ms")), fixed(t.number(r, "hit_agreement"), 4),
+                fixed(t.number(r, "cast_mrays")), fixed(t.number(r, "cast_over_anchor"), 3),
                 fixed(t.number(r, "cast_over_anchor_no_layout"), 3),
                 fixed(t.number(r, "cast_agreement"), 4)});
     s += md.str();
@@ -119,10 +162,9 @@ std::string trace_section(const std::string& dir) {
             "The same frame traced through each builder's BVH (BVH quality measured by speed):\n\n";
         MdTable mb({"scene", "builder", "build ms", "SAH", "config", "trace ms", "Mrays/s"});
         for (std::size_t r = 0; r < b.row_count(); ++r)
-            mb.add({b.cell(r, "scene"), b.cell(r, "builder"),
-                    fixed(b.number(r, "build_ms")), fixed(b.number(r, "sah_cost"), 3),
-                    b.cell(r, "config"), fixed(b.number(r, "trace_ms")),
-                    fixed(b.number(r, "mrays_per_s"))});
+            mb.add({b.cell(r, "scene"), b.cell(r, "builder"), fixed(b.number(r, "build_ms")),
+                    fixed(b.number(r, "sah_cost"), 3), b.cell(r, "config"),
+                    fixed(b.number(r, "trace_ms")), fixed(b.number(r, "mrays_per_s"))});
         s += mb.str();
     }
     return s + image_link(dir, "trace.png", "trace throughput");
@@ -210,6 +252,7 @@ std::string report_markdown(const std::string& dir) {
         s +=
             scale_report_section(dir, limits.gb_per_s, limits.launch_us, machine.cell(0, "device")),
             any = true;
+    if (exists_in(dir, "gpu_model.csv")) s += gpu_model_section(dir), any = true;
     if (exists_in(dir, "trace.csv")) s += trace_section(dir), any = true;
     if (exists_in(dir, "speed_error_bvh.csv") || exists_in(dir, "speed_error_image.csv"))
         s += speed_error_section(dir), any = true;

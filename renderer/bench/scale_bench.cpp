@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "bvh/builder.h"
 #include "bvh/tree_stats.h"
@@ -18,6 +19,7 @@
 #include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
 #include "renderer/bench/embree_scene.h"
+#include "renderer/bench/gpu_time_model.h"
 #include "renderer/bench/plot.h"
 #include "renderer/median.h"
 #include "sequences/mesh_input.h"
@@ -42,9 +44,10 @@ struct ScaleRow {
     std::vector<double> ms;
     BuildTimings last;
     double sah = kNan;  // nan for the embree-scene anchor, whose tree reel cannot read
-    double bytes = 0;  // modelled bytes moved per build (gpu only, renderer/bench/bytes_model.h)
+    double bytes = 0;   // modelled bytes moved per build (gpu only, renderer/bench/bytes_model.h)
     bool valid = false;
     bool has_tree = true;
+    std::optional<GpuBuildPrediction> prediction;  // with --gpu-model, for the gpu builder
 };
 
 // One contender of a point: a builder (make_builder) or Embree's own scene build, which has
@@ -150,6 +153,7 @@ void run_scale_bench(const ScaleOptions& o) {
     }
     if (points.empty()) throw Error("nothing to measure: no --sizes and no --files");
 
+    const GpuSpec* gpu = o.gpu_model.empty() ? nullptr : &gpu_spec(o.gpu_model);
     std::unique_ptr<ClContext> cl;
     if (std::any_of(o.builders.begin(), o.builders.end(), builder_needs_device))
         cl = std::make_unique<ClContext>(parse_device_type(o.device));
@@ -186,10 +190,12 @@ void run_scale_bench(const ScaleOptions& o) {
                 row.has_tree ? contenders.back().builder->last_levels()
                              : std::span<const LevelCounters>{};
             if (!levels.empty()) {
-                row.bytes = estimate_build_traffic(static_cast<long long>(tris.size()),
-                                                   static_cast<long long>(bvh.nodes.size()),
-                                                   level_work(levels), BuildSettings{})
-                                .total_bytes;
+                const std::vector<LevelWork> work = level_work(levels);
+                const BuildTraffic traffic = estimate_build_traffic(
+                    static_cast<long long>(tris.size()), static_cast<long long>(bvh.nodes.size()),
+                    work, BuildSettings{});
+                row.bytes = traffic.total_bytes;
+                if (gpu) row.prediction = predict_gpu_build(*gpu, work, traffic, BuildSettings{});
             }
             point_rows.push_back(row);
         }
@@ -273,6 +279,18 @@ void run_scale_bench(const ScaleOptions& o) {
         const std::string path = (std::filesystem::path(o.out) / "scale.csv").string();
         table.write(path);
         std::printf("wrote %s\n", path.c_str());
+        if (gpu) {
+            CsvTable model(gpu_model_csv_columns());
+            for (const ScaleRow& row : rows)
+                if (row.prediction)
+                    model.add_row(gpu_model_csv_row(row.point->spec, 0, row.triangles, *gpu,
+                                                    *row.prediction, median(row.ms),
+                                                    cl->device_description().name));
+            const std::string model_path =
+                (std::filesystem::path(o.out) / "gpu_model.csv").string();
+            model.write(model_path);
+            std::printf("wrote %s\n", model_path.c_str());
+        }
         if (plot_scale(o.out))
             std::printf("wrote %s\n", (std::filesystem::path(o.out) / "scale.png").c_str());
     }

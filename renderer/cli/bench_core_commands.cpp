@@ -9,11 +9,23 @@
 #include "bvh/builder.h"
 #include "kernels/host/error.h"
 #include "renderer/bench/build_bench.h"
+#include "renderer/bench/gpu_time_model.h"
 #include "renderer/bench/scale_bench.h"
 #include "renderer/cli/bench_subcommands.h"
 
 namespace reel {
 namespace {
+
+// --gpu-model of `bench scale` and `bench build`: the GPUs of renderer/bench/gpu_time_model.h.
+void add_gpu_model_option(CLI::App* cmd, std::string& gpu_model) {
+    std::vector<std::string> gpus;
+    for (const GpuSpec& g : known_gpus()) gpus.push_back(g.name);
+    cmd->add_option("--gpu-model", gpu_model,
+                    "also predict the device builds on this GPU from what they count (bytes, "
+                    "launches, serial planning, host syncs; renderer/bench/gpu_time_model.h) "
+                    "and write gpu_model.csv")
+        ->check(CLI::IsMember(gpus));
+}
 
 // --sizes takes triangle counts, or the one word "none" for no procedural points (mesh files
 // only): CLI11 cannot empty a vector option, so the values arrive as text.
@@ -88,6 +100,7 @@ void add_bench_scale_command(CLI::App& bench, int& exit_code) {
         ->check(CLI::IsMember({"gpu", "cpu", "any"}))
         ->capture_default_str();
     scale->add_option("--out", o->out, "folder to write scale.csv into");
+    add_gpu_model_option(scale, o->gpu_model);
     scale->callback([o, sizes, &exit_code] {
         if (!sizes->empty()) o->sizes = parse_sizes(*sizes);
         run_scale_bench(*o);
@@ -117,6 +130,7 @@ void add_bench_build_command(CLI::App& bench, int& exit_code) {
                     "folder for build.csv, build_levels.csv, machine.csv, "
                     "build.png")
         ->capture_default_str();
+    add_gpu_model_option(cmd, o->gpu_model);
     cmd->callback([o, &exit_code] {
         run_build_bench(*o);
         exit_code = 0;

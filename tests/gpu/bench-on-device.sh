@@ -16,7 +16,8 @@
 #   bash tests/gpu/bench-on-device.sh
 # It writes to $OUT: scale.csv (gpu builder, 100K..8M triangles), build.csv and
 # build_levels.csv (builtin:demo, every frame), machine.csv (measured copy bandwidth and
-# launch latency of the GPU), gpu.txt (nvidia-smi, clinfo). Back here:
+# launch latency of the GPU), model/gpu_model.csv (the time model against the measured build
+# at 1M triangles), gpu.txt (nvidia-smi, clinfo). Back here:
 #   ./build/renderer/reel bench report <fetched folder>
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/../.." && pwd)
@@ -57,4 +58,8 @@ ldd "$bench" | grep 'not found' && { echo "error: unresolved libraries" >&2; exi
 timeout 300 "$bench" bench scale --builders gpu --device gpu --repeat 3 \
     --sizes 100000,250000,500000,1000000,2000000,4000000,8000000 --out "$OUT"
 timeout 200 "$bench" bench build builtin:demo --device gpu --repeat 3 --out "$OUT"
+# The GPU time model's prediction beside the measured build at 1M triangles, one row:
+# model/gpu_model.csv (predicted_ms against measured_ms; renderer/bench/gpu_time_model.h).
+timeout 100 "$bench" bench build builtin:sphere-field:n=1000000 --device gpu --repeat 5 \
+    --gpu-model h100-sxm --out "$OUT/model"
 ls -l "$OUT"

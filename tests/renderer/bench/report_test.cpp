@@ -10,6 +10,7 @@
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
+#include "renderer/bench/gpu_time_model.h"
 #include "renderer/bench/scale_bench.h"
 #include "renderer/bench/scale_report.h"
 #include "renderer/bench/speed_error.h"
@@ -251,6 +252,31 @@ TEST_F(ReportTest, WriteReportWritesTheFile) {
     const std::string written = write_report(dir_);
     EXPECT_EQ(written, path("report.md"));
     EXPECT_TRUE(std::filesystem::exists(written));
+}
+
+// gpu_model.csv: the prediction's terms, the assumptions with the GPU's numbers, and the
+// verdict at the point nearest 1M triangles against the 2 ms goal.
+TEST_F(ReportTest, GpuModelSectionJudgesThePointNearestAMillion) {
+    write_machine();
+    GpuBuildPrediction near, far;
+    near.memory_ms = 2.5, near.launch_ms = 0.4, near.launches = 90, near.levels = 17;
+    far.memory_ms = 0.1;
+    const GpuSpec& gpu = gpu_spec("h100-sxm");
+    CsvTable t(gpu_model_csv_columns());
+    t.add_row(gpu_model_csv_row("builtin:sphere-field:n=100000", 0, 100000, gpu, far, 17, "cpu"));
+    t.add_row(
+        gpu_model_csv_row("builtin:sphere-field:n=1000000", 0, 1000000, gpu, near, 160, "cpu"));
+    t.write(path("gpu_model.csv"));
+    const std::string md = report_markdown(dir_);
+    EXPECT_NE(md.find("## Predicted device build on a GPU"), std::string::npos) << md;
+    EXPECT_NE(md.find("3350 GB/s published DRAM bandwidth, 132 SMs"), std::string::npos) << md;
+    EXPECT_NE(md.find("| builtin:sphere-field:n=1000000 | 0 | 1000000 | 2.500 | 0.400 |"),
+              std::string::npos)
+        << md;
+    EXPECT_NE(md.find("At 1000000 triangles the model predicts 2.90 ms on the NVIDIA H100 SXM5 "
+                      "80 GB against the goal of < 2 ms: over it."),
+              std::string::npos)
+        << md;
 }
 
 }  // namespace

@@ -1,0 +1,143 @@
+#include "renderer/bench/gpu_time_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "bvh/gpu_launch_shape.h"
+#include "kernels/host/error.h"
+#include "renderer/bench/csv_table.h"
+
+namespace reel {
+namespace {
+
+// The launch shape the builder picks on any GPU (bvh/gpu_launch_shape.cpp).
+GpuLaunchShape gpu_shape() {
+    DeviceDescription gpu;
+    gpu.is_gpu = true;
+    gpu.local_mem_bytes = 48 * 1024;
+    return GpuLaunchShape::for_device(gpu);
+}
+
+long long ceil_div(long long a, long long b) { return (a + b - 1) / b; }
+
+// Kernels one level launches (bvh/gpu_builder.cpp): bin, reduce, split and partition for the
+// large stage, bin, split and partition for the medium one, build and place for subtrees, and
+// the emission.
+int level_launches(const LevelWork& l) {
+    return (l.large_tasks > 0 ? 4 : 0) + (l.medium_tasks > 0 ? 3 : 0) +
+           (l.small_tasks > 0 ? 2 : 0) + 1;
+}
+
+// prim_bounds, reduce_bounds, plan_root, finalize_leaves and the tree statistics.
+constexpr int kFixedLaunches = 5;
+// plan_tasks and emit_level each walk the level's tasks twice (count, then write).
+constexpr int kPlanningPasses = 4;
+
+}  // namespace
+
+const std::vector<GpuSpec>& known_gpus() {
+    static const std::vector<GpuSpec> gpus = [] {
+        std::vector<GpuSpec> g(4);
+        g[0].name = "h100-sxm", g[0].title = "NVIDIA H100 SXM5 80 GB";
+        g[0].bandwidth_gb_s = 3350, g[0].sms = 132;
+        g[1].name = "h100-pcie", g[1].title = "NVIDIA H100 PCIe 80 GB";
+        g[1].bandwidth_gb_s = 2000, g[1].sms = 114;
+        g[2].name = "h200", g[2].title = "NVIDIA H200 141 GB";
+        g[2].bandwidth_gb_s = 4800, g[2].sms = 132;
+        g[3].name = "a100-sxm", g[3].title = "NVIDIA A100 SXM4 80 GB";
+        g[3].bandwidth_gb_s = 2039, g[3].sms = 108;
+        return g;
+    }();
+    return gpus;
+}
+
+const GpuSpec& gpu_spec(const std::string& name) {
+    std::string names;
+    for (const GpuSpec& g : known_gpus()) {
+        if (g.name == name) return g;
+        names += (names.empty() ? "" : ", ") + g.name;
+    }
+    throw Error("--gpu-model: unknown GPU '" + name + "' (known: " + names + ")");
+}
+
+GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWork> levels,
+                                     const BuildTraffic& traffic, const BuildSettings& settings) {
+    const GpuLaunchShape shape = gpu_shape();
+    const double bytes_per_ms = gpu.bandwidth_gb_s * gpu.bandwidth_efficiency * 1e6;
+    GpuBuildPrediction p;
+    p.levels = static_cast<int>(levels.size());
+    p.memory_ms = (traffic.bounds_bytes + traffic.finalize_bytes) / bytes_per_ms;
+    p.launches = kFixedLaunches;
+    const double largest_small = std::max(2, settings.small_threshold - 1);
+    const double subtree_ms =
+        largest_small * std::log2(std::max(2.0, largest_small / 4.0)) * gpu.subtree_op_ns * 1e-6;
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+        const LevelWork& l = levels[i];
+        const long long binned = l.triangles - l.small_triangles;
+        const long long groups = std::max<long long>(ceil_div(binned, shape.tris_per_group_large),
+                                                     l.large_tasks + l.medium_tasks) +
+                                 ceil_div(l.small_tasks, shape.wg_small);
+        const double fill = std::clamp(static_cast<double>(groups) / gpu.sms, 1.0 / gpu.sms, 1.0);
+        const double level_bytes = i < traffic.level_bytes.size() ? traffic.level_bytes[i] : 0.0;
+        p.memory_ms += level_bytes / (bytes_per_ms * fill);
+        p.launches += level_launches(l);
+        p.planning_ms += kPlanningPasses * static_cast<double>(ceil_div(l.tasks, shape.wg_plan)) *
+                         gpu.memory_latency_us * 1e-3;
+        p.sync_ms += gpu.sync_us * 1e-3;
+        if (l.small_tasks > 0) p.subtree_ms += subtree_ms;
+    }
+    p.launch_ms = p.launches * gpu.launch_us * 1e-3;
+    return p;
+}
+
+const std::vector<std::string>& gpu_model_csv_columns() {
+    static const std::vector<std::string> columns = {
+        "scene",     "frame",        "triangles", "gpu",         "memory_ms",
+        "launch_ms", "planning_ms",  "sync_ms",   "subtree_ms",  "launches",
+        "levels",    "predicted_ms", "goal_ms",   "measured_ms", "measured_device"};
+    return columns;
+}
+
+std::vector<std::string> gpu_model_csv_row(const std::string& scene, int frame, long long triangles,
+                                           const GpuSpec& gpu, const GpuBuildPrediction& p,
+                                           double measured_ms, const std::string& measured_device) {
+    return {scene,
+            csv_number(frame),
+            csv_number(static_cast<long long>(triangles)),
+            gpu.name,
+            csv_number(p.memory_ms),
+            csv_number(p.launch_ms),
+            csv_number(p.planning_ms),
+            csv_number(p.sync_ms),
+            csv_number(p.subtree_ms),
+            csv_number(p.launches),
+            csv_number(p.levels),
+            csv_number(p.total_ms()),
+            csv_number(kGpuBuildGoalMs),
+            csv_number(measured_ms),
+            measured_device};
+}
+
+std::string gpu_model_assumptions(const GpuSpec& g) {
+    char text[2048];
+    std::snprintf(
+        text, sizeof text,
+        "- %s: %.0f GB/s published DRAM bandwidth, %d SMs; the rest is assumed, not measured.\n"
+        "- Memory: each level's modelled bytes (bytes_model.h) at %.0f%% of that bandwidth, "
+        "scaled by the share of the SMs its work-groups fill (GPU launch shape: 512 triangles "
+        "a group, 32 subtrees a group).\n"
+        "- Launches: %.1f us per kernel; every launch waits for the one before.\n"
+        "- Planning: plan_tasks/emit_level in one work-group of 256 work-items (one SM), 4 "
+        "passes over the level's tasks at %.2f us of memory latency per task and pass.\n"
+        "- Host sync: %.0f us per level for the blocking read of the level counters.\n"
+        "- Subtrees: a level with small tasks waits for one subtree of the largest small size, "
+        "size x log2(size / 4) steps at %.0f ns.\n"
+        "- Not modelled: local-atomic contention in binning, caches, overlap between "
+        "launches. The terms add.\n",
+        g.title.c_str(), g.bandwidth_gb_s, g.sms, 100 * g.bandwidth_efficiency, g.launch_us,
+        g.memory_latency_us, g.sync_us, g.subtree_op_ns);
+    return text;
+}
+
+}  // namespace reel

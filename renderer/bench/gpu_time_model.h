@@ -1,0 +1,81 @@
+#pragma once
+// What a device build would take on a named GPU, predicted from what a build here counts: the
+// bytes each level moves (bytes_model.h), the kernels it launches, the serial planning of each
+// level and the host's wait for each level's counters. No GPU has been lent to the project yet
+// (tests/gpu/bench-on-device.sh is ready to check the prediction when one is); until then this
+// says where the time would go, and so which serial stage must go first.
+//
+// The model, per level of the measured build (its split decisions are the same on any device;
+// work-groups are recounted for the GPU launch shape, GpuLaunchShape::for_device):
+// - memory: the level's bytes at `bandwidth_efficiency` x the published bandwidth, scaled by
+//   the share of the SMs its work-groups fill (one resident group per SM is taken to draw
+//   1/SMs of the bandwidth; fewer groups leave SMs idle);
+// - launches: `launch_us` per kernel (dependent kernels on one in-order queue; assumed, not
+//   published);
+// - planning: plan_tasks/emit_level run as ONE work-group of wg_plan work-items (one SM), each
+//   walking its slice of the level's tasks in 4 passes with one global-memory latency
+//   (`memory_latency_us`, assumed) per task and pass;
+// - host sync: the blocking read of the level counters (`sync_us`, assumed);
+// - subtrees: one small task is one work-item, and a warp waits for its slowest lane, so a
+//   level's subtree stage lasts at least one subtree of the largest small size
+//   (small_threshold - 1 triangles): size x log2(size / 4) binning steps at `subtree_op_ns`
+//   each (assumed: ~40 cycles a triangle and level, its data from L1/L2, not registers);
+// plus the bounds and finalize passes at the full efficient bandwidth and their launches.
+// Terms add: nothing overlaps, as each launch waits for the one before.
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "bvh/build_settings.h"
+#include "renderer/bench/bytes_model.h"
+
+namespace reel {
+
+struct GpuSpec {
+    std::string name;           // as given to --gpu-model
+    std::string title;          // "NVIDIA H100 SXM5 80 GB"
+    double bandwidth_gb_s = 0;  // published peak DRAM bandwidth
+    int sms = 0;                // published streaming multiprocessors (compute units)
+    // Assumptions, the same for every GPU listed (see above).
+    double bandwidth_efficiency = 0.7;
+    double launch_us = 4.0;
+    double sync_us = 10.0;
+    double memory_latency_us = 0.5;
+    double subtree_op_ns = 20.0;
+};
+
+// The GPUs the model knows, by --gpu-model name.
+const std::vector<GpuSpec>& known_gpus();
+// Throws Error naming the known ones when `name` is not among them.
+const GpuSpec& gpu_spec(const std::string& name);
+
+struct GpuBuildPrediction {
+    double memory_ms = 0;
+    double launch_ms = 0;
+    double planning_ms = 0;
+    double sync_ms = 0;
+    double subtree_ms = 0;
+    int launches = 0;
+    int levels = 0;
+    double total_ms() const { return memory_ms + launch_ms + planning_ms + sync_ms + subtree_ms; }
+};
+
+// `traffic` from estimate_build_traffic() over the same `levels`; `settings` the build's.
+GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWork> levels,
+                                     const BuildTraffic& traffic, const BuildSettings& settings);
+
+// The project's goal for one device build at 1M triangles (issue 16): under 2 ms.
+constexpr double kGpuBuildGoalMs = 2.0;
+
+// gpu_model.csv, which `reel bench build --gpu-model` (a row per frame) and `reel bench scale
+// --gpu-model` (a row per size, frame 0) write and `reel bench report` reads.
+const std::vector<std::string>& gpu_model_csv_columns();
+std::vector<std::string> gpu_model_csv_row(const std::string& scene, int frame, long long triangles,
+                                           const GpuSpec& gpu, const GpuBuildPrediction& p,
+                                           double measured_ms, const std::string& measured_device);
+
+// The assumptions above, with `gpu`'s numbers, as Markdown bullets for the report.
+std::string gpu_model_assumptions(const GpuSpec& gpu);
+
+}  // namespace reel
