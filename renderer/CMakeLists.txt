@@ -1,5 +1,6 @@
 # renderer/ is the layer above bvh/ and sequences/. Its own folder holds the tracer's host
-# side; job/ and batch/ group the rest by concern, and cli/ and bench/ are the layer on top.
+# side; plot/, job/ and batch/ group the rest by concern, and cli/ and bench/ are the layer on
+# top.
 find_package(glm CONFIG REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -36,6 +37,7 @@ reel_target_defaults(reel_renderer)
 target_link_libraries(reel_renderer PUBLIC reel_bvh reel_sequences reel_cl glm::glm)
 target_compile_definitions(reel_renderer PRIVATE REEL_VERSION="${PROJECT_VERSION}")
 
+add_subdirectory(plot)
 add_subdirectory(job)
 add_subdirectory(batch)
 add_subdirectory(bench)

@@ -1,22 +1,20 @@
 # What `reel bench` measures and reports (renderer/cli/bench_*.cpp is the CLI glue). A tool of
 # the product: it includes renderer/ and below, never renderer/cli.
 # reel_bench_core: the build benchmarks (scale, build), the bytes model, the measured device
-#   limits, CSV and gnuplot plumbing. Needs only the builder, the sequences and OpenCL, so
-#   the minimal reel-bench-gpu can be carried to a bare GPU machine.
+#   limits; CSV tables and gnuplot plots come from renderer/plot. Needs only the builder, the
+#   sequences and OpenCL, so the minimal reel-bench-gpu can be carried to a bare GPU machine.
 # reel_bench: the trace and speed-vs-error benchmarks and the report, on top of the renderer;
 #   image errors through OpenImageIO's ImageBufAlgo::compare, Embree as the CPU anchor.
 add_library(reel_bench_core STATIC
     build_bench.cpp
     bytes_model.cpp
-    csv_table.cpp
     device_limits.cpp
     device_upload.cpp
     embree_scene.cpp
     pareto.cpp
-    plot.cpp
     scale_bench.cpp)
 reel_target_defaults(reel_bench_core)
-target_link_libraries(reel_bench_core PUBLIC reel_bvh reel_sequences reel_cl)
+target_link_libraries(reel_bench_core PUBLIC reel_plot reel_bvh reel_sequences reel_cl)
 
 add_library(reel_bench STATIC
     embree_anchor.cpp

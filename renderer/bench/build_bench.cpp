@@ -11,8 +11,8 @@
 #include "kernels/host/error.h"
 #include "renderer/bench/bytes_model.h"
 #include "renderer/bench/device_upload.h"
-#include "renderer/bench/plot.h"
 #include "renderer/median.h"
+#include "renderer/plot/plot.h"
 #include "sequences/sequence.h"
 
 namespace reel {

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "bvh/build_settings.h"
-#include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
+#include "renderer/plot/csv_table.h"
 
 namespace reel {
 

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <string>
 
-#include "renderer/bench/csv_table.h"
+#include "renderer/plot/csv_table.h"
 
 namespace reel {
 

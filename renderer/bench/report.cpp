@@ -5,14 +5,14 @@
 
 #include "kernels/host/error.h"
 #include "renderer/bench/build_bench.h"
-#include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
-#include "renderer/bench/plot.h"
 #include "renderer/bench/report_text.h"
 #include "renderer/bench/scale_bench.h"
 #include "renderer/bench/scale_report.h"
 #include "renderer/bench/speed_error.h"
 #include "renderer/bench/trace_bench.h"
+#include "renderer/plot/csv_table.h"
+#include "renderer/plot/plot.h"
 
 namespace reel {
 namespace {
@@ -97,8 +97,8 @@ std::string trace_section(const std::string& dir) {
          "whose triangle (or miss) is the one Embree reports.\n\n";
     MdTable md({"scene", "triangles", "image", "primary Mrays/s", "shadow Mrays/s",
                 "secondary Mrays/s", "full frame Mrays/s", "embree Mrays/s (threads)",
-                "reel/embree", "without layout", "layout ms", "hit agreement",
-                "cast Mrays/s", "cast/embree", "cast without layout", "same hit"});
+                "reel/embree", "without layout", "layout ms", "hit agreement", "cast Mrays/s",
+                "cast/embree", "cast without layout", "same hit"});
     for (std::size_t r = 0; r < t.row_count(); ++r)
         md.add({t.cell(r, "scene"), t.cell(r, "triangles"),
                 t.cell(r, "width") + "x" + t.cell(r, "height") + " spp " + t.cell(r, "spp"),
@@ -107,9 +107,8 @@ std::string trace_section(const std::string& dir) {
                 fixed(t.number(r, "anchor_mrays")) + " (" + t.cell(r, "anchor_threads") + ")",
                 fixed(t.number(r, "reel_over_anchor"), 3),
                 fixed(t.number(r, "reel_over_anchor_no_layout"), 3),
-                fixed(t.number(r, "layout_ms")),
-                fixed(t.number(r, "hit_agreement"), 4), fixed(t.number(r, "cast_mrays")),
-                fixed(t.number(r, "cast_over_anchor"), 3),
+                fixed(t.number(r, "layout_ms")), fixed(t.number(r, "hit_agreement"), 4),
+                fixed(t.number(r, "cast_mrays")), fixed(t.number(r, "cast_over_anchor"), 3),
                 fixed(t.number(r, "cast_over_anchor_no_layout"), 3),
                 fixed(t.number(r, "cast_agreement"), 4)});
     s += md.str();
@@ -119,10 +118,9 @@ std::string trace_section(const std::string& dir) {
             "The same frame traced through each builder's BVH (BVH quality measured by speed):\n\n";
         MdTable mb({"scene", "builder", "build ms", "SAH", "config", "trace ms", "Mrays/s"});
         for (std::size_t r = 0; r < b.row_count(); ++r)
-            mb.add({b.cell(r, "scene"), b.cell(r, "builder"),
-                    fixed(b.number(r, "build_ms")), fixed(b.number(r, "sah_cost"), 3),
-                    b.cell(r, "config"), fixed(b.number(r, "trace_ms")),
-                    fixed(b.number(r, "mrays_per_s"))});
+            mb.add({b.cell(r, "scene"), b.cell(r, "builder"), fixed(b.number(r, "build_ms")),
+                    fixed(b.number(r, "sah_cost"), 3), b.cell(r, "config"),
+                    fixed(b.number(r, "trace_ms")), fixed(b.number(r, "mrays_per_s"))});
         s += mb.str();
     }
     return s + image_link(dir, "trace.png", "trace throughput");

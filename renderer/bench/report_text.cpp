@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "renderer/bench/csv_table.h"
+#include "renderer/plot/csv_table.h"
 
 namespace reel {
 

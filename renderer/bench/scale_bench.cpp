@@ -15,11 +15,11 @@
 #include "kernels/host/error.h"
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/bytes_model.h"
-#include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
 #include "renderer/bench/embree_scene.h"
-#include "renderer/bench/plot.h"
 #include "renderer/median.h"
+#include "renderer/plot/csv_table.h"
+#include "renderer/plot/plot.h"
 #include "sequences/mesh_input.h"
 
 namespace reel {
@@ -42,7 +42,7 @@ struct ScaleRow {
     std::vector<double> ms;
     BuildTimings last;
     double sah = kNan;  // nan for the embree-scene anchor, whose tree reel cannot read
-    double bytes = 0;  // modelled bytes moved per build (gpu only, renderer/bench/bytes_model.h)
+    double bytes = 0;   // modelled bytes moved per build (gpu only, renderer/bench/bytes_model.h)
     bool valid = false;
     bool has_tree = true;
 };

@@ -6,10 +6,10 @@
 
 #include "bvh/builder.h"
 #include "renderer/bench/build_bench.h"
-#include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
 #include "renderer/bench/embree_scene.h"
 #include "renderer/bench/report_text.h"
+#include "renderer/plot/csv_table.h"
 
 namespace reel {
 namespace {

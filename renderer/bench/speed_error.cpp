@@ -10,13 +10,13 @@
 
 #include "bvh/builder.h"
 #include "bvh/tree_stats.h"
-#include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
 #include "renderer/bench/device_upload.h"
 #include "renderer/bench/image_error.h"
 #include "renderer/bench/pareto.h"
-#include "renderer/bench/plot.h"
 #include "renderer/median.h"
+#include "renderer/plot/csv_table.h"
+#include "renderer/plot/plot.h"
 #include "renderer/reference_tracer.h"
 #include "sequences/sequence.h"
 

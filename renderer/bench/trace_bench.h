@@ -33,8 +33,8 @@
 #include <string>
 #include <vector>
 
-#include "renderer/bench/csv_table.h"
 #include "renderer/bench/scale_bench.h"
+#include "renderer/plot/csv_table.h"
 
 namespace reel {
 

@@ -8,11 +8,11 @@
 
 #include "kernels/host/error.h"
 #include "renderer/bench/build_bench.h"
-#include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
 #include "renderer/bench/scale_bench.h"
 #include "renderer/bench/scale_report.h"
 #include "renderer/bench/speed_error.h"
+#include "renderer/plot/csv_table.h"
 
 namespace reel {
 namespace {

@@ -1,4 +1,4 @@
-#include "renderer/bench/csv_table.h"
+#include "renderer/plot/csv_table.h"
 
 #include <charconv>
 #include <cmath>

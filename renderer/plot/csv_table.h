@@ -1,7 +1,7 @@
 #pragma once
-// The benchmark's CSV files: a header row and string cells. Every `reel bench` command writes
-// one or more of these and `reel bench report` reads them back, so both sides agree on one
-// reader and one writer. Cells holding a comma or a quote are quoted (RFC 4180).
+// CSV files as tables: a header row and string cells. Every `reel bench` command writes one or
+// more of these and `reel bench report` reads them back, so both sides agree on one reader and
+// one writer. Cells holding a comma or a quote are quoted (RFC 4180).
 
 #include <string>
 #include <vector>

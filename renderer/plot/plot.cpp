@@ -1,4 +1,4 @@
-#include "renderer/bench/plot.h"
+#include "renderer/plot/plot.h"
 
 #include <cstdio>
 #include <cstdlib>

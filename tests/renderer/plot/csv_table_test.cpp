@@ -1,14 +1,13 @@
-#include "renderer/bench/csv_table.h"
+#include "renderer/plot/csv_table.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "kernels/host/error.h"
-#include "renderer/bench/build_bench.h"
-#include "renderer/bench/speed_error.h"
 #include "tests/support/error_text.h"
 
 namespace reel {
@@ -16,7 +15,7 @@ namespace {
 
 std::string temp_path(const char* name) {
     return (std::filesystem::temp_directory_path() /
-            ("reel_bench_test_" + std::to_string(::getpid())) / name)
+            ("reel_plot_test_" + std::to_string(::getpid())) / name)
         .string();
 }
 
@@ -54,33 +53,6 @@ TEST(CsvNumber, NonFiniteAndIntegers) {
     EXPECT_EQ(csv_number(1e300 * 1e300), "inf");
     EXPECT_EQ(csv_number(12345678), "12345678");
     EXPECT_EQ(csv_number(0.25), "0.25");
-}
-
-TEST(BuildCsv, ColumnsArePinned) {
-    const std::vector<std::string> expected = {
-        "frame",           "time_s",           "triangles",      "build_ms",  "build_ms_min",
-        "device_ms",       "host_overhead_ms", "large_ms",       "medium_ms", "small_ms",
-        "bin_ms",          "split_ms",         "partition_ms",   "other_ms",  "launches",
-        "levels",          "bytes_moved",      "sah_cost",       "nodes",     "bytes_floor_ms",
-        "launch_floor_ms", "floor_ms",         "ratio_to_floor", "device"};
-    EXPECT_EQ(build_csv_columns(), expected);
-    EXPECT_EQ(build_levels_csv_columns().front(), "frame");
-    EXPECT_EQ(build_levels_csv_columns().back(), "bytes");
-}
-
-TEST(SpeedErrorCsv, MarksTheParetoColumn) {
-    EXPECT_EQ(speed_error_bvh_columns().back(), "pareto");
-    EXPECT_EQ(speed_error_image_columns().back(), "pareto");
-}
-
-TEST(BuildFloors, BytesOverBandwidthPlusLaunchesTimesLatency) {
-    DeviceLimits l;
-    l.copy_gb_per_s = 10;  // 10 GB/s = 1e7 bytes per ms
-    l.launch_us = 2;
-    const BuildFloors f = build_floors(5e7, 100, l);
-    EXPECT_DOUBLE_EQ(f.bytes_ms, 5);
-    EXPECT_DOUBLE_EQ(f.launch_ms, 0.2);
-    EXPECT_DOUBLE_EQ(f.total_ms(), 5.2);
 }
 
 }  // namespace
