@@ -3,5 +3,6 @@
 # the C++ library, so the minimal reel-bench-gpu still links it.
 add_library(reel_plot STATIC
     csv_table.cpp
-    plot.cpp)
+    plot.cpp
+    run_program.cpp)
 reel_target_defaults(reel_plot)

@@ -1,7 +1,5 @@
 #include "renderer/plot/plot.h"
 
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -25,10 +23,7 @@ std::string with_extension(const std::string& png_path, const char* ext) {
 
 }  // namespace
 
-bool gnuplot_available() {
-    static const bool available = std::system("gnuplot --version > /dev/null 2>&1") == 0;
-    return available;
-}
+bool gnuplot_available() { return !find_program(kGnuplot.name).empty(); }
 
 std::string gnuplot_script(const PlotSpec& spec, const std::string& dat_path,
                            const std::string& png_path) {
@@ -71,16 +66,11 @@ bool draw_plot(const PlotSpec& spec, const std::string& png_path) {
     }
     if (spec.series.empty() || !gnuplot_available()) return false;
     // Run in the plot's folder so the script's relative names resolve.
-    const std::string folder = std::filesystem::path(png_path).parent_path().string();
-    const std::string command = "cd '" + (folder.empty() ? std::string(".") : folder) +
-                                "' && gnuplot '" + std::filesystem::path(gp).filename().string() +
-                                "' 2>&1";
-    std::string output;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) throw Error("cannot run gnuplot for " + png_path);
-    char buf[256];
-    while (std::fgets(buf, sizeof buf, pipe)) output += buf;
-    if (pclose(pipe) != 0) throw Error("gnuplot failed on " + gp + ": " + output);
+    const ProgramRun run = run_program(kGnuplot, {std::filesystem::path(gp).filename().string()},
+                                       std::filesystem::path(png_path).parent_path().string());
+    if (run.exit_code != 0)
+        throw Error("gnuplot failed on " + gp + " (exit " + std::to_string(run.exit_code) +
+                    "): " + output_tail(run.output));
     return true;
 }
 

@@ -1,11 +1,14 @@
 #pragma once
 // PNG plots through gnuplot (Debian's gnuplot-nox: about 2 MB with no Python stack, and its
 // pngcairo terminal needs no X server). Each plot writes NAME.dat (the points) and NAME.gp
-// (the script) beside NAME.png, so a plot can be redrawn or restyled by hand.
+// (the script) beside NAME.png, so a plot can be redrawn or restyled by hand. gnuplot runs as a
+// child process (run_program.h), in the plot's folder.
 
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "renderer/plot/run_program.h"
 
 namespace reel {
 
@@ -21,7 +24,9 @@ struct PlotSpec {
     std::vector<PlotSeries> series;
 };
 
-// True when `gnuplot` runs (checked once per process).
+inline constexpr ExternalProgram kGnuplot{"gnuplot", "gnuplot-nox"};
+
+// True when `gnuplot` is on PATH.
 bool gnuplot_available();
 
 // Draws `spec` into `png_path`. Returns false without drawing when gnuplot is missing (the
