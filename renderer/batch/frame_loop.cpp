@@ -302,7 +302,7 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                     // another process wrote it since, this refuses rather than clobbers.
                     write_exr(path, output->image, frame_attributes(job, s),
                               ExrWriteOptions{job.output.half, options.overwrite});
-                    if (job.output.preview)
+                    if (job.output.writes_previews())
                         write_png_preview(fs::path(path).replace_extension(".png").string(),
                                           output->image);
                     s.total_ms = output->render_ms + ms_between(write_start, Clock::now());

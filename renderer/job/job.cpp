@@ -198,6 +198,30 @@ class JobParser {
         int_key("max_depth", s.max_depth);
     }
 
+    // output.movie: true or false, or a mapping of kMovieKeys (which turns the movie on).
+    std::optional<MovieOutput> movie(const YAML::Node& n) const {
+        const std::string key = "output.movie";
+        if (!n.IsMap()) {
+            if (!n.IsScalar())
+                r_.fail(n, key,
+                        "expected true, false or a mapping {mp4, gif, contact_sheet, every}");
+            return r_.get_bool(n, key) ? std::optional<MovieOutput>(MovieOutput{}) : std::nullopt;
+        }
+        r_.check_keys(n, key, find_section(key)->keys, all_paths());
+        MovieOutput m;
+        if (n["mp4"]) m.mp4 = r_.get_bool(n["mp4"], key + ".mp4");
+        if (n["gif"]) m.gif = r_.get_bool(n["gif"], key + ".gif");
+        if (n["contact_sheet"])
+            m.contact_sheet = r_.get_bool(n["contact_sheet"], key + ".contact_sheet");
+        if (n["every"])
+            m.every = static_cast<int>(r_.get_int(n["every"], key + ".every", 0, kMaxFrame));
+        if (!m.mp4 && !m.gif && !m.contact_sheet)
+            r_.fail(n, key,
+                    "makes nothing: mp4, gif and contact_sheet are all false (movie: false "
+                    "turns it off)");
+        return m;
+    }
+
   private:
     const YamlReader& r_;
     YAML::Node root_;
@@ -290,6 +314,7 @@ Job parse_document(YAML::Node root, const std::string& path,
         if (n["stats"]) job.output.stats = r.get_string(n["stats"], "output.stats");
         if (n["half"]) job.output.half = r.get_bool(n["half"], "output.half");
         if (n["preview"]) job.output.preview = r.get_bool(n["preview"], "output.preview");
+        if (n["movie"]) job.output.movie = p.movie(n["movie"]);
     }
     job.output.dir = resolve_path(job.output.dir, base_for("output.dir"));
     return job;

@@ -32,12 +32,27 @@ struct JobCamera {
     std::optional<Camera> pose;  // explicit camera; fov_y in degrees
 };
 
+// output.movie: what is made from the frames' sRGB PNG previews once every frame of a render
+// is on disk (renderer/preview/). `movie: true` is the defaults below; a mapping sets keys.
+struct MovieOutput {
+    bool mp4 = true;            // movie.mp4: H.264 (libx264), yuv420p, the job's fps
+    bool gif = false;           // movie.gif: an animated GIF at the job's fps
+    bool contact_sheet = true;  // contact_sheet.png: every k-th frame in a grid, numbered
+    int every = 0;              // the contact sheet's k; 0 picks the smallest k that keeps
+                                // the sheet to 24 thumbnails
+};
+
 struct JobOutput {
     std::string dir = "out";                 // resolved against the job file's folder
     std::string pattern = "frame_%04d.exr";  // one %d conversion; inside dir; ends in .exr
     std::string stats = "stats.csv";         // inside dir
     bool half = true;                        // 16-bit half EXR channels, else 32-bit float
     bool preview = false;                    // an sRGB PNG beside each EXR
+    std::optional<MovieOutput> movie;        // unset: no movie (movie: false, the default)
+
+    // The frame loop writes the PNG previews for output.preview, and for output.movie, which
+    // is made from them.
+    bool writes_previews() const { return preview || movie.has_value(); }
 };
 
 struct Job {

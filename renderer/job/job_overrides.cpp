@@ -17,7 +17,10 @@ void set_at(YAML::Node node, const std::vector<std::string>& parts, std::size_t 
         node[parts[i]] = value;
         return;
     }
-    if (node.IsSequence()) {
+    // lights.<index>.<key>: an index into the list. A name below a list (output.movie.gif
+    // where the file's output is a list) falls through: the mapping it makes is then rejected
+    // by the schema, with the file's line.
+    if (node.IsSequence() && YamlReader::is_int_literal(YAML::Node(parts[i]))) {
         set_at(node[std::stoul(parts[i])], parts, i + 1, value);
         return;
     }
@@ -59,11 +62,13 @@ void apply_override(YAML::Node& root, const std::string& text, YamlReader& reade
         const std::vector<std::string> keys(std::begin(kLightKeys), std::end(kLightKeys));
         if (std::find(keys.begin(), keys.end(), parts[2]) == keys.end()) unknown(keys);
     } else if (parts.size() > 1) {
-        const Section* section = find_section(parts[0]);
+        // section.key, or section.mapping.key for a mapping inside a section (output.movie.gif).
+        const std::string section_path =
+            parts.size() == 3 ? parts[0] + "." + parts[1] : std::string(parts[0]);
+        const Section* section = parts.size() <= 3 ? find_section(section_path) : nullptr;
         std::vector<std::string> keys;
         if (section) keys.assign(section->keys.begin(), section->keys.end());
-        if (parts.size() != 2 || std::find(keys.begin(), keys.end(), parts[1]) == keys.end())
-            unknown(keys);
+        if (std::find(keys.begin(), keys.end(), parts.back()) == keys.end()) unknown(keys);
     }
 
     YAML::Node value;

@@ -28,16 +28,21 @@ inline constexpr const char* kBvhKeys[] = {
     "max_leaf_size", "k_traversal", "k_intersect", "large_threshold",    "small_threshold",
     "max_depth"};
 inline constexpr const char* kDeviceKeys[] = {"type"};
-inline constexpr const char* kOutputKeys[] = {"dir", "pattern", "stats", "half", "preview"};
+inline constexpr const char* kOutputKeys[] = {"dir",  "pattern", "stats",
+                                              "half", "preview", "movie"};
+// output.movie, when it is a mapping rather than true/false.
+inline constexpr const char* kMovieKeys[] = {"mp4", "gif", "contact_sheet", "every"};
 
+// A mapping of the schema by its key path: a top-level section ("image") or a mapping inside
+// one ("output.movie").
 struct Section {
     const char* name;
     std::span<const char* const> keys;
 };
-inline constexpr Section kSections[] = {{"frames", kFrameKeys}, {"camera", kCameraKeys},
-                                        {"image", kImageKeys},  {"render", kRenderKeys},
-                                        {"bvh", kBvhKeys},      {"device", kDeviceKeys},
-                                        {"output", kOutputKeys}};
+inline constexpr Section kSections[] = {{"frames", kFrameKeys},  {"camera", kCameraKeys},
+                                        {"image", kImageKeys},   {"render", kRenderKeys},
+                                        {"bvh", kBvhKeys},       {"device", kDeviceKeys},
+                                        {"output", kOutputKeys}, {"output.movie", kMovieKeys}};
 
 inline const Section* find_section(const std::string& name) {
     for (const Section& s : kSections)
@@ -45,15 +50,20 @@ inline const Section* find_section(const std::string& name) {
     return nullptr;
 }
 
-// Every key path of the schema ("scene", "image.width", ...), for suggestions.
+// Every key path of the schema ("scene", "image.width", "output.movie", "output.movie.gif",
+// ...), for suggestions.
 inline const std::vector<std::string>& all_paths() {
     static const std::vector<std::string> paths = [] {
         std::vector<std::string> p;
         for (const char* top : kTopKeys) {
             const Section* s = find_section(top);
             if (!s) p.push_back(top);
-            for (const char* key : s ? s->keys : std::span<const char* const>{})
-                p.push_back(std::string(top) + "." + key);
+            for (const char* key : s ? s->keys : std::span<const char* const>{}) {
+                const std::string path = std::string(top) + "." + key;
+                p.push_back(path);
+                if (const Section* inner = find_section(path))
+                    for (const char* inner_key : inner->keys) p.push_back(path + "." + inner_key);
+            }
         }
         return p;
     }();

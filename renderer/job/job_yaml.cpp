@@ -122,7 +122,18 @@ std::string job_to_yaml(const Job& job) {
     out << YAML::Key << "pattern" << YAML::Value << job.output.pattern;
     out << YAML::Key << "stats" << YAML::Value << job.output.stats;
     out << YAML::Key << "half" << YAML::Value << job.output.half;
-    out << YAML::Key << "preview" << YAML::Value << job.output.preview << YAML::EndMap;
+    out << YAML::Key << "preview" << YAML::Value << job.output.preview;
+    out << YAML::Key << "movie" << YAML::Value;
+    if (const auto& m = job.output.movie) {
+        out << YAML::Flow << YAML::BeginMap;
+        out << YAML::Key << "mp4" << YAML::Value << m->mp4;
+        out << YAML::Key << "gif" << YAML::Value << m->gif;
+        out << YAML::Key << "contact_sheet" << YAML::Value << m->contact_sheet;
+        out << YAML::Key << "every" << YAML::Value << m->every << YAML::EndMap;
+    } else {
+        out << false;
+    }
+    out << YAML::EndMap;
     out << YAML::EndMap;
     return std::string(out.c_str()) + "\n";
 }

@@ -296,6 +296,82 @@ TEST(Job, SetErrorsNameTheOverride) {
               std::string::npos);
 }
 
+TEST(Job, MovieIsOffByDefaultAndTrueMeansMp4AndContactSheet) {
+    EXPECT_FALSE(job_of(kDemo).output.movie.has_value());
+    EXPECT_FALSE(job_of(kDemo).output.writes_previews());
+    EXPECT_FALSE(job_of("scene: builtin:demo\noutput: {movie: false}\n").output.movie);
+    const Job job = job_of("scene: builtin:demo\noutput: {movie: true}\n");
+    ASSERT_TRUE(job.output.movie.has_value());
+    EXPECT_TRUE(job.output.movie->mp4);
+    EXPECT_FALSE(job.output.movie->gif);
+    EXPECT_TRUE(job.output.movie->contact_sheet);
+    EXPECT_EQ(job.output.movie->every, 0);
+    // The movie is made from the PNG previews, so the frame loop writes them.
+    EXPECT_FALSE(job.output.preview);
+    EXPECT_TRUE(job.output.writes_previews());
+}
+
+TEST(Job, MovieMappingSetsEachKey) {
+    const Job job = job_of(R"(
+scene: builtin:demo
+output:
+  movie: {mp4: false, gif: true, contact_sheet: false, every: 3}
+)");
+    ASSERT_TRUE(job.output.movie.has_value());
+    EXPECT_FALSE(job.output.movie->mp4);
+    EXPECT_TRUE(job.output.movie->gif);
+    EXPECT_FALSE(job.output.movie->contact_sheet);
+    EXPECT_EQ(job.output.movie->every, 3);
+    // An empty mapping is the defaults, like `movie: true`.
+    EXPECT_TRUE(job_of("scene: builtin:demo\noutput: {movie: {}}\n").output.movie->mp4);
+}
+
+TEST(Job, MovieErrorsNameFileLineAndKey) {
+    EXPECT_EQ(job_error("scene: builtin:demo\noutput: {movie: {mp5: true}}\n"),
+              "/jobs/job.yaml:2:18: output.movie.mp5: unknown key 'mp5' (did you mean 'mp4'?)");
+    EXPECT_EQ(job_error("scene: builtin:demo\noutput: {movie: {gif: sometimes}}\n"),
+              "/jobs/job.yaml:2:23: output.movie.gif: expected true or false, got 'sometimes'");
+    EXPECT_EQ(job_error("scene: builtin:demo\noutput: {movie: {every: -1}}\n"),
+              "/jobs/job.yaml:2:25: output.movie.every: must be 0..9999999 (got -1)");
+    EXPECT_EQ(job_error("scene: builtin:demo\noutput: {movie: [mp4]}\n"),
+              "/jobs/job.yaml:2:17: output.movie: expected true, false or a mapping {mp4, gif, "
+              "contact_sheet, every}");
+    EXPECT_EQ(job_error("scene: builtin:demo\noutput: {movie: yes please}\n"),
+              "/jobs/job.yaml:2:17: output.movie: expected true or false, got 'yes please'");
+    EXPECT_EQ(job_error("scene: builtin:demo\noutput: {movie: {mp4: false, contact_sheet: no}}\n"),
+              "/jobs/job.yaml:2:17: output.movie: makes nothing: mp4, gif and contact_sheet are "
+              "all false (movie: false turns it off)");
+    // A movie key at the wrong level is pointed at by its full path.
+    EXPECT_EQ(job_error("scene: builtin:demo\noutput: {gif: true}\n"),
+              "/jobs/job.yaml:2:10: output.gif: unknown key 'gif' (did you mean "
+              "'output.movie.gif'?)");
+}
+
+TEST(Job, MovieKeysCanBeSet) {
+    const Job on = job_of(kDemo, {"output.movie=true"});
+    EXPECT_TRUE(on.output.movie && on.output.movie->mp4);
+    // A key of the mapping turns the movie on, the other keys at their defaults.
+    const Job gif = job_of(kDemo, {"output.movie.gif=true", "output.movie.every=2"});
+    ASSERT_TRUE(gif.output.movie.has_value());
+    EXPECT_TRUE(gif.output.movie->gif);
+    EXPECT_TRUE(gif.output.movie->mp4);
+    EXPECT_EQ(gif.output.movie->every, 2);
+    const Job off =
+        job_of("scene: builtin:demo\noutput: {movie: {gif: true}}\n", {"output.movie=false"});
+    EXPECT_FALSE(off.output.movie.has_value());
+    EXPECT_EQ(job_error(kDemo, {"output.movie.gfi=true"}),
+              "--set output.movie.gfi=true: output.movie.gfi: unknown key (did you mean "
+              "'output.movie.gif'?)");
+    EXPECT_EQ(job_error(kDemo, {"output.movie.gif=maybe"}),
+              "--set output.movie.gif=maybe: output.movie.gif: expected true or false, got "
+              "'maybe'");
+    EXPECT_NE(job_error(kDemo, {"image.width.x=1"}).find("unknown key"), std::string::npos);
+    // A key below a section that the file wrote as a list: the schema's error, not a crash.
+    EXPECT_NE(
+        job_error("scene: builtin:demo\noutput: [1]\n", {"output.movie.gif=true"}).find("output"),
+        std::string::npos);
+}
+
 TEST(Job, RelativePathsResolveAgainstTheJobFolder) {
     ScratchDir dir;
     fs::create_directories(dir.path() / "jobs" / "meshes");
@@ -351,7 +427,7 @@ camera: {position: [1, 2, 3], look_at: [0, 0.25, 0], fov_y: 33}
 render: {background: [0.1, 0.2, 0.3]}
 lights: [{type: spot, position: [0, 4, 0], direction: [0, -1, 0], inner_cone: 12.5, outer_cone: 30}]
 bvh: {bins: 8, top_bins: 32, k_traversal: 0.7}
-output: {dir: out/x, preview: true}
+output: {dir: out/x, preview: true, movie: {gif: true, every: 5}}
 )");
     const std::string yaml = job_to_yaml(a);
     const Job b = parse_job(yaml, "/elsewhere/job.yaml");
@@ -363,6 +439,10 @@ output: {dir: out/x, preview: true}
     EXPECT_EQ(b.bvh.k_traversal, 0.7f);
     EXPECT_EQ(b.bvh.top_bins, 32);
     EXPECT_NE(yaml.find("inner_cone: 12.5"), std::string::npos) << yaml;
+    EXPECT_NE(yaml.find("movie: {mp4: true, gif: true, contact_sheet: true, every: 5}"),
+              std::string::npos)
+        << yaml;
+    EXPECT_NE(job_to_yaml(job_of(kDemo)).find("movie: false"), std::string::npos);
 }
 
 TEST(Job, FrameRanges) {
