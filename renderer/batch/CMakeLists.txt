@@ -9,7 +9,8 @@ add_library(reel_batch STATIC
     progress.cpp
     shard.cpp
     stats_csv.cpp
-    stats_merge.cpp)
+    stats_merge.cpp
+    temporary_file.cpp)
 reel_target_defaults(reel_batch)
 target_link_libraries(reel_batch PUBLIC reel_job reel_renderer
     PRIVATE OpenImageIO::OpenImageIO Threads::Threads)

@@ -1,48 +1,19 @@
 #include "renderer/batch/exr_writer.h"
 
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <system_error>
 
 #include "kernels/host/error.h"
+#include "renderer/batch/temporary_file.h"
 
 namespace reel {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Removes the temporary file unless it was renamed into place.
-class TemporaryFile {
-  public:
-    explicit TemporaryFile(std::string path) : path_(std::move(path)) {}
-    ~TemporaryFile() {
-        std::error_code ignored;
-        if (!committed_) fs::remove(path_, ignored);
-    }
-    TemporaryFile(const TemporaryFile&) = delete;
-    TemporaryFile& operator=(const TemporaryFile&) = delete;
-
-    const std::string& path() const { return path_; }
-
-    // Atomically replaces `destination` (POSIX rename within one folder).
-    void commit(const std::string& destination) {
-        std::error_code ec;
-        fs::rename(path_, destination, ec);
-        if (ec)
-            throw Error(FileLoc{destination},
-                        "cannot rename the finished file into place: " + ec.message());
-        committed_ = true;
-    }
-
-  private:
-    std::string path_;
-    bool committed_ = false;
-};
 
 void check_destination(const std::string& path) {
     const fs::path parent = fs::path(path).parent_path();
@@ -72,10 +43,6 @@ void write_file(const char* format, const std::string& temp, const std::string& 
 
 }  // namespace
 
-std::string temporary_path(const std::string& path) {
-    return path + ".tmp-" + std::to_string(::getpid());
-}
-
 void write_exr(const std::string& path, const Image& image,
                const std::vector<ExrAttribute>& attributes, const ExrWriteOptions& options) {
     check_image(image, path);
@@ -94,9 +61,9 @@ void write_exr(const std::string& path, const Image& image,
     for (const ExrAttribute& a : attributes) {
         std::visit([&](const auto& v) { spec.attribute(a.name, v); }, a.value);
     }
-    TemporaryFile temp(temporary_path(path));
+    TemporaryFile temp(path);
     write_file("openexr", temp.path(), path, spec, OIIO::TypeDesc::FLOAT, image.rgba.data());
-    temp.commit(path);
+    temp.commit();
 }
 
 float linear_to_srgb(float linear) {
@@ -106,7 +73,6 @@ float linear_to_srgb(float linear) {
 
 void write_png_preview(const std::string& path, const Image& image) {
     check_image(image, path);
-    check_destination(path);
     // RGB only: misses already carry the background colour, so the preview shows the frame as
     // rendered; with alpha, viewers would show the background as transparent.
     const std::size_t pixels = image.rgba.size() / 4;
@@ -115,11 +81,25 @@ void write_png_preview(const std::string& path, const Image& image) {
         for (int c = 0; c < 3; ++c)
             rgb[3 * p + c] = static_cast<std::uint8_t>(
                 std::lround(linear_to_srgb(image.rgba[4 * p + c]) * 255.0f));
-    OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
+    write_srgb_png(path, image.width, image.height, rgb);
+}
+
+void write_srgb_png(const std::string& path, int width, int height,
+                    const std::vector<std::uint8_t>& rgb) {
+    if (width <= 0 || height <= 0 || rgb.size() != static_cast<std::size_t>(width) * height * 3)
+        throw InternalError("internal error: " + path + ": " + std::to_string(rgb.size()) +
+                            " bytes for a " + std::to_string(width) + "x" + std::to_string(height) +
+                            " RGB image");
+    check_destination(path);
+    OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:ColorSpace", "sRGB");
-    TemporaryFile temp(temporary_path(path));
+    TemporaryFile temp(path);
     write_file("png", temp.path(), path, spec, OIIO::TypeDesc::UINT8, rgb.data());
-    temp.commit(path);
+    temp.commit();
+}
+
+std::string preview_path(const std::string& exr_path) {
+    return std::filesystem::path(exr_path).replace_extension(".png").string();
 }
 
 }  // namespace reel

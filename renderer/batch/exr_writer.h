@@ -4,10 +4,12 @@
 // renamed into place, so a frame on disk is always complete: a crash or a full disk leaves
 // either the previous state or a whole file, never a truncated one.
 
+#include <cstdint>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "renderer/batch/temporary_file.h"
 #include "renderer/tracer.h"
 
 namespace reel {
@@ -34,11 +36,16 @@ void write_exr(const std::string& path, const Image& image,
 // per channel, no alpha. Always replaces an existing preview (it is derived from the EXR).
 void write_png_preview(const std::string& path, const Image& image);
 
+// Where a frame's preview goes: beside its EXR, with the extension .png.
+std::string preview_path(const std::string& exr_path);
+
+// An 8-bit sRGB RGB image (rows from the top, 3 bytes a pixel) as a PNG, through a temporary
+// name like the frames; replaces an existing file. The previews, and contact sheets made of
+// them (renderer/preview), are written with it.
+void write_srgb_png(const std::string& path, int width, int height,
+                    const std::vector<std::uint8_t>& rgb);
+
 // The sRGB encoding of one linear value in [0, 1] (IEC 61966-2-1).
 float linear_to_srgb(float linear);
-
-// The temporary name a file is written under before the rename: "<path>.tmp-<pid>", in the
-// same folder so that the rename never crosses file systems.
-std::string temporary_path(const std::string& path);
 
 }  // namespace reel

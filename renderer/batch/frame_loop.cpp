@@ -303,8 +303,7 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                     write_exr(path, output->image, frame_attributes(job, s),
                               ExrWriteOptions{job.output.half, options.overwrite});
                     if (job.output.writes_previews())
-                        write_png_preview(fs::path(path).replace_extension(".png").string(),
-                                          output->image);
+                        write_png_preview(preview_path(path), output->image);
                     s.total_ms = output->render_ms + ms_between(write_start, Clock::now());
                     csv.append(s);
                     build_ms.push_back(s.build_ms);

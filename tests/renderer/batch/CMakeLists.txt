@@ -12,5 +12,6 @@ reel_add_test_binary(reel_batch_tests
         shard_test.cpp
         stats_csv_test.cpp
         stats_merge_test.cpp
+        temporary_file_test.cpp
     LIBS reel_batch OpenImageIO::OpenImageIO
     LABELS batch)

@@ -133,5 +133,26 @@ TEST(ExrWriter, PngPreviewIsSrgbEncoded) {
     EXPECT_EQ(linear_to_srgb(std::nanf("")), 0.0f);
 }
 
+TEST(ExrWriter, PreviewSitsBesideItsExr) {
+    EXPECT_EQ(preview_path("/out/frame_0007.exr"), "/out/frame_0007.png");
+    EXPECT_EQ(preview_path("/out/a.b/f.exr"), "/out/a.b/f.png");
+}
+
+TEST(ExrWriter, SrgbPngKeepsTheBytesAndChecksTheSize) {
+    ScratchDir dir;
+    const std::vector<std::uint8_t> rgb = {1, 2, 3, 250, 251, 252};
+    write_srgb_png(dir / "s.png", 1, 2, rgb);
+    auto in = OIIO::ImageInput::open(dir / "s.png");
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().width, 1);
+    EXPECT_EQ(in->spec().height, 2);
+    std::vector<std::uint8_t> px(6);
+    ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px.data()));
+    EXPECT_EQ(px, rgb);
+    EXPECT_THROW(write_srgb_png(dir / "t.png", 2, 2, rgb), InternalError);
+    EXPECT_THROW(write_srgb_png(dir / "missing/t.png", 1, 2, rgb), Error);
+    EXPECT_EQ(dir.list(), std::vector<std::string>{"s.png"});
+}
+
 }  // namespace
 }  // namespace reel

@@ -1,0 +1,33 @@
+#include "renderer/batch/temporary_file.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <system_error>
+
+#include "kernels/host/error.h"
+
+namespace reel {
+
+std::string temporary_path(const std::string& path) {
+    return path + ".tmp-" + std::to_string(::getpid());
+}
+
+TemporaryFile::TemporaryFile(const std::string& destination)
+    : destination_(destination), path_(temporary_path(destination)) {}
+
+TemporaryFile::~TemporaryFile() {
+    std::error_code ignored;
+    if (!committed_) std::filesystem::remove(path_, ignored);
+}
+
+void TemporaryFile::commit() {
+    std::error_code ec;
+    std::filesystem::rename(path_, destination_, ec);
+    if (ec)
+        throw Error(FileLoc{destination_},
+                    "cannot rename the finished file into place: " + ec.message());
+    committed_ = true;
+}
+
+}  // namespace reel

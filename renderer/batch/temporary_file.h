@@ -1,0 +1,37 @@
+#pragma once
+// A file written under a temporary name in the folder of its destination and renamed into place
+// once complete (POSIX rename within one folder is atomic), so that nobody ever sees a
+// half-written file under the real name: the frames (exr_writer.h), and the movies and contact
+// sheets made from them (renderer/preview). A temporary file that is not committed is removed.
+
+#include <string>
+
+namespace reel {
+
+// The temporary name a file is written under before the rename: "<path>.tmp-<pid>", in the
+// same folder so that the rename never crosses file systems.
+std::string temporary_path(const std::string& path);
+
+class TemporaryFile {
+  public:
+    // The temporary name for `destination`; nothing is created yet.
+    explicit TemporaryFile(const std::string& destination);
+    // Removes the temporary file unless commit() renamed it into place.
+    ~TemporaryFile();
+    TemporaryFile(const TemporaryFile&) = delete;
+    TemporaryFile& operator=(const TemporaryFile&) = delete;
+
+    // Where to write.
+    const std::string& path() const { return path_; }
+
+    // Atomically replaces the destination with the temporary file; throws Error naming the
+    // destination when the rename fails.
+    void commit();
+
+  private:
+    std::string destination_;
+    std::string path_;
+    bool committed_ = false;
+};
+
+}  // namespace reel
