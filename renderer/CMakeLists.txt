@@ -40,5 +40,6 @@ target_compile_definitions(reel_renderer PRIVATE REEL_VERSION="${PROJECT_VERSION
 add_subdirectory(plot)
 add_subdirectory(job)
 add_subdirectory(batch)
+add_subdirectory(preview)
 add_subdirectory(bench)
 add_subdirectory(cli)

@@ -73,4 +73,11 @@ void Progress::finish() {
     line_open_ = false;
 }
 
+void Progress::note(const std::string& line) {
+    if (!out_) return;
+    finish();
+    std::fprintf(out_, "%s\n", line.c_str());
+    std::fflush(out_);
+}
+
 }  // namespace reel

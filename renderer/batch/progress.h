@@ -39,6 +39,11 @@ class Progress {
     // Ends the in-place line so that what follows starts on a fresh line.
     void finish();
 
+    // One line about a step after the frames ("making movie out/demo/movie.mp4 ...", "wrote
+    // out/demo/movie.mp4 ..."), on its own line in both modes: a step that fails then leaves
+    // no half line for the error to run into.
+    void note(const std::string& line);
+
   private:
     std::FILE* out_;
     bool tty_;

@@ -23,13 +23,14 @@ inline std::string read_text(const std::string& path) {
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// Named after the running test and the process, so test binaries may run in parallel.
+// Named after the running test and the process, so test binaries may run in parallel; a test
+// that needs more than one gives each other one a `tag` of its own.
 class ScratchDir {
   public:
-    ScratchDir() {
+    explicit ScratchDir(const std::string& tag = "") {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         std::string name = std::string("reel_") + info->test_suite_name() + "_" + info->name() +
-                           "_" + std::to_string(::getpid());
+                           (tag.empty() ? "" : "_" + tag) + "_" + std::to_string(::getpid());
         std::replace(name.begin(), name.end(), '/', '_');  // parameterised tests' names
         path_ = std::filesystem::temp_directory_path() / name;
         std::filesystem::remove_all(path_);

@@ -20,11 +20,12 @@ FrameStats some_frame() {
     return s;
 }
 
-// What `Progress` wrote to a temporary file.
-std::string captured(bool tty, bool quiet, int frames) {
+// What `Progress` wrote to a temporary file: `frames` frames, then `note` unless empty.
+std::string captured(bool tty, bool quiet, int frames, const std::string& note = "") {
     std::FILE* f = std::tmpfile();
     Progress p(f, tty, quiet, frames);
     for (int i = 0; i < frames; ++i) p.frame_done(some_frame());
+    if (!note.empty()) p.note(note);
     p.finish();
     std::rewind(f);
     std::string text;
@@ -73,6 +74,17 @@ TEST(Progress, NotATerminalWritesPlainLines) {
 TEST(Progress, QuietWritesNothing) {
     EXPECT_EQ(captured(true, true, 2), "");
     EXPECT_EQ(captured(false, true, 2), "");
+}
+
+TEST(Progress, NotesAfterTheFramesAreWholeLines) {
+    // On a terminal the in-place frame line is ended first; in a log the note is one more line.
+    const std::string tty = captured(true, false, 1, "making movie out/movie.mp4 ...");
+    EXPECT_TRUE(std::regex_search(
+        tty, std::regex("eta 0s\033\\[K\nmaking movie out/movie.mp4 \\.\\.\\.\n$")))
+        << tty;
+    const std::string log = captured(false, false, 1, "wrote out/movie.mp4");
+    EXPECT_TRUE(std::regex_search(log, std::regex("eta 0s\nwrote out/movie.mp4\n$"))) << log;
+    EXPECT_EQ(captured(true, true, 1, "wrote out/movie.mp4"), "");
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ TEST(FindProgram, FindsAnExecutableOnPath) {
 }
 
 TEST(FindProgram, PathOfAnEmptyFolderFindsNothing) {
-    const test::ScratchDir dir;
+    const test::ScratchDir dir("empty_path");
     const test::ScopedEnv path("PATH", dir.path().string());
     EXPECT_EQ(find_program("sh"), "");
     EXPECT_EQ(test::error_text([] {
