@@ -7,11 +7,12 @@ add_executable(reel
     bvh_command.cpp
     devices_command.cpp
     info_command.cpp
+    preview_command.cpp
     render_command.cpp
     stats_command.cpp)
 reel_target_defaults(reel)
 target_compile_definitions(reel PRIVATE REEL_VERSION="${PROJECT_VERSION}")
-target_link_libraries(reel PRIVATE reel_batch reel_job reel_bench reel_bvh reel_sequences reel_cl
+target_link_libraries(reel PRIVATE reel_preview reel_batch reel_job reel_bench reel_bvh reel_sequences reel_cl
     CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The build benchmarks alone, for a GPU machine without packages: no OpenImageIO, yaml-cpp or

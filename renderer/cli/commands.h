@@ -12,5 +12,6 @@ void add_bench_command(CLI::App& app, int& exit_code);
 void add_render_command(CLI::App& app, int& exit_code);
 void add_info_command(CLI::App& app, int& exit_code);
 void add_stats_command(CLI::App& app, int& exit_code);
+void add_preview_command(CLI::App& app, int& exit_code);
 
 }  // namespace reel

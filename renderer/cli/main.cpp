@@ -19,5 +19,6 @@ int main(int argc, char** argv) {
     reel::add_render_command(app, exit_code);
     reel::add_info_command(app, exit_code);
     reel::add_stats_command(app, exit_code);
+    reel::add_preview_command(app, exit_code);
     return reel::run_app(app, argc, argv, exit_code);
 }

@@ -1,4 +1,5 @@
-// `reel render JOB.yaml`: render a job's frames to EXR files and stats.csv (renderer/batch/frame_loop.h).
+// `reel render JOB.yaml`: render a job's frames to EXR files and stats.csv
+// (renderer/batch/frame_loop.h), then the job's output.movie (renderer/preview/movie_step.h).
 
 #include <unistd.h>
 
@@ -10,9 +11,13 @@
 
 #include "renderer/batch/frame_loop.h"
 #include "renderer/batch/interrupt.h"
+#include "renderer/batch/progress.h"
 #include "renderer/batch/shard.h"
 #include "renderer/cli/commands.h"
+#include "renderer/cli/run_app.h"
 #include "renderer/job/job.h"
+#include "renderer/preview/frame_files.h"
+#include "renderer/preview/movie_step.h"
 
 namespace reel {
 namespace {
@@ -66,7 +71,32 @@ std::string resume_command(const RenderOptions& o) {
     return text;
 }
 
-// Returns the exit code: 0, or 128 + signal when a signal stopped the render.
+// The exit code of a render whose frames and stats.csv are complete but whose movie step
+// (output.movie) failed: the render need not run again, only `reel preview`.
+constexpr int kMovieFailedExitCode = 3;
+
+// output.movie after a complete render, over the job's whole frame list (frames skipped by
+// --resume included). Its errors become one line that says the frames are safe and how to make
+// the movie again, with exit code 3.
+void make_job_movie(const Job& job, const Sequence& sequence, const RenderOptions& o) {
+    const std::vector<int> frames = job_frame_list(job, sequence.duration_s());
+    Progress progress(stdout, ::isatty(::fileno(stdout)) == 1, o.quiet, 0);
+    try {
+        make_movie(job_frame_files(job, frames),
+                   MovieStep{*job.output.movie, job.fps, job.output.dir}, progress);
+    } catch (const std::exception& e) {
+        std::string again = "reel preview " + shell_word(job.output.dir);
+        if (job.output.pattern != JobOutput{}.pattern)
+            again += " --pattern " + shell_word(job.output.pattern);
+        throw ExitCodeError(kMovieFailedExitCode,
+                            std::string(e.what()) + "; the " + std::to_string(frames.size()) +
+                                " frames and " + job.output.stats +
+                                " are complete (make the movie again with: " + again + ")");
+    }
+}
+
+// Returns the exit code: 0, 128 + signal when a signal stopped the render, or 3 when the movie
+// step failed after a complete render.
 int run_render(const RenderOptions& o) {
     Job job = load_job(o.job, o.sets);
     if (!o.frames.empty()) job.frames = parse_frame_range(o.frames);
@@ -92,6 +122,10 @@ int run_render(const RenderOptions& o) {
         std::printf("# %d of them exist in %s\n", existing, job.output.dir.c_str());
         return 0;
     }
+    // A shard makes no movie (it has only some of the frames); otherwise the tools the movie
+    // needs are checked now, not after hours of rendering.
+    const bool movie = job.output.movie && !shard;
+    if (movie) check_movie_tools(*job.output.movie);
     FrameLoopOptions options;
     options.overwrite = o.overwrite;
     options.resume = o.resume;
@@ -100,7 +134,15 @@ int run_render(const RenderOptions& o) {
     options.shard = shard;
     options.stop = &install_interrupt_handlers();
     const FrameLoopSummary summary = render_job(job, *sequence, options);
-    if (summary.stop_signal == 0) return 0;
+    if (summary.stop_signal == 0) {
+        if (movie) make_job_movie(job, *sequence, o);
+        if (job.output.movie && shard && !o.quiet)
+            std::printf(
+                "output.movie: not made by a shard; run `reel preview %s` once every "
+                "shard is done\n",
+                shell_word(job.output.dir).c_str());
+        return 0;
+    }
     // Printed even with --quiet: the user must learn that the render is not complete.
     std::fprintf(stderr,
                  "interrupted by %s: %d of %d frames rendered now, %d left; every frame on disk "
@@ -120,7 +162,9 @@ void add_render_command(CLI::App& app, int& exit_code) {
     cmd->footer(
         "Ctrl-C or SIGTERM stops after the frame in flight (a second one stops at once): every "
         "frame on disk is complete, the CSV lists exactly those frames, the command to resume is "
-        "printed, and the exit code is 130 (SIGINT) or 143 (SIGTERM).");
+        "printed, and the exit code is 130 (SIGINT) or 143 (SIGTERM). With output.movie the "
+        "movie is made once every frame and stats.csv are on disk (ffmpeg is checked first); if "
+        "that step fails, the frames are kept and the exit code is 3.");
     cmd->add_option("job", o->job, "YAML job file (see configs/demo.yaml)")->required();
     cmd->add_option("--frames", o->frames,
                     "frames A-B[:step] (inclusive; replaces the job's frames: range)");

@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,17 @@ inline void write_text(const std::string& path, const std::string& text) {
 inline std::string read_text(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Every file in `folder` (folders left out) with a hash of its bytes, to show that a step left
+// files as they were; a hash, so that a failure prints names and numbers, not whole images.
+inline std::map<std::string, std::size_t> file_hashes(const std::filesystem::path& folder) {
+    std::map<std::string, std::size_t> files;
+    for (const auto& e : std::filesystem::directory_iterator(folder))
+        if (e.is_regular_file())
+            files[e.path().filename().string()] =
+                std::hash<std::string>{}(read_text(e.path().string()));
+    return files;
 }
 
 // Named after the running test and the process, so test binaries may run in parallel; a test

@@ -143,3 +143,35 @@ set_tests_properties(cli.dry_run_lists_the_shard PROPERTIES PASS_REGULAR_EXPRESS
 set_tests_properties(cli.slurm_array_task_is_its_shard cli.slurm_array_must_start_at_0
     cli.merge_without_shards_is_one_line cli.bad_shard_is_one_line
     cli.dry_run_lists_the_shard ${example_job_tests} PROPERTIES LABELS cli)
+
+# reel preview from the outside: one-line errors naming the folder or the missing package, and a
+# usage error for a contact sheet of every 0th frame. (tests/renderer/cli/processes makes movies.)
+set(preview_empty ${CMAKE_CURRENT_BINARY_DIR}/preview_empty)
+set(empty_path ${CMAKE_CURRENT_BINARY_DIR}/empty_path)
+file(MAKE_DIRECTORY ${preview_empty} ${empty_path})
+reel_add_failure_test(cli.preview_empty_folder_is_one_line
+    ARGS "preview,${preview_empty}"
+    EXIT 1 STDERR "^error: .*/preview_empty: no frames named frame_%04d.exr" ONE_LINE)
+reel_add_failure_test(cli.preview_missing_folder_is_one_line
+    ARGS "preview,${CMAKE_CURRENT_BINARY_DIR}/no_such_render"
+    EXIT 1 STDERR "^error: .*/no_such_render: no such folder" ONE_LINE)
+reel_add_failure_test(cli.preview_without_ffmpeg_is_one_line
+    ARGS "preview,${preview_empty}"
+    ENV PATH=${empty_path}
+    EXIT 1 STDERR "^error: ffmpeg not found on PATH: install the Debian package ffmpeg" ONE_LINE)
+reel_add_failure_test(cli.preview_every_0_is_usage_error
+    ARGS "preview,${preview_empty},--every,0"
+    EXIT 2 STDERR "--every")
+# output.movie with no ffmpeg fails before the scene is rendered; the dry run shows the key.
+reel_add_failure_test(cli.render_movie_without_ffmpeg_is_one_line
+    ARGS "render,${PROJECT_SOURCE_DIR}/configs/demo.yaml,--set,output.dir=${CMAKE_CURRENT_BINARY_DIR}/movie_without_ffmpeg"
+    ENV PATH=${empty_path}
+    EXIT 1 STDERR "^error: ffmpeg not found on PATH: install the Debian package ffmpeg" ONE_LINE)
+add_test(NAME cli.render_dry_run_shows_the_movie COMMAND reel render
+    ${PROJECT_SOURCE_DIR}/configs/demo.yaml --dry-run --set output.movie.gif=true)
+set_tests_properties(cli.render_dry_run_shows_the_movie PROPERTIES PASS_REGULAR_EXPRESSION
+    "\n  movie: {mp4: true, gif: true, contact_sheet: true, every: 0}\n")
+set_tests_properties(cli.preview_empty_folder_is_one_line cli.preview_missing_folder_is_one_line
+    cli.preview_without_ffmpeg_is_one_line cli.preview_every_0_is_usage_error
+    cli.render_movie_without_ffmpeg_is_one_line cli.render_dry_run_shows_the_movie
+    PROPERTIES LABELS cli)

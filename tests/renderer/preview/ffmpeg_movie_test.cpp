@@ -10,6 +10,7 @@
 
 #include "tests/renderer/preview/preview_fixtures.h"
 #include "tests/support/error_text.h"
+#include "tests/support/movie_probe.h"
 #include "tests/support/scoped_env.h"
 
 namespace reel {
@@ -77,18 +78,18 @@ TEST_F(FfmpegMovie, GifHasOneFramePerRenderedFrame) {
 }
 
 TEST_F(FfmpegMovie, MissingFfmpegIsOneLineNamingThePackageAndTouchesNothing) {
-    const auto before = test::snapshot(dir_);
+    const auto before = test::file_hashes(dir_.path());
     const ScratchDir empty("empty_path");
     const test::ScopedEnv path("PATH", empty.path().string());
     EXPECT_EQ(
         test::error_text([&] { write_movie(MovieFormat::mp4, frames_, 12, dir_ / "movie.mp4"); }),
         "ffmpeg not found on PATH: install the Debian package ffmpeg");
-    EXPECT_EQ(test::snapshot(dir_), before);
+    EXPECT_EQ(test::file_hashes(dir_.path()), before);
 }
 
 TEST_F(FfmpegMovie, FailingFfmpegLeavesNoHalfMovieAndKeepsTheOldOne) {
     dir_.write("movie.mp4", "the movie of an earlier run");
-    const auto before = test::snapshot(dir_);
+    const auto before = test::file_hashes(dir_.path());
     // An ffmpeg that writes half a file to its output (the last argument) and fails.
     const ScratchDir bin("fake_ffmpeg");
     bin.write("ffmpeg",
@@ -99,7 +100,7 @@ TEST_F(FfmpegMovie, FailingFfmpegLeavesNoHalfMovieAndKeepsTheOldOne) {
     EXPECT_EQ(
         test::error_text([&] { write_movie(MovieFormat::mp4, frames_, 12, dir_ / "movie.mp4"); }),
         dir_ / "movie.mp4" + ": ffmpeg failed (exit 1): Conversion failed: simulated");
-    EXPECT_EQ(test::snapshot(dir_), before);
+    EXPECT_EQ(test::file_hashes(dir_.path()), before);
 }
 
 TEST_F(FfmpegMovie, APreviewOfAnotherSizeIsAnErrorNamingIt) {

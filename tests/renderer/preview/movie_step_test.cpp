@@ -10,6 +10,7 @@
 
 #include "tests/renderer/preview/preview_fixtures.h"
 #include "tests/support/error_text.h"
+#include "tests/support/movie_probe.h"
 #include "tests/support/scoped_env.h"
 
 namespace reel {
@@ -33,7 +34,7 @@ std::string run_step(const std::vector<FrameFile>& frames, const MovieStep& step
 TEST(MovieStep, MakesThePreviewsThenEverythingAskedForAndSaysSo) {
     ScratchDir dir;
     test::write_frames(dir.path().string(), {0, 2, 4, 6, 8}, 16, 9, 24, false);
-    const auto exrs = test::snapshot(dir);
+    const auto exrs = test::file_hashes(dir.path());
     const std::vector<FrameFile> frames = find_frame_files(dir.path().string(), "frame_%04d.exr");
     const std::string out = dir / "movies";
     const std::string log = run_step(
@@ -60,7 +61,8 @@ TEST(MovieStep, MakesThePreviewsThenEverythingAskedForAndSaysSo) {
     EXPECT_EQ(dir.list(fs::path(out)),
               (std::vector<std::string>{"contact_sheet.png", "movie.gif", "movie.mp4"}));
     EXPECT_EQ(test::probe_movie(out + "/movie.mp4").at("nb_read_frames"), "5");
-    for (const auto& [name, hash] : exrs) EXPECT_EQ(test::snapshot(dir).at(name), hash) << name;
+    for (const auto& [name, hash] : exrs)
+        EXPECT_EQ(test::file_hashes(dir.path()).at(name), hash) << name;
     // Run again: the previews are fresh now, and the files are replaced.
     const std::string again = run_step(
         frames, MovieStep{MovieOutput{.mp4 = false, .contact_sheet = true, .every = 2}, 24.0, out});
@@ -73,7 +75,7 @@ TEST(MovieStep, MakesThePreviewsThenEverythingAskedForAndSaysSo) {
 TEST(MovieStep, MissingFfmpegIsFoundBeforeAnyWork) {
     ScratchDir dir;
     test::write_frames(dir.path().string(), {0, 1}, 16, 9, 24, false);
-    const auto before = test::snapshot(dir);
+    const auto before = test::file_hashes(dir.path());
     const std::vector<FrameFile> frames = find_frame_files(dir.path().string(), "frame_%04d.exr");
     const ScratchDir empty("empty_path");
     const test::ScopedEnv path("PATH", empty.path().string());
@@ -82,7 +84,7 @@ TEST(MovieStep, MissingFfmpegIsFoundBeforeAnyWork) {
               }),
               "ffmpeg not found on PATH: install the Debian package ffmpeg");
     // Not even the previews or the contact sheet were made.
-    EXPECT_EQ(test::snapshot(dir), before);
+    EXPECT_EQ(test::file_hashes(dir.path()), before);
     // A contact sheet alone needs no ffmpeg.
     run_step(frames, MovieStep{MovieOutput{.mp4 = false}, 24.0, dir.path().string()});
     EXPECT_TRUE(fs::exists(dir / "contact_sheet.png"));

@@ -1,22 +1,17 @@
 #pragma once
 // What the preview tests render from: a folder of tiny EXR frames as the frame loop writes them
 // (reel:frame and reel:time_s attributes, frame_%04d.exr), each frame a colour of its own so
-// that a thumbnail or a video frame shows which frame it is; and readers for what the step
-// writes (PNG pixels, ffprobe's view of a movie).
+// that a thumbnail or a video frame shows which frame it is; and the pixels of a PNG the step
+// writes.
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <filesystem>
-#include <functional>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "renderer/batch/exr_writer.h"
-#include "renderer/plot/run_program.h"
 #include "renderer/preview/frame_files.h"
 #include "tests/support/scratch_dir.h"
 
@@ -73,34 +68,6 @@ inline Pixels read_pixels(const std::string& path) {
     px.rgb.resize(static_cast<std::size_t>(px.width) * px.height * 3);
     EXPECT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px.rgb.data()));
     return px;
-}
-
-// ffprobe's description of a movie's video stream with every frame decoded and counted:
-// codec_name, width, height, pix_fmt, r_frame_rate, nb_read_frames.
-inline std::map<std::string, std::string> probe_movie(const std::string& path) {
-    const ProgramRun run =
-        run_program(ExternalProgram{"ffprobe", "ffmpeg"},
-                    {"-v", "error", "-select_streams", "v:0", "-count_frames", "-show_entries",
-                     "stream=codec_name,width,height,pix_fmt,r_frame_rate,nb_read_frames", "-of",
-                     "default=noprint_wrappers=1", path});
-    EXPECT_EQ(run.exit_code, 0) << run.output;
-    std::map<std::string, std::string> fields;
-    std::stringstream lines(run.output);
-    for (std::string line; std::getline(lines, line);) {
-        const std::size_t eq = line.find('=');
-        if (eq != std::string::npos) fields[line.substr(0, eq)] = line.substr(eq + 1);
-    }
-    return fields;
-}
-
-// Every file in `dir` (folders left out) with a hash of its bytes, to show that a step left the frames as they
-// were (a hash, so that a failure prints names and numbers rather than whole EXRs).
-inline std::map<std::string, std::size_t> snapshot(const ScratchDir& dir) {
-    std::map<std::string, std::size_t> files;
-    for (const std::string& name : dir.list())
-        if (std::filesystem::is_regular_file(dir / name))
-            files[name] = std::hash<std::string>{}(read_text(dir / name));
-    return files;
 }
 
 }  // namespace reel::test
