@@ -1,5 +1,6 @@
 #include "renderer/plot/plot.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -35,11 +36,19 @@ std::string gnuplot_script(const PlotSpec& spec, const std::string& dat_path,
     s += "set grid\nset key outside right top\n";
     if (spec.log_x) s += "set logscale x\n";
     if (spec.log_y) s += "set logscale y\n";
+    const bool second_y = std::any_of(spec.series.begin(), spec.series.end(),
+                                      [](const PlotSeries& p) { return p.second_y; });
+    if (second_y) {
+        // The right-hand axis gets its own tics, so the left one must not mirror onto it.
+        s += "set y2label \"" + escape(spec.y2_label) + "\"\n";
+        s += "set y2tics\nset ytics nomirror\nset y2range [0:*]\n";
+    }
     s += "plot ";
     for (std::size_t i = 0; i < spec.series.size(); ++i) {
         if (i) s += ", \\\n     ";
-        s += "\"" + escape(dat_path) + "\" index " + std::to_string(i) + " using 1:2 with " +
-             spec.series[i].style + " title \"" + escape(spec.series[i].title) + "\"";
+        s += "\"" + escape(dat_path) + "\" index " + std::to_string(i) + " using 1:2" +
+             (spec.series[i].second_y ? " axes x1y2" : "") + " with " + spec.series[i].style +
+             " title \"" + escape(spec.series[i].title) + "\"";
     }
     return s + "\n";
 }

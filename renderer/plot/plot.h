@@ -16,11 +16,15 @@ struct PlotSeries {
     std::string title;
     std::vector<std::pair<double, double>> points;
     std::string style = "linespoints";  // any gnuplot `with` style: points, lines, ...
+    bool second_y = false;              // against the right-hand y axis (PlotSpec::y2_label)
 };
 
 struct PlotSpec {
     std::string title, x_label, y_label;
-    bool log_x = false, log_y = false;
+    // The right-hand y axis, drawn from 0 when some series is second_y: a quantity of another
+    // unit beside the left axis's (stats plot: triangles beside milliseconds).
+    std::string y2_label;
+    bool log_x = false, log_y = false;  // log_y is the left axis only
     std::vector<PlotSeries> series;
 };
 
