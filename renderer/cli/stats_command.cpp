@@ -1,13 +1,16 @@
 // `reel stats merge OUTDIR`: combine the per-shard statistics files of a sharded render into one
-// stats.csv (renderer/batch/stats_merge.h).
+// stats.csv (renderer/batch/stats_merge.h). `reel stats plot OUTDIR`: draw a stats.csv as a PNG
+// (renderer/preview/stats_plot.h).
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
 #include "renderer/batch/stats_merge.h"
 #include "renderer/cli/commands.h"
 #include "renderer/job/job.h"
+#include "renderer/preview/stats_plot.h"
 
 namespace reel {
 namespace {
@@ -33,6 +36,22 @@ void run_merge(const MergeOptions& o) {
                 result.rows, result.path.c_str());
 }
 
+struct PlotOptions {
+    std::string dir;
+    std::string stats = "stats.csv";
+    std::string out;  // default: OUTDIR/<stats name>.png
+};
+
+void run_plot(const PlotOptions& o) {
+    namespace fs = std::filesystem;
+    const std::string csv = (fs::path(o.dir) / o.stats).string();
+    const std::string png =
+        o.out.empty() ? (fs::path(o.dir) / fs::path(o.stats).replace_extension(".png")).string()
+                      : o.out;
+    const int frames = plot_stats(csv, png);
+    std::printf("wrote %s: %d frames of %s\n", png.c_str(), frames, csv.c_str());
+}
+
 }  // namespace
 
 void add_stats_command(CLI::App& app, int& exit_code) {
@@ -53,6 +72,23 @@ void add_stats_command(CLI::App& app, int& exit_code) {
     merge->add_flag("--overwrite", o->overwrite, "replace an existing merged file");
     merge->callback([o, &exit_code] {
         run_merge(*o);
+        exit_code = 0;
+    });
+
+    auto p = std::make_shared<PlotOptions>();
+    auto* plot = stats->add_subcommand(
+        "plot",
+        "Draw OUTDIR/stats.csv as a PNG (gnuplot): build time per stage and in all, and trace "
+        "time, per frame in ms on a log scale, with the triangles on the right-hand axis");
+    plot->footer(
+        "The points (.dat) and the gnuplot script (.gp) are written beside the PNG, to "
+        "redraw it by hand.");
+    plot->add_option("outdir", p->dir, "the job's output.dir")->required();
+    plot->add_option("--stats", p->stats,
+                     "the job's output.stats, the CSV's name in OUTDIR (default stats.csv)");
+    plot->add_option("-o,--out", p->out, "the PNG (default: OUTDIR/stats.png, after --stats)");
+    plot->callback([p, &exit_code] {
+        run_plot(*p);
         exit_code = 0;
     });
 }

@@ -7,7 +7,8 @@ add_library(reel_preview STATIC
     frame_files.cpp
     label_font.cpp
     movie_step.cpp
-    previews_from_exr.cpp)
+    previews_from_exr.cpp
+    stats_plot.cpp)
 reel_target_defaults(reel_preview)
 target_link_libraries(reel_preview PUBLIC reel_batch reel_job reel_plot reel_sequences
     PRIVATE OpenImageIO::OpenImageIO)

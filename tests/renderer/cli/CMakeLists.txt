@@ -175,3 +175,21 @@ set_tests_properties(cli.preview_empty_folder_is_one_line cli.preview_missing_fo
     cli.preview_without_ffmpeg_is_one_line cli.preview_every_0_is_usage_error
     cli.render_movie_without_ffmpeg_is_one_line cli.render_dry_run_shows_the_movie
     PROPERTIES LABELS cli)
+
+# reel stats plot from the outside: no stats.csv, a malformed one, no gnuplot; one line each.
+set(plot_bad ${CMAKE_CURRENT_BINARY_DIR}/stats_plot_bad)
+file(WRITE ${plot_bad}/stats.csv "frame,triangles,build_ms,trace_ms\n0,12,1.5,20\n1,12\n")
+reel_add_failure_test(cli.stats_plot_without_stats_csv_is_one_line
+    ARGS "stats,plot,${preview_empty}"
+    EXIT 1 STDERR "^error: .*/preview_empty/stats.csv: no such file" ONE_LINE)
+reel_add_failure_test(cli.stats_plot_malformed_csv_is_one_line
+    ARGS "stats,plot,${plot_bad}"
+    EXIT 1 STDERR "^error: .*/stats_plot_bad/stats.csv:3: 2 cells, the header has 4" ONE_LINE)
+reel_add_failure_test(cli.stats_plot_without_gnuplot_is_one_line
+    ARGS "stats,plot,${plot_bad}"
+    ENV PATH=${empty_path}
+    EXIT 1 STDERR "^error: gnuplot not found on PATH: install the Debian package gnuplot-nox"
+    ONE_LINE)
+set_tests_properties(cli.stats_plot_without_stats_csv_is_one_line
+    cli.stats_plot_malformed_csv_is_one_line cli.stats_plot_without_gnuplot_is_one_line
+    PROPERTIES LABELS cli)

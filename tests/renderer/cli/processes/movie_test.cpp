@@ -1,7 +1,8 @@
 // output.movie and `reel preview` as a user or a farm runs them: the movie comes after every
 // frame and stats.csv are on disk; a missing ffmpeg is found before the first frame; a failing
 // one after a complete render exits 3 and keeps everything; `reel preview` on a finished render
-// made without previews. Each test renders a few tiny frames of the demo clip.
+// made without previews; `reel stats plot` of a render's stats.csv. Each test renders a few tiny
+// frames of the demo clip.
 
 #include <gtest/gtest.h>
 
@@ -141,6 +142,26 @@ TEST(Movie, PreviewOfARenderWithoutPreviews) {
     // The EXRs are as they were; the previews are new files beside them.
     for (const auto& [name, hash] : exrs) EXPECT_EQ(test::file_hashes(out).at(name), hash);
     EXPECT_TRUE(fs::exists(out + "/frame_0003.png"));
+}
+
+TEST(StatsPlotCommand, DrawsARendersStatsCsv) {
+    ScratchDir dir;
+    const std::string job = write_job(dir, "stats: build.csv");
+    ASSERT_EQ(test::run_reel({"render", job, "--quiet"}, dir / "out.txt", dir / "err.txt"), 0)
+        << test::read_text(dir / "err.txt");
+    ASSERT_EQ(test::run_reel({"stats", "plot", dir / "out", "--stats", "build.csv"},
+                             dir / "out.txt", dir / "err.txt"),
+              0)
+        << test::read_text(dir / "err.txt");
+    EXPECT_EQ(test::read_text(dir / "out.txt"),
+              "wrote " + dir / "out/build.png" + ": 4 frames of " + dir / "out/build.csv" + "\n");
+    EXPECT_EQ(test::read_text(dir / "out/build.png").substr(1, 3), "PNG");
+    // -o names the PNG anywhere.
+    ASSERT_EQ(test::run_reel({"stats", "plot", dir / "out", "--stats", "build.csv", "-o",
+                              dir / "elsewhere.png"},
+                             dir / "out.txt", dir / "err.txt"),
+              0);
+    EXPECT_TRUE(fs::exists(dir / "elsewhere.png"));
 }
 
 TEST(Movie, AShardMakesNoMovie) {
