@@ -65,15 +65,17 @@ output:
   stats: stats.csv             # one row per frame, inside dir
   half: true                   # 16-bit half EXR channels (false: 32-bit float)
   preview: true                # an sRGB PNG beside each EXR, for a quick look
-  # Made from the PNG previews once every frame and stats.csv are on disk (`reel preview DIR`
-  # makes the same from a finished render): false (the default), true (mp4 and contact_sheet),
-  # or a mapping. Any movie writes the previews too, whatever `preview` says. Needs ffmpeg.
+  # Made in dir from the PNG previews once every frame and stats.csv are on disk (`reel preview
+  # DIR` makes the same from a finished render): false (the default), true (mp4 and
+  # contact_sheet), or a mapping. Any movie writes the previews too, whatever `preview` says.
+  # mp4 and gif need ffmpeg, the contact sheet a font (fonts-dejavu-core); both are checked
+  # before the first frame. If the step fails after the frames, reel render exits 3.
   movie:
     mp4: true                  # movie.mp4: H.264 (libx264), yuv420p, `fps` frames a second,
                                # one video frame per frame (an odd width or height is padded
                                # by repeating the last column or row)
-    gif: false                 # movie.gif: an animated GIF (delays in 1/100 s, so 24 fps
-                               # plays at 25)
+    gif: false                 # movie.gif: an animated GIF, one palette for the clip (GIF
+                               # delays are whole 1/100 s: at 24 fps a frame shows 4 or 5)
     contact_sheet: true        # contact_sheet.png: every k-th frame in a grid, numbered
     every: 0                   # the contact sheet's k; 0: the smallest k that keeps the sheet
                                # to 24 thumbnails (2 for these 48 frames)
