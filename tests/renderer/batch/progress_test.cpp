@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <regex>
 
+#include "tests/support/captured_file.h"
+
 namespace reel {
 namespace {
 
@@ -22,16 +24,12 @@ FrameStats some_frame() {
 
 // What `Progress` wrote to a temporary file: `frames` frames, then `note` unless empty.
 std::string captured(bool tty, bool quiet, int frames, const std::string& note = "") {
-    std::FILE* f = std::tmpfile();
-    Progress p(f, tty, quiet, frames);
+    const test::CapturedFile f;
+    Progress p(f.get(), tty, quiet, frames);
     for (int i = 0; i < frames; ++i) p.frame_done(some_frame());
     if (!note.empty()) p.note(note);
     p.finish();
-    std::rewind(f);
-    std::string text;
-    for (int c; (c = std::fgetc(f)) != EOF;) text += static_cast<char>(c);
-    std::fclose(f);
-    return text;
+    return f.text();
 }
 
 TEST(Progress, TerminalLineHasDoneTotalTimesThroughputAndEta) {

@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 
 #include "tests/renderer/preview/preview_fixtures.h"
+#include "tests/support/captured_file.h"
 #include "tests/support/error_text.h"
 #include "tests/support/movie_probe.h"
 #include "tests/support/scoped_env.h"
@@ -21,14 +21,10 @@ using test::ScratchDir;
 
 // Runs the step with its progress lines captured.
 std::string run_step(const std::vector<FrameFile>& frames, const MovieStep& step) {
-    std::FILE* f = std::tmpfile();
-    Progress progress(f, false, false, 0);
+    const test::CapturedFile f;
+    Progress progress(f.get(), false, false, 0);
     make_movie(frames, step, progress);
-    std::rewind(f);
-    std::string text;
-    for (int c; (c = std::fgetc(f)) != EOF;) text += static_cast<char>(c);
-    std::fclose(f);
-    return text;
+    return f.text();
 }
 
 TEST(MovieStep, MakesThePreviewsThenEverythingAskedForAndSaysSo) {
