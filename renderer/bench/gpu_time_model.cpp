@@ -6,7 +6,7 @@
 
 #include "bvh/gpu_launch_shape.h"
 #include "kernels/host/error.h"
-#include "renderer/bench/csv_table.h"
+#include "renderer/plot/csv_table.h"
 
 namespace reel {
 namespace {

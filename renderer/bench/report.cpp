@@ -6,15 +6,15 @@
 
 #include "kernels/host/error.h"
 #include "renderer/bench/build_bench.h"
-#include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
 #include "renderer/bench/gpu_time_model.h"
-#include "renderer/bench/plot.h"
 #include "renderer/bench/report_text.h"
 #include "renderer/bench/scale_bench.h"
 #include "renderer/bench/scale_report.h"
 #include "renderer/bench/speed_error.h"
 #include "renderer/bench/trace_bench.h"
+#include "renderer/plot/csv_table.h"
+#include "renderer/plot/plot.h"
 
 namespace reel {
 namespace {

@@ -16,12 +16,12 @@
 #include "kernels/host/error.h"
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/bytes_model.h"
-#include "renderer/bench/csv_table.h"
 #include "renderer/bench/device_limits.h"
 #include "renderer/bench/embree_scene.h"
 #include "renderer/bench/gpu_time_model.h"
-#include "renderer/bench/plot.h"
 #include "renderer/median.h"
+#include "renderer/plot/csv_table.h"
+#include "renderer/plot/plot.h"
 #include "sequences/mesh_input.h"
 
 namespace reel {

@@ -14,5 +14,6 @@ void add_info_command(CLI::App& app, int& exit_code);
 void add_stats_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);
 void add_golden_command(CLI::App& app, int& exit_code);
+void add_preview_command(CLI::App& app, int& exit_code);
 
 }  // namespace reel

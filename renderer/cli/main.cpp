@@ -21,5 +21,6 @@ int main(int argc, char** argv) {
     reel::add_stats_command(app, exit_code);
     reel::add_compare_command(app, exit_code);
     reel::add_golden_command(app, exit_code);
+    reel::add_preview_command(app, exit_code);
     return reel::run_app(app, argc, argv, exit_code);
 }

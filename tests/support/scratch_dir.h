@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,13 +25,25 @@ inline std::string read_text(const std::string& path) {
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// Named after the running test and the process, so test binaries may run in parallel.
+// Every file in `folder` (folders left out) with a hash of its bytes, to show that a step left
+// files as they were; a hash, so that a failure prints names and numbers, not whole images.
+inline std::map<std::string, std::size_t> file_hashes(const std::filesystem::path& folder) {
+    std::map<std::string, std::size_t> files;
+    for (const auto& e : std::filesystem::directory_iterator(folder))
+        if (e.is_regular_file())
+            files[e.path().filename().string()] =
+                std::hash<std::string>{}(read_text(e.path().string()));
+    return files;
+}
+
+// Named after the running test and the process, so test binaries may run in parallel; a test
+// that needs more than one gives each other one a `tag` of its own.
 class ScratchDir {
   public:
-    ScratchDir() {
+    explicit ScratchDir(const std::string& tag = "") {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         std::string name = std::string("reel_") + info->test_suite_name() + "_" + info->name() +
-                           "_" + std::to_string(::getpid());
+                           (tag.empty() ? "" : "_" + tag) + "_" + std::to_string(::getpid());
         std::replace(name.begin(), name.end(), '/', '_');  // parameterised tests' names
         path_ = std::filesystem::temp_directory_path() / name;
         std::filesystem::remove_all(path_);

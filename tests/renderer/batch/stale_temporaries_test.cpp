@@ -10,8 +10,8 @@
 #include <cstdio>
 #include <string>
 
-#include "renderer/batch/exr_writer.h"
 #include "renderer/batch/frame_loop.h"
+#include "renderer/batch/temporary_file.h"
 #include "tests/support/demo_job.h"
 #include "tests/support/scratch_dir.h"
 

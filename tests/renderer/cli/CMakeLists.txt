@@ -167,3 +167,53 @@ set_tests_properties(cli.compare_same_folders_exit_0 cli.compare_different_frame
     cli.compare_missing_side_is_one_line cli.compare_file_against_folder_is_one_line
     cli.golden_check_without_record_is_one_line cli.compare_bad_threshold_is_usage_error
     PROPERTIES LABELS cli)
+
+# reel preview from the outside: one-line errors naming the folder or the missing package, and a
+# usage error for a contact sheet of every 0th frame. (tests/renderer/cli/processes makes movies.)
+set(preview_empty ${CMAKE_CURRENT_BINARY_DIR}/preview_empty)
+set(empty_path ${CMAKE_CURRENT_BINARY_DIR}/empty_path)
+file(MAKE_DIRECTORY ${preview_empty} ${empty_path})
+reel_add_failure_test(cli.preview_empty_folder_is_one_line
+    ARGS "preview,${preview_empty}"
+    EXIT 1 STDERR "^error: .*/preview_empty: no frames named frame_%04d.exr" ONE_LINE)
+reel_add_failure_test(cli.preview_missing_folder_is_one_line
+    ARGS "preview,${CMAKE_CURRENT_BINARY_DIR}/no_such_render"
+    EXIT 1 STDERR "^error: .*/no_such_render: no such folder" ONE_LINE)
+reel_add_failure_test(cli.preview_without_ffmpeg_is_one_line
+    ARGS "preview,${preview_empty}"
+    ENV PATH=${empty_path}
+    EXIT 1 STDERR "^error: ffmpeg not found on PATH: install the Debian package ffmpeg" ONE_LINE)
+reel_add_failure_test(cli.preview_every_0_is_usage_error
+    ARGS "preview,${preview_empty},--every,0"
+    EXIT 2 STDERR "--every")
+# output.movie with no ffmpeg fails before the scene is rendered; the dry run shows the key.
+reel_add_failure_test(cli.render_movie_without_ffmpeg_is_one_line
+    ARGS "render,${PROJECT_SOURCE_DIR}/configs/demo.yaml,--set,output.dir=${CMAKE_CURRENT_BINARY_DIR}/movie_without_ffmpeg"
+    ENV PATH=${empty_path}
+    EXIT 1 STDERR "^error: ffmpeg not found on PATH: install the Debian package ffmpeg" ONE_LINE)
+add_test(NAME cli.render_dry_run_shows_the_movie COMMAND reel render
+    ${PROJECT_SOURCE_DIR}/configs/demo.yaml --dry-run --set output.movie.gif=true)
+set_tests_properties(cli.render_dry_run_shows_the_movie PROPERTIES PASS_REGULAR_EXPRESSION
+    "\n  movie: {mp4: true, gif: true, contact_sheet: true, every: 0}\n")
+set_tests_properties(cli.preview_empty_folder_is_one_line cli.preview_missing_folder_is_one_line
+    cli.preview_without_ffmpeg_is_one_line cli.preview_every_0_is_usage_error
+    cli.render_movie_without_ffmpeg_is_one_line cli.render_dry_run_shows_the_movie
+    PROPERTIES LABELS cli)
+
+# reel stats plot from the outside: no stats.csv, a malformed one, no gnuplot; one line each.
+set(plot_bad ${CMAKE_CURRENT_BINARY_DIR}/stats_plot_bad)
+file(WRITE ${plot_bad}/stats.csv "frame,triangles,build_ms,trace_ms\n0,12,1.5,20\n1,12\n")
+reel_add_failure_test(cli.stats_plot_without_stats_csv_is_one_line
+    ARGS "stats,plot,${preview_empty}"
+    EXIT 1 STDERR "^error: .*/preview_empty/stats.csv: no such file" ONE_LINE)
+reel_add_failure_test(cli.stats_plot_malformed_csv_is_one_line
+    ARGS "stats,plot,${plot_bad}"
+    EXIT 1 STDERR "^error: .*/stats_plot_bad/stats.csv:3: 2 cells, the header has 4" ONE_LINE)
+reel_add_failure_test(cli.stats_plot_without_gnuplot_is_one_line
+    ARGS "stats,plot,${plot_bad}"
+    ENV PATH=${empty_path}
+    EXIT 1 STDERR "^error: gnuplot not found on PATH: install the Debian package gnuplot-nox"
+    ONE_LINE)
+set_tests_properties(cli.stats_plot_without_stats_csv_is_one_line
+    cli.stats_plot_malformed_csv_is_one_line cli.stats_plot_without_gnuplot_is_one_line
+    PROPERTIES LABELS cli)

@@ -1,11 +1,14 @@
 #pragma once
 // PNG plots through gnuplot (Debian's gnuplot-nox: about 2 MB with no Python stack, and its
 // pngcairo terminal needs no X server). Each plot writes NAME.dat (the points) and NAME.gp
-// (the script) beside NAME.png, so a plot can be redrawn or restyled by hand.
+// (the script) beside NAME.png, so a plot can be redrawn or restyled by hand. gnuplot runs as a
+// child process (run_program.h), in the plot's folder.
 
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "renderer/plot/run_program.h"
 
 namespace reel {
 
@@ -13,15 +16,21 @@ struct PlotSeries {
     std::string title;
     std::vector<std::pair<double, double>> points;
     std::string style = "linespoints";  // any gnuplot `with` style: points, lines, ...
+    bool second_y = false;              // against the right-hand y axis (PlotSpec::y2_label)
 };
 
 struct PlotSpec {
     std::string title, x_label, y_label;
-    bool log_x = false, log_y = false;
+    // The right-hand y axis, drawn from 0 when some series is second_y: a quantity of another
+    // unit beside the left axis's (stats plot: triangles beside milliseconds).
+    std::string y2_label;
+    bool log_x = false, log_y = false;  // log_y is the left axis only
     std::vector<PlotSeries> series;
 };
 
-// True when `gnuplot` runs (checked once per process).
+inline constexpr ExternalProgram kGnuplot{"gnuplot", "gnuplot-nox"};
+
+// True when `gnuplot` is on PATH.
 bool gnuplot_available();
 
 // Draws `spec` into `png_path`. Returns false without drawing when gnuplot is missing (the
