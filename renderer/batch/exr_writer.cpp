@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "kernels/host/error.h"
+#include "renderer/batch/stale_temporaries.h"
 #include "renderer/batch/temporary_file.h"
 
 namespace reel {
@@ -62,6 +63,7 @@ void write_exr(const std::string& path, const Image& image,
         std::visit([&](const auto& v) { spec.attribute(a.name, v); }, a.value);
     }
     TemporaryFile temp(path);
+    const TemporaryLock lock(temp.path());  // until after the rename (stale_temporaries.h)
     write_file("openexr", temp.path(), path, spec, OIIO::TypeDesc::FLOAT, image.rgba.data());
     temp.commit();
 }
@@ -94,6 +96,7 @@ void write_srgb_png(const std::string& path, int width, int height,
     OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:ColorSpace", "sRGB");
     TemporaryFile temp(path);
+    const TemporaryLock lock(temp.path());
     write_file("png", temp.path(), path, spec, OIIO::TypeDesc::UINT8, rgb.data());
     temp.commit();
 }

@@ -1,6 +1,8 @@
 #include "renderer/batch/stale_temporaries.h"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -18,7 +20,29 @@ namespace fs = std::filesystem;
 // Whether process `pid` exists on this machine. EPERM means it exists under another user.
 bool process_exists(long pid) { return pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM); }
 
+// Whether some open file still holds `path`'s writer lock. A file that cannot be opened counts
+// as unlocked: removing it then fails with its own reason.
+bool locked_by_a_writer(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return false;
+    const bool locked = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+    ::close(fd);
+    return locked;
+}
+
 }  // namespace
+
+TemporaryLock::TemporaryLock(const std::string& path) {
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ >= 0 && ::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+        ::close(fd_);
+        fd_ = -1;
+    }
+}
+
+TemporaryLock::~TemporaryLock() {
+    if (fd_ >= 0) ::close(fd_);
+}
 
 std::string temporary_host_name() {
     char buffer[256] = {};
@@ -69,6 +93,9 @@ StaleTemporaries remove_stale_temporaries(const std::vector<std::string>& target
                                       ", which this machine cannot see");
             } else if (process_exists(name.pid)) {
                 result.kept.push_back(path + ": left alone, " + writer + " is still running");
+            } else if (locked_by_a_writer(path)) {
+                result.kept.push_back(path + ": left alone, a live writer holds it (" + writer +
+                                      " in another PID namespace?)");
             } else if (fs::remove(path, ec); !ec) {
                 result.removed.push_back(path + ": removed, " + writer + " is gone");
             } else {

@@ -2,14 +2,31 @@
 // Temporaries that a killed render left behind. Frames are written to "<frame>.tmp-<host>-<pid>"
 // and renamed (exr_writer.h), so `kill -9` or a power cut can leave only such a file, never a
 // partial frame; `reel render --resume` removes them. A temporary is removed only when it was
-// written on this host by a process that no longer exists: one of a live process (another
-// shard rendering into the same folder) or of another machine (a farm's shared folder, whose
-// processes this one cannot see) is left alone.
+// written on this host by a process that no longer exists and whose lock (TemporaryLock) is
+// free: one of a live process (another shard rendering into the same folder) or of another
+// machine (a farm's shared folder, whose processes this one cannot see) is left alone.
 
 #include <string>
 #include <vector>
 
 namespace reel {
+
+// Held by a frame's writer for the life of its temporary: creates the file and takes an
+// exclusive flock() on it, released when the lock is destroyed (or the process dies, however).
+// --resume removes a temporary only when it can take that lock itself, so a live writer whose
+// process this one cannot see (another PID namespace under the same host name: containers with
+// the host's network or a fixed hostname) keeps its file. Failing to lock is not an error: the
+// writer then reports its own failure to write.
+class TemporaryLock {
+  public:
+    explicit TemporaryLock(const std::string& path);
+    ~TemporaryLock();
+    TemporaryLock(const TemporaryLock&) = delete;
+    TemporaryLock& operator=(const TemporaryLock&) = delete;
+
+  private:
+    int fd_ = -1;
+};
 
 // This machine's host name as it appears in temporary names ('-' and '/' kept out of it, so
 // that the name parses back): gethostname(), "localhost" when that fails.

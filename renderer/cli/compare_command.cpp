@@ -20,8 +20,18 @@ struct CompareCommandOptions {
     ThresholdOverrides thresholds;
 };
 
+// The thresholds of the command line over idiff's defaults. The default "no pixel over 1e-6"
+// bar stands only while no other limit is given: `--max-rmse 0.01` alone asks for that limit,
+// not for it on top of exact equality.
+CompareThresholds command_thresholds(const ThresholdOverrides& o) {
+    CompareThresholds t;
+    const bool other_limit = o.max_abs || o.max_rmse || o.min_psnr || o.max_perceptual_fraction;
+    if (other_limit && !o.pixel_threshold && !o.max_pixel_fraction) t.max_pixel_fraction.reset();
+    return with_overrides(t, o);
+}
+
 int run_compare(CompareCommandOptions& o) {
-    o.compare.thresholds = with_overrides(CompareThresholds{}, o.thresholds);
+    o.compare.thresholds = command_thresholds(o.thresholds);
     const Comparison c = compare_renders(o.a, o.b, o.compare);
     if (o.json)
         std::printf("%s\n", comparison_json(c).dump(2).c_str());
@@ -40,7 +50,8 @@ void add_compare_command(CLI::App& app, int& exit_code) {
         "PSNR, pixels over the threshold, NaN/Inf counts");
     cmd->footer(
         "Folders are matched by frame number (the digits before .exr); a frame on one side only "
-        "fails. Without threshold flags any pixel off by more than 1e-6 fails, as with idiff. "
+        "fails. Without threshold flags any pixel off by more than 1e-6 fails, as with idiff; "
+        "a limit flag alone (--max-rmse, --max-abs, ...) replaces that default. "
         "Exit code 0: within the thresholds; 1: different, or an error (one `error:` line).");
     cmd->add_option("a", o->a, "an EXR file or an output folder")->required();
     cmd->add_option("b", o->b, "the same kind: an EXR file or an output folder")->required();

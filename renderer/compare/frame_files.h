@@ -10,12 +10,13 @@ namespace reel {
 // Frame number -> path.
 using FrameFiles = std::map<int, std::string>;
 
-// The frame number a file name ends in before ".exr" ("frame_0012.exr" -> 12,
-// "shot.-3.exr" -> -3); false when it ends in no number.
+// The frame number a file name ends in before ".exr" (any case: "frame_0012.exr" -> 12,
+// "shot.-3.EXR" -> -3); false when it ends in no number.
 bool frame_number_of(const std::string& file_name, int& frame);
 
-// Every EXR in `dir` that is a frame: named by `pattern` (a job's output.pattern such as
-// "frame_%04d.exr") when it is not empty, else any name ending in a frame number. Temporaries
+// Every EXR in `dir` that is a frame: a name `pattern` (a job's output.pattern such as
+// "frame_%04d.exr" or "shot_%04d_v2.exr") writes, when it is not empty, else any name ending in
+// a frame number before ".exr". Temporaries
 // ("*.exr.tmp-PID", written by the frame writer) are not frames. Throws Error naming `dir` when
 // it is not a readable folder, when it holds no frame, or when two files carry the same number
 // (two sequences in one folder: pass the pattern).

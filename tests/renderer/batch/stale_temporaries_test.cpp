@@ -75,6 +75,25 @@ TEST(StaleTemporaries, OnlyADeadLocalWritersFilesGo) {
     EXPECT_NE(kept.find("which this machine cannot see"), std::string::npos) << kept;
 }
 
+// A writer in another PID namespace under the same host name: its pid looks gone from here,
+// but it holds the temporary's lock, so the file stays; once the lock is released it goes.
+TEST(StaleTemporaries, ALockedTemporaryStaysWhateverItsPid) {
+    ScratchDir dir;
+    const std::string frame = dir / "frame_0001.exr";
+    const std::string temporary = temporary_of(frame, temporary_host_name(), kGonePid);
+    {
+        const TemporaryLock lock(temporary);
+        ASSERT_TRUE(std::filesystem::exists(temporary));
+        const StaleTemporaries stale = remove_stale_temporaries({frame});
+        EXPECT_TRUE(stale.removed.empty());
+        ASSERT_EQ(stale.kept.size(), 1u);
+        EXPECT_NE(stale.kept[0].find("a live writer holds it"), std::string::npos) << stale.kept[0];
+        EXPECT_TRUE(std::filesystem::exists(temporary));
+    }
+    EXPECT_EQ(remove_stale_temporaries({frame}).removed.size(), 1u);
+    EXPECT_FALSE(std::filesystem::exists(temporary));
+}
+
 TEST(StaleTemporaries, ResumeClearsThemAndSaysSo) {
     ScratchDir dir;
     const Job job = parse_job(test::demo_job_yaml(2, 32, 18, 1), dir / "job.yaml");

@@ -150,6 +150,12 @@ set(wave_goldens ${PROJECT_SOURCE_DIR}/tests/golden/images/wave)
 add_test(NAME cli.compare_same_folders_exit_0 COMMAND reel compare ${wave_goldens} ${wave_goldens})
 set_tests_properties(cli.compare_same_folders_exit_0 PROPERTIES
     PASS_REGULAR_EXPRESSION "same: 4 frames within the thresholds")
+reel_add_failure_test(cli.compare_same_folders_exit_code_0
+    ARGS compare,${wave_goldens},${wave_goldens} EXIT 0 STDERR "^$")
+# A limit flag alone replaces the exact-equality default.
+reel_add_failure_test(cli.compare_a_loose_limit_alone_passes
+    ARGS compare,${wave_goldens}/frame_0000.exr,${wave_goldens}/frame_0012.exr,--max-rmse,10
+    EXIT 0 STDERR "^$")
 reel_add_failure_test(cli.compare_different_frames_exit_1
     ARGS compare,${wave_goldens}/frame_0000.exr,${wave_goldens}/frame_0012.exr EXIT 1 STDERR "^$")
 reel_add_failure_test(cli.compare_missing_side_is_one_line
@@ -163,7 +169,8 @@ reel_add_failure_test(cli.golden_check_without_record_is_one_line
     STDERR "^error: .*/wave/golden.yaml: no golden manifest; record the goldens first" ONE_LINE)
 reel_add_failure_test(cli.compare_bad_threshold_is_usage_error
     ARGS compare,a,b,--max-pixel-fraction,2 EXIT 2 STDERR "max-pixel-fraction")
-set_tests_properties(cli.compare_same_folders_exit_0 cli.compare_different_frames_exit_1
+set_tests_properties(cli.compare_same_folders_exit_0 cli.compare_same_folders_exit_code_0
+    cli.compare_a_loose_limit_alone_passes cli.compare_different_frames_exit_1
     cli.compare_missing_side_is_one_line cli.compare_file_against_folder_is_one_line
     cli.golden_check_without_record_is_one_line cli.compare_bad_threshold_is_usage_error
     PROPERTIES LABELS cli)

@@ -131,7 +131,7 @@ TEST(ImageDifference, YeesMetricIsMeasuredOnlyWhenJudged) {
     ASSERT_TRUE(d.perceptual_pixels.has_value());
     EXPECT_GT(*d.perceptual_pixels, 0u);
     EXPECT_LT(*d.perceptual_pixels, d.pixels_over);  // fewer than a numeric bar finds
-    t.pixel_threshold = 1e6;  // nothing but the perceptual limit can fail
+    t.pixel_threshold = 1e6;                         // nothing but the perceptual limit can fail
     const auto failures = threshold_failures(measure_difference(first, later, t), t);
     ASSERT_EQ(failures.size(), 1u);
     EXPECT_NE(failures[0].find("perceptibly different (Yee) > 1%"), std::string::npos)
@@ -194,6 +194,30 @@ TEST(FrameFiles, TwoSequencesInOneFolderNeedThePattern) {
     const FrameFiles beauty = frames_in_folder(dir.path().string(), "beauty_%04d.exr");
     ASSERT_EQ(beauty.size(), 1u);
     EXPECT_EQ(fs::path(beauty.at(1)).filename(), "beauty_0001.exr");
+}
+
+// A pattern with text after its %d: the number is read where the pattern puts it, and every
+// frame is found, not only the ones whose digits happen to end the name.
+TEST(FrameFiles, APatternReadsTheNumberWhereItPutsIt) {
+    ScratchDir dir;
+    for (const char* name : {"shot_0001_v2.exr", "shot_0002_v2.exr", "shot_0010_v2.exr",
+                             "shot_12_v2.exr", "shot_0003_v3.exr", "take_0004_v2.exr"})
+        dir.write(name, "");
+    const FrameFiles frames = frames_in_folder(dir.path().string(), "shot_%04d_v2.exr");
+    ASSERT_EQ(frames.size(), 3u);
+    EXPECT_EQ(fs::path(frames.at(1)).filename(), "shot_0001_v2.exr");
+    EXPECT_EQ(fs::path(frames.at(2)).filename(), "shot_0002_v2.exr");
+    EXPECT_EQ(fs::path(frames.at(10)).filename(), "shot_0010_v2.exr");
+    const FrameFiles percent =
+        frames_in_folder((dir.write("f_0007_50%.exr", ""), dir.path().string()), "f_%04d_50%%.exr");
+    ASSERT_EQ(percent.size(), 1u);
+    EXPECT_EQ(percent.begin()->first, 7);
+}
+
+TEST(FrameFiles, UpperCaseExrIsAFrameToo) {
+    int f = -1;
+    EXPECT_TRUE(frame_number_of("FRAME_0005.EXR", f));
+    EXPECT_EQ(f, 5);
 }
 
 TEST(FrameFiles, NoFramesOrNoFolderIsAnError) {
