@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "renderer/batch/interrupt.h"
 #include "renderer/cli/commands.h"
 #include "renderer/cli/threshold_options.h"
 #include "renderer/golden/golden.h"
@@ -26,6 +27,7 @@ void add_render_options(CLI::App* cmd, std::string& frames, std::vector<std::str
 
 void run_record(GoldenRecordOptions& o) {
     o.tty = ::isatty(::fileno(stdout)) == 1;
+    o.stop = &install_interrupt_handlers();
     const GoldenRecordResult r = record_goldens(o);
     std::printf("recorded %zu golden frames (%d-%d:%d) on %s in %s\n", r.manifest.frame_list.size(),
                 r.manifest.frames.start, r.manifest.frames.end.value_or(r.manifest.frames.start),
@@ -38,16 +40,11 @@ std::string frames_text(const std::vector<int>& frames) {
     return s;
 }
 
-std::vector<int> frame_numbers(const FrameFiles& files) {
-    std::vector<int> frames;
-    for (const auto& entry : files) frames.push_back(entry.first);
-    return frames;
-}
-
 int run_check(GoldenCheckOptions& o, bool json) {
     // With --json, stdout carries the JSON alone; the render's progress goes to stderr.
     if (json) o.log = stderr;
     o.tty = ::isatty(::fileno(o.log)) == 1;
+    o.stop = &install_interrupt_handlers();
     const GoldenCheckResult r = check_goldens(o);
     const Comparison& c = r.comparison;
     if (json) {
@@ -63,12 +60,9 @@ int run_check(GoldenCheckOptions& o, bool json) {
         std::printf("golden check passed: %zu frames of %s within its thresholds\n",
                     c.frames.size(), c.b.c_str());
     } else {
-        std::string why;
-        if (!c.failing_frames().empty())
-            why += "frames that drift: " + frames_text(c.failing_frames());
-        if (!c.only_in_a.empty())
-            why += (why.empty() ? "" : "; ") + std::string("not recorded: ") +
-                   frames_text(frame_numbers(c.only_in_a));
+        // check_goldens() refuses unrecorded frames before rendering, so every frame is
+        // compared and what fails is a drift.
+        const std::string why = "frames that drift: " + frames_text(c.failing_frames());
         std::printf("golden check FAILED: %s\n", why.c_str());
     }
     if (r.render_kept)

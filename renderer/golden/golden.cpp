@@ -3,12 +3,16 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <system_error>
 
 #include "kernels/host/error.h"
+#include "renderer/batch/exr_writer.h"
 #include "renderer/batch/frame_loop.h"
 #include "renderer/version.h"
 
@@ -90,6 +94,50 @@ std::vector<std::string> record_notes(const GoldenManifest& m, const std::string
     return notes;
 }
 
+// A folder this process made and removes when done (a scope's staging or scratch folder),
+// unless told to keep it.
+class ScratchFolder {
+  public:
+    explicit ScratchFolder(std::string path) : path_(std::move(path)) {}
+    ~ScratchFolder() {
+        std::error_code ignored;
+        if (!kept_) fs::remove_all(path_, ignored);
+    }
+    ScratchFolder(const ScratchFolder&) = delete;
+    ScratchFolder& operator=(const ScratchFolder&) = delete;
+    const std::string& path() const { return path_; }
+    void keep() { kept_ = true; }
+
+  private:
+    std::string path_;
+    bool kept_ = false;
+};
+
+// A new folder from a mkdtemp() template ("...XXXXXX"): never one that existed before, so
+// removing it later cannot take anybody's files.
+std::string make_unique_folder(const fs::path& template_path) {
+    std::string path = template_path.string();
+    if (::mkdtemp(path.data()) == nullptr)
+        throw Error(template_path.parent_path().string() +
+                    ": cannot create a folder there: " + std::strerror(errno));
+    return path;
+}
+
+// Renames `from` over `to` (creating `to`'s folder) when `from` exists.
+void move_replacing(const std::string& from, const std::string& to) {
+    std::error_code ec;
+    if (!fs::exists(from, ec)) return;
+    fs::create_directories(fs::path(to).parent_path(), ec);
+    fs::rename(from, to, ec);
+    if (ec) throw Error(to + ": cannot move the recorded file into place: " + ec.message());
+}
+
+std::string frame_list_text(const std::vector<int>& frames) {
+    std::string s;
+    for (const int f : frames) s += (s.empty() ? "" : ", ") + std::to_string(f);
+    return s;
+}
+
 }  // namespace
 
 CompareThresholds default_golden_thresholds() {
@@ -110,29 +158,55 @@ GoldenRecordResult record_goldens(const GoldenRecordOptions& o) {
             throw Error(dir + ": holds goldens already (" + kGoldenManifestName +
                         "); pass --overwrite to record them again");
         earlier = read_golden_manifest(manifest_path);
+    } else if (!is_empty_folder(dir) && !o.overwrite) {
+        throw Error(dir + ": is not empty and holds no goldens (no " + kGoldenManifestName +
+                    "); give an empty or new folder, or pass --overwrite to record into it");
     }
     Job job = load_with(o.job, o.sets, o.frames);
-    job.output.dir = dir;
     const std::unique_ptr<Sequence> sequence = open_job_sequence(job);
     const std::vector<int> frames = job_frame_list(job, sequence->duration_s());
     if (frames.empty()) throw Error(o.job + ": the job has no frames to record");
 
+    // Render into a staging folder inside `dir` (one file system, so moving a frame is a
+    // rename): whatever stops the render (an error, a signal, a full disk), the earlier
+    // record stays whole, and the staging folder goes.
     fs::create_directories(dir, ec);
     if (ec) throw Error(dir + ": cannot create the folder: " + ec.message());
-    // Recording again: the old manifest goes first (a folder never pairs a manifest with other
-    // frames than its own), then the old frames the new record will not replace.
+    const ScratchFolder staging(make_unique_folder(fs::path(dir) / ".record-XXXXXX"));
+    job.output.dir = staging.path();
+    FrameLoopOptions loop = loop_options(o.quiet, o.tty, o.log, false);
+    loop.stop = o.stop;
+    const FrameLoopSummary summary = render_job(job, *sequence, loop);
+    if (summary.stop_signal != 0)
+        throw Error("interrupted: nothing recorded; " +
+                    (earlier ? "the earlier goldens in " + dir + " are unchanged"
+                             : std::string("run the record again")));
+
+    // Complete: swap it in. The old manifest goes first, so that an interruption among the
+    // renames leaves no manifest pairing old and new frames; the new one comes last.
+    fs::remove(manifest_path, ec);
+    Job final_names = job;
+    final_names.output.dir = dir;
+    for (const int f : frames) {
+        move_replacing(frame_path(job, f), frame_path(final_names, f));
+        if (job.output.preview)
+            move_replacing(preview_path(frame_path(job, f)),
+                           preview_path(frame_path(final_names, f)));
+    }
+    move_replacing(stats_path(job), stats_path(final_names));
     if (earlier) {
-        fs::remove(manifest_path, ec);
         Job old_names;
         old_names.output.dir = dir;
         old_names.output.pattern = earlier->pattern;
-        for (const int f : earlier->frame_list)
-            if (std::find(frames.begin(), frames.end(), f) == frames.end() ||
-                earlier->pattern != job.output.pattern)
-                fs::remove(frame_path(old_names, f), ec);
+        for (const int f : earlier->frame_list) {
+            const std::string old = frame_path(old_names, f);
+            if (old == frame_path(final_names, f) &&
+                std::find(frames.begin(), frames.end(), f) != frames.end())
+                continue;  // replaced by the new record
+            fs::remove(old, ec);
+            fs::remove(preview_path(old), ec);
+        }
     }
-    const FrameLoopSummary summary =
-        render_job(job, *sequence, loop_options(o.quiet, o.tty, o.log, o.overwrite));
 
     GoldenRecordResult result;
     GoldenManifest& m = result.manifest;
@@ -156,7 +230,8 @@ GoldenRecordResult record_goldens(const GoldenRecordOptions& o) {
 GoldenCheckResult check_goldens(const GoldenCheckOptions& o) {
     const std::string dir = absolute(o.dir);
     GoldenCheckResult result;
-    result.manifest = read_golden_manifest((fs::path(dir) / kGoldenManifestName).string());
+    const std::string manifest_path = (fs::path(dir) / kGoldenManifestName).string();
+    result.manifest = read_golden_manifest(manifest_path);
     const GoldenManifest& m = result.manifest;
 
     std::vector<std::string> sets = m.sets;
@@ -165,27 +240,38 @@ GoldenCheckResult check_goldens(const GoldenCheckOptions& o) {
     if (o.frames.empty()) job.frames = m.frames;
     const std::unique_ptr<Sequence> sequence = open_job_sequence(job);
     const std::vector<int> frames = job_frame_list(job, sequence->duration_s());
-    // Before rendering: a golden folder that lost a frame fails now, not after the render.
+    // Before rendering: frames the record does not hold, or a golden folder that lost a
+    // frame, fail now, not after the render.
+    std::vector<int> unrecorded;
+    for (const int f : frames)
+        if (std::find(m.frame_list.begin(), m.frame_list.end(), f) == m.frame_list.end())
+            unrecorded.push_back(f);
+    if (!unrecorded.empty())
+        throw Error("--frames " + o.frames + ": frame" + (unrecorded.size() > 1 ? "s " : " ") +
+                    frame_list_text(unrecorded) + (unrecorded.size() > 1 ? " were" : " was") +
+                    " not recorded in " + manifest_path +
+                    " (recorded: " + frame_list_text(m.frame_list) + ")");
     const FrameFiles goldens = golden_frames_on_disk(m, dir, frames);
 
-    std::error_code ec;
+    // A scratch folder of its own (never one that existed before), or the user's empty one.
+    std::optional<ScratchFolder> scratch;
     if (o.out.empty()) {
-        result.render_dir =
-            (fs::temp_directory_path() / ("reel-golden-check-" + std::to_string(::getpid())))
-                .string();
-        fs::remove_all(result.render_dir, ec);
+        scratch.emplace(make_unique_folder(fs::temp_directory_path() / "reel-golden-check-XXXXXX"));
+        result.render_dir = scratch->path();
     } else {
         result.render_dir = absolute(o.out);
         if (!is_empty_folder(result.render_dir))
             throw Error(result.render_dir +
-                        ": is not empty; give an empty or new folder for the "
-                        "check's render");
+                        ": is not empty; give an empty or new folder for the check's render");
     }
     job.output.dir = result.render_dir;
+    std::error_code ec;
     fs::create_directories(job.output.dir, ec);
     if (ec) throw Error(job.output.dir + ": cannot create the folder: " + ec.message());
-    const FrameLoopSummary summary =
-        render_job(job, *sequence, loop_options(o.quiet, o.tty, o.log, false));
+    FrameLoopOptions loop = loop_options(o.quiet, o.tty, o.log, false);
+    loop.stop = o.stop;
+    const FrameLoopSummary summary = render_job(job, *sequence, loop);
+    if (summary.stop_signal != 0) throw Error("interrupted: the check did not finish");
 
     FrameFiles rendered;
     for (const int f : frames) rendered.emplace(f, frame_path(job, f));
@@ -200,7 +286,7 @@ GoldenCheckResult check_goldens(const GoldenCheckOptions& o) {
     result.notes = record_notes(m, golden_job_hash(o.job, sets), summary.device, job.builder);
 
     result.render_kept = o.keep || !o.out.empty() || !result.comparison.passed();
-    if (!result.render_kept) fs::remove_all(result.render_dir, ec);
+    if (scratch && result.render_kept) scratch->keep();
     return result;
 }
 

@@ -6,6 +6,7 @@
 // the record's --set overrides again, then its own, so a changed setting (another builder, a
 // new device, a scene edit) is checked against what was recorded.
 
+#include <atomic>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -29,6 +30,9 @@ struct GoldenRecordOptions {
     std::vector<std::string> sets;  // --set overrides
     ThresholdOverrides thresholds;  // over default_golden_thresholds()
     bool overwrite = false;         // record again over an earlier record in `dir`
+    // Checked before each frame (interrupt.h); a stop ends the record with an Error and leaves
+    // `dir` as it was. Null: never stops.
+    const std::atomic<int>* stop = nullptr;
     bool quiet = false;
     bool tty = false;
     std::FILE* log = stdout;
@@ -54,7 +58,8 @@ struct GoldenCheckOptions {
     // Difference images of every frame into this folder; "" those of the drifting frames only,
     // into <render folder>/diff.
     std::string diff_dir;
-    bool keep = false;  // keep the render folder when the check passes
+    bool keep = false;                       // keep the render folder when the check passes
+    const std::atomic<int>* stop = nullptr;  // as for record
     bool quiet = false;
     bool tty = false;
     std::FILE* log = stdout;

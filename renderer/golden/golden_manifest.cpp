@@ -141,7 +141,7 @@ GoldenManifest read_golden_manifest(const std::string& path) {
     r.check_keys(frames, "frames", kFrameKeys, all_paths);
     for (const char* key : {"start", "end", "step", "list"})
         if (!frames[key]) r.fail(frames, std::string("frames.") + key, "missing");
-    const int max_frame = std::numeric_limits<int>::max();
+    const long long max_frame = kMaxFrame;  // as in a job: bounds the frame list
     m.frames.start = static_cast<int>(r.get_int(frames["start"], "frames.start", 0, max_frame));
     m.frames.end =
         static_cast<int>(r.get_int(frames["end"], "frames.end", m.frames.start, max_frame));
@@ -151,6 +151,14 @@ GoldenManifest read_golden_manifest(const std::string& path) {
         r.fail(list, "frames.list", "must be a non-empty list of frame numbers");
     for (std::size_t i = 0; i < list.size(); ++i)
         m.frame_list.push_back(static_cast<int>(r.get_int(list[i], "frames.list", 0, max_frame)));
+    // The list is what the range renders: a hand-edited one that disagrees is refused rather
+    // than half believed.
+    std::vector<int> expected;
+    for (int f = m.frames.start; f <= *m.frames.end; f += m.frames.step) expected.push_back(f);
+    if (m.frame_list != expected)
+        r.fail(list, "frames.list",
+               "does not match start " + std::to_string(m.frames.start) + ", end " +
+                   std::to_string(*m.frames.end) + ", step " + std::to_string(m.frames.step));
     m.pattern = r.get_string(root["pattern"], "pattern");
     const std::string pattern_problem = frame_pattern_error(m.pattern);
     if (!pattern_problem.empty()) r.fail(root["pattern"], "pattern", pattern_problem);
@@ -160,10 +168,13 @@ GoldenManifest read_golden_manifest(const std::string& path) {
     const YAML::Node t = root["thresholds"];
     r.require_map(t, "thresholds");
     r.check_keys(t, "thresholds", kThresholdKeys, all_paths);
+    // Every limit is written, null when unchecked; a missing one is a damaged manifest, not
+    // "no limit", which would let any drift pass.
+    for (const char* key : kThresholdKeys)
+        if (!t[key]) r.fail(t, std::string("thresholds.") + key, "missing (null: not checked)");
     const double inf = std::numeric_limits<double>::max();
-    if (t["pixel_threshold"])
-        m.thresholds.pixel_threshold =
-            r.get_double(t["pixel_threshold"], "thresholds.pixel_threshold", 0, inf);
+    m.thresholds.pixel_threshold =
+        r.get_double(t["pixel_threshold"], "thresholds.pixel_threshold", 0, inf);
     m.thresholds.max_pixel_fraction =
         read_optional(r, t["max_pixel_fraction"], "thresholds.max_pixel_fraction", 0, 1);
     m.thresholds.max_abs = read_optional(r, t["max_abs"], "thresholds.max_abs", 0, inf);
@@ -171,10 +182,8 @@ GoldenManifest read_golden_manifest(const std::string& path) {
     m.thresholds.min_psnr = read_optional(r, t["min_psnr"], "thresholds.min_psnr", -inf, inf);
     m.thresholds.max_perceptual_fraction =
         read_optional(r, t["max_perceptual_fraction"], "thresholds.max_perceptual_fraction", 0, 1);
-    if (t["max_nonfinite"])
-        m.thresholds.max_nonfinite =
-            static_cast<std::size_t>(r.get_int(t["max_nonfinite"], "thresholds.max_nonfinite", 0,
-                                               std::numeric_limits<long long>::max()));
+    m.thresholds.max_nonfinite = static_cast<std::size_t>(r.get_int(
+        t["max_nonfinite"], "thresholds.max_nonfinite", 0, std::numeric_limits<long long>::max()));
     return m;
 }
 

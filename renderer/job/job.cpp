@@ -25,7 +25,6 @@ using job_schema::kLightKeys;
 using job_schema::kTopKeys;
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr long long kMaxFrame = 9'999'999;  // ~4.8 days at 24 fps; bounds the frame list
 constexpr long long kMaxImageSide = 16384;
 
 std::string resolve_path(const std::string& p, const fs::path& base) {

@@ -19,6 +19,10 @@
 
 namespace reel {
 
+// The largest frame number a job (and a golden manifest) may name: ~4.8 days at 24 fps; it
+// bounds the frame list.
+inline constexpr long long kMaxFrame = 9'999'999;
+
 struct FrameRange {
     int start = 0;           // first frame number, >= 0
     std::optional<int> end;  // last frame, inclusive; default: the scene's last frame

@@ -3,7 +3,9 @@
 // its frames and keeps its render, recorded overrides and thresholds, and the bad inputs.
 
 #include <gtest/gtest.h>
+#include <signal.h>
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -89,7 +91,7 @@ TEST_F(GoldenWorkflow, TheSameRenderPassesAndLeavesNothingBehind) {
     for (const FrameComparison& f : r.comparison.frames) EXPECT_EQ(f.difference_image, "");
 }
 
-TEST_F(GoldenWorkflow, ADrivingChangeNamesTheFramesThatDrift) {
+TEST_F(GoldenWorkflow, ADrawingChangeNamesTheFramesThatDrift) {
     record();
     const GoldenCheckResult r = check_goldens(check_options({"image.spp=4"}));
     EXPECT_FALSE(r.comparison.passed());
@@ -128,10 +130,10 @@ TEST_F(GoldenWorkflow, FramesMustBeRecordedOnes) {
 
     GoldenCheckOptions o = check_options({}, "1-3");
     o.out = dir_ / "check2";
-    const GoldenCheckResult more = check_goldens(o);
-    EXPECT_FALSE(more.comparison.passed());
-    ASSERT_EQ(more.comparison.only_in_a.size(), 1u);
-    EXPECT_EQ(more.comparison.only_in_a.begin()->first, 3);
+    EXPECT_EQ(
+        error_text([&] { check_goldens(o); }),
+        "--frames 1-3: frame 3 was not recorded in " + goldens_ + "/golden.yaml (recorded: 1, 2)");
+    EXPECT_FALSE(fs::exists(dir_ / "check2"));  // refused before rendering
 }
 
 TEST_F(GoldenWorkflow, RecordingAgainNeedsOverwriteAndDropsOldFrames) {
@@ -144,6 +146,40 @@ TEST_F(GoldenWorkflow, RecordingAgainNeedsOverwriteAndDropsOldFrames) {
     EXPECT_EQ(dir_.list(goldens_), (std::vector<std::string>{"frame_0000.exr", "frame_0001.exr",
                                                              "golden.yaml", "stats.csv"}));
     EXPECT_EQ(read_golden_manifest(goldens_ + "/golden.yaml").frame_list, (std::vector<int>{0, 1}));
+}
+
+// A record that does not finish (here: stopped before its first frame, as by Ctrl-C) leaves
+// the earlier goldens whole, manifest and frames, and no staging folder behind.
+TEST_F(GoldenWorkflow, AnUnfinishedRecordKeepsTheEarlierOne) {
+    record();
+    const std::string before = test::read_text(goldens_ + "/golden.yaml");
+    const std::string frame_before = test::read_text(goldens_ + "/frame_0002.exr");
+    GoldenRecordOptions o;
+    o.job = job_;
+    o.dir = goldens_;
+    o.sets = {"image.spp=4"};
+    o.overwrite = true;
+    o.quiet = true;
+    const std::atomic<int> stop{SIGINT};
+    o.stop = &stop;
+    EXPECT_EQ(
+        error_text([&] { record_goldens(o); }),
+        "interrupted: nothing recorded; the earlier goldens in " + goldens_ + " are unchanged");
+    EXPECT_EQ(test::read_text(goldens_ + "/golden.yaml"), before);
+    EXPECT_EQ(test::read_text(goldens_ + "/frame_0002.exr"), frame_before);
+    EXPECT_EQ(dir_.list(goldens_),
+              (std::vector<std::string>{"frame_0000.exr", "frame_0001.exr", "frame_0002.exr",
+                                        "frame_0003.exr", "golden.yaml", "stats.csv"}));
+}
+
+TEST_F(GoldenWorkflow, RecordingIntoAFolderOfOtherFilesNeedsOverwrite) {
+    fs::create_directories(goldens_);
+    dir_.write("goldens/notes.txt", "mine");
+    EXPECT_EQ(error_text([&] { record(); }),
+              goldens_ +
+                  ": is not empty and holds no goldens (no golden.yaml); give an empty or "
+                  "new folder, or pass --overwrite to record into it");
+    EXPECT_EQ(test::read_text(goldens_ + "/notes.txt"), "mine");
 }
 
 TEST_F(GoldenWorkflow, BrokenGoldenFoldersAreOneLineErrors) {
@@ -167,6 +203,28 @@ TEST_F(GoldenWorkflow, BrokenGoldenFoldersAreOneLineErrors) {
               std::string::npos);
     EXPECT_NE(error_text([&] { read_golden_manifest(manifest); }).find("thresholds.max_abs"),
               std::string::npos);
+}
+
+// Hand-edited manifests: a missing limit is not "no limit", a frame list that disagrees with
+// its range and a range beyond any job's are refused, each naming the file and key.
+TEST_F(GoldenWorkflow, DamagedManifestsAreRefused) {
+    record();
+    const std::string manifest = goldens_ + "/golden.yaml";
+    const std::string good = test::read_text(manifest);
+    auto with = [&](const std::string& from, const std::string& to) {
+        std::string text = good;
+        const std::size_t at = text.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        text.replace(at, from.size(), to);
+        test::write_text(manifest, text);
+        return error_text([&] { read_golden_manifest(manifest); });
+    };
+    EXPECT_NE(with("  max_abs: 0.1\n", "").find("thresholds.max_abs: missing (null: not checked)"),
+              std::string::npos);
+    EXPECT_NE(with("list: [0, 1, 2, 3]", "list: [0, 1, 3]")
+                  .find("frames.list: does not match start 0, end 3, step 1"),
+              std::string::npos);
+    EXPECT_NE(with("end: 3", "end: 2147483647").find("frames.end"), std::string::npos);
 }
 
 TEST_F(GoldenWorkflow, TheCheckRendersOnlyIntoAnEmptyFolder) {
