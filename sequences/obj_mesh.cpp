@@ -3,6 +3,8 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +12,7 @@
 #include <glm/glm.hpp>
 #include <limits>
 #include <sstream>
+#include <string_view>
 
 #include "kernels/host/error.h"
 
@@ -73,32 +76,61 @@ int first_bad_face_line(const std::string& path, std::size_t total_vertices, std
 // first such line. strtod would accept "nan" and "inf", so those are refused by name.
 // Throws Error(file:line) for the first `v` line with a coordinate that is not a finite float,
 // or with fewer than three coordinates.
+// The whitespace-separated words of `line`, up to a '#' comment.
+std::vector<std::string_view> words_of(std::string_view line) {
+    std::vector<std::string_view> words;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+        if (i == line.size() || line[i] == '#') break;
+        const std::size_t begin = i;
+        while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+        words.push_back(line.substr(begin, i - begin));
+    }
+    return words;
+}
+
+// A decimal floating-point number as OBJ writers write it: an optional sign, digits, a point,
+// an exponent (std::from_chars: no locale, no hex, which tinyobjloader would read as 0).
+// "nan" and "inf" parse there too, and are refused by name.
+enum class Coordinate { finite, not_a_number, beyond_float };
+Coordinate parse_coordinate(std::string_view word) {
+    if (!word.empty() && word[0] == '+') word.remove_prefix(1);
+    if (word.empty() || word.find_first_of("nNiI") != std::string_view::npos)
+        return Coordinate::not_a_number;
+    double value = 0;
+    const auto [end, ec] =
+        std::from_chars(word.data(), word.data() + word.size(), value, std::chars_format::general);
+    if (end != word.data() + word.size() ||
+        (ec != std::errc() && ec != std::errc::result_out_of_range))
+        return Coordinate::not_a_number;
+    // Out of double range (1e400) leaves `value` unset: beyond float range as well.
+    if (ec == std::errc::result_out_of_range ||
+        std::fabs(value) > std::numeric_limits<float>::max())
+        return Coordinate::beyond_float;
+    return Coordinate::finite;
+}
+
 void check_vertex_lines(const std::string& path) {
     std::ifstream in(path);
     std::string line;
     for (int line_number = 1; std::getline(in, line); ++line_number) {
-        std::istringstream tokens(line);
-        std::string command;
-        if (!(tokens >> command) || command != "v") continue;
-        int coordinates = 0;
-        for (std::string token; tokens >> token; ++coordinates) {
-            if (token[0] == '#') break;
-            const char* begin = token.c_str();
-            char* end = nullptr;
-            const double value = std::strtod(begin, &end);
-            const bool number =
-                end != begin && *end == '\0' && token.find_first_of("nNiI") == std::string::npos;
-            if (!number)
+        const std::vector<std::string_view> words = words_of(line);
+        if (words.empty() || words[0] != "v") continue;
+        for (std::size_t k = 1; k < words.size(); ++k) {
+            const std::string word(words[k]);
+            const Coordinate c = parse_coordinate(words[k]);
+            if (c == Coordinate::not_a_number)
                 throw Error(FileLoc{path, line_number},
-                            "vertex coordinate '" + token + "' is not a number");
-            if (!std::isfinite(value) || std::fabs(value) > std::numeric_limits<float>::max())
+                            "vertex coordinate '" + word + "' is not a number");
+            if (c == Coordinate::beyond_float)
                 throw Error(FileLoc{path, line_number},
-                            "vertex coordinate " + token + " is beyond the float range");
+                            "vertex coordinate " + word + " is beyond the float range");
         }
-        if (coordinates < 3)
+        if (words.size() < 4)
             throw Error(
                 FileLoc{path, line_number},
-                "a vertex needs x y z (got " + std::to_string(coordinates) + " coordinates)");
+                "a vertex needs x y z (got " + std::to_string(words.size() - 1) + " coordinates)");
     }
 }
 

@@ -119,13 +119,16 @@ TEST(ObjMesh, AVertexThatIsNotAFiniteFloatNamesFileAndLine) {
         const char* vertex;
         const char* message;
     };
-    for (const Case& c : {Case{"v 1 nan 0", "vertex coordinate 'nan' is not a number"},
-                          Case{"v NaN 0 0", "vertex coordinate 'NaN' is not a number"},
-                          Case{"v 1 zero 0", "vertex coordinate 'zero' is not a number"},
-                          Case{"v inf 0 0", "vertex coordinate 'inf' is not a number"},
-                          Case{"v 1 2,5 0", "vertex coordinate '2,5' is not a number"},
-                          Case{"v 1e39 0 0", "vertex coordinate 1e39 is beyond the float range"},
-                          Case{"v 1 2", "a vertex needs x y z (got 2 coordinates)"}}) {
+    for (const Case& c :
+         {Case{"v 1 nan 0", "vertex coordinate 'nan' is not a number"},
+          Case{"v NaN 0 0", "vertex coordinate 'NaN' is not a number"},
+          Case{"v 1 zero 0", "vertex coordinate 'zero' is not a number"},
+          Case{"v inf 0 0", "vertex coordinate 'inf' is not a number"},
+          Case{"v 1 2,5 0", "vertex coordinate '2,5' is not a number"},
+          Case{"v 0x10 0 0", "vertex coordinate '0x10' is not a number"},
+          Case{"v 1e39 0 0", "vertex coordinate 1e39 is beyond the float range"},
+          Case{"v 0 -1e400 0", "vertex coordinate -1e400 is beyond the float range"},
+          Case{"v 1 2", "a vertex needs x y z (got 2 coordinates)"}}) {
         const std::string path = dir.write(
             "bad.obj", "# a comment\nv 0 0 0\n" + std::string(c.vertex) + "\nv 0 1 0\n" + faces);
         EXPECT_EQ(error_of(path), path + ":3: " + c.message) << c.vertex;
