@@ -153,7 +153,8 @@ void run_build_bench(const BuildBenchOptions& o) {
                     t.total_ms, t.device_ms, t.large_ms, t.medium_ms, t.small_ms, t.launches,
                     t.levels, traffic.total_bytes / 1e6, floors.total_ms(), ratio);
         if (gpu) {
-            const GpuBuildPrediction p = predict_gpu_build(*gpu, work, traffic, o.settings);
+            const GpuBuildPrediction p =
+                predict_gpu_build(*gpu, work, n, bvh.node_count, o.settings);
             std::printf(
                 "       predicted on %s: %.2f ms (memory %.2f, launches %.2f, planning "
                 "%.2f, host syncs %.2f, subtrees %.2f; goal < %.0f ms at 1M)\n",

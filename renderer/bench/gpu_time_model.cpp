@@ -29,8 +29,9 @@ int level_launches(const LevelWork& l) {
            (l.small_tasks > 0 ? 2 : 0) + 1;
 }
 
-// prim_bounds, reduce_bounds, plan_root, finalize_leaves and the tree statistics.
-constexpr int kFixedLaunches = 5;
+// prim_bounds, reduce_bounds, plan_root and finalize_leaves (the tree statistics that follow
+// are not part of the timed build).
+constexpr int kFixedLaunches = 4;
 // plan_tasks and emit_level each walk the level's tasks twice (count, then write).
 constexpr int kPlanningPasses = 4;
 
@@ -61,26 +62,55 @@ const GpuSpec& gpu_spec(const std::string& name) {
     throw Error("--gpu-model: unknown GPU '" + name + "' (known: " + names + ")");
 }
 
-GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWork> levels,
-                                     const BuildTraffic& traffic, const BuildSettings& settings) {
+std::vector<LevelWork> gpu_level_work(std::span<const LevelWork> levels) {
     const GpuLaunchShape shape = gpu_shape();
+    std::vector<LevelWork> out(levels.begin(), levels.end());
+    for (LevelWork& l : out) {
+        const long long binned = l.triangles - l.small_triangles;
+        const int staged = l.large_tasks + l.medium_tasks;
+        // The counters split tasks, not triangles, between the stages; a level holding both
+        // (one or two levels of a build) shares its binned triangles by task count.
+        const double large_share = staged > 0 ? double(l.large_tasks) / staged : 0.0;
+        const long long large_tris = std::llround(large_share * double(binned));
+        l.large_groups =
+            l.large_tasks == 0
+                ? 0
+                : static_cast<int>(std::max<long long>(
+                      l.large_tasks, ceil_div(large_tris, shape.tris_per_group_large)));
+        l.medium_groups =
+            l.medium_tasks == 0
+                ? 0
+                : static_cast<int>(std::max<long long>(
+                      l.medium_tasks, ceil_div(binned - large_tris, shape.tris_per_group_medium)));
+        l.reduce_groups =
+            l.large_tasks == 0 ? 0 : static_cast<int>(ceil_div(l.large_groups, shape.reduce_fanin));
+    }
+    return out;
+}
+
+GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWork> measured,
+                                     long long triangles, long long nodes,
+                                     const BuildSettings& settings) {
+    const GpuLaunchShape shape = gpu_shape();
+    const std::vector<LevelWork> levels = gpu_level_work(measured);
+    const BuildTraffic traffic = estimate_build_traffic(triangles, nodes, levels, settings);
     const double bytes_per_ms = gpu.bandwidth_gb_s * gpu.bandwidth_efficiency * 1e6;
     GpuBuildPrediction p;
     p.levels = static_cast<int>(levels.size());
+    p.bytes = traffic.total_bytes;
     p.memory_ms = (traffic.bounds_bytes + traffic.finalize_bytes) / bytes_per_ms;
     p.launches = kFixedLaunches;
+    // plan_root's counters, then one read per level.
+    p.sync_ms = gpu.sync_us * 1e-3;
     const double largest_small = std::max(2, settings.small_threshold - 1);
     const double subtree_ms =
         largest_small * std::log2(std::max(2.0, largest_small / 4.0)) * gpu.subtree_op_ns * 1e-6;
     for (std::size_t i = 0; i < levels.size(); ++i) {
         const LevelWork& l = levels[i];
-        const long long binned = l.triangles - l.small_triangles;
-        const long long groups = std::max<long long>(ceil_div(binned, shape.tris_per_group_large),
-                                                     l.large_tasks + l.medium_tasks) +
-                                 ceil_div(l.small_tasks, shape.wg_small);
+        const long long groups =
+            l.large_groups + l.medium_groups + ceil_div(l.small_tasks, shape.wg_small);
         const double fill = std::clamp(static_cast<double>(groups) / gpu.sms, 1.0 / gpu.sms, 1.0);
-        const double level_bytes = i < traffic.level_bytes.size() ? traffic.level_bytes[i] : 0.0;
-        p.memory_ms += level_bytes / (bytes_per_ms * fill);
+        p.memory_ms += traffic.level_bytes[i] / (bytes_per_ms * fill);
         p.launches += level_launches(l);
         p.planning_ms += kPlanningPasses * static_cast<double>(ceil_div(l.tasks, shape.wg_plan)) *
                          gpu.memory_latency_us * 1e-3;
@@ -120,23 +150,27 @@ std::vector<std::string> gpu_model_csv_row(const std::string& scene, int frame, 
 }
 
 std::string gpu_model_assumptions(const GpuSpec& g) {
+    const GpuLaunchShape shape = gpu_shape();
     char text[2048];
     std::snprintf(
         text, sizeof text,
         "- %s: %.0f GB/s published DRAM bandwidth, %d SMs; the rest is assumed, not measured.\n"
-        "- Memory: each level's modelled bytes (bytes_model.h) at %.0f%% of that bandwidth, "
-        "scaled by the share of the SMs its work-groups fill (GPU launch shape: 512 triangles "
-        "a group, 32 subtrees a group).\n"
+        "- Memory: each level's modelled bytes (bytes_model.h, with the work-groups of the GPU "
+        "launch shape: %d triangles a group, %d subtrees a group) at %.0f%% of that bandwidth, "
+        "scaled by the share of the SMs the level's work-groups fill (per level, not per "
+        "kernel).\n"
         "- Launches: %.1f us per kernel; every launch waits for the one before.\n"
-        "- Planning: plan_tasks/emit_level in one work-group of 256 work-items (one SM), 4 "
+        "- Planning: plan_tasks/emit_level in one work-group of %d work-items (one SM), 4 "
         "passes over the level's tasks at %.2f us of memory latency per task and pass.\n"
-        "- Host sync: %.0f us per level for the blocking read of the level counters.\n"
+        "- Host sync: %.0f us for each blocking read of the level counters (one per level and "
+        "one after the root).\n"
         "- Subtrees: a level with small tasks waits for one subtree of the largest small size, "
         "size x log2(size / 4) steps at %.0f ns.\n"
         "- Not modelled: local-atomic contention in binning, caches, overlap between "
         "launches. The terms add.\n",
-        g.title.c_str(), g.bandwidth_gb_s, g.sms, 100 * g.bandwidth_efficiency, g.launch_us,
-        g.memory_latency_us, g.sync_us, g.subtree_op_ns);
+        g.title.c_str(), g.bandwidth_gb_s, g.sms, shape.tris_per_group_large, shape.wg_small,
+        100 * g.bandwidth_efficiency, g.launch_us, shape.wg_plan, g.memory_latency_us, g.sync_us,
+        g.subtree_op_ns);
     return text;
 }
 

@@ -6,7 +6,8 @@
 // says where the time would go, and so which serial stage must go first.
 //
 // The model, per level of the measured build (its split decisions are the same on any device;
-// work-groups are recounted for the GPU launch shape, GpuLaunchShape::for_device):
+// work-groups, and the partial-bin bytes they move, are recounted for the GPU launch shape,
+// GpuLaunchShape::for_device):
 // - memory: the level's bytes at `bandwidth_efficiency` x the published bandwidth, scaled by
 //   the share of the SMs its work-groups fill (one resident group per SM is taken to draw
 //   1/SMs of the bandwidth; fewer groups leave SMs idle);
@@ -15,7 +16,8 @@
 // - planning: plan_tasks/emit_level run as ONE work-group of wg_plan work-items (one SM), each
 //   walking its slice of the level's tasks in 4 passes with one global-memory latency
 //   (`memory_latency_us`, assumed) per task and pass;
-// - host sync: the blocking read of the level counters (`sync_us`, assumed);
+// - host sync: each blocking read of the level counters, one per level and one after the root
+//   (`sync_us`, assumed);
 // - subtrees: one small task is one work-item, and a warp waits for its slowest lane, so a
 //   level's subtree stage lasts at least one subtree of the largest small size
 //   (small_threshold - 1 triangles): size x log2(size / 4) binning steps at `subtree_op_ns`
@@ -58,12 +60,19 @@ struct GpuBuildPrediction {
     double subtree_ms = 0;
     int launches = 0;
     int levels = 0;
+    double bytes = 0;  // modelled, with the GPU's work-groups
     double total_ms() const { return memory_ms + launch_ms + planning_ms + sync_ms + subtree_ms; }
 };
 
-// `traffic` from estimate_build_traffic() over the same `levels`; `settings` the build's.
+// `levels` as the build measured here counted them (level_work()); `triangles` and `nodes` of
+// that build. The levels' work-groups are recounted for the GPU launch shape
+// (gpu_level_work()) and their bytes modelled with those.
 GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWork> levels,
-                                     const BuildTraffic& traffic, const BuildSettings& settings);
+                                     long long triangles, long long nodes,
+                                     const BuildSettings& settings);
+
+// `levels` with the large, medium and reduction work-groups the GPU launch shape would run.
+std::vector<LevelWork> gpu_level_work(std::span<const LevelWork> levels);
 
 // The project's goal for one device build at 1M triangles (issue 16): under 2 ms.
 constexpr double kGpuBuildGoalMs = 2.0;

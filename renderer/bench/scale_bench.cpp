@@ -195,7 +195,10 @@ void run_scale_bench(const ScaleOptions& o) {
                     static_cast<long long>(tris.size()), static_cast<long long>(bvh.nodes.size()),
                     work, BuildSettings{});
                 row.bytes = traffic.total_bytes;
-                if (gpu) row.prediction = predict_gpu_build(*gpu, work, traffic, BuildSettings{});
+                if (gpu)
+                    row.prediction = predict_gpu_build(
+                        *gpu, work, static_cast<long long>(tris.size()),
+                        static_cast<long long>(bvh.nodes.size()), BuildSettings{});
             }
             point_rows.push_back(row);
         }

@@ -1,12 +1,11 @@
-// The GPU time model of gpu_time_model.h, term by term on levels made by hand: memory at the
-// efficient bandwidth and the SMs a level fills, a launch latency per kernel, the planning
-// group's passes over the tasks, a host sync per level, a subtree per level with small tasks.
+// The GPU time model of gpu_time_model.h, term by term on levels made by hand: the work-groups
+// recounted for the GPU shape and the bytes they move, memory at the efficient bandwidth and
+// the SMs a level fills, a launch latency per kernel, the planning group's passes over the
+// tasks, a host sync per level and after the root, a subtree per level with small tasks.
 
 #include "renderer/bench/gpu_time_model.h"
 
 #include <gtest/gtest.h>
-
-#include <cmath>
 
 #include "tests/support/error_text.h"
 
@@ -26,31 +25,37 @@ GpuSpec simple_gpu() {
     return g;
 }
 
-BuildTraffic traffic(std::vector<double> level_bytes) {
-    BuildTraffic t;
-    t.level_bytes = std::move(level_bytes);
-    return t;
-}
-
-// One large task of 1M triangles: 1954 groups of 512 fill every SM.
+// One large task of 1M triangles, as PoCL's shape counted it (62 groups of 16384).
 LevelWork one_large_level() {
     LevelWork l;
     l.triangles = 1000000;
     l.tasks = l.large_tasks = 1;
+    l.large_groups = 62;
+    l.reduce_groups = 1;
     return l;
+}
+
+TEST(GpuTimeModel, WorkGroupsAreRecountedForTheGpuShape) {
+    const std::vector<LevelWork> measured = {one_large_level()};
+    const std::vector<LevelWork> gpu = gpu_level_work(measured);
+    EXPECT_EQ(gpu[0].large_groups, 1954);  // ceil(1e6 / 512)
+    EXPECT_EQ(gpu[0].reduce_groups, 31);   // ceil(1954 / 64)
+    EXPECT_EQ(gpu[0].medium_groups, 0);
+    EXPECT_EQ(gpu[0].triangles, 1000000);
 }
 
 TEST(GpuTimeModel, AFullLevelMovesItsBytesAtTheBandwidth) {
     const std::vector<LevelWork> levels = {one_large_level()};
-    const GpuBuildPrediction p =
-        predict_gpu_build(simple_gpu(), levels, traffic({2e9}), BuildSettings{});
-    EXPECT_DOUBLE_EQ(p.memory_ms, 2.0);
-    EXPECT_EQ(p.launches, 5 + 4 + 1);  // fixed, large stage, emission
-    EXPECT_DOUBLE_EQ(p.launch_ms, 10 * 4e-3);
+    const GpuBuildPrediction p = predict_gpu_build(simple_gpu(), levels, 1000000, 1, {});
+    const BuildTraffic traffic =
+        estimate_build_traffic(1000000, 1, gpu_level_work(levels), BuildSettings{});
+    EXPECT_DOUBLE_EQ(p.bytes, traffic.total_bytes);
+    EXPECT_NEAR(p.memory_ms, traffic.total_bytes / 1e9, 1e-12);  // 1954 groups fill 100 SMs
+    EXPECT_EQ(p.launches, 4 + 4 + 1);                            // fixed, large stage, emission
+    EXPECT_DOUBLE_EQ(p.launch_ms, 9 * 4e-3);
     EXPECT_DOUBLE_EQ(p.planning_ms, 4 * 1 * 0.5e-3);
-    EXPECT_DOUBLE_EQ(p.sync_ms, 10e-3);
+    EXPECT_DOUBLE_EQ(p.sync_ms, 2 * 10e-3);  // after the root, after the level
     EXPECT_DOUBLE_EQ(p.subtree_ms, 0);
-    EXPECT_DOUBLE_EQ(p.total_ms(), 2.0 + 0.04 + 0.002 + 0.01);
     EXPECT_EQ(p.levels, 1);
 }
 
@@ -59,10 +64,11 @@ TEST(GpuTimeModel, AFewGroupsDrawOnlyTheirShareOfTheBandwidth) {
     l.triangles = 5 * 512;  // 5 medium groups of 100 SMs: a twentieth of the bandwidth
     l.tasks = l.medium_tasks = 5;
     const std::vector<LevelWork> levels = {l};
-    const GpuBuildPrediction p =
-        predict_gpu_build(simple_gpu(), levels, traffic({1e9}), BuildSettings{});
-    EXPECT_DOUBLE_EQ(p.memory_ms, 20.0);
-    EXPECT_EQ(p.launches, 5 + 3 + 1);
+    const GpuBuildPrediction p = predict_gpu_build(simple_gpu(), levels, 5 * 512, 1, {});
+    const BuildTraffic t = estimate_build_traffic(5 * 512, 1, gpu_level_work(levels), {});
+    EXPECT_NEAR(p.memory_ms, (t.bounds_bytes + t.finalize_bytes) / 1e9 + t.level_bytes[0] / 5e7,
+                1e-12);
+    EXPECT_EQ(p.launches, 4 + 3 + 1);
 }
 
 TEST(GpuTimeModel, PlanningGrowsWithTheLevelsTasks) {
@@ -70,8 +76,7 @@ TEST(GpuTimeModel, PlanningGrowsWithTheLevelsTasks) {
     l.triangles = 25600 * 100;
     l.tasks = l.medium_tasks = 25600;  // 100 per planning work-item (wg_plan 256)
     const std::vector<LevelWork> levels = {l};
-    const GpuBuildPrediction p =
-        predict_gpu_build(simple_gpu(), levels, traffic({0}), BuildSettings{});
+    const GpuBuildPrediction p = predict_gpu_build(simple_gpu(), levels, l.triangles, 1, {});
     EXPECT_DOUBLE_EQ(p.planning_ms, 4 * 100 * 0.5e-3);
 }
 
@@ -82,10 +87,10 @@ TEST(GpuTimeModel, ASubtreeLevelWaitsForTheLargestSubtree) {
     const std::vector<LevelWork> levels = {one_large_level(), l};
     BuildSettings settings;
     settings.small_threshold = 257;  // the largest small task: 256 triangles, log2(64) = 6
-    const GpuBuildPrediction p = predict_gpu_build(simple_gpu(), levels, traffic({0, 0}), settings);
+    const GpuBuildPrediction p = predict_gpu_build(simple_gpu(), levels, 1000000, 1, settings);
     EXPECT_DOUBLE_EQ(p.subtree_ms, 256 * 6 * 20e-6);
-    EXPECT_EQ(p.launches, 5 + 5 + 3);  // the subtree level: build, place, emit
-    EXPECT_DOUBLE_EQ(p.sync_ms, 2 * 10e-3);
+    EXPECT_EQ(p.launches, 4 + 5 + 3);  // the subtree level: build, place, emit
+    EXPECT_DOUBLE_EQ(p.sync_ms, 3 * 10e-3);
 }
 
 TEST(GpuTimeModel, GpusAreKnownByName) {
