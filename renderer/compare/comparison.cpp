@@ -64,8 +64,10 @@ Comparison compare_renders(const std::string& a, const std::string& b,
         const int frame = single_file_frame(a, b);
         return compare_frames(a, {{frame, a}}, b, {{frame, b}}, options);
     }
+    CompareOptions folders = options;
+    folders.unreadable_frames_fail = true;
     return compare_frames(a, frames_in_folder(a, options.pattern), b,
-                          frames_in_folder(b, options.pattern), options);
+                          frames_in_folder(b, options.pattern), folders);
 }
 
 Comparison compare_frames(const std::string& a, const FrameFiles& frames_a, const std::string& b,
@@ -89,8 +91,18 @@ Comparison compare_frames(const std::string& a, const FrameFiles& frames_a, cons
         f.frame = frame;
         f.a = path_a;
         f.b = in_b->second;
-        const OIIO::ImageBuf image_a = read_float_image(f.a);
-        const OIIO::ImageBuf image_b = read_float_image(f.b);
+        OIIO::ImageBuf image_a, image_b;
+        try {
+            image_a = read_float_image(f.a);
+            image_b = read_float_image(f.b);
+        } catch (const Error& e) {
+            if (!options.unreadable_frames_fail) throw;
+            // One broken frame of a folder (a truncated file) fails that frame, not the rest.
+            f.difference.mismatch = e.what();
+            f.failures = {e.what()};
+            c.frames.push_back(std::move(f));
+            continue;
+        }
         f.difference = measure_difference(image_a, image_b, options.thresholds);
         f.failures = threshold_failures(f.difference, options.thresholds);
         const bool wanted = !options.diff_failing_only || !f.failures.empty();

@@ -19,6 +19,9 @@ struct CompareOptions {
     double diff_scale = 0;  // the difference shown at the top of the colour map; <= 0: each
                             // frame's own largest difference
     bool diff_failing_only = false;  // difference images only for frames that fail
+    // A frame that cannot be read fails with the reader's error instead of throwing it (two
+    // folders: the other frames are still compared). compare_renders() sets it for folders.
+    bool unreadable_frames_fail = false;
 };
 
 struct FrameComparison {

@@ -282,6 +282,7 @@ GoldenCheckResult check_goldens(const GoldenCheckOptions& o) {
     compare.diff_dir =
         o.diff_dir.empty() ? (fs::path(result.render_dir) / "diff").string() : absolute(o.diff_dir);
     compare.diff_failing_only = o.diff_dir.empty();
+    compare.unreadable_frames_fail = true;
     result.comparison = compare_frames(result.render_dir, rendered, dir, goldens, compare);
     result.notes = record_notes(m, golden_job_hash(o.job, sets), summary.device, job.builder);
 

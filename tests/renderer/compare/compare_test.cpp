@@ -290,6 +290,23 @@ TEST_F(TwoFolders, TheSameFramesPass) {
     EXPECT_NE(comparison_table(c).find("same: 3 frames within the thresholds"), std::string::npos);
 }
 
+// A truncated frame in a folder fails that frame with the reader's error; the others are
+// still compared.
+TEST_F(TwoFolders, AnUnreadableFrameFailsAloneInAFolder) {
+    test::write_text(b_ + "/frame_0001.exr", "truncated");
+    const Comparison c = compare_renders(a_, b_, CompareOptions{});
+    ASSERT_EQ(c.frames.size(), 2u);
+    ASSERT_EQ(c.frames[0].failures.size(), 1u);
+    EXPECT_NE(c.frames[0].failures[0].find(b_ + "/frame_0001.exr: cannot read image"),
+              std::string::npos)
+        << c.frames[0].failures[0];
+    EXPECT_EQ(c.frames[1].frame, 2);
+    EXPECT_TRUE(c.frames[1].difference.mismatch.empty());  // measured
+    EXPECT_EQ(c.failing_frames(), (std::vector<int>{1, 2}));
+    EXPECT_NE(comparison_table(c).find("FAIL: " + b_ + "/frame_0001.exr: cannot read image"),
+              std::string::npos);
+}
+
 TEST_F(TwoFolders, TwoFilesPairWhateverTheirNumbers) {
     const Comparison c =
         compare_renders(a_ + "/frame_0001.exr", b_ + "/frame_0002.exr", CompareOptions{});
