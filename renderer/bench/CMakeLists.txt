@@ -12,6 +12,7 @@ add_library(reel_bench_core STATIC
     device_upload.cpp
     embree_scene.cpp
     gpu_time_model.cpp
+    instanced_meshes.cpp
     pareto.cpp
     scale_bench.cpp)
 reel_target_defaults(reel_bench_core)

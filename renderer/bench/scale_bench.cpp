@@ -19,6 +19,7 @@
 #include "renderer/bench/device_limits.h"
 #include "renderer/bench/embree_scene.h"
 #include "renderer/bench/gpu_time_model.h"
+#include "renderer/bench/instanced_meshes.h"
 #include "renderer/median.h"
 #include "renderer/plot/csv_table.h"
 #include "renderer/plot/plot.h"
@@ -31,10 +32,12 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 // One point of the sweep: a procedural size or a mesh file.
 struct ScalePoint {
-    std::string mesh;    // the CSV's mesh column: the builtin name, or the file as given
-    std::string source;  // "procedural" | "file"
-    std::string spec;    // what load_triangles() reads
-    std::vector<Triangle> triangles;  // files: loaded up front; procedural: when its turn comes
+    std::string mesh;    // the CSV's mesh column: the builtin name, the file as given, or
+                         // "instanced:" and the instanced files' names
+    std::string source;  // "procedural" | "file" | "instanced"
+    std::string spec;    // what load_triangles() reads (procedural, file)
+    std::vector<Triangle> triangles;  // files: loaded up front; the others when their turn comes
+    int size = 0;                     // instanced: the triangles asked for
 };
 
 struct ScaleRow {
@@ -151,6 +154,18 @@ void run_scale_bench(const ScaleOptions& o) {
         if (p.triangles.empty()) throw Error(FileLoc{file}, "no triangles to build over");
         points.push_back(std::move(p));
     }
+    // Scenes of real meshes: the instanced files, each size of the sweep once more.
+    std::vector<std::vector<Triangle>> instanced;
+    std::string instanced_name = "instanced:";
+    for (const std::string& file : o.instance_files) {
+        instanced.push_back(load_triangles(file));
+        if (instanced.back().empty()) throw Error(FileLoc{file}, "no triangles to instance");
+        instanced_name +=
+            (instanced.size() > 1 ? "+" : "") + std::filesystem::path(file).filename().string();
+    }
+    if (!instanced.empty())
+        for (const int size : o.sizes)
+            points.push_back({instanced_name, "instanced", instanced_name, {}, size});
     if (points.empty()) throw Error("nothing to measure: no --sizes and no --files");
 
     const GpuSpec* gpu = o.gpu_model.empty() ? nullptr : &gpu_spec(o.gpu_model);
@@ -164,6 +179,8 @@ void run_scale_bench(const ScaleOptions& o) {
                 "valid", "mesh");
     for (ScalePoint& point : points) {
         if (point.source == "procedural") point.triangles = load_triangles(point.spec);
+        if (point.source == "instanced")
+            point.triangles = instanced_mesh_scene(instanced, point.size);
         const std::vector<Triangle>& tris = point.triangles;
         std::vector<Contender> contenders;
         std::vector<ScaleRow> point_rows;
@@ -226,7 +243,7 @@ void run_scale_bench(const ScaleOptions& o) {
             rows.push_back(row);
         }
         std::fflush(stdout);
-        if (point.source == "procedural") point.triangles = {};  // the next size is larger
+        if (point.source != "file") point.triangles = {};  // the next size is larger
     }
     if (!o.out.empty()) {
         std::filesystem::create_directories(o.out);
@@ -306,7 +323,7 @@ void run_scale_bench(const ScaleOptions& o) {
 bool plot_scale(const std::string& dir) {
     const CsvTable t = CsvTable::read((std::filesystem::path(dir) / "scale.csv").string());
     PlotSpec spec;
-    spec.title = "build time against triangle count (points: mesh files)";
+    spec.title = "build time against triangle count (points: mesh files; dashed: instanced meshes)";
     spec.x_label = "triangles";
     spec.y_label = "build ms (median)";
     spec.log_x = spec.log_y = true;
@@ -314,19 +331,25 @@ bool plot_scale(const std::string& dir) {
     const bool has_source = t.has_column("source");
     // A builder's mesh-file points take the colour of its procedural line.
     std::map<std::string, int> colour;
-    std::map<std::string, PlotSeries> procedural, files;
+    std::map<std::string, PlotSeries> procedural, files, instanced;
     for (std::size_t r = 0; r < t.row_count(); ++r) {
         const std::string& builder = t.cell(r, "builder");
         const std::string lc =
             " linecolor " +
             std::to_string(colour.emplace(builder, colour.size() + 1).first->second);
-        const bool file = has_source && t.cell(r, "source") == "file";
-        PlotSeries& s = file ? files[builder] : procedural[builder];
-        s.title = file ? builder + " (mesh files)" : builder;
-        s.style = (file ? "points pointtype 7 pointsize 1.5" : "linespoints") + lc;
+        const std::string source = has_source ? t.cell(r, "source") : "procedural";
+        const bool file = source == "file", copies = source == "instanced";
+        PlotSeries& s = file ? files[builder] : copies ? instanced[builder] : procedural[builder];
+        s.title = file     ? builder + " (mesh files)"
+                  : copies ? builder + " (instanced meshes)"
+                           : builder;
+        s.style = (file     ? "points pointtype 7 pointsize 1.5"
+                   : copies ? "linespoints dashtype 2 pointtype 6"
+                            : "linespoints") +
+                  lc;
         s.points.emplace_back(t.number(r, "triangles"), t.number(r, "build_ms_median"));
     }
-    for (auto* group : {&procedural, &files})
+    for (auto* group : {&procedural, &instanced, &files})
         for (auto& [name, s] : *group) {
             std::sort(s.points.begin(), s.points.end());
             spec.series.push_back(std::move(s));

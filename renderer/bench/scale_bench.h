@@ -1,8 +1,9 @@
 #pragma once
 // `reel bench scale`: build time and SAH cost against triangle count, every builder side by
 // side in one run (interleaved repetitions, so a noisy machine slows all builders alike).
-// The points are a procedural size sweep (a builtin mesh with an n key) and, beside it, real
-// mesh files, each one point at its own triangle count.
+// The points are a procedural size sweep (a builtin mesh with an n key), the same sizes of a
+// scene of real meshes instanced at random poses (--instance), and real mesh files, each one
+// point at its own triangle count.
 // Writes scale.csv (with Mtris/s, the ratios to Embree's rtcBuildBVH at HIGH and to its scene
 // build, and the gpu builder's modelled bytes moved), machine.csv and scale.png.
 
@@ -27,6 +28,8 @@ struct ScaleOptions {
     std::string mesh = "builtin:sphere-field";  // procedural: a builtin with an n key
     std::vector<int> sizes = {1000, 10000, 100000, 1000000, 4000000};
     std::vector<std::string> files;  // .obj/.gltf/.glb, each a point at its own size
+    // Meshes instanced at random poses into one more point per size (instanced_meshes.h).
+    std::vector<std::string> instance_files;
     std::vector<std::string> builders = default_scale_builders();
     int repeat = 3;
     int sweep_limit = 1100000;  // sweep is the quality oracle, not a contender: skip it above
@@ -36,7 +39,7 @@ struct ScaleOptions {
     std::string gpu_model;
 };
 
-// The columns of scale.csv (the tests pin them). `source` is "procedural" or "file";
+// The columns of scale.csv (the tests pin them). `source` is "procedural", "instanced" or "file";
 // `ratio_to_embree` is this builder's median build time over Embree HIGH's on the same mesh
 // (nan when embree did not run), `ratio_to_embree_scene` over Embree's scene build's;
 // `sah_over_sweep` likewise against the sweep oracle; the

@@ -85,6 +85,11 @@ void add_bench_scale_command(CLI::App& bench, int& exit_code) {
                      "own triangle count; ';'-separated, space-separated or repeated")
         ->delimiter(';');
     scale
+        ->add_option("--instance", o->instance_files,
+                     "mesh files to instance at seeded random poses and scales into one more "
+                     "point per --sizes value (real meshes at scale); ';'-separated or repeated")
+        ->delimiter(';');
+    scale
         ->add_option("--builders", o->builders,
                      "builders to compare, and embree-scene: Embree's own scene build "
                      "(rtcCommitScene), timed only")

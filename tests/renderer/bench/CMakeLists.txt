@@ -2,7 +2,8 @@
 # the report from fixture CSVs) and the primary cast it times against Embree (hits checked ray
 # by ray on PoCL). Benchmarks themselves are never timed assertions.
 reel_add_test_binary(reel_bench_tests
-    SOURCES bench_csv_test.cpp bytes_model_test.cpp gpu_time_model_test.cpp pareto_test.cpp
+    SOURCES bench_csv_test.cpp bytes_model_test.cpp gpu_time_model_test.cpp
+            instanced_meshes_test.cpp pareto_test.cpp
             primary_cast_test.cpp report_test.cpp trace_bench_test.cpp
     LIBS reel_bench reel_renderer_fixtures
     LABELS bench)
