@@ -34,12 +34,6 @@ void run_record(GoldenRecordOptions& o) {
                 r.manifest.frames.step, r.manifest.device.c_str(), r.manifest_path.c_str());
 }
 
-std::string frames_text(const std::vector<int>& frames) {
-    std::string s;
-    for (const int f : frames) s += (s.empty() ? "" : ", ") + std::to_string(f);
-    return s;
-}
-
 int run_check(GoldenCheckOptions& o, bool json) {
     // With --json, stdout carries the JSON alone; the render's progress goes to stderr.
     if (json) o.log = stderr;
@@ -62,7 +56,7 @@ int run_check(GoldenCheckOptions& o, bool json) {
     } else {
         // check_goldens() refuses unrecorded frames before rendering, so every frame is
         // compared and what fails is a drift.
-        const std::string why = "frames that drift: " + frames_text(c.failing_frames());
+        const std::string why = "frames that drift: " + frame_list_text(c.failing_frames());
         std::printf("golden check FAILED: %s\n", why.c_str());
     }
     if (r.render_kept)

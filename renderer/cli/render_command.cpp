@@ -35,13 +35,6 @@ struct RenderOptions {
     bool quiet = false;
 };
 
-// "0, 1, 2, ..." on one line.
-std::string frame_list_text(const std::vector<int>& frames) {
-    std::string s;
-    for (const int f : frames) s += (s.empty() ? "" : ", ") + std::to_string(f);
-    return s;
-}
-
 // `word` as one shell word: as it is when that is safe, else in single quotes.
 std::string shell_word(const std::string& word) {
     const bool safe = !word.empty() && word.find_first_not_of(

@@ -132,12 +132,6 @@ void move_replacing(const std::string& from, const std::string& to) {
     if (ec) throw Error(to + ": cannot move the recorded file into place: " + ec.message());
 }
 
-std::string frame_list_text(const std::vector<int>& frames) {
-    std::string s;
-    for (const int f : frames) s += (s.empty() ? "" : ", ") + std::to_string(f);
-    return s;
-}
-
 }  // namespace
 
 CompareThresholds default_golden_thresholds() {

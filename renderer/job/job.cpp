@@ -371,6 +371,12 @@ SequenceOptions sequence_options(const Job& job) {
     return options;
 }
 
+std::string frame_list_text(const std::vector<int>& frames) {
+    std::string s;
+    for (const int f : frames) s += (s.empty() ? "" : ", ") + std::to_string(f);
+    return s;
+}
+
 std::vector<int> job_frame_list(const Job& job, double duration_s) {
     int end = job.frames.start;
     if (job.frames.end) {

@@ -107,6 +107,9 @@ SequenceOptions sequence_options(const Job& job);
 // (round(duration_s * fps) frames from 0; a static scene has one frame).
 std::vector<int> job_frame_list(const Job& job, double duration_s);
 
+// "0, 1, 2": a frame list on one line, for messages and dry runs.
+std::string frame_list_text(const std::vector<int>& frames);
+
 // An empty string when `pattern` is a valid output.pattern, else what is wrong with it.
 std::string frame_pattern_error(const std::string& pattern);
 
