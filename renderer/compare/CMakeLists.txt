@@ -7,5 +7,5 @@ add_library(reel_compare STATIC
     frame_files.cpp
     image_difference.cpp)
 reel_target_defaults(reel_compare)
-target_link_libraries(reel_compare PUBLIC reel_job OpenImageIO::OpenImageIO
+target_link_libraries(reel_compare PUBLIC reel_job reel_batch OpenImageIO::OpenImageIO
     nlohmann_json::nlohmann_json)

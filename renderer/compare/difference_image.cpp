@@ -1,12 +1,9 @@
 #include "renderer/compare/difference_image.h"
 
 #include <OpenImageIO/imagebufalgo.h>
-#include <unistd.h>
-
-#include <filesystem>
-#include <system_error>
 
 #include "kernels/host/error.h"
+#include "renderer/batch/temporary_file.h"
 
 namespace reel {
 
@@ -25,15 +22,10 @@ double write_difference_image(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b,
         iba::color_map(iba::clamp(iba::mul(largest, gain), 0.0f, 1.0f), 0, "inferno");
     if (picture.has_error())
         throw Error(path + ": cannot draw the difference: " + picture.geterror());
-    const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
-    if (!picture.write(temporary, OIIO::TypeDesc::UINT8, "png")) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
+    TemporaryFile temporary(path);  // removed unless renamed into place
+    if (!picture.write(temporary.path(), OIIO::TypeDesc::UINT8, "png"))
         throw Error(path + ": cannot write the difference image: " + picture.geterror());
-    }
-    std::error_code ec;
-    std::filesystem::rename(temporary, path, ec);
-    if (ec) throw Error(path + ": cannot write the difference image: " + ec.message());
+    temporary.commit();
     return scale;
 }
 

@@ -1,6 +1,5 @@
 #include "renderer/golden/golden_manifest.h"
 
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <array>
@@ -13,6 +12,7 @@
 #include <system_error>
 
 #include "kernels/host/error.h"
+#include "renderer/batch/temporary_file.h"
 #include "renderer/job/yaml_reader.h"
 
 namespace reel {
@@ -93,18 +93,13 @@ void write_golden_manifest(const std::string& path, const GoldenManifest& m) {
     out << YAML::Key << "max_nonfinite" << YAML::Value << t.max_nonfinite;
     out << YAML::EndMap << YAML::EndMap;
 
-    const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
+    TemporaryFile temporary(path);  // removed unless renamed into place
     {
-        std::ofstream file(temporary, std::ios::binary);
+        std::ofstream file(temporary.path(), std::ios::binary);
         file << out.c_str() << "\n";
         if (!file.flush()) throw Error(path + ": cannot write the golden manifest");
     }
-    std::error_code ec;
-    fs::rename(temporary, path, ec);
-    if (ec) {
-        fs::remove(temporary, ec);
-        throw Error(path + ": cannot write the golden manifest: " + ec.message());
-    }
+    temporary.commit();
 }
 
 GoldenManifest read_golden_manifest(const std::string& path) {
