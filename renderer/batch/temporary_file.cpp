@@ -2,6 +2,9 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -29,6 +32,17 @@ void TemporaryFile::commit() {
         throw Error(FileLoc{destination_},
                     "cannot rename the finished file into place: " + ec.message());
     committed_ = true;
+}
+
+TemporaryFolder::TemporaryFolder(const std::string& path_template) : path_(path_template) {
+    if (::mkdtemp(path_.data()) == nullptr)
+        throw Error(std::filesystem::path(path_template).parent_path().string() +
+                    ": cannot create a folder there: " + std::strerror(errno));
+}
+
+TemporaryFolder::~TemporaryFolder() {
+    std::error_code ignored;
+    if (!kept_) std::filesystem::remove_all(path_, ignored);
 }
 
 }  // namespace reel

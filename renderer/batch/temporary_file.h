@@ -35,4 +35,23 @@ class TemporaryFile {
     bool committed_ = false;
 };
 
+// A new folder from a mkdtemp() template ("<prefix>XXXXXX"), never one that existed before,
+// removed with everything in it when destroyed unless keep() was called: a staging or scratch
+// folder whose removal cannot take anybody else's files. Throws Error naming the parent folder
+// when it cannot be made.
+class TemporaryFolder {
+  public:
+    explicit TemporaryFolder(const std::string& path_template);
+    ~TemporaryFolder();
+    TemporaryFolder(const TemporaryFolder&) = delete;
+    TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+
+    const std::string& path() const { return path_; }
+    void keep() { kept_ = true; }
+
+  private:
+    std::string path_;
+    bool kept_ = false;
+};
+
 }  // namespace reel

@@ -1,10 +1,7 @@
 #include "renderer/golden/golden.h"
 
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <memory>
@@ -14,6 +11,7 @@
 #include "kernels/host/error.h"
 #include "renderer/batch/exr_writer.h"
 #include "renderer/batch/frame_loop.h"
+#include "renderer/batch/temporary_file.h"
 #include "renderer/version.h"
 
 namespace reel {
@@ -94,35 +92,6 @@ std::vector<std::string> record_notes(const GoldenManifest& m, const std::string
     return notes;
 }
 
-// A folder this process made and removes when done (a scope's staging or scratch folder),
-// unless told to keep it.
-class ScratchFolder {
-  public:
-    explicit ScratchFolder(std::string path) : path_(std::move(path)) {}
-    ~ScratchFolder() {
-        std::error_code ignored;
-        if (!kept_) fs::remove_all(path_, ignored);
-    }
-    ScratchFolder(const ScratchFolder&) = delete;
-    ScratchFolder& operator=(const ScratchFolder&) = delete;
-    const std::string& path() const { return path_; }
-    void keep() { kept_ = true; }
-
-  private:
-    std::string path_;
-    bool kept_ = false;
-};
-
-// A new folder from a mkdtemp() template ("...XXXXXX"): never one that existed before, so
-// removing it later cannot take anybody's files.
-std::string make_unique_folder(const fs::path& template_path) {
-    std::string path = template_path.string();
-    if (::mkdtemp(path.data()) == nullptr)
-        throw Error(template_path.parent_path().string() +
-                    ": cannot create a folder there: " + std::strerror(errno));
-    return path;
-}
-
 // Renames `from` over `to` (creating `to`'s folder) when `from` exists.
 void move_replacing(const std::string& from, const std::string& to) {
     std::error_code ec;
@@ -166,7 +135,7 @@ GoldenRecordResult record_goldens(const GoldenRecordOptions& o) {
     // record stays whole, and the staging folder goes.
     fs::create_directories(dir, ec);
     if (ec) throw Error(dir + ": cannot create the folder: " + ec.message());
-    const ScratchFolder staging(make_unique_folder(fs::path(dir) / ".record-XXXXXX"));
+    const TemporaryFolder staging((fs::path(dir) / ".record-XXXXXX").string());
     job.output.dir = staging.path();
     FrameLoopOptions loop = loop_options(o.quiet, o.tty, o.log, false);
     loop.stop = o.stop;
@@ -248,9 +217,9 @@ GoldenCheckResult check_goldens(const GoldenCheckOptions& o) {
     const FrameFiles goldens = golden_frames_on_disk(m, dir, frames);
 
     // A scratch folder of its own (never one that existed before), or the user's empty one.
-    std::optional<ScratchFolder> scratch;
+    std::optional<TemporaryFolder> scratch;
     if (o.out.empty()) {
-        scratch.emplace(make_unique_folder(fs::temp_directory_path() / "reel-golden-check-XXXXXX"));
+        scratch.emplace((fs::temp_directory_path() / "reel-golden-check-XXXXXX").string());
         result.render_dir = scratch->path();
     } else {
         result.render_dir = absolute(o.out);

@@ -20,12 +20,8 @@ namespace fs = std::filesystem;
 class NumberedLinks {
   public:
     NumberedLinks(const std::vector<FrameFile>& frames, const std::string& movie_path)
-        : dir_(temporary_path(movie_path) + ".frames") {
+        : folder_(temporary_path(movie_path) + ".frames-XXXXXX"), dir_(folder_.path()) {
         std::error_code ec;
-        fs::remove_all(dir_, ec);
-        if (!fs::create_directory(dir_, ec))
-            throw Error(FileLoc{dir_.string()},
-                        "cannot make the folder for the movie's input: " + ec.message());
         for (std::size_t i = 0; i < frames.size(); ++i) {
             char name[32];
             std::snprintf(name, sizeof name, "%06zu.png", i);
@@ -35,16 +31,10 @@ class NumberedLinks {
                             "cannot link to " + frames[i].png + ": " + ec.message());
         }
     }
-    ~NumberedLinks() {
-        std::error_code ignored;
-        fs::remove_all(dir_, ignored);
-    }
-    NumberedLinks(const NumberedLinks&) = delete;
-    NumberedLinks& operator=(const NumberedLinks&) = delete;
-
     std::string pattern() const { return (dir_ / "%06d.png").string(); }
 
   private:
+    TemporaryFolder folder_;
     fs::path dir_;
 };
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "tests/support/error_text.h"
 #include "tests/support/scratch_dir.h"
 
@@ -42,6 +44,29 @@ TEST(TemporaryFile, FailedRenameNamesTheDestination) {
     EXPECT_NE(test::error_text([&] {
                   temp.commit();
               }).find(dir / "never-written.png: cannot rename the finished file into place"),
+              std::string::npos);
+}
+
+// A folder of its own from the template, gone with its contents at the end of the scope
+// unless kept; a parent that does not exist is an error naming it.
+TEST(TemporaryFolder, NewEachTimeRemovedUnlessKept) {
+    ScratchDir dir;
+    std::string removed, kept;
+    {
+        const TemporaryFolder a(dir / "stage-XXXXXX");
+        TemporaryFolder b(dir / "stage-XXXXXX");
+        removed = a.path();
+        kept = b.path();
+        EXPECT_NE(removed, kept);
+        EXPECT_TRUE(std::filesystem::is_directory(removed));
+        test::write_text(removed + "/frame.exr", "x");
+        b.keep();
+    }
+    EXPECT_FALSE(std::filesystem::exists(removed));
+    EXPECT_TRUE(std::filesystem::is_directory(kept));
+    EXPECT_NE(test::error_text([&] {
+                  TemporaryFolder(dir / "none/stage-XXXXXX");
+              }).find(dir / "none: cannot create a folder there"),
               std::string::npos);
 }
 
