@@ -32,9 +32,9 @@ NodeBins bin_node(const std::vector<Aabb>& boxes, const std::uint32_t* indices, 
         const f32x4 c = aabb_centroid(box);
         const float cc[3] = {c.x, c.y, c.z};
         for (int axis = 0; axis < 3; ++axis) {
-            Bin& bin = nb.bins[axis * nbins + bin_index(cc[axis], origin[axis], scale[axis], nbins)];
+            Bin& bin =
+                nb.bins[axis * nbins + bin_index(cc[axis], origin[axis], scale[axis], nbins)];
             bin.box = aabb_union(bin.box, box);
-            bin.centroids = aabb_grow_point(bin.centroids, c);
             bin.count += 1;
         }
         nb.ids.id_lo = std::min(nb.ids.id_lo, static_cast<i32>(id));
@@ -131,13 +131,22 @@ Bvh BinnedCpuBuilder::build(std::span<const Triangle> triangles) {
                                  nbins) != 0;
             });
             const int nl = static_cast<int>(mid - range);
+            // The children's centroid bounds, as the device's partition gathers them (bins
+            // keep none); an index split's children keep the node's.
+            Aabb child_centroids[2] = {t.centroids, t.centroids};
+            if (d.mode == REEL_SPLIT_SAH) {
+                child_centroids[0] = child_centroids[1] = aabb_empty();
+                for (int k = 0; k < t.count; ++k) {
+                    Aabb& side = child_centroids[k < nl ? 0 : 1];
+                    side = aabb_grow_point(side, aabb_centroid(boxes[range[k]]));
+                }
+            }
             const int pair = static_cast<int>(bvh.nodes.size());
             bvh.nodes[t.node].left_or_first = pair;
             bvh.nodes[t.node].count = 0;
             bvh.nodes.resize(pair + 2);
             const int begins[2] = {t.begin, t.begin + nl};
             const int counts[2] = {nl, t.count - nl};
-            const Aabb child_centroids[2] = {d.left_centroids, d.right_centroids};
             for (int side = 0; side < 2; ++side) {
                 if (counts[side] <= settings_.leaf_size) {
                     Aabb leaf_box = aabb_empty();
@@ -154,8 +163,7 @@ Bvh BinnedCpuBuilder::build(std::span<const Triangle> triangles) {
         std::swap(tasks, next);
     }
     timings_.total_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return bvh;
 }
 

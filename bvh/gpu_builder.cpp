@@ -74,6 +74,7 @@ void GpuBuilder::reserve(int n) {
     node_aux_ = cl_.buffer(node_capacity * sizeof(int));
     decisions_ = cl_.buffer(task_capacity_ * sizeof(SplitDecision));
     cursors_ = cl_.buffer(2 * task_capacity_ * sizeof(int));
+    child_centroids_ = cl_.buffer(task_capacity_ * sizeof(ChildCentroids));
     stage_tasks_ = cl_.buffer(stage_capacity * sizeof(StageTask));
     groups_ = cl_.buffer(group_capacity_ * sizeof(GroupMap));
     reduce_map_ = cl_.buffer(reduce_capacity * sizeof(GroupMap));
@@ -108,8 +109,7 @@ void GpuBuilder::check_status(const LevelCounters& c, int level) const {
                        : c.status == REEL_STATUS_GROUP_OVERFLOW ? "group map overflow"
                        : c.status == REEL_STATUS_NODE_OVERFLOW  ? "node array overflow"
                                                                 : "unknown status";
-    throw InternalError("gpu builder: " + std::string(what) + " at level " +
-                        std::to_string(level));
+    throw InternalError("gpu builder: " + std::string(what) + " at level " + std::to_string(level));
 }
 
 DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
@@ -141,8 +141,8 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
     set_kernel_args(reduce_bounds_, bounds_partials_, shape_.bounds_groups, root_box_,
                     root_centroids_);
     launch(reduce_bounds_, 1, shape_.wg_plan, Stage::other, Kind::other);
-    set_kernel_args(plan_root_, tasks_[0], root_centroids_, first_bad_, n, params, stage_tasks_, groups_,
-                    reduce_map_, small_tasks_, counters_, task_capacity_, group_capacity_);
+    set_kernel_args(plan_root_, tasks_[0], root_centroids_, first_bad_, n, params, stage_tasks_,
+                    groups_, reduce_map_, small_tasks_, counters_, task_capacity_, group_capacity_);
     launch(plan_root_, 1, shape_.wg_plan, Stage::other, Kind::other);
     LevelCounters c = read_counters();
     if (c.first_bad < n)
@@ -165,30 +165,28 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
             launch(bin_large_, c.large_groups, shape_.wg_large_medium, Stage::large, Kind::bin);
             set_kernel_args(reduce_large_, reduce_map_, partials_, partial_ids_, reduced_,
                             reduced_ids_, stage_tasks_, tasks, params);
-            launch(reduce_large_, c.reduce_groups, shape_.wg_large_medium, Stage::large,
-                   Kind::bin);
-            set_kernel_args(split_large_, 0, stage_tasks_, tasks, partials_, partial_ids_,
-                            reduced_, reduced_ids_, params, nodes_, decisions_, cursors_);
-            launch(split_large_, c.large_tasks, shape_.wg_large_medium, Stage::large,
-                   Kind::split);
+            launch(reduce_large_, c.reduce_groups, shape_.wg_large_medium, Stage::large, Kind::bin);
+            set_kernel_args(split_large_, 0, stage_tasks_, tasks, partials_, partial_ids_, reduced_,
+                            reduced_ids_, params, nodes_, decisions_, cursors_, child_centroids_);
+            launch(split_large_, c.large_tasks, shape_.wg_large_medium, Stage::large, Kind::split);
             set_kernel_args(partition_large_, 0, groups_, stage_tasks_, tasks, decisions_, bin_of_,
-                            in, out, boxes_in, boxes_out, sides_, cursors_, params);
+                            in, out, boxes_in, boxes_out, sides_, cursors_, child_centroids_,
+                            params);
             launch(partition_large_, c.large_groups, shape_.wg_large_medium, Stage::large,
                    Kind::partition);
         }
         if (c.medium_groups > 0) {
             set_kernel_args(bin_medium_, c.large_groups, groups_, stage_tasks_, tasks, boxes_in, in,
                             partials_, partial_ids_, bin_of_, params);
-            launch(bin_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium,
-                   Kind::bin);
+            launch(bin_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium, Kind::bin);
             set_kernel_args(split_medium_, c.large_tasks, stage_tasks_, tasks, partials_,
                             partial_ids_, reduced_, reduced_ids_, params, nodes_, decisions_,
-                            cursors_);
+                            cursors_, child_centroids_);
             launch(split_medium_, c.medium_tasks, shape_.wg_large_medium, Stage::medium,
                    Kind::split);
             set_kernel_args(partition_medium_, c.large_groups, groups_, stage_tasks_, tasks,
                             decisions_, bin_of_, in, out, boxes_in, boxes_out, sides_, cursors_,
-                            params);
+                            child_centroids_, params);
             launch(partition_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium,
                    Kind::partition);
         }
@@ -200,9 +198,9 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
             launch(build_subtrees_, ceil_div(c.small_tasks, shape_.wg_small), shape_.wg_small,
                    Stage::small, Kind::bin);
         }
-        set_kernel_args(emit_level_, tasks, decisions_, cursors_, subtree_nodes_, subtree_base_, p,
-                        nodes_, node_aux_, node_capacity, tasks_[1 - p], params, stage_tasks_,
-                        groups_, reduce_map_, small_tasks_, counters_, task_capacity_,
+        set_kernel_args(emit_level_, tasks, decisions_, cursors_, child_centroids_, subtree_nodes_,
+                        subtree_base_, p, nodes_, node_aux_, node_capacity, tasks_[1 - p], params,
+                        stage_tasks_, groups_, reduce_map_, small_tasks_, counters_, task_capacity_,
                         group_capacity_);
         launch(emit_level_, 1, shape_.wg_plan, Stage::other, Kind::other);
         if (c.small_tasks > 0) {
@@ -223,8 +221,7 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
     collect_timings();
     timings_.levels = level;
     timings_.total_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     result.node_count = c.nodes;
     last_ = result;
     last_max_depth_ = c.max_depth;
@@ -268,16 +265,31 @@ void GpuBuilder::collect_timings() {
         const double ms = event_ms(l.event);
         timings_.device_ms += ms;
         switch (l.stage) {
-            case Stage::large: timings_.large_ms += ms; break;
-            case Stage::medium: timings_.medium_ms += ms; break;
-            case Stage::small: timings_.small_ms += ms; break;
-            case Stage::other: break;
+            case Stage::large:
+                timings_.large_ms += ms;
+                break;
+            case Stage::medium:
+                timings_.medium_ms += ms;
+                break;
+            case Stage::small:
+                timings_.small_ms += ms;
+                break;
+            case Stage::other:
+                break;
         }
         switch (l.kind) {
-            case Kind::bin: timings_.bin_ms += ms; break;
-            case Kind::split: timings_.split_ms += ms; break;
-            case Kind::partition: timings_.partition_ms += ms; break;
-            case Kind::other: timings_.other_ms += ms; break;
+            case Kind::bin:
+                timings_.bin_ms += ms;
+                break;
+            case Kind::split:
+                timings_.split_ms += ms;
+                break;
+            case Kind::partition:
+                timings_.partition_ms += ms;
+                break;
+            case Kind::other:
+                timings_.other_ms += ms;
+                break;
         }
     }
     timings_.launches = static_cast<int>(launches_.size());

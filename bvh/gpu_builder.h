@@ -47,8 +47,7 @@ class GpuBuilder : public DeviceBuilder {
     void reserve(int n);
     LevelCounters read_counters();
     void check_status(const LevelCounters& c, int level) const;
-    void launch(cl::Kernel& kernel, std::size_t groups, std::size_t local, Stage stage,
-                Kind kind);
+    void launch(cl::Kernel& kernel, std::size_t groups, std::size_t local, Stage stage, Kind kind);
     void collect_timings();
 
     ClContext& cl_;
@@ -68,7 +67,7 @@ class GpuBuilder : public DeviceBuilder {
     // Ping-pong by level: triangle ids and their boxes in the same order (boxes_[p][i] is the
     // box of indices_[p][i]), so that every pass reads both in order.
     std::array<cl::Buffer, 2> indices_, boxes_, tasks_;
-    cl::Buffer out_indices_, nodes_, node_aux_, decisions_, cursors_;
+    cl::Buffer out_indices_, nodes_, node_aux_, decisions_, cursors_, child_centroids_;
     cl::Buffer bin_of_, sides_;  // per index position: its bins (x, y, z), its side (1 = left)
     cl::Buffer stage_tasks_, groups_, reduce_map_, small_tasks_;
     cl::Buffer subtree_nodes_, subtree_base_, scratch_nodes_;  // the small stage

@@ -43,11 +43,41 @@ REEL_INLINE BinMapping3 bin_mapping_for(Aabb centroids, int nb) {
     return m;
 }
 
-REEL_INLINE void bin_add(__local Bin* bin, Aabb box, f32x4 c) {
+/* Whether the node can only split by id. With a valid axis there is always an SAH split
+ * (the node's extreme centroids land in its first and last bins), so choose_split() reads
+ * the id range only when no axis is valid, and the binning gathers it only then. */
+REEL_INLINE int bin_mapping_needs_ids(BinMapping3 m) {
+    return !(bin_axis_valid(m.scale[0]) || bin_axis_valid(m.scale[1]) ||
+             bin_axis_valid(m.scale[2]));
+}
+
+/* The id range of indices[begin, end) (this work-item's part of it), for an id split. */
+REEL_INLINE BinHeader id_range_of_share(__global const int* indices, int begin, int end) {
+    BinHeader r;
+    r.id_lo = INT_MAX;
+    r.id_hi = INT_MIN;
+    r.pad0 = r.pad1 = 0;
+    GROUP_LOOP_BEGIN(i, begin, end)
+    r.id_lo = min(r.id_lo, indices[i]);
+    r.id_hi = max(r.id_hi, indices[i]);
+    GROUP_LOOP_END
+    return r;
+}
+
+REEL_INLINE void bin_add(__local Bin* bin, Aabb box) {
     bin->box = aabb_union(bin->box, box);
-    bin->centroids = aabb_grow_point(bin->centroids, c);
     bin->count += 1;
 }
+
+/* Floats mapped to ints whose order matches theirs (negative values get their magnitude bits
+ * flipped), so that integer atomic_min/atomic_max give exactly the bits a sequential fmin/fmax
+ * would. OpenCL 1.2 has no float atomics. */
+REEL_INLINE int float_order_key(float f) {
+    const int i = as_int(f);
+    return i >= 0 ? i : i ^ 0x7FFFFFFF;
+}
+
+REEL_INLINE float float_from_order_key(int k) { return as_float(k >= 0 ? k : k ^ 0x7FFFFFFF); }
 
 #ifndef REEL_BIN_SHARED_ATOMICS
 /* Bins indices[begin, end) (this group's share; boxes[i] is the box of triangle indices[i])
@@ -63,25 +93,19 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
     const int nb3 = 3 * nb;
     __local Bin* mine = scratch + lid * nb3;
     for (int j = 0; j < nb3; ++j) mine[j] = bin_empty();
-    BinHeader id_range;
-    id_range.id_lo = INT_MAX;
-    id_range.id_hi = INT_MIN;
-    id_range.pad0 = id_range.pad1 = 0;
     GROUP_LOOP_BEGIN(i, begin, end)
-        const int id = indices[i];
-        const Aabb box = boxes[i]; /* boxes travel with their ids: read in order */
-        const f32x4 c = aabb_centroid(box);
-        const int bx = bin_index(c.x, m.lo[0], m.scale[0], nb);
-        const int by = bin_index(c.y, m.lo[1], m.scale[1], nb);
-        const int bz = bin_index(c.z, m.lo[2], m.scale[2], nb);
-        bin_of[i] = (uchar4)((uchar)bx, (uchar)by, (uchar)bz, (uchar)0);
-        bin_add(&mine[bx], box, c);
-        bin_add(&mine[nb + by], box, c);
-        bin_add(&mine[2 * nb + bz], box, c);
-        id_range.id_lo = min(id_range.id_lo, id);
-        id_range.id_hi = max(id_range.id_hi, id);
+    const Aabb box = boxes[i]; /* boxes travel with their ids: read in order */
+    const f32x4 c = aabb_centroid(box);
+    const int bx = bin_index(c.x, m.lo[0], m.scale[0], nb);
+    const int by = bin_index(c.y, m.lo[1], m.scale[1], nb);
+    const int bz = bin_index(c.z, m.lo[2], m.scale[2], nb);
+    bin_of[i] = (uchar4)((uchar)bx, (uchar)by, (uchar)bz, (uchar)0);
+    bin_add(&mine[bx], box);
+    bin_add(&mine[nb + by], box);
+    bin_add(&mine[2 * nb + bz], box);
     GROUP_LOOP_END
-    ids[lid] = id_range;
+    /* the id range only where an id split can follow; an empty share otherwise */
+    ids[lid] = id_range_of_share(indices, begin, bin_mapping_needs_ids(m) ? end : begin);
     barrier(CLK_LOCAL_MEM_FENCE);
     if (wg > 1) {
         for (int j = lid; j < nb3; j += wg) {
@@ -103,34 +127,19 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
 
 #else
 /* REEL_BIN_SHARED_ATOMICS, for GPUs: one set of 3 * nb bins per group in local memory,
- * updated with local integer atomics (fast on GPUs, 15-20x slow on PoCL). Floats are mapped
- * to ints whose order matches theirs (negative values get their magnitude bits flipped), so
- * atomic_min/atomic_max give exactly the bits a sequential min/max would: the result equals
- * the per-work-item variant's, bit for bit. Local memory no longer grows with the group
- * size, which is what lets a GPU run the paper's wide groups. */
-REEL_INLINE int float_order_key(float f) {
-    const int i = as_int(f);
-    return i >= 0 ? i : i ^ 0x7FFFFFFF;
-}
+ * updated with local integer atomics on order keys (fast on GPUs, 15-20x slow on PoCL): the
+ * result equals the per-work-item variant's, bit for bit. Local memory no longer grows with
+ * the group size, which is what lets a GPU run the paper's wide groups. */
+#define REEL_BIN_INTS 12 /* sizeof(Bin) / 4: box lo, box hi (float4 each), count, pad */
 
-REEL_INLINE float float_from_order_key(int k) { return as_float(k >= 0 ? k : k ^ 0x7FFFFFFF); }
-
-#define REEL_BIN_INTS 20 /* sizeof(Bin) / 4: box lo/hi, centroid lo/hi (float4 each), count */
-
-REEL_INLINE void bin_add_atomic(__local int* bin, Aabb box, f32x4 c) {
+REEL_INLINE void bin_add_atomic(__local int* bin, Aabb box) {
     atomic_min(&bin[0], float_order_key(box.lo.x));
     atomic_min(&bin[1], float_order_key(box.lo.y));
     atomic_min(&bin[2], float_order_key(box.lo.z));
     atomic_max(&bin[4], float_order_key(box.hi.x));
     atomic_max(&bin[5], float_order_key(box.hi.y));
     atomic_max(&bin[6], float_order_key(box.hi.z));
-    atomic_min(&bin[8], float_order_key(c.x));
-    atomic_min(&bin[9], float_order_key(c.y));
-    atomic_min(&bin[10], float_order_key(c.z));
-    atomic_max(&bin[12], float_order_key(c.x));
-    atomic_max(&bin[13], float_order_key(c.y));
-    atomic_max(&bin[14], float_order_key(c.z));
-    atomic_inc(&bin[16]);
+    atomic_inc(&bin[8]);
 }
 
 REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
@@ -143,7 +152,7 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
     const int lo_key = float_order_key(INFINITY), hi_key = float_order_key(-INFINITY);
     for (int j = lid; j < nb3 * REEL_BIN_INTS; j += wg) {
         const int field = j % REEL_BIN_INTS;
-        bins[j] = field < 16 && (field & 3) != 3 ? ((field & 4) ? hi_key : lo_key) : 0;
+        bins[j] = field < 8 && (field & 3) != 3 ? ((field & 4) ? hi_key : lo_key) : 0;
     }
     __local int* id_range = (__local int*)ids;
     if (lid == 0) {
@@ -153,23 +162,25 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
     }
     barrier(CLK_LOCAL_MEM_FENCE);
     GROUP_LOOP_BEGIN(i, begin, end)
-        const int id = indices[i];
-        const Aabb box = boxes[i]; /* boxes travel with their ids: read in order */
-        const f32x4 c = aabb_centroid(box);
-        const int bx = bin_index(c.x, m.lo[0], m.scale[0], nb);
-        const int by = bin_index(c.y, m.lo[1], m.scale[1], nb);
-        const int bz = bin_index(c.z, m.lo[2], m.scale[2], nb);
-        bin_of[i] = (uchar4)((uchar)bx, (uchar)by, (uchar)bz, (uchar)0);
-        bin_add_atomic(&bins[bx * REEL_BIN_INTS], box, c);
-        bin_add_atomic(&bins[(nb + by) * REEL_BIN_INTS], box, c);
-        bin_add_atomic(&bins[(2 * nb + bz) * REEL_BIN_INTS], box, c);
-        atomic_min(&id_range[0], id);
-        atomic_max(&id_range[1], id);
+    const Aabb box = boxes[i]; /* boxes travel with their ids: read in order */
+    const f32x4 c = aabb_centroid(box);
+    const int bx = bin_index(c.x, m.lo[0], m.scale[0], nb);
+    const int by = bin_index(c.y, m.lo[1], m.scale[1], nb);
+    const int bz = bin_index(c.z, m.lo[2], m.scale[2], nb);
+    bin_of[i] = (uchar4)((uchar)bx, (uchar)by, (uchar)bz, (uchar)0);
+    bin_add_atomic(&bins[bx * REEL_BIN_INTS], box);
+    bin_add_atomic(&bins[(nb + by) * REEL_BIN_INTS], box);
+    bin_add_atomic(&bins[(2 * nb + bz) * REEL_BIN_INTS], box);
     GROUP_LOOP_END
+    if (bin_mapping_needs_ids(m)) {
+        const BinHeader mine = id_range_of_share(indices, begin, end);
+        atomic_min(&id_range[0], mine.id_lo);
+        atomic_max(&id_range[1], mine.id_hi);
+    }
     barrier(CLK_LOCAL_MEM_FENCE);
     for (int j = lid; j < nb3 * REEL_BIN_INTS; j += wg) {
         const int field = j % REEL_BIN_INTS;
-        if (field < 16 && (field & 3) != 3) bins[j] = as_int(float_from_order_key(bins[j]));
+        if (field < 8 && (field & 3) != 3) bins[j] = as_int(float_from_order_key(bins[j]));
     }
     barrier(CLK_LOCAL_MEM_FENCE);
 }

@@ -8,6 +8,7 @@
 #include "../shared/build_types.h"
 #include "../shared/sah.h"
 #include "binning.h"
+#include "child_centroids.h"
 #include "node_write.h"
 
 #define REEL_WG REEL_WG_PLAN

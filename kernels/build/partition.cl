@@ -19,45 +19,60 @@ REEL_INLINE int2 count_sides(SplitDecision d, __global const uchar4* bin_of,
                              __global uchar* sides) {
     int nl = 0, nr = 0;
     GROUP_LOOP_BEGIN(i, begin, end)
-        int left;
-        if (d.mode == REEL_SPLIT_INDEX) {
-            left = indices[i] <= d.position;
-        } else {
-            const uchar4 b = bin_of[i];
-            left = (d.axis == 0 ? b.x : (d.axis == 1 ? b.y : b.z)) < d.position;
-        }
-        sides[i] = (uchar)left;
-        nl += left;
-        nr += 1 - left;
+    int left;
+    if (d.mode == REEL_SPLIT_INDEX) {
+        left = indices[i] <= d.position;
+    } else {
+        const uchar4 b = bin_of[i];
+        left = (d.axis == 0 ? b.x : (d.axis == 1 ? b.y : b.z)) < d.position;
+    }
+    sides[i] = (uchar)left;
+    nl += left;
+    nr += 1 - left;
     GROUP_LOOP_END
     return (int2)(nl, nr);
 }
 
 /* Writes this work-item's share: left ids and their boxes from out_l up, right ones from out_r
  * up. The boxes move with the ids, so that every pass of the next level reads them in order:
- * two sequential output streams per work-item instead of a gather by id per triangle. */
+ * two sequential output streams per work-item instead of a gather by id per triangle. Each
+ * box passes through here once, so the children's centroid bounds are gathered on the way
+ * (centroids[0] left, [1] right), where bins would have to grow them three times per
+ * triangle. */
 REEL_INLINE void scatter_sides(__global const uchar* sides, __global const int* indices_in,
                                __global const Aabb* boxes_in, int begin, int end,
                                __global int* indices_out, __global Aabb* boxes_out, int out_l,
-                               int out_r) {
+                               int out_r, __local Aabb* centroids) {
+    Aabb lc = aabb_empty(), rc = aabb_empty();
     GROUP_LOOP_BEGIN(i, begin, end)
-        const int dst = sides[i] ? out_l++ : out_r++;
-        indices_out[dst] = indices_in[i];
-        boxes_out[dst] = boxes_in[i];
+    const Aabb box = boxes_in[i];
+    const f32x4 c = aabb_centroid(box);
+    int dst;
+    if (sides[i]) {
+        dst = out_l++;
+        lc = aabb_grow_point(lc, c);
+    } else {
+        dst = out_r++;
+        rc = aabb_grow_point(rc, c);
+    }
+    indices_out[dst] = indices_in[i];
+    boxes_out[dst] = box;
     GROUP_LOOP_END
+    centroids[0] = lc;
+    centroids[1] = rc;
 }
 
-REEL_INLINE void partition_share(const int g, __global const GroupMap* groups,
-                            __global const StageTask* stage_tasks, __global const BuildTask* tasks,
-                            __global const SplitDecision* decisions,
-                            __global const uchar4* bin_of,
-                            __global const int* indices_in, __global int* indices_out,
-                            __global const Aabb* boxes_in, __global Aabb* boxes_out,
-                            __global uchar* side_of, __global int* cursors, __local int* left_counts,
-                            __local int* right_counts, __local int* bases,
-                            const BuildParams params) {
+REEL_INLINE void partition_share(
+    const int g, __global const GroupMap* groups, __global const StageTask* stage_tasks,
+    __global const BuildTask* tasks, __global const SplitDecision* decisions,
+    __global const uchar4* bin_of, __global const int* indices_in, __global int* indices_out,
+    __global const Aabb* boxes_in, __global Aabb* boxes_out, __global uchar* side_of,
+    __global int* cursors, __global ChildCentroids* child_centroids, __local int* left_counts,
+    __local int* right_counts, __local int* bases, __local Aabb* centroids,
+    const BuildParams params) {
     const GroupMap gm = groups[g];
-    const int task = stage_tasks[gm.stage_task].task;
+    const StageTask st = stage_tasks[gm.stage_task];
+    const int task = st.task;
     const SplitDecision d = decisions[task];
     if (d.mode == REEL_SPLIT_LEAF) return; /* uniform per group: no barrier is skipped unevenly */
     const int lid = (int)get_local_id(0), wg = (int)get_local_size(0);
@@ -80,23 +95,37 @@ REEL_INLINE void partition_share(const int g, __global const GroupMap* groups,
         bases[1] = sr ? atomic_sub(&cursors[2 * task + 1], sr) - sr : 0;
     }
     barrier(CLK_LOCAL_MEM_FENCE);
+    /* Each work-item's centroid bounds go straight to local memory: a private array whose
+     * address is taken and that lives across the barrier below came back wrong on PoCL 3.1
+     * (the build stopped being deterministic). */
     scatter_sides(side_of, indices_in, boxes_in, gm.begin, gm.end, indices_out, boxes_out,
-                  bases[0] + left_counts[lid], bases[1] + right_counts[lid]);
+                  bases[0] + left_counts[lid], bases[1] + right_counts[lid], centroids + 2 * lid);
+    if (d.mode != REEL_SPLIT_SAH) return; /* an index split's children keep the node's bounds */
+    barrier(CLK_LOCAL_MEM_FENCE);
+    if (lid == 0) {
+        Aabb sides_of_group[2] = {centroids[0], centroids[1]};
+        for (int w = 1; w < wg; ++w) {
+            sides_of_group[0] = aabb_union(sides_of_group[0], centroids[2 * w]);
+            sides_of_group[1] = aabb_union(sides_of_group[1], centroids[2 * w + 1]);
+        }
+        child_centroids_merge(&child_centroids[task], sides_of_group, st.groups > 1);
+    }
 }
 
-#define REEL_DEFINE_PARTITION_KERNEL(name)                                                  \
-    __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(             \
-        const int group_offset, __global const GroupMap* groups,                            \
-        __global const StageTask* stage_tasks, __global const BuildTask* tasks,             \
-        __global const SplitDecision* decisions, __global const uchar4* bin_of,             \
-        __global const int* indices_in, __global int* indices_out,                          \
-        __global const Aabb* boxes_in, __global Aabb* boxes_out, __global uchar* sides,     \
-        __global int* cursors, const BuildParams params) {                                  \
-        __local int left_counts[REEL_WG_LM], right_counts[REEL_WG_LM], bases[2];           \
-        partition_share(group_offset + (int)get_group_id(0), groups, stage_tasks, tasks,    \
-                        decisions, bin_of, indices_in, indices_out, boxes_in, boxes_out,    \
-                        sides, cursors,                                                     \
-                        left_counts, right_counts, bases, params);                          \
+#define REEL_DEFINE_PARTITION_KERNEL(name)                                                        \
+    __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(                   \
+        const int group_offset, __global const GroupMap* groups,                                  \
+        __global const StageTask* stage_tasks, __global const BuildTask* tasks,                   \
+        __global const SplitDecision* decisions, __global const uchar4* bin_of,                   \
+        __global const int* indices_in, __global int* indices_out, __global const Aabb* boxes_in, \
+        __global Aabb* boxes_out, __global uchar* sides, __global int* cursors,                   \
+        __global ChildCentroids* child_centroids, const BuildParams params) {                     \
+        __local int left_counts[REEL_WG_LM], right_counts[REEL_WG_LM], bases[2];                  \
+        __local Aabb centroids[2 * REEL_WG_LM];                                                   \
+        partition_share(group_offset + (int)get_group_id(0), groups, stage_tasks, tasks,          \
+                        decisions, bin_of, indices_in, indices_out, boxes_in, boxes_out, sides,   \
+                        cursors, child_centroids, left_counts, right_counts, bases, centroids,    \
+                        params);                                                                  \
     }
 
 REEL_DEFINE_PARTITION_KERNEL(partition_large)

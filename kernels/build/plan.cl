@@ -32,11 +32,11 @@ REEL_INLINE int stage_of(int count, BuildParams p) {
 
 /* Lays out the stages of `task_count` tasks; large stage tasks come first in stage_tasks and
  * their groups first in the group map, so each stage is one contiguous launch. */
-REEL_INLINE void plan_tasks(__global const BuildTask* tasks, const int task_count, const BuildParams p,
-                       __global StageTask* stage_tasks, __global GroupMap* groups,
-                       __global GroupMap* reduce_map, __global int* small_tasks,
-                       __global LevelCounters* counters, const int task_capacity,
-                       const int group_capacity, __local int* scan) {
+REEL_INLINE void plan_tasks(__global const BuildTask* tasks, const int task_count,
+                            const BuildParams p, __global StageTask* stage_tasks,
+                            __global GroupMap* groups, __global GroupMap* reduce_map,
+                            __global int* small_tasks, __global LevelCounters* counters,
+                            const int task_capacity, const int group_capacity, __local int* scan) {
     const int lid = (int)get_local_id(0);
     const int per = REEL_CEIL_DIV(task_count, REEL_WG_PLAN);
     const int lo = min(task_count, lid * per), hi = min(task_count, lo + per);
@@ -122,15 +122,15 @@ REEL_INLINE void plan_tasks(__global const BuildTask* tasks, const int task_coun
     }
 }
 
-#define REEL_PLAN_ARGS                                                                      \
-    const BuildParams params, __global StageTask *stage_tasks, __global GroupMap *groups,   \
-        __global GroupMap *reduce_map, __global int *small_tasks,                           \
+#define REEL_PLAN_ARGS                                                                    \
+    const BuildParams params, __global StageTask *stage_tasks, __global GroupMap *groups, \
+        __global GroupMap *reduce_map, __global int *small_tasks,                         \
         __global LevelCounters *counters, const int task_capacity, const int group_capacity
 
 /* Level 0: the root task over all triangles. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void plan_root(
-    __global BuildTask* tasks, __global const Aabb* root_centroids,
-    __global const int* first_bad, const int n, REEL_PLAN_ARGS) {
+    __global BuildTask* tasks, __global const Aabb* root_centroids, __global const int* first_bad,
+    const int n, REEL_PLAN_ARGS) {
     __local int scan[REEL_WG_PLAN + 1];
     if (get_local_id(0) == 0) {
         BuildTask root;
@@ -156,9 +156,10 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void plan_roo
  * tasks in order. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_level(
     __global const BuildTask* tasks, __global const SplitDecision* decisions,
-    __global const int* cursors, __global const int* subtree_nodes, __global int* subtree_base,
-    const int parity_in, __global BvhNode* nodes, __global int* node_aux,
-    const int node_capacity, __global BuildTask* next_tasks, REEL_PLAN_ARGS) {
+    __global const int* cursors, __global const ChildCentroids* child_centroids,
+    __global const int* subtree_nodes, __global int* subtree_base, const int parity_in,
+    __global BvhNode* nodes, __global int* node_aux, const int node_capacity,
+    __global BuildTask* next_tasks, REEL_PLAN_ARGS) {
     __local int scan[REEL_WG_PLAN + 1];
     const int lid = (int)get_local_id(0);
     const int task_count = counters->tasks, node_base = counters->nodes;
@@ -182,8 +183,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_lev
     scan[lid] = children;
     const int total_children = scan_group(scan);
     int child_task = scan[lid];
-    const int overflow =
-        node_base + total_slots > node_capacity || total_children > task_capacity;
+    const int overflow = node_base + total_slots > node_capacity || total_children > task_capacity;
     int deepest = 0; /* of this work-item's leaves; one atomic_max per work-item below */
     for (int i = lo; i < hi && !overflow; ++i) {
         const BuildTask t = tasks[i];
@@ -218,7 +218,9 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_lev
             c.begin = begin;
             c.count = count;
             c.depth = t.depth + 1;
-            c.centroids = side == 0 ? d.left_centroids : d.right_centroids;
+            /* an index split's children keep the node's centroid bounds */
+            c.centroids = d.mode == REEL_SPLIT_SAH ? child_centroids_side(&child_centroids[i], side)
+                                                   : t.centroids;
             next_tasks[child_task++] = c;
         }
     }
@@ -230,6 +232,6 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_lev
             counters->status = total_children > task_capacity ? REEL_STATUS_TASK_OVERFLOW
                                                               : REEL_STATUS_NODE_OVERFLOW;
     }
-    plan_tasks(next_tasks, overflow ? 0 : total_children, params, stage_tasks, groups,
-               reduce_map, small_tasks, counters, task_capacity, group_capacity, scan);
+    plan_tasks(next_tasks, overflow ? 0 : total_children, params, stage_tasks, groups, reduce_map,
+               small_tasks, counters, task_capacity, group_capacity, scan);
 }

@@ -1,14 +1,17 @@
 /* split_large / split_medium: one work-group per node. Merges the node's partial bins (the
  * reduced ones for large nodes, the per-group ones for medium nodes: "one reduction
  * iteration"), writes the node's box, and runs the SAH split search over all three axes on
- * the device. The partition cursors start at both ends of the node's range. */
+ * the device. The partition cursors start at both ends of the node's range, and the
+ * children's centroid bounds, which the partition gathers, start empty. */
 
 REEL_INLINE void split_stage_task(const int stage_index, __global const StageTask* stage_tasks,
-                             __global const BuildTask* tasks, __global const Bin* group_partials,
-                             __global const BinHeader* group_ids, __global const Bin* reduced,
-                             __global const BinHeader* reduced_ids, const BuildParams params,
-                             __global BvhNode* nodes, __global SplitDecision* decisions,
-                             __global int* cursors, __local Bin* merged, __local BinHeader* ids) {
+                                  __global const BuildTask* tasks,
+                                  __global const Bin* group_partials,
+                                  __global const BinHeader* group_ids, __global const Bin* reduced,
+                                  __global const BinHeader* reduced_ids, const BuildParams params,
+                                  __global BvhNode* nodes, __global SplitDecision* decisions,
+                                  __global int* cursors, __global ChildCentroids* child_centroids,
+                                  __local Bin* merged, __local BinHeader* ids) {
     const StageTask st = stage_tasks[stage_index];
     const BuildTask t = tasks[st.task];
     const int from_reduced = st.reduced > 0;
@@ -33,21 +36,23 @@ REEL_INLINE void split_stage_task(const int stage_index, __global const StageTas
             choose_split(merged, nb, id_range, box, t.centroids, t.count, t.depth, params);
         cursors[2 * st.task] = t.begin;
         cursors[2 * st.task + 1] = t.begin + t.count;
+        child_centroids_clear(&child_centroids[st.task]);
     }
 }
 
-#define REEL_DEFINE_SPLIT_KERNEL(name)                                                       \
-    __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(              \
-        const int stage_offset, __global const StageTask* stage_tasks,                       \
-        __global const BuildTask* tasks, __global const Bin* group_partials,                 \
-        __global const BinHeader* group_ids, __global const Bin* reduced,                    \
-        __global const BinHeader* reduced_ids, const BuildParams params,                     \
-        __global BvhNode* nodes, __global SplitDecision* decisions, __global int* cursors) {   \
-        __local Bin merged[REEL_BINS3];                                                      \
-        __local BinHeader ids[1];                                                            \
-        split_stage_task(stage_offset + (int)get_group_id(0), stage_tasks, tasks,            \
-                         group_partials, group_ids, reduced, reduced_ids, params, nodes,     \
-                         decisions, cursors, merged, ids);                                   \
+#define REEL_DEFINE_SPLIT_KERNEL(name)                                                            \
+    __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(                   \
+        const int stage_offset, __global const StageTask* stage_tasks,                            \
+        __global const BuildTask* tasks, __global const Bin* group_partials,                      \
+        __global const BinHeader* group_ids, __global const Bin* reduced,                         \
+        __global const BinHeader* reduced_ids, const BuildParams params, __global BvhNode* nodes, \
+        __global SplitDecision* decisions, __global int* cursors,                                 \
+        __global ChildCentroids* child_centroids) {                                               \
+        __local Bin merged[REEL_BINS3];                                                           \
+        __local BinHeader ids[1];                                                                 \
+        split_stage_task(stage_offset + (int)get_group_id(0), stage_tasks, tasks, group_partials, \
+                         group_ids, reduced, reduced_ids, params, nodes, decisions, cursors,      \
+                         child_centroids, merged, ids);                                           \
     }
 
 REEL_DEFINE_SPLIT_KERNEL(split_large)

@@ -34,7 +34,6 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_s
     d.mode = REEL_SPLIT_SUBTREE;
     d.axis = d.position = 0;
     d.left_count = t.count;
-    d.left_centroids = d.right_centroids = t.centroids;
     decisions[task] = d;
 }
 

@@ -1,15 +1,16 @@
 #ifndef REEL_SHARED_BIN_H
 #define REEL_SHARED_BIN_H
-/* One SAH bin: how many triangles fell into it, the union of their boxes (for the split
- * cost and the child boxes) and the union of their centroids (the child's centroid bounds,
- * which the next level bins over). Min/max are exact, so merging in any order gives the
- * same bits: the basis of the builder's determinism. */
+/* One SAH bin: how many triangles fell into it and the union of their boxes (for the split
+ * cost and the child boxes). Min/max are exact, so merging in any order gives the same bits:
+ * the basis of the builder's determinism. The children's centroid bounds, which the next
+ * level bins over, are not kept per bin (that would double every bin update): whoever moves
+ * the triangles to their side gathers them (kernels/build/partition.cl, subtree.h, the
+ * binned-cpu builder), an exact min/max over the same centroids. */
 
 #include "aabb.h"
 
 typedef struct Bin {
     Aabb box;
-    Aabb centroids;
     i32 count;
     i32 pad0, pad1, pad2;
 } Bin;
@@ -21,12 +22,11 @@ typedef struct BinHeader {
     i32 pad0, pad1;
 } BinHeader;
 
-REEL_STATIC_ASSERT(sizeof(Bin) == 80, bin_is_80_bytes);
+REEL_STATIC_ASSERT(sizeof(Bin) == 48, bin_is_48_bytes);
 
 REEL_INLINE Bin bin_empty(void) {
     Bin b;
     b.box = aabb_empty();
-    b.centroids = aabb_empty();
     b.count = 0;
     b.pad0 = b.pad1 = b.pad2 = 0;
     return b;
@@ -35,12 +35,13 @@ REEL_INLINE Bin bin_empty(void) {
 REEL_INLINE Bin bin_merge(Bin a, Bin b) {
     Bin r;
     r.box = aabb_union(a.box, b.box);
-    r.centroids = aabb_union(a.centroids, b.centroids);
     r.count = a.count + b.count;
     r.pad0 = r.pad1 = r.pad2 = 0;
     return r;
 }
 
-REEL_INLINE float f32x4_axis(f32x4 v, i32 axis) { return axis == 0 ? v.x : (axis == 1 ? v.y : v.z); }
+REEL_INLINE float f32x4_axis(f32x4 v, i32 axis) {
+    return axis == 0 ? v.x : (axis == 1 ? v.y : v.z);
+}
 
 #endif

@@ -23,9 +23,9 @@ typedef struct BuildTask {
     Aabb centroids;
 } BuildTask;
 
-#define REEL_SPLIT_LEAF 0   /* the task becomes a leaf */
-#define REEL_SPLIT_SAH 1    /* bin index along `axis` < `position` goes left */
-#define REEL_SPLIT_INDEX 2  /* triangle id <= `position` goes left (all centroids equal) */
+#define REEL_SPLIT_LEAF 0    /* the task becomes a leaf */
+#define REEL_SPLIT_SAH 1     /* bin index along `axis` < `position` goes left */
+#define REEL_SPLIT_INDEX 2   /* triangle id <= `position` goes left (all centroids equal) */
 #define REEL_SPLIT_SUBTREE 3 /* a small task, its whole subtree built (shared/subtree.h) */
 
 /* node_aux, per node, what finalize_leaves does with a leaf: */
@@ -33,19 +33,29 @@ typedef struct BuildTask {
 #define REEL_AUX_NEEDS_BOX 2 /* made at emission without bins: its box is still to compute */
 #define REEL_AUX_FINAL 4     /* a subtree's leaf: ids already in the output, box set */
 
+/* The children's centroid bounds are not part of it: an SAH split's come from the
+ * partition (ChildCentroids), an index split's children keep their parent's. */
 typedef struct SplitDecision {
     i32 mode;
     i32 axis;
     i32 position;
     i32 left_count; /* SAH: known from the bins; INDEX: known after partition */
-    Aabb left_centroids;
-    Aabb right_centroids;
 } SplitDecision;
+
+/* The centroid bounds of an SAH split's two children, gathered by the partition as it moves
+ * each triangle (kernels/build/partition.cl). Kept as order keys (float_order_key() of
+ * kernels/build/binning.h: ints that sort as the floats do), lows then highs, so that the
+ * work-groups of one node merge theirs with integer atomic_min/atomic_max: exact, so the same
+ * bits in any order. */
+typedef struct ChildCentroids {
+    i32 lo[2][4]; /* [side][axis], w unused */
+    i32 hi[2][4];
+} ChildCentroids;
 
 /* A large or medium task of the current level and where its work-groups sit. */
 typedef struct StageTask {
-    i32 task;         /* index into the level's task array */
-    i32 first_group;  /* its groups in the group map: [first_group, first_group + groups) */
+    i32 task;        /* index into the level's task array */
+    i32 first_group; /* its groups in the group map: [first_group, first_group + groups) */
     i32 groups;
     i32 first_reduced; /* large tasks: partials after the cross-group reduction */
     i32 reduced;       /* 0 for medium tasks: the split kernel reads the group partials */
@@ -63,16 +73,16 @@ typedef struct GroupMap {
 
 /* Written by the planning kernel, read by the host once per level. */
 typedef struct LevelCounters {
-    i32 tasks;               /* tasks in this level */
+    i32 tasks; /* tasks in this level */
     i32 large_tasks, medium_tasks, small_tasks;
     i32 large_groups, medium_groups;
-    i32 reduce_groups;       /* cross-group reduction work-groups for large tasks */
-    i32 nodes;               /* nodes allocated so far */
-    i32 first_bad;           /* lowest index of a non-finite triangle, or n */
-    i32 status;              /* REEL_STATUS_* */
-    i32 triangles;           /* sum of the level's task counts (reel bench's bytes model) */
-    i32 small_triangles;     /* the part of them in small tasks (finished as subtrees) */
-    i32 max_depth;           /* deepest leaf so far, root = 0 (atomic_max: order-independent) */
+    i32 reduce_groups;   /* cross-group reduction work-groups for large tasks */
+    i32 nodes;           /* nodes allocated so far */
+    i32 first_bad;       /* lowest index of a non-finite triangle, or n */
+    i32 status;          /* REEL_STATUS_* */
+    i32 triangles;       /* sum of the level's task counts (reel bench's bytes model) */
+    i32 small_triangles; /* the part of them in small tasks (finished as subtrees) */
+    i32 max_depth;       /* deepest leaf so far, root = 0 (atomic_max: order-independent) */
     i32 pad0, pad1, pad2;
 } LevelCounters;
 
@@ -83,7 +93,8 @@ typedef struct LevelCounters {
 
 REEL_STATIC_ASSERT(sizeof(Bounds6) == 48, bounds6_is_48_bytes);
 REEL_STATIC_ASSERT(sizeof(BuildTask) == 48, build_task_is_48_bytes);
-REEL_STATIC_ASSERT(sizeof(SplitDecision) == 80, split_decision_is_80_bytes);
+REEL_STATIC_ASSERT(sizeof(SplitDecision) == 16, split_decision_is_16_bytes);
+REEL_STATIC_ASSERT(sizeof(ChildCentroids) == 64, child_centroids_is_64_bytes);
 REEL_STATIC_ASSERT(sizeof(StageTask) == 32, stage_task_is_32_bytes);
 REEL_STATIC_ASSERT(sizeof(GroupMap) == 16, group_map_is_16_bytes);
 REEL_STATIC_ASSERT(sizeof(LevelCounters) == 64, level_counters_is_64_bytes);

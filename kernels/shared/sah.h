@@ -39,8 +39,9 @@ REEL_INLINE Aabb bins_total_box(REEL_BINS_SPACE const Bin* bins, i32 nbins) {
     return box;
 }
 
-/* bins: 3 * nb merged bins, axis-major (nb = bins_for_count()). Ties go to the lower axis, then the lower split
- * position (strict <), so host and device pick the same split. */
+/* bins: 3 * nb merged bins, axis-major (nb = bins_for_count()). Ties go to the lower axis,
+ * then the lower split position (strict <), so host and device pick the same split. The
+ * caller gathers an SAH split's child centroid bounds as it partitions (bins keep none). */
 REEL_INLINE SplitDecision choose_split(REEL_BINS_SPACE const Bin* bins, i32 nb, BinHeader ids,
                                        Aabb node_box, Aabb centroids, i32 count, i32 depth,
                                        BuildParams p) {
@@ -49,8 +50,6 @@ REEL_INLINE SplitDecision choose_split(REEL_BINS_SPACE const Bin* bins, i32 nb, 
     d.axis = 0;
     d.position = 0;
     d.left_count = count;
-    d.left_centroids = centroids;
-    d.right_centroids = centroids;
     /* The depth cap: a node at max_depth - 1 is a leaf of whatever it holds, so traversal
      * with a stack of max_depth entries never overflows (documented in bvh/README.md). */
     if (count <= p.leaf_size || depth >= p.max_depth - 1) return d;
@@ -78,8 +77,8 @@ REEL_INLINE SplitDecision choose_split(REEL_BINS_SPACE const Bin* bins, i32 nb, 
             acc = aabb_union(acc, bins[axis * nb + s - 1].box);
             n += bins[axis * nb + s - 1].count;
             if (n == 0 || right_count[s] == 0) continue;
-            const float sum = scaled_half_area(acc, inv) * (float)n +
-                              right_area[s] * (float)right_count[s];
+            const float sum =
+                scaled_half_area(acc, inv) * (float)n + right_area[s] * (float)right_count[s];
             if (sum < best_sum) {
                 best_sum = sum;
                 best_axis = axis;
@@ -98,15 +97,6 @@ REEL_INLINE SplitDecision choose_split(REEL_BINS_SPACE const Bin* bins, i32 nb, 
             d.axis = best_axis;
             d.position = best_pos;
             d.left_count = best_left;
-            Aabb lc = aabb_empty(), rc = aabb_empty();
-            for (i32 s = 0; s < nb; ++s) {
-                if (s < best_pos)
-                    lc = aabb_union(lc, bins[best_axis * nb + s].centroids);
-                else
-                    rc = aabb_union(rc, bins[best_axis * nb + s].centroids);
-            }
-            d.left_centroids = lc;
-            d.right_centroids = rc;
         }
     } else if (count > p.max_leaf_size) {
         /* All centroids coincide (no axis can be binned): split the triangle ids in half by

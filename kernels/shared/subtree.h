@@ -89,10 +89,6 @@ REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids, i32
         scale.z = bin_scale(it.centroids.lo.z, it.centroids.hi.z, nb);
         scale.w = 0.0f;
         for (i32 b = 0; b < 3 * nb; ++b) bins[b] = bin_empty();
-        BinHeader range;
-        range.id_lo = 0x7FFFFFFF;
-        range.id_hi = -0x7FFFFFFF - 1;
-        range.pad0 = range.pad1 = 0;
         for (i32 k = it.lo; k < it.lo + it.count; ++k) {
             const Aabb box = boxes[k];
             const f32x4 c = aabb_centroid(box);
@@ -106,9 +102,19 @@ REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids, i32
             by->count += 1;
             bz->box = aabb_union(bz->box, box);
             bz->count += 1;
-            const i32 id = ids[k];
-            range.id_lo = id < range.id_lo ? id : range.id_lo;
-            range.id_hi = id > range.id_hi ? id : range.id_hi;
+        }
+        /* The id range only for a node with no valid axis, the one case choose_split() reads
+         * it (with a valid axis the extreme centroids fill the first and last bins). */
+        BinHeader range;
+        range.id_lo = 0x7FFFFFFF;
+        range.id_hi = -0x7FFFFFFF - 1;
+        range.pad0 = range.pad1 = 0;
+        if (!(bin_axis_valid(scale.x) || bin_axis_valid(scale.y) || bin_axis_valid(scale.z))) {
+            for (i32 k = it.lo; k < it.lo + it.count; ++k) {
+                const i32 id = ids[k];
+                range.id_lo = id < range.id_lo ? id : range.id_lo;
+                range.id_hi = id > range.id_hi ? id : range.id_hi;
+            }
         }
         const Aabb box = bins_total_box(bins, nb);
         bvh_node_set_box(node, box);
@@ -120,8 +126,7 @@ REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids, i32
         }
         /* Partition in place: left ids to the front, keeping both arrays in step. Every
          * triangle is classified once, so the children's centroid bounds are gathered here
-         * rather than kept per bin (which would double the binning's read-modify-writes):
-         * exact min/max over the same centroids, so the same bits choose_split() would give. */
+         * (bins keep none: that would double the binning's read-modify-writes). */
         const float lo = f32x4_axis(origin, d.axis), sc = f32x4_axis(scale, d.axis);
         Aabb left_centroids = aabb_empty(), right_centroids = aabb_empty();
         i32 i = it.lo, j = it.lo + it.count - 1;
@@ -143,8 +148,8 @@ REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids, i32
         }
         const i32 nl = i - it.lo;
         if (d.mode != REEL_SPLIT_SAH) { /* index median: the children keep the node's bounds */
-            left_centroids = d.left_centroids;
-            right_centroids = d.right_centroids;
+            left_centroids = it.centroids;
+            right_centroids = it.centroids;
         }
         const i32 pair = used;
         used += 2;

@@ -4,8 +4,8 @@
 
 namespace reel {
 
-static_assert(sizeof(Bin) == 80 && sizeof(BinHeader) == 16, "the model counts 80 B bins");
-static_assert(sizeof(BuildTask) == 48 && sizeof(SplitDecision) == 80 && sizeof(GroupMap) == 16,
+static_assert(sizeof(Bin) == 48 && sizeof(BinHeader) == 16, "the model counts 48 B bins");
+static_assert(sizeof(BuildTask) == 48 && sizeof(SplitDecision) == 16 && sizeof(GroupMap) == 16,
               "the model's per-task and per-group bytes follow these sizes");
 
 std::vector<LevelWork> level_work(std::span<const LevelCounters> levels) {

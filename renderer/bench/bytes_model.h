@@ -18,14 +18,15 @@
 //   counted per level; the model gives them the nodes' share of the small triangles (nodes x
 //   small triangles / triangles).
 // - per level, per work-group of the large and medium stages: its partial bins (3 axes x
-//   bins x 80 B + a 16 B header) written once and read once by the merge, plus its group
+//   bins x 48 B + a 16 B header) written once and read once by the merge, plus its group
 //   map record (16 B) written by planning and read by bin and partition; per cross-group
 //   reduction group the same partial-bin record written and read once more. Large nodes
 //   (above large_threshold, hence above top_bins_threshold) bin with top_bins; medium groups
 //   are counted with the bins of the level's mean task size (bins_for_count).
 // - per level, per task: the task record (48 B) read by bin, split, partition and emission,
-//   its split decision (80 B) written and read, its node (32 B), two child tasks (96 B) and
-//   its two cursors (8 B): 360 B.
+//   its split decision (16 B) written and read, its children's centroid bounds (64 B) cleared,
+//   written by the partition and read by emission, its node (32 B), two child tasks (96 B) and
+//   its two cursors (8 B): 424 B.
 // - finalize_leaves, once: read every node and its aux word (36 B); per triangle read the
 //   level's index, write the output index, and read its box for emitted leaves (40 B).
 // The subtree stage's work inside a subtree stays in cache and is not counted.
@@ -61,12 +62,12 @@ struct BuildTraffic {
 constexpr double kLevelBytesPerTriangle = 118;
 constexpr double kSubtreeBytesPerTriangle = 40;
 constexpr double kSubtreeBytesPerNode = 96;
-constexpr double kTaskBytes = 360;
+constexpr double kTaskBytes = 424;
 constexpr double kGroupMapBytes = 3 * 16;
 constexpr double kBoundsBytesPerTriangle = 48 + 32 + 4;
 constexpr double kFinalizeBytesPerNode = 36;
 constexpr double kFinalizeBytesPerTriangle = 40;
-double partial_bins_bytes(int bins);  // one group's record: 3 x bins x 80 + 16
+double partial_bins_bytes(int bins);  // one group's record: 3 x bins x 48 + 16
 
 // `triangles`: the build's input size; `nodes`: nodes emitted; `settings`: the build's bins,
 // top_bins and top_bins_threshold.
