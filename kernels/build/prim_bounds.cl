@@ -17,15 +17,6 @@ REEL_INLINE void bounds6_empty(Bounds6* b) {
     }
 }
 
-REEL_INLINE void bounds6_grow(Bounds6* b, Aabb box, f32x4 c) {
-    b->lo[0] = fmin(b->lo[0], box.lo.x); b->hi[0] = fmax(b->hi[0], box.hi.x);
-    b->lo[1] = fmin(b->lo[1], box.lo.y); b->hi[1] = fmax(b->hi[1], box.hi.y);
-    b->lo[2] = fmin(b->lo[2], box.lo.z); b->hi[2] = fmax(b->hi[2], box.hi.z);
-    b->lo[3] = fmin(b->lo[3], c.x);      b->hi[3] = fmax(b->hi[3], c.x);
-    b->lo[4] = fmin(b->lo[4], c.y);      b->hi[4] = fmax(b->hi[4], c.y);
-    b->lo[5] = fmin(b->lo[5], c.z);      b->hi[5] = fmax(b->hi[5], c.z);
-}
-
 /* Tree reduction of one Bounds6 per work-item through local memory; the result lands in
  * scratch[0]. Fixed log2(REEL_WG) iterations. */
 REEL_INLINE void bounds6_reduce_group(__local Bounds6* scratch, Bounds6 mine) {
@@ -47,33 +38,47 @@ REEL_INLINE void bounds6_reduce_group(__local Bounds6* scratch, Bounds6 mine) {
  * [g * per_group, (g + 1) * per_group). indices[i] = i starts the builder's index array.
  * first_bad holds the lowest index of a triangle with
  * a NaN/Inf vertex (atomic_min: order-independent), n when all are finite. */
-__kernel __attribute__((reqd_work_group_size(REEL_WG, 1, 1)))
-void prim_bounds(__global const Triangle* triangles, const int n, const int per_group,
-                 __global Aabb* boxes, __global int* indices, __global Bounds6* partials,
-                 __global int* first_bad) {
+__kernel __attribute__((reqd_work_group_size(REEL_WG, 1, 1))) void prim_bounds(
+    __global const Triangle* triangles, const int n, const int per_group, __global Aabb* boxes,
+    __global int* indices, __global Bounds6* partials, __global int* first_bad) {
     __local Bounds6 scratch[REEL_WG];
     const int begin = min(n, (int)get_group_id(0) * per_group);
     const int end = min(n, begin + per_group);
-    Bounds6 mine;
-    bounds6_empty(&mine);
+    /* float4 unions while looping (one min/max instruction per side); Bounds6 for the
+     * reduction. A non-finite triangle's box is garbage, but the build stops on it. */
+    Aabb box_acc = aabb_empty(), centroid_acc = aabb_empty();
     int bad = n;
     GROUP_LOOP_BEGIN(i, begin, end)
-        const Triangle t = triangles[i];
-        if (!triangle_is_finite(t)) bad = min(bad, i);
-        const Aabb box = triangle_bounds(t);
-        boxes[i] = box;
-        indices[i] = i;
-        bounds6_grow(&mine, box, aabb_centroid(box));
+    const Triangle t = triangles[i];
+    if (!triangle_is_finite(t)) bad = min(bad, i);
+    const Aabb box = triangle_bounds(t);
+    boxes[i] = box;
+    indices[i] = i;
+    box_acc = aabb_union(box_acc, box);
+    centroid_acc = aabb_grow_point(centroid_acc, aabb_centroid(box));
     GROUP_LOOP_END
+    Bounds6 mine;
+    mine.lo[0] = box_acc.lo.x;
+    mine.lo[1] = box_acc.lo.y;
+    mine.lo[2] = box_acc.lo.z;
+    mine.hi[0] = box_acc.hi.x;
+    mine.hi[1] = box_acc.hi.y;
+    mine.hi[2] = box_acc.hi.z;
+    mine.lo[3] = centroid_acc.lo.x;
+    mine.lo[4] = centroid_acc.lo.y;
+    mine.lo[5] = centroid_acc.lo.z;
+    mine.hi[3] = centroid_acc.hi.x;
+    mine.hi[4] = centroid_acc.hi.y;
+    mine.hi[5] = centroid_acc.hi.z;
     if (bad < n) atomic_min(first_bad, bad);
     bounds6_reduce_group(scratch, mine);
     if (get_local_id(0) == 0) partials[get_group_id(0)] = scratch[0];
 }
 
 /* One group: folds `count` partials into the root box and centroid bounds. */
-__kernel __attribute__((reqd_work_group_size(REEL_WG, 1, 1)))
-void reduce_bounds(__global const Bounds6* partials, const int count, __global Aabb* root_box,
-                   __global Aabb* root_centroids) {
+__kernel __attribute__((reqd_work_group_size(REEL_WG, 1, 1))) void reduce_bounds(
+    __global const Bounds6* partials, const int count, __global Aabb* root_box,
+    __global Aabb* root_centroids) {
     __local Bounds6 scratch[REEL_WG];
     Bounds6 mine;
     bounds6_empty(&mine);

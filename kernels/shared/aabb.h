@@ -9,6 +9,22 @@
  * and device boxes bit-identical to host boxes. */
 REEL_INLINE float canonical_zero(float x) { return x + 0.0f; }
 
+/* The triangle's box. Only finite triangles are ever built (the builders reject NaN and inf
+ * first), and for them the device's float4 compare-and-selects (f32x4_min below) give what
+ * the host's fmin/fmax give. */
+#ifdef REEL_OPENCL_C
+REEL_INLINE f32x4 f32x4_min(f32x4 a, f32x4 b) { return a < b ? a : b; }
+REEL_INLINE f32x4 f32x4_max(f32x4 a, f32x4 b) { return a > b ? a : b; }
+
+REEL_INLINE Aabb triangle_bounds(Triangle t) {
+    Aabb b;
+    b.lo = f32x4_min(f32x4_min(t.v0, t.v1), t.v2) + (f32x4)(0.0f); /* canonical_zero() */
+    b.hi = f32x4_max(f32x4_max(t.v0, t.v1), t.v2) + (f32x4)(0.0f);
+    b.lo.w = 0.0f;
+    b.hi.w = 0.0f;
+    return b;
+}
+#else
 REEL_INLINE Aabb triangle_bounds(Triangle t) {
     Aabb b;
     b.lo.x = canonical_zero(fmin(fmin(t.v0.x, t.v1.x), t.v2.x));
@@ -21,6 +37,7 @@ REEL_INLINE Aabb triangle_bounds(Triangle t) {
     b.hi.w = 0.0f;
     return b;
 }
+#endif
 
 /* The box centre, halved before adding so that boxes near FLT_MAX do not overflow; zero
  * made canonical like the box (halving a tiny negative number can give -0). */
@@ -41,21 +58,22 @@ REEL_INLINE Aabb aabb_empty(void) {
     return b;
 }
 
-/* Unions are the builder's inner loop. On the device they are float4 min/max (one
- * instruction per side); the host does the same per component. With NaN rejected up front
- * and zeros canonical, both give the same bits. */
+/* Unions are the builder's inner loop. On the device they are float4 compare-and-selects,
+ * which compile to one min/max instruction per side: fmin()'s rule for NaN operands costs two
+ * more on x86 (PoCL), and NaN is rejected up front. The host takes fmin/fmax per component.
+ * With no NaN and zeros canonical, both give the same bits whatever the operand order. */
 #ifdef REEL_OPENCL_C
 REEL_INLINE Aabb aabb_union(Aabb a, Aabb b) {
     Aabb r;
-    r.lo = fmin(a.lo, b.lo);
-    r.hi = fmax(a.hi, b.hi);
+    r.lo = f32x4_min(a.lo, b.lo);
+    r.hi = f32x4_max(a.hi, b.hi);
     return r;
 }
 
 REEL_INLINE Aabb aabb_grow_point(Aabb a, f32x4 p) {
     Aabb r;
-    r.lo = fmin(a.lo, p);
-    r.hi = fmax(a.hi, p);
+    r.lo = f32x4_min(a.lo, p);
+    r.hi = f32x4_max(a.hi, p);
     return r;
 }
 #else
