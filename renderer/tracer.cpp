@@ -81,7 +81,8 @@ Image Tracer::render(const FrameScene& scene, const DeviceGeometry& geometry, co
         throw Error("tracer: the BVH holds " + std::to_string(bvh.triangles) +
                     " triangles, the scene " + std::to_string(n));
     const TraceFeatures features = scene_features(scene, geometry.has_normals, geometry.has_uvs);
-    defines_ = trace_defines(features, settings.max_depth) + pixel_mapping_defines(mapping_);
+    defines_ = trace_defines(features, settings.max_depth) + pixel_mapping_defines(mapping_) +
+               (count_work_ ? " -D REEL_COUNT_WORK" : "");
     cl::Kernel& kernel = whitted_.get(defines_);
 
     const auto upload_start = std::chrono::steady_clock::now();
@@ -115,7 +116,7 @@ Image Tracer::render(const FrameScene& scene, const DeviceGeometry& geometry, co
     const std::size_t pixels = static_cast<std::size_t>(settings.width) * settings.height;
     const cl::Buffer& image = image_.reserve(cl_, pixels * sizeof(f32x4));
     const std::size_t items = trace_work_items(params, mapping_);
-    const cl::Buffer& counts = counts_.reserve(cl_, items * sizeof(cl_uint4));
+    const cl::Buffer& counts = counts_.reserve(cl_, items * REEL_COUNTER_LANES * sizeof(cl_uint));
     // An empty scene still binds valid buffers; the kernel never reads them (triangle_count 0).
     const bool empty = n == 0;
     const cl::Buffer* nodes = &placeholder_;
@@ -156,6 +157,8 @@ Image Tracer::render(const FrameScene& scene, const DeviceGeometry& geometry, co
         stats->primary_rays = static_cast<long long>(totals[REEL_COUNTER_PRIMARY]);
         stats->shadow_rays = static_cast<long long>(totals[REEL_COUNTER_SHADOW]);
         stats->secondary_rays = static_cast<long long>(totals[REEL_COUNTER_SECONDARY]);
+        stats->node_visits = static_cast<long long>(totals[REEL_COUNTER_NODE_VISITS]);
+        stats->triangle_tests = static_cast<long long>(totals[REEL_COUNTER_TRIANGLE_TESTS]);
     }
     return out;
 }

@@ -40,6 +40,9 @@ struct TraceStats {
     double upload_ms = 0;          // host wall time spent uploading attributes
     std::size_t upload_bytes = 0;  // host->device bytes of this frame's attributes and shading
     long long primary_rays = 0, shadow_rays = 0, secondary_rays = 0;
+    // Counted work, all rays together: wide nodes fetched and ray/triangle tests. Only a
+    // tracer with set_work_counting(true) counts them; 0 otherwise.
+    long long node_visits = 0, triangle_tests = 0;
     long long rays() const { return primary_rays + shadow_rays + secondary_rays; }
 };
 
@@ -83,6 +86,11 @@ class Tracer {
     void set_pixel_mapping(PixelMapping m) { mapping_ = m; }
     PixelMapping pixel_mapping() const { return mapping_; }
 
+    // Renders with the counting variant of the trace program (-D REEL_COUNT_WORK): the same
+    // image, bit for bit, plus TraceStats::node_visits and triangle_tests. Off by default:
+    // the counters sit on traversal's critical path.
+    void set_work_counting(bool on) { count_work_ = on; }
+
     // `triangles` holds scene.triangles on the device (the builder's input); `bvh` was built
     // over it. The scene's material ids, normals and UVs are uploaded as its features need
     // them. The camera is `camera` (already resolved by the caller).
@@ -110,7 +118,7 @@ class Tracer {
     cl::Buffer placeholder_;  // bound to the arguments of attributes a frame does not have
     KernelVariants whitted_;
     cl::Kernel count_rays_;
-    cl::Buffer totals_;  // REEL_COUNTER_COUNT 64-bit ray counts
+    cl::Buffer totals_;  // REEL_COUNTER_COUNT 64-bit counts
     GrowingBuffer material_ids_, materials_, lights_, normals_, uvs_, texture_infos_, texels_;
     GrowingBuffer image_, counts_;
     std::vector<TexturePtr> uploaded_textures_;  // what texture_infos_ and texels_ hold
@@ -120,6 +128,7 @@ class Tracer {
     PixelMapping mapping_;
     std::string defines_;
     TraceAttributeBytes attribute_bytes_;
+    bool count_work_ = false;
 };
 
 }  // namespace reel

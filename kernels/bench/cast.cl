@@ -24,7 +24,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void cast_pr
     __global int2* hits, __global int* overflow) {
     const SceneGeometry g =
         scene_geometry(triangles, nodes, binary_nodes, tri_indices, params.triangle_count);
-    int overflowed = 0;
+    TraversalCounters tc = traversal_counters();
 #ifdef REEL_PIXEL_SPANS
     int x0, y;
     const int span = pixel_span(&params, &x0, &y);
@@ -34,7 +34,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void cast_pr
             Ray rays[REEL_PIXEL_SPAN];
             camera_ray_span(&params, x0, y, i, j, rays);
             for (int k = 0; k < span; ++k) {
-                const Hit hit = closest_hit(&g, &rays[k], INFINITY, &overflowed);
+                const Hit hit = closest_hit(&g, &rays[k], INFINITY, &tc);
                 hits[primary_ray_index(&params, x0 + k, y, i, j)] = (int2)(hit.prim, as_int(hit.t));
             }
         }
@@ -51,12 +51,12 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void cast_pr
             barrier(CLK_LOCAL_MEM_FENCE);
             if (inside) {
                 const Ray r = rays[lid];
-                const Hit hit = closest_hit(&g, &r, INFINITY, &overflowed);
+                const Hit hit = closest_hit(&g, &r, INFINITY, &tc);
                 hits[primary_ray_index(&params, x, y, i, j)] = (int2)(hit.prim, as_int(hit.t));
             }
             barrier(CLK_LOCAL_MEM_FENCE);
         }
     }
 #endif
-    if (overflowed) *overflow = 1; /* every writer stores the same value */
+    if (tc.overflow) *overflow = 1; /* every writer stores the same value */
 }

@@ -25,13 +25,18 @@
  * float8 arithmetic (camera_ray_span). */
 #define REEL_PIXEL_SPAN 8
 
-/* Ray counters: one uint4 per work-item from whitted.cl, summed into REEL_COUNTER_COUNT 64-bit
- * totals by count_rays.cl. Integer sums: exact, deterministic, no atomics. */
+/* Trace counters: one uint8 per work-item from whitted.cl (the last two lanes unused), summed
+ * into REEL_COUNTER_COUNT 64-bit totals by count_rays.cl. Integer sums: exact, deterministic,
+ * no atomics. The work counts stay 0 unless the program is the counting variant
+ * (REEL_COUNT_WORK, kernels/trace/traverse.h). */
 #define REEL_COUNTER_PRIMARY 0
 #define REEL_COUNTER_SHADOW 1
 #define REEL_COUNTER_SECONDARY 2
-#define REEL_COUNTER_OVERFLOW 3 /* traversal stack overflows (must stay 0) */
-#define REEL_COUNTER_COUNT 4
+#define REEL_COUNTER_OVERFLOW 3       /* traversal stack overflows (must stay 0) */
+#define REEL_COUNTER_NODE_VISITS 4    /* wide nodes fetched, all rays */
+#define REEL_COUNTER_TRIANGLE_TESTS 5 /* ray/triangle tests, all rays */
+#define REEL_COUNTER_COUNT 6
+#define REEL_COUNTER_LANES 8 /* per work-item record: a uint8 */
 
 /* A ray whose weight falls below this (every channel) is not traced: it could change the
  * pixel by less than 1e-4 of the radiance it would gather. Both tracers apply it. */

@@ -19,7 +19,8 @@ REEL_INLINE float spot_factor(TraceLight l, float cos_angle) {
 /* Radiance reflected towards -dir from every light, shadow rays included. Only the light
  * types the frame has are compiled in. */
 REEL_INLINE float3 direct_light(const SceneGeometry* g, const SceneShading* s, const Surface* sf,
-                                float3 dir, float kd, int* shadow_rays, int* overflow) {
+                                float3 dir, float kd, int* shadow_rays,
+                                TraversalCounters* counters) {
     float3 sum = (float3)(0.0f);
 #if defined(REEL_HAS_DIRECTIONAL) || defined(REEL_HAS_LOCAL_LIGHTS)
     for (int i = 0; i < s->light_count; ++i) {
@@ -58,7 +59,7 @@ REEL_INLINE float3 direct_light(const SceneGeometry* g, const SceneShading* s, c
         /* Directional: a unit direction to infinity. Point and spot: unnormalised towards the
          * light, so that t = 1 is the light itself. */
         const Ray shadow = make_ray(org, directional ? to_light : pos - org);
-        if (any_hit(g, &shadow, directional ? INFINITY : 1.0f, overflow)) continue;
+        if (any_hit(g, &shadow, directional ? INFINITY : 1.0f, counters)) continue;
         float3 colour = (kd * REEL_INV_PI) * sf->albedo;
 #ifdef REEL_HAS_SPECULAR
         if (sf->m.specular > 0.0f) {

@@ -25,6 +25,30 @@
 #include "../shared/wide_node.h"
 #include "intersect.h"
 
+/* What a traversal reports besides its hit. overflow: a stack overflowed (impossible for trees
+ * within the depth cap; reported, never silent). The work counts are kept only by the
+ * counting variant of the trace programs (-D REEL_COUNT_WORK, Tracer::set_work_counting):
+ * wide nodes fetched and slab-tested, and ray/triangle tests. Counts, unlike times, are the
+ * same on every run and every machine, which is what `reel bench error` ranks trees by. */
+typedef struct TraversalCounters {
+    int overflow;
+    uint node_visits;
+    uint triangle_tests;
+} TraversalCounters;
+
+REEL_INLINE TraversalCounters traversal_counters(void) {
+    TraversalCounters c;
+    c.overflow = 0;
+    c.node_visits = c.triangle_tests = 0;
+    return c;
+}
+
+#ifdef REEL_COUNT_WORK
+#define REEL_COUNT(counters, field, n) ((counters)->field += (uint)(n))
+#else
+#define REEL_COUNT(counters, field, n) ((void)0)
+#endif
+
 typedef struct SceneGeometry {
     __global const Triangle* triangles;   /* scene order: hit.prim indexes it */
     __global const WideNode* nodes;       /* what traversal walks */

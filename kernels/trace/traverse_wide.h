@@ -89,9 +89,10 @@ REEL_INLINE void wide_leaf_range(const SceneGeometry* g, int ref, int* first, in
     }
 }
 
-/* Closest hit with 0 < t < t_max; hit.prim = -1 on a miss. *overflow is set if the stack ever
- * overflowed (impossible for trees within the depth cap; reported, never silent). */
-REEL_INLINE Hit closest_hit(const SceneGeometry* g, const Ray* r, float t_max, int* overflow) {
+/* Closest hit with 0 < t < t_max; hit.prim = -1 on a miss. counters->overflow is set if the
+ * stack ever overflowed (traverse.h). */
+REEL_INLINE Hit closest_hit(const SceneGeometry* g, const Ray* r, float t_max,
+                            TraversalCounters* counters) {
     Hit hit;
     hit.t = t_max;
     hit.b0 = hit.b1 = hit.b2 = 0.0f;
@@ -107,6 +108,7 @@ REEL_INLINE Hit closest_hit(const SceneGeometry* g, const Ray* r, float t_max, i
             __global const WideNode* n = g->nodes + ref;
             const int8 c = vload8(0, n->child);
             int8 lanes;
+            REEL_COUNT(counters, node_visits, 1);
             const float8 t = wide_entry(n, &br, hit.t, c, &lanes);
             const int m = hit_bits(lanes);
             if (m != 0) {
@@ -119,7 +121,7 @@ REEL_INLINE Hit closest_hit(const SceneGeometry* g, const Ray* r, float t_max, i
                     continue;
                 }
                 if (sp > REEL_WIDE_STACK - 8) {
-                    *overflow = 1;
+                    counters->overflow = 1;
                     ref = cc[lowest_lane(m)];
                     continue;
                 }
@@ -143,6 +145,7 @@ REEL_INLINE Hit closest_hit(const SceneGeometry* g, const Ray* r, float t_max, i
         } else {
             int first, count;
             wide_leaf_range(g, ref, &first, &count);
+            REEL_COUNT(counters, triangle_tests, count);
             for (int i = first; i < first + count; ++i) {
                 const int prim = g->tri_indices[i];
                 intersect_triangle(r, g->triangles[prim], prim, &hit);
@@ -160,7 +163,8 @@ REEL_INLINE Hit closest_hit(const SceneGeometry* g, const Ray* r, float t_max, i
 
 /* 1 if any triangle blocks the ray at 0 < t < t_max (shadow rays: first blocker wins, so the
  * hit children are visited in lane order without sorting). */
-REEL_INLINE int any_hit(const SceneGeometry* g, const Ray* r, float t_max, int* overflow) {
+REEL_INLINE int any_hit(const SceneGeometry* g, const Ray* r, float t_max,
+                        TraversalCounters* counters) {
     if (g->triangle_count == 0) return 0;
     Hit hit;
     hit.t = t_max;
@@ -174,10 +178,11 @@ REEL_INLINE int any_hit(const SceneGeometry* g, const Ray* r, float t_max, int* 
             __global const WideNode* n = g->nodes + ref;
             const int8 c = vload8(0, n->child);
             int8 lanes;
+            REEL_COUNT(counters, node_visits, 1);
             wide_entry(n, &br, t_max, c, &lanes);
             int m = hit_bits(lanes);
             if (sp > REEL_WIDE_STACK - 8) {
-                *overflow = 1;
+                counters->overflow = 1;
             } else {
                 int cc[8];
                 vstore8(c, 0, cc);
@@ -188,6 +193,7 @@ REEL_INLINE int any_hit(const SceneGeometry* g, const Ray* r, float t_max, int* 
             wide_leaf_range(g, ref, &first, &count);
             for (int i = first; i < first + count; ++i) {
                 const int prim = g->tri_indices[i];
+                REEL_COUNT(counters, triangle_tests, 1);
                 if (intersect_triangle(r, g->triangles[prim], prim, &hit)) return 1;
             }
         }

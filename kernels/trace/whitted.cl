@@ -40,9 +40,9 @@ typedef struct RayStack {
 } RayStack;
 
 REEL_INLINE void push_ray(RayStack* st, float3 org, float3 dir, float3 weight, int depth,
-                          int* overflow) {
+                          TraversalCounters* counters) {
     if (st->size == REEL_RAY_STACK) {
-        *overflow = 1; /* impossible by the bound above; reported, never silent */
+        counters->overflow = 1; /* impossible by the bound above; reported, never silent */
         return;
     }
     st->org[st->size] = org;
@@ -56,13 +56,14 @@ REEL_INLINE void push_ray(RayStack* st, float3 org, float3 dir, float3 weight, i
  * primary ray hit geometry (alpha is the covered fraction of the samples). */
 REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
                                 const TraceParams* params, const Ray* primary, float* coverage,
-                                int* shadow_rays, int* secondary_rays, int* overflow) {
+                                int* shadow_rays, int* secondary_rays,
+                                TraversalCounters* counters) {
     const float3 background =
         (float3)(params->background_r, params->background_g, params->background_b);
     float3 colour = (float3)(0.0f);
     RayStack st;
     st.size = 0;
-    push_ray(&st, primary->org, primary->dir, (float3)(1.0f), 0, overflow);
+    push_ray(&st, primary->org, primary->dir, (float3)(1.0f), 0, counters);
     int first = 1;
     while (st.size > 0) {
         --st.size;
@@ -70,7 +71,7 @@ REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
         first = 0;
         const float3 w = st.weight[st.size];
         const int depth = st.depth[st.size];
-        const Hit hit = closest_hit(g, &ray, INFINITY, overflow);
+        const Hit hit = closest_hit(g, &ray, INFINITY, counters);
         if (hit.prim < 0) {
             colour += w * background;
             continue;
@@ -89,7 +90,7 @@ REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
 #endif
         const float kd = (1.0f - trans) * (1.0f - mirror);
         float3 radiance = (kd * params->ambient) * sf.albedo +
-                          direct_light(g, s, &sf, ray.dir, kd, shadow_rays, overflow);
+                          direct_light(g, s, &sf, ray.dir, kd, shadow_rays, counters);
 #ifdef REEL_HAS_EMISSION
         radiance += (float3)(sf.m.emission_r, sf.m.emission_g, sf.m.emission_b);
 #endif
@@ -109,7 +110,7 @@ REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
                 const float3 t_dir = normalize(eta * ray.dir + (eta * cos_i - cos_t) * sf.ns);
                 const float3 n_out = dot(t_dir, sf.ng) >= 0.0f ? sf.ng : -sf.ng;
                 push_ray(&st, offset_ray(sf.p, n_out, sf.offset), t_dir, w_refract, depth + 1,
-                         overflow);
+                         counters);
                 ++*secondary_rays;
             }
         }
@@ -119,7 +120,7 @@ REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
             const float3 r_dir = ray.dir - (2.0f * dot(ray.dir, sf.ns)) * sf.ns;
             const float3 n_out = dot(r_dir, sf.ng) >= 0.0f ? sf.ng : -sf.ng;
             push_ray(&st, offset_ray(sf.p, n_out, sf.offset), r_dir, w_reflect, depth + 1,
-                     overflow);
+                     counters);
             ++*secondary_rays;
         }
 #endif
@@ -138,16 +139,18 @@ REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
  *   without the split every ray's setup latency sat on the critical path between two
  *   traversals (as its own loop the set-ups overlap).
  *
- * counts: one uint4 per work-item (primary, shadow, secondary, overflow), summed by
- * count_rays.cl. Per-item slots instead of a local-memory reduction and global atomics. */
+ * counts: one uint8 per work-item (REEL_COUNTER_*: rays by kind, overflow, and in the counting
+ * variant node visits and triangle tests), summed by count_rays.cl. Per-item slots instead of
+ * a local-memory reduction and global atomics. */
 __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted(
     __global const Triangle* triangles, __global const WideNode* nodes,
     __global const BvhNode* binary_nodes, __global const int* tri_indices,
     __global const u32* material_ids, __global const TraceMaterial* materials,
     __global const TraceLight* lights, __global const float* normals, __global const float* uvs,
     __global const TextureInfo* textures, __global const float4* texels, TraceParams params,
-    __global float4* image, __global uint4* counts) {
-    int primary = 0, shadow = 0, secondary = 0, overflow = 0;
+    __global float4* image, __global uint8* counts) {
+    int primary = 0, shadow = 0, secondary = 0;
+    TraversalCounters tc = traversal_counters();
     const SceneGeometry g =
         scene_geometry(triangles, nodes, binary_nodes, tri_indices, params.triangle_count);
     SceneShading s;
@@ -175,8 +178,8 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted
             camera_ray_span(&params, x0, y, i, j, rays);
             for (int k = 0; k < span; ++k) {
                 ++primary;
-                colour[k] += trace_sample(&g, &s, &params, &rays[k], &coverage[k], &shadow,
-                                          &secondary, &overflow);
+                colour[k] +=
+                    trace_sample(&g, &s, &params, &rays[k], &coverage[k], &shadow, &secondary, &tc);
             }
         }
     }
@@ -197,8 +200,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted
             if (inside) {
                 const Ray r = primaries[lid];
                 ++primary;
-                colour +=
-                    trace_sample(&g, &s, &params, &r, &coverage, &shadow, &secondary, &overflow);
+                colour += trace_sample(&g, &s, &params, &r, &coverage, &shadow, &secondary, &tc);
             }
             barrier(CLK_LOCAL_MEM_FENCE);
         }
@@ -206,5 +208,6 @@ __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted
     if (inside) image[y * params.width + x] = (float4)(colour * inv_spp, coverage * inv_spp);
 #endif
     counts[get_global_id(0)] =
-        (uint4)((uint)primary, (uint)shadow, (uint)secondary, (uint)overflow);
+        (uint8)((uint)primary, (uint)shadow, (uint)secondary, (uint)tc.overflow, tc.node_visits,
+                tc.triangle_tests, 0u, 0u);
 }

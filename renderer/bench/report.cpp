@@ -170,14 +170,17 @@ std::string trace_section(const std::string& dir) {
     return s + image_link(dir, "trace.png", "trace throughput");
 }
 
-// "On the Pareto front: A, B and C." naming the rows whose pareto cell is 1.
-std::string pareto_sentence(const CsvTable& t,
-                            const std::function<std::string(std::size_t)>& name) {
+// "On the Pareto front: A, B and C." naming the rows whose `column` cell is 1; `front` names
+// the front ("Pareto front", "counted Pareto front").
+std::string pareto_sentence(const CsvTable& t, const std::function<std::string(std::size_t)>& name,
+                            const std::string& column = "pareto",
+                            const std::string& front = "Pareto front") {
     std::vector<std::string> names;
     for (std::size_t r = 0; r < t.row_count(); ++r)
-        if (t.cell(r, "pareto") == "1") names.push_back(name(r));
-    if (names.empty()) return "No setting is on the Pareto front (no rows, or NaN objectives).\n\n";
-    std::string s = "On the Pareto front (" + std::to_string(names.size()) + " of " +
+        if (t.cell(r, column) == "1") names.push_back(name(r));
+    if (names.empty())
+        return "No setting is on the " + front + " (no rows, or NaN objectives).\n\n";
+    std::string s = "On the " + front + " (" + std::to_string(names.size()) + " of " +
                     std::to_string(t.row_count()) + "): ";
     for (std::size_t i = 0; i < names.size(); ++i)
         s += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
@@ -192,21 +195,28 @@ std::string speed_error_section(const std::string& dir) {
             s += "BVH settings on " + t.cell(0, "scene") + " (" + t.cell(0, "triangles") +
                  " triangles), gpu builder with top_bins = bins. SAH excess is over the sweep "
                  "oracle with the same leaf size. **Bold** rows are on the Pareto front of "
-                 "(build ms, SAH excess, trace ms).\n\n";
-        MdTable md({"bins", "leaf", "build ms", "SAH", "SAH excess", "trace ms", "build + trace ms",
-                    "Pareto"});
+                 "(build ms, SAH excess, trace ms), which the machine's timing noise moves. "
+                 "The counted front uses work that does not move between runs: the build's "
+                 "bytes (bytes model), the SAH excess, and trace work per ray (wide-node visits "
+                 "x K_T + triangle tests x K_I, from the counting trace variant).\n\n";
+        MdTable md({"bins", "leaf", "build ms", "build MB", "SAH", "SAH excess", "trace ms",
+                    "nodes / ray", "tris / ray", "Pareto", "counted Pareto"});
         for (std::size_t r = 0; r < t.row_count(); ++r) {
             const bool p = t.cell(r, "pareto") == "1";
             auto b = [&](const std::string& x) { return p ? "**" + x + "**" : x; };
             md.add({b(t.cell(r, "bins")), b(t.cell(r, "leaf_size")),
-                    b(fixed(t.number(r, "build_ms"))), fixed(t.number(r, "sah_cost"), 3),
+                    b(fixed(t.number(r, "build_ms"))), fixed(t.number(r, "build_bytes") / 1e6),
+                    fixed(t.number(r, "sah_cost"), 3),
                     b(fixed(100 * t.number(r, "sah_excess")) + "%"),
-                    b(fixed(t.number(r, "trace_ms"))), fixed(t.number(r, "frame_ms")),
-                    p ? "yes" : ""});
+                    b(fixed(t.number(r, "trace_ms"))), fixed(t.number(r, "node_visits_per_ray")),
+                    fixed(t.number(r, "triangle_tests_per_ray")), p ? "yes" : "",
+                    t.cell(r, "pareto_counted") == "1" ? "yes" : ""});
         }
-        s += md.str() + pareto_sentence(t, [&](std::size_t r) {
-                 return "bins " + t.cell(r, "bins") + " / leaf " + t.cell(r, "leaf_size");
-             });
+        const auto setting = [&](std::size_t r) {
+            return "bins " + t.cell(r, "bins") + " / leaf " + t.cell(r, "leaf_size");
+        };
+        s += md.str() + pareto_sentence(t, setting) +
+             pareto_sentence(t, setting, "pareto_counted", "counted Pareto front");
         s += image_link(dir, "speed_error_bvh.png", "BVH settings");
     }
     if (exists_in(dir, "speed_error_image.csv")) {

@@ -10,6 +10,7 @@
 
 #include "bvh/builder.h"
 #include "bvh/tree_stats.h"
+#include "renderer/bench/bytes_model.h"
 #include "renderer/bench/device_limits.h"
 #include "renderer/bench/device_upload.h"
 #include "renderer/bench/image_error.h"
@@ -30,6 +31,15 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 
 Camera camera_of(const FrameScene& scene) {
     return scene.camera ? *scene.camera : framing_camera(scene.triangles);
+}
+
+// The counted cost of a frame's rays through a tree: wide-node fetches and triangle tests per
+// ray, weighed as the SAH weighs them (K_T, K_I). Counts do not move between runs.
+double trace_work_per_ray(const TraceStats& s, const BuildSettings& b) {
+    return s.rays() > 0 ? (b.k_traversal * static_cast<double>(s.node_visits) +
+                           b.k_intersect * static_cast<double>(s.triangle_tests)) /
+                              static_cast<double>(s.rays())
+                        : 0.0;
 }
 
 void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
@@ -53,7 +63,11 @@ void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
     struct Row {
         int bins, leaf;
         double build_ms, sah, trace_ms;
+        double build_bytes;                        // bytes model (renderer/bench/bytes_model.h)
+        double node_visits, triangle_tests, work;  // per ray, counted
     };
+    Tracer counter(cl);  // the counting variant, kept apart from the timed renders
+    counter.set_work_counting(true);
     std::vector<Row> rows;
     for (const int bins : o.bins) {
         for (const int leaf : o.leaf_sizes) {
@@ -73,11 +87,23 @@ void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
                 tracer.render(scene, tris, bvh, camera, render, &stats);
                 trace_ms.push_back(stats.trace_ms);
             }
-            const double sah = builder->last_tree_stats().sah_cost;
-            rows.push_back({bins, leaf, median(build_ms), sah, median(trace_ms)});
-            std::printf("  bins %2d leaf %d: build %8.2f ms  sah %9.3f (%+.2f%%)  trace %8.2f ms\n",
-                        bins, leaf, rows.back().build_ms, sah, 100 * (sah / sweep_sah[leaf] - 1),
-                        rows.back().trace_ms);
+            const TreeStats tree = builder->last_tree_stats();
+            const double bytes =
+                estimate_build_traffic(n, tree.nodes, level_work(builder->last_levels()), s)
+                    .total_bytes;
+            TraceStats counted;
+            counter.render(scene, tris, bvh, camera, render, &counted);
+            const double rays = std::max<double>(1, static_cast<double>(counted.rays()));
+            rows.push_back({bins, leaf, median(build_ms), tree.sah_cost, median(trace_ms), bytes,
+                            static_cast<double>(counted.node_visits) / rays,
+                            static_cast<double>(counted.triangle_tests) / rays,
+                            trace_work_per_ray(counted, s)});
+            const Row& r = rows.back();
+            std::printf(
+                "  bins %2d leaf %d: build %8.2f ms %7.1f MB  sah %9.3f (%+.2f%%)  trace %8.2f ms"
+                "  %.2f nodes + %.2f tris per ray\n",
+                bins, leaf, r.build_ms, r.build_bytes / 1e6, r.sah,
+                100 * (r.sah / sweep_sah[leaf] - 1), r.trace_ms, r.node_visits, r.triangle_tests);
             std::fflush(stdout);
         }
     }
@@ -85,13 +111,21 @@ void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
     for (const Row& r : rows)
         points.push_back({r.build_ms, r.sah / sweep_sah[r.leaf] - 1, r.trace_ms});
     const std::vector<bool> front = pareto_front(points);
+    // The same trade-off in counted work (build bytes, SAH excess, work per ray): a front that
+    // is the same on every run, where the timed one moves with the machine's noise.
+    std::vector<std::vector<double>> counted_points;
+    for (const Row& r : rows)
+        counted_points.push_back({r.build_bytes, r.sah / sweep_sah[r.leaf] - 1, r.work});
+    const std::vector<bool> counted_front = pareto_front(counted_points);
     CsvTable t(speed_error_bvh_columns());
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const Row& r = rows[i];
         t.add_row({o.bvh_scene, csv_number(n), csv_number(r.bins), csv_number(r.leaf),
                    csv_number(r.build_ms), csv_number(r.sah), csv_number(sweep_sah[r.leaf]),
                    csv_number(r.sah / sweep_sah[r.leaf] - 1), csv_number(r.trace_ms),
-                   csv_number(r.build_ms + r.trace_ms), front[i] ? "1" : "0"});
+                   csv_number(r.build_ms + r.trace_ms), front[i] ? "1" : "0",
+                   csv_number(r.build_bytes), csv_number(r.node_visits),
+                   csv_number(r.triangle_tests), csv_number(r.work), counted_front[i] ? "1" : "0"});
     }
     t.write(path_in(o.out, "speed_error_bvh.csv"));
 }
@@ -177,9 +211,22 @@ void image_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
 }  // namespace
 
 const std::vector<std::string>& speed_error_bvh_columns() {
-    static const std::vector<std::string> columns = {
-        "scene",     "triangles",  "bins",     "leaf_size", "build_ms", "sah_cost",
-        "sweep_sah", "sah_excess", "trace_ms", "frame_ms",  "pareto"};
+    static const std::vector<std::string> columns = {"scene",
+                                                     "triangles",
+                                                     "bins",
+                                                     "leaf_size",
+                                                     "build_ms",
+                                                     "sah_cost",
+                                                     "sweep_sah",
+                                                     "sah_excess",
+                                                     "trace_ms",
+                                                     "frame_ms",
+                                                     "pareto",
+                                                     "build_bytes",
+                                                     "node_visits_per_ray",
+                                                     "triangle_tests_per_ray",
+                                                     "trace_work_per_ray",
+                                                     "pareto_counted"};
     return columns;
 }
 

@@ -146,6 +146,10 @@ TEST(OfflineCompile, TraceLayoutAndPoseProgramsCompileForNvidiaAndAmd) {
             for (const int max_depth : {0, 6})
                 variants.push_back({"trace/whitted.cl",
                                     trace_defines(f, max_depth) + pixel_mapping_defines(mapping)});
+        // The counting variant (Tracer::set_work_counting), with every feature on.
+        variants.push_back(
+            {"trace/whitted.cl",
+             trace_defines(all, 6) + pixel_mapping_defines(mapping) + " -D REEL_COUNT_WORK"});
         variants.push_back({"bench/cast.cl", pixel_mapping_defines(mapping)});
     }
     variants.push_back({"trace/count_rays.cl", ""});

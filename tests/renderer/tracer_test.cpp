@@ -136,6 +136,33 @@ TEST(Tracer, RenderIsDeterministicAndReusesBuffers) {
     EXPECT_LT(test::compare_images(c, r).mean_abs, 1e-3);
 }
 
+// The counting variant renders the same image, bit for bit, and counts its work exactly: the
+// same counts on a second render, at least one node per traced ray, nothing without it.
+TEST(Tracer, WorkCountingKeepsTheImageAndCountsReproducibly) {
+    const TestScene t = test::mirror_scene();
+    Tracer tracer(test::shared_context());
+    TraceStats plain, counted, again;
+    const Image a = test::render_device(t.scene, t.camera, t.settings, &plain, &tracer);
+    tracer.set_work_counting(true);
+    const Image b = test::render_device(t.scene, t.camera, t.settings, &counted, &tracer);
+    const Image c = test::render_device(t.scene, t.camera, t.settings, &again, &tracer);
+    EXPECT_EQ(a.rgba, b.rgba);
+    EXPECT_EQ(b.rgba, c.rgba);
+    EXPECT_EQ(plain.node_visits, 0);
+    EXPECT_EQ(plain.triangle_tests, 0);
+    EXPECT_EQ(counted.rays(), plain.rays());
+    EXPECT_GE(counted.node_visits, counted.rays());  // every traced ray fetches the root
+    EXPECT_GT(counted.triangle_tests, counted.primary_rays / 2);  // most primaries hit
+    EXPECT_LE(counted.triangle_tests,
+              counted.rays() * static_cast<long long>(t.scene.triangles.size()));
+    EXPECT_EQ(again.node_visits, counted.node_visits);
+    EXPECT_EQ(again.triangle_tests, counted.triangle_tests);
+    tracer.set_work_counting(false);
+    TraceStats off;
+    test::render_device(t.scene, t.camera, t.settings, &off, &tracer);
+    EXPECT_EQ(off.node_visits, 0);
+}
+
 TEST(Tracer, EmptySceneShowsBackground) {
     FrameScene scene;
     RenderSettings s;

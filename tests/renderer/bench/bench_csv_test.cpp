@@ -19,7 +19,8 @@ TEST(BuildCsv, ColumnsArePinned) {
 }
 
 TEST(SpeedErrorCsv, MarksTheParetoColumn) {
-    EXPECT_EQ(speed_error_bvh_columns().back(), "pareto");
+    EXPECT_EQ(speed_error_bvh_columns()[10], "pareto");
+    EXPECT_EQ(speed_error_bvh_columns().back(), "pareto_counted");
     EXPECT_EQ(speed_error_image_columns().back(), "pareto");
 }
 

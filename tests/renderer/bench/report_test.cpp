@@ -224,13 +224,21 @@ TEST_F(ReportTest, PaperRowsWithoutAComparableGpuPointSaySo) {
 TEST_F(ReportTest, ParetoSettingsAreNamed) {
     write_machine();
     CsvTable t(speed_error_bvh_columns());
-    t.add_row({"s", "100", "16", "4", "5", "10", "9.9", "0.01", "7", "12", "1"});
-    t.add_row({"s", "100", "4", "1", "9", "11", "9.9", "0.11", "9", "18", "0"});
-    t.add_row({"s", "100", "64", "2", "8", "10", "9.9", "0.01", "6", "14", "1"});
+    // ... pareto, build_bytes, node visits, triangle tests, work per ray, pareto_counted
+    t.add_row({"s", "100", "16", "4", "5", "10", "9.9", "0.01", "7", "12", "1", "3e6", "9", "4",
+               "13", "0"});
+    t.add_row({"s", "100", "4", "1", "9", "11", "9.9", "0.11", "9", "18", "0", "1e6", "12", "2",
+               "14", "1"});
+    t.add_row({"s", "100", "64", "2", "8", "10", "9.9", "0.01", "6", "14", "1", "4e6", "8", "3",
+               "11", "1"});
     t.write(path("speed_error_bvh.csv"));
     const std::string md = report_markdown(dir_);
     EXPECT_NE(md.find("On the Pareto front (2 of 3): bins 16 / leaf 4 and bins 64 / leaf 2."),
               std::string::npos)
+        << md;
+    EXPECT_NE(
+        md.find("On the counted Pareto front (2 of 3): bins 4 / leaf 1 and bins 64 / leaf 2."),
+        std::string::npos)
         << md;
 }
 
