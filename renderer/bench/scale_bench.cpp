@@ -219,8 +219,13 @@ void run_scale_bench(const ScaleOptions& o) {
             }
             point_rows.push_back(row);
         }
+        // Interleaved rounds; in each, a builder's timed build follows an untimed one of its
+        // own, so that every builder is timed as a frame loop runs it, its threads awake and
+        // its caches its own, not straight after the other builders left it idle for their
+        // turns (which cost PoCL's two threads more than TBB's).
         for (int r = 0; r < o.repeat; ++r) {
             for (std::size_t b = 0; b < contenders.size(); ++b) {
+                contenders[b].build(tris, nullptr);
                 point_rows[b].last = contenders[b].build(tris, nullptr);
                 point_rows[b].ms.push_back(point_rows[b].last.total_ms);
             }

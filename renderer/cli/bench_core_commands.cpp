@@ -96,7 +96,9 @@ void add_bench_scale_command(CLI::App& bench, int& exit_code) {
         ->delimiter(',')
         ->check(CLI::IsMember(scale_contender_names()))
         ->capture_default_str();
-    scale->add_option("--repeat", o->repeat, "timed builds per builder after a warm-up")
+    scale
+        ->add_option("--repeat", o->repeat,
+                     "interleaved rounds; in each, every builder builds once untimed, then timed")
         ->check(CLI::Range(1, 100))
         ->capture_default_str();
     scale->add_option("--sweep-limit", o->sweep_limit, "skip sweep above this many triangles")
