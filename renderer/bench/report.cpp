@@ -197,8 +197,8 @@ std::string speed_error_section(const std::string& dir) {
                  "oracle with the same leaf size. **Bold** rows are on the Pareto front of "
                  "(build ms, SAH excess, trace ms), which the machine's timing noise moves. "
                  "The counted front uses work that does not move between runs: the build's "
-                 "bytes (bytes model), the SAH excess, and trace work per ray (wide-node visits "
-                 "x K_T + triangle tests x K_I, from the counting trace variant).\n\n";
+                 "bytes (bytes model) against trace work per ray (wide-node visits x K_T + "
+                 "triangle tests x K_I, from the counting trace variant).\n\n";
         MdTable md({"bins", "leaf", "build ms", "build MB", "SAH", "SAH excess", "trace ms",
                     "nodes / ray", "tris / ray", "Pareto", "counted Pareto"});
         for (std::size_t r = 0; r < t.row_count(); ++r) {

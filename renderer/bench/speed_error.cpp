@@ -111,11 +111,11 @@ void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
     for (const Row& r : rows)
         points.push_back({r.build_ms, r.sah / sweep_sah[r.leaf] - 1, r.trace_ms});
     const std::vector<bool> front = pareto_front(points);
-    // The same trade-off in counted work (build bytes, SAH excess, work per ray): a front that
-    // is the same on every run, where the timed one moves with the machine's noise.
+    // The same trade-off in counted work: build bytes against trace work per ray, a front that
+    // is the same on every run, where the timed one moves with the machine's noise. The SAH
+    // excess is left out: it predicts the trace work, which is counted here.
     std::vector<std::vector<double>> counted_points;
-    for (const Row& r : rows)
-        counted_points.push_back({r.build_bytes, r.sah / sweep_sah[r.leaf] - 1, r.work});
+    for (const Row& r : rows) counted_points.push_back({r.build_bytes, r.work});
     const std::vector<bool> counted_front = pareto_front(counted_points);
     CsvTable t(speed_error_bvh_columns());
     for (std::size_t i = 0; i < rows.size(); ++i) {

@@ -6,7 +6,7 @@
 //   Beside the times, counted work that does not move between runs: the build's bytes (the
 //   bytes model) and, from the counting trace variant, wide-node visits and triangle tests
 //   per ray (weighed K_T and K_I into trace work per ray); pareto_counted is the front over
-//   (build bytes, SAH excess, trace work per ray).
+//   (build bytes, trace work per ray).
 // - Image: device (float) renders at spp 1/4/16/64 and the double-precision reference at spp
 //   1/4/16 -> frame ms vs RMSE, PSNR and max error (OIIO compare) against the double reference
 //   at spp 64. Pareto front over (frame ms, RMSE), RMSE at 3 significant digits.
