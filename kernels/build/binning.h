@@ -79,6 +79,17 @@ REEL_INLINE int float_order_key(float f) {
 
 REEL_INLINE float float_from_order_key(int k) { return as_float(k >= 0 ? k : k ^ 0x7FFFFFFF); }
 
+/* The bins of the triangle with box `box` on the three axes, kept in bin_of[i] so that the
+ * partition knows each side without gathering the box again. */
+REEL_INLINE int4 bin_triangle(Aabb box, BinMapping3 m, int nb, __global uchar4* bin_of, int i) {
+    const f32x4 c = aabb_centroid(box);
+    const int4 b =
+        (int4)(bin_index(c.x, m.lo[0], m.scale[0], nb), bin_index(c.y, m.lo[1], m.scale[1], nb),
+               bin_index(c.z, m.lo[2], m.scale[2], nb), 0);
+    bin_of[i] = convert_uchar4(b);
+    return b;
+}
+
 #ifndef REEL_BIN_SHARED_ATOMICS
 /* Bins indices[begin, end) (this group's share; boxes[i] is the box of triangle indices[i])
  * into 3 * nb bins and leaves the group's
@@ -95,11 +106,8 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
     for (int j = 0; j < nb3; ++j) mine[j] = bin_empty();
     GROUP_LOOP_BEGIN(i, begin, end)
     const Aabb box = boxes[i]; /* boxes travel with their ids: read in order */
-    const f32x4 c = aabb_centroid(box);
-    const int bx = bin_index(c.x, m.lo[0], m.scale[0], nb);
-    const int by = bin_index(c.y, m.lo[1], m.scale[1], nb);
-    const int bz = bin_index(c.z, m.lo[2], m.scale[2], nb);
-    bin_of[i] = (uchar4)((uchar)bx, (uchar)by, (uchar)bz, (uchar)0);
+    const int4 b = bin_triangle(box, m, nb, bin_of, i);
+    const int bx = b.x, by = b.y, bz = b.z;
     bin_add(&mine[bx], box);
     bin_add(&mine[nb + by], box);
     bin_add(&mine[2 * nb + bz], box);
@@ -163,11 +171,8 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
     barrier(CLK_LOCAL_MEM_FENCE);
     GROUP_LOOP_BEGIN(i, begin, end)
     const Aabb box = boxes[i]; /* boxes travel with their ids: read in order */
-    const f32x4 c = aabb_centroid(box);
-    const int bx = bin_index(c.x, m.lo[0], m.scale[0], nb);
-    const int by = bin_index(c.y, m.lo[1], m.scale[1], nb);
-    const int bz = bin_index(c.z, m.lo[2], m.scale[2], nb);
-    bin_of[i] = (uchar4)((uchar)bx, (uchar)by, (uchar)bz, (uchar)0);
+    const int4 b = bin_triangle(box, m, nb, bin_of, i);
+    const int bx = b.x, by = b.y, bz = b.z;
     bin_add_atomic(&bins[bx * REEL_BIN_INTS], box);
     bin_add_atomic(&bins[(nb + by) * REEL_BIN_INTS], box);
     bin_add_atomic(&bins[(2 * nb + bz) * REEL_BIN_INTS], box);

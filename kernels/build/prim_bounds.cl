@@ -57,19 +57,11 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG, 1, 1))) void prim_bounds(
     box_acc = aabb_union(box_acc, box);
     centroid_acc = aabb_grow_point(centroid_acc, aabb_centroid(box));
     GROUP_LOOP_END
-    Bounds6 mine;
-    mine.lo[0] = box_acc.lo.x;
-    mine.lo[1] = box_acc.lo.y;
-    mine.lo[2] = box_acc.lo.z;
-    mine.hi[0] = box_acc.hi.x;
-    mine.hi[1] = box_acc.hi.y;
-    mine.hi[2] = box_acc.hi.z;
-    mine.lo[3] = centroid_acc.lo.x;
-    mine.lo[4] = centroid_acc.lo.y;
-    mine.lo[5] = centroid_acc.lo.z;
-    mine.hi[3] = centroid_acc.hi.x;
-    mine.hi[4] = centroid_acc.hi.y;
-    mine.hi[5] = centroid_acc.hi.z;
+    Bounds6 mine; /* box lo xyz then centroid lo xyz, the same for hi */
+    vstore3(box_acc.lo.xyz, 0, mine.lo);
+    vstore3(centroid_acc.lo.xyz, 1, mine.lo);
+    vstore3(box_acc.hi.xyz, 0, mine.hi);
+    vstore3(centroid_acc.hi.xyz, 1, mine.hi);
     if (bad < n) atomic_min(first_bad, bad);
     bounds6_reduce_group(scratch, mine);
     if (get_local_id(0) == 0) partials[get_group_id(0)] = scratch[0];
