@@ -19,16 +19,16 @@ REEL_INLINE int2 count_sides(SplitDecision d, __global const uchar4* bin_of,
                              __global uchar* sides) {
     int nl = 0, nr = 0;
     GROUP_LOOP_BEGIN(i, begin, end)
-    int left;
-    if (d.mode == REEL_SPLIT_INDEX) {
-        left = indices[i] <= d.position;
-    } else {
-        const uchar4 b = bin_of[i];
-        left = (d.axis == 0 ? b.x : (d.axis == 1 ? b.y : b.z)) < d.position;
-    }
-    sides[i] = (uchar)left;
-    nl += left;
-    nr += 1 - left;
+        int left;
+        if (d.mode == REEL_SPLIT_INDEX) {
+            left = indices[i] <= d.position;
+        } else {
+            const uchar4 b = bin_of[i];
+            left = (d.axis == 0 ? b.x : (d.axis == 1 ? b.y : b.z)) < d.position;
+        }
+        sides[i] = (uchar)left;
+        nl += left;
+        nr += 1 - left;
     GROUP_LOOP_END
     return (int2)(nl, nr);
 }
@@ -45,18 +45,18 @@ REEL_INLINE void scatter_sides(__global const uchar* sides, __global const int* 
                                int out_r, __local Aabb* centroids) {
     Aabb lc = aabb_empty(), rc = aabb_empty();
     GROUP_LOOP_BEGIN(i, begin, end)
-    const Aabb box = boxes_in[i];
-    const f32x4 c = aabb_centroid(box);
-    int dst;
-    if (sides[i]) {
-        dst = out_l++;
-        lc = aabb_grow_point(lc, c);
-    } else {
-        dst = out_r++;
-        rc = aabb_grow_point(rc, c);
-    }
-    indices_out[dst] = indices_in[i];
-    boxes_out[dst] = box;
+        const Aabb box = boxes_in[i];
+        const f32x4 c = aabb_centroid(box);
+        int dst;
+        if (sides[i]) {
+            dst = out_l++;
+            lc = aabb_grow_point(lc, c);
+        } else {
+            dst = out_r++;
+            rc = aabb_grow_point(rc, c);
+        }
+        indices_out[dst] = indices_in[i];
+        boxes_out[dst] = box;
     GROUP_LOOP_END
     centroids[0] = lc;
     centroids[1] = rc;

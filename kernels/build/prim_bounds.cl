@@ -49,13 +49,13 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG, 1, 1))) void prim_bounds(
     Aabb box_acc = aabb_empty(), centroid_acc = aabb_empty();
     int bad = n;
     GROUP_LOOP_BEGIN(i, begin, end)
-    const Triangle t = triangles[i];
-    if (!triangle_is_finite(t)) bad = min(bad, i);
-    const Aabb box = triangle_bounds(t);
-    boxes[i] = box;
-    indices[i] = i;
-    box_acc = aabb_union(box_acc, box);
-    centroid_acc = aabb_grow_point(centroid_acc, aabb_centroid(box));
+        const Triangle t = triangles[i];
+        if (!triangle_is_finite(t)) bad = min(bad, i);
+        const Aabb box = triangle_bounds(t);
+        boxes[i] = box;
+        indices[i] = i;
+        box_acc = aabb_union(box_acc, box);
+        centroid_acc = aabb_grow_point(centroid_acc, aabb_centroid(box));
     GROUP_LOOP_END
     Bounds6 mine; /* box lo xyz then centroid lo xyz, the same for hi */
     vstore3(box_acc.lo.xyz, 0, mine.lo);
