@@ -43,12 +43,8 @@ REEL_INLINE BinMapping3 bin_mapping_for(Aabb centroids, int nb) {
     return m;
 }
 
-/* Whether the node can only split by id. With a valid axis there is always an SAH split
- * (the node's extreme centroids land in its first and last bins), so choose_split() reads
- * the id range only when no axis is valid, and the binning gathers it only then. */
 REEL_INLINE int bin_mapping_needs_ids(BinMapping3 m) {
-    return !(bin_axis_valid(m.scale[0]) || bin_axis_valid(m.scale[1]) ||
-             bin_axis_valid(m.scale[2]));
+    return bin_needs_id_range(m.scale[0], m.scale[1], m.scale[2]);
 }
 
 /* The id range of indices[begin, end) (this work-item's part of it), for an id split. */
@@ -58,8 +54,8 @@ REEL_INLINE BinHeader id_range_of_share(__global const int* indices, int begin, 
     r.id_hi = INT_MIN;
     r.pad0 = r.pad1 = 0;
     GROUP_LOOP_BEGIN(i, begin, end)
-    r.id_lo = min(r.id_lo, indices[i]);
-    r.id_hi = max(r.id_hi, indices[i]);
+        r.id_lo = min(r.id_lo, indices[i]);
+        r.id_hi = max(r.id_hi, indices[i]);
     GROUP_LOOP_END
     return r;
 }
@@ -105,12 +101,11 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
     __local Bin* mine = scratch + lid * nb3;
     for (int j = 0; j < nb3; ++j) mine[j] = bin_empty();
     GROUP_LOOP_BEGIN(i, begin, end)
-    const Aabb box = boxes[i]; /* boxes travel with their ids: read in order */
-    const int4 b = bin_triangle(box, m, nb, bin_of, i);
-    const int bx = b.x, by = b.y, bz = b.z;
-    bin_add(&mine[bx], box);
-    bin_add(&mine[nb + by], box);
-    bin_add(&mine[2 * nb + bz], box);
+        const Aabb box = boxes[i]; /* boxes travel with their ids: read in order */
+        const int4 b = bin_triangle(box, m, nb, bin_of, i);
+        bin_add(&mine[b.x], box);
+        bin_add(&mine[nb + b.y], box);
+        bin_add(&mine[2 * nb + b.z], box);
     GROUP_LOOP_END
     /* the id range only where an id split can follow; an empty share otherwise */
     ids[lid] = id_range_of_share(indices, begin, bin_mapping_needs_ids(m) ? end : begin);
@@ -170,12 +165,11 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
     }
     barrier(CLK_LOCAL_MEM_FENCE);
     GROUP_LOOP_BEGIN(i, begin, end)
-    const Aabb box = boxes[i]; /* boxes travel with their ids: read in order */
-    const int4 b = bin_triangle(box, m, nb, bin_of, i);
-    const int bx = b.x, by = b.y, bz = b.z;
-    bin_add_atomic(&bins[bx * REEL_BIN_INTS], box);
-    bin_add_atomic(&bins[(nb + by) * REEL_BIN_INTS], box);
-    bin_add_atomic(&bins[(2 * nb + bz) * REEL_BIN_INTS], box);
+        const Aabb box = boxes[i]; /* boxes travel with their ids: read in order */
+        const int4 b = bin_triangle(box, m, nb, bin_of, i);
+        bin_add_atomic(&bins[b.x * REEL_BIN_INTS], box);
+        bin_add_atomic(&bins[(nb + b.y) * REEL_BIN_INTS], box);
+        bin_add_atomic(&bins[(2 * nb + b.z) * REEL_BIN_INTS], box);
     GROUP_LOOP_END
     if (bin_mapping_needs_ids(m)) {
         const BinHeader mine = id_range_of_share(indices, begin, end);

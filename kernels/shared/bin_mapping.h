@@ -16,6 +16,13 @@ REEL_INLINE float bin_scale(float lo, float hi, i32 bins) {
 
 REEL_INLINE i32 bin_axis_valid(float scale) { return scale > 0.0f; }
 
+/* Whether a node with these axis scales can only split by id, the one case choose_split()
+ * reads the node's id range, so binning gathers it only then. With a valid axis there is always
+ * an SAH split: the node's extreme centroids land in its first and last bins. */
+REEL_INLINE i32 bin_needs_id_range(float scale_x, float scale_y, float scale_z) {
+    return !(bin_axis_valid(scale_x) || bin_axis_valid(scale_y) || bin_axis_valid(scale_z));
+}
+
 REEL_INLINE i32 bin_index(float centroid, float lo, float scale, i32 bins) {
     const i32 b = (i32)((centroid - lo) * scale);
     return b < 0 ? 0 : (b > bins - 1 ? bins - 1 : b);

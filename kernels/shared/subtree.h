@@ -103,13 +103,12 @@ REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids, i32
             bz->box = aabb_union(bz->box, box);
             bz->count += 1;
         }
-        /* The id range only for a node with no valid axis, the one case choose_split() reads
-         * it (with a valid axis the extreme centroids fill the first and last bins). */
+        /* The id range only where an id split can follow (bin_needs_id_range). */
         BinHeader range;
         range.id_lo = 0x7FFFFFFF;
         range.id_hi = -0x7FFFFFFF - 1;
         range.pad0 = range.pad1 = 0;
-        if (!(bin_axis_valid(scale.x) || bin_axis_valid(scale.y) || bin_axis_valid(scale.z))) {
+        if (bin_needs_id_range(scale.x, scale.y, scale.z)) {
             for (i32 k = it.lo; k < it.lo + it.count; ++k) {
                 const i32 id = ids[k];
                 range.id_lo = id < range.id_lo ? id : range.id_lo;

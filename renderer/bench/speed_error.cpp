@@ -33,13 +33,20 @@ Camera camera_of(const FrameScene& scene) {
     return scene.camera ? *scene.camera : framing_camera(scene.triangles);
 }
 
-// The counted cost of a frame's rays through a tree: wide-node fetches and triangle tests per
-// ray, weighed as the SAH weighs them (K_T, K_I). Counts do not move between runs.
-double trace_work_per_ray(const TraceStats& s, const BuildSettings& b) {
-    return s.rays() > 0 ? (b.k_traversal * static_cast<double>(s.node_visits) +
-                           b.k_intersect * static_cast<double>(s.triangle_tests)) /
-                              static_cast<double>(s.rays())
-                        : 0.0;
+// The counted work of a frame's rays through a tree, per ray: wide-node fetches, triangle
+// tests, and both weighed as the SAH weighs them (K_T, K_I). Counts do not move between runs.
+struct WorkPerRay {
+    double node_visits = 0, triangle_tests = 0, work = 0;
+};
+
+WorkPerRay work_per_ray(const TraceStats& s, const BuildSettings& b) {
+    WorkPerRay w;
+    if (s.rays() == 0) return w;
+    const double rays = static_cast<double>(s.rays());
+    w.node_visits = static_cast<double>(s.node_visits) / rays;
+    w.triangle_tests = static_cast<double>(s.triangle_tests) / rays;
+    w.work = b.k_traversal * w.node_visits + b.k_intersect * w.triangle_tests;
+    return w;
 }
 
 void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
@@ -63,8 +70,8 @@ void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
     struct Row {
         int bins, leaf;
         double build_ms, sah, trace_ms;
-        double build_bytes;                        // bytes model (renderer/bench/bytes_model.h)
-        double node_visits, triangle_tests, work;  // per ray, counted
+        double build_bytes;  // bytes model (renderer/bench/bytes_model.h)
+        WorkPerRay counted;
     };
     Tracer counter(cl);  // the counting variant, kept apart from the timed renders
     counter.set_work_counting(true);
@@ -93,17 +100,15 @@ void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
                     .total_bytes;
             TraceStats counted;
             counter.render(scene, tris, bvh, camera, render, &counted);
-            const double rays = std::max<double>(1, static_cast<double>(counted.rays()));
             rows.push_back({bins, leaf, median(build_ms), tree.sah_cost, median(trace_ms), bytes,
-                            static_cast<double>(counted.node_visits) / rays,
-                            static_cast<double>(counted.triangle_tests) / rays,
-                            trace_work_per_ray(counted, s)});
+                            work_per_ray(counted, s)});
             const Row& r = rows.back();
             std::printf(
                 "  bins %2d leaf %d: build %8.2f ms %7.1f MB  sah %9.3f (%+.2f%%)  trace %8.2f ms"
                 "  %.2f nodes + %.2f tris per ray\n",
                 bins, leaf, r.build_ms, r.build_bytes / 1e6, r.sah,
-                100 * (r.sah / sweep_sah[leaf] - 1), r.trace_ms, r.node_visits, r.triangle_tests);
+                100 * (r.sah / sweep_sah[leaf] - 1), r.trace_ms, r.counted.node_visits,
+                r.counted.triangle_tests);
             std::fflush(stdout);
         }
     }
@@ -115,7 +120,7 @@ void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
     // is the same on every run, where the timed one moves with the machine's noise. The SAH
     // excess is left out: it predicts the trace work, which is counted here.
     std::vector<std::vector<double>> counted_points;
-    for (const Row& r : rows) counted_points.push_back({r.build_bytes, r.work});
+    for (const Row& r : rows) counted_points.push_back({r.build_bytes, r.counted.work});
     const std::vector<bool> counted_front = pareto_front(counted_points);
     CsvTable t(speed_error_bvh_columns());
     for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -124,8 +129,9 @@ void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
                    csv_number(r.build_ms), csv_number(r.sah), csv_number(sweep_sah[r.leaf]),
                    csv_number(r.sah / sweep_sah[r.leaf] - 1), csv_number(r.trace_ms),
                    csv_number(r.build_ms + r.trace_ms), front[i] ? "1" : "0",
-                   csv_number(r.build_bytes), csv_number(r.node_visits),
-                   csv_number(r.triangle_tests), csv_number(r.work), counted_front[i] ? "1" : "0"});
+                   csv_number(r.build_bytes), csv_number(r.counted.node_visits),
+                   csv_number(r.counted.triangle_tests), csv_number(r.counted.work),
+                   counted_front[i] ? "1" : "0"});
     }
     t.write(path_in(o.out, "speed_error_bvh.csv"));
 }
