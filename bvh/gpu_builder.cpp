@@ -29,6 +29,9 @@ GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings, const GpuLa
     prim_bounds_ = k("prim_bounds");
     reduce_bounds_ = k("reduce_bounds");
     plan_root_ = k("plan_root");
+    emit_count_ = k("emit_count");
+    emit_write_ = k("emit_write");
+    plan_write_ = k("plan_write");
     emit_level_ = k("emit_level");
     bin_large_ = k("bin_large");
     bin_medium_ = k("bin_medium");
@@ -79,6 +82,9 @@ void GpuBuilder::reserve(int n) {
     groups_ = cl_.buffer(group_capacity_ * sizeof(GroupMap));
     reduce_map_ = cl_.buffer(reduce_capacity * sizeof(GroupMap));
     small_tasks_ = cl_.buffer(task_capacity_ * sizeof(int));
+    const int plan_groups = ceil_div(task_capacity_, shape_.plan_tasks_per_group) + 1;
+    emit_partials_ = cl_.buffer(plan_groups * sizeof(cl_int8));
+    plan_partials_ = cl_.buffer(plan_groups * sizeof(cl_int8));
     subtree_nodes_ = cl_.buffer(task_capacity_ * sizeof(int));
     subtree_base_ = cl_.buffer(task_capacity_ * sizeof(int));
     scratch_nodes_ = cl_.buffer(node_capacity * sizeof(BvhNode));
@@ -94,6 +100,14 @@ void GpuBuilder::reserve(int n) {
 void GpuBuilder::launch(cl::Kernel& kernel, std::size_t groups, std::size_t local, Stage stage,
                         Kind kind) {
     launches_.push_back({launch_kernel(cl_.queue(), kernel, groups * local, local), stage, kind});
+}
+
+void GpuBuilder::launch_plan_write(int plan_groups, int node_base, int node_capacity,
+                                   const cl::Buffer& next_tasks, const BuildParams& params) {
+    set_kernel_args(plan_write_, node_base, node_capacity, task_capacity_, next_tasks,
+                    emit_partials_, plan_partials_, params, stage_tasks_, groups_, reduce_map_,
+                    small_tasks_, group_capacity_, counters_);
+    launch(plan_write_, plan_groups, shape_.wg_plan, Stage::other, Kind::other);
 }
 
 LevelCounters GpuBuilder::read_counters() {
@@ -141,9 +155,10 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
     set_kernel_args(reduce_bounds_, bounds_partials_, shape_.bounds_groups, root_box_,
                     root_centroids_);
     launch(reduce_bounds_, 1, shape_.wg_plan, Stage::other, Kind::other);
-    set_kernel_args(plan_root_, tasks_[0], root_centroids_, first_bad_, n, params, stage_tasks_,
-                    groups_, reduce_map_, small_tasks_, counters_, task_capacity_, group_capacity_);
+    set_kernel_args(plan_root_, tasks_[0], root_centroids_, first_bad_, n, params, emit_partials_,
+                    plan_partials_, counters_);
     launch(plan_root_, 1, shape_.wg_plan, Stage::other, Kind::other);
+    launch_plan_write(1, 1, node_capacity, tasks_[0], params);
     LevelCounters c = read_counters();
     if (c.first_bad < n)
         throw Error("triangle " + std::to_string(c.first_bad) +
@@ -198,11 +213,24 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
             launch(build_subtrees_, ceil_div(c.small_tasks, shape_.wg_small), shape_.wg_small,
                    Stage::small, Kind::bin);
         }
-        set_kernel_args(emit_level_, tasks, decisions_, cursors_, child_centroids_, subtree_nodes_,
-                        subtree_base_, p, nodes_, node_aux_, node_capacity, tasks_[1 - p], params,
-                        stage_tasks_, groups_, reduce_map_, small_tasks_, counters_, task_capacity_,
-                        group_capacity_);
-        launch(emit_level_, 1, shape_.wg_plan, Stage::other, Kind::other);
+        const int plan_groups = ceil_div(c.tasks, shape_.plan_tasks_per_group);
+        if (plan_groups == 1) {
+            set_kernel_args(emit_level_, c.tasks, tasks, decisions_, cursors_, subtree_nodes_,
+                            params, c.nodes, node_capacity, task_capacity_, child_centroids_,
+                            subtree_base_, p, nodes_, node_aux_, tasks_[1 - p], stage_tasks_,
+                            groups_, reduce_map_, small_tasks_, group_capacity_, counters_);
+            launch(emit_level_, 1, shape_.wg_plan, Stage::other, Kind::other);
+        } else {
+            set_kernel_args(emit_count_, c.tasks, tasks, decisions_, cursors_, subtree_nodes_,
+                            params, emit_partials_);
+            launch(emit_count_, plan_groups, shape_.wg_plan, Stage::other, Kind::other);
+            set_kernel_args(emit_write_, c.tasks, tasks, decisions_, cursors_, subtree_nodes_,
+                            params, c.nodes, node_capacity, task_capacity_, emit_partials_,
+                            plan_partials_, child_centroids_, subtree_base_, p, nodes_, node_aux_,
+                            tasks_[1 - p], counters_);
+            launch(emit_write_, plan_groups, shape_.wg_plan, Stage::other, Kind::other);
+            launch_plan_write(plan_groups, c.nodes, node_capacity, tasks_[1 - p], params);
+        }
         if (c.small_tasks > 0) {
             set_kernel_args(place_subtrees_, c.tasks, tasks, decisions_, subtree_nodes_,
                             subtree_base_, scratch_nodes_, nodes_, node_aux_);

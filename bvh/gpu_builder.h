@@ -48,6 +48,9 @@ class GpuBuilder : public DeviceBuilder {
     LevelCounters read_counters();
     void check_status(const LevelCounters& c, int level) const;
     void launch(cl::Kernel& kernel, std::size_t groups, std::size_t local, Stage stage, Kind kind);
+    // The planning of the next level's stages from the children that emit_write wrote.
+    void launch_plan_write(int plan_groups, int node_base, int node_capacity,
+                           const cl::Buffer& next_tasks, const BuildParams& params);
     void collect_timings();
 
     ClContext& cl_;
@@ -55,6 +58,7 @@ class GpuBuilder : public DeviceBuilder {
     GpuLaunchShape shape_;
 
     cl::Kernel prim_bounds_, reduce_bounds_, plan_root_, emit_level_;
+    cl::Kernel emit_count_, emit_write_, plan_write_;  // emit_level of a level of many groups
     cl::Kernel bin_large_, bin_medium_, reduce_large_, split_large_, split_medium_;
     cl::Kernel partition_large_, partition_medium_, build_subtrees_, place_subtrees_;
     cl::Kernel finalize_leaves_;
@@ -70,6 +74,7 @@ class GpuBuilder : public DeviceBuilder {
     cl::Buffer out_indices_, nodes_, node_aux_, decisions_, cursors_, child_centroids_;
     cl::Buffer bin_of_, sides_;  // per index position: its bins (x, y, z), its side (1 = left)
     cl::Buffer stage_tasks_, groups_, reduce_map_, small_tasks_;
+    cl::Buffer emit_partials_, plan_partials_;  // per plan group: its emit and plan counts
     cl::Buffer subtree_nodes_, subtree_base_, scratch_nodes_;  // the small stage
     cl::Buffer sah_partials_, count_partials_;                 // tree_stats, one record per group
 

@@ -16,6 +16,7 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
         shape.wg_small = 32;
         shape.shared_bin_atomics = true;
         shape.wg_plan = 256;
+        shape.plan_tasks_per_group = 256;  // one task per work-item
         shape.tris_per_group_large = 512;
         shape.tris_per_group_medium = 512;
         shape.bounds_groups = 1024;
@@ -27,6 +28,10 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
         // 2-3x; a small node is best served by a single work-item.
         shape.wg_large_medium = 4;
         shape.wg_small = 1;
+        // plan_tasks_per_group stays at 4096, so that every level of a build up to about 4M
+        // triangles is emitted and planned in one launch (emit_level): a level's planning
+        // is a fraction of a millisecond, and two more launches per level cost PoCL more
+        // than a second thread gains.
         // Two to eight groups per core keep every PoCL thread busy (POCL_NOTES.md).
         shape.bounds_groups = std::max(4, 4 * static_cast<int>(device.compute_units));
     }
@@ -38,8 +43,7 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
         const long long row_bytes = 3LL * bins_max * static_cast<long long>(sizeof(Bin));
         const long long rows = std::max<long long>(
             1, (static_cast<long long>(device.local_mem_bytes) - 4096) / row_bytes);
-        shape.wg_large_medium =
-            static_cast<int>(std::min<long long>(shape.wg_large_medium, rows));
+        shape.wg_large_medium = static_cast<int>(std::min<long long>(shape.wg_large_medium, rows));
         shape.wg_small = static_cast<int>(std::min<long long>(shape.wg_small, rows));
     }
     return shape;
@@ -52,7 +56,8 @@ std::string GpuLaunchShape::defines(int bins_max) const {
                     " -D REEL_WG_PLAN=" + std::to_string(wg_plan) +
                     " -D REEL_TPG_LARGE=" + std::to_string(tris_per_group_large) +
                     " -D REEL_TPG_MEDIUM=" + std::to_string(tris_per_group_medium) +
-                    " -D REEL_REDUCE_FANIN=" + std::to_string(reduce_fanin);
+                    " -D REEL_REDUCE_FANIN=" + std::to_string(reduce_fanin) +
+                    " -D REEL_PLAN_TASKS=" + std::to_string(plan_tasks_per_group);
     if (strided_loops) d += " -D REEL_STRIDED_LOOPS";
     if (shared_bin_atomics) d += " -D REEL_BIN_SHARED_ATOMICS";
     return d;

@@ -1,191 +1,167 @@
 /* The task queue, one level at a time (Sopin et al.: "all nodes of a level in the same
- * launches"). plan_tasks() sorts the level's tasks into stages and lays out the per-group
- * arrays; emit_level turns the level's split decisions into child nodes and the next
- * level's tasks, then plans that level. Both run as one work-group, chunked scans over the
- * task list, so node and task numbering follows task order: deterministic, no atomics.
- * The host reads LevelCounters once per level to size the next launches. */
+ * launches"). Three launches per level, each over the level's tasks cut into plan groups of
+ * REEL_PLAN_TASKS tasks, so that on a GPU the work spreads over many work-groups:
+ *  - emit_count: each group counts its tasks' node slots and next-level tasks;
+ *  - emit_write: turns the split decisions into child nodes and next-level tasks, and counts
+ *    the stage work of the children it wrote;
+ *  - plan_write: sorts those children into stages and lays out the per-group arrays (large
+ *    stage tasks first in stage_tasks and their groups first in the group map, so that each
+ *    stage is one contiguous launch).
+ * A group finds where its output starts by summing the counts of the groups before it: every
+ * group reads all of them, but there are only tasks / REEL_PLAN_TASKS, so no launch is spent
+ * on scanning them. Nothing is atomic but the depth maximum, and node and task numbering
+ * follows task order, as the binned-cpu builder numbers them. The host reads LevelCounters
+ * once per level to size the next launches. */
 
 #define REEL_CEIL_DIV(a, b) (((a) + (b)-1) / (b))
 
-/* Exclusive scan of one int per work-item, in place; returns the total, which it keeps in
- * values[REEL_WG_PLAN]. Serial over the group (it is small) in work-item 0. */
-REEL_INLINE int scan_group(__local int* values) {
-    barrier(CLK_LOCAL_MEM_FENCE);
-    if (get_local_id(0) == 0) {
-        int sum = 0;
-        for (int w = 0; w < REEL_WG_PLAN; ++w) {
-            const int v = values[w];
-            values[w] = sum;
-            sum += v;
-        }
-        values[REEL_WG_PLAN] = sum;
+/* Per task: s0 slots, s1 next-level tasks (emit counts); or s0-s2 large, medium, small stage
+ * tasks, s3, s4 large and medium binning groups, s5 reduction groups, s6 triangles, s7 small
+ * stage triangles (plan counts). */
+typedef int8 PlanCounts;
+
+typedef struct GroupScan {
+    PlanCounts before; /* the sum over the work-items (or groups) before this one */
+    PlanCounts total;  /* the sum over all of them */
+} GroupScan;
+
+/* Exclusive scan of one PlanCounts per work-item over the group: Hillis and Steele, log2 of
+ * the group size steps, no work-item does more than its share. Returned by value: PoCL 3.1
+ * mishandled a private array passed by address across barriers (partition.cl). */
+REEL_INLINE GroupScan scan_group(__local PlanCounts* buf, const PlanCounts v) {
+    const int lid = (int)get_local_id(0);
+    buf[lid] = v;
+    for (int offset = 1; offset < REEL_WG_PLAN; offset <<= 1) {
+        barrier(CLK_LOCAL_MEM_FENCE);
+        const PlanCounts add = lid >= offset ? buf[lid - offset] : (PlanCounts)(0);
+        barrier(CLK_LOCAL_MEM_FENCE);
+        buf[lid] += add;
     }
     barrier(CLK_LOCAL_MEM_FENCE);
-    const int total = values[REEL_WG_PLAN];
-    barrier(CLK_LOCAL_MEM_FENCE); /* before the caller reuses values */
-    return total;
+    GroupScan s;
+    s.total = buf[REEL_WG_PLAN - 1];
+    s.before = buf[lid] - v;
+    barrier(CLK_LOCAL_MEM_FENCE); /* before the caller reuses buf */
+    return s;
+}
+
+/* The sum of the partials of the groups before this one and of all groups, by every
+ * work-item of the group. */
+REEL_INLINE GroupScan scan_partials(__global const PlanCounts* partials, __local PlanCounts* buf) {
+    const int g = (int)get_group_id(0), groups = (int)get_num_groups(0);
+    PlanCounts before = (PlanCounts)(0), all = (PlanCounts)(0);
+    for (int j = (int)get_local_id(0); j < groups; j += REEL_WG_PLAN) {
+        const PlanCounts v = partials[j];
+        all += v;
+        if (j < g) before += v;
+    }
+    GroupScan s;
+    s.before = scan_group(buf, before).total;
+    s.total = scan_group(buf, all).total;
+    return s;
+}
+
+/* This work-item's contiguous share of a group's items [first, first + count): numbering
+ * follows item order only if each work-item's items are contiguous. */
+REEL_INLINE int2 plan_share(const int first, const int count) {
+    const int per = REEL_CEIL_DIV(count, REEL_WG_PLAN);
+    const int lo = min(count, (int)get_local_id(0) * per);
+    return (int2)(first + lo, first + min(count, lo + per));
+}
+
+/* The level's tasks of this group. */
+REEL_INLINE int2 group_tasks(const int task_count) {
+    const int first = (int)get_group_id(0) * REEL_PLAN_TASKS;
+    return plan_share(first, clamp(task_count - first, 0, REEL_PLAN_TASKS));
 }
 
 REEL_INLINE int stage_of(int count, BuildParams p) {
     return count > p.large_threshold ? 0 : (count >= p.small_threshold ? 1 : 2);
 }
 
-/* Lays out the stages of `task_count` tasks; large stage tasks come first in stage_tasks and
- * their groups first in the group map, so each stage is one contiguous launch. */
-REEL_INLINE void plan_tasks(__global const BuildTask* tasks, const int task_count,
-                            const BuildParams p, __global StageTask* stage_tasks,
-                            __global GroupMap* groups, __global GroupMap* reduce_map,
-                            __global int* small_tasks, __global LevelCounters* counters,
-                            const int task_capacity, const int group_capacity, __local int* scan) {
-    const int lid = (int)get_local_id(0);
-    const int per = REEL_CEIL_DIV(task_count, REEL_WG_PLAN);
-    const int lo = min(task_count, lid * per), hi = min(task_count, lo + per);
-    /* large, medium, small tasks; large, medium, reduce groups; triangles of all tasks, of
-     * the small ones */
-    int c[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    for (int i = lo; i < hi; ++i) {
-        const int n = tasks[i].count, s = stage_of(n, p);
-        c[s] += 1;
-        c[6] += n;
-        if (s == 2) c[7] += n;
-        if (s == 0) {
-            const int gl = REEL_CEIL_DIV(n, REEL_TPG_LARGE);
-            c[3] += gl;
-            c[5] += REEL_CEIL_DIV(gl, REEL_REDUCE_FANIN);
-        } else if (s == 1) {
-            c[4] += REEL_CEIL_DIV(n, REEL_TPG_MEDIUM);
-        }
+REEL_INLINE PlanCounts plan_counts(const int n, const BuildParams p) {
+    PlanCounts c = (PlanCounts)(0);
+    c.s6 = n;
+    const int s = stage_of(n, p);
+    if (s == 0) {
+        const int groups = REEL_CEIL_DIV(n, REEL_TPG_LARGE);
+        c.s0 = 1;
+        c.s3 = groups;
+        c.s5 = REEL_CEIL_DIV(groups, REEL_REDUCE_FANIN);
+    } else if (s == 1) {
+        c.s1 = 1;
+        c.s4 = REEL_CEIL_DIV(n, REEL_TPG_MEDIUM);
+    } else {
+        c.s2 = 1;
+        c.s7 = n;
     }
-    int base[8], total[8];
-    for (int k = 0; k < 8; ++k) {
-        scan[lid] = c[k];
-        total[k] = scan_group(scan);
-        base[k] = scan[lid];
-    }
-    const int overflow = total[3] + total[4] > group_capacity;
-    int stage_l = base[0], stage_m = total[0] + base[1], small = base[2];
-    int group_l = base[3], group_m = total[3] + base[4], reduce = base[5];
-    for (int i = lo; i < hi && !overflow; ++i) {
-        const BuildTask t = tasks[i];
-        const int s = stage_of(t.count, p);
-        if (s == 2) {
-            small_tasks[small++] = i;
-            continue;
-        }
-        const int tpg = s == 0 ? REEL_TPG_LARGE : REEL_TPG_MEDIUM;
-        const int ng = REEL_CEIL_DIV(t.count, tpg);
-        const int si = s == 0 ? stage_l++ : stage_m++;
-        int* group_cursor = s == 0 ? &group_l : &group_m;
-        StageTask st;
-        st.task = i;
-        st.first_group = *group_cursor;
-        st.groups = ng;
-        st.first_reduced = 0;
-        st.reduced = 0;
-        st.pad0 = st.pad1 = st.pad2 = 0;
-        for (int k = 0; k < ng; ++k) {
-            GroupMap gm;
-            gm.stage_task = si;
-            gm.index_in_task = k;
-            gm.begin = t.begin + k * tpg;
-            gm.end = min(t.begin + t.count, gm.begin + tpg);
-            groups[*group_cursor + k] = gm;
-        }
-        *group_cursor += ng;
-        if (s == 0) {
-            st.first_reduced = reduce;
-            st.reduced = REEL_CEIL_DIV(ng, REEL_REDUCE_FANIN);
-            for (int k = 0; k < st.reduced; ++k) {
-                GroupMap rm;
-                rm.stage_task = si;
-                rm.index_in_task = reduce + k; /* output slot */
-                rm.begin = st.first_group + k * REEL_REDUCE_FANIN;
-                rm.end = min(st.first_group + ng, rm.begin + REEL_REDUCE_FANIN);
-                reduce_map[reduce + k] = rm;
-            }
-            reduce += st.reduced;
-        }
-        stage_tasks[si] = st;
-    }
-    if (lid == 0) {
-        counters->tasks = task_count;
-        counters->large_tasks = total[0];
-        counters->medium_tasks = total[1];
-        counters->small_tasks = total[2];
-        counters->large_groups = total[3];
-        counters->medium_groups = total[4];
-        counters->reduce_groups = total[5];
-        counters->triangles = total[6];
-        counters->small_triangles = total[7];
-        if (overflow) counters->status = REEL_STATUS_GROUP_OVERFLOW;
-        if (task_count > task_capacity) counters->status = REEL_STATUS_TASK_OVERFLOW;
-    }
+    return c;
 }
 
-#define REEL_PLAN_ARGS                                                                    \
-    const BuildParams params, __global StageTask *stage_tasks, __global GroupMap *groups, \
-        __global GroupMap *reduce_map, __global int *small_tasks,                         \
-        __global LevelCounters *counters, const int task_capacity, const int group_capacity
-
-/* Level 0: the root task over all triangles. */
-__kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void plan_root(
-    __global BuildTask* tasks, __global const Aabb* root_centroids, __global const int* first_bad,
-    const int n, REEL_PLAN_ARGS) {
-    __local int scan[REEL_WG_PLAN + 1];
-    if (get_local_id(0) == 0) {
-        BuildTask root;
-        root.node = 0;
-        root.begin = 0;
-        root.count = n;
-        root.depth = 0;
-        root.centroids = root_centroids[0];
-        tasks[0] = root;
-        counters->nodes = 1;
-        counters->first_bad = first_bad[0];
-    }
-    barrier(CLK_GLOBAL_MEM_FENCE);
-    plan_tasks(tasks, 1, params, stage_tasks, groups, reduce_map, small_tasks, counters,
-               task_capacity, group_capacity, scan);
-}
-
-/* Node slots of every task of the level, in task order: a split task's children as a pair
- * at the next free slots; a small task's subtree (built by build_subtrees) its node count
- * minus its root, which place_subtrees fills. A child of at most leaf_size triangles is a
- * leaf at once (its box filled in by finalize_leaves); a larger one becomes a task of the
- * next level. So nodes are numbered as the binned-cpu builder numbers them: level by level,
- * tasks in order. */
-__kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_level(
-    __global const BuildTask* tasks, __global const SplitDecision* decisions,
-    __global const int* cursors, __global const ChildCentroids* child_centroids,
-    __global const int* subtree_nodes, __global int* subtree_base, const int parity_in,
-    __global BvhNode* nodes, __global int* node_aux, const int node_capacity,
-    __global BuildTask* next_tasks, REEL_PLAN_ARGS) {
-    __local int scan[REEL_WG_PLAN + 1];
-    const int lid = (int)get_local_id(0);
-    const int task_count = counters->tasks, node_base = counters->nodes;
-    const int per = REEL_CEIL_DIV(task_count, REEL_WG_PLAN);
-    const int lo = min(task_count, lid * per), hi = min(task_count, lo + per);
-    int slots = 0, children = 0;
-    for (int i = lo; i < hi; ++i) {
-        const int mode = decisions[i].mode;
-        if (mode == REEL_SPLIT_LEAF) continue;
-        if (mode == REEL_SPLIT_SUBTREE) {
-            slots += subtree_nodes[i] - 1;
-            continue;
-        }
+/* Node slots and next-level tasks of task i: a split task's children as a pair at the next
+ * free slots, of which those over leaf_size triangles become tasks; a small task's subtree
+ * (built by build_subtrees) its node count minus its root, which place_subtrees fills. */
+REEL_INLINE PlanCounts emit_counts(const int i, __global const BuildTask* tasks,
+                                   __global const SplitDecision* decisions,
+                                   __global const int* cursors, __global const int* subtree_nodes,
+                                   const int leaf_size) {
+    PlanCounts c = (PlanCounts)(0);
+    const int mode = decisions[i].mode;
+    if (mode == REEL_SPLIT_SUBTREE) {
+        c.s0 = subtree_nodes[i] - 1;
+    } else if (mode != REEL_SPLIT_LEAF) {
         const int nl = cursors[2 * i] - tasks[i].begin, nr = tasks[i].count - nl;
-        slots += 2;
-        children += (nl > params.leaf_size) + (nr > params.leaf_size);
+        c.s0 = 2;
+        c.s1 = (nl > leaf_size) + (nr > leaf_size);
     }
-    scan[lid] = slots;
-    const int total_slots = scan_group(scan);
-    int slot = node_base + scan[lid];
-    scan[lid] = children;
-    const int total_children = scan_group(scan);
-    int child_task = scan[lid];
-    const int overflow = node_base + total_slots > node_capacity || total_children > task_capacity;
+    return c;
+}
+
+#define REEL_EMIT_ARGS                                                        \
+    const int task_count, __global const BuildTask *tasks,                    \
+        __global const SplitDecision *decisions, __global const int *cursors, \
+        __global const int *subtree_nodes, const BuildParams params
+
+REEL_INLINE PlanCounts sum_emit_counts(const int2 share, __global const BuildTask* tasks,
+                                       __global const SplitDecision* decisions,
+                                       __global const int* cursors,
+                                       __global const int* subtree_nodes, const int leaf_size) {
+    PlanCounts mine = (PlanCounts)(0);
+    for (int i = share.x; i < share.y; ++i)
+        mine += emit_counts(i, tasks, decisions, cursors, subtree_nodes, leaf_size);
+    return mine;
+}
+
+__kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_count(
+    REEL_EMIT_ARGS, __global PlanCounts* emit_partials) {
+    __local PlanCounts buf[REEL_WG_PLAN];
+    const PlanCounts mine = sum_emit_counts(group_tasks(task_count), tasks, decisions, cursors,
+                                            subtree_nodes, params.leaf_size);
+    const GroupScan s = scan_group(buf, mine);
+    if (get_local_id(0) == 0) emit_partials[get_group_id(0)] = s.total;
+}
+
+/* Whether the level's output overflows the node array or the task queue; every group of
+ * emit_write and plan_write decides it alike from the emit totals. */
+REEL_INLINE int emit_overflows(const PlanCounts total, const int node_base, const int node_capacity,
+                               const int task_capacity) {
+    return node_base + total.s0 > node_capacity || total.s1 > task_capacity;
+}
+
+/* Turns the split decisions of this work-item's tasks into nodes and next-level tasks, from
+ * node slot `slot` and task `child_task` on; returns the plan counts of the tasks it wrote.
+ * A child of at most leaf_size triangles is a leaf at once (its box filled in by
+ * finalize_leaves); a larger one becomes a task of the next level. */
+REEL_INLINE PlanCounts
+emit_tasks(const int2 share, int slot, int child_task, __global const BuildTask* tasks,
+           __global const SplitDecision* decisions, __global const int* cursors,
+           __global const int* subtree_nodes, const BuildParams params,
+           __global const ChildCentroids* child_centroids, __global int* subtree_base,
+           const int parity_in, __global BvhNode* nodes, __global int* node_aux,
+           __global BuildTask* next_tasks, __global LevelCounters* counters) {
+    PlanCounts planned = (PlanCounts)(0);
     int deepest = 0; /* of this work-item's leaves; one atomic_max per work-item below */
-    for (int i = lo; i < hi && !overflow; ++i) {
+    for (int i = share.x; i < share.y; ++i) {
         const BuildTask t = tasks[i];
         const SplitDecision d = decisions[i];
         if (d.mode == REEL_SPLIT_LEAF) {
@@ -222,16 +198,230 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_lev
             c.centroids = d.mode == REEL_SPLIT_SAH ? child_centroids_side(&child_centroids[i], side)
                                                    : t.centroids;
             next_tasks[child_task++] = c;
+            planned += plan_counts(count, params);
         }
     }
     if (deepest > 0) atomic_max(&counters->max_depth, deepest);
-    barrier(CLK_GLOBAL_MEM_FENCE);
-    if (lid == 0) {
-        counters->nodes = node_base + total_slots;
-        if (overflow)
-            counters->status = total_children > task_capacity ? REEL_STATUS_TASK_OVERFLOW
-                                                              : REEL_STATUS_NODE_OVERFLOW;
+    return planned;
+}
+
+#define REEL_EMIT_OUT_ARGS                                                      \
+    __global const ChildCentroids *child_centroids, __global int *subtree_base, \
+        const int parity_in, __global BvhNode *nodes, __global int *node_aux,   \
+        __global BuildTask *next_tasks
+
+__kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_write(
+    REEL_EMIT_ARGS, const int node_base, const int node_capacity, const int task_capacity,
+    __global const PlanCounts* emit_partials, __global PlanCounts* plan_partials,
+    REEL_EMIT_OUT_ARGS, __global LevelCounters* counters) {
+    __local PlanCounts buf[REEL_WG_PLAN];
+    const GroupScan level = scan_partials(emit_partials, buf);
+    const int2 share = group_tasks(task_count);
+    const GroupScan group = scan_group(
+        buf, sum_emit_counts(share, tasks, decisions, cursors, subtree_nodes, params.leaf_size));
+    const int overflow = emit_overflows(level.total, node_base, node_capacity, task_capacity);
+    const PlanCounts planned =
+        overflow ? (PlanCounts)(0)
+                 : emit_tasks(share, node_base + level.before.s0 + group.before.s0,
+                              level.before.s1 + group.before.s1, tasks, decisions, cursors,
+                              subtree_nodes, params, child_centroids, subtree_base, parity_in,
+                              nodes, node_aux, next_tasks, counters);
+    const GroupScan p = scan_group(buf, planned);
+    if (get_local_id(0) == 0) plan_partials[get_group_id(0)] = p.total;
+}
+
+/* The last k in [0, count) with first[k] <= j, where first[0] = 0 <= j and first is
+ * nondecreasing: the task whose groups [first[k], first[k + 1]) hold group j (tasks with no
+ * groups of the kind have first[k] == first[k + 1] and are skipped). */
+REEL_INLINE int owner_of(__local const int* first, const int count, const int j) {
+    int lo = 0, hi = count;
+    while (hi - lo > 1) {
+        const int mid = (lo + hi) / 2;
+        if (first[mid] <= j)
+            lo = mid;
+        else
+            hi = mid;
     }
-    plan_tasks(next_tasks, overflow ? 0 : total_children, params, stage_tasks, groups, reduce_map,
-               small_tasks, counters, task_capacity, group_capacity, scan);
+    return lo;
+}
+
+/* Per child of a plan group: its first large and medium binning group, counted from the
+ * group's own first, and its stage task index. */
+typedef struct PlanScratch {
+    int large_first[2 * REEL_PLAN_TASKS], medium_first[2 * REEL_PLAN_TASKS];
+    int stage_index[2 * REEL_PLAN_TASKS];
+} PlanScratch;
+
+/* Plans a group's next-level tasks [first, first + count), this work-item's share of them
+ * at `share`: `level` holds the plan counts of the groups before this one and of the whole
+ * level, `group` those of the work-items before this one and of the whole group. The
+ * group-map entries are written by all work-items of the group, each finding its entry's
+ * task by a binary search, so that a task of thousands of groups is not mapped by one. */
+REEL_INLINE void plan_children(const int first, const int count, const int2 share,
+                               const GroupScan level, const GroupScan group,
+                               const int group_capacity, __global const BuildTask* tasks,
+                               const BuildParams params, __global StageTask* stage_tasks,
+                               __global GroupMap* groups, __global GroupMap* reduce_map,
+                               __global int* small_tasks, __local PlanScratch* scratch) {
+    const PlanCounts total = level.total, at = level.before + group.before;
+    const int group_overflow = total.s3 + total.s4 > group_capacity;
+    int stage_l = at.s0, stage_m = total.s0 + at.s1, small = at.s2;
+    int group_l = at.s3, group_m = total.s3 + at.s4, reduce = at.s5;
+    const int group_l0 = level.before.s3, group_m0 = total.s3 + level.before.s4;
+    for (int i = share.x; i < share.y && !group_overflow; ++i) {
+        const BuildTask t = tasks[i];
+        const int s = stage_of(t.count, params), k = i - first;
+        scratch->large_first[k] = group_l - group_l0;
+        scratch->medium_first[k] = group_m - group_m0;
+        if (s == 2) {
+            small_tasks[small++] = i;
+            continue;
+        }
+        const int ng = REEL_CEIL_DIV(t.count, s == 0 ? REEL_TPG_LARGE : REEL_TPG_MEDIUM);
+        const int si = s == 0 ? stage_l++ : stage_m++;
+        scratch->stage_index[k] = si;
+        StageTask st;
+        st.task = i;
+        st.first_group = s == 0 ? group_l : group_m;
+        st.groups = ng;
+        st.first_reduced = 0;
+        st.reduced = 0;
+        st.pad0 = st.pad1 = st.pad2 = 0;
+        if (s == 0) {
+            group_l += ng;
+            st.first_reduced = reduce;
+            st.reduced = REEL_CEIL_DIV(ng, REEL_REDUCE_FANIN);
+            for (int r = 0; r < st.reduced; ++r) {
+                GroupMap rm;
+                rm.stage_task = si;
+                rm.index_in_task = reduce + r; /* output slot */
+                rm.begin = st.first_group + r * REEL_REDUCE_FANIN;
+                rm.end = min(st.first_group + ng, rm.begin + REEL_REDUCE_FANIN);
+                reduce_map[reduce + r] = rm;
+            }
+            reduce += st.reduced;
+        } else {
+            group_m += ng;
+        }
+        stage_tasks[si] = st;
+    }
+    barrier(CLK_LOCAL_MEM_FENCE);
+    const int large_groups = group.total.s3, medium_groups = group.total.s4;
+    GROUP_LOOP_BEGIN(j, 0, group_overflow ? 0 : large_groups + medium_groups)
+        const int large = j < large_groups, local_j = large ? j : j - large_groups;
+        __local const int* firsts = large ? scratch->large_first : scratch->medium_first;
+        const int k = owner_of(firsts, count, local_j);
+        const BuildTask t = tasks[first + k];
+        const int tpg = large ? REEL_TPG_LARGE : REEL_TPG_MEDIUM;
+        GroupMap gm;
+        gm.stage_task = scratch->stage_index[k];
+        gm.index_in_task = local_j - firsts[k];
+        gm.begin = t.begin + gm.index_in_task * tpg;
+        gm.end = min(t.begin + t.count, gm.begin + tpg);
+        groups[(large ? group_l0 : group_m0) + local_j] = gm;
+    GROUP_LOOP_END
+}
+
+REEL_INLINE PlanCounts sum_plan_counts(const int2 share, __global const BuildTask* tasks,
+                                       const BuildParams params) {
+    PlanCounts mine = (PlanCounts)(0);
+    for (int i = share.x; i < share.y; ++i) mine += plan_counts(tasks[i].count, params);
+    return mine;
+}
+
+/* By one work-item of the planning launch: what the host reads before the next level. */
+REEL_INLINE void write_level_counters(__global LevelCounters* counters, const int tasks,
+                                      const PlanCounts total, const int nodes,
+                                      const int emit_overflow, const int task_overflow,
+                                      const int group_capacity) {
+    counters->tasks = tasks;
+    counters->large_tasks = total.s0;
+    counters->medium_tasks = total.s1;
+    counters->small_tasks = total.s2;
+    counters->large_groups = total.s3;
+    counters->medium_groups = total.s4;
+    counters->reduce_groups = total.s5;
+    counters->triangles = total.s6;
+    counters->small_triangles = total.s7;
+    counters->nodes = nodes;
+    if (emit_overflow)
+        counters->status = task_overflow ? REEL_STATUS_TASK_OVERFLOW : REEL_STATUS_NODE_OVERFLOW;
+    else if (total.s3 + total.s4 > group_capacity)
+        counters->status = REEL_STATUS_GROUP_OVERFLOW;
+}
+
+#define REEL_PLAN_OUT_ARGS                                                                     \
+    __global StageTask *stage_tasks, __global GroupMap *groups, __global GroupMap *reduce_map, \
+        __global int *small_tasks, const int group_capacity
+
+/* Group g plans the children that emit_write's group g wrote, so the per-group arrays of
+ * the next level come out in task order. */
+__kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void plan_write(
+    const int node_base, const int node_capacity, const int task_capacity,
+    __global const BuildTask* tasks, __global const PlanCounts* emit_partials,
+    __global const PlanCounts* plan_partials, const BuildParams params, REEL_PLAN_OUT_ARGS,
+    __global LevelCounters* counters) {
+    __local PlanCounts buf[REEL_WG_PLAN];
+    __local PlanScratch scratch;
+    const int g = (int)get_group_id(0);
+    const GroupScan emitted = scan_partials(emit_partials, buf);
+    const int overflow = emit_overflows(emitted.total, node_base, node_capacity, task_capacity);
+    const int first = emitted.before.s1, count = overflow ? 0 : emit_partials[g].s1;
+    const GroupScan level = scan_partials(plan_partials, buf);
+    const int2 share = plan_share(first, count);
+    const GroupScan group = scan_group(buf, sum_plan_counts(share, tasks, params));
+    plan_children(first, count, share, level, group, group_capacity, tasks, params, stage_tasks,
+                  groups, reduce_map, small_tasks, &scratch);
+    if (g == 0 && get_local_id(0) == 0)
+        write_level_counters(counters, overflow ? 0 : emitted.total.s1, level.total,
+                             node_base + emitted.total.s0, overflow,
+                             emitted.total.s1 > task_capacity, group_capacity);
+}
+
+/* A level of at most REEL_PLAN_TASKS tasks: emit_count, emit_write and plan_write in one
+ * launch of one group, whose scans are the level's. */
+__kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_level(
+    REEL_EMIT_ARGS, const int node_base, const int node_capacity, const int task_capacity,
+    REEL_EMIT_OUT_ARGS, REEL_PLAN_OUT_ARGS, __global LevelCounters* counters) {
+    __local PlanCounts buf[REEL_WG_PLAN];
+    __local PlanScratch scratch;
+    const int2 share = group_tasks(task_count);
+    const GroupScan emitted = scan_group(
+        buf, sum_emit_counts(share, tasks, decisions, cursors, subtree_nodes, params.leaf_size));
+    const int overflow = emit_overflows(emitted.total, node_base, node_capacity, task_capacity);
+    if (!overflow)
+        emit_tasks(share, node_base + emitted.before.s0, emitted.before.s1, tasks, decisions,
+                   cursors, subtree_nodes, params, child_centroids, subtree_base, parity_in, nodes,
+                   node_aux, next_tasks, counters);
+    barrier(CLK_GLOBAL_MEM_FENCE); /* the next-level tasks are planned by other work-items */
+    const int count = overflow ? 0 : emitted.total.s1;
+    const int2 plan = plan_share(0, count);
+    const GroupScan group = scan_group(buf, sum_plan_counts(plan, next_tasks, params));
+    GroupScan level;
+    level.before = (PlanCounts)(0);
+    level.total = group.total;
+    plan_children(0, count, plan, level, group, group_capacity, next_tasks, params, stage_tasks,
+                  groups, reduce_map, small_tasks, &scratch);
+    if (get_local_id(0) == 0)
+        write_level_counters(counters, count, group.total, node_base + emitted.total.s0, overflow,
+                             emitted.total.s1 > task_capacity, group_capacity);
+}
+
+/* Level 0: the root task over all triangles, planned by plan_write as the one child of a
+ * level before the first, emitted by its one group. */
+__kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void plan_root(
+    __global BuildTask* tasks, __global const Aabb* root_centroids, __global const int* first_bad,
+    const int n, const BuildParams params, __global PlanCounts* emit_partials,
+    __global PlanCounts* plan_partials, __global LevelCounters* counters) {
+    if (get_local_id(0) != 0) return;
+    BuildTask root;
+    root.node = 0;
+    root.begin = 0;
+    root.count = n;
+    root.depth = 0;
+    root.centroids = root_centroids[0];
+    tasks[0] = root;
+    emit_partials[0] = (PlanCounts)(0, 1, 0, 0, 0, 0, 0, 0);
+    plan_partials[0] = plan_counts(n, params);
+    counters->first_bad = first_bad[0];
 }

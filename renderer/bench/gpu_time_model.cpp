@@ -21,19 +21,31 @@ GpuLaunchShape gpu_shape() {
 
 long long ceil_div(long long a, long long b) { return (a + b - 1) / b; }
 
+// Groups of the level's emission and planning (kernels/build/plan.cl): one runs them all
+// in one launch (emit_level), more take emit_count, emit_write and plan_write.
+long long plan_groups(const LevelWork& l, const GpuLaunchShape& shape) {
+    return std::max<long long>(1, ceil_div(l.tasks, shape.plan_tasks_per_group));
+}
+
 // Kernels one level launches (bvh/gpu_builder.cpp): bin, reduce, split and partition for the
 // large stage, bin, split and partition for the medium one, build and place for subtrees, and
-// the emission.
-int level_launches(const LevelWork& l) {
+// the emission and planning.
+int level_launches(const LevelWork& l, const GpuLaunchShape& shape) {
     return (l.large_tasks > 0 ? 4 : 0) + (l.medium_tasks > 0 ? 3 : 0) +
-           (l.small_tasks > 0 ? 2 : 0) + 1;
+           (l.small_tasks > 0 ? 2 : 0) + (plan_groups(l, shape) == 1 ? 1 : 3);
+}
+
+// Dependent global-memory round trips of a level's emission and planning, each work-item
+// on its share of a group's tasks: count, write, count the children, write them, fill the
+// group map (emit_level); the three-kernel path adds a read of the other groups' partials
+// to each kernel.
+int planning_round_trips(const LevelWork& l, const GpuLaunchShape& shape) {
+    return plan_groups(l, shape) == 1 ? 5 : 8;
 }
 
 // prim_bounds, reduce_bounds, plan_root and finalize_leaves (the tree statistics that follow
 // are not part of the timed build).
 constexpr int kFixedLaunches = 4;
-// plan_tasks and emit_level each walk the level's tasks twice (count, then write).
-constexpr int kPlanningPasses = 4;
 
 }  // namespace
 
@@ -111,9 +123,14 @@ GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWo
             l.large_groups + l.medium_groups + ceil_div(l.small_tasks, shape.wg_small);
         const double fill = std::clamp(static_cast<double>(groups) / gpu.sms, 1.0 / gpu.sms, 1.0);
         p.memory_ms += traffic.level_bytes[i] / (bytes_per_ms * fill);
-        p.launches += level_launches(l);
-        p.planning_ms += kPlanningPasses * static_cast<double>(ceil_div(l.tasks, shape.wg_plan)) *
-                         gpu.memory_latency_us * 1e-3;
+        p.launches += level_launches(l, shape);
+        // Each work-item plans its share of its group's tasks and fills its share of the
+        // group-map entries, one latency for each.
+        const long long workers = plan_groups(l, shape) * shape.wg_plan;
+        const long long per_worker =
+            ceil_div(std::max(1, l.tasks), workers) * planning_round_trips(l, shape) +
+            ceil_div(l.large_groups + l.medium_groups, workers);
+        p.planning_ms += static_cast<double>(per_worker) * gpu.memory_latency_us * 1e-3;
         p.sync_ms += gpu.sync_us * 1e-3;
         if (l.small_tasks > 0) p.subtree_ms += subtree_ms;
     }
@@ -160,8 +177,10 @@ std::string gpu_model_assumptions(const GpuSpec& g) {
         "scaled by the share of the SMs the level's work-groups fill (per level, not per "
         "kernel).\n"
         "- Launches: %.1f us per kernel; every launch waits for the one before.\n"
-        "- Planning: plan_tasks/emit_level in one work-group of %d work-items (one SM), 4 "
-        "passes over the level's tasks at %.2f us of memory latency per task and pass.\n"
+        "- Planning: groups of %d tasks and %d work-items (one launch for a level of one "
+        "group, three for more), each work-item waiting %.2f us of memory latency per pass "
+        "over its share: 5 passes (8 with more than one group) and its share of the group "
+        "map.\n"
         "- Host sync: %.0f us for each blocking read of the level counters (one per level and "
         "one after the root).\n"
         "- Subtrees: a level with small tasks waits for one subtree of the largest small size, "
@@ -169,8 +188,8 @@ std::string gpu_model_assumptions(const GpuSpec& g) {
         "- Not modelled: local-atomic contention in binning, caches, overlap between "
         "launches. The terms add.\n",
         g.title.c_str(), g.bandwidth_gb_s, g.sms, shape.tris_per_group_large, shape.wg_small,
-        100 * g.bandwidth_efficiency, g.launch_us, shape.wg_plan, g.memory_latency_us, g.sync_us,
-        g.subtree_op_ns);
+        100 * g.bandwidth_efficiency, g.launch_us, shape.plan_tasks_per_group, shape.wg_plan,
+        g.memory_latency_us, g.sync_us, g.subtree_op_ns);
     return text;
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 // What a device build would take on a named GPU, predicted from what a build here counts: the
-// bytes each level moves (bytes_model.h), the kernels it launches, the serial planning of each
-// level and the host's wait for each level's counters. No GPU has been lent to the project yet
+// bytes each level moves (bytes_model.h), the kernels it launches, the planning of each level
+// and the host's wait for each level's counters. No GPU has been lent to the project yet
 // (tests/gpu/bench-on-device.sh is ready to check the prediction when one is); until then this
-// says where the time would go, and so which serial stage must go first.
+// says where the time would go, and so which part must shrink first.
 //
 // The model, per level of the measured build (its split decisions are the same on any device;
 // work-groups, and the partial-bin bytes they move, are recounted for the GPU launch shape,
@@ -13,9 +13,10 @@
 //   1/SMs of the bandwidth; fewer groups leave SMs idle);
 // - launches: `launch_us` per kernel (dependent kernels on one in-order queue; assumed, not
 //   published);
-// - planning: plan_tasks/emit_level run as ONE work-group of wg_plan work-items (one SM), each
-//   walking its slice of the level's tasks in 4 passes with one global-memory latency
-//   (`memory_latency_us`, assumed) per task and pass;
+// - planning: the level's tasks in groups of plan_tasks_per_group, each work-item of a group
+//   waiting one global-memory latency (`memory_latency_us`, assumed) per pass over its share
+//   (5 passes in emit_level, 8 over emit_count, emit_write and plan_write) and per group-map
+//   entry it fills;
 // - host sync: each blocking read of the level counters, one per level and one after the root
 //   (`sync_us`, assumed);
 // - subtrees: one small task is one work-item, and a warp waits for its slowest lane, so a

@@ -28,12 +28,13 @@ Triangle tri(float x, float y, float z, float s) {
 }
 
 // Small stage thresholds and slices so that modest inputs exercise all three stages, the
-// cross-group reduction and many groups per node.
+// cross-group reduction, many groups per node and many planning groups per level.
 GpuLaunchShape small_slices() {
     GpuLaunchShape shape = GpuLaunchShape::for_device(shared_context().device_description());
     shape.tris_per_group_large = 300;
     shape.tris_per_group_medium = 100;
     shape.reduce_fanin = 4;
+    shape.plan_tasks_per_group = 5;
     return shape;
 }
 
@@ -87,6 +88,7 @@ TEST(GpuBuilder, MatchesBinnedCpuWithTheGpuShape) {
     shape.tris_per_group_large = 300;
     shape.tris_per_group_medium = 100;
     shape.reduce_fanin = 4;
+    shape.plan_tasks_per_group = 3;
     expect_matches_binned_cpu(random_triangles(3000, 16), stage_settings(), shape);
 }
 

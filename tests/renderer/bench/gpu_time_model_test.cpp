@@ -1,6 +1,6 @@
 // The GPU time model of gpu_time_model.h, term by term on levels made by hand: the work-groups
 // recounted for the GPU shape and the bytes they move, memory at the efficient bandwidth and
-// the SMs a level fills, a launch latency per kernel, the planning group's passes over the
+// the SMs a level fills, a launch latency per kernel, the planning groups' passes over the
 // tasks, a host sync per level and after the root, a subtree per level with small tasks.
 
 #include "renderer/bench/gpu_time_model.h"
@@ -53,7 +53,8 @@ TEST(GpuTimeModel, AFullLevelMovesItsBytesAtTheBandwidth) {
     EXPECT_NEAR(p.memory_ms, traffic.total_bytes / 1e9, 1e-12);  // 1954 groups fill 100 SMs
     EXPECT_EQ(p.launches, 4 + 4 + 1);                            // fixed, large stage, emission
     EXPECT_DOUBLE_EQ(p.launch_ms, 9 * 4e-3);
-    EXPECT_DOUBLE_EQ(p.planning_ms, 4 * 1 * 0.5e-3);
+    // one planning group: 5 passes, then 1954 group-map entries over its 256 work-items
+    EXPECT_DOUBLE_EQ(p.planning_ms, (5 + 8) * 0.5e-3);
     EXPECT_DOUBLE_EQ(p.sync_ms, 2 * 10e-3);  // after the root, after the level
     EXPECT_DOUBLE_EQ(p.subtree_ms, 0);
     EXPECT_EQ(p.levels, 1);
@@ -71,13 +72,21 @@ TEST(GpuTimeModel, AFewGroupsDrawOnlyTheirShareOfTheBandwidth) {
     EXPECT_EQ(p.launches, 4 + 3 + 1);
 }
 
-TEST(GpuTimeModel, PlanningGrowsWithTheLevelsTasks) {
+// 25600 tasks take 100 planning groups of 256 (three launches): one task and one group-map
+// entry per work-item, so the planning does not grow with the level, only the launches.
+TEST(GpuTimeModel, PlanningSpreadsALevelOverGroups) {
     LevelWork l;
     l.triangles = 25600 * 100;
-    l.tasks = l.medium_tasks = 25600;  // 100 per planning work-item (wg_plan 256)
+    l.tasks = l.medium_tasks = 25600;
     const std::vector<LevelWork> levels = {l};
     const GpuBuildPrediction p = predict_gpu_build(simple_gpu(), levels, l.triangles, 1, {});
-    EXPECT_DOUBLE_EQ(p.planning_ms, 4 * 100 * 0.5e-3);
+    EXPECT_DOUBLE_EQ(p.planning_ms, (8 + 1) * 0.5e-3);
+    EXPECT_EQ(p.launches, 4 + 3 + 3);
+    l.tasks = l.medium_tasks = 256;  // one group: emit_level alone
+    const std::vector<LevelWork> one_group = {l};
+    const GpuBuildPrediction q = predict_gpu_build(simple_gpu(), one_group, l.triangles, 1, {});
+    EXPECT_DOUBLE_EQ(q.planning_ms, (5 + 20) * 0.5e-3);  // 5000 medium groups over 256
+    EXPECT_EQ(q.launches, 4 + 3 + 1);
 }
 
 TEST(GpuTimeModel, ASubtreeLevelWaitsForTheLargestSubtree) {
