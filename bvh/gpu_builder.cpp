@@ -71,7 +71,11 @@ void GpuBuilder::reserve(int n) {
         tasks_[i] = cl_.buffer(task_capacity_ * sizeof(BuildTask));
     }
     out_indices_ = cl_.buffer(cap * sizeof(int));
-    sides_ = cl_.buffer(cap);
+    // Each binning work-item's own counts, which the partition takes its side counts from
+    // (kernels/build/binning.h); a group with one shared bin row keeps none.
+    const std::size_t wi_count_rows =
+        shape_.shared_bin_atomics ? 1 : std::size_t(group_capacity_) * shape_.wg_large_medium;
+    wi_counts_ = cl_.buffer(wi_count_rows * bins3 * sizeof(cl_int));
     bin_of_ = cl_.buffer(cap * sizeof(cl_uchar4));
     nodes_ = cl_.buffer(node_capacity * sizeof(BvhNode));
     node_aux_ = cl_.buffer(node_capacity * sizeof(int));
@@ -176,7 +180,7 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
         const cl::Buffer& tasks = tasks_[p];
         if (c.large_groups > 0) {
             set_kernel_args(bin_large_, 0, groups_, stage_tasks_, tasks, boxes_in, in, partials_,
-                            partial_ids_, bin_of_, params);
+                            partial_ids_, bin_of_, wi_counts_, params);
             launch(bin_large_, c.large_groups, shape_.wg_large_medium, Stage::large, Kind::bin);
             set_kernel_args(reduce_large_, reduce_map_, partials_, partial_ids_, reduced_,
                             reduced_ids_, stage_tasks_, tasks, params);
@@ -185,14 +189,14 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
                             reduced_ids_, params, nodes_, decisions_, cursors_, child_centroids_);
             launch(split_large_, c.large_tasks, shape_.wg_large_medium, Stage::large, Kind::split);
             set_kernel_args(partition_large_, 0, groups_, stage_tasks_, tasks, decisions_, bin_of_,
-                            in, out, boxes_in, boxes_out, sides_, cursors_, child_centroids_,
+                            in, out, boxes_in, boxes_out, wi_counts_, cursors_, child_centroids_,
                             params);
             launch(partition_large_, c.large_groups, shape_.wg_large_medium, Stage::large,
                    Kind::partition);
         }
         if (c.medium_groups > 0) {
             set_kernel_args(bin_medium_, c.large_groups, groups_, stage_tasks_, tasks, boxes_in, in,
-                            partials_, partial_ids_, bin_of_, params);
+                            partials_, partial_ids_, bin_of_, wi_counts_, params);
             launch(bin_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium, Kind::bin);
             set_kernel_args(split_medium_, c.large_tasks, stage_tasks_, tasks, partials_,
                             partial_ids_, reduced_, reduced_ids_, params, nodes_, decisions_,
@@ -200,7 +204,7 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
             launch(split_medium_, c.medium_tasks, shape_.wg_large_medium, Stage::medium,
                    Kind::split);
             set_kernel_args(partition_medium_, c.large_groups, groups_, stage_tasks_, tasks,
-                            decisions_, bin_of_, in, out, boxes_in, boxes_out, sides_, cursors_,
+                            decisions_, bin_of_, in, out, boxes_in, boxes_out, wi_counts_, cursors_,
                             child_centroids_, params);
             launch(partition_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium,
                    Kind::partition);

@@ -72,7 +72,8 @@ class GpuBuilder : public DeviceBuilder {
     // box of indices_[p][i]), so that every pass reads both in order.
     std::array<cl::Buffer, 2> indices_, boxes_, tasks_;
     cl::Buffer out_indices_, nodes_, node_aux_, decisions_, cursors_, child_centroids_;
-    cl::Buffer bin_of_, sides_;  // per index position: its bins (x, y, z), its side (1 = left)
+    cl::Buffer bin_of_;     // per index position: its bins (x, y, z)
+    cl::Buffer wi_counts_;  // per binning work-item: its bin counts
     cl::Buffer stage_tasks_, groups_, reduce_map_, small_tasks_;
     cl::Buffer emit_partials_, plan_partials_;  // per plan group: its emit and plan counts
     cl::Buffer subtree_nodes_, subtree_base_, scratch_nodes_;  // the small stage

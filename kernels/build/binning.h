@@ -86,15 +86,27 @@ REEL_INLINE int4 bin_triangle(Aabb box, BinMapping3 m, int nb, __global uchar4* 
     return b;
 }
 
+/* Where work-item get_local_id(0) of binning group g keeps its own bin counts, in rows of
+ * REEL_BINS3 (none with REEL_BIN_SHARED_ATOMICS: the group has a single row). */
+REEL_INLINE int work_item_counts_at(int g) {
+#ifdef REEL_BIN_SHARED_ATOMICS
+    return 0 * g;
+#else
+    return (g * (int)get_local_size(0) + (int)get_local_id(0)) * REEL_BINS3;
+#endif
+}
+
 #ifndef REEL_BIN_SHARED_ATOMICS
 /* Bins indices[begin, end) (this group's share; boxes[i] is the box of triangle indices[i])
  * into 3 * nb bins and leaves the group's
  * merged bins in scratch[0 .. 3 * nb) and the id range in ids[0]. scratch holds
  * wg * 3 * nb bins: row w is work-item w's own bins (local memory is plain RAM on CPU
- * devices, so this costs what private bins would, without the copy). */
+ * devices, so this costs what private bins would, without the copy). The work-item's own
+ * counts go to my_counts[0 .. 3 * nb): the partition, whose work-items take the same shares,
+ * reads its side counts there instead of classifying every triangle once more. */
 REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
                                  int end, int nb, __local Bin* scratch, __local BinHeader* ids,
-                                 BinMapping3 m, __global uchar4* bin_of) {
+                                 BinMapping3 m, __global uchar4* bin_of, __global int* my_counts) {
     const int lid = (int)get_local_id(0);
     const int wg = (int)get_local_size(0);
     const int nb3 = 3 * nb;
@@ -107,6 +119,7 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
         bin_add(&mine[nb + b.y], box);
         bin_add(&mine[2 * nb + b.z], box);
     GROUP_LOOP_END
+    for (int j = 0; j < nb3; ++j) my_counts[j] = mine[j].count;
     /* the id range only where an id split can follow; an empty share otherwise */
     ids[lid] = id_range_of_share(indices, begin, bin_mapping_needs_ids(m) ? end : begin);
     barrier(CLK_LOCAL_MEM_FENCE);
@@ -145,9 +158,10 @@ REEL_INLINE void bin_add_atomic(__local int* bin, Aabb box) {
     atomic_inc(&bin[8]);
 }
 
+/* No per-work-item rows, so no per-work-item counts: the partition counts its sides. */
 REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
                                  int end, int nb, __local Bin* scratch, __local BinHeader* ids,
-                                 BinMapping3 m, __global uchar4* bin_of) {
+                                 BinMapping3 m, __global uchar4* bin_of, __global int* my_counts) {
     const int lid = (int)get_local_id(0);
     const int wg = (int)get_local_size(0);
     const int nb3 = 3 * nb;

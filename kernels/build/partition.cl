@@ -9,24 +9,37 @@
  * exact min/max/count merges, the index-median fallback splits by id value, and the final
  * leaf pass sorts each leaf's indices. */
 
-/* This work-item's left and right counts over its share of indices[begin, end), each
- * triangle's side kept in sides[i] (1 = left) for the scatter. The sides come from the bins
- * the binning pass kept per triangle (bin_of; goes_left() of kernels/shared/sah.h, which
- * recomputes the same bin from the centroid, without the gather), or from the id for an
- * index-median split: no box is read again this level. */
+/* Whether the triangle at index position i, id `id`, goes left: from the bins the binning
+ * pass kept per triangle (bin_of; goes_left() of kernels/shared/sah.h recomputes the same
+ * bin from the centroid, without the gather), or from the id for an index-median split: no
+ * box is read again to decide. */
+REEL_INLINE int goes_left_at(SplitDecision d, __global const uchar4* bin_of, int i, int id) {
+    if (d.mode == REEL_SPLIT_INDEX) return id <= d.position;
+    const uchar4 b = bin_of[i];
+    return (d.axis == 0 ? b.x : (d.axis == 1 ? b.y : b.z)) < d.position;
+}
+
+/* This work-item's left and right counts over its share of indices[begin, end). For an SAH
+ * split they are the binning's own counts of this work-item's share (bin_group_share takes
+ * the same shares): the bins below the split position and the rest. Otherwise (an index
+ * split, or a GPU group's single shared bin row) the share is classified once more. */
 REEL_INLINE int2 count_sides(SplitDecision d, __global const uchar4* bin_of,
                              __global const int* indices, int begin, int end,
-                             __global uchar* sides) {
+                             __global const int* my_counts, int nb) {
+#ifndef REEL_BIN_SHARED_ATOMICS
+    if (d.mode == REEL_SPLIT_SAH) {
+        int nl = 0, n = 0;
+        for (int b = 0; b < nb; ++b) {
+            const int c = my_counts[d.axis * nb + b];
+            n += c;
+            nl += b < d.position ? c : 0;
+        }
+        return (int2)(nl, n - nl);
+    }
+#endif
     int nl = 0, nr = 0;
     GROUP_LOOP_BEGIN(i, begin, end)
-        int left;
-        if (d.mode == REEL_SPLIT_INDEX) {
-            left = indices[i] <= d.position;
-        } else {
-            const uchar4 b = bin_of[i];
-            left = (d.axis == 0 ? b.x : (d.axis == 1 ? b.y : b.z)) < d.position;
-        }
-        sides[i] = (uchar)left;
+        const int left = goes_left_at(d, bin_of, i, indices[i]);
         nl += left;
         nr += 1 - left;
     GROUP_LOOP_END
@@ -39,23 +52,25 @@ REEL_INLINE int2 count_sides(SplitDecision d, __global const uchar4* bin_of,
  * box passes through here once, so the children's centroid bounds are gathered on the way
  * (centroids[0] left, [1] right), where bins would have to grow them three times per
  * triangle. */
-REEL_INLINE void scatter_sides(__global const uchar* sides, __global const int* indices_in,
-                               __global const Aabb* boxes_in, int begin, int end,
-                               __global int* indices_out, __global Aabb* boxes_out, int out_l,
-                               int out_r, __local Aabb* centroids) {
+REEL_INLINE void scatter_sides(SplitDecision d, __global const uchar4* bin_of,
+                               __global const int* indices_in, __global const Aabb* boxes_in,
+                               int begin, int end, __global int* indices_out,
+                               __global Aabb* boxes_out, int out_l, int out_r,
+                               __local Aabb* centroids) {
     Aabb lc = aabb_empty(), rc = aabb_empty();
     GROUP_LOOP_BEGIN(i, begin, end)
+        const int id = indices_in[i];
         const Aabb box = boxes_in[i];
         const f32x4 c = aabb_centroid(box);
         int dst;
-        if (sides[i]) {
+        if (goes_left_at(d, bin_of, i, id)) {
             dst = out_l++;
             lc = aabb_grow_point(lc, c);
         } else {
             dst = out_r++;
             rc = aabb_grow_point(rc, c);
         }
-        indices_out[dst] = indices_in[i];
+        indices_out[dst] = id;
         boxes_out[dst] = box;
     GROUP_LOOP_END
     centroids[0] = lc;
@@ -66,7 +81,7 @@ REEL_INLINE void partition_share(
     const int g, __global const GroupMap* groups, __global const StageTask* stage_tasks,
     __global const BuildTask* tasks, __global const SplitDecision* decisions,
     __global const uchar4* bin_of, __global const int* indices_in, __global int* indices_out,
-    __global const Aabb* boxes_in, __global Aabb* boxes_out, __global uchar* side_of,
+    __global const Aabb* boxes_in, __global Aabb* boxes_out, __global const int* wi_counts,
     __global int* cursors, __global ChildCentroids* child_centroids, __local int* left_counts,
     __local int* right_counts, __local int* bases, __local Aabb* centroids,
     const BuildParams params) {
@@ -77,7 +92,9 @@ REEL_INLINE void partition_share(
     if (d.mode == REEL_SPLIT_LEAF) return; /* uniform per group: no barrier is skipped unevenly */
     const int lid = (int)get_local_id(0), wg = (int)get_local_size(0);
 
-    const int2 sides = count_sides(d, bin_of, indices_in, gm.begin, gm.end, side_of);
+    const int nb = bins_for_count(tasks[task].count, params);
+    const int2 sides = count_sides(d, bin_of, indices_in, gm.begin, gm.end,
+                                   wi_counts + work_item_counts_at(g), nb);
     left_counts[lid] = sides.x;
     right_counts[lid] = sides.y;
     barrier(CLK_LOCAL_MEM_FENCE);
@@ -98,7 +115,7 @@ REEL_INLINE void partition_share(
     /* Each work-item's centroid bounds go straight to local memory: a private array whose
      * address is taken and that lives across the barrier below came back wrong on PoCL 3.1
      * (the build stopped being deterministic). */
-    scatter_sides(side_of, indices_in, boxes_in, gm.begin, gm.end, indices_out, boxes_out,
+    scatter_sides(d, bin_of, indices_in, boxes_in, gm.begin, gm.end, indices_out, boxes_out,
                   bases[0] + left_counts[lid], bases[1] + right_counts[lid], centroids + 2 * lid);
     if (d.mode != REEL_SPLIT_SAH) return; /* an index split's children keep the node's bounds */
     barrier(CLK_LOCAL_MEM_FENCE);
@@ -118,14 +135,14 @@ REEL_INLINE void partition_share(
         __global const StageTask* stage_tasks, __global const BuildTask* tasks,                   \
         __global const SplitDecision* decisions, __global const uchar4* bin_of,                   \
         __global const int* indices_in, __global int* indices_out, __global const Aabb* boxes_in, \
-        __global Aabb* boxes_out, __global uchar* sides, __global int* cursors,                   \
+        __global Aabb* boxes_out, __global const int* wi_counts, __global int* cursors,           \
         __global ChildCentroids* child_centroids, const BuildParams params) {                     \
         __local int left_counts[REEL_WG_LM], right_counts[REEL_WG_LM], bases[2];                  \
         __local Aabb centroids[2 * REEL_WG_LM];                                                   \
         partition_share(group_offset + (int)get_group_id(0), groups, stage_tasks, tasks,          \
-                        decisions, bin_of, indices_in, indices_out, boxes_in, boxes_out, sides,   \
-                        cursors, child_centroids, left_counts, right_counts, bases, centroids,    \
-                        params);                                                                  \
+                        decisions, bin_of, indices_in, indices_out, boxes_in, boxes_out,          \
+                        wi_counts, cursors, child_centroids, left_counts, right_counts, bases,    \
+                        centroids, params);                                                       \
     }
 
 REEL_DEFINE_PARTITION_KERNEL(partition_large)

@@ -21,7 +21,7 @@ double partial_bins_bytes(int bins) { return 3.0 * bins * sizeof(Bin) + sizeof(B
 
 BuildTraffic estimate_build_traffic(long long triangles, long long nodes,
                                     std::span<const LevelWork> levels,
-                                    const BuildSettings& settings) {
+                                    const BuildSettings& settings, bool recount_sides) {
     BuildTraffic t;
     const BuildParams params = settings.to_params();
     const double large_partial = partial_bins_bytes(settings.top_bins);
@@ -36,7 +36,9 @@ BuildTraffic estimate_build_traffic(long long triangles, long long nodes,
         const double medium_partial =
             partial_bins_bytes(bins_for_count(static_cast<i32>(mean_count), params));
         const double small = static_cast<double>(l.small_triangles);
-        const double bytes = kLevelBytesPerTriangle * (static_cast<double>(l.triangles) - small) +
+        const double per_triangle =
+            kLevelBytesPerTriangle + (recount_sides ? kRecountBytesPerTriangle : 0.0);
+        const double bytes = per_triangle * (static_cast<double>(l.triangles) - small) +
                              kSubtreeBytesPerTriangle * small +
                              kSubtreeBytesPerNode * nodes_per_triangle * small +
                              l.large_groups * (2 * large_partial + kGroupMapBytes) +

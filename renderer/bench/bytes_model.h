@@ -7,10 +7,12 @@
 // - prim_bounds, once: read each Triangle (48 B), write its Aabb (32 B) and index (4 B).
 // - per level, over the triangles of its large and medium tasks (LevelCounters::triangles
 //   minus small_triangles), ids and boxes both in index order: binning reads index + box
-//   (36 B) and writes the triangle's three bins (4 B); the partition's count pass reads the
-//   bins (4 B) and writes the side (1 B); its scatter reads side, index and box (37 B) and
-//   writes index and box (36 B): 118 B per triangle. Tasks that the SAH turns into leaves
-//   skip the partition, so this is an upper bound.
+//   (36 B) and writes the triangle's three bins (4 B); the partition takes its side counts
+//   from the binning work-items' own counts (a few KB per group, not counted) and its scatter
+//   reads the bins, index and box (40 B) and writes index and box (36 B): 116 B per
+//   triangle. With `recount_sides` (the GPU shape, whose groups share one bin row) the
+//   partition first reads the bins once more to count the sides: 120 B. Tasks that the SAH
+//   turns into leaves skip the partition, so this is an upper bound.
 // - per level, over the triangles of its small tasks, each finished as a whole subtree in
 //   place (kernels/build/subtree.cl): index + box read once (36 B), every split below working
 //   in cache, and the final index written (4 B): 40 B per triangle; each subtree node is
@@ -59,7 +61,8 @@ struct BuildTraffic {
 };
 
 // Per-triangle and per-record byte counts of the model (see above), for tests and the report.
-constexpr double kLevelBytesPerTriangle = 118;
+constexpr double kLevelBytesPerTriangle = 116;
+constexpr double kRecountBytesPerTriangle = 4;
 constexpr double kSubtreeBytesPerTriangle = 40;
 constexpr double kSubtreeBytesPerNode = 96;
 constexpr double kTaskBytes = 424;
@@ -70,9 +73,10 @@ constexpr double kFinalizeBytesPerTriangle = 40;
 double partial_bins_bytes(int bins);  // one group's record: 3 x bins x 48 + 16
 
 // `triangles`: the build's input size; `nodes`: nodes emitted; `settings`: the build's bins,
-// top_bins and top_bins_threshold.
+// top_bins and top_bins_threshold; `recount_sides`: the partition counts sides itself (GPU
+// launch shape, GpuLaunchShape::shared_bin_atomics).
 BuildTraffic estimate_build_traffic(long long triangles, long long nodes,
                                     std::span<const LevelWork> levels,
-                                    const BuildSettings& settings);
+                                    const BuildSettings& settings, bool recount_sides = false);
 
 }  // namespace reel

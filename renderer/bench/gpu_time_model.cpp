@@ -105,7 +105,8 @@ GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWo
                                      const BuildSettings& settings) {
     const GpuLaunchShape shape = gpu_shape();
     const std::vector<LevelWork> levels = gpu_level_work(measured);
-    const BuildTraffic traffic = estimate_build_traffic(triangles, nodes, levels, settings);
+    const BuildTraffic traffic =
+        estimate_build_traffic(triangles, nodes, levels, settings, shape.shared_bin_atomics);
     const double bytes_per_ms = gpu.bandwidth_gb_s * gpu.bandwidth_efficiency * 1e6;
     GpuBuildPrediction p;
     p.levels = static_cast<int>(levels.size());

@@ -26,7 +26,7 @@ std::string image_link(const std::string& dir, const char* png, const char* alt)
 
 std::string floors_text() {
     return "Floors: *bytes floor* = modelled bytes moved per build (renderer/bench/bytes_model.h: "
-           "118 B per triangle per level for bin + partition, 40 B per triangle and 96 B per "
+           "116 B per triangle per level for bin + partition, 40 B per triangle and 96 B per "
            "node for the small stage's subtrees, plus per-group partial bins and per-task "
            "records, plus the bounds and leaf passes) / measured copy bandwidth; "
            "*launch floor* = launches per build x measured back-to-back launch latency; "

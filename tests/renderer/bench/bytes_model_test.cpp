@@ -14,11 +14,11 @@ TEST(BytesModel, HandComputedTinyBuild) {
     EXPECT_DOUBLE_EQ(t.bounds_bytes, 84000);    // 1000 x (48 + 32 + 4)
     EXPECT_DOUBLE_EQ(t.finalize_bytes, 40252);  // 7 x 36 + 1000 x 40
     ASSERT_EQ(t.level_bytes.size(), 2u);
-    // 118 x 1000 + 1 group x (2 x (3 x 16 x 48 + 16) + 48) + 1 task x 424
-    EXPECT_DOUBLE_EQ(t.level_bytes[0], 118000 + 4688 + 424);
+    // 116 x 1000 + 1 group x (2 x (3 x 16 x 48 + 16) + 48) + 1 task x 424
+    EXPECT_DOUBLE_EQ(t.level_bytes[0], 116000 + 4688 + 424);
     // 40 x 1000 + 96 x (7 nodes / 1000 triangles) x 1000 + 2 tasks x 424
     EXPECT_DOUBLE_EQ(t.level_bytes[1], 40000 + 672 + 2 * 424);
-    EXPECT_DOUBLE_EQ(t.total_bytes, 84000 + 40252 + 123112 + 41520);
+    EXPECT_DOUBLE_EQ(t.total_bytes, 84000 + 40252 + 121112 + 41520);
 }
 
 // A large node (40000 > 32768 triangles) bins with top_bins (64) in its 3 groups and 1
@@ -29,7 +29,17 @@ TEST(BytesModel, LargeNodesUseTopBins) {
     const double partial64 = 3 * 64 * 48 + 16;
     EXPECT_DOUBLE_EQ(partial_bins_bytes(64), partial64);
     EXPECT_DOUBLE_EQ(t.level_bytes[0],
-                     118.0 * 40000 + 3 * (2 * partial64 + 48) + 2 * partial64 + 424);
+                     116.0 * 40000 + 3 * (2 * partial64 + 48) + 2 * partial64 + 424);
+}
+
+// The GPU shape's groups share one bin row, so its partition reads the bins once more to
+// count the sides: 4 B more per binned triangle, nothing more per subtree triangle.
+TEST(BytesModel, RecountedSidesAddTheBinsOnceMore) {
+    const std::vector<LevelWork> levels = {{1000, 0, 1, 0, 1, 0}, {1000, 1000, 2, 0, 0, 0}};
+    const BuildTraffic shared = estimate_build_traffic(1000, 7, levels, BuildSettings{}, true);
+    const BuildTraffic own = estimate_build_traffic(1000, 7, levels, BuildSettings{});
+    EXPECT_DOUBLE_EQ(shared.level_bytes[0] - own.level_bytes[0], 4 * 1000);
+    EXPECT_DOUBLE_EQ(shared.level_bytes[1], own.level_bytes[1]);
 }
 
 TEST(BytesModel, LevelWorkTakesTheCounters) {

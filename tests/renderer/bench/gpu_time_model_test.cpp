@@ -48,7 +48,7 @@ TEST(GpuTimeModel, AFullLevelMovesItsBytesAtTheBandwidth) {
     const std::vector<LevelWork> levels = {one_large_level()};
     const GpuBuildPrediction p = predict_gpu_build(simple_gpu(), levels, 1000000, 1, {});
     const BuildTraffic traffic =
-        estimate_build_traffic(1000000, 1, gpu_level_work(levels), BuildSettings{});
+        estimate_build_traffic(1000000, 1, gpu_level_work(levels), BuildSettings{}, true);
     EXPECT_DOUBLE_EQ(p.bytes, traffic.total_bytes);
     EXPECT_NEAR(p.memory_ms, traffic.total_bytes / 1e9, 1e-12);  // 1954 groups fill 100 SMs
     EXPECT_EQ(p.launches, 4 + 4 + 1);                            // fixed, large stage, emission
@@ -66,7 +66,7 @@ TEST(GpuTimeModel, AFewGroupsDrawOnlyTheirShareOfTheBandwidth) {
     l.tasks = l.medium_tasks = 5;
     const std::vector<LevelWork> levels = {l};
     const GpuBuildPrediction p = predict_gpu_build(simple_gpu(), levels, 5 * 512, 1, {});
-    const BuildTraffic t = estimate_build_traffic(5 * 512, 1, gpu_level_work(levels), {});
+    const BuildTraffic t = estimate_build_traffic(5 * 512, 1, gpu_level_work(levels), {}, true);
     EXPECT_NEAR(p.memory_ms, (t.bounds_bytes + t.finalize_bytes) / 1e9 + t.level_bytes[0] / 5e7,
                 1e-12);
     EXPECT_EQ(p.launches, 4 + 3 + 1);
