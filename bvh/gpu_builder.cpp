@@ -180,7 +180,8 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
         const cl::Buffer& tasks = tasks_[p];
         if (c.large_groups > 0) {
             set_kernel_args(bin_large_, 0, groups_, stage_tasks_, tasks, boxes_in, in, partials_,
-                            partial_ids_, bin_of_, wi_counts_, params);
+                            partial_ids_, bin_of_, wi_counts_, params, nodes_, decisions_, cursors_,
+                            child_centroids_, out, boxes_out);
             launch(bin_large_, c.large_groups, shape_.wg_large_medium, Stage::large, Kind::bin);
             set_kernel_args(reduce_large_, reduce_map_, partials_, partial_ids_, reduced_,
                             reduced_ids_, stage_tasks_, tasks, params);
@@ -196,18 +197,23 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
         }
         if (c.medium_groups > 0) {
             set_kernel_args(bin_medium_, c.large_groups, groups_, stage_tasks_, tasks, boxes_in, in,
-                            partials_, partial_ids_, bin_of_, wi_counts_, params);
+                            partials_, partial_ids_, bin_of_, wi_counts_, params, nodes_,
+                            decisions_, cursors_, child_centroids_, out, boxes_out);
             launch(bin_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium, Kind::bin);
-            set_kernel_args(split_medium_, c.large_tasks, stage_tasks_, tasks, partials_,
-                            partial_ids_, reduced_, reduced_ids_, params, nodes_, decisions_,
-                            cursors_, child_centroids_);
-            launch(split_medium_, c.medium_tasks, shape_.wg_large_medium, Stage::medium,
-                   Kind::split);
-            set_kernel_args(partition_medium_, c.large_groups, groups_, stage_tasks_, tasks,
-                            decisions_, bin_of_, in, out, boxes_in, boxes_out, wi_counts_, cursors_,
-                            child_centroids_, params);
-            launch(partition_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium,
-                   Kind::partition);
+            // A medium task of one group was split and partitioned by that group
+            // (kernels/build/bin.cl); only tasks of several groups are left.
+            if (c.medium_groups > c.medium_tasks) {
+                set_kernel_args(split_medium_, c.large_tasks, stage_tasks_, tasks, partials_,
+                                partial_ids_, reduced_, reduced_ids_, params, nodes_, decisions_,
+                                cursors_, child_centroids_);
+                launch(split_medium_, c.medium_tasks, shape_.wg_large_medium, Stage::medium,
+                       Kind::split);
+                set_kernel_args(partition_medium_, c.large_groups, groups_, stage_tasks_, tasks,
+                                decisions_, bin_of_, in, out, boxes_in, boxes_out, wi_counts_,
+                                cursors_, child_centroids_, params);
+                launch(partition_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium,
+                       Kind::partition);
+            }
         }
         if (c.small_tasks > 0) {
             // In place: a small task's range of `in` and `boxes_in` is read by it alone.

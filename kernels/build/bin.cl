@@ -2,28 +2,48 @@
  * bins one slice of one node (the group map says which) and writes its partial bins; the
  * cross-group merge follows in reduce_bins.cl (large) or split.cl (both). Each triangle's bin
  * on the three axes is kept in bin_of (by index position), so that the partition knows each
- * side without gathering the box again. */
+ * side without gathering the box again.
+ *
+ * A medium node that one group bins alone (most of them: up to REEL_TPG_MEDIUM triangles) is
+ * finished by that group at once: its merged bins are in local memory, so it decides the
+ * split there and partitions its range while the boxes it just read are still in cache. That
+ * skips the partial bins' round trip through global memory, and when every medium node of a
+ * level is of one group, the split and partition launches too (bvh/gpu_builder.cpp). */
 
-#define REEL_DEFINE_BIN_KERNEL(name)                                                       \
-    __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(            \
-        const int group_offset, __global const GroupMap* groups,                           \
-        __global const StageTask* stage_tasks, __global const BuildTask* tasks,            \
-        __global const Aabb* boxes, __global const int* indices, __global Bin* partials,   \
-        __global BinHeader* partial_ids, __global uchar4* bin_of, __global int* wi_counts, \
-        const BuildParams params) {                                                        \
-        __local Bin scratch[REEL_BIN_ROWS(REEL_WG_LM) * REEL_BINS3];                       \
-        __local BinHeader ids[REEL_WG_LM];                                                 \
-        const int g = group_offset + (int)get_group_id(0);                                 \
-        const GroupMap gm = groups[g];                                                     \
-        const BuildTask t = tasks[stage_tasks[gm.stage_task].task];                        \
-        const int nb = bins_for_count(t.count, params);                                    \
-        bin_group_share(boxes, indices, gm.begin, gm.end, nb, scratch, ids,                \
-                        bin_mapping_for(t.centroids, nb), bin_of,                          \
-                        wi_counts + work_item_counts_at(g));                               \
-        for (int j = (int)get_local_id(0); j < 3 * nb; j += REEL_WG_LM)                    \
-            partials[g * REEL_BINS3 + j] = scratch[j];                                     \
-        if (get_local_id(0) == 0) partial_ids[g] = ids[0];                                 \
+#define REEL_DEFINE_BIN_KERNEL(name, medium)                                                     \
+    __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(                  \
+        const int group_offset, __global const GroupMap* groups,                                 \
+        __global const StageTask* stage_tasks, __global const BuildTask* tasks,                  \
+        __global const Aabb* boxes, __global const int* indices, __global Bin* partials,         \
+        __global BinHeader* partial_ids, __global uchar4* bin_of, __global int* wi_counts,       \
+        const BuildParams params, __global BvhNode* nodes, __global SplitDecision* decisions,    \
+        __global int* cursors, __global ChildCentroids* child_centroids,                         \
+        __global int* indices_out, __global Aabb* boxes_out) {                                   \
+        __local Bin scratch[REEL_BIN_ROWS(REEL_WG_LM) * REEL_BINS3];                             \
+        __local BinHeader ids[REEL_WG_LM];                                                       \
+        REEL_PARTITION_LOCALS;                                                                   \
+        const int g = group_offset + (int)get_group_id(0);                                       \
+        const GroupMap gm = groups[g];                                                           \
+        const StageTask st = stage_tasks[gm.stage_task];                                         \
+        const BuildTask t = tasks[st.task];                                                      \
+        const int nb = bins_for_count(t.count, params);                                          \
+        bin_group_share(boxes, indices, gm.begin, gm.end, nb, scratch, ids,                      \
+                        bin_mapping_for(t.centroids, nb), bin_of,                                \
+                        wi_counts + work_item_counts_at(g));                                     \
+        if (sole_group_finishes(st, medium)) { /* uniform per group */                           \
+            if (get_local_id(0) == 0)                                                            \
+                decide_split(scratch, nb, ids[0], st.task, t, params, nodes, decisions, cursors, \
+                             child_centroids);                                                   \
+            barrier(CLK_GLOBAL_MEM_FENCE);                                                       \
+            partition_share(g, groups, stage_tasks, tasks, decisions, bin_of, indices,           \
+                            indices_out, boxes, boxes_out, wi_counts, cursors, child_centroids,  \
+                            left_counts, right_counts, bases, centroids, params);                \
+            return;                                                                              \
+        }                                                                                        \
+        for (int j = (int)get_local_id(0); j < 3 * nb; j += REEL_WG_LM)                          \
+            partials[g * REEL_BINS3 + j] = scratch[j];                                           \
+        if (get_local_id(0) == 0) partial_ids[g] = ids[0];                                       \
     }
 
-REEL_DEFINE_BIN_KERNEL(bin_large)
-REEL_DEFINE_BIN_KERNEL(bin_medium)
+REEL_DEFINE_BIN_KERNEL(bin_large, 0)
+REEL_DEFINE_BIN_KERNEL(bin_medium, 1)

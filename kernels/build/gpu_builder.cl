@@ -12,11 +12,15 @@
 #include "node_write.h"
 
 #define REEL_WG REEL_WG_PLAN
+/* In this order: bin.cl finishes sole-group nodes with split.cl's and partition.cl's
+ * helpers. */
+// clang-format off
 #include "prim_bounds.cl"
-#include "bin.cl"
 #include "reduce_bins.cl"
 #include "split.cl"
 #include "partition.cl"
+#include "bin.cl"
 #include "subtree.cl"
 #include "plan.cl"
 #include "finalize.cl"
+// clang-format on

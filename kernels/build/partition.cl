@@ -129,21 +129,26 @@ REEL_INLINE void partition_share(
     }
 }
 
-#define REEL_DEFINE_PARTITION_KERNEL(name)                                                        \
-    __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(                   \
-        const int group_offset, __global const GroupMap* groups,                                  \
-        __global const StageTask* stage_tasks, __global const BuildTask* tasks,                   \
-        __global const SplitDecision* decisions, __global const uchar4* bin_of,                   \
-        __global const int* indices_in, __global int* indices_out, __global const Aabb* boxes_in, \
-        __global Aabb* boxes_out, __global const int* wi_counts, __global int* cursors,           \
-        __global ChildCentroids* child_centroids, const BuildParams params) {                     \
-        __local int left_counts[REEL_WG_LM], right_counts[REEL_WG_LM], bases[2];                  \
-        __local Aabb centroids[2 * REEL_WG_LM];                                                   \
-        partition_share(group_offset + (int)get_group_id(0), groups, stage_tasks, tasks,          \
-                        decisions, bin_of, indices_in, indices_out, boxes_in, boxes_out,          \
-                        wi_counts, cursors, child_centroids, left_counts, right_counts, bases,    \
-                        centroids, params);                                                       \
+#define REEL_PARTITION_LOCALS                                                \
+    __local int left_counts[REEL_WG_LM], right_counts[REEL_WG_LM], bases[2]; \
+    __local Aabb centroids[2 * REEL_WG_LM]
+
+#define REEL_DEFINE_PARTITION_KERNEL(name, medium)                                                 \
+    __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(                    \
+        const int group_offset, __global const GroupMap* groups,                                   \
+        __global const StageTask* stage_tasks, __global const BuildTask* tasks,                    \
+        __global const SplitDecision* decisions, __global const uchar4* bin_of,                    \
+        __global const int* indices_in, __global int* indices_out, __global const Aabb* boxes_in,  \
+        __global Aabb* boxes_out, __global const int* wi_counts, __global int* cursors,            \
+        __global ChildCentroids* child_centroids, const BuildParams params) {                      \
+        REEL_PARTITION_LOCALS;                                                                     \
+        const int g = group_offset + (int)get_group_id(0);                                         \
+        /* a node of one group: partitioned by its binning group (bin.cl) */                       \
+        if (sole_group_finishes(stage_tasks[groups[g].stage_task], medium)) return;                \
+        partition_share(g, groups, stage_tasks, tasks, decisions, bin_of, indices_in, indices_out, \
+                        boxes_in, boxes_out, wi_counts, cursors, child_centroids, left_counts,     \
+                        right_counts, bases, centroids, params);                                   \
     }
 
-REEL_DEFINE_PARTITION_KERNEL(partition_large)
-REEL_DEFINE_PARTITION_KERNEL(partition_medium)
+REEL_DEFINE_PARTITION_KERNEL(partition_large, 0)
+REEL_DEFINE_PARTITION_KERNEL(partition_medium, 1)

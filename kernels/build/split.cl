@@ -2,7 +2,29 @@
  * reduced ones for large nodes, the per-group ones for medium nodes: "one reduction
  * iteration"), writes the node's box, and runs the SAH split search over all three axes on
  * the device. The partition cursors start at both ends of the node's range, and the
- * children's centroid bounds, which the partition gathers, start empty. */
+ * children's centroid bounds, which the partition gathers, start empty. A medium node that
+ * one group bins alone was split by that group already (bin.cl) and is skipped. */
+
+/* By one work-item, over a node's merged bins: its box, its split, its partition cursors at
+ * both ends of its range and its children's centroid bounds empty. */
+REEL_INLINE void decide_split(__local const Bin* merged, const int nb, const BinHeader id_range,
+                              const int task, const BuildTask t, const BuildParams params,
+                              __global BvhNode* nodes, __global SplitDecision* decisions,
+                              __global int* cursors, __global ChildCentroids* child_centroids) {
+    const Aabb box = bins_total_box(merged, nb);
+    bvh_node_set_box(&nodes[t.node], box);
+    decisions[task] =
+        choose_split(merged, nb, id_range, box, t.centroids, t.count, t.depth, params);
+    cursors[2 * task] = t.begin;
+    cursors[2 * task + 1] = t.begin + t.count;
+    child_centroids_clear(&child_centroids[task]);
+}
+
+/* Whether a node's single binning group finishes it (split and partition) itself: medium
+ * nodes of one group. */
+REEL_INLINE int sole_group_finishes(const StageTask st, const int medium) {
+    return medium && st.groups == 1;
+}
 
 REEL_INLINE void split_stage_task(const int stage_index, __global const StageTask* stage_tasks,
                                   __global const BuildTask* tasks,
@@ -11,8 +33,9 @@ REEL_INLINE void split_stage_task(const int stage_index, __global const StageTas
                                   __global const BinHeader* reduced_ids, const BuildParams params,
                                   __global BvhNode* nodes, __global SplitDecision* decisions,
                                   __global int* cursors, __global ChildCentroids* child_centroids,
-                                  __local Bin* merged, __local BinHeader* ids) {
+                                  __local Bin* merged, __local BinHeader* ids, const int medium) {
     const StageTask st = stage_tasks[stage_index];
+    if (sole_group_finishes(st, medium)) return; /* uniform per group */
     const BuildTask t = tasks[st.task];
     const int from_reduced = st.reduced > 0;
     __global const Bin* src = from_reduced ? reduced : group_partials;
@@ -30,17 +53,12 @@ REEL_INLINE void split_stage_task(const int stage_index, __global const StageTas
         BinHeader id_range = src_ids[first];
         for (int p = first + 1; p < first + n; ++p)
             id_range = bin_header_merge(id_range, src_ids[p]);
-        const Aabb box = bins_total_box(merged, nb);
-        bvh_node_set_box(&nodes[t.node], box);
-        decisions[st.task] =
-            choose_split(merged, nb, id_range, box, t.centroids, t.count, t.depth, params);
-        cursors[2 * st.task] = t.begin;
-        cursors[2 * st.task + 1] = t.begin + t.count;
-        child_centroids_clear(&child_centroids[st.task]);
+        decide_split(merged, nb, id_range, st.task, t, params, nodes, decisions, cursors,
+                     child_centroids);
     }
 }
 
-#define REEL_DEFINE_SPLIT_KERNEL(name)                                                            \
+#define REEL_DEFINE_SPLIT_KERNEL(name, medium)                                                    \
     __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(                   \
         const int stage_offset, __global const StageTask* stage_tasks,                            \
         __global const BuildTask* tasks, __global const Bin* group_partials,                      \
@@ -52,8 +70,8 @@ REEL_INLINE void split_stage_task(const int stage_index, __global const StageTas
         __local BinHeader ids[1];                                                                 \
         split_stage_task(stage_offset + (int)get_group_id(0), stage_tasks, tasks, group_partials, \
                          group_ids, reduced, reduced_ids, params, nodes, decisions, cursors,      \
-                         child_centroids, merged, ids);                                           \
+                         child_centroids, merged, ids, medium);                                   \
     }
 
-REEL_DEFINE_SPLIT_KERNEL(split_large)
-REEL_DEFINE_SPLIT_KERNEL(split_medium)
+REEL_DEFINE_SPLIT_KERNEL(split_large, 0)
+REEL_DEFINE_SPLIT_KERNEL(split_medium, 1)

@@ -16,19 +16,18 @@
 __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_subtrees(
     __global const int* small_tasks, const int small_count, __global const BuildTask* tasks,
     const BuildParams params, __global Aabb* boxes, __global int* indices,
-    __global BvhNode* scratch_nodes,
-    __global int* out_indices, __global SplitDecision* decisions, __global int* subtree_nodes,
-    __global LevelCounters* counters) {
+    __global BvhNode* scratch_nodes, __global int* out_indices, __global SplitDecision* decisions,
+    __global int* subtree_nodes, __global LevelCounters* counters) {
     __local Bin bins[REEL_WG_SMALL * REEL_BINS3];
     const int k = (int)get_global_id(0);
     if (k >= small_count) return; /* the last group's tail; no barrier follows */
     const int task = small_tasks[k];
     const BuildTask t = tasks[task];
     int deepest = 0;
-    subtree_nodes[task] = build_subtree(
-        boxes + t.begin, indices + t.begin, t.count, t.centroids, t.depth, t.begin, params,
-        scratch_nodes + 2 * t.begin, out_indices + t.begin,
-        bins + (int)get_local_id(0) * REEL_BINS3, &deepest);
+    subtree_nodes[task] =
+        build_subtree(boxes + t.begin, indices + t.begin, t.count, t.centroids, t.depth, t.begin,
+                      params, scratch_nodes + 2 * t.begin, out_indices + t.begin,
+                      bins + (int)get_local_id(0) * REEL_BINS3, &deepest);
     atomic_max(&counters->max_depth, deepest); /* a max: the same whatever the order */
     SplitDecision d;
     d.mode = REEL_SPLIT_SUBTREE;
@@ -40,10 +39,9 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_s
 /* One work-item per task of the level; the subtree tasks among them copy their nodes: local
  * node 0 to the task's node, local node j > 0 to subtree_base + j - 1. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void place_subtrees(
-    const int task_count, __global const BuildTask* tasks,
-    __global const SplitDecision* decisions, __global const int* subtree_nodes,
-    __global const int* subtree_base, __global const BvhNode* scratch_nodes,
-    __global BvhNode* nodes, __global int* node_aux) {
+    const int task_count, __global const BuildTask* tasks, __global const SplitDecision* decisions,
+    __global const int* subtree_nodes, __global const int* subtree_base,
+    __global const BvhNode* scratch_nodes, __global BvhNode* nodes, __global int* node_aux) {
     const int i = (int)get_global_id(0);
     if (i >= task_count || decisions[i].mode != REEL_SPLIT_SUBTREE) return;
     const BuildTask t = tasks[i];
