@@ -28,6 +28,10 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
         // 2-3x; a small node is best served by a single work-item.
         shape.wg_large_medium = 4;
         shape.wg_small = 1;
+        // tris_per_group_medium is the default large_threshold: every medium node is one
+        // group's, which splits and partitions it at once from its bins in local memory
+        // (kernels/build/bin.cl). Side by side with 4096 on sphere fields and instanced
+        // meshes, 100K to 1M: 3-15% faster, with more groups than cores from the third level.
         // plan_tasks_per_group stays at 4096, so that every level of a build up to about 4M
         // triangles is emitted and planned in one launch (emit_level): a level's planning
         // is a fraction of a millisecond, and two more launches per level cost PoCL more

@@ -9,16 +9,16 @@
 namespace reel {
 
 struct GpuLaunchShape {
-    int wg_large_medium = 4;           // work-items per group in the large and medium stages
-    int wg_small = 1;                  // work-items per group in the small stage (one node each)
-    int wg_plan = 64;                  // planning/emission groups and the leaf pass
-    int plan_tasks_per_group = 4096;   // a level's tasks emitted and planned by one group
-    int tris_per_group_large = 16384;  // slice of a large node binned by one group
-    int tris_per_group_medium = 4096;  // slice of a medium node binned by one group
-    int reduce_fanin = 64;             // partials folded by one cross-group reduction group
-    int bounds_groups = 16;            // groups of the per-triangle bounds pass
-    bool strided_loops = false;        // GPU-style coalesced loops instead of contiguous chunks
-    bool shared_bin_atomics = false;   // one bin set per group, local atomics (GPUs)
+    int wg_large_medium = 4;            // work-items per group in the large and medium stages
+    int wg_small = 1;                   // work-items per group in the small stage (one node each)
+    int wg_plan = 64;                   // planning/emission groups and the leaf pass
+    int plan_tasks_per_group = 4096;    // a level's tasks emitted and planned by one group
+    int tris_per_group_large = 16384;   // slice of a large node binned by one group
+    int tris_per_group_medium = 32768;  // slice of a medium node binned by one group
+    int reduce_fanin = 64;              // partials folded by one cross-group reduction group
+    int bounds_groups = 16;             // groups of the per-triangle bounds pass
+    bool strided_loops = false;         // GPU-style coalesced loops instead of contiguous chunks
+    bool shared_bin_atomics = false;    // one bin set per group, local atomics (GPUs)
 
     // CPU devices (PoCL) run a group's work-items one after another, so few work-items
     // with large contiguous slices win there: the per-work-item bins must be merged once
