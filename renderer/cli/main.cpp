@@ -3,10 +3,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include "kernels/host/pocl_affinity.h"
 #include "renderer/cli/commands.h"
 #include "renderer/cli/run_app.h"
 
 int main(int argc, char** argv) {
+    reel::pin_pocl_workers_by_default();  // before any OpenCL call
     CLI::App app{
         "reel: offline animation renderer. Per frame it rebuilds a binned-SAH BVH on an "
         "OpenCL device and traces Whitted shading there."};
