@@ -9,6 +9,7 @@
 #include "../shared/sah.h"
 #include "binning.h"
 #include "child_centroids.h"
+#include "group_scan.h"
 #include "node_write.h"
 
 #define REEL_WG REEL_WG_PLAN

@@ -77,6 +77,46 @@ REEL_INLINE void scatter_sides(SplitDecision d, __global const uchar4* bin_of,
     centroids[1] = rc;
 }
 
+#ifdef REEL_STRIDED_LOOPS
+REEL_DEFINE_GROUP_SCAN(scan_lefts, LeftScan, int) /* group_scan.h */
+
+/* GPUs: the group's share row by row, one triangle per work-item; a scan of the row's left
+ * flags gives each triangle the next free slot of its side after the row's triangles of that
+ * side before it, so neighbouring work-items write neighbouring slots (coalesced), where
+ * per-work-item cursors would send a warp's stores to 32 places. The group's sides start at
+ * out_l and out_r (its reservation). */
+REEL_INLINE void scatter_rows(SplitDecision d, __global const uchar4* bin_of,
+                              __global const int* indices_in, __global const Aabb* boxes_in,
+                              int begin, int end, __global int* indices_out,
+                              __global Aabb* boxes_out, int out_l, int out_r, __local int* buf,
+                              __local Aabb* centroids) {
+    const int lid = (int)get_local_id(0), wg = (int)get_local_size(0);
+    Aabb lc = aabb_empty(), rc = aabb_empty();
+    for (int row = begin; row < end; row += wg) { /* the same trip count for the whole group */
+        const int i = row + lid, valid = i < end;
+        const int id = valid ? indices_in[i] : 0;
+        const int left = valid && goes_left_at(d, bin_of, i, id);
+        const LeftScan s = scan_lefts(buf, left);
+        if (valid) {
+            const Aabb box = boxes_in[i];
+            const f32x4 c = aabb_centroid(box);
+            /* the row's valid work-items come first, so lid - before counts its rights */
+            const int dst = left ? out_l + s.before : out_r + (lid - s.before);
+            indices_out[dst] = id;
+            boxes_out[dst] = box;
+            if (left)
+                lc = aabb_grow_point(lc, c);
+            else
+                rc = aabb_grow_point(rc, c);
+        }
+        out_l += s.total;
+        out_r += min(wg, end - row) - s.total;
+    }
+    centroids[0] = lc;
+    centroids[1] = rc;
+}
+#endif
+
 REEL_INLINE void partition_share(
     const int g, __global const GroupMap* groups, __global const StageTask* stage_tasks,
     __global const BuildTask* tasks, __global const SplitDecision* decisions,
@@ -115,8 +155,13 @@ REEL_INLINE void partition_share(
     /* Each work-item's centroid bounds go straight to local memory: a private array whose
      * address is taken and that lives across the barrier below came back wrong on PoCL 3.1
      * (the build stopped being deterministic). */
+#ifdef REEL_STRIDED_LOOPS
+    scatter_rows(d, bin_of, indices_in, boxes_in, gm.begin, gm.end, indices_out, boxes_out,
+                 bases[0], bases[1], left_counts, centroids + 2 * lid);
+#else
     scatter_sides(d, bin_of, indices_in, boxes_in, gm.begin, gm.end, indices_out, boxes_out,
                   bases[0] + left_counts[lid], bases[1] + right_counts[lid], centroids + 2 * lid);
+#endif
     if (d.mode != REEL_SPLIT_SAH) return; /* an index split's children keep the node's bounds */
     barrier(CLK_LOCAL_MEM_FENCE);
     if (lid == 0) {

@@ -20,30 +20,7 @@
  * stage triangles (plan counts). */
 typedef int8 PlanCounts;
 
-typedef struct GroupScan {
-    PlanCounts before; /* the sum over the work-items (or groups) before this one */
-    PlanCounts total;  /* the sum over all of them */
-} GroupScan;
-
-/* Exclusive scan of one PlanCounts per work-item over the group: Hillis and Steele, log2 of
- * the group size steps, no work-item does more than its share. Returned by value: PoCL 3.1
- * mishandled a private array passed by address across barriers (partition.cl). */
-REEL_INLINE GroupScan scan_group(__local PlanCounts* buf, const PlanCounts v) {
-    const int lid = (int)get_local_id(0);
-    buf[lid] = v;
-    for (int offset = 1; offset < REEL_WG_PLAN; offset <<= 1) {
-        barrier(CLK_LOCAL_MEM_FENCE);
-        const PlanCounts add = lid >= offset ? buf[lid - offset] : (PlanCounts)(0);
-        barrier(CLK_LOCAL_MEM_FENCE);
-        buf[lid] += add;
-    }
-    barrier(CLK_LOCAL_MEM_FENCE);
-    GroupScan s;
-    s.total = buf[REEL_WG_PLAN - 1];
-    s.before = buf[lid] - v;
-    barrier(CLK_LOCAL_MEM_FENCE); /* before the caller reuses buf */
-    return s;
-}
+REEL_DEFINE_GROUP_SCAN(scan_group, GroupScan, PlanCounts) /* group_scan.h */
 
 /* The sum of the partials of the groups before this one and of all groups, by every
  * work-item of the group. */
