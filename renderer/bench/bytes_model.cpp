@@ -36,13 +36,18 @@ BuildTraffic estimate_build_traffic(long long triangles, long long nodes,
         const double medium_partial =
             partial_bins_bytes(bins_for_count(static_cast<i32>(mean_count), params));
         const double small = static_cast<double>(l.small_triangles);
+        // Medium tasks of one group each are finished by that group from its local bins
+        // (kernels/build/bin.cl): no partials. Otherwise every group's partial is counted
+        // (an upper bound: the level's sole-group tasks, if any, write none).
+        const double medium_partials =
+            l.medium_groups > l.medium_tasks ? 2.0 * l.medium_groups : 0.0;
         const double per_triangle =
             kLevelBytesPerTriangle + (recount_sides ? kRecountBytesPerTriangle : 0.0);
         const double bytes = per_triangle * (static_cast<double>(l.triangles) - small) +
                              kSubtreeBytesPerTriangle * small +
                              kSubtreeBytesPerNode * nodes_per_triangle * small +
                              l.large_groups * (2 * large_partial + kGroupMapBytes) +
-                             l.medium_groups * (2 * medium_partial + kGroupMapBytes) +
+                             l.medium_groups * kGroupMapBytes + medium_partials * medium_partial +
                              l.reduce_groups * 2 * large_partial + l.tasks * kTaskBytes;
         t.level_bytes.push_back(bytes);
         t.total_bytes += bytes;

@@ -22,7 +22,10 @@
 // - per level, per work-group of the large and medium stages: its partial bins (3 axes x
 //   bins x 48 B + a 16 B header) written once and read once by the merge, plus its group
 //   map record (16 B) written by planning and read by bin and partition; per cross-group
-//   reduction group the same partial-bin record written and read once more. Large nodes
+//   reduction group the same partial-bin record written and read once more. A level whose
+//   medium tasks are of one group each moves no medium partials (that group splits its node
+//   from its local bins, kernels/build/bin.cl); otherwise all of its medium groups are
+//   counted, an upper bound. Large nodes
 //   (above large_threshold, hence above top_bins_threshold) bin with top_bins; medium groups
 //   are counted with the bins of the level's mean task size (bins_for_count).
 // - per level, per task: the task record (48 B) read by bin, split, partition and emission,

@@ -28,11 +28,12 @@ long long plan_groups(const LevelWork& l, const GpuLaunchShape& shape) {
 }
 
 // Kernels one level launches (bvh/gpu_builder.cpp): bin, reduce, split and partition for the
-// large stage, bin, split and partition for the medium one, build and place for subtrees, and
-// the emission and planning.
+// large stage, bin, split and partition for the medium one (bin alone when every medium task
+// is one group's), build and place for subtrees, and the emission and planning.
 int level_launches(const LevelWork& l, const GpuLaunchShape& shape) {
-    return (l.large_tasks > 0 ? 4 : 0) + (l.medium_tasks > 0 ? 3 : 0) +
-           (l.small_tasks > 0 ? 2 : 0) + (plan_groups(l, shape) == 1 ? 1 : 3);
+    const int medium = l.medium_tasks == 0 ? 0 : (l.medium_groups > l.medium_tasks ? 3 : 1);
+    return (l.large_tasks > 0 ? 4 : 0) + medium + (l.small_tasks > 0 ? 2 : 0) +
+           (plan_groups(l, shape) == 1 ? 1 : 3);
 }
 
 // Dependent global-memory round trips of a level's emission and planning, each work-item

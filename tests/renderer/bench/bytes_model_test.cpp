@@ -42,6 +42,20 @@ TEST(BytesModel, RecountedSidesAddTheBinsOnceMore) {
     EXPECT_DOUBLE_EQ(shared.level_bytes[1], own.level_bytes[1]);
 }
 
+// Medium tasks of one group each are split by that group from its local bins: their level
+// moves no partial bins, only the group-map records.
+TEST(BytesModel, SoleGroupMediumTasksMoveNoPartials) {
+    LevelWork several{1000, 0, 1, 0, 2, 0};
+    several.medium_tasks = 1;
+    LevelWork sole = several;
+    sole.medium_groups = 1;
+    const std::vector<LevelWork> a = {several}, b = {sole};
+    const double partial16 = 3 * 16 * 48 + 16;
+    EXPECT_DOUBLE_EQ(estimate_build_traffic(1000, 1, a, {}).level_bytes[0],
+                     116000 + 2 * (2 * partial16 + 48) + 424);
+    EXPECT_DOUBLE_EQ(estimate_build_traffic(1000, 1, b, {}).level_bytes[0], 116000 + 48 + 424);
+}
+
 TEST(BytesModel, LevelWorkTakesTheCounters) {
     LevelCounters c{};
     c.tasks = 3;

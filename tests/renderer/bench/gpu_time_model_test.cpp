@@ -69,6 +69,15 @@ TEST(GpuTimeModel, AFewGroupsDrawOnlyTheirShareOfTheBandwidth) {
     const BuildTraffic t = estimate_build_traffic(5 * 512, 1, gpu_level_work(levels), {}, true);
     EXPECT_NEAR(p.memory_ms, (t.bounds_bytes + t.finalize_bytes) / 1e9 + t.level_bytes[0] / 5e7,
                 1e-12);
+    EXPECT_EQ(p.launches, 4 + 1 + 1);  // one group per medium task: bin_medium finishes them
+}
+
+TEST(GpuTimeModel, MediumTasksOfSeveralGroupsTakeSplitAndPartition) {
+    LevelWork l;
+    l.triangles = 5 * 2048;  // 4 groups of 512 per task
+    l.tasks = l.medium_tasks = 5;
+    const std::vector<LevelWork> levels = {l};
+    const GpuBuildPrediction p = predict_gpu_build(simple_gpu(), levels, l.triangles, 1, {});
     EXPECT_EQ(p.launches, 4 + 3 + 1);
 }
 
@@ -81,8 +90,8 @@ TEST(GpuTimeModel, PlanningSpreadsALevelOverGroups) {
     const std::vector<LevelWork> levels = {l};
     const GpuBuildPrediction p = predict_gpu_build(simple_gpu(), levels, l.triangles, 1, {});
     EXPECT_DOUBLE_EQ(p.planning_ms, (8 + 1) * 0.5e-3);
-    EXPECT_EQ(p.launches, 4 + 3 + 3);
-    l.tasks = l.medium_tasks = 256;  // one group: emit_level alone
+    EXPECT_EQ(p.launches, 4 + 1 + 3);  // a group per medium task; three planning launches
+    l.tasks = l.medium_tasks = 256;    // one group: emit_level alone
     const std::vector<LevelWork> one_group = {l};
     const GpuBuildPrediction q = predict_gpu_build(simple_gpu(), one_group, l.triangles, 1, {});
     EXPECT_DOUBLE_EQ(q.planning_ms, (5 + 20) * 0.5e-3);  // 5000 medium groups over 256
