@@ -50,6 +50,15 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
         shape.wg_large_medium = static_cast<int>(std::min<long long>(shape.wg_large_medium, rows));
         shape.wg_small = static_cast<int>(std::min<long long>(shape.wg_small, rows));
     }
+    // A planning group keeps three ints per child of its tasks (two a task) in local memory,
+    // beside its scan buffer (PlanScratch, kernels/build/plan.cl): halve its tasks until
+    // they fit with 4 KiB to spare, down to one task per work-item.
+    auto plan_bytes = [&] {
+        return 24LL * shape.plan_tasks_per_group + 32LL * shape.wg_plan + 4096;
+    };
+    while (shape.plan_tasks_per_group > shape.wg_plan &&
+           plan_bytes() > static_cast<long long>(device.local_mem_bytes))
+        shape.plan_tasks_per_group /= 2;
     return shape;
 }
 

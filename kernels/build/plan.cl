@@ -1,6 +1,7 @@
 /* The task queue, one level at a time (Sopin et al.: "all nodes of a level in the same
- * launches"). Three launches per level, each over the level's tasks cut into plan groups of
- * REEL_PLAN_TASKS tasks, so that on a GPU the work spreads over many work-groups:
+ * launches"). Three launches per level (one, emit_level, for a level of one plan group),
+ * each over the level's tasks cut into plan groups of REEL_PLAN_TASKS tasks, so that on a GPU
+ * the work spreads over many work-groups:
  *  - emit_count: each group counts its tasks' node slots and next-level tasks;
  *  - emit_write: turns the split decisions into child nodes and next-level tasks, and counts
  *    the stage work of the children it wrote;

@@ -92,6 +92,24 @@ TEST(GpuBuilder, MatchesBinnedCpuWithTheGpuShape) {
     expect_matches_binned_cpu(random_triangles(3000, 16), stage_settings(), shape);
 }
 
+// A planning group keeps 24 bytes per task of local scratch (kernels/build/plan.cl): a CPU
+// device with less local memory than PoCL's plans in smaller groups, never below one task per
+// work-item.
+TEST(GpuLaunchShape, PlanningGroupsFitTheDevicesLocalMemory) {
+    DeviceDescription cpu;
+    cpu.is_cpu = true;
+    cpu.compute_units = 2;
+    cpu.local_mem_bytes = 512 * 1024;
+    EXPECT_EQ(GpuLaunchShape::for_device(cpu).plan_tasks_per_group, 4096);
+    cpu.local_mem_bytes = 32 * 1024;
+    const GpuLaunchShape small = GpuLaunchShape::for_device(cpu);
+    EXPECT_EQ(small.plan_tasks_per_group, 1024);
+    EXPECT_LE(24 * small.plan_tasks_per_group + 32 * small.wg_plan + 4096, 32 * 1024);
+    cpu.local_mem_bytes = 1024;
+    EXPECT_EQ(GpuLaunchShape::for_device(cpu).plan_tasks_per_group,
+              GpuLaunchShape::for_device(cpu).wg_plan);
+}
+
 TEST(GpuBuilder, SameInputGivesByteIdenticalBvh) {
     const std::vector<Triangle> tris = random_triangles(30000, 4);
     DownloadingBuilder gpu = gpu_builder(stage_settings(), small_slices());
