@@ -32,10 +32,11 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
         // group's, which splits and partitions it at once from its bins in local memory
         // (kernels/build/bin.cl). Side by side with 4096 on sphere fields and instanced
         // meshes, 100K to 1M: 3-15% faster, with more groups than cores from the third level.
-        // plan_tasks_per_group stays at 4096, so that every level of a build up to about 4M
-        // triangles is emitted and planned in one launch (emit_level): a level's planning
-        // is a fraction of a millisecond, and two more launches per level cost PoCL more
-        // than a second thread gains.
+        // plan_tasks_per_group stays at 4096, so that a level of up to 4096 tasks is emitted
+        // and planned in one launch (emit_level): every level of a build up to about 800K
+        // triangles, all but the deepest one or two at 1M (4.7K tasks). A level's planning
+        // is a fraction of a millisecond; 1024 tasks a group (three launches from 1K
+        // tasks) measured no faster at 1M.
         // Two to eight groups per core keep every PoCL thread busy (POCL_NOTES.md).
         shape.bounds_groups = std::max(4, 4 * static_cast<int>(device.compute_units));
     }
