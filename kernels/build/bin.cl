@@ -37,7 +37,7 @@
             barrier(CLK_GLOBAL_MEM_FENCE);                                                       \
             partition_share(g, groups, stage_tasks, tasks, decisions, bin_of, indices,           \
                             indices_out, boxes, boxes_out, wi_counts, cursors, child_centroids,  \
-                            left_counts, right_counts, bases, centroids, params);                \
+                            side_counts, bases, centroids, params);                              \
             return;                                                                              \
         }                                                                                        \
         for (int j = (int)get_local_id(0); j < 3 * nb; j += REEL_WG_LM)                          \

@@ -77,18 +77,19 @@ REEL_INLINE void scatter_sides(SplitDecision d, __global const uchar4* bin_of,
     centroids[1] = rc;
 }
 
-#ifdef REEL_STRIDED_LOOPS
-REEL_DEFINE_GROUP_SCAN(scan_lefts, LeftScan, int) /* group_scan.h */
+/* The group's left and right counts: each work-item's (before) and the group's (total). */
+REEL_DEFINE_GROUP_SCAN(scan_sides, SideScan, int2) /* group_scan.h */
 
-/* GPUs: the group's share row by row, one triangle per work-item; a scan of the row's left
- * flags gives each triangle the next free slot of its side after the row's triangles of that
- * side before it, so neighbouring work-items write neighbouring slots (coalesced), where
+#ifdef REEL_STRIDED_LOOPS
+/* GPUs: the group's share row by row, one triangle per work-item; a scan of the row's sides
+ * gives each triangle the next free slot of its side after the row's triangles of that side
+ * before it, so neighbouring work-items write neighbouring slots (coalesced), where
  * per-work-item cursors would send a warp's stores to 32 places. The group's sides start at
  * out_l and out_r (its reservation). */
 REEL_INLINE void scatter_rows(SplitDecision d, __global const uchar4* bin_of,
                               __global const int* indices_in, __global const Aabb* boxes_in,
                               int begin, int end, __global int* indices_out,
-                              __global Aabb* boxes_out, int out_l, int out_r, __local int* buf,
+                              __global Aabb* boxes_out, int out_l, int out_r, __local int2* buf,
                               __local Aabb* centroids) {
     const int lid = (int)get_local_id(0), wg = (int)get_local_size(0);
     Aabb lc = aabb_empty(), rc = aabb_empty();
@@ -96,12 +97,11 @@ REEL_INLINE void scatter_rows(SplitDecision d, __global const uchar4* bin_of,
         const int i = row + lid, valid = i < end;
         const int id = valid ? indices_in[i] : 0;
         const int left = valid && goes_left_at(d, bin_of, i, id);
-        const LeftScan s = scan_lefts(buf, left);
+        const SideScan s = scan_sides(buf, valid ? (int2)(left, 1 - left) : (int2)(0));
         if (valid) {
             const Aabb box = boxes_in[i];
             const f32x4 c = aabb_centroid(box);
-            /* the row's valid work-items come first, so lid - before counts its rights */
-            const int dst = left ? out_l + s.before : out_r + (lid - s.before);
+            const int dst = left ? out_l + s.before.x : out_r + s.before.y;
             indices_out[dst] = id;
             boxes_out[dst] = box;
             if (left)
@@ -109,8 +109,8 @@ REEL_INLINE void scatter_rows(SplitDecision d, __global const uchar4* bin_of,
             else
                 rc = aabb_grow_point(rc, c);
         }
-        out_l += s.total;
-        out_r += min(wg, end - row) - s.total;
+        out_l += s.total.x;
+        out_r += s.total.y;
     }
     centroids[0] = lc;
     centroids[1] = rc;
@@ -122,9 +122,8 @@ REEL_INLINE void partition_share(
     __global const BuildTask* tasks, __global const SplitDecision* decisions,
     __global const uchar4* bin_of, __global const int* indices_in, __global int* indices_out,
     __global const Aabb* boxes_in, __global Aabb* boxes_out, __global const int* wi_counts,
-    __global int* cursors, __global ChildCentroids* child_centroids, __local int* left_counts,
-    __local int* right_counts, __local int* bases, __local Aabb* centroids,
-    const BuildParams params) {
+    __global int* cursors, __global ChildCentroids* child_centroids, __local int2* side_counts,
+    __local int* bases, __local Aabb* centroids, const BuildParams params) {
     const GroupMap gm = groups[g];
     const StageTask st = stage_tasks[gm.stage_task];
     const int task = st.task;
@@ -133,21 +132,11 @@ REEL_INLINE void partition_share(
     const int lid = (int)get_local_id(0), wg = (int)get_local_size(0);
 
     const int nb = bins_for_count(tasks[task].count, params);
-    const int2 sides = count_sides(d, bin_of, indices_in, gm.begin, gm.end,
-                                   wi_counts + work_item_counts_at(g), nb);
-    left_counts[lid] = sides.x;
-    right_counts[lid] = sides.y;
-    barrier(CLK_LOCAL_MEM_FENCE);
-    if (lid == 0) {
-        int sl = 0, sr = 0;
-        for (int w = 0; w < wg; ++w) {
-            const int l = left_counts[w], r = right_counts[w];
-            left_counts[w] = sl;
-            right_counts[w] = sr;
-            sl += l;
-            sr += r;
-        }
-        /* The reservation: the only global atomics of the partition. */
+    const SideScan sides =
+        scan_sides(side_counts, count_sides(d, bin_of, indices_in, gm.begin, gm.end,
+                                            wi_counts + work_item_counts_at(g), nb));
+    if (lid == 0) { /* the reservation: the only global atomics of the partition */
+        const int sl = sides.total.x, sr = sides.total.y;
         bases[0] = sl ? atomic_add(&cursors[2 * task], sl) : 0;
         bases[1] = sr ? atomic_sub(&cursors[2 * task + 1], sr) - sr : 0;
     }
@@ -157,10 +146,10 @@ REEL_INLINE void partition_share(
      * (the build stopped being deterministic). */
 #ifdef REEL_STRIDED_LOOPS
     scatter_rows(d, bin_of, indices_in, boxes_in, gm.begin, gm.end, indices_out, boxes_out,
-                 bases[0], bases[1], left_counts, centroids + 2 * lid);
+                 bases[0], bases[1], side_counts, centroids + 2 * lid);
 #else
     scatter_sides(d, bin_of, indices_in, boxes_in, gm.begin, gm.end, indices_out, boxes_out,
-                  bases[0] + left_counts[lid], bases[1] + right_counts[lid], centroids + 2 * lid);
+                  bases[0] + sides.before.x, bases[1] + sides.before.y, centroids + 2 * lid);
 #endif
     if (d.mode != REEL_SPLIT_SAH) return; /* an index split's children keep the node's bounds */
     barrier(CLK_LOCAL_MEM_FENCE);
@@ -174,8 +163,9 @@ REEL_INLINE void partition_share(
     }
 }
 
-#define REEL_PARTITION_LOCALS                                                \
-    __local int left_counts[REEL_WG_LM], right_counts[REEL_WG_LM], bases[2]; \
+#define REEL_PARTITION_LOCALS             \
+    __local int2 side_counts[REEL_WG_LM]; \
+    __local int bases[2];                 \
     __local Aabb centroids[2 * REEL_WG_LM]
 
 #define REEL_DEFINE_PARTITION_KERNEL(name, medium)                                                 \
@@ -191,8 +181,8 @@ REEL_INLINE void partition_share(
         /* a node of one group: partitioned by its binning group (bin.cl) */                       \
         if (sole_group_finishes(stage_tasks[groups[g].stage_task], medium)) return;                \
         partition_share(g, groups, stage_tasks, tasks, decisions, bin_of, indices_in, indices_out, \
-                        boxes_in, boxes_out, wi_counts, cursors, child_centroids, left_counts,     \
-                        right_counts, bases, centroids, params);                                   \
+                        boxes_in, boxes_out, wi_counts, cursors, child_centroids, side_counts,     \
+                        bases, centroids, params);                                                 \
     }
 
 REEL_DEFINE_PARTITION_KERNEL(partition_large, 0)
