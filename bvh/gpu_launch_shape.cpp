@@ -31,7 +31,8 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
         // tris_per_group_medium is the default large_threshold: every medium node is one
         // group's, which splits and partitions it at once from its bins in local memory
         // (kernels/build/bin.cl). Side by side with 4096 on sphere fields and instanced
-        // meshes, 100K to 1M: 3-15% faster, with more groups than cores from the third level.
+        // meshes, 100K to 1M: 3-15% faster in 7 of 8 pairs (1.5% slower in one), with more
+        // groups than cores from the third level.
         // plan_tasks_per_group stays at 4096, so that a level of up to 4096 tasks is emitted
         // and planned in one launch (emit_level): every level of a build up to about 800K
         // triangles, all but the deepest one or two at 1M (4.7K tasks). A level's planning
