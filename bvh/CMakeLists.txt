@@ -8,6 +8,7 @@ add_library(reel_bvh STATIC
     device_bvh.cpp
     gpu_builder.cpp
     gpu_launch_shape.cpp
+    level_grid.cpp
     require_finite.cpp
     sweep_builder.cpp
     tree_stats.cpp

@@ -96,7 +96,8 @@ void GpuBuilder::reserve(int n) {
     partial_ids_ = cl_.buffer(group_capacity_ * sizeof(BinHeader));
     reduced_ = cl_.buffer(std::size_t(reduce_capacity) * bins3 * sizeof(Bin));
     reduced_ids_ = cl_.buffer(reduce_capacity * sizeof(BinHeader));
-    counters_ = cl_.buffer(sizeof(LevelCounters));
+    for (cl::Buffer& c : counters_) c = cl_.buffer(sizeof(LevelCounters));
+    max_depth_ = cl_.buffer(sizeof(int));
     first_bad_ = cl_.buffer(sizeof(int));
     capacity_ = cap;
 }
@@ -106,28 +107,117 @@ void GpuBuilder::launch(cl::Kernel& kernel, std::size_t groups, std::size_t loca
     launches_.push_back({launch_kernel(cl_.queue(), kernel, groups * local, local), stage, kind});
 }
 
-void GpuBuilder::launch_plan_write(int plan_groups, int node_base, int node_capacity,
+void GpuBuilder::launch_plan_write(int plan_groups, const cl::Buffer& level, const cl::Buffer& next,
                                    const cl::Buffer& next_tasks, const BuildParams& params) {
-    set_kernel_args(plan_write_, node_base, node_capacity, task_capacity_, next_tasks,
-                    emit_partials_, plan_partials_, params, stage_tasks_, groups_, reduce_map_,
-                    small_tasks_, group_capacity_, counters_);
+    set_kernel_args(plan_write_, level, 2 * capacity_, task_capacity_, next_tasks, emit_partials_,
+                    plan_partials_, params, stage_tasks_, groups_, reduce_map_, small_tasks_,
+                    group_capacity_, next);
     launch(plan_write_, plan_groups, shape_.wg_plan, Stage::other, Kind::other);
 }
 
-LevelCounters GpuBuilder::read_counters() {
-    LevelCounters c{};
-    check_cl(cl_.queue().enqueueReadBuffer(counters_, CL_TRUE, 0, sizeof c, &c),
+cl::Event GpuBuilder::read_counters(int level) {
+    // On the readback queue, behind the planning of level `level` (the last launch so far),
+    // so that the next level's launches, already queued, do not wait for it: PoCL takes
+    // 20-50 us to pass a read in the queue between two kernels.
+    const std::vector<cl::Event> planned{launches_.back().event};
+    check_cl(cl_.queue().flush(), "clFlush(gpu build)");  // the read waits for its commands
+    cl::Event done;
+    auto& q = cl_.readback_queue();
+    check_cl(q.enqueueReadBuffer(counters_[level & 1], CL_FALSE, 0, sizeof(LevelCounters),
+                                 &counts_read_[level & 1], &planned, &done),
              "clEnqueueReadBuffer(level counters)");
-    return c;
+    check_cl(q.flush(), "clFlush(level counters)");
+    return done;
 }
 
-void GpuBuilder::check_status(const LevelCounters& c, int level) const {
+void GpuBuilder::check_status(const LevelCounters& c, int level) {
     if (c.status == REEL_STATUS_OK) return;
+    // Launches sized for the levels below are queued; an empty level makes them no-ops, but
+    // they must be done with the buffers before the builder is used again.
+    check_cl(cl_.queue().finish(), "clFinish(gpu build)");
+    check_cl(cl_.readback_queue().finish(), "clFinish(level counters)");
     const char* what = c.status == REEL_STATUS_TASK_OVERFLOW    ? "task queue overflow"
                        : c.status == REEL_STATUS_GROUP_OVERFLOW ? "group map overflow"
                        : c.status == REEL_STATUS_NODE_OVERFLOW  ? "node array overflow"
                                                                 : "unknown status";
     throw InternalError("gpu builder: " + std::string(what) + " at level " + std::to_string(level));
+}
+
+void GpuBuilder::launch_level(int level, const LevelGrid& grid, const BuildParams& params) {
+    const int p = level & 1;
+    const cl::Buffer &in = indices_[p], &out = indices_[1 - p];
+    const cl::Buffer &boxes_in = boxes_[p], &boxes_out = boxes_[1 - p];
+    const cl::Buffer &tasks = tasks_[p], &counts = counters_[p], &next = counters_[1 - p];
+    if (grid.large_tasks > 0) {
+        set_kernel_args(bin_large_, counts, groups_, stage_tasks_, tasks, boxes_in, in, partials_,
+                        partial_ids_, bin_of_, wi_counts_, params, nodes_, decisions_, cursors_,
+                        child_centroids_, out, boxes_out);
+        launch(bin_large_, grid.large_groups, shape_.wg_large_medium, Stage::large, Kind::bin);
+        set_kernel_args(reduce_large_, counts, reduce_map_, partials_, partial_ids_, reduced_,
+                        reduced_ids_, stage_tasks_, tasks, params);
+        launch(reduce_large_, grid.reduce_groups, shape_.wg_large_medium, Stage::large, Kind::bin);
+        set_kernel_args(split_large_, counts, stage_tasks_, tasks, partials_, partial_ids_,
+                        reduced_, reduced_ids_, params, nodes_, decisions_, cursors_,
+                        child_centroids_);
+        launch(split_large_, grid.large_tasks, shape_.wg_large_medium, Stage::large, Kind::split);
+        set_kernel_args(partition_large_, counts, groups_, stage_tasks_, tasks, decisions_, bin_of_,
+                        in, out, boxes_in, boxes_out, wi_counts_, cursors_, child_centroids_,
+                        params);
+        launch(partition_large_, grid.large_groups, shape_.wg_large_medium, Stage::large,
+               Kind::partition);
+    }
+    if (grid.medium_tasks > 0) {
+        set_kernel_args(bin_medium_, counts, groups_, stage_tasks_, tasks, boxes_in, in, partials_,
+                        partial_ids_, bin_of_, wi_counts_, params, nodes_, decisions_, cursors_,
+                        child_centroids_, out, boxes_out);
+        launch(bin_medium_, grid.medium_groups, shape_.wg_large_medium, Stage::medium, Kind::bin);
+        // A medium task of one group was split and partitioned by that group
+        // (kernels/build/bin.cl); only tasks of several groups are left.
+        if (grid.medium_spans_groups) {
+            set_kernel_args(split_medium_, counts, stage_tasks_, tasks, partials_, partial_ids_,
+                            reduced_, reduced_ids_, params, nodes_, decisions_, cursors_,
+                            child_centroids_);
+            launch(split_medium_, grid.medium_tasks, shape_.wg_large_medium, Stage::medium,
+                   Kind::split);
+            set_kernel_args(partition_medium_, counts, groups_, stage_tasks_, tasks, decisions_,
+                            bin_of_, in, out, boxes_in, boxes_out, wi_counts_, cursors_,
+                            child_centroids_, params);
+            launch(partition_medium_, grid.medium_groups, shape_.wg_large_medium, Stage::medium,
+                   Kind::partition);
+        }
+    }
+    if (grid.small_tasks > 0) {
+        // In place: a small task's range of `in` and `boxes_in` is read by it alone.
+        set_kernel_args(build_subtrees_, counts, small_tasks_, tasks, params, boxes_in, in,
+                        scratch_nodes_, out_indices_, decisions_, subtree_nodes_, max_depth_);
+        launch(build_subtrees_, ceil_div(grid.small_tasks, shape_.wg_small), shape_.wg_small,
+               Stage::small, Kind::bin);
+    }
+    const int node_capacity = 2 * capacity_;
+    const int plan_groups = ceil_div(grid.tasks, shape_.plan_tasks_per_group);
+    if (plan_groups == 1) {
+        set_kernel_args(emit_level_, counts, tasks, decisions_, cursors_, subtree_nodes_, params,
+                        node_capacity, task_capacity_, child_centroids_, subtree_base_, p, nodes_,
+                        node_aux_, tasks_[1 - p], stage_tasks_, groups_, reduce_map_, small_tasks_,
+                        group_capacity_, max_depth_, next);
+        launch(emit_level_, 1, shape_.wg_plan, Stage::other, Kind::other);
+    } else {
+        set_kernel_args(emit_count_, counts, tasks, decisions_, cursors_, subtree_nodes_, params,
+                        emit_partials_);
+        launch(emit_count_, plan_groups, shape_.wg_plan, Stage::other, Kind::other);
+        set_kernel_args(emit_write_, counts, tasks, decisions_, cursors_, subtree_nodes_, params,
+                        node_capacity, task_capacity_, emit_partials_, plan_partials_,
+                        child_centroids_, subtree_base_, p, nodes_, node_aux_, tasks_[1 - p],
+                        max_depth_);
+        launch(emit_write_, plan_groups, shape_.wg_plan, Stage::other, Kind::other);
+        launch_plan_write(plan_groups, counts, next, tasks_[1 - p], params);
+    }
+    if (grid.small_tasks > 0) {
+        set_kernel_args(place_subtrees_, counts, tasks, decisions_, subtree_nodes_, subtree_base_,
+                        scratch_nodes_, nodes_, node_aux_);
+        launch(place_subtrees_, ceil_div(grid.tasks, shape_.wg_plan), shape_.wg_plan, Stage::small,
+               Kind::other);
+    }
 }
 
 DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
@@ -146,11 +236,8 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
 
     auto& q = cl_.queue();
     const BuildParams params = settings_.to_params();
-    const int node_capacity = 2 * capacity_;
-    const LevelCounters init{};
-    check_cl(q.enqueueWriteBuffer(counters_, CL_FALSE, 0, sizeof init, &init),
-             "clEnqueueWriteBuffer(level counters)");
     check_cl(q.enqueueFillBuffer(first_bad_, n, 0, sizeof(int)), "clEnqueueFillBuffer(first_bad)");
+    check_cl(q.enqueueFillBuffer(max_depth_, 0, 0, sizeof(int)), "clEnqueueFillBuffer(max_depth)");
 
     const int per_group = ceil_div(n, shape_.bounds_groups);
     set_kernel_args(prim_bounds_, triangles, n, per_group, boxes_[0], indices_[0], bounds_partials_,
@@ -159,110 +246,71 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
     set_kernel_args(reduce_bounds_, bounds_partials_, shape_.bounds_groups, root_box_,
                     root_centroids_);
     launch(reduce_bounds_, 1, shape_.wg_plan, Stage::other, Kind::other);
+    // The root is planned as the one child of a level before it, whose counts plan_root
+    // writes where level 1's will go.
     set_kernel_args(plan_root_, tasks_[0], root_centroids_, first_bad_, n, params, emit_partials_,
-                    plan_partials_, counters_);
+                    plan_partials_, counters_[1]);
     launch(plan_root_, 1, shape_.wg_plan, Stage::other, Kind::other);
-    launch_plan_write(1, 1, node_capacity, tasks_[0], params);
-    LevelCounters c = read_counters();
+    launch_plan_write(1, counters_[1], counters_[0], tasks_[0], params);
+    check_cl(read_counters(0).wait(), "clWaitForEvents(level counters)");
+    LevelCounters c = counts_read_[0];
     if (c.first_bad < n)
         throw Error("triangle " + std::to_string(c.first_bad) +
                     " has a non-finite vertex (nan or inf)");
+    check_status(c, 0);
 
+    // Level 0 is sized exactly. With overlap_levels, level L runs while the host waits for
+    // its counts (read behind level L - 1, and exact), from which it sizes level L + 1 and
+    // queues it, so the device does not wait for the host between levels; else the host
+    // waits for each level's counts before it queues the level, sized exactly.
+    const LevelGrid::Capacities capacity{task_capacity_, group_capacity_};
+    const bool overlap = shape_.overlap_levels;
     int level = 0;
-    for (; c.tasks > 0; ++level) {
-        check_status(c, level);
+    cl::Event counts_below;  // the read of level + 1's counts
+    if (c.tasks > 0) {
         levels_.push_back(c);
-        if (level > settings_.max_depth)
-            throw InternalError("gpu builder: more levels than the depth cap allows");
-        const int p = level & 1;
-        const cl::Buffer &in = indices_[p], &out = indices_[1 - p];
-        const cl::Buffer &boxes_in = boxes_[p], &boxes_out = boxes_[1 - p];
-        const cl::Buffer& tasks = tasks_[p];
-        if (c.large_groups > 0) {
-            set_kernel_args(bin_large_, 0, groups_, stage_tasks_, tasks, boxes_in, in, partials_,
-                            partial_ids_, bin_of_, wi_counts_, params, nodes_, decisions_, cursors_,
-                            child_centroids_, out, boxes_out);
-            launch(bin_large_, c.large_groups, shape_.wg_large_medium, Stage::large, Kind::bin);
-            set_kernel_args(reduce_large_, reduce_map_, partials_, partial_ids_, reduced_,
-                            reduced_ids_, stage_tasks_, tasks, params);
-            launch(reduce_large_, c.reduce_groups, shape_.wg_large_medium, Stage::large, Kind::bin);
-            set_kernel_args(split_large_, 0, stage_tasks_, tasks, partials_, partial_ids_, reduced_,
-                            reduced_ids_, params, nodes_, decisions_, cursors_, child_centroids_);
-            launch(split_large_, c.large_tasks, shape_.wg_large_medium, Stage::large, Kind::split);
-            set_kernel_args(partition_large_, 0, groups_, stage_tasks_, tasks, decisions_, bin_of_,
-                            in, out, boxes_in, boxes_out, wi_counts_, cursors_, child_centroids_,
-                            params);
-            launch(partition_large_, c.large_groups, shape_.wg_large_medium, Stage::large,
-                   Kind::partition);
-        }
-        if (c.medium_groups > 0) {
-            set_kernel_args(bin_medium_, c.large_groups, groups_, stage_tasks_, tasks, boxes_in, in,
-                            partials_, partial_ids_, bin_of_, wi_counts_, params, nodes_,
-                            decisions_, cursors_, child_centroids_, out, boxes_out);
-            launch(bin_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium, Kind::bin);
-            // A medium task of one group was split and partitioned by that group
-            // (kernels/build/bin.cl); only tasks of several groups are left.
-            if (c.medium_groups > c.medium_tasks) {
-                set_kernel_args(split_medium_, c.large_tasks, stage_tasks_, tasks, partials_,
-                                partial_ids_, reduced_, reduced_ids_, params, nodes_, decisions_,
-                                cursors_, child_centroids_);
-                launch(split_medium_, c.medium_tasks, shape_.wg_large_medium, Stage::medium,
-                       Kind::split);
-                set_kernel_args(partition_medium_, c.large_groups, groups_, stage_tasks_, tasks,
-                                decisions_, bin_of_, in, out, boxes_in, boxes_out, wi_counts_,
-                                cursors_, child_centroids_, params);
-                launch(partition_medium_, c.medium_groups, shape_.wg_large_medium, Stage::medium,
-                       Kind::partition);
-            }
-        }
-        if (c.small_tasks > 0) {
-            // In place: a small task's range of `in` and `boxes_in` is read by it alone.
-            set_kernel_args(build_subtrees_, small_tasks_, c.small_tasks, tasks, params, boxes_in,
-                            in, scratch_nodes_, out_indices_, decisions_, subtree_nodes_,
-                            counters_);
-            launch(build_subtrees_, ceil_div(c.small_tasks, shape_.wg_small), shape_.wg_small,
-                   Stage::small, Kind::bin);
-        }
-        const int plan_groups = ceil_div(c.tasks, shape_.plan_tasks_per_group);
-        if (plan_groups == 1) {
-            set_kernel_args(emit_level_, c.tasks, tasks, decisions_, cursors_, subtree_nodes_,
-                            params, c.nodes, node_capacity, task_capacity_, child_centroids_,
-                            subtree_base_, p, nodes_, node_aux_, tasks_[1 - p], stage_tasks_,
-                            groups_, reduce_map_, small_tasks_, group_capacity_, counters_);
-            launch(emit_level_, 1, shape_.wg_plan, Stage::other, Kind::other);
-        } else {
-            set_kernel_args(emit_count_, c.tasks, tasks, decisions_, cursors_, subtree_nodes_,
-                            params, emit_partials_);
-            launch(emit_count_, plan_groups, shape_.wg_plan, Stage::other, Kind::other);
-            set_kernel_args(emit_write_, c.tasks, tasks, decisions_, cursors_, subtree_nodes_,
-                            params, c.nodes, node_capacity, task_capacity_, emit_partials_,
-                            plan_partials_, child_centroids_, subtree_base_, p, nodes_, node_aux_,
-                            tasks_[1 - p], counters_);
-            launch(emit_write_, plan_groups, shape_.wg_plan, Stage::other, Kind::other);
-            launch_plan_write(plan_groups, c.nodes, node_capacity, tasks_[1 - p], params);
-        }
-        if (c.small_tasks > 0) {
-            set_kernel_args(place_subtrees_, c.tasks, tasks, decisions_, subtree_nodes_,
-                            subtree_base_, scratch_nodes_, nodes_, node_aux_);
-            launch(place_subtrees_, ceil_div(c.tasks, shape_.wg_plan), shape_.wg_plan, Stage::small,
-                   Kind::other);
-        }
-        c = read_counters();
+        launch_level(0, LevelGrid::exact(c), params);
+        counts_below = read_counters(1);
     }
-    check_status(c, level);
+    while (c.tasks > 0) {
+        cl::Event counts_after;
+        if (overlap && c.large_tasks + c.medium_tasks > 0) {  // else the level below is empty
+            launch_level(level + 1, LevelGrid::below(c, shape_, settings_, capacity), params);
+            counts_after = read_counters(level + 2);
+        }
+        check_cl(counts_below.wait(), "clWaitForEvents(level counters)");
+        ++level;
+        c = counts_read_[level & 1];
+        counts_below = counts_after;
+        check_status(c, level);
+        if (c.tasks == 0) break;
+        levels_.push_back(c);
+        if (level > settings_.max_depth) {
+            check_cl(q.finish(), "clFinish(gpu build)");
+            check_cl(cl_.readback_queue().finish(), "clFinish(level counters)");
+            throw InternalError("gpu builder: more levels than the depth cap allows");
+        }
+        if (!overlap) {
+            launch_level(level, LevelGrid::exact(c), params);
+            counts_below = read_counters(level + 1);
+        }
+    }
 
     set_kernel_args(finalize_leaves_, c.nodes, nodes_, node_aux_, indices_[0], indices_[1],
                     boxes_[0], boxes_[1], out_indices_);
     launch(finalize_leaves_, ceil_div(c.nodes, shape_.wg_plan), shape_.wg_plan, Stage::other,
            Kind::other);
-    check_cl(q.finish(), "clFinish(gpu build)");
+    // In order: the last of the build's commands, so all of them are done when it is.
+    check_cl(q.enqueueReadBuffer(max_depth_, CL_TRUE, 0, sizeof(int), &last_max_depth_),
+             "clEnqueueReadBuffer(max depth)");
+    // The counts of the level below the last, read for a level that turned out empty.
+    if (counts_below()) check_cl(counts_below.wait(), "clWaitForEvents(level counters)");
     collect_timings();
     timings_.levels = level;
     timings_.total_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     result.node_count = c.nodes;
     last_ = result;
-    last_max_depth_ = c.max_depth;
     return result;
 }
 

@@ -10,6 +10,7 @@
 
 #include "bvh/builder.h"
 #include "bvh/gpu_launch_shape.h"
+#include "bvh/level_grid.h"
 #include "kernels/host/context.h"
 #include "kernels/shared/build_types.h"
 
@@ -45,11 +46,15 @@ class GpuBuilder : public DeviceBuilder {
     };
 
     void reserve(int n);
-    LevelCounters read_counters();
-    void check_status(const LevelCounters& c, int level) const;
+    // Queues the read of level `level`'s counts into counts_read_[level & 1].
+    cl::Event read_counters(int level);
+    // Throws if the level's planning overflowed, after the launches queued behind it ran.
+    void check_status(const LevelCounters& c, int level);
     void launch(cl::Kernel& kernel, std::size_t groups, std::size_t local, Stage stage, Kind kind);
+    // Queues every launch of level `level`, sized for `grid`.
+    void launch_level(int level, const LevelGrid& grid, const BuildParams& params);
     // The planning of the next level's stages from the children that emit_write wrote.
-    void launch_plan_write(int plan_groups, int node_base, int node_capacity,
+    void launch_plan_write(int plan_groups, const cl::Buffer& level, const cl::Buffer& next,
                            const cl::Buffer& next_tasks, const BuildParams& params);
     void collect_timings();
 
@@ -80,8 +85,13 @@ class GpuBuilder : public DeviceBuilder {
     cl::Buffer sah_partials_, count_partials_;                 // tree_stats, one record per group
 
     DeviceBvh last_;          // the last build's tree (the buffers above)
-    int last_max_depth_ = 0;  // its deepest leaf, from the level counters
-    cl::Buffer partials_, partial_ids_, reduced_, reduced_ids_, counters_, first_bad_;
+    int last_max_depth_ = 0;  // its deepest leaf (max_depth_)
+    cl::Buffer partials_, partial_ids_, reduced_, reduced_ids_, first_bad_;
+    // Ping-pong by level: level L's counts in counters_[L & 1], which its planning reads, and
+    // the next level's, which it writes, in the other; read by the host one level behind.
+    std::array<cl::Buffer, 2> counters_;
+    std::array<LevelCounters, 2> counts_read_{};  // the reads' destinations, by level parity
+    cl::Buffer max_depth_;                        // the deepest leaf, root = 0 (atomic_max)
 
     std::vector<Launch> launches_;
     std::vector<LevelCounters> levels_;

@@ -21,6 +21,7 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
         shape.tris_per_group_medium = 512;
         shape.bounds_groups = 1024;
         shape.strided_loops = true;
+        shape.overlap_levels = true;
     } else {
         // PoCL runs a group's work-items one after another on one thread, so extra
         // work-items add nothing but bin merges (wg * 3 * bins per group). Measured on

@@ -19,6 +19,12 @@ struct GpuLaunchShape {
     int bounds_groups = 16;             // groups of the per-triangle bounds pass
     bool strided_loops = false;         // GPU-style coalesced loops instead of contiguous chunks
     bool shared_bin_atomics = false;    // one bin set per group, local atomics (GPUs)
+    // Queue level L + 1, sized from the counts of level L, while level L runs, instead of
+    // waiting for its exact counts (bvh/level_grid.h): hides the host's round trip per level
+    // where the host has cores of its own (GPUs). On a CPU device the host's waking and
+    // queueing then take a core from the device's threads mid-level, which cost more than
+    // the idle gap it hid (PoCL, 2 cores: medium stage +30%, build +7% at 100K).
+    bool overlap_levels = false;
 
     // CPU devices (PoCL) run a group's work-items one after another, so few work-items
     // with large contiguous slices win there: the per-work-item bins must be merged once

@@ -12,7 +12,7 @@
 
 #define REEL_DEFINE_BIN_KERNEL(name, medium)                                                     \
     __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(                  \
-        const int group_offset, __global const GroupMap* groups,                                 \
+        __global const LevelCounters* level, __global const GroupMap* groups,                    \
         __global const StageTask* stage_tasks, __global const BuildTask* tasks,                  \
         __global const Aabb* boxes, __global const int* indices, __global Bin* partials,         \
         __global BinHeader* partial_ids, __global uchar4* bin_of, __global int* wi_counts,       \
@@ -22,7 +22,9 @@
         __local Bin scratch[REEL_BIN_ROWS(REEL_WG_LM) * REEL_BINS3];                             \
         __local BinHeader ids[REEL_WG_LM];                                                       \
         REEL_PARTITION_LOCALS;                                                                   \
-        const int g = group_offset + (int)get_group_id(0);                                       \
+        const int item = spread_group(stage_groups(level, medium)); /* level_share.h */         \
+        if (item < 0) return;                                                                    \
+        const int g = stage_first_group(level, medium) + item;                                   \
         const GroupMap gm = groups[g];                                                           \
         const StageTask st = stage_tasks[gm.stage_task];                                         \
         const BuildTask t = tasks[st.task];                                                      \

@@ -10,6 +10,7 @@
 #include "binning.h"
 #include "child_centroids.h"
 #include "group_scan.h"
+#include "level_share.h"
 #include "node_write.h"
 
 #define REEL_WG REEL_WG_PLAN

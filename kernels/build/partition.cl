@@ -170,14 +170,16 @@ REEL_INLINE void partition_share(
 
 #define REEL_DEFINE_PARTITION_KERNEL(name, medium)                                                 \
     __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(                    \
-        const int group_offset, __global const GroupMap* groups,                                   \
+        __global const LevelCounters* level, __global const GroupMap* groups,                      \
         __global const StageTask* stage_tasks, __global const BuildTask* tasks,                    \
         __global const SplitDecision* decisions, __global const uchar4* bin_of,                    \
         __global const int* indices_in, __global int* indices_out, __global const Aabb* boxes_in,  \
         __global Aabb* boxes_out, __global const int* wi_counts, __global int* cursors,            \
         __global ChildCentroids* child_centroids, const BuildParams params) {                      \
         REEL_PARTITION_LOCALS;                                                                     \
-        const int g = group_offset + (int)get_group_id(0);                                         \
+        const int item = spread_group(stage_groups(level, medium)); /* level_share.h */           \
+        if (item < 0) return;                                                                      \
+        const int g = stage_first_group(level, medium) + item;                                     \
         /* a node of one group: partitioned by its binning group (bin.cl) */                       \
         if (sole_group_finishes(stage_tasks[groups[g].stage_task], medium)) return;                \
         partition_share(g, groups, stage_tasks, tasks, decisions, bin_of, indices_in, indices_out, \

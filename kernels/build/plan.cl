@@ -11,8 +11,9 @@
  * A group finds where its output starts by summing the counts of the groups before it: every
  * group reads all of them, but there are only tasks / REEL_PLAN_TASKS, so no launch is spent
  * on scanning them. Nothing is atomic but the depth maximum, and node and task numbering
- * follows task order, as the binned-cpu builder numbers them. The host reads LevelCounters
- * once per level to size the next launches. */
+ * follows task order, as the binned-cpu builder numbers them. Each level reads its counts
+ * from the LevelCounters its planning wrote and writes the next level's into the other one;
+ * the host reads them one level behind to bound the next launches (level_share.h). */
 
 #define REEL_CEIL_DIV(a, b) (((a) + (b)-1) / (b))
 
@@ -96,7 +97,7 @@ REEL_INLINE PlanCounts emit_counts(const int i, __global const BuildTask* tasks,
 }
 
 #define REEL_EMIT_ARGS                                                        \
-    const int task_count, __global const BuildTask *tasks,                    \
+    __global const LevelCounters *level, __global const BuildTask *tasks,     \
         __global const SplitDecision *decisions, __global const int *cursors, \
         __global const int *subtree_nodes, const BuildParams params
 
@@ -113,7 +114,7 @@ REEL_INLINE PlanCounts sum_emit_counts(const int2 share, __global const BuildTas
 __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_count(
     REEL_EMIT_ARGS, __global PlanCounts* emit_partials) {
     __local PlanCounts buf[REEL_WG_PLAN];
-    const PlanCounts mine = sum_emit_counts(group_tasks(task_count), tasks, decisions, cursors,
+    const PlanCounts mine = sum_emit_counts(group_tasks(level->tasks), tasks, decisions, cursors,
                                             subtree_nodes, params.leaf_size);
     const GroupScan s = scan_group(buf, mine);
     if (get_local_id(0) == 0) emit_partials[get_group_id(0)] = s.total;
@@ -130,13 +131,15 @@ REEL_INLINE int emit_overflows(const PlanCounts total, const int node_base, cons
  * node slot `slot` and task `child_task` on; returns the plan counts of the tasks it wrote.
  * A child of at most leaf_size triangles is a leaf at once (its box filled in by
  * finalize_leaves); a larger one becomes a task of the next level. */
-REEL_INLINE PlanCounts
-emit_tasks(const int2 share, int slot, int child_task, __global const BuildTask* tasks,
-           __global const SplitDecision* decisions, __global const int* cursors,
-           __global const int* subtree_nodes, const BuildParams params,
-           __global const ChildCentroids* child_centroids, __global int* subtree_base,
-           const int parity_in, __global BvhNode* nodes, __global int* node_aux,
-           __global BuildTask* next_tasks, __global LevelCounters* counters) {
+REEL_INLINE PlanCounts emit_tasks(const int2 share, int slot, int child_task,
+                                  __global const BuildTask* tasks,
+                                  __global const SplitDecision* decisions,
+                                  __global const int* cursors, __global const int* subtree_nodes,
+                                  const BuildParams params,
+                                  __global const ChildCentroids* child_centroids,
+                                  __global int* subtree_base, const int parity_in,
+                                  __global BvhNode* nodes, __global int* node_aux,
+                                  __global BuildTask* next_tasks, __global int* max_depth) {
     PlanCounts planned = (PlanCounts)(0);
     int deepest = 0; /* of this work-item's leaves; one atomic_max per work-item below */
     for (int i = share.x; i < share.y; ++i) {
@@ -179,7 +182,7 @@ emit_tasks(const int2 share, int slot, int child_task, __global const BuildTask*
             planned += plan_counts(count, params);
         }
     }
-    if (deepest > 0) atomic_max(&counters->max_depth, deepest);
+    if (deepest > 0) atomic_max(max_depth, deepest);
     return planned;
 }
 
@@ -189,21 +192,22 @@ emit_tasks(const int2 share, int slot, int child_task, __global const BuildTask*
         __global BuildTask *next_tasks
 
 __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_write(
-    REEL_EMIT_ARGS, const int node_base, const int node_capacity, const int task_capacity,
+    REEL_EMIT_ARGS, const int node_capacity, const int task_capacity,
     __global const PlanCounts* emit_partials, __global PlanCounts* plan_partials,
-    REEL_EMIT_OUT_ARGS, __global LevelCounters* counters) {
+    REEL_EMIT_OUT_ARGS, __global int* max_depth) {
     __local PlanCounts buf[REEL_WG_PLAN];
-    const GroupScan level = scan_partials(emit_partials, buf);
-    const int2 share = group_tasks(task_count);
+    const int node_base = level->nodes;
+    const GroupScan emitted = scan_partials(emit_partials, buf);
+    const int2 share = group_tasks(level->tasks);
     const GroupScan group = scan_group(
         buf, sum_emit_counts(share, tasks, decisions, cursors, subtree_nodes, params.leaf_size));
-    const int overflow = emit_overflows(level.total, node_base, node_capacity, task_capacity);
+    const int overflow = emit_overflows(emitted.total, node_base, node_capacity, task_capacity);
     const PlanCounts planned =
         overflow ? (PlanCounts)(0)
-                 : emit_tasks(share, node_base + level.before.s0 + group.before.s0,
-                              level.before.s1 + group.before.s1, tasks, decisions, cursors,
+                 : emit_tasks(share, node_base + emitted.before.s0 + group.before.s0,
+                              emitted.before.s1 + group.before.s1, tasks, decisions, cursors,
                               subtree_nodes, params, child_centroids, subtree_base, parity_in,
-                              nodes, node_aux, next_tasks, counters);
+                              nodes, node_aux, next_tasks, max_depth);
     const GroupScan p = scan_group(buf, planned);
     if (get_local_id(0) == 0) plan_partials[get_group_id(0)] = p.total;
 }
@@ -307,25 +311,33 @@ REEL_INLINE PlanCounts sum_plan_counts(const int2 share, __global const BuildTas
     return mine;
 }
 
-/* By one work-item of the planning launch: what the host reads before the next level. */
-REEL_INLINE void write_level_counters(__global LevelCounters* counters, const int tasks,
+/* By one work-item of the planning launch: the next level's counts, which its kernels read
+ * (level_share.h) and the host reads to bound the launches after it. An overflow leaves the
+ * next level empty, so that the launches already sized for it do nothing. */
+REEL_INLINE void write_level_counters(__global const LevelCounters* level,
+                                      __global LevelCounters* next, const int tasks,
                                       const PlanCounts total, const int nodes,
                                       const int emit_overflow, const int task_overflow,
                                       const int group_capacity) {
-    counters->tasks = tasks;
-    counters->large_tasks = total.s0;
-    counters->medium_tasks = total.s1;
-    counters->small_tasks = total.s2;
-    counters->large_groups = total.s3;
-    counters->medium_groups = total.s4;
-    counters->reduce_groups = total.s5;
-    counters->triangles = total.s6;
-    counters->small_triangles = total.s7;
-    counters->nodes = nodes;
-    if (emit_overflow)
-        counters->status = task_overflow ? REEL_STATUS_TASK_OVERFLOW : REEL_STATUS_NODE_OVERFLOW;
-    else if (total.s3 + total.s4 > group_capacity)
-        counters->status = REEL_STATUS_GROUP_OVERFLOW;
+    LevelCounters c;
+    c.status =
+        emit_overflow
+            ? (task_overflow ? REEL_STATUS_TASK_OVERFLOW : REEL_STATUS_NODE_OVERFLOW)
+            : (total.s3 + total.s4 > group_capacity ? REEL_STATUS_GROUP_OVERFLOW : REEL_STATUS_OK);
+    const int ok = c.status == REEL_STATUS_OK;
+    c.tasks = ok ? tasks : 0;
+    c.large_tasks = ok ? total.s0 : 0;
+    c.medium_tasks = ok ? total.s1 : 0;
+    c.small_tasks = ok ? total.s2 : 0;
+    c.large_groups = ok ? total.s3 : 0;
+    c.medium_groups = ok ? total.s4 : 0;
+    c.reduce_groups = ok ? total.s5 : 0;
+    c.triangles = ok ? total.s6 : 0;
+    c.small_triangles = ok ? total.s7 : 0;
+    c.nodes = nodes;
+    c.first_bad = level->first_bad;
+    c.pad0 = c.pad1 = c.pad2 = c.pad3 = 0;
+    *next = c;
 }
 
 #define REEL_PLAN_OUT_ARGS                                                                     \
@@ -335,23 +347,24 @@ REEL_INLINE void write_level_counters(__global LevelCounters* counters, const in
 /* Group g plans the children that emit_write's group g wrote, so the per-group arrays of
  * the next level come out in task order. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void plan_write(
-    const int node_base, const int node_capacity, const int task_capacity,
+    __global const LevelCounters* level, const int node_capacity, const int task_capacity,
     __global const BuildTask* tasks, __global const PlanCounts* emit_partials,
     __global const PlanCounts* plan_partials, const BuildParams params, REEL_PLAN_OUT_ARGS,
-    __global LevelCounters* counters) {
+    __global LevelCounters* next) {
     __local PlanCounts buf[REEL_WG_PLAN];
     __local PlanScratch scratch;
     const int g = (int)get_group_id(0);
+    const int node_base = level->nodes;
     const GroupScan emitted = scan_partials(emit_partials, buf);
     const int overflow = emit_overflows(emitted.total, node_base, node_capacity, task_capacity);
     const int first = emitted.before.s1, count = overflow ? 0 : emit_partials[g].s1;
-    const GroupScan level = scan_partials(plan_partials, buf);
+    const GroupScan planned = scan_partials(plan_partials, buf);
     const int2 share = plan_share(first, count);
     const GroupScan group = scan_group(buf, sum_plan_counts(share, tasks, params));
-    plan_children(first, count, share, level, group, group_capacity, tasks, params, stage_tasks,
+    plan_children(first, count, share, planned, group, group_capacity, tasks, params, stage_tasks,
                   groups, reduce_map, small_tasks, &scratch);
     if (g == 0 && get_local_id(0) == 0)
-        write_level_counters(counters, overflow ? 0 : emitted.total.s1, level.total,
+        write_level_counters(level, next, overflow ? 0 : emitted.total.s1, planned.total,
                              node_base + emitted.total.s0, overflow,
                              emitted.total.s1 > task_capacity, group_capacity);
 }
@@ -359,38 +372,39 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void plan_wri
 /* A level of at most REEL_PLAN_TASKS tasks: emit_count, emit_write and plan_write in one
  * launch of one group, whose scans are the level's. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_level(
-    REEL_EMIT_ARGS, const int node_base, const int node_capacity, const int task_capacity,
-    REEL_EMIT_OUT_ARGS, REEL_PLAN_OUT_ARGS, __global LevelCounters* counters) {
+    REEL_EMIT_ARGS, const int node_capacity, const int task_capacity, REEL_EMIT_OUT_ARGS,
+    REEL_PLAN_OUT_ARGS, __global int* max_depth, __global LevelCounters* next) {
     __local PlanCounts buf[REEL_WG_PLAN];
     __local PlanScratch scratch;
-    const int2 share = group_tasks(task_count);
+    const int node_base = level->nodes;
+    const int2 share = group_tasks(level->tasks);
     const GroupScan emitted = scan_group(
         buf, sum_emit_counts(share, tasks, decisions, cursors, subtree_nodes, params.leaf_size));
     const int overflow = emit_overflows(emitted.total, node_base, node_capacity, task_capacity);
     if (!overflow)
         emit_tasks(share, node_base + emitted.before.s0, emitted.before.s1, tasks, decisions,
                    cursors, subtree_nodes, params, child_centroids, subtree_base, parity_in, nodes,
-                   node_aux, next_tasks, counters);
+                   node_aux, next_tasks, max_depth);
     barrier(CLK_GLOBAL_MEM_FENCE); /* the next-level tasks are planned by other work-items */
     const int count = overflow ? 0 : emitted.total.s1;
     const int2 plan = plan_share(0, count);
     const GroupScan group = scan_group(buf, sum_plan_counts(plan, next_tasks, params));
-    GroupScan level;
-    level.before = (PlanCounts)(0);
-    level.total = group.total;
-    plan_children(0, count, plan, level, group, group_capacity, next_tasks, params, stage_tasks,
+    GroupScan planned;
+    planned.before = (PlanCounts)(0);
+    planned.total = group.total;
+    plan_children(0, count, plan, planned, group, group_capacity, next_tasks, params, stage_tasks,
                   groups, reduce_map, small_tasks, &scratch);
     if (get_local_id(0) == 0)
-        write_level_counters(counters, count, group.total, node_base + emitted.total.s0, overflow,
-                             emitted.total.s1 > task_capacity, group_capacity);
+        write_level_counters(level, next, count, group.total, node_base + emitted.total.s0,
+                             overflow, emitted.total.s1 > task_capacity, group_capacity);
 }
 
 /* Level 0: the root task over all triangles, planned by plan_write as the one child of a
- * level before the first, emitted by its one group. */
+ * level before the first (of one task, whose split used node 0), emitted by its one group. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void plan_root(
     __global BuildTask* tasks, __global const Aabb* root_centroids, __global const int* first_bad,
     const int n, const BuildParams params, __global PlanCounts* emit_partials,
-    __global PlanCounts* plan_partials, __global LevelCounters* counters) {
+    __global PlanCounts* plan_partials, __global LevelCounters* before_root) {
     if (get_local_id(0) != 0) return;
     BuildTask root;
     root.node = 0;
@@ -401,5 +415,15 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void plan_roo
     tasks[0] = root;
     emit_partials[0] = (PlanCounts)(0, 1, 0, 0, 0, 0, 0, 0);
     plan_partials[0] = plan_counts(n, params);
-    counters->first_bad = first_bad[0];
+    LevelCounters c;
+    c.tasks = 1;
+    c.large_tasks = c.medium_tasks = c.small_tasks = 0;
+    c.large_groups = c.medium_groups = c.reduce_groups = 0;
+    c.nodes = 1;
+    c.first_bad = first_bad[0];
+    c.status = REEL_STATUS_OK;
+    c.triangles = n;
+    c.small_triangles = 0;
+    c.pad0 = c.pad1 = c.pad2 = c.pad3 = 0;
+    *before_root = c;
 }

@@ -4,11 +4,13 @@
  * index_in_task), so the split kernel merges few partials per node. Work-items own bins. */
 
 __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void reduce_large(
-    __global const GroupMap* reduce_map, __global const Bin* partials,
-    __global const BinHeader* partial_ids, __global Bin* reduced, __global BinHeader* reduced_ids,
-    __global const StageTask* stage_tasks, __global const BuildTask* tasks,
-    const BuildParams params) {
-    const GroupMap rm = reduce_map[get_group_id(0)];
+    __global const LevelCounters* level, __global const GroupMap* reduce_map,
+    __global const Bin* partials, __global const BinHeader* partial_ids, __global Bin* reduced,
+    __global BinHeader* reduced_ids, __global const StageTask* stage_tasks,
+    __global const BuildTask* tasks, const BuildParams params) {
+    const int item = spread_group(level->reduce_groups); /* level_share.h */
+    if (item < 0) return;
+    const GroupMap rm = reduce_map[item];
     const int nb = bins_for_count(tasks[stage_tasks[rm.stage_task].task].count, params);
     for (int j = (int)get_local_id(0); j < 3 * nb; j += REEL_WG_LM) {
         Bin acc = partials[rm.begin * REEL_BINS3 + j];

@@ -60,7 +60,7 @@ REEL_INLINE void split_stage_task(const int stage_index, __global const StageTas
 
 #define REEL_DEFINE_SPLIT_KERNEL(name, medium)                                                    \
     __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(                   \
-        const int stage_offset, __global const StageTask* stage_tasks,                            \
+        __global const LevelCounters* level, __global const StageTask* stage_tasks,               \
         __global const BuildTask* tasks, __global const Bin* group_partials,                      \
         __global const BinHeader* group_ids, __global const Bin* reduced,                         \
         __global const BinHeader* reduced_ids, const BuildParams params, __global BvhNode* nodes, \
@@ -68,9 +68,11 @@ REEL_INLINE void split_stage_task(const int stage_index, __global const StageTas
         __global ChildCentroids* child_centroids) {                                               \
         __local Bin merged[REEL_BINS3];                                                           \
         __local BinHeader ids[1];                                                                 \
-        split_stage_task(stage_offset + (int)get_group_id(0), stage_tasks, tasks, group_partials, \
-                         group_ids, reduced, reduced_ids, params, nodes, decisions, cursors,      \
-                         child_centroids, merged, ids, medium);                                   \
+        const int item = spread_group(stage_tasks_of(level, medium)); /* level_share.h */         \
+        if (item < 0) return;                                                                     \
+        split_stage_task(stage_first_task(level, medium) + item, stage_tasks, tasks,              \
+                         group_partials, group_ids, reduced, reduced_ids, params, nodes,          \
+                         decisions, cursors, child_centroids, merged, ids, medium);               \
     }
 
 REEL_DEFINE_SPLIT_KERNEL(split_large, 0)

@@ -14,13 +14,13 @@
 #include "../shared/subtree.h"
 
 __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_subtrees(
-    __global const int* small_tasks, const int small_count, __global const BuildTask* tasks,
-    const BuildParams params, __global Aabb* boxes, __global int* indices,
-    __global BvhNode* scratch_nodes, __global int* out_indices, __global SplitDecision* decisions,
-    __global int* subtree_nodes, __global LevelCounters* counters) {
+    __global const LevelCounters* level, __global const int* small_tasks,
+    __global const BuildTask* tasks, const BuildParams params, __global Aabb* boxes,
+    __global int* indices, __global BvhNode* scratch_nodes, __global int* out_indices,
+    __global SplitDecision* decisions, __global int* subtree_nodes, __global int* max_depth) {
     __local Bin bins[REEL_WG_SMALL * REEL_BINS3];
-    const int k = (int)get_global_id(0);
-    if (k >= small_count) return; /* the last group's tail; no barrier follows */
+    const int k = spread_work_item(level->small_tasks); /* level_share.h */
+    if (k < 0) return;                                  /* no barrier follows */
     const int task = small_tasks[k];
     const BuildTask t = tasks[task];
     int deepest = 0;
@@ -28,7 +28,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_s
         build_subtree(boxes + t.begin, indices + t.begin, t.count, t.centroids, t.depth, t.begin,
                       params, scratch_nodes + 2 * t.begin, out_indices + t.begin,
                       bins + (int)get_local_id(0) * REEL_BINS3, &deepest);
-    atomic_max(&counters->max_depth, deepest); /* a max: the same whatever the order */
+    atomic_max(max_depth, deepest); /* a max: the same whatever the order */
     SplitDecision d;
     d.mode = REEL_SPLIT_SUBTREE;
     d.axis = d.position = 0;
@@ -39,11 +39,12 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_s
 /* One work-item per task of the level; the subtree tasks among them copy their nodes: local
  * node 0 to the task's node, local node j > 0 to subtree_base + j - 1. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void place_subtrees(
-    const int task_count, __global const BuildTask* tasks, __global const SplitDecision* decisions,
-    __global const int* subtree_nodes, __global const int* subtree_base,
-    __global const BvhNode* scratch_nodes, __global BvhNode* nodes, __global int* node_aux) {
-    const int i = (int)get_global_id(0);
-    if (i >= task_count || decisions[i].mode != REEL_SPLIT_SUBTREE) return;
+    __global const LevelCounters* level, __global const BuildTask* tasks,
+    __global const SplitDecision* decisions, __global const int* subtree_nodes,
+    __global const int* subtree_base, __global const BvhNode* scratch_nodes,
+    __global BvhNode* nodes, __global int* node_aux) {
+    const int i = spread_work_item(level->tasks); /* level_share.h */
+    if (i < 0 || decisions[i].mode != REEL_SPLIT_SUBTREE) return;
     const BuildTask t = tasks[i];
     const int used = subtree_nodes[i], base = subtree_base[i];
     __global const BvhNode* src = scratch_nodes + 2 * t.begin;

@@ -110,6 +110,8 @@ ClContext::ClContext(DeviceType requested) {
     check_cl(status, "clCreateContext(" + entry_.description.name + ")");
     queue_ = cl::CommandQueue(context_, entry_.device, CL_QUEUE_PROFILING_ENABLE, &status);
     check_cl(status, "clCreateCommandQueue(" + entry_.description.name + ")");
+    readback_queue_ = cl::CommandQueue(context_, entry_.device, 0, &status);
+    check_cl(status, "clCreateCommandQueue(" + entry_.description.name + ", readback)");
 }
 
 std::string ClContext::build_options(const std::string& defines) const {

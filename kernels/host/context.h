@@ -1,7 +1,8 @@
 #pragma once
-// The OpenCL context object: the chosen device, one in-order profiling queue, and the
-// programs compiled for it (cached per source file and option string). It is the only
-// piece of long-lived mutable state in reel; builders and the renderer borrow it.
+// The OpenCL context object: the chosen device, an in-order profiling queue for the work, a
+// second queue for small reads that must not hold the work up, and the programs compiled for it
+// (cached per source file and option string). It is the only piece of long-lived mutable state in
+// reel; builders and the renderer borrow it.
 
 #include <cstddef>
 #include <map>
@@ -39,6 +40,10 @@ class ClContext {
     const cl::Context& context() const { return context_; }
     const cl::Device& device() const { return entry_.device; }
     cl::CommandQueue& queue() { return queue_; }
+    // In order too, and independent of queue(): a read queued here behind an event of queue()
+    // does not delay the commands queued there after it. The device builder reads each
+    // level's counts here while the next level runs.
+    cl::CommandQueue& readback_queue() { return readback_queue_; }
 
     // kernels/<path> compiled with reel's fixed options (FP contraction off, correctly
     // rounded divide where the device has it) plus `defines`; cached per (path, defines).
@@ -67,7 +72,7 @@ class ClContext {
     bool huge_pages_ = false;
     std::string warning_;
     cl::Context context_;
-    cl::CommandQueue queue_;
+    cl::CommandQueue queue_, readback_queue_;
     std::map<std::string, cl::Program> programs_;
 };
 

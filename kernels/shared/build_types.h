@@ -82,8 +82,7 @@ typedef struct LevelCounters {
     i32 status;          /* REEL_STATUS_* */
     i32 triangles;       /* sum of the level's task counts (reel bench's bytes model) */
     i32 small_triangles; /* the part of them in small tasks (finished as subtrees) */
-    i32 max_depth;       /* deepest leaf so far, root = 0 (atomic_max: order-independent) */
-    i32 pad0, pad1, pad2;
+    i32 pad0, pad1, pad2, pad3;
 } LevelCounters;
 
 #define REEL_STATUS_OK 0

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "bvh/gpu_launch_shape.h"
+#include "bvh/level_grid.h"
 #include "kernels/host/error.h"
 #include "renderer/plot/csv_table.h"
 
@@ -23,17 +24,46 @@ long long ceil_div(long long a, long long b) { return (a + b - 1) / b; }
 
 // Groups of the level's emission and planning (kernels/build/plan.cl): one runs them all
 // in one launch (emit_level), more take emit_count, emit_write and plan_write.
-long long plan_groups(const LevelWork& l, const GpuLaunchShape& shape) {
-    return std::max<long long>(1, ceil_div(l.tasks, shape.plan_tasks_per_group));
+long long plan_groups(int tasks, const GpuLaunchShape& shape) {
+    return std::max<long long>(1, ceil_div(tasks, shape.plan_tasks_per_group));
 }
 
-// Kernels one level launches (bvh/gpu_builder.cpp): bin, reduce, split and partition for the
-// large stage, bin, split and partition for the medium one (bin alone when every medium task
-// is one group's), build and place for subtrees, and the emission and planning.
-int level_launches(const LevelWork& l, const GpuLaunchShape& shape) {
-    const int medium = l.medium_tasks == 0 ? 0 : (l.medium_groups > l.medium_tasks ? 3 : 1);
-    return (l.large_tasks > 0 ? 4 : 0) + medium + (l.small_tasks > 0 ? 2 : 0) +
-           (plan_groups(l, shape) == 1 ? 1 : 3);
+long long plan_groups(const LevelWork& l, const GpuLaunchShape& shape) {
+    return plan_groups(l.tasks, shape);
+}
+
+LevelCounters counters_of(const LevelWork& l) {
+    LevelCounters c{};
+    c.tasks = l.tasks;
+    c.large_tasks = l.large_tasks;
+    c.medium_tasks = l.medium_tasks;
+    c.small_tasks = l.small_tasks;
+    c.large_groups = l.large_groups;
+    c.medium_groups = l.medium_groups;
+    c.reduce_groups = l.reduce_groups;
+    c.triangles = static_cast<int>(l.triangles);
+    c.small_triangles = static_cast<int>(l.small_triangles);
+    return c;
+}
+
+// Kernels a level sized for `grid` launches (bvh/gpu_builder.cpp): bin, reduce, split and
+// partition for the large stage, bin, split and partition for the medium one (bin alone when
+// every medium task is one group's), build and place for subtrees, and the emission and
+// planning.
+int level_launches(const LevelGrid& grid, const GpuLaunchShape& shape) {
+    const int medium = grid.medium_tasks == 0 ? 0 : (grid.medium_spans_groups ? 3 : 1);
+    return (grid.large_tasks > 0 ? 4 : 0) + medium + (grid.small_tasks > 0 ? 2 : 0) +
+           (plan_groups(grid.tasks, shape) == 1 ? 1 : 3);
+}
+
+// The grid level i is launched for: its exact counts, or with overlap_levels (GPUs) the
+// bounds the level above gives (bvh/level_grid.h), which may launch stages that turn out
+// empty.
+LevelGrid launched_grid(std::span<const LevelWork> levels, std::size_t i,
+                        const GpuLaunchShape& shape, const BuildSettings& settings) {
+    if (i == 0 || !shape.overlap_levels) return LevelGrid::exact(counters_of(levels[i]));
+    const LevelGrid::Capacities unlimited{1 << 30, 1 << 30};
+    return LevelGrid::below(counters_of(levels[i - 1]), shape, settings, unlimited);
 }
 
 // Dependent global-memory round trips of a level's emission and planning, each work-item
@@ -114,8 +144,10 @@ GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWo
     p.bytes = traffic.total_bytes;
     p.memory_ms = (traffic.bounds_bytes + traffic.finalize_bytes) / bytes_per_ms;
     p.launches = kFixedLaunches;
-    // plan_root's counters, then one read per level.
-    p.sync_ms = gpu.sync_us * 1e-3;
+    // plan_root's counters, then one read per level; with overlap_levels the host reads a
+    // level's counts while the level runs, which is taken to hide them, and waits once more
+    // at the end.
+    p.sync_ms = gpu.sync_us * 1e-3 * (shape.overlap_levels ? 2 : 1);
     const double largest_small = std::max(2, settings.small_threshold - 1);
     const double subtree_ms =
         largest_small * std::log2(std::max(2.0, largest_small / 4.0)) * gpu.subtree_op_ns * 1e-6;
@@ -125,7 +157,7 @@ GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWo
             l.large_groups + l.medium_groups + ceil_div(l.small_tasks, shape.wg_small);
         const double fill = std::clamp(static_cast<double>(groups) / gpu.sms, 1.0 / gpu.sms, 1.0);
         p.memory_ms += traffic.level_bytes[i] / (bytes_per_ms * fill);
-        p.launches += level_launches(l, shape);
+        p.launches += level_launches(launched_grid(levels, i, shape, settings), shape);
         // Each work-item plans its share of its group's tasks and fills its share of the
         // group-map entries, one latency for each.
         const long long workers = plan_groups(l, shape) * shape.wg_plan;
@@ -133,7 +165,7 @@ GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWo
             ceil_div(std::max(1, l.tasks), workers) * planning_round_trips(l, shape) +
             ceil_div(l.large_groups + l.medium_groups, workers);
         p.planning_ms += static_cast<double>(per_worker) * gpu.memory_latency_us * 1e-3;
-        p.sync_ms += gpu.sync_us * 1e-3;
+        if (!shape.overlap_levels) p.sync_ms += gpu.sync_us * 1e-3;
         if (l.small_tasks > 0) p.subtree_ms += subtree_ms;
     }
     p.launch_ms = p.launches * gpu.launch_us * 1e-3;
@@ -183,8 +215,10 @@ std::string gpu_model_assumptions(const GpuSpec& g) {
         "group, three for more), each work-item waiting %.2f us of memory latency per pass "
         "over its share: 5 passes (8 with more than one group) and its share of the group "
         "map.\n"
-        "- Host sync: %.0f us for each blocking read of the level counters (one per level and "
-        "one after the root).\n"
+        "- Host sync: %.0f us for the read of the root's level counters and the wait at the "
+        "end; the host reads each later level's while it runs (overlap_levels), taken to "
+        "hide them. A level is launched for the bounds the level above gives, so stages that "
+        "turn out empty are launched too.\n"
         "- Subtrees: a level with small tasks waits for one subtree of the largest small size, "
         "size x log2(size / 4) steps at %.0f ns.\n"
         "- Not modelled: local-atomic contention in binning, caches, overlap between "

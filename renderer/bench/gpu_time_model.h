@@ -17,8 +17,10 @@
 //   waiting one global-memory latency (`memory_latency_us`, assumed) per pass over its share
 //   (5 passes in emit_level, 8 over emit_count, emit_write and plan_write) and per group-map
 //   entry it fills;
-// - host sync: each blocking read of the level counters, one per level and one after the root
-//   (`sync_us`, assumed);
+// - launches and sync: a level is queued while the one above runs, for the bounds that level's
+//   counts give (GpuLaunchShape::overlap_levels, bvh/level_grid.h), so it may launch stages
+//   that turn out empty; the host's read of each level's counts is taken to be hidden behind
+//   the level, leaving the root's read and the wait at the end (`sync_us` each, assumed);
 // - subtrees: one small task is one work-item, and a warp waits for its slowest lane, so a
 //   level's subtree stage lasts at least one subtree of the largest small size
 //   (small_threshold - 1 triangles): size x log2(size / 4) binning steps at `subtree_op_ns`

@@ -8,6 +8,7 @@
 
 #include "bvh/binned_cpu_builder.h"
 #include "bvh/gpu_builder.h"
+#include "bvh/level_grid.h"
 #include "bvh/tree_stats.h"
 #include "bvh/validate.h"
 #include "kernels/host/growing_buffer.h"
@@ -90,6 +91,67 @@ TEST(GpuBuilder, MatchesBinnedCpuWithTheGpuShape) {
     shape.reduce_fanin = 4;
     shape.plan_tasks_per_group = 3;
     expect_matches_binned_cpu(random_triangles(3000, 16), stage_settings(), shape);
+}
+
+// Levels queued from the bounds of the level above (overlap_levels, the GPU default) build
+// the same bytes; each level's exact counts lie within the bounds its launches had.
+void expect_overlapped_levels_match(const std::vector<Triangle>& tris,
+                                    const BuildSettings& settings, GpuLaunchShape shape) {
+    shape.overlap_levels = true;
+    DownloadingBuilder gpu = gpu_builder(settings, shape);
+    const Bvh g = gpu.build(tris);
+    EXPECT_TRUE(same_bytes(g, BinnedCpuBuilder(settings).build(tris)));
+    EXPECT_TRUE(validate(g, tris, settings).ok);
+    const std::span<const LevelCounters> levels = gpu.last_levels();
+    ASSERT_GT(levels.size(), 3u);
+    EXPECT_TRUE(LevelGrid::exact(levels[0]).covers(levels[0]));
+    const LevelGrid::Capacities unlimited{1 << 30, 1 << 30};
+    for (std::size_t k = 1; k < levels.size(); ++k) {
+        SCOPED_TRACE(k);
+        EXPECT_TRUE(LevelGrid::below(levels[k - 1], shape, settings, unlimited).covers(levels[k]));
+    }
+}
+
+TEST(GpuBuilder, MatchesBinnedCpuWithOverlappedLevels) {
+    expect_overlapped_levels_match(random_triangles(20000, 17), stage_settings(), small_slices());
+    expect_overlapped_levels_match(
+        random_triangles(40000, 18), BuildSettings{},
+        GpuLaunchShape::for_device(shared_context().device_description()));
+}
+
+// A medium task spans several binning groups only where large_threshold exceeds
+// tris_per_group_medium: the bound says so, and such a level launches split_medium.
+TEST(LevelGrid, BoundsTheLevelBelow) {
+    LevelCounters c{};
+    c.tasks = 5;
+    c.large_tasks = 1;
+    c.medium_tasks = 2;
+    c.small_tasks = 2;
+    c.triangles = 60000;
+    c.small_triangles = 300;
+    GpuLaunchShape shape;
+    shape.tris_per_group_large = 1000;
+    shape.tris_per_group_medium = 4000;
+    shape.reduce_fanin = 8;
+    BuildSettings settings;
+    settings.large_threshold = 32768;
+    const LevelGrid g = LevelGrid::below(c, shape, settings, {100, 1000});
+    EXPECT_EQ(g.tasks, 6);
+    EXPECT_EQ(g.large_tasks, 2);
+    EXPECT_EQ(g.large_groups, 59 + 2);
+    EXPECT_EQ(g.reduce_groups, 61 / 8 + 2);
+    EXPECT_EQ(g.medium_tasks, 6);
+    EXPECT_TRUE(g.medium_spans_groups);
+    EXPECT_EQ(g.medium_groups, 14 + 6);
+    EXPECT_EQ(g.small_tasks, 6);
+    // Clamped to the capacities, which exact counts never exceed.
+    EXPECT_EQ(LevelGrid::below(c, shape, settings, {4, 10}).large_groups, 10);
+    EXPECT_EQ(LevelGrid::below(c, shape, settings, {4, 10}).tasks, 4);
+    shape.tris_per_group_medium = settings.large_threshold;
+    EXPECT_FALSE(LevelGrid::below(c, shape, settings, {100, 1000}).medium_spans_groups);
+    // Only large and medium tasks have children.
+    c.large_tasks = c.medium_tasks = 0;
+    EXPECT_EQ(LevelGrid::below(c, shape, settings, {100, 1000}).tasks, 0);
 }
 
 // A planning group keeps 24 bytes per task of local scratch (kernels/build/plan.cl): a CPU

@@ -1,7 +1,8 @@
 // The GPU time model of gpu_time_model.h, term by term on levels made by hand: the work-groups
 // recounted for the GPU shape and the bytes they move, memory at the efficient bandwidth and
-// the SMs a level fills, a launch latency per kernel, the planning groups' passes over the
-// tasks, a host sync per level and after the root, a subtree per level with small tasks.
+// the SMs a level fills, a launch latency per kernel (levels after the first launched for the
+// bounds the level above gives), the planning groups' passes over the tasks, a host sync after
+// the root and at the end, a subtree per level with small tasks.
 
 #include "renderer/bench/gpu_time_model.h"
 
@@ -55,7 +56,7 @@ TEST(GpuTimeModel, AFullLevelMovesItsBytesAtTheBandwidth) {
     EXPECT_DOUBLE_EQ(p.launch_ms, 9 * 4e-3);
     // one planning group: 5 passes, then 1954 group-map entries over its 256 work-items
     EXPECT_DOUBLE_EQ(p.planning_ms, (5 + 8) * 0.5e-3);
-    EXPECT_DOUBLE_EQ(p.sync_ms, 2 * 10e-3);  // after the root, after the level
+    EXPECT_DOUBLE_EQ(p.sync_ms, 2 * 10e-3);  // after the root, at the end
     EXPECT_DOUBLE_EQ(p.subtree_ms, 0);
     EXPECT_EQ(p.levels, 1);
 }
@@ -107,8 +108,11 @@ TEST(GpuTimeModel, ASubtreeLevelWaitsForTheLargestSubtree) {
     settings.small_threshold = 257;  // the largest small task: 256 triangles, log2(64) = 6
     const GpuBuildPrediction p = predict_gpu_build(simple_gpu(), levels, 1000000, 1, settings);
     EXPECT_DOUBLE_EQ(p.subtree_ms, 256 * 6 * 20e-6);
-    EXPECT_EQ(p.launches, 4 + 5 + 3);  // the subtree level: build, place, emit
-    EXPECT_DOUBLE_EQ(p.sync_ms, 3 * 10e-3);
+    // The subtree level is queued while the large level runs, for what that level's one large
+    // task may have below it: a large stage, a medium one of several groups a task, subtrees
+    // and one planning group (4 + 3 + 2 + 1).
+    EXPECT_EQ(p.launches, 4 + 5 + 10);
+    EXPECT_DOUBLE_EQ(p.sync_ms, 2 * 10e-3);  // the levels' reads hidden behind them
 }
 
 TEST(GpuTimeModel, GpusAreKnownByName) {
