@@ -88,7 +88,8 @@ class GpuBuilder : public DeviceBuilder {
     int last_max_depth_ = 0;  // its deepest leaf (max_depth_)
     cl::Buffer partials_, partial_ids_, reduced_, reduced_ids_, first_bad_;
     // Ping-pong by level: level L's counts in counters_[L & 1], which its planning reads, and
-    // the next level's, which it writes, in the other; read by the host one level behind.
+    // the next level's, which it writes, in the other; read by the host on the readback queue
+    // (one level behind with overlap_levels).
     std::array<cl::Buffer, 2> counters_;
     std::array<LevelCounters, 2> counts_read_{};  // the reads' destinations, by level parity
     cl::Buffer max_depth_;                        // the deepest leaf, root = 0 (atomic_max)

@@ -1,9 +1,9 @@
 #pragma once
-// What one level's launches of the device builder are sized for. Level 0 is sized from its
-// exact counts; every later level from upper bounds that the counts of the level above give,
-// so that the host can queue level L + 1 while level L still runs, and reads each level's
-// counts one level behind (bvh/gpu_builder.cpp). The kernels read their exact counts on the
-// device and the groups beyond them return (kernels/build/level_share.h).
+// What one level's launches of the device builder are sized for: its exact counts, or, with
+// GpuLaunchShape::overlap_levels, upper bounds that the counts of the level above give, so that
+// the host can queue level L + 1 while level L still runs and read each level's counts one
+// level behind (bvh/gpu_builder.cpp). The kernels read their exact counts on the device and
+// the groups without work return (kernels/build/level_share.h).
 
 #include "bvh/build_settings.h"
 #include "bvh/gpu_launch_shape.h"

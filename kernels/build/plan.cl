@@ -13,7 +13,8 @@
  * on scanning them. Nothing is atomic but the depth maximum, and node and task numbering
  * follows task order, as the binned-cpu builder numbers them. Each level reads its counts
  * from the LevelCounters its planning wrote and writes the next level's into the other one;
- * the host reads them one level behind to bound the next launches (level_share.h). */
+ * the host reads them to size the next level's launches, or with overlap_levels the
+ * launches of the level after it, for bounds (level_share.h). */
 
 #define REEL_CEIL_DIV(a, b) (((a) + (b)-1) / (b))
 
