@@ -1,5 +1,6 @@
 #include "bvh/build_settings.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "kernels/host/error.h"
@@ -33,6 +34,14 @@ void BuildSettings::validate() const {
     require_range("max_depth", max_depth, 8, REEL_MAX_DEPTH_LIMIT);
     require_range("top_bins", top_bins, 4, REEL_MAX_BINS);
     require_range("top_bins_threshold", top_bins_threshold, 0, 1 << 30);
+}
+
+int BuildSettings::subtree_bins_max() const {
+    // bins_for_count() grows with the count, and jumps to top_bins above top_bins_threshold.
+    const BuildParams p = to_params();
+    const int largest = std::max(1, small_threshold - 1);
+    const int below_top = std::min(largest, top_bins_threshold);
+    return std::max(bins_for_count(below_top, p), bins_for_count(largest, p));
 }
 
 BuildParams BuildSettings::to_params() const {

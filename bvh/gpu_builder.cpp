@@ -19,12 +19,16 @@ int ceil_div(int a, int b) { return (a + b - 1) / b; }
 GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings)
     : GpuBuilder(cl, settings,
                  GpuLaunchShape::for_device(cl.device_description(),
-                                            std::max(settings.bins, settings.top_bins))) {}
+                                            std::max(settings.bins, settings.top_bins),
+                                            settings.subtree_bins_max())) {}
 
 GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings, const GpuLaunchShape& shape)
     : cl_(cl), settings_(settings), shape_(shape) {
     settings_.validate();
-    const std::string defines = shape_.defines(std::max(settings_.bins, settings_.top_bins));
+    // The small stage's rows are sized by what its nodes use, not by top_bins.
+    const std::string defines =
+        shape_.defines(std::max(settings_.bins, settings_.top_bins)) +
+        " -D REEL_SUBTREE_BINS=" + std::to_string(settings_.subtree_bins_max());
     auto k = [&](const char* name) { return cl_.kernel(kProgram, name, defines); };
     prim_bounds_ = k("prim_bounds");
     reduce_bounds_ = k("reduce_bounds");

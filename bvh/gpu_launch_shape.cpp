@@ -6,8 +6,10 @@
 
 namespace reel {
 
-GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int bins_max) {
+GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int bins_max,
+                                          int subtree_bins_max) {
     GpuLaunchShape shape;
+    shape.subtree_bins_max = subtree_bins_max > 0 ? subtree_bins_max : bins_max;
     if (device.is_gpu) {
         // The paper's shape: ~512 triangles per group, coalesced loads, and one set of bins
         // per group in local memory updated with local atomics, which GPUs execute in
@@ -46,13 +48,18 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
     // (kernels/build/binning.h); keep 4 KiB for the kernels' other local arrays. A GPU's
     // 48 KiB thus holds two 64-bin rows: correct, but far from the paper's occupancy.
     // With shared atomics a group needs one row whatever its size.
-    if (!shape.shared_bin_atomics) {
-        const long long row_bytes = 3LL * bins_max * static_cast<long long>(sizeof(Bin));
-        const long long rows = std::max<long long>(
+    auto rows_of = [&](int bins) {
+        const long long row_bytes = 3LL * bins * static_cast<long long>(sizeof(Bin));
+        return std::max<long long>(
             1, (static_cast<long long>(device.local_mem_bytes) - 4096) / row_bytes);
-        shape.wg_large_medium = static_cast<int>(std::min<long long>(shape.wg_large_medium, rows));
-        shape.wg_small = static_cast<int>(std::min<long long>(shape.wg_small, rows));
-    }
+    };
+    if (!shape.shared_bin_atomics)
+        shape.wg_large_medium =
+            static_cast<int>(std::min<long long>(shape.wg_large_medium, rows_of(bins_max)));
+    // Every small-stage work-item builds its subtree over a row of its own, shared atomics or
+    // not (kernels/build/subtree.cl): halve the group, a GPU's warp multiple, until they fit.
+    while (shape.wg_small > 1 && shape.wg_small > rows_of(shape.subtree_bins_max))
+        shape.wg_small /= 2;
     // A planning group keeps three ints per child of its tasks (two a task) in local memory,
     // beside its scan buffer (PlanScratch, kernels/build/plan.cl): halve its tasks until
     // they fit with 4 KiB to spare, down to one task per work-item.

@@ -17,6 +17,7 @@ struct GpuLaunchShape {
     int tris_per_group_medium = 32768;  // slice of a medium node binned by one group
     int reduce_fanin = 64;              // partials folded by one cross-group reduction group
     int bounds_groups = 16;             // groups of the per-triangle bounds pass
+    int subtree_bins_max = 64;          // bins per axis a small-stage node may use (scratch)
     bool strided_loops = false;         // GPU-style coalesced loops instead of contiguous chunks
     bool shared_bin_atomics = false;    // one bin set per group, local atomics (GPUs)
     // Queue level L + 1, sized from the counts of level L, while level L runs, instead of
@@ -31,9 +32,12 @@ struct GpuLaunchShape {
     // per group, and that merge costs wg * 3 * bins bin merges whatever the slice size
     // (POCL_NOTES.md: chunked private bins at 120+ Mtris/s, local atomics at 6-8).
     // GPUs take the paper's shape: about N / 512 groups per large node, strided loops.
-    // bins_max (the larger of bins and top_bins) sizes the per-work-item bin rows; group
-    // sizes shrink until those rows fit the device's local memory.
-    static GpuLaunchShape for_device(const DeviceDescription& device, int bins_max = 64);
+    // bins_max (the larger of bins and top_bins) sizes the per-work-item bin rows, and
+    // subtree_bins_max (BuildSettings::subtree_bins_max(), bins_max if not given) those of the
+    // small stage's work-items; group sizes shrink until those rows fit the device's local
+    // memory.
+    static GpuLaunchShape for_device(const DeviceDescription& device, int bins_max = 64,
+                                     int subtree_bins_max = 0);
 
     // bins_max: the larger of BuildSettings::bins and top_bins (sizes the bin arrays).
     std::string defines(int bins_max) const;

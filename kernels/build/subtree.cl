@@ -13,12 +13,18 @@
 
 #include "../shared/subtree.h"
 
+/* Bins per axis a small-stage node may use (BuildSettings::subtree_bins_max()): a work-item's
+ * row holds 3 of them, so that a GPU's group of rows fits its local memory. */
+#ifndef REEL_SUBTREE_BINS
+#define REEL_SUBTREE_BINS REEL_BINS_MAX
+#endif
+
 __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_subtrees(
     __global const LevelCounters* level, __global const int* small_tasks,
     __global const BuildTask* tasks, const BuildParams params, __global Aabb* boxes,
     __global int* indices, __global BvhNode* scratch_nodes, __global int* out_indices,
     __global SplitDecision* decisions, __global int* subtree_nodes, __global int* max_depth) {
-    __local Bin bins[REEL_WG_SMALL * REEL_BINS3];
+    __local Bin bins[REEL_WG_SMALL * 3 * REEL_SUBTREE_BINS];
     const int k = spread_work_item(level->small_tasks); /* level_share.h */
     if (k < 0) return;                                  /* no barrier follows */
     const int task = small_tasks[k];
@@ -27,7 +33,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_s
     subtree_nodes[task] =
         build_subtree(boxes + t.begin, indices + t.begin, t.count, t.centroids, t.depth, t.begin,
                       params, scratch_nodes + 2 * t.begin, out_indices + t.begin,
-                      bins + (int)get_local_id(0) * REEL_BINS3, &deepest);
+                      bins + (int)get_local_id(0) * 3 * REEL_SUBTREE_BINS, &deepest);
     atomic_max(max_depth, deepest); /* a max: the same whatever the order */
     SplitDecision d;
     d.mode = REEL_SPLIT_SUBTREE;

@@ -12,12 +12,15 @@
 namespace reel {
 namespace {
 
-// The launch shape the builder picks on any GPU (bvh/gpu_launch_shape.cpp).
+// The launch shape the builder picks on any GPU (bvh/gpu_launch_shape.cpp), for the default
+// settings' bins.
 GpuLaunchShape gpu_shape() {
     DeviceDescription gpu;
     gpu.is_gpu = true;
     gpu.local_mem_bytes = 48 * 1024;
-    return GpuLaunchShape::for_device(gpu);
+    const BuildSettings defaults;
+    return GpuLaunchShape::for_device(gpu, std::max(defaults.bins, defaults.top_bins),
+                                      defaults.subtree_bins_max());
 }
 
 long long ceil_div(long long a, long long b) { return (a + b - 1) / b; }

@@ -154,6 +154,28 @@ TEST(LevelGrid, BoundsTheLevelBelow) {
     EXPECT_EQ(LevelGrid::below(c, shape, settings, {100, 1000}).tasks, 0);
 }
 
+// A small-stage work-item keeps a row of 3 * subtree_bins_max() bins in local memory: with the
+// defaults (nodes under 256 triangles, at most 16 bins) 32 of them would need 72 KiB, so a
+// GPU of 48 KiB takes groups of 16.
+TEST(GpuLaunchShape, SubtreeRowsFitTheDevicesLocalMemory) {
+    const BuildSettings defaults;
+    EXPECT_EQ(defaults.subtree_bins_max(), 16);
+    BuildSettings big = defaults;
+    big.small_threshold = 4096;  // above top_bins_threshold: the top bins too
+    big.top_bins_threshold = 1000;
+    EXPECT_EQ(big.subtree_bins_max(), 64);
+    BuildSettings few = defaults;
+    few.small_threshold = 40;  // 4 + 39 / 12 = 7 bins
+    EXPECT_EQ(few.subtree_bins_max(), 7);
+    DeviceDescription gpu;
+    gpu.is_gpu = true;
+    gpu.local_mem_bytes = 48 * 1024;
+    const GpuLaunchShape shape = GpuLaunchShape::for_device(gpu, 64, defaults.subtree_bins_max());
+    EXPECT_EQ(shape.wg_small, 16);
+    EXPECT_LE(shape.wg_small * 3 * 16 * 48 + 4096, gpu.local_mem_bytes);
+    EXPECT_EQ(GpuLaunchShape::for_device(gpu, 64, 4).wg_small, 32);
+}
+
 // A planning group keeps 24 bytes per task of local scratch (kernels/build/plan.cl): a CPU
 // device with less local memory than PoCL's plans in smaller groups, never below one task per
 // work-item.
