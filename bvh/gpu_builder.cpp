@@ -94,7 +94,8 @@ void GpuBuilder::reserve(int n) {
     emit_partials_ = cl_.buffer(plan_groups * sizeof(cl_int8));
     plan_partials_ = cl_.buffer(plan_groups * sizeof(cl_int8));
     subtree_nodes_ = cl_.buffer(task_capacity_ * sizeof(int));
-    subtree_base_ = cl_.buffer(task_capacity_ * sizeof(int));
+    // A subtree task holds more than leaf_size triangles of its own: at most task_capacity_.
+    subtrees_ = cl_.buffer(task_capacity_ * sizeof(SubtreeRecord));
     scratch_nodes_ = cl_.buffer(node_capacity * sizeof(BvhNode));
     partials_ = cl_.buffer(std::size_t(group_capacity_) * bins3 * sizeof(Bin));
     partial_ids_ = cl_.buffer(group_capacity_ * sizeof(BinHeader));
@@ -201,7 +202,7 @@ void GpuBuilder::launch_level(int level, const LevelGrid& grid, const BuildParam
     const int plan_groups = ceil_div(grid.tasks, shape_.plan_tasks_per_group);
     if (plan_groups == 1) {
         set_kernel_args(emit_level_, counts, tasks, decisions_, cursors_, subtree_nodes_, params,
-                        node_capacity, task_capacity_, child_centroids_, subtree_base_, p, nodes_,
+                        node_capacity, task_capacity_, child_centroids_, subtrees_, p, nodes_,
                         node_aux_, tasks_[1 - p], stage_tasks_, groups_, reduce_map_, small_tasks_,
                         group_capacity_, max_depth_, next);
         launch(emit_level_, 1, shape_.wg_plan, Stage::other, Kind::other);
@@ -211,16 +212,10 @@ void GpuBuilder::launch_level(int level, const LevelGrid& grid, const BuildParam
         launch(emit_count_, plan_groups, shape_.wg_plan, Stage::other, Kind::other);
         set_kernel_args(emit_write_, counts, tasks, decisions_, cursors_, subtree_nodes_, params,
                         node_capacity, task_capacity_, emit_partials_, plan_partials_,
-                        child_centroids_, subtree_base_, p, nodes_, node_aux_, tasks_[1 - p],
+                        child_centroids_, subtrees_, p, nodes_, node_aux_, tasks_[1 - p],
                         max_depth_);
         launch(emit_write_, plan_groups, shape_.wg_plan, Stage::other, Kind::other);
         launch_plan_write(plan_groups, counts, next, tasks_[1 - p], params);
-    }
-    if (grid.small_tasks > 0) {
-        set_kernel_args(place_subtrees_, counts, tasks, decisions_, subtree_nodes_, subtree_base_,
-                        scratch_nodes_, nodes_, node_aux_);
-        launch(place_subtrees_, ceil_div(grid.tasks, shape_.wg_plan), shape_.wg_plan, Stage::small,
-               Kind::other);
     }
 }
 
@@ -300,6 +295,11 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
         }
     }
 
+    if (c.subtrees > 0) {  // every level's subtrees, into the slots their emission reserved
+        set_kernel_args(place_subtrees_, c.subtrees, subtrees_, scratch_nodes_, nodes_, node_aux_);
+        launch(place_subtrees_, ceil_div(c.subtrees, shape_.wg_plan), shape_.wg_plan, Stage::small,
+               Kind::other);
+    }
     set_kernel_args(finalize_leaves_, c.nodes, nodes_, node_aux_, indices_[0], indices_[1],
                     boxes_[0], boxes_[1], out_indices_);
     launch(finalize_leaves_, ceil_div(c.nodes, shape_.wg_plan), shape_.wg_plan, Stage::other,

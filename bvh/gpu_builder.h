@@ -81,8 +81,8 @@ class GpuBuilder : public DeviceBuilder {
     cl::Buffer wi_counts_;  // per binning work-item: its bin counts
     cl::Buffer stage_tasks_, groups_, reduce_map_, small_tasks_;
     cl::Buffer emit_partials_, plan_partials_;  // per plan group: its emit and plan counts
-    cl::Buffer subtree_nodes_, subtree_base_, scratch_nodes_;  // the small stage
-    cl::Buffer sah_partials_, count_partials_;                 // tree_stats, one record per group
+    cl::Buffer subtree_nodes_, subtrees_, scratch_nodes_;  // the small stage
+    cl::Buffer sah_partials_, count_partials_;             // tree_stats, one record per group
 
     DeviceBvh last_;          // the last build's tree (the buffers above)
     int last_max_depth_ = 0;  // its deepest leaf (max_depth_)

@@ -18,8 +18,8 @@
 
 #define REEL_CEIL_DIV(a, b) (((a) + (b)-1) / (b))
 
-/* Per task: s0 slots, s1 next-level tasks (emit counts); or s0-s2 large, medium, small stage
- * tasks, s3, s4 large and medium binning groups, s5 reduction groups, s6 triangles, s7 small
+/* Per task: s0 slots, s1 next-level tasks, s2 subtrees (emit counts); or s0-s2 large, medium, small
+ * stage tasks, s3, s4 large and medium binning groups, s5 reduction groups, s6 triangles, s7 small
  * stage triangles (plan counts). */
 typedef int8 PlanCounts;
 
@@ -89,6 +89,7 @@ REEL_INLINE PlanCounts emit_counts(const int i, __global const BuildTask* tasks,
     const int mode = decisions[i].mode;
     if (mode == REEL_SPLIT_SUBTREE) {
         c.s0 = subtree_nodes[i] - 1;
+        c.s2 = 1;
     } else if (mode != REEL_SPLIT_LEAF) {
         const int nl = cursors[2 * i] - tasks[i].begin, nr = tasks[i].count - nl;
         c.s0 = 2;
@@ -129,16 +130,17 @@ REEL_INLINE int emit_overflows(const PlanCounts total, const int node_base, cons
 }
 
 /* Turns the split decisions of this work-item's tasks into nodes and next-level tasks, from
- * node slot `slot` and task `child_task` on; returns the plan counts of the tasks it wrote.
+ * node slot `slot`, task `child_task` and subtree record `subtree` on; returns the plan counts
+ * of the tasks it wrote. A subtree task gets its node slots and a record for place_subtrees.
  * A child of at most leaf_size triangles is a leaf at once (its box filled in by
  * finalize_leaves); a larger one becomes a task of the next level. */
-REEL_INLINE PlanCounts emit_tasks(const int2 share, int slot, int child_task,
+REEL_INLINE PlanCounts emit_tasks(const int2 share, int slot, int child_task, int subtree,
                                   __global const BuildTask* tasks,
                                   __global const SplitDecision* decisions,
                                   __global const int* cursors, __global const int* subtree_nodes,
                                   const BuildParams params,
                                   __global const ChildCentroids* child_centroids,
-                                  __global int* subtree_base, const int parity_in,
+                                  __global SubtreeRecord* subtrees, const int parity_in,
                                   __global BvhNode* nodes, __global int* node_aux,
                                   __global BuildTask* next_tasks, __global int* max_depth) {
     PlanCounts planned = (PlanCounts)(0);
@@ -153,8 +155,13 @@ REEL_INLINE PlanCounts emit_tasks(const int2 share, int slot, int child_task,
             continue;
         }
         if (d.mode == REEL_SPLIT_SUBTREE) {
-            subtree_base[i] = slot;
-            slot += subtree_nodes[i] - 1;
+            SubtreeRecord r;
+            r.node = t.node;
+            r.begin = t.begin;
+            r.nodes = subtree_nodes[i];
+            r.base = slot;
+            subtrees[subtree++] = r;
+            slot += r.nodes - 1;
             continue;
         }
         const int pair = slot;
@@ -187,9 +194,9 @@ REEL_INLINE PlanCounts emit_tasks(const int2 share, int slot, int child_task,
     return planned;
 }
 
-#define REEL_EMIT_OUT_ARGS                                                      \
-    __global const ChildCentroids *child_centroids, __global int *subtree_base, \
-        const int parity_in, __global BvhNode *nodes, __global int *node_aux,   \
+#define REEL_EMIT_OUT_ARGS                                                            \
+    __global const ChildCentroids *child_centroids, __global SubtreeRecord *subtrees, \
+        const int parity_in, __global BvhNode *nodes, __global int *node_aux,         \
         __global BuildTask *next_tasks
 
 __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_write(
@@ -206,9 +213,10 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_wri
     const PlanCounts planned =
         overflow ? (PlanCounts)(0)
                  : emit_tasks(share, node_base + emitted.before.s0 + group.before.s0,
-                              emitted.before.s1 + group.before.s1, tasks, decisions, cursors,
-                              subtree_nodes, params, child_centroids, subtree_base, parity_in,
-                              nodes, node_aux, next_tasks, max_depth);
+                              emitted.before.s1 + group.before.s1,
+                              level->subtrees + emitted.before.s2 + group.before.s2, tasks,
+                              decisions, cursors, subtree_nodes, params, child_centroids, subtrees,
+                              parity_in, nodes, node_aux, next_tasks, max_depth);
     const GroupScan p = scan_group(buf, planned);
     if (get_local_id(0) == 0) plan_partials[get_group_id(0)] = p.total;
 }
@@ -317,7 +325,7 @@ REEL_INLINE PlanCounts sum_plan_counts(const int2 share, __global const BuildTas
  * next level empty, so that the launches already sized for it do nothing. */
 REEL_INLINE void write_level_counters(__global const LevelCounters* level,
                                       __global LevelCounters* next, const int tasks,
-                                      const PlanCounts total, const int nodes,
+                                      const PlanCounts total, const int nodes, const int subtrees,
                                       const int emit_overflow, const int task_overflow,
                                       const int group_capacity) {
     LevelCounters c;
@@ -336,8 +344,9 @@ REEL_INLINE void write_level_counters(__global const LevelCounters* level,
     c.triangles = ok ? total.s6 : 0;
     c.small_triangles = ok ? total.s7 : 0;
     c.nodes = nodes;
+    c.subtrees = level->subtrees + subtrees;
     c.first_bad = level->first_bad;
-    c.pad0 = c.pad1 = c.pad2 = c.pad3 = 0;
+    c.pad0 = c.pad1 = c.pad2 = 0;
     *next = c;
 }
 
@@ -366,8 +375,8 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void plan_wri
                   groups, reduce_map, small_tasks, &scratch);
     if (g == 0 && get_local_id(0) == 0)
         write_level_counters(level, next, overflow ? 0 : emitted.total.s1, planned.total,
-                             node_base + emitted.total.s0, overflow,
-                             emitted.total.s1 > task_capacity, group_capacity);
+                             node_base + emitted.total.s0, overflow ? 0 : emitted.total.s2,
+                             overflow, emitted.total.s1 > task_capacity, group_capacity);
 }
 
 /* A level of at most REEL_PLAN_TASKS tasks: emit_count, emit_write and plan_write in one
@@ -383,9 +392,10 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_lev
         buf, sum_emit_counts(share, tasks, decisions, cursors, subtree_nodes, params.leaf_size));
     const int overflow = emit_overflows(emitted.total, node_base, node_capacity, task_capacity);
     if (!overflow)
-        emit_tasks(share, node_base + emitted.before.s0, emitted.before.s1, tasks, decisions,
-                   cursors, subtree_nodes, params, child_centroids, subtree_base, parity_in, nodes,
-                   node_aux, next_tasks, max_depth);
+        emit_tasks(share, node_base + emitted.before.s0, emitted.before.s1,
+                   level->subtrees + emitted.before.s2, tasks, decisions, cursors, subtree_nodes,
+                   params, child_centroids, subtrees, parity_in, nodes, node_aux, next_tasks,
+                   max_depth);
     barrier(CLK_GLOBAL_MEM_FENCE); /* the next-level tasks are planned by other work-items */
     const int count = overflow ? 0 : emitted.total.s1;
     const int2 plan = plan_share(0, count);
@@ -397,7 +407,8 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_lev
                   groups, reduce_map, small_tasks, &scratch);
     if (get_local_id(0) == 0)
         write_level_counters(level, next, count, group.total, node_base + emitted.total.s0,
-                             overflow, emitted.total.s1 > task_capacity, group_capacity);
+                             overflow ? 0 : emitted.total.s2, overflow,
+                             emitted.total.s1 > task_capacity, group_capacity);
 }
 
 /* Level 0: the root task over all triangles, planned by plan_write as the one child of a
@@ -425,6 +436,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void plan_roo
     c.status = REEL_STATUS_OK;
     c.triangles = n;
     c.small_triangles = 0;
-    c.pad0 = c.pad1 = c.pad2 = c.pad3 = 0;
+    c.subtrees = 0;
+    c.pad0 = c.pad1 = c.pad2 = 0;
     *before_root = c;
 }

@@ -1,14 +1,15 @@
 /* The small stage (nodes under small_threshold triangles): each node's whole subtree in one
  * work-item, by build_subtree() of kernels/shared/subtree.h, which the binned-cpu builder
- * runs too. Two launches per level:
+ * runs too. One launch per level and one after the last:
  *  - build_subtrees, before emit_level: builds the subtree over the node's ids and boxes in
  *    place, in the level's input buffers at the node's own range (no other task reads it, at
  *    this level or later: the leaves' sorted ids go straight into the final index array),
  *    into scratch_nodes at 2 * begin (a subtree over n triangles has at most 2n - 1 nodes, so
  *    the tasks' regions are disjoint); emit_level then reserves the subtree's node slots in
  *    its ordered scan;
- *  - place_subtrees, after emit_level: copies each subtree to its slots, local child links
- *    made global, and marks its leaves final for finalize_leaves.
+ *  - place_subtrees, once after the last level: copies every subtree of the build to the slots
+ *    its emission reserved (a SubtreeRecord each), local child links made global, and marks
+ *    its leaves final for finalize_leaves.
  * One work-item per task and no atomics: the result is the same bytes on every run. */
 
 #include "../shared/subtree.h"
@@ -42,22 +43,22 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_s
     decisions[task] = d;
 }
 
-/* One work-item per task of the level; the subtree tasks among them copy their nodes: local
- * node 0 to the task's node, local node j > 0 to subtree_base + j - 1. */
+/* After the last level, one work-item per subtree of the whole build: copies its nodes from
+ * scratch, local node 0 to its task's node, local node j > 0 to base + j - 1, with local child
+ * links made global, and marks them final for finalize_leaves. Every level's subtrees can wait
+ * for it: their scratch regions are disjoint (each at twice its own first triangle), nothing
+ * else writes scratch, and no later level reads their nodes. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void place_subtrees(
-    __global const LevelCounters* level, __global const BuildTask* tasks,
-    __global const SplitDecision* decisions, __global const int* subtree_nodes,
-    __global const int* subtree_base, __global const BvhNode* scratch_nodes,
+    const int count, __global const SubtreeRecord* subtrees, __global const BvhNode* scratch_nodes,
     __global BvhNode* nodes, __global int* node_aux) {
-    const int i = spread_work_item(level->tasks); /* level_share.h */
-    if (i < 0 || decisions[i].mode != REEL_SPLIT_SUBTREE) return;
-    const BuildTask t = tasks[i];
-    const int used = subtree_nodes[i], base = subtree_base[i];
-    __global const BvhNode* src = scratch_nodes + 2 * t.begin;
-    for (int j = 0; j < used; ++j) {
+    const int i = (int)get_global_id(0);
+    if (i >= count) return;
+    const SubtreeRecord r = subtrees[i];
+    __global const BvhNode* src = scratch_nodes + 2 * r.begin;
+    for (int j = 0; j < r.nodes; ++j) {
         BvhNode n = src[j];
-        if (n.count == 0) n.left_or_first = base + n.left_or_first - 1;
-        const int dst = j == 0 ? t.node : base + j - 1;
+        if (n.count == 0) n.left_or_first = r.base + n.left_or_first - 1;
+        const int dst = j == 0 ? r.node : r.base + j - 1;
         nodes[dst] = n;
         node_aux[dst] = REEL_AUX_FINAL;
     }

@@ -71,6 +71,16 @@ typedef struct GroupMap {
     i32 end;
 } GroupMap;
 
+/* A subtree the small stage built in scratch (kernels/build/subtree.cl): its task's node, the
+ * task's first triangle (its scratch is at 2 * begin), its node count and the first of the
+ * node slots its emission reserved for all but its root. Placed once, after the last level. */
+typedef struct SubtreeRecord {
+    i32 node;
+    i32 begin;
+    i32 nodes;
+    i32 base;
+} SubtreeRecord;
+
 /* Written by the planning kernel, read by the host once per level. */
 typedef struct LevelCounters {
     i32 tasks; /* tasks in this level */
@@ -82,7 +92,8 @@ typedef struct LevelCounters {
     i32 status;          /* REEL_STATUS_* */
     i32 triangles;       /* sum of the level's task counts (reel bench's bytes model) */
     i32 small_triangles; /* the part of them in small tasks (finished as subtrees) */
-    i32 pad0, pad1, pad2, pad3;
+    i32 subtrees;        /* SubtreeRecords written by the levels before this one */
+    i32 pad0, pad1, pad2;
 } LevelCounters;
 
 #define REEL_STATUS_OK 0
@@ -96,6 +107,7 @@ REEL_STATIC_ASSERT(sizeof(SplitDecision) == 16, split_decision_is_16_bytes);
 REEL_STATIC_ASSERT(sizeof(ChildCentroids) == 64, child_centroids_is_64_bytes);
 REEL_STATIC_ASSERT(sizeof(StageTask) == 32, stage_task_is_32_bytes);
 REEL_STATIC_ASSERT(sizeof(GroupMap) == 16, group_map_is_16_bytes);
+REEL_STATIC_ASSERT(sizeof(SubtreeRecord) == 16, subtree_record_is_16_bytes);
 REEL_STATIC_ASSERT(sizeof(LevelCounters) == 64, level_counters_is_64_bytes);
 
 #endif

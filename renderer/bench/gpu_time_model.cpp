@@ -51,11 +51,11 @@ LevelCounters counters_of(const LevelWork& l) {
 
 // Kernels a level sized for `grid` launches (bvh/gpu_builder.cpp): bin, reduce, split and
 // partition for the large stage, bin, split and partition for the medium one (bin alone when
-// every medium task is one group's), build and place for subtrees, and the emission and
-// planning.
+// every medium task is one group's), the subtrees' build (their placement is one launch after
+// the last level), and the emission and planning.
 int level_launches(const LevelGrid& grid, const GpuLaunchShape& shape) {
     const int medium = grid.medium_tasks == 0 ? 0 : (grid.medium_spans_groups ? 3 : 1);
-    return (grid.large_tasks > 0 ? 4 : 0) + medium + (grid.small_tasks > 0 ? 2 : 0) +
+    return (grid.large_tasks > 0 ? 4 : 0) + medium + (grid.small_tasks > 0 ? 1 : 0) +
            (plan_groups(grid.tasks, shape) == 1 ? 1 : 3);
 }
 
@@ -171,6 +171,9 @@ GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWo
         if (!shape.overlap_levels) p.sync_ms += gpu.sync_us * 1e-3;
         if (l.small_tasks > 0) p.subtree_ms += subtree_ms;
     }
+    const bool subtrees = std::any_of(levels.begin(), levels.end(),
+                                      [](const LevelWork& l) { return l.small_tasks > 0; });
+    if (subtrees) ++p.launches;  // place_subtrees, once for the whole build
     p.launch_ms = p.launches * gpu.launch_us * 1e-3;
     return p;
 }

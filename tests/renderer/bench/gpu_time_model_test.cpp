@@ -110,8 +110,8 @@ TEST(GpuTimeModel, ASubtreeLevelWaitsForTheLargestSubtree) {
     EXPECT_DOUBLE_EQ(p.subtree_ms, 256 * 6 * 20e-6);
     // The subtree level is queued while the large level runs, for what that level's one large
     // task may have below it: a large stage, a medium one of several groups a task, subtrees
-    // and one planning group (4 + 3 + 2 + 1).
-    EXPECT_EQ(p.launches, 4 + 5 + 10);
+    // and one planning group (4 + 3 + 1 + 1); the subtrees are placed once at the end.
+    EXPECT_EQ(p.launches, 4 + 5 + 9 + 1);
     EXPECT_DOUBLE_EQ(p.sync_ms, 2 * 10e-3);  // the levels' reads hidden behind them
 }
 
