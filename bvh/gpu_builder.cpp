@@ -2,12 +2,25 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <optional>
 
 #include "kernels/shared/bin.h"
 #include "kernels/shared/build_types.h"
 
 namespace reel {
 namespace {
+
+// The device's launch shape, with overlap_levels as REEL_OVERLAP_LEVELS says if it is set.
+GpuLaunchShape shape_for(const ClContext& cl, const BuildSettings& settings) {
+    GpuLaunchShape shape = GpuLaunchShape::for_device(cl.device_description(),
+                                                      std::max(settings.bins, settings.top_bins),
+                                                      settings.subtree_bins_max());
+    if (const std::optional<bool> overlap =
+            overlap_levels_override(std::getenv("REEL_OVERLAP_LEVELS")))
+        shape.overlap_levels = *overlap;
+    return shape;
+}
 
 constexpr const char* kProgram = "build/gpu_builder.cl";
 constexpr const char* kStatsProgram = "build/tree_stats.cl";
@@ -17,10 +30,7 @@ int ceil_div(int a, int b) { return (a + b - 1) / b; }
 }  // namespace
 
 GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings)
-    : GpuBuilder(cl, settings,
-                 GpuLaunchShape::for_device(cl.device_description(),
-                                            std::max(settings.bins, settings.top_bins),
-                                            settings.subtree_bins_max())) {}
+    : GpuBuilder(cl, settings, shape_for(cl, settings)) {}
 
 GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings, const GpuLaunchShape& shape)
     : cl_(cl), settings_(settings), shape_(shape) {

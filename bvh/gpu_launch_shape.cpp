@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "kernels/host/error.h"
 #include "kernels/shared/bin.h"
 
 namespace reel {
@@ -89,6 +90,13 @@ std::string GpuLaunchShape::defines(int bins_max) const {
 std::string GpuLaunchShape::tree_stats_defines() const {
     return "-D REEL_WG_STATS=" + std::to_string(wg_plan) +
            (strided_loops ? " -D REEL_STRIDED_LOOPS" : "");
+}
+
+std::optional<bool> overlap_levels_override(const char* value) {
+    if (value == nullptr) return std::nullopt;
+    const std::string v(value);
+    if (v == "0" || v == "1") return v == "1";
+    throw Error("REEL_OVERLAP_LEVELS must be 0 or 1 (got '" + v + "')");
 }
 
 }  // namespace reel

@@ -2,6 +2,7 @@
 // How the device builder maps work onto a device: work-group sizes and triangles per group
 // for each stage. These become -D switches of kernels/build/gpu_builder.cl.
 
+#include <optional>
 #include <string>
 
 #include "kernels/host/device_choice.h"
@@ -44,5 +45,10 @@ struct GpuLaunchShape {
     // Of kernels/build/tree_stats.cl: wg_plan work-items per group, the loop pattern.
     std::string tree_stats_defines() const;
 };
+
+// REEL_OVERLAP_LEVELS=0 or 1 overrides GpuLaunchShape::overlap_levels (to measure both on one
+// device): the value of that variable, nullopt when it is unset; throws Error for anything but
+// "0" and "1".
+std::optional<bool> overlap_levels_override(const char* value);
 
 }  // namespace reel

@@ -112,6 +112,14 @@ void expect_overlapped_levels_match(const std::vector<Triangle>& tris,
     }
 }
 
+TEST(GpuLaunchShape, OverlapLevelsOverrideIsZeroOrOne) {
+    EXPECT_EQ(overlap_levels_override(nullptr), std::nullopt);
+    EXPECT_EQ(overlap_levels_override("0"), std::optional<bool>(false));
+    EXPECT_EQ(overlap_levels_override("1"), std::optional<bool>(true));
+    EXPECT_EQ(test::error_text([] { overlap_levels_override("yes"); }),
+              "REEL_OVERLAP_LEVELS must be 0 or 1 (got 'yes')");
+}
+
 TEST(GpuBuilder, MatchesBinnedCpuWithOverlappedLevels) {
     expect_overlapped_levels_match(random_triangles(20000, 17), stage_settings(), small_slices());
     expect_overlapped_levels_match(

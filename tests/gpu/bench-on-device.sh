@@ -17,7 +17,8 @@
 # It writes to $OUT: scale.csv (gpu builder, 100K..8M triangles), build.csv and
 # build_levels.csv (builtin:demo, every frame), machine.csv (measured copy bandwidth and
 # launch latency of the GPU), model/gpu_model.csv (the time model against the measured build
-# at 1M triangles), gpu.txt (nvidia-smi, clinfo). Back here:
+# at 1M triangles), overlap/ (the 1M build with and without overlapped levels, alternating),
+# gpu.txt (nvidia-smi, clinfo). Back here:
 #   ./build/renderer/reel bench report <fetched folder>
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/../.." && pwd)
@@ -62,4 +63,12 @@ timeout 200 "$bench" bench build builtin:demo --device gpu --repeat 3 --out "$OU
 # model/gpu_model.csv (predicted_ms against measured_ms; renderer/bench/gpu_time_model.h).
 timeout 100 "$bench" bench build builtin:sphere-field:n=1000000 --device gpu --repeat 5 \
     --gpu-model h100-sxm --out "$OUT/model"
+# Levels queued while the level above runs (the GPU default) against waiting for each level's
+# counts, alternating, at 1M triangles: overlap/{on,off}-{1,2}/build.csv.
+for round in 1 2; do
+    for mode in on off; do
+        REEL_OVERLAP_LEVELS=$([ $mode = on ] && echo 1 || echo 0) timeout 60 "$bench" bench build \
+            builtin:sphere-field:n=1000000 --device gpu --repeat 5 --out "$OUT/overlap/$mode-$round"
+    done
+done
 ls -l "$OUT"
