@@ -78,11 +78,13 @@ Bvh BinnedCpuBuilder::build(std::span<const Triangle> triangles) {
     // builds it: its root at the task's node, the rest appended in the subtree's own order.
     std::vector<Aabb> ref_boxes;
     std::vector<i32> ref_ids;
+    std::vector<u32> ref_bins_of;
     std::vector<BvhNode> scratch;
     std::vector<Bin> bins(3 * std::max(settings_.bins, settings_.top_bins));
     auto build_small = [&](const BuildTask& t) {
         ref_boxes.resize(t.count);
         ref_ids.resize(t.count);
+        ref_bins_of.resize(t.count);
         scratch.resize(2 * static_cast<std::size_t>(t.count));
         for (int k = 0; k < t.count; ++k) {
             ref_ids[k] = static_cast<i32>(bvh.tri_indices[t.begin + k]);
@@ -91,9 +93,9 @@ Bvh BinnedCpuBuilder::build(std::span<const Triangle> triangles) {
         // tri_indices holds std::uint32_t; i32 is its signed counterpart, which may alias it.
         i32* leaf_ids = reinterpret_cast<i32*>(bvh.tri_indices.data() + t.begin);
         i32 deepest = 0;  // tree_stats() finds the depth on the host
-        const int used =
-            build_subtree(ref_boxes.data(), ref_ids.data(), t.count, t.centroids, t.depth, t.begin,
-                          params, scratch.data(), leaf_ids, bins.data(), &deepest);
+        const int used = build_subtree(ref_boxes.data(), ref_ids.data(), ref_bins_of.data(),
+                                       t.count, t.centroids, t.depth, t.begin, params,
+                                       scratch.data(), leaf_ids, bins.data(), &deepest);
         const int base = static_cast<int>(bvh.nodes.size());
         bvh.nodes.resize(base + used - 1);
         for (int j = 0; j < used; ++j) {

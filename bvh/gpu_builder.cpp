@@ -203,7 +203,7 @@ void GpuBuilder::launch_level(int level, const LevelGrid& grid, const BuildParam
     }
     if (grid.small_tasks > 0) {
         // In place: a small task's range of `in` and `boxes_in` is read by it alone.
-        set_kernel_args(build_subtrees_, counts, small_tasks_, tasks, params, boxes_in, in,
+        set_kernel_args(build_subtrees_, counts, small_tasks_, tasks, params, boxes_in, in, bin_of_,
                         scratch_nodes_, out_indices_, decisions_, subtree_nodes_, max_depth_);
         launch(build_subtrees_, ceil_div(grid.small_tasks, shape_.wg_small), shape_.wg_small,
                Stage::small, Kind::bin);

@@ -23,18 +23,19 @@
 __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_subtrees(
     __global const LevelCounters* level, __global const int* small_tasks,
     __global const BuildTask* tasks, const BuildParams params, __global Aabb* boxes,
-    __global int* indices, __global BvhNode* scratch_nodes, __global int* out_indices,
-    __global SplitDecision* decisions, __global int* subtree_nodes, __global int* max_depth) {
+    __global int* indices, __global uchar4* bin_of, __global BvhNode* scratch_nodes,
+    __global int* out_indices, __global SplitDecision* decisions, __global int* subtree_nodes,
+    __global int* max_depth) {
     __local Bin bins[REEL_WG_SMALL * 3 * REEL_SUBTREE_BINS];
     const int k = spread_work_item(level->small_tasks); /* level_share.h */
     if (k < 0) return;                                  /* no barrier follows */
     const int task = small_tasks[k];
     const BuildTask t = tasks[task];
     int deepest = 0;
-    subtree_nodes[task] =
-        build_subtree(boxes + t.begin, indices + t.begin, t.count, t.centroids, t.depth, t.begin,
-                      params, scratch_nodes + 2 * t.begin, out_indices + t.begin,
-                      bins + (int)get_local_id(0) * 3 * REEL_SUBTREE_BINS, &deepest);
+    subtree_nodes[task] = build_subtree(
+        boxes + t.begin, indices + t.begin, (__global u32*)(bin_of + t.begin), t.count, t.centroids,
+        t.depth, t.begin, params, scratch_nodes + 2 * t.begin, out_indices + t.begin,
+        bins + (int)get_local_id(0) * 3 * REEL_SUBTREE_BINS, &deepest);
     atomic_max(max_depth, deepest); /* a max: the same whatever the order */
     SplitDecision d;
     d.mode = REEL_SPLIT_SUBTREE;

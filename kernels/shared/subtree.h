@@ -56,12 +56,13 @@ REEL_INLINE void subtree_leaf(REEL_GLOBAL BvhNode* n, REEL_GLOBAL const Aabb* bo
 /* Builds the subtree over boxes/ids[0, count) (ids are triangle ids, boxes their boxes; both
  * are reordered in place) whose root has centroid bounds `centroids` and sits at `depth` of
  * the whole tree. Writes nodes[0 .. used) and leaf_ids[0, count); `bins` holds 3 *
- * bins_for_count(count) bins of scratch. Returns the number of nodes used; *deepest gets the
- * depth of its deepest leaf in the whole tree. */
-REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids, i32 count,
-                              Aabb centroids, i32 depth, i32 first, BuildParams p,
-                              REEL_GLOBAL BvhNode* nodes, REEL_GLOBAL i32* leaf_ids,
-                              REEL_BINS_SPACE Bin* bins, i32* deepest) {
+ * bins_for_count(count) bins of scratch, and bins_of[0, count) each triangle's bins on the
+ * three axes, 8 bits each, kept by the binning for the partition that follows. Returns the
+ * number of nodes used; *deepest gets the depth of its deepest leaf in the whole tree. */
+REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids,
+                              REEL_GLOBAL u32* bins_of, i32 count, Aabb centroids, i32 depth,
+                              i32 first, BuildParams p, REEL_GLOBAL BvhNode* nodes,
+                              REEL_GLOBAL i32* leaf_ids, REEL_BINS_SPACE Bin* bins, i32* deepest) {
     /* Depth-first with the left child on top: at most one pending right sibling per level
      * below the root, and the depth cap bounds the levels. */
     SubtreeItem stack[REEL_MAX_DEPTH_LIMIT + 1];
@@ -93,6 +94,7 @@ REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids, i32
             const Aabb box = boxes[k];
             const f32x4 c = aabb_centroid(box);
             const BinIndex3 b = bin_index3(c, origin, scale, nb);
+            bins_of[k] = (u32)b.x | ((u32)b.y << 8) | ((u32)b.z << 16);
             REEL_BINS_SPACE Bin* bx = &bins[b.x];
             REEL_BINS_SPACE Bin* by = &bins[nb + b.y];
             REEL_BINS_SPACE Bin* bz = &bins[2 * nb + b.z];
@@ -123,26 +125,34 @@ REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids, i32
             subtree_leaf(node, boxes, ids, it.lo, it.count, first, leaf_ids, 0);
             continue;
         }
-        /* Partition in place: left ids to the front, keeping both arrays in step. Every
-         * triangle is classified once, so the children's centroid bounds are gathered here
-         * (bins keep none: that would double the binning's read-modify-writes). */
-        const float lo = f32x4_axis(origin, d.axis), sc = f32x4_axis(scale, d.axis);
+        /* Partition in place: left ids to the front, keeping the three arrays in step. A
+         * triangle's side is its bin on the split axis, as the binning found it (what
+         * goes_left() would compute again from the centroid). Every triangle is classified
+         * once, so the children's centroid bounds are gathered here (bins keep none: that
+         * would double the binning's read-modify-writes). */
+        const i32 shift = 8 * d.axis;
         Aabb left_centroids = aabb_empty(), right_centroids = aabb_empty();
         i32 i = it.lo, j = it.lo + it.count - 1;
         while (i <= j) {
-            const f32x4 c = aabb_centroid(boxes[i]);
-            if (goes_left(d, c, ids[i], lo, sc, nb)) {
+            const Aabb bi = boxes[i];
+            const f32x4 c = aabb_centroid(bi);
+            const u32 packed = bins_of[i];
+            const i32 left = d.mode == REEL_SPLIT_INDEX
+                                 ? ids[i] <= d.position
+                                 : (i32)((packed >> shift) & 0xFFu) < d.position;
+            if (left) {
                 left_centroids = aabb_grow_point(left_centroids, c);
                 ++i;
                 continue;
             }
             right_centroids = aabb_grow_point(right_centroids, c);
-            const Aabb tb = boxes[i];
             boxes[i] = boxes[j];
-            boxes[j] = tb;
+            boxes[j] = bi;
             const i32 ti = ids[i];
             ids[i] = ids[j];
             ids[j] = ti;
+            bins_of[i] = bins_of[j];
+            bins_of[j] = packed;
             --j;
         }
         const i32 nl = i - it.lo;
