@@ -131,9 +131,9 @@ void GpuBuilder::launch_plan_write(int plan_groups, const cl::Buffer& level, con
 }
 
 cl::Event GpuBuilder::read_counters(int level) {
-    // On the readback queue, behind the planning of level `level` (the last launch so far),
-    // so that the next level's launches, already queued, do not wait for it: PoCL takes
-    // 20-50 us to pass a read in the queue between two kernels.
+    // On the readback queue, behind the last launch so far (the planning that wrote these
+    // counts), so that launches queued after it do not wait for the read: with overlap_levels
+    // the next level's are, and PoCL took 15-50 us to pass a read between two kernels.
     const std::vector<cl::Event> planned{launches_.back().event};
     check_cl(cl_.queue().flush(), "clFlush(gpu build)");  // the read waits for its commands
     cl::Event done;
@@ -145,12 +145,16 @@ cl::Event GpuBuilder::read_counters(int level) {
     return done;
 }
 
+void GpuBuilder::finish_queues() {
+    check_cl(cl_.queue().finish(), "clFinish(gpu build)");
+    check_cl(cl_.readback_queue().finish(), "clFinish(level counters)");
+}
+
 void GpuBuilder::check_status(const LevelCounters& c, int level) {
     if (c.status == REEL_STATUS_OK) return;
     // Launches sized for the levels below are queued; an empty level makes them no-ops, but
     // they must be done with the buffers before the builder is used again.
-    check_cl(cl_.queue().finish(), "clFinish(gpu build)");
-    check_cl(cl_.readback_queue().finish(), "clFinish(level counters)");
+    finish_queues();
     const char* what = c.status == REEL_STATUS_TASK_OVERFLOW    ? "task queue overflow"
                        : c.status == REEL_STATUS_GROUP_OVERFLOW ? "group map overflow"
                        : c.status == REEL_STATUS_NODE_OVERFLOW  ? "node array overflow"
@@ -295,8 +299,7 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
         if (c.tasks == 0) break;
         levels_.push_back(c);
         if (level > settings_.max_depth) {
-            check_cl(q.finish(), "clFinish(gpu build)");
-            check_cl(cl_.readback_queue().finish(), "clFinish(level counters)");
+            finish_queues();
             throw InternalError("gpu builder: more levels than the depth cap allows");
         }
         if (!overlap) {

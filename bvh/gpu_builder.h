@@ -50,6 +50,8 @@ class GpuBuilder : public DeviceBuilder {
     cl::Event read_counters(int level);
     // Throws if the level's planning overflowed, after the launches queued behind it ran.
     void check_status(const LevelCounters& c, int level);
+    // Waits for both queues: before a throw leaves launches or reads in flight on the buffers.
+    void finish_queues();
     void launch(cl::Kernel& kernel, std::size_t groups, std::size_t local, Stage stage, Kind kind);
     // Queues every launch of level `level`, sized for `grid`.
     void launch_level(int level, const LevelGrid& grid, const BuildParams& params);

@@ -10,7 +10,7 @@ namespace reel {
 GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int bins_max,
                                           int subtree_bins_max) {
     GpuLaunchShape shape;
-    shape.subtree_bins_max = subtree_bins_max > 0 ? subtree_bins_max : bins_max;
+    const int subtree_bins = subtree_bins_max > 0 ? subtree_bins_max : bins_max;
     if (device.is_gpu) {
         // The paper's shape: ~512 triangles per group, coalesced loads, and one set of bins
         // per group in local memory updated with local atomics, which GPUs execute in
@@ -59,8 +59,7 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
             static_cast<int>(std::min<long long>(shape.wg_large_medium, rows_of(bins_max)));
     // Every small-stage work-item builds its subtree over a row of its own, shared atomics or
     // not (kernels/build/subtree.cl): halve the group, a GPU's warp multiple, until they fit.
-    while (shape.wg_small > 1 && shape.wg_small > rows_of(shape.subtree_bins_max))
-        shape.wg_small /= 2;
+    while (shape.wg_small > 1 && shape.wg_small > rows_of(subtree_bins)) shape.wg_small /= 2;
     // A planning group keeps three ints per child of its tasks (two a task) in local memory,
     // beside its scan buffer (PlanScratch, kernels/build/plan.cl): halve its tasks until
     // they fit with 4 KiB to spare, down to one task per work-item.

@@ -18,7 +18,6 @@ struct GpuLaunchShape {
     int tris_per_group_medium = 32768;  // slice of a medium node binned by one group
     int reduce_fanin = 64;              // partials folded by one cross-group reduction group
     int bounds_groups = 16;             // groups of the per-triangle bounds pass
-    int subtree_bins_max = 64;          // bins per axis a small-stage node may use (scratch)
     bool strided_loops = false;         // GPU-style coalesced loops instead of contiguous chunks
     bool shared_bin_atomics = false;    // one bin set per group, local atomics (GPUs)
     // Queue level L + 1, sized from the counts of level L, while level L runs, instead of

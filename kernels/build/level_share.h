@@ -1,8 +1,9 @@
-/* Each level's kernels are launched for upper bounds of its work: the host sizes level L + 1
- * from the counts of level L, before level L has planned it, so that it never waits for a
- * level's counts between two levels (bvh/gpu_builder.cpp). Every kernel reads the exact
- * counts of its level from the device's LevelCounters here, and the groups or work-items
- * without work return at once (a group returns as a whole: before any barrier). */
+/* A level's kernels may be launched for upper bounds of its work: with overlap_levels the host
+ * sizes level L + 1 from the counts of level L, before level L has planned it, so that it
+ * never waits for a level's counts between two levels (bvh/gpu_builder.cpp); otherwise the
+ * launch is exact. Either way every kernel reads the exact counts of its level from the
+ * device's LevelCounters here, and the groups or work-items without work return at once (a
+ * group returns as a whole: before any barrier). */
 #ifndef REEL_KERNEL_LEVEL_SHARE_H
 #define REEL_KERNEL_LEVEL_SHARE_H
 

@@ -81,7 +81,8 @@ typedef struct SubtreeRecord {
     i32 base;
 } SubtreeRecord;
 
-/* Written by the planning kernel, read by the host once per level. */
+/* Written by the planning kernel for the next level, whose kernels read their counts here and
+ * the host once per level. */
 typedef struct LevelCounters {
     i32 tasks; /* tasks in this level */
     i32 large_tasks, medium_tasks, small_tasks;
