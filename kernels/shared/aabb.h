@@ -40,7 +40,13 @@ REEL_INLINE Aabb triangle_bounds(Triangle t) {
 #endif
 
 /* The box centre, halved before adding so that boxes near FLT_MAX do not overflow; zero
- * made canonical like the box (halving a tiny negative number can give -0). */
+ * made canonical like the box (halving a tiny negative number can give -0). On the device in
+ * float4 lanes, the same operations per lane (a box's w lanes are 0, so is the centre's):
+ * PoCL split the per-component form into a scalar x and a shuffled yz, ten instructions where
+ * four do, and every binning and partition loop computes it once per triangle. */
+#ifdef REEL_OPENCL_C
+REEL_INLINE f32x4 aabb_centroid(Aabb b) { return b.lo * 0.5f + b.hi * 0.5f + (f32x4)(0.0f); }
+#else
 REEL_INLINE f32x4 aabb_centroid(Aabb b) {
     f32x4 c;
     c.x = canonical_zero(b.lo.x * 0.5f + b.hi.x * 0.5f);
@@ -49,6 +55,7 @@ REEL_INLINE f32x4 aabb_centroid(Aabb b) {
     c.w = 0.0f;
     return c;
 }
+#endif
 
 REEL_INLINE Aabb aabb_empty(void) {
     Aabb b;

@@ -29,9 +29,12 @@ REEL_INLINE i32 bin_index(float centroid, float lo, float scale, i32 bins) {
 }
 
 /* bin_index() on x, y and z at once (w ignored): per lane the same subtraction, product,
- * truncation toward zero and clamp, hence the same bins; on the device one float4 pass. */
+ * truncation toward zero and clamp, hence the same bins; on the device one float4 pass.
+ * `packed` holds the three 8 bits each, x lowest, as a subtree keeps them for its partition
+ * (bins < 256); on the device one narrowing of the lanes, not three extracts and shifts. */
 typedef struct BinIndex3 {
     i32 x, y, z;
+    u32 packed;
 } BinIndex3;
 
 REEL_INLINE BinIndex3 bin_index3(f32x4 centroid, f32x4 lo, f32x4 scale, i32 bins) {
@@ -43,10 +46,12 @@ REEL_INLINE BinIndex3 bin_index3(f32x4 centroid, f32x4 lo, f32x4 scale, i32 bins
     r.x = b.x;
     r.y = b.y;
     r.z = b.z;
+    r.packed = as_uint(convert_uchar4(b)) & 0xFFFFFFu;
 #else
     r.x = bin_index(centroid.x, lo.x, scale.x, bins);
     r.y = bin_index(centroid.y, lo.y, scale.y, bins);
     r.z = bin_index(centroid.z, lo.z, scale.z, bins);
+    r.packed = (u32)r.x | ((u32)r.y << 8) | ((u32)r.z << 16);
 #endif
     return r;
 }

@@ -18,11 +18,20 @@
 #define REEL_BINS_SPACE /* address space of the merged bins: __local in the kernels */
 #endif
 
+/* On the device the three products in float4 lanes (x*y, y*z, z*x), then added in the
+ * scalar form's order: the same bits, a third of the instructions (the sweeps of
+ * choose_split() take one per bin and axis, a fifth of the small stage's time). */
 REEL_INLINE float scaled_half_area(Aabb b, float inv_extent) {
+#ifdef REEL_OPENCL_C
+    const f32x4 e = (b.hi - b.lo) * inv_extent;
+    const f32x4 products = e * e.yzxw;
+    return products.x + products.y + products.z;
+#else
     const float dx = (b.hi.x - b.lo.x) * inv_extent;
     const float dy = (b.hi.y - b.lo.y) * inv_extent;
     const float dz = (b.hi.z - b.lo.z) * inv_extent;
     return dx * dy + dy * dz + dz * dx;
+#endif
 }
 
 REEL_INLINE float inverse_largest_extent(Aabb b) {

@@ -94,7 +94,7 @@ REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids,
             const Aabb box = boxes[k];
             const f32x4 c = aabb_centroid(box);
             const BinIndex3 b = bin_index3(c, origin, scale, nb);
-            bins_of[k] = (u32)b.x | ((u32)b.y << 8) | ((u32)b.z << 16);
+            bins_of[k] = b.packed;
             REEL_BINS_SPACE Bin* bx = &bins[b.x];
             REEL_BINS_SPACE Bin* by = &bins[nb + b.y];
             REEL_BINS_SPACE Bin* bz = &bins[2 * nb + b.z];
