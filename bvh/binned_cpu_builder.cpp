@@ -74,8 +74,8 @@ Bvh BinnedCpuBuilder::build(std::span<const Triangle> triangles) {
         std::sort(bvh.tri_indices.begin() + begin, bvh.tri_indices.begin() + begin + count);
     };
 
-    // A small task's whole subtree (kernels/shared/subtree.h), as the device's small stage
-    // builds it: its root at the task's node, the rest appended in the subtree's own order.
+    // A small node's whole subtree (kernels/shared/subtree.h), as the device's small stage
+    // builds it: its root at the node, the rest appended in the subtree's own order.
     std::vector<Aabb> ref_boxes;
     std::vector<i32> ref_ids;
     std::vector<u32> ref_bins_of;
@@ -105,16 +105,15 @@ Bvh BinnedCpuBuilder::build(std::span<const Triangle> triangles) {
         }
     };
 
-    // Level order, tasks in order, children as adjacent pairs and small subtrees in their
-    // task's place: the device's numbering.
-    std::vector<BuildTask> tasks = {BuildTask{0, 0, n, 0, root_centroids}}, next;
+    // The device's numbering: level order, tasks in order, children as adjacent pairs; a
+    // child under small_threshold triangles is a subtree, and every subtree's nodes but its
+    // root follow all the levels' nodes, subtrees in the order they were made.
+    const BuildTask root{0, 0, n, 0, root_centroids};
+    std::vector<BuildTask> tasks, next, subtrees;
+    (n < settings_.small_threshold ? subtrees : tasks).push_back(root);
     for (; !tasks.empty(); ++timings_.levels) {
         next.clear();
         for (const BuildTask& t : tasks) {
-            if (t.count < settings_.small_threshold) {
-                build_small(t);
-                continue;
-            }
             std::uint32_t* range = bvh.tri_indices.data() + t.begin;
             const int nbins = bins_for_count(t.count, params);
             const NodeBins nb = bin_node(boxes, range, t.count, t.centroids, nbins);
@@ -156,14 +155,16 @@ Bvh BinnedCpuBuilder::build(std::span<const Triangle> triangles) {
                         leaf_box = aabb_union(leaf_box, boxes[bvh.tri_indices[begins[side] + k]]);
                     set_node_box(bvh.nodes[pair + side], leaf_box);
                     make_leaf(pair + side, begins[side], counts[side]);
-                } else {
-                    next.push_back(BuildTask{pair + side, begins[side], counts[side], t.depth + 1,
-                                             child_centroids[side]});
+                    continue;
                 }
+                const BuildTask child{pair + side, begins[side], counts[side], t.depth + 1,
+                                      child_centroids[side]};
+                (counts[side] < settings_.small_threshold ? subtrees : next).push_back(child);
             }
         }
         std::swap(tasks, next);
     }
+    for (const BuildTask& t : subtrees) build_small(t);
     timings_.total_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return bvh;

@@ -99,12 +99,11 @@ void GpuBuilder::reserve(int n) {
     stage_tasks_ = cl_.buffer(stage_capacity * sizeof(StageTask));
     groups_ = cl_.buffer(group_capacity_ * sizeof(GroupMap));
     reduce_map_ = cl_.buffer(reduce_capacity * sizeof(GroupMap));
-    small_tasks_ = cl_.buffer(task_capacity_ * sizeof(int));
     const int plan_groups = ceil_div(task_capacity_, shape_.plan_tasks_per_group) + 1;
     emit_partials_ = cl_.buffer(plan_groups * sizeof(cl_int8));
     plan_partials_ = cl_.buffer(plan_groups * sizeof(cl_int8));
+    // A subtree holds more than leaf_size triangles of its own: at most task_capacity_.
     subtree_nodes_ = cl_.buffer(task_capacity_ * sizeof(int));
-    // A subtree task holds more than leaf_size triangles of its own: at most task_capacity_.
     subtrees_ = cl_.buffer(task_capacity_ * sizeof(SubtreeRecord));
     scratch_nodes_ = cl_.buffer(node_capacity * sizeof(BvhNode));
     partials_ = cl_.buffer(std::size_t(group_capacity_) * bins3 * sizeof(Bin));
@@ -112,7 +111,7 @@ void GpuBuilder::reserve(int n) {
     reduced_ = cl_.buffer(std::size_t(reduce_capacity) * bins3 * sizeof(Bin));
     reduced_ids_ = cl_.buffer(reduce_capacity * sizeof(BinHeader));
     for (cl::Buffer& c : counters_) c = cl_.buffer(sizeof(LevelCounters));
-    max_depth_ = cl_.buffer(sizeof(int));
+    totals_ = cl_.buffer(sizeof(BuildTotals));
     first_bad_ = cl_.buffer(sizeof(int));
     capacity_ = cap;
 }
@@ -125,8 +124,8 @@ void GpuBuilder::launch(cl::Kernel& kernel, std::size_t groups, std::size_t loca
 void GpuBuilder::launch_plan_write(int plan_groups, const cl::Buffer& level, const cl::Buffer& next,
                                    const cl::Buffer& next_tasks, const BuildParams& params) {
     set_kernel_args(plan_write_, level, 2 * capacity_, task_capacity_, next_tasks, emit_partials_,
-                    plan_partials_, params, stage_tasks_, groups_, reduce_map_, small_tasks_,
-                    group_capacity_, next);
+                    plan_partials_, params, stage_tasks_, groups_, reduce_map_, group_capacity_,
+                    next);
     launch(plan_write_, plan_groups, shape_.wg_plan, Stage::other, Kind::other);
 }
 
@@ -205,29 +204,20 @@ void GpuBuilder::launch_level(int level, const LevelGrid& grid, const BuildParam
                    Kind::partition);
         }
     }
-    if (grid.small_tasks > 0) {
-        // In place: a small task's range of `in` and `boxes_in` is read by it alone.
-        set_kernel_args(build_subtrees_, counts, small_tasks_, tasks, params, boxes_in, in, bin_of_,
-                        scratch_nodes_, out_indices_, decisions_, subtree_nodes_, max_depth_);
-        launch(build_subtrees_, ceil_div(grid.small_tasks, shape_.wg_small), shape_.wg_small,
-               Stage::small, Kind::bin);
-    }
     const int node_capacity = 2 * capacity_;
     const int plan_groups = ceil_div(grid.tasks, shape_.plan_tasks_per_group);
     if (plan_groups == 1) {
-        set_kernel_args(emit_level_, counts, tasks, decisions_, cursors_, subtree_nodes_, params,
-                        node_capacity, task_capacity_, child_centroids_, subtrees_, p, nodes_,
-                        node_aux_, tasks_[1 - p], stage_tasks_, groups_, reduce_map_, small_tasks_,
-                        group_capacity_, max_depth_, next);
+        set_kernel_args(emit_level_, counts, tasks, decisions_, cursors_, params, node_capacity,
+                        task_capacity_, child_centroids_, subtrees_, p, nodes_, node_aux_,
+                        tasks_[1 - p], stage_tasks_, groups_, reduce_map_, group_capacity_, totals_,
+                        next);
         launch(emit_level_, 1, shape_.wg_plan, Stage::other, Kind::other);
     } else {
-        set_kernel_args(emit_count_, counts, tasks, decisions_, cursors_, subtree_nodes_, params,
-                        emit_partials_);
+        set_kernel_args(emit_count_, counts, tasks, decisions_, cursors_, params, emit_partials_);
         launch(emit_count_, plan_groups, shape_.wg_plan, Stage::other, Kind::other);
-        set_kernel_args(emit_write_, counts, tasks, decisions_, cursors_, subtree_nodes_, params,
-                        node_capacity, task_capacity_, emit_partials_, plan_partials_,
-                        child_centroids_, subtrees_, p, nodes_, node_aux_, tasks_[1 - p],
-                        max_depth_);
+        set_kernel_args(emit_write_, counts, tasks, decisions_, cursors_, params, node_capacity,
+                        task_capacity_, emit_partials_, plan_partials_, child_centroids_, subtrees_,
+                        p, nodes_, node_aux_, tasks_[1 - p], totals_);
         launch(emit_write_, plan_groups, shape_.wg_plan, Stage::other, Kind::other);
         launch_plan_write(plan_groups, counts, next, tasks_[1 - p], params);
     }
@@ -250,7 +240,8 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
     auto& q = cl_.queue();
     const BuildParams params = settings_.to_params();
     check_cl(q.enqueueFillBuffer(first_bad_, n, 0, sizeof(int)), "clEnqueueFillBuffer(first_bad)");
-    check_cl(q.enqueueFillBuffer(max_depth_, 0, 0, sizeof(int)), "clEnqueueFillBuffer(max_depth)");
+    check_cl(q.enqueueFillBuffer(totals_, 0, 0, sizeof(BuildTotals)),
+             "clEnqueueFillBuffer(build totals)");
 
     const int per_group = ceil_div(n, shape_.bounds_groups);
     set_kernel_args(prim_bounds_, triangles, n, per_group, boxes_[0], indices_[0], bounds_partials_,
@@ -262,7 +253,7 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
     // The root is planned as the one child of a level before it, whose counts plan_root
     // writes where level 1's will go.
     set_kernel_args(plan_root_, tasks_[0], root_centroids_, first_bad_, n, params, emit_partials_,
-                    plan_partials_, counters_[1]);
+                    plan_partials_, subtrees_, counters_[1]);
     launch(plan_root_, 1, shape_.wg_plan, Stage::other, Kind::other);
     launch_plan_write(1, counters_[1], counters_[0], tasks_[0], params);
     check_cl(read_counters(0).wait(), "clWaitForEvents(level counters)");
@@ -280,8 +271,10 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
     const bool overlap = shape_.overlap_levels;
     int level = 0;
     cl::Event counts_below;  // the read of level + 1's counts
+    // A level of small nodes alone (the root's, or below the last level's splits) runs no
+    // launch of its own; it is kept for its counts (the subtrees' work in reel bench).
+    if (c.tasks + c.small_tasks > 0) levels_.push_back(c);
     if (c.tasks > 0) {
-        levels_.push_back(c);
         launch_level(0, LevelGrid::exact(c), params);
         counts_below = read_counters(1);
     }
@@ -296,8 +289,8 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
         c = counts_read_[level & 1];
         counts_below = counts_after;
         check_status(c, level);
+        if (c.tasks + c.small_tasks > 0) levels_.push_back(c);
         if (c.tasks == 0) break;
-        levels_.push_back(c);
         if (level > settings_.max_depth) {
             finish_queues();
             throw InternalError("gpu builder: more levels than the depth cap allows");
@@ -308,25 +301,36 @@ DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
         }
     }
 
-    if (c.subtrees > 0) {  // every level's subtrees, into the slots their emission reserved
-        set_kernel_args(place_subtrees_, c.subtrees, subtrees_, scratch_nodes_, nodes_, node_aux_);
-        launch(place_subtrees_, ceil_div(c.subtrees, shape_.wg_plan), shape_.wg_plan, Stage::small,
-               Kind::other);
+    // Every subtree the levels recorded, in one launch, then placed after the levels' c.nodes
+    // nodes (kernels/build/subtree.cl).
+    if (c.subtrees > 0) {
+        set_kernel_args(build_subtrees_, c.subtrees, subtrees_, params, boxes_[0], boxes_[1],
+                        indices_[0], indices_[1], bin_of_, scratch_nodes_, out_indices_,
+                        subtree_nodes_, totals_);
+        launch(build_subtrees_, ceil_div(c.subtrees, shape_.wg_small), shape_.wg_small,
+               Stage::small, Kind::bin);
+        set_kernel_args(place_subtrees_, c.subtrees, c.nodes, subtrees_, subtree_nodes_,
+                        scratch_nodes_, nodes_, node_aux_, totals_);
+        launch(place_subtrees_, ceil_div(c.subtrees, shape_.plan_tasks_per_group), shape_.wg_plan,
+               Stage::small, Kind::other);
     }
+    // The levels' leaves; the subtrees' are final, and their roots are among the first c.nodes.
     set_kernel_args(finalize_leaves_, c.nodes, nodes_, node_aux_, indices_[0], indices_[1],
                     boxes_[0], boxes_[1], out_indices_);
     launch(finalize_leaves_, ceil_div(c.nodes, shape_.wg_plan), shape_.wg_plan, Stage::other,
            Kind::other);
     // In order: the last of the build's commands, so all of them are done when it is.
-    check_cl(q.enqueueReadBuffer(max_depth_, CL_TRUE, 0, sizeof(int), &last_max_depth_),
-             "clEnqueueReadBuffer(max depth)");
+    BuildTotals totals{};
+    check_cl(q.enqueueReadBuffer(totals_, CL_TRUE, 0, sizeof(BuildTotals), &totals),
+             "clEnqueueReadBuffer(build totals)");
+    last_max_depth_ = totals.max_depth;
     // The counts of the level below the last, read for a level that turned out empty.
     if (counts_below()) check_cl(counts_below.wait(), "clWaitForEvents(level counters)");
     collect_timings();
     timings_.levels = level;
     timings_.total_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    result.node_count = c.nodes;
+    result.node_count = c.subtrees > 0 ? totals.nodes : c.nodes;
     last_ = result;
     return result;
 }

@@ -29,7 +29,8 @@ class GpuBuilder : public DeviceBuilder {
 
     const GpuLaunchShape& launch_shape() const { return shape_; }
 
-    // The counters of every level of the last build, in level order.
+    // The counters of every level of the last build, in level order: each level with tasks,
+    // and last, if any, the level of small nodes alone below them (which launches nothing).
     std::span<const LevelCounters> last_levels() const override { return levels_; }
 
     // Reduced over the nodes on the device (kernels/build/tree_stats.cl) where it has
@@ -81,20 +82,20 @@ class GpuBuilder : public DeviceBuilder {
     cl::Buffer out_indices_, nodes_, node_aux_, decisions_, cursors_, child_centroids_;
     cl::Buffer bin_of_;     // per index position: its bins (x, y, z)
     cl::Buffer wi_counts_;  // per binning work-item: its bin counts
-    cl::Buffer stage_tasks_, groups_, reduce_map_, small_tasks_;
+    cl::Buffer stage_tasks_, groups_, reduce_map_;
     cl::Buffer emit_partials_, plan_partials_;  // per plan group: its emit and plan counts
-    cl::Buffer subtree_nodes_, subtrees_, scratch_nodes_;  // the small stage
+    cl::Buffer subtrees_, subtree_nodes_, scratch_nodes_;  // the small stage: record, nodes
     cl::Buffer sah_partials_, count_partials_;             // tree_stats, one record per group
 
     DeviceBvh last_;          // the last build's tree (the buffers above)
-    int last_max_depth_ = 0;  // its deepest leaf (max_depth_)
+    int last_max_depth_ = 0;  // its deepest leaf (totals_)
     cl::Buffer partials_, partial_ids_, reduced_, reduced_ids_, first_bad_;
     // Ping-pong by level: level L's counts in counters_[L & 1], which its planning reads, and
     // the next level's, which it writes, in the other; read by the host on the readback queue
     // (one level behind with overlap_levels).
     std::array<cl::Buffer, 2> counters_;
     std::array<LevelCounters, 2> counts_read_{};  // the reads' destinations, by level parity
-    cl::Buffer max_depth_;                        // the deepest leaf, root = 0 (atomic_max)
+    cl::Buffer totals_;                           // BuildTotals, read once at the end
 
     std::vector<Launch> launches_;
     std::vector<LevelCounters> levels_;

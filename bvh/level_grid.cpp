@@ -12,7 +12,6 @@ LevelGrid LevelGrid::exact(const LevelCounters& c) {
     g.reduce_groups = c.reduce_groups;
     g.medium_tasks = c.medium_tasks;
     g.medium_groups = c.medium_groups;
-    g.small_tasks = c.small_tasks;
     g.medium_spans_groups = c.medium_groups > c.medium_tasks;
     return g;
 }
@@ -21,8 +20,9 @@ LevelGrid LevelGrid::below(const LevelCounters& c, const GpuLaunchShape& shape,
                            const BuildSettings& settings, Capacities capacity) {
     LevelGrid g;
     const int splitting = c.large_tasks + c.medium_tasks;
-    if (splitting == 0) return g;  // small tasks finish as subtrees, leaves have no children
-    // Triangles of the splitting tasks: their children's are a subset.
+    if (splitting == 0) return g;  // small nodes finish as subtrees, leaves have no children
+    // Triangles of the splitting tasks (the level's small nodes are not tasks): their
+    // children's are a subset.
     const int triangles = c.triangles - c.small_triangles;
     g.tasks = std::min(2 * splitting, capacity.tasks);
     g.large_tasks = std::min(2 * c.large_tasks, g.tasks);
@@ -40,14 +40,13 @@ LevelGrid LevelGrid::below(const LevelCounters& c, const GpuLaunchShape& shape,
         g.medium_spans_groups
             ? std::min(triangles / shape.tris_per_group_medium + g.tasks, capacity.groups)
             : g.tasks;
-    g.small_tasks = g.tasks;
     return g;
 }
 
 bool LevelGrid::covers(const LevelCounters& c) const {
     return c.tasks <= tasks && c.large_tasks <= large_tasks && c.large_groups <= large_groups &&
            c.reduce_groups <= reduce_groups && c.medium_tasks <= medium_tasks &&
-           c.medium_groups <= medium_groups && c.small_tasks <= small_tasks &&
+           c.medium_groups <= medium_groups &&
            (c.medium_groups == c.medium_tasks || medium_spans_groups);
 }
 

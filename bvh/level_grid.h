@@ -15,7 +15,6 @@ struct LevelGrid {
     int tasks = 0;
     int large_tasks = 0, large_groups = 0, reduce_groups = 0;
     int medium_tasks = 0, medium_groups = 0;
-    int small_tasks = 0;
     // Whether a medium task may span several binning groups, so that split_medium and
     // partition_medium must run (a medium task of one group is finished by it).
     bool medium_spans_groups = false;

@@ -15,14 +15,14 @@
 
 #define REEL_WG REEL_WG_PLAN
 /* In this order: bin.cl finishes sole-group nodes with split.cl's and partition.cl's
- * helpers. */
+ * helpers, and subtree.cl places subtrees with plan.cl's shares. */
 // clang-format off
 #include "prim_bounds.cl"
 #include "reduce_bins.cl"
 #include "split.cl"
 #include "partition.cl"
 #include "bin.cl"
-#include "subtree.cl"
 #include "plan.cl"
+#include "subtree.cl"
 #include "finalize.cl"
 // clang-format on

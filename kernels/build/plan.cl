@@ -3,8 +3,9 @@
  * each over the level's tasks cut into plan groups of REEL_PLAN_TASKS tasks, so that on a GPU
  * the work spreads over many work-groups:
  *  - emit_count: each group counts its tasks' node slots and next-level tasks;
- *  - emit_write: turns the split decisions into child nodes and next-level tasks, and counts
- *    the stage work of the children it wrote;
+ *  - emit_write: turns the split decisions into child nodes, next-level tasks and subtree
+ *    records (children under small_threshold, kernels/build/subtree.cl), and counts the stage
+ *    work of the tasks it wrote;
  *  - plan_write: sorts those children into stages and lays out the per-group arrays (large
  *    stage tasks first in stage_tasks and their groups first in the group map, so that each
  *    stage is one contiguous launch).
@@ -18,9 +19,9 @@
 
 #define REEL_CEIL_DIV(a, b) (((a) + (b)-1) / (b))
 
-/* Per task: s0 slots, s1 next-level tasks, s2 subtrees (emit counts); or s0-s2 large, medium, small
- * stage tasks, s3, s4 large and medium binning groups, s5 reduction groups, s6 triangles, s7 small
- * stage triangles (plan counts). */
+/* Per task: s0 node slots, s1 next-level tasks, s2 subtrees and s3 their triangles (emit
+ * counts); or s0, s1 large and medium stage tasks, s3, s4 large and medium binning groups, s5
+ * reduction groups, s6 triangles (plan counts; s2 and s7 unused). */
 typedef int8 PlanCounts;
 
 REEL_DEFINE_GROUP_SCAN(scan_group, GroupScan, PlanCounts) /* group_scan.h */
@@ -55,69 +56,78 @@ REEL_INLINE int2 group_tasks(const int task_count) {
     return plan_share(first, clamp(task_count - first, 0, REEL_PLAN_TASKS));
 }
 
-REEL_INLINE int stage_of(int count, BuildParams p) {
-    return count > p.large_threshold ? 0 : (count >= p.small_threshold ? 1 : 2);
-}
+/* Every task is large or medium: a smaller node is a subtree, recorded by the emission that
+ * made it (emit_tasks). */
+REEL_INLINE int stage_of(int count, BuildParams p) { return count > p.large_threshold ? 0 : 1; }
 
 REEL_INLINE PlanCounts plan_counts(const int n, const BuildParams p) {
     PlanCounts c = (PlanCounts)(0);
     c.s6 = n;
-    const int s = stage_of(n, p);
-    if (s == 0) {
+    if (stage_of(n, p) == 0) {
         const int groups = REEL_CEIL_DIV(n, REEL_TPG_LARGE);
         c.s0 = 1;
         c.s3 = groups;
         c.s5 = REEL_CEIL_DIV(groups, REEL_REDUCE_FANIN);
-    } else if (s == 1) {
+    } else {
         c.s1 = 1;
         c.s4 = REEL_CEIL_DIV(n, REEL_TPG_MEDIUM);
-    } else {
-        c.s2 = 1;
-        c.s7 = n;
     }
     return c;
 }
 
-/* Node slots and next-level tasks of task i: a split task's children as a pair at the next
- * free slots, of which those over leaf_size triangles become tasks; a small task's subtree
- * (built by build_subtrees) its node count minus its root, which place_subtrees fills. */
+/* What a child of `count` triangles becomes: a leaf at once (at most leaf_size), a subtree
+ * finished after the last level (under small_threshold), or a task of the next level. */
+#define REEL_CHILD_LEAF 0
+#define REEL_CHILD_SUBTREE 1
+#define REEL_CHILD_TASK 2
+
+REEL_INLINE int child_kind(const int count, const BuildParams p) {
+    return count <= p.leaf_size
+               ? REEL_CHILD_LEAF
+               : (count < p.small_threshold ? REEL_CHILD_SUBTREE : REEL_CHILD_TASK);
+}
+
+/* The emit counts of one child. */
+REEL_INLINE PlanCounts child_counts(const int count, const BuildParams p) {
+    PlanCounts c = (PlanCounts)(0);
+    const int kind = child_kind(count, p);
+    c.s1 = kind == REEL_CHILD_TASK;
+    c.s2 = kind == REEL_CHILD_SUBTREE;
+    c.s3 = kind == REEL_CHILD_SUBTREE ? count : 0;
+    return c;
+}
+
+/* Node slots, next-level tasks and subtrees of task i: a split task's children as a pair at
+ * the next free slots, each a leaf, a subtree or a task (child_kind). A subtree's nodes below
+ * its root get their slots after the last level (place_subtrees). */
 REEL_INLINE PlanCounts emit_counts(const int i, __global const BuildTask* tasks,
                                    __global const SplitDecision* decisions,
-                                   __global const int* cursors, __global const int* subtree_nodes,
-                                   const int leaf_size) {
-    PlanCounts c = (PlanCounts)(0);
-    const int mode = decisions[i].mode;
-    if (mode == REEL_SPLIT_SUBTREE) {
-        c.s0 = subtree_nodes[i] - 1;
-        c.s2 = 1;
-    } else if (mode != REEL_SPLIT_LEAF) {
-        const int nl = cursors[2 * i] - tasks[i].begin, nr = tasks[i].count - nl;
-        c.s0 = 2;
-        c.s1 = (nl > leaf_size) + (nr > leaf_size);
-    }
+                                   __global const int* cursors, const BuildParams p) {
+    if (decisions[i].mode == REEL_SPLIT_LEAF) return (PlanCounts)(0);
+    const int nl = cursors[2 * i] - tasks[i].begin, nr = tasks[i].count - nl;
+    PlanCounts c = child_counts(nl, p) + child_counts(nr, p);
+    c.s0 = 2;
     return c;
 }
 
 #define REEL_EMIT_ARGS                                                        \
     __global const LevelCounters *level, __global const BuildTask *tasks,     \
         __global const SplitDecision *decisions, __global const int *cursors, \
-        __global const int *subtree_nodes, const BuildParams params
+        const BuildParams params
 
 REEL_INLINE PlanCounts sum_emit_counts(const int2 share, __global const BuildTask* tasks,
                                        __global const SplitDecision* decisions,
-                                       __global const int* cursors,
-                                       __global const int* subtree_nodes, const int leaf_size) {
+                                       __global const int* cursors, const BuildParams p) {
     PlanCounts mine = (PlanCounts)(0);
-    for (int i = share.x; i < share.y; ++i)
-        mine += emit_counts(i, tasks, decisions, cursors, subtree_nodes, leaf_size);
+    for (int i = share.x; i < share.y; ++i) mine += emit_counts(i, tasks, decisions, cursors, p);
     return mine;
 }
 
 __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_count(
     REEL_EMIT_ARGS, __global PlanCounts* emit_partials) {
     __local PlanCounts buf[REEL_WG_PLAN];
-    const PlanCounts mine = sum_emit_counts(group_tasks(level->tasks), tasks, decisions, cursors,
-                                            subtree_nodes, params.leaf_size);
+    const PlanCounts mine =
+        sum_emit_counts(group_tasks(level->tasks), tasks, decisions, cursors, params);
     const GroupScan s = scan_group(buf, mine);
     if (get_local_id(0) == 0) emit_partials[get_group_id(0)] = s.total;
 }
@@ -129,16 +139,23 @@ REEL_INLINE int emit_overflows(const PlanCounts total, const int node_base, cons
     return node_base + total.s0 > node_capacity || total.s1 > task_capacity;
 }
 
-/* Turns the split decisions of this work-item's tasks into nodes and next-level tasks, from
- * node slot `slot`, task `child_task` and subtree record `subtree` on; returns the plan counts
- * of the tasks it wrote. A subtree task gets its node slots and a record for place_subtrees.
- * A child of at most leaf_size triangles is a leaf at once (its box filled in by
- * finalize_leaves); a larger one becomes a task of the next level. */
+REEL_INLINE SubtreeRecord subtree_record(const BuildTask t, const int parity) {
+    SubtreeRecord r;
+    r.task = t;
+    r.parity = parity;
+    r.pad0 = r.pad1 = r.pad2 = 0;
+    return r;
+}
+
+/* Turns the split decisions of this work-item's tasks into nodes, next-level tasks and
+ * subtree records, from node slot `slot`, task `child_task` and record `subtree` on; returns
+ * the plan counts of the tasks it wrote. A child of at most leaf_size triangles is a leaf at
+ * once (its box filled in by finalize_leaves), one under small_threshold a subtree for
+ * build_subtrees, a larger one a task of the next level. */
 REEL_INLINE PlanCounts emit_tasks(const int2 share, int slot, int child_task, int subtree,
                                   __global const BuildTask* tasks,
                                   __global const SplitDecision* decisions,
-                                  __global const int* cursors, __global const int* subtree_nodes,
-                                  const BuildParams params,
+                                  __global const int* cursors, const BuildParams params,
                                   __global const ChildCentroids* child_centroids,
                                   __global SubtreeRecord* subtrees, const int parity_in,
                                   __global BvhNode* nodes, __global int* node_aux,
@@ -154,16 +171,6 @@ REEL_INLINE PlanCounts emit_tasks(const int2 share, int slot, int child_task, in
             deepest = max(deepest, t.depth);
             continue;
         }
-        if (d.mode == REEL_SPLIT_SUBTREE) {
-            SubtreeRecord r;
-            r.node = t.node;
-            r.begin = t.begin;
-            r.nodes = subtree_nodes[i];
-            r.base = slot;
-            subtrees[subtree++] = r;
-            slot += r.nodes - 1;
-            continue;
-        }
         const int pair = slot;
         slot += 2;
         write_node_links(&nodes[t.node], pair, 0);
@@ -172,7 +179,8 @@ REEL_INLINE PlanCounts emit_tasks(const int2 share, int slot, int child_task, in
             const int node = pair + side;
             const int begin = side == 0 ? t.begin : t.begin + nl;
             const int count = side == 0 ? nl : t.count - nl;
-            if (count <= params.leaf_size) {
+            const int kind = child_kind(count, params);
+            if (kind == REEL_CHILD_LEAF) {
                 write_node_links(&nodes[node], begin, count);
                 node_aux[node] = (1 - parity_in) | REEL_AUX_NEEDS_BOX;
                 deepest = max(deepest, t.depth + 1);
@@ -186,6 +194,10 @@ REEL_INLINE PlanCounts emit_tasks(const int2 share, int slot, int child_task, in
             /* an index split's children keep the node's centroid bounds */
             c.centroids = d.mode == REEL_SPLIT_SAH ? child_centroids_side(&child_centroids[i], side)
                                                    : t.centroids;
+            if (kind == REEL_CHILD_SUBTREE) {
+                subtrees[subtree++] = subtree_record(c, 1 - parity_in);
+                continue;
+            }
             next_tasks[child_task++] = c;
             planned += plan_counts(count, params);
         }
@@ -207,16 +219,16 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_wri
     const int node_base = level->nodes;
     const GroupScan emitted = scan_partials(emit_partials, buf);
     const int2 share = group_tasks(level->tasks);
-    const GroupScan group = scan_group(
-        buf, sum_emit_counts(share, tasks, decisions, cursors, subtree_nodes, params.leaf_size));
+    const GroupScan group =
+        scan_group(buf, sum_emit_counts(share, tasks, decisions, cursors, params));
     const int overflow = emit_overflows(emitted.total, node_base, node_capacity, task_capacity);
     const PlanCounts planned =
         overflow ? (PlanCounts)(0)
                  : emit_tasks(share, node_base + emitted.before.s0 + group.before.s0,
                               emitted.before.s1 + group.before.s1,
                               level->subtrees + emitted.before.s2 + group.before.s2, tasks,
-                              decisions, cursors, subtree_nodes, params, child_centroids, subtrees,
-                              parity_in, nodes, node_aux, next_tasks, max_depth);
+                              decisions, cursors, params, child_centroids, subtrees, parity_in,
+                              nodes, node_aux, next_tasks, max_depth);
     const GroupScan p = scan_group(buf, planned);
     if (get_local_id(0) == 0) plan_partials[get_group_id(0)] = p.total;
 }
@@ -253,10 +265,10 @@ REEL_INLINE void plan_children(const int first, const int count, const int2 shar
                                const int group_capacity, __global const BuildTask* tasks,
                                const BuildParams params, __global StageTask* stage_tasks,
                                __global GroupMap* groups, __global GroupMap* reduce_map,
-                               __global int* small_tasks, __local PlanScratch* scratch) {
+                               __local PlanScratch* scratch) {
     const PlanCounts total = level.total, at = level.before + group.before;
     const int group_overflow = total.s3 + total.s4 > group_capacity;
-    int stage_l = at.s0, stage_m = total.s0 + at.s1, small = at.s2;
+    int stage_l = at.s0, stage_m = total.s0 + at.s1;
     int group_l = at.s3, group_m = total.s3 + at.s4, reduce = at.s5;
     const int group_l0 = level.before.s3, group_m0 = total.s3 + level.before.s4;
     for (int i = share.x; i < share.y && !group_overflow; ++i) {
@@ -264,10 +276,6 @@ REEL_INLINE void plan_children(const int first, const int count, const int2 shar
         const int s = stage_of(t.count, params), k = i - first;
         scratch->large_first[k] = group_l - group_l0;
         scratch->medium_first[k] = group_m - group_m0;
-        if (s == 2) {
-            small_tasks[small++] = i;
-            continue;
-        }
         const int ng = REEL_CEIL_DIV(t.count, s == 0 ? REEL_TPG_LARGE : REEL_TPG_MEDIUM);
         const int si = s == 0 ? stage_l++ : stage_m++;
         scratch->stage_index[k] = si;
@@ -321,30 +329,30 @@ REEL_INLINE PlanCounts sum_plan_counts(const int2 share, __global const BuildTas
 }
 
 /* By one work-item of the planning launch: the next level's counts, which its kernels read
- * (level_share.h) and the host reads to bound the launches after it. An overflow leaves the
- * next level empty, so that the launches already sized for it do nothing. */
+ * (level_share.h) and the host reads to bound the launches after it; `emitted` holds the
+ * level's emit totals, `total` its children's plan totals. An overflow leaves the next level
+ * empty, so that the launches already sized for it do nothing. */
 REEL_INLINE void write_level_counters(__global const LevelCounters* level,
-                                      __global LevelCounters* next, const int tasks,
-                                      const PlanCounts total, const int nodes, const int subtrees,
-                                      const int emit_overflow, const int task_overflow,
-                                      const int group_capacity) {
+                                      __global LevelCounters* next, const PlanCounts emitted,
+                                      const PlanCounts total, const int emit_overflow,
+                                      const int task_overflow, const int group_capacity) {
     LevelCounters c;
     c.status =
         emit_overflow
             ? (task_overflow ? REEL_STATUS_TASK_OVERFLOW : REEL_STATUS_NODE_OVERFLOW)
             : (total.s3 + total.s4 > group_capacity ? REEL_STATUS_GROUP_OVERFLOW : REEL_STATUS_OK);
     const int ok = c.status == REEL_STATUS_OK;
-    c.tasks = ok ? tasks : 0;
+    c.tasks = ok ? emitted.s1 : 0;
     c.large_tasks = ok ? total.s0 : 0;
     c.medium_tasks = ok ? total.s1 : 0;
-    c.small_tasks = ok ? total.s2 : 0;
+    c.small_tasks = ok ? emitted.s2 : 0;
     c.large_groups = ok ? total.s3 : 0;
     c.medium_groups = ok ? total.s4 : 0;
     c.reduce_groups = ok ? total.s5 : 0;
-    c.triangles = ok ? total.s6 : 0;
-    c.small_triangles = ok ? total.s7 : 0;
-    c.nodes = nodes;
-    c.subtrees = level->subtrees + subtrees;
+    c.triangles = ok ? total.s6 + emitted.s3 : 0;
+    c.small_triangles = ok ? emitted.s3 : 0;
+    c.nodes = level->nodes + emitted.s0;
+    c.subtrees = level->subtrees + (emit_overflow ? 0 : emitted.s2);
     c.first_bad = level->first_bad;
     c.pad0 = c.pad1 = c.pad2 = 0;
     *next = c;
@@ -352,7 +360,7 @@ REEL_INLINE void write_level_counters(__global const LevelCounters* level,
 
 #define REEL_PLAN_OUT_ARGS                                                                     \
     __global StageTask *stage_tasks, __global GroupMap *groups, __global GroupMap *reduce_map, \
-        __global int *small_tasks, const int group_capacity
+        const int group_capacity
 
 /* Group g plans the children that emit_write's group g wrote, so the per-group arrays of
  * the next level come out in task order. */
@@ -372,11 +380,10 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void plan_wri
     const int2 share = plan_share(first, count);
     const GroupScan group = scan_group(buf, sum_plan_counts(share, tasks, params));
     plan_children(first, count, share, planned, group, group_capacity, tasks, params, stage_tasks,
-                  groups, reduce_map, small_tasks, &scratch);
+                  groups, reduce_map, &scratch);
     if (g == 0 && get_local_id(0) == 0)
-        write_level_counters(level, next, overflow ? 0 : emitted.total.s1, planned.total,
-                             node_base + emitted.total.s0, overflow ? 0 : emitted.total.s2,
-                             overflow, emitted.total.s1 > task_capacity, group_capacity);
+        write_level_counters(level, next, emitted.total, planned.total, overflow,
+                             emitted.total.s1 > task_capacity, group_capacity);
 }
 
 /* A level of at most REEL_PLAN_TASKS tasks: emit_count, emit_write and plan_write in one
@@ -388,14 +395,13 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_lev
     __local PlanScratch scratch;
     const int node_base = level->nodes;
     const int2 share = group_tasks(level->tasks);
-    const GroupScan emitted = scan_group(
-        buf, sum_emit_counts(share, tasks, decisions, cursors, subtree_nodes, params.leaf_size));
+    const GroupScan emitted =
+        scan_group(buf, sum_emit_counts(share, tasks, decisions, cursors, params));
     const int overflow = emit_overflows(emitted.total, node_base, node_capacity, task_capacity);
     if (!overflow)
         emit_tasks(share, node_base + emitted.before.s0, emitted.before.s1,
-                   level->subtrees + emitted.before.s2, tasks, decisions, cursors, subtree_nodes,
-                   params, child_centroids, subtrees, parity_in, nodes, node_aux, next_tasks,
-                   max_depth);
+                   level->subtrees + emitted.before.s2, tasks, decisions, cursors, params,
+                   child_centroids, subtrees, parity_in, nodes, node_aux, next_tasks, max_depth);
     barrier(CLK_GLOBAL_MEM_FENCE); /* the next-level tasks are planned by other work-items */
     const int count = overflow ? 0 : emitted.total.s1;
     const int2 plan = plan_share(0, count);
@@ -404,19 +410,20 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void emit_lev
     planned.before = (PlanCounts)(0);
     planned.total = group.total;
     plan_children(0, count, plan, planned, group, group_capacity, next_tasks, params, stage_tasks,
-                  groups, reduce_map, small_tasks, &scratch);
+                  groups, reduce_map, &scratch);
     if (get_local_id(0) == 0)
-        write_level_counters(level, next, count, group.total, node_base + emitted.total.s0,
-                             overflow ? 0 : emitted.total.s2, overflow,
+        write_level_counters(level, next, emitted.total, group.total, overflow,
                              emitted.total.s1 > task_capacity, group_capacity);
 }
 
-/* Level 0: the root task over all triangles, planned by plan_write as the one child of a
- * level before the first (of one task, whose split used node 0), emitted by its one group. */
+/* Level 0: the root over all triangles, planned by plan_write as the one child of a level
+ * before the first (of one task, whose split used node 0), emitted by its one group: a task,
+ * or under small_threshold triangles the one subtree of the build and no level at all. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void plan_root(
     __global BuildTask* tasks, __global const Aabb* root_centroids, __global const int* first_bad,
     const int n, const BuildParams params, __global PlanCounts* emit_partials,
-    __global PlanCounts* plan_partials, __global LevelCounters* before_root) {
+    __global PlanCounts* plan_partials, __global SubtreeRecord* subtrees,
+    __global LevelCounters* before_root) {
     if (get_local_id(0) != 0) return;
     BuildTask root;
     root.node = 0;
@@ -424,9 +431,15 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void plan_roo
     root.count = n;
     root.depth = 0;
     root.centroids = root_centroids[0];
-    tasks[0] = root;
-    emit_partials[0] = (PlanCounts)(0, 1, 0, 0, 0, 0, 0, 0);
-    plan_partials[0] = plan_counts(n, params);
+    if (n < params.small_threshold) {
+        subtrees[0] = subtree_record(root, 0);
+        emit_partials[0] = (PlanCounts)(0, 0, 1, n, 0, 0, 0, 0);
+        plan_partials[0] = (PlanCounts)(0);
+    } else {
+        tasks[0] = root;
+        emit_partials[0] = (PlanCounts)(0, 1, 0, 0, 0, 0, 0, 0);
+        plan_partials[0] = plan_counts(n, params);
+    }
     LevelCounters c;
     c.tasks = 1;
     c.large_tasks = c.medium_tasks = c.small_tasks = 0;

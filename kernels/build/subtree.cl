@@ -1,16 +1,19 @@
-/* The small stage (nodes under small_threshold triangles): each node's whole subtree in one
- * work-item, by build_subtree() of kernels/shared/subtree.h, which the binned-cpu builder
- * runs too. One launch per level and one after the last:
- *  - build_subtrees, before emit_level: builds the subtree over the node's ids and boxes in
- *    place, in the level's input buffers at the node's own range (no other task reads it, at
- *    this level or later: the leaves' sorted ids go straight into the final index array),
+/* The small stage: every node under small_threshold triangles is recorded by the emission
+ * that made it (a SubtreeRecord, kernels/build/plan.cl) and never becomes a task. After the
+ * last level two launches finish all of them:
+ *  - build_subtrees, one work-item per subtree: its whole subtree by build_subtree() of
+ *    kernels/shared/subtree.h, which the binned-cpu builder runs too, over the node's ids and
+ *    boxes in place, in the ping-pong buffers its level left them in (no later level touches
+ *    a subtree's range, and the leaves' sorted ids go straight into the final index array),
  *    into scratch_nodes at 2 * begin (a subtree over n triangles has at most 2n - 1 nodes, so
- *    the tasks' regions are disjoint); emit_level then reserves the subtree's node slots in
- *    its ordered scan;
- *  - place_subtrees, once after the last level: copies every subtree of the build to the slots
- *    its emission reserved (a SubtreeRecord each), local child links made global, and marks
- *    its leaves final for finalize_leaves.
- * One work-item per task and no atomics: the result is the same bytes on every run. */
+ *    the regions are disjoint);
+ *  - place_subtrees: copies each to its slots, its root to its node and the rest after the
+ *    levels' nodes and the subtrees' before it, in record order, local child links made
+ *    global, and marks them final for finalize_leaves.
+ * So the levels wait for no subtree: a level below small_threshold is not run at all, and one
+ * launch holds every subtree of the build, thousands on a GPU, instead of one launch a level.
+ * One work-item per subtree and no atomics but the depth maximum: the same bytes on every
+ * run. */
 
 #include "../shared/subtree.h"
 
@@ -21,46 +24,63 @@
 #endif
 
 __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_subtrees(
-    __global const LevelCounters* level, __global const int* small_tasks,
-    __global const BuildTask* tasks, const BuildParams params, __global Aabb* boxes,
-    __global int* indices, __global uchar4* bin_of, __global BvhNode* scratch_nodes,
-    __global int* out_indices, __global SplitDecision* decisions, __global int* subtree_nodes,
-    __global int* max_depth) {
+    const int count, __global const SubtreeRecord* subtrees, const BuildParams params,
+    __global Aabb* boxes0, __global Aabb* boxes1, __global int* indices0, __global int* indices1,
+    __global uchar4* bin_of, __global BvhNode* scratch_nodes, __global int* out_indices,
+    __global int* subtree_nodes, __global int* max_depth) {
     __local Bin bins[REEL_WG_SMALL * 3 * REEL_SUBTREE_BINS];
-    const int k = spread_work_item(level->small_tasks); /* level_share.h */
-    if (k < 0) return;                                  /* no barrier follows */
-    const int task = small_tasks[k];
-    const BuildTask t = tasks[task];
+    const int i = (int)get_global_id(0);
+    if (i >= count) return; /* no barrier follows */
+    const SubtreeRecord r = subtrees[i];
+    const BuildTask t = r.task;
+    __global Aabb* boxes = (r.parity ? boxes1 : boxes0) + t.begin;
+    __global int* indices = (r.parity ? indices1 : indices0) + t.begin;
     int deepest = 0;
-    subtree_nodes[task] = build_subtree(
-        boxes + t.begin, indices + t.begin, (__global u32*)(bin_of + t.begin), t.count, t.centroids,
-        t.depth, t.begin, params, scratch_nodes + 2 * t.begin, out_indices + t.begin,
-        bins + (int)get_local_id(0) * 3 * REEL_SUBTREE_BINS, &deepest);
+    subtree_nodes[i] =
+        build_subtree(boxes, indices, (__global u32*)(bin_of + t.begin), t.count, t.centroids,
+                      t.depth, t.begin, params, scratch_nodes + 2 * t.begin, out_indices + t.begin,
+                      bins + (int)get_local_id(0) * 3 * REEL_SUBTREE_BINS, &deepest);
     atomic_max(max_depth, deepest); /* a max: the same whatever the order */
-    SplitDecision d;
-    d.mode = REEL_SPLIT_SUBTREE;
-    d.axis = d.position = 0;
-    d.left_count = t.count;
-    decisions[task] = d;
 }
 
-/* After the last level, one work-item per subtree of the whole build: copies its nodes from
- * scratch, local node 0 to its task's node, local node j > 0 to base + j - 1, with local child
- * links made global, and marks them final for finalize_leaves. Every level's subtrees can wait
- * for it: their scratch regions are disjoint (each at twice its own first triangle), nothing
- * else writes scratch, and no later level reads their nodes. */
+/* x: nodes of the subtrees before the group, y: of the work-item's own (group_scan.h). As int2
+ * pairs, as scan_sides() scans them: two scalar int scans in a row here gave wrong sums on
+ * PoCL 3.1 now and then (the trees went wrong in about one build in three). */
+REEL_DEFINE_GROUP_SCAN(scan_nodes, NodeScan, int2)
+
+/* After build_subtrees, REEL_PLAN_TASKS subtrees a group, each work-item a contiguous share
+ * of them: subtree i's root goes to its task's node, its other nodes to the slots after the
+ * levels' `level_nodes` and after those of the subtrees before it. A group finds where its
+ * subtrees start by summing the node counts of all subtrees before it (there are only
+ * subtrees / REEL_PLAN_TASKS groups), as the plan kernels find their output. The last group
+ * writes the build's node count. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void place_subtrees(
-    const int count, __global const SubtreeRecord* subtrees, __global const BvhNode* scratch_nodes,
-    __global BvhNode* nodes, __global int* node_aux) {
-    const int i = (int)get_global_id(0);
-    if (i >= count) return;
-    const SubtreeRecord r = subtrees[i];
-    __global const BvhNode* src = scratch_nodes + 2 * r.begin;
-    for (int j = 0; j < r.nodes; ++j) {
-        BvhNode n = src[j];
-        if (n.count == 0) n.left_or_first = r.base + n.left_or_first - 1;
-        const int dst = j == 0 ? r.node : r.base + j - 1;
-        nodes[dst] = n;
-        node_aux[dst] = REEL_AUX_FINAL;
+    const int count, const int level_nodes, __global const SubtreeRecord* subtrees,
+    __global const int* subtree_nodes, __global const BvhNode* scratch_nodes,
+    __global BvhNode* nodes, __global int* node_aux, __global BuildTotals* totals) {
+    __local int2 buf[REEL_WG_PLAN];
+    const int first = (int)get_group_id(0) * REEL_PLAN_TASKS;
+    int before = 0;
+    for (int j = (int)get_local_id(0); j < first; j += REEL_WG_PLAN) before += subtree_nodes[j] - 1;
+    const int2 share = group_tasks(count); /* plan.cl */
+    int mine = 0;
+    for (int i = share.x; i < share.y; ++i) mine += subtree_nodes[i] - 1;
+    const NodeScan placed = scan_nodes(buf, (int2)(before, mine));
+    const int group_base = level_nodes + placed.total.x;
+    int base = group_base + placed.before.y;
+    for (int i = share.x; i < share.y; ++i) {
+        const BuildTask t = subtrees[i].task;
+        const int used = subtree_nodes[i];
+        __global const BvhNode* src = scratch_nodes + 2 * t.begin;
+        for (int j = 0; j < used; ++j) {
+            BvhNode n = src[j];
+            if (n.count == 0) n.left_or_first = base + n.left_or_first - 1;
+            const int dst = j == 0 ? t.node : base + j - 1;
+            nodes[dst] = n;
+            node_aux[dst] = REEL_AUX_FINAL;
+        }
+        base += used - 1;
     }
+    if (get_group_id(0) == get_num_groups(0) - 1 && get_local_id(0) == 0)
+        totals->nodes = group_base + placed.total.y;
 }

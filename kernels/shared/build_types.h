@@ -23,10 +23,9 @@ typedef struct BuildTask {
     Aabb centroids;
 } BuildTask;
 
-#define REEL_SPLIT_LEAF 0    /* the task becomes a leaf */
-#define REEL_SPLIT_SAH 1     /* bin index along `axis` < `position` goes left */
-#define REEL_SPLIT_INDEX 2   /* triangle id <= `position` goes left (all centroids equal) */
-#define REEL_SPLIT_SUBTREE 3 /* a small task, its whole subtree built (shared/subtree.h) */
+#define REEL_SPLIT_LEAF 0  /* the task becomes a leaf */
+#define REEL_SPLIT_SAH 1   /* bin index along `axis` < `position` goes left */
+#define REEL_SPLIT_INDEX 2 /* triangle id <= `position` goes left (all centroids equal) */
 
 /* node_aux, per node, what finalize_leaves does with a leaf: */
 #define REEL_AUX_PARITY 1    /* its ids are in the second ping-pong index buffer, not the first */
@@ -71,29 +70,37 @@ typedef struct GroupMap {
     i32 end;
 } GroupMap;
 
-/* A subtree the small stage built in scratch (kernels/build/subtree.cl): its task's node, the
- * task's first triangle (its scratch is at 2 * begin), its node count and the first of the
- * node slots its emission reserved for all but its root. Placed once, after the last level. */
+/* A node of fewer than small_threshold triangles, recorded by the emission that made it and
+ * finished as a whole subtree after the last level (kernels/build/subtree.cl): no task queue,
+ * level or launch per level below it. Its triangles are at [begin, begin + count) of the
+ * ping-pong buffers `parity`, which no later level touches. */
 typedef struct SubtreeRecord {
-    i32 node;
-    i32 begin;
-    i32 nodes;
-    i32 base;
+    BuildTask task;
+    i32 parity;
+    i32 pad0, pad1, pad2;
 } SubtreeRecord;
+
+/* What the host reads once, after the build: the deepest leaf's depth (root 0; an atomic_max)
+ * and the node count, the levels' nodes and then every subtree's but its root. */
+typedef struct BuildTotals {
+    i32 max_depth;
+    i32 nodes;
+} BuildTotals;
 
 /* Written by the planning kernel for the next level, whose kernels read their counts here and
  * the host once per level. */
 typedef struct LevelCounters {
-    i32 tasks; /* tasks in this level */
-    i32 large_tasks, medium_tasks, small_tasks;
+    i32 tasks; /* tasks in this level: its large and medium nodes, which split */
+    i32 large_tasks, medium_tasks;
+    i32 small_tasks; /* its small nodes, recorded as subtrees by the level above */
     i32 large_groups, medium_groups;
     i32 reduce_groups;   /* cross-group reduction work-groups for large tasks */
-    i32 nodes;           /* nodes allocated so far */
+    i32 nodes;           /* nodes allocated so far, subtrees' but their roots not counted */
     i32 first_bad;       /* lowest index of a non-finite triangle, or n */
     i32 status;          /* REEL_STATUS_* */
-    i32 triangles;       /* sum of the level's task counts (reel bench's bytes model) */
-    i32 small_triangles; /* the part of them in small tasks (finished as subtrees) */
-    i32 subtrees;        /* SubtreeRecords written by the levels before this one */
+    i32 triangles;       /* of all its nodes, small ones too (reel bench's bytes model) */
+    i32 small_triangles; /* the part of them in small nodes */
+    i32 subtrees;        /* SubtreeRecords written so far, this level's small nodes included */
     i32 pad0, pad1, pad2;
 } LevelCounters;
 
@@ -108,7 +115,8 @@ REEL_STATIC_ASSERT(sizeof(SplitDecision) == 16, split_decision_is_16_bytes);
 REEL_STATIC_ASSERT(sizeof(ChildCentroids) == 64, child_centroids_is_64_bytes);
 REEL_STATIC_ASSERT(sizeof(StageTask) == 32, stage_task_is_32_bytes);
 REEL_STATIC_ASSERT(sizeof(GroupMap) == 16, group_map_is_16_bytes);
-REEL_STATIC_ASSERT(sizeof(SubtreeRecord) == 16, subtree_record_is_16_bytes);
+REEL_STATIC_ASSERT(sizeof(SubtreeRecord) == 64, subtree_record_is_64_bytes);
+REEL_STATIC_ASSERT(sizeof(BuildTotals) == 8, build_totals_is_8_bytes);
 REEL_STATIC_ASSERT(sizeof(LevelCounters) == 64, level_counters_is_64_bytes);
 
 #endif

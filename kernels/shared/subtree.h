@@ -1,18 +1,18 @@
 #ifndef REEL_SHARED_SUBTREE_H
 #define REEL_SHARED_SUBTREE_H
 /* The small stage: a node of fewer than small_threshold triangles is finished in one go, its
- * whole subtree built by one work-item (kernels/build/subtree.cl) or by the binned-cpu builder,
- * which call this very function, so the two agree by construction. The level-by-level stages
- * pay per node and per level for what is cheap here: the node's triangles are copied once
- * into a contiguous array of boxes and ids, every split below works on that copy (in cache on
- * a CPU), and no task queue, emission pass or launch is needed per level.
+ * whole subtree built by one work-item (kernels/build/subtree.cl, after the last level) or by
+ * the binned-cpu builder, which call this very function, so the two agree by construction.
+ * The level-by-level stages pay per node and per level for what is cheap here: every split
+ * below works on the node's own range of boxes and ids (in cache on a CPU), and no task
+ * queue, emission pass or launch is needed per level.
  *
  * The same decisions as the level stages: bins over the node's centroid bounds
  * (bins_for_count), choose_split() (kernels/shared/sah.h), a child of at most leaf_size
  * triangles a leaf at once, the depth cap. Numbering: the subtree's root is node 0 of `nodes`;
  * a node that splits gets the next free pair when it is taken from the stack, and the left
  * child is taken first (depth-first, so children sit near their parents). Inner nodes link to
- * local indices; subtree_place() in kernels/build/subtree.cl (and the host builder) move them
+ * local indices; place_subtrees in kernels/build/subtree.cl (and the host builder) move them
  * to their final slots. Leaves give positions in the final triangle index array: first +
  * offset, their ids written there sorted (the copy's order is that of the partition that
  * made the node, which need not be deterministic; a leaf's set of triangles is). */

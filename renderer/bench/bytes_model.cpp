@@ -19,6 +19,11 @@ std::vector<LevelWork> level_work(std::span<const LevelCounters> levels) {
 
 double partial_bins_bytes(int bins) { return 3.0 * bins * sizeof(Bin) + sizeof(BinHeader); }
 
+double subtree_bytes(const LevelWork& l, double nodes_per_triangle) {
+    return (kSubtreeBytesPerTriangle + kSubtreeBytesPerNode * nodes_per_triangle) *
+           static_cast<double>(l.small_triangles);
+}
+
 BuildTraffic estimate_build_traffic(long long triangles, long long nodes,
                                     std::span<const LevelWork> levels,
                                     const BuildSettings& settings, bool recount_sides) {
@@ -44,8 +49,7 @@ BuildTraffic estimate_build_traffic(long long triangles, long long nodes,
         const double per_triangle =
             kLevelBytesPerTriangle + (recount_sides ? kRecountBytesPerTriangle : 0.0);
         const double bytes = per_triangle * (static_cast<double>(l.triangles) - small) +
-                             kSubtreeBytesPerTriangle * small +
-                             kSubtreeBytesPerNode * nodes_per_triangle * small +
+                             subtree_bytes(l, nodes_per_triangle) +
                              l.large_groups * (2 * large_partial + kGroupMapBytes) +
                              l.medium_groups * kGroupMapBytes + medium_partials * medium_partial +
                              l.reduce_groups * 2 * large_partial + l.tasks * kTaskBytes;

@@ -13,12 +13,13 @@
 //   triangle. With `recount_sides` (the GPU shape, whose groups share one bin row) the
 //   partition first reads the bins once more to count the sides: 120 B. Tasks that the SAH
 //   turns into leaves skip the partition, so this is an upper bound.
-// - per level, over the triangles of its small tasks, each finished as a whole subtree in
-//   place (kernels/build/subtree.cl): index + box read once (36 B), every split below working
-//   in cache, and the final index written (4 B): 40 B per triangle; each subtree node is
-//   written to scratch, read and written to its slot (96 B). The subtrees' nodes are not
-//   counted per level; the model gives them the nodes' share of the small triangles (nodes x
-//   small triangles / triangles).
+// - per level, over the triangles of its small nodes, each finished as a whole subtree in
+//   place after the last level (kernels/build/subtree.cl): index + box read once (36 B), every
+//   split below working in cache, and the final index written (4 B): 40 B per triangle; each
+//   subtree node is written to scratch, read and written to its slot (96 B). The subtrees'
+//   nodes are not counted per level; the model gives them the nodes' share of the small
+//   triangles (nodes x small triangles / triangles). Counted with the level that made them
+//   (subtree_bytes() gives the part).
 // - per level, per work-group of the large and medium stages: its partial bins (3 axes x
 //   bins x 48 B + a 16 B header) written once and read once by the merge, plus its group
 //   map record (16 B) written by planning and read by bin and partition; per cross-group
@@ -47,7 +48,7 @@ namespace reel {
 // The part of LevelCounters the model needs.
 struct LevelWork {
     long long triangles = 0;        // sum of the level's task counts
-    long long small_triangles = 0;  // the part of them in small tasks
+    long long small_triangles = 0;  // the part of them in small nodes (subtrees)
     int tasks = 0;
     int large_groups = 0, medium_groups = 0;
     int reduce_groups = 0;  // cross-group reduction work-groups (large stage)
@@ -74,6 +75,9 @@ constexpr double kBoundsBytesPerTriangle = 48 + 32 + 4;
 constexpr double kFinalizeBytesPerNode = 36;
 constexpr double kFinalizeBytesPerTriangle = 40;
 double partial_bins_bytes(int bins);  // one group's record: 3 x bins x 48 + 16
+// The part of a level's bytes that its small nodes' subtrees move, with `nodes_per_triangle`
+// of the build.
+double subtree_bytes(const LevelWork& level, double nodes_per_triangle);
 
 // `triangles`: the build's input size; `nodes`: nodes emitted; `settings`: the build's bins,
 // top_bins and top_bins_threshold; `recount_sides`: the partition counts sides itself (GPU

@@ -51,12 +51,12 @@ LevelCounters counters_of(const LevelWork& l) {
 
 // Kernels a level sized for `grid` launches (bvh/gpu_builder.cpp): bin, reduce, split and
 // partition for the large stage, bin, split and partition for the medium one (bin alone when
-// every medium task is one group's), the subtrees' build (their placement is one launch after
-// the last level), and the emission and planning.
+// every medium task is one group's), and the emission and planning. A level of small nodes
+// alone launches nothing: the subtrees are built and placed after the last level.
 int level_launches(const LevelGrid& grid, const GpuLaunchShape& shape) {
+    if (grid.tasks == 0) return 0;
     const int medium = grid.medium_tasks == 0 ? 0 : (grid.medium_spans_groups ? 3 : 1);
-    return (grid.large_tasks > 0 ? 4 : 0) + medium + (grid.small_tasks > 0 ? 1 : 0) +
-           (plan_groups(grid.tasks, shape) == 1 ? 1 : 3);
+    return (grid.large_tasks > 0 ? 4 : 0) + medium + (plan_groups(grid.tasks, shape) == 1 ? 1 : 3);
 }
 
 // The grid level i is launched for: its exact counts, or with overlap_levels (GPUs) the
@@ -151,15 +151,20 @@ GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWo
     // level's counts while the level runs, which is taken to hide them, and waits once more
     // at the end.
     p.sync_ms = gpu.sync_us * 1e-3 * (shape.overlap_levels ? 2 : 1);
-    const double largest_small = std::max(2, settings.small_threshold - 1);
-    const double subtree_ms =
-        largest_small * std::log2(std::max(2.0, largest_small / 4.0)) * gpu.subtree_op_ns * 1e-6;
+    auto fill_of = [&](long long groups) {
+        return std::clamp(static_cast<double>(groups) / gpu.sms, 1.0 / gpu.sms, 1.0);
+    };
+    const double nodes_per_triangle =
+        triangles > 0 ? static_cast<double>(nodes) / static_cast<double>(triangles) : 0.0;
+    double subtrees_bytes = 0;  // of every level's subtrees, all in one launch at the end
+    long long subtree_groups = 0;
     for (std::size_t i = 0; i < levels.size(); ++i) {
         const LevelWork& l = levels[i];
-        const long long groups =
-            l.large_groups + l.medium_groups + ceil_div(l.small_tasks, shape.wg_small);
-        const double fill = std::clamp(static_cast<double>(groups) / gpu.sms, 1.0 / gpu.sms, 1.0);
-        p.memory_ms += traffic.level_bytes[i] / (bytes_per_ms * fill);
+        const double subtree_part = subtree_bytes(l, nodes_per_triangle);
+        subtrees_bytes += subtree_part;
+        subtree_groups += ceil_div(l.small_tasks, shape.wg_small);
+        const double fill = fill_of(l.large_groups + l.medium_groups);
+        p.memory_ms += (traffic.level_bytes[i] - subtree_part) / (bytes_per_ms * fill);
         p.launches += level_launches(launched_grid(levels, i, shape, settings), shape);
         // Each work-item plans its share of its group's tasks and fills its share of the
         // group-map entries, one latency for each.
@@ -168,12 +173,15 @@ GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWo
             ceil_div(std::max(1, l.tasks), workers) * planning_round_trips(l, shape) +
             ceil_div(l.large_groups + l.medium_groups, workers);
         p.planning_ms += static_cast<double>(per_worker) * gpu.memory_latency_us * 1e-3;
-        if (!shape.overlap_levels) p.sync_ms += gpu.sync_us * 1e-3;
-        if (l.small_tasks > 0) p.subtree_ms += subtree_ms;
+        if (!shape.overlap_levels && l.tasks > 0) p.sync_ms += gpu.sync_us * 1e-3;
     }
-    const bool subtrees = std::any_of(levels.begin(), levels.end(),
-                                      [](const LevelWork& l) { return l.small_tasks > 0; });
-    if (subtrees) ++p.launches;  // place_subtrees, once for the whole build
+    if (subtree_groups > 0) {  // build_subtrees and place_subtrees, once for the whole build
+        p.memory_ms += subtrees_bytes / (bytes_per_ms * fill_of(subtree_groups));
+        p.launches += 2;
+        const double largest_small = std::max(2, settings.small_threshold - 1);
+        p.subtree_ms = largest_small * std::log2(std::max(2.0, largest_small / 4.0)) *
+                       gpu.subtree_op_ns * 1e-6;
+    }
     p.launch_ms = p.launches * gpu.launch_us * 1e-3;
     return p;
 }

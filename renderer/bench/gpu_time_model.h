@@ -21,10 +21,11 @@
 //   counts give (GpuLaunchShape::overlap_levels, bvh/level_grid.h), so it may launch stages
 //   that turn out empty; the host's read of each level's counts is taken to be hidden behind
 //   the level, leaving the root's read and the wait at the end (`sync_us` each, assumed);
-// - subtrees: one small task is one work-item, and a warp waits for its slowest lane, so a
-//   level's subtree stage lasts at least one subtree of the largest small size
-//   (small_threshold - 1 triangles): size x log2(size / 4) binning steps at `subtree_op_ns`
-//   each (assumed: ~40 cycles a triangle and level, its data from L1/L2, not registers);
+// - subtrees: every small node of the build is one work-item of one launch after the last
+//   level, and a warp waits for its slowest lane, so the launch lasts at least one subtree of
+//   the largest small size (small_threshold - 1 triangles): size x log2(size / 4) binning
+//   steps at `subtree_op_ns` each (assumed: ~40 cycles a triangle and level, its data from
+//   L1/L2, not registers); its bytes move at the fill of all the build's subtree groups;
 // plus the bounds and finalize passes at the full efficient bandwidth and their launches.
 // Terms add: nothing overlaps, as each launch waits for the one before.
 

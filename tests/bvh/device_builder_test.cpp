@@ -131,10 +131,10 @@ TEST(GpuBuilder, MatchesBinnedCpuWithOverlappedLevels) {
 // tris_per_group_medium: the bound says so, and such a level launches split_medium.
 TEST(LevelGrid, BoundsTheLevelBelow) {
     LevelCounters c{};
-    c.tasks = 5;
+    c.tasks = 3;
     c.large_tasks = 1;
     c.medium_tasks = 2;
-    c.small_tasks = 2;
+    c.small_tasks = 2;  // not tasks: recorded as subtrees, with no children in the level below
     c.triangles = 60000;
     c.small_triangles = 300;
     GpuLaunchShape shape;
@@ -151,7 +151,6 @@ TEST(LevelGrid, BoundsTheLevelBelow) {
     EXPECT_EQ(g.medium_tasks, 6);
     EXPECT_TRUE(g.medium_spans_groups);
     EXPECT_EQ(g.medium_groups, 14 + 6);
-    EXPECT_EQ(g.small_tasks, 6);
     // Clamped to the capacities, which exact counts never exceed.
     EXPECT_EQ(LevelGrid::below(c, shape, settings, {4, 10}).large_groups, 10);
     EXPECT_EQ(LevelGrid::below(c, shape, settings, {4, 10}).tasks, 4);
@@ -217,15 +216,15 @@ TEST(GpuBuilder, TinyInputs) {
     }
 }
 
-// Under small_threshold the root is a small task: the whole tree is one subtree, built in one
-// level by one work-item (kernels/shared/subtree.h), numbered depth-first with the left child
-// first, so a walk in that order meets the inner nodes' pairs in increasing order.
+// Under small_threshold the root is a small node: the whole tree is one subtree, built with no
+// level at all by one work-item (kernels/shared/subtree.h), numbered depth-first with the left
+// child first, so a walk in that order meets the inner nodes' pairs in increasing order.
 TEST(GpuBuilder, SmallInputIsOneSubtreeNumberedDepthFirst) {
     const BuildSettings settings;
     const std::vector<Triangle> tris = random_triangles(settings.small_threshold - 1, 31);
     DownloadingBuilder gpu = gpu_builder(settings);
     const Bvh bvh = gpu.build(tris);
-    EXPECT_EQ(gpu.last_timings().levels, 1);
+    EXPECT_EQ(gpu.last_timings().levels, 0);
     EXPECT_TRUE(validate(bvh, tris, settings).ok);
     std::vector<int> stack = {0};
     int last_pair = 0, inner = 0;
