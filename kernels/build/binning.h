@@ -27,24 +27,25 @@
 #define REEL_BIN_ROWS(wg) (wg)
 #endif
 
+/* A node's bins on x, y and z in float4 lanes (w 0): bin_index4() maps a centroid in one
+ * pass. */
 typedef struct {
-    float lo[3];
-    float scale[3];
+    f32x4 lo;
+    f32x4 scale;
 } BinMapping3;
 
 REEL_INLINE BinMapping3 bin_mapping_for(Aabb centroids, int nb) {
     BinMapping3 m;
-    m.lo[0] = centroids.lo.x;
-    m.lo[1] = centroids.lo.y;
-    m.lo[2] = centroids.lo.z;
-    m.scale[0] = bin_scale(centroids.lo.x, centroids.hi.x, nb);
-    m.scale[1] = bin_scale(centroids.lo.y, centroids.hi.y, nb);
-    m.scale[2] = bin_scale(centroids.lo.z, centroids.hi.z, nb);
+    m.lo = centroids.lo;
+    m.lo.w = 0.0f;
+    m.scale = (f32x4)(bin_scale(centroids.lo.x, centroids.hi.x, nb),
+                      bin_scale(centroids.lo.y, centroids.hi.y, nb),
+                      bin_scale(centroids.lo.z, centroids.hi.z, nb), 0.0f);
     return m;
 }
 
 REEL_INLINE int bin_mapping_needs_ids(BinMapping3 m) {
-    return bin_needs_id_range(m.scale[0], m.scale[1], m.scale[2]);
+    return bin_needs_id_range(m.scale.x, m.scale.y, m.scale.z);
 }
 
 /* The id range of indices[begin, end) (this work-item's part of it), for an id split. */
@@ -78,10 +79,7 @@ REEL_INLINE float float_from_order_key(int k) { return as_float(k >= 0 ? k : k ^
 /* The bins of the triangle with box `box` on the three axes, kept in bin_of[i] so that the
  * partition knows each side without gathering the box again. */
 REEL_INLINE int4 bin_triangle(Aabb box, BinMapping3 m, int nb, __global uchar4* bin_of, int i) {
-    const f32x4 c = aabb_centroid(box);
-    const int4 b =
-        (int4)(bin_index(c.x, m.lo[0], m.scale[0], nb), bin_index(c.y, m.lo[1], m.scale[1], nb),
-               bin_index(c.z, m.lo[2], m.scale[2], nb), 0);
+    const int4 b = bin_index4(aabb_centroid(box), m.lo, m.scale, nb); /* w: 0 */
     bin_of[i] = convert_uchar4(b);
     return b;
 }

@@ -37,12 +37,18 @@ typedef struct BinIndex3 {
     u32 packed;
 } BinIndex3;
 
+#ifdef REEL_OPENCL_C
+/* convert_int4 rounds toward zero, as the scalar cast does; the values are in
+ * [0, 0.99 * bins] (or 0 on an invalid axis, scale 0; and on w where lo.w and scale.w are). */
+REEL_INLINE int4 bin_index4(f32x4 centroid, f32x4 lo, f32x4 scale, i32 bins) {
+    return clamp(convert_int4((centroid - lo) * scale), (int4)(0), (int4)(bins - 1));
+}
+#endif
+
 REEL_INLINE BinIndex3 bin_index3(f32x4 centroid, f32x4 lo, f32x4 scale, i32 bins) {
     BinIndex3 r;
 #ifdef REEL_OPENCL_C
-    /* convert_int4 rounds toward zero, as the scalar cast does; the values are in
-     * [0, 0.99 * bins] (or 0 on an invalid axis, scale 0). */
-    const int4 b = clamp(convert_int4((centroid - lo) * scale), (int4)(0), (int4)(bins - 1));
+    const int4 b = bin_index4(centroid, lo, scale, bins);
     r.x = b.x;
     r.y = b.y;
     r.z = b.z;
