@@ -233,8 +233,9 @@ std::string gpu_model_assumptions(const GpuSpec& g) {
         "end; the host reads each later level's while it runs (overlap_levels), taken to "
         "hide them. A level is launched for the bounds the level above gives, so stages that "
         "turn out empty are launched too.\n"
-        "- Subtrees: a level with small tasks waits for one subtree of the largest small size, "
-        "size x log2(size / 4) steps at %.0f ns.\n"
+        "- Subtrees: every small node of the build in one launch after the last level (its "
+        "bytes at the fill of all the subtrees' groups), which waits for one subtree of the "
+        "largest small size, size x log2(size / 4) steps at %.0f ns.\n"
         "- Not modelled: local-atomic contention in binning, caches, overlap between "
         "launches. The terms add.\n",
         g.title.c_str(), g.bandwidth_gb_s, g.sms, shape.tris_per_group_large, shape.wg_small,
