@@ -242,6 +242,34 @@ TEST(GpuBuilder, SmallInputIsOneSubtreeNumberedDepthFirst) {
     EXPECT_EQ(static_cast<std::size_t>(2 * inner + 1), bvh.nodes.size());
 }
 
+// A node under small_threshold is recorded as a subtree by the emission that makes it and never
+// becomes a task: every level has tasks but a last one of small nodes alone, only the levels
+// with tasks are run, and the records are the levels' small nodes, all of them.
+TEST(GpuBuilder, SmallNodesAreSubtreesNotTasks) {
+    const BuildSettings settings = stage_settings();
+    const std::vector<Triangle> tris = random_triangles(20000, 41);
+    DownloadingBuilder gpu = gpu_builder(settings, small_slices());
+    const Bvh bvh = gpu.build(tris);
+    ASSERT_TRUE(validate(bvh, tris, settings).ok);
+    const std::span<const LevelCounters> levels = gpu.last_levels();
+    ASSERT_GT(levels.size(), 3u);
+    int small = 0, run = 0;
+    long long small_triangles = 0;
+    for (std::size_t k = 0; k < levels.size(); ++k) {
+        SCOPED_TRACE(k);
+        const LevelCounters& c = levels[k];
+        EXPECT_EQ(c.tasks, c.large_tasks + c.medium_tasks);
+        if (k + 1 < levels.size()) EXPECT_GT(c.tasks, 0);
+        small += c.small_tasks;
+        small_triangles += c.small_triangles;
+        run += c.tasks > 0 ? 1 : 0;
+    }
+    EXPECT_GT(small, 0);
+    EXPECT_EQ(levels.back().subtrees, small);
+    EXPECT_EQ(gpu.last_timings().levels, run);
+    EXPECT_LE(small_triangles, static_cast<long long>(tris.size()));  // each in one small node
+}
+
 // The tree statistics reduced on the device equal the host's over the downloaded tree: the
 // counts exactly, the SAH cost but for the order of its sum (depth-first on the host).
 void expect_device_stats_match(const std::vector<Triangle>& tris, const BuildSettings& settings,
