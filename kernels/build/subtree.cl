@@ -10,7 +10,7 @@
  *  - place_subtrees: copies each to its slots, its root to its node and the rest after the
  *    levels' nodes and the subtrees' before it, in record order, local child links made
  *    global, and marks them final for finalize_leaves.
- * So the levels wait for no subtree: a level below small_threshold is not run at all, and one
+ * So the levels wait for no subtree, a level of small nodes alone is not run at all, and one
  * launch holds every subtree of the build, thousands on a GPU, instead of one launch a level.
  * One work-item per subtree and no atomics but the depth maximum: the same bytes on every
  * run. */
@@ -43,9 +43,10 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_s
     atomic_max(max_depth, deepest); /* a max: the same whatever the order */
 }
 
-/* x: nodes of the subtrees before the group, y: of the work-item's own (group_scan.h). As int2
- * pairs, as scan_sides() scans them: two scalar int scans in a row here gave wrong sums on
- * PoCL 3.1 now and then (the trees went wrong in about one build in three). */
+/* x: nodes of the subtrees before the group, y: of the work-item's own (group_scan.h). One scan
+ * of int2 pairs, as scan_sides() scans them: two scalar int scans in a row here gave wrong sums
+ * on PoCL 3.1 in about one build in three (with several groups); the same sums as one int2
+ * scan, or by one work-item, did not go wrong in 20 and 16 builds. */
 REEL_DEFINE_GROUP_SCAN(scan_nodes, NodeScan, int2)
 
 /* After build_subtrees, REEL_PLAN_TASKS subtrees a group, each work-item a contiguous share
