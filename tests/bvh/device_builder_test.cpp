@@ -259,7 +259,9 @@ TEST(GpuBuilder, SmallNodesAreSubtreesNotTasks) {
         SCOPED_TRACE(k);
         const LevelCounters& c = levels[k];
         EXPECT_EQ(c.tasks, c.large_tasks + c.medium_tasks);
-        if (k + 1 < levels.size()) EXPECT_GT(c.tasks, 0);
+        if (k + 1 < levels.size()) {
+            EXPECT_GT(c.tasks, 0);
+        }
         small += c.small_tasks;
         small_triangles += c.small_triangles;
         run += c.tasks > 0 ? 1 : 0;
