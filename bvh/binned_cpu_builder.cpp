@@ -149,7 +149,8 @@ Bvh BinnedCpuBuilder::build(std::span<const Triangle> triangles) {
             const int begins[2] = {t.begin, t.begin + nl};
             const int counts[2] = {nl, t.count - nl};
             for (int side = 0; side < 2; ++side) {
-                if (counts[side] <= settings_.leaf_size) {
+                const i32 kind = child_kind(counts[side], params);
+                if (kind == REEL_CHILD_LEAF) {
                     Aabb leaf_box = aabb_empty();
                     for (int k = 0; k < counts[side]; ++k)
                         leaf_box = aabb_union(leaf_box, boxes[bvh.tri_indices[begins[side] + k]]);
@@ -159,7 +160,7 @@ Bvh BinnedCpuBuilder::build(std::span<const Triangle> triangles) {
                 }
                 const BuildTask child{pair + side, begins[side], counts[side], t.depth + 1,
                                       child_centroids[side]};
-                (counts[side] < settings_.small_threshold ? subtrees : next).push_back(child);
+                (kind == REEL_CHILD_SUBTREE ? subtrees : next).push_back(child);
             }
         }
         std::swap(tasks, next);

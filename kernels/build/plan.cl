@@ -75,19 +75,7 @@ REEL_INLINE PlanCounts plan_counts(const int n, const BuildParams p) {
     return c;
 }
 
-/* What a child of `count` triangles becomes: a leaf at once (at most leaf_size), a subtree
- * finished after the last level (under small_threshold), or a task of the next level. */
-#define REEL_CHILD_LEAF 0
-#define REEL_CHILD_SUBTREE 1
-#define REEL_CHILD_TASK 2
-
-REEL_INLINE int child_kind(const int count, const BuildParams p) {
-    return count <= p.leaf_size
-               ? REEL_CHILD_LEAF
-               : (count < p.small_threshold ? REEL_CHILD_SUBTREE : REEL_CHILD_TASK);
-}
-
-/* The emit counts of one child. */
+/* The emit counts of one child (child_kind(), kernels/shared/build_params.h). */
 REEL_INLINE PlanCounts child_counts(const int count, const BuildParams p) {
     PlanCounts c = (PlanCounts)(0);
     const int kind = child_kind(count, p);

@@ -38,4 +38,17 @@ REEL_INLINE i32 bins_for_count(i32 count, BuildParams p) {
     return scaled < p.bins ? scaled : p.bins;
 }
 
+/* What a split's child of `count` triangles becomes, on the device (kernels/build/plan.cl) and
+ * in the binned-cpu builder alike: a leaf at once (at most leaf_size), a subtree finished after
+ * the last level (under small_threshold), or a task of the next level. */
+#define REEL_CHILD_LEAF 0
+#define REEL_CHILD_SUBTREE 1
+#define REEL_CHILD_TASK 2
+
+REEL_INLINE i32 child_kind(i32 count, BuildParams p) {
+    return count <= p.leaf_size
+               ? REEL_CHILD_LEAF
+               : (count < p.small_threshold ? REEL_CHILD_SUBTREE : REEL_CHILD_TASK);
+}
+
 #endif
