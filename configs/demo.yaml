@@ -57,7 +57,12 @@ bvh:
   large_threshold: 32768       # nodes above this many triangles take the large stage
   max_depth: 64                # depth cap (root = 0): deeper nodes become leaves
 
-device: {type: any}            # gpu | cpu | any (prefers a GPU); gpu/cpu fall back with a warning
+device:
+  type: any                    # gpu | cpu | any; gpu/cpu fall back to another type with a warning
+  # platform: pocl             # one OpenCL implementation: a case-insensitive part of the
+                               # platform's name, vendor or ICD file (pocl, rusticl, oclgrind);
+                               # unset: a GPU that is not a CPU, then PoCL, then rusticl, then
+                               # the rest (README "Picking a device")
 
 output:
   dir: ../out/demo             # relative to this file's folder

@@ -1,8 +1,13 @@
 #include "kernels/host/context.h"
 
+#include <dirent.h>
+#include <dlfcn.h>
 #include <sys/mman.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
+#include <fstream>
 
 #include "kernels/host/kernel_source.h"
 
@@ -35,9 +40,70 @@ extern "C" int __lsan_is_turned_off() { return opencl_platforms_loaded ? 1 : 0; 
 namespace reel {
 namespace {
 
-DeviceDescription describe(const cl::Platform& platform, const cl::Device& device) {
+// The ICD file (in OCL_ICD_VENDORS, else /etc/OpenCL/vendors) whose library gave `platform`,
+// so that `device.platform: pocl` can name it as the file does. Each file names a library the
+// loader has opened; dlopen with RTLD_NOLOAD only looks that library up, and its own
+// clIcdGetPlatformIDsKHR (the entry point the loader itself calls) says whether the platform
+// is its. Empty when none is (no ICD loader,
+// as under the oclgrind wrapper, which preloads its runtime instead).
+std::string icd_file_of(cl_platform_id platform) {
+    const char* env = std::getenv("OCL_ICD_VENDORS");
+    const std::string dir = env && *env ? env : "/etc/OpenCL/vendors";
+    DIR* listing = opendir(dir.c_str());
+    if (listing == nullptr) return "";
+    using GetIds = cl_int (*)(cl_uint, cl_platform_id*, cl_uint*);
+    std::string found;
+    while (const dirent* entry = readdir(listing)) {
+        const std::string file = entry->d_name;
+        if (file.size() < 5 || file.compare(file.size() - 4, 4, ".icd") != 0) continue;
+        std::ifstream in(dir + "/" + file);
+        std::string library;
+        std::getline(in, library);
+        while (!library.empty() && std::isspace(static_cast<unsigned char>(library.back())))
+            library.pop_back();
+        void* handle = library.empty() ? nullptr : dlopen(library.c_str(), RTLD_LAZY | RTLD_NOLOAD);
+        if (handle == nullptr) continue;
+        // Exported by name (Mesa) or only through the extension query (PoCL), as the ICD
+        // loader looks it up.
+        auto get_ids = reinterpret_cast<GetIds>(dlsym(handle, "clIcdGetPlatformIDsKHR"));
+        if (get_ids == nullptr) {
+            using GetAddress = void* (*)(const char*);
+            if (auto lookup =
+                    reinterpret_cast<GetAddress>(dlsym(handle, "clGetExtensionFunctionAddress")))
+                get_ids = reinterpret_cast<GetIds>(lookup("clIcdGetPlatformIDsKHR"));
+        }
+        cl_uint count = 0;
+        if (get_ids && get_ids(0, nullptr, &count) == CL_SUCCESS && count > 0) {
+            std::vector<cl_platform_id> ids(count);
+            if (get_ids(count, ids.data(), nullptr) == CL_SUCCESS &&
+                std::find(ids.begin(), ids.end(), platform) != ids.end())
+                found = file;
+        }
+        dlclose(handle);
+        if (!found.empty()) break;
+    }
+    closedir(listing);
+    return found;
+}
+
+// getInfo strings may carry the C terminator; keep names printable.
+void trim_terminator(std::string& s) {
+    while (!s.empty() && s.back() == '\0') s.pop_back();
+}
+
+// The platform's part of a DeviceDescription.
+DeviceDescription describe_platform(const cl::Platform& platform) {
     DeviceDescription d;
     d.platform = platform.getInfo<CL_PLATFORM_NAME>();
+    d.vendor = platform.getInfo<CL_PLATFORM_VENDOR>();
+    d.icd_file = icd_file_of(platform());
+    trim_terminator(d.platform);
+    trim_terminator(d.vendor);
+    return d;
+}
+
+DeviceDescription describe(const cl::Platform& platform, const cl::Device& device) {
+    DeviceDescription d = describe_platform(platform);
     d.name = device.getInfo<CL_DEVICE_NAME>();
     const cl_device_type type = device.getInfo<CL_DEVICE_TYPE>();
     d.is_gpu = (type & CL_DEVICE_TYPE_GPU) != 0;
@@ -53,10 +119,8 @@ DeviceDescription describe(const cl::Platform& platform, const cl::Device& devic
     d.correctly_rounded_divide_sqrt =
         (device.getInfo<CL_DEVICE_SINGLE_FP_CONFIG>() & CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT) != 0;
     d.fp64 = device.getInfo<CL_DEVICE_EXTENSIONS>().find("cl_khr_fp64") != std::string::npos;
-    // getInfo strings may carry the C terminator; keep names printable.
-    for (std::string* s :
-         {&d.platform, &d.name, &d.version, &d.opencl_c_version, &d.driver_version})
-        while (!s->empty() && s->back() == '\0') s->pop_back();
+    for (std::string* s : {&d.name, &d.version, &d.opencl_c_version, &d.driver_version})
+        trim_terminator(*s);
     return d;
 }
 
@@ -74,7 +138,7 @@ std::optional<std::string> device_override_from_environment() {
 
 }  // namespace
 
-std::vector<ClDeviceEntry> enumerate_cl_devices() {
+std::vector<ClPlatformEntry> enumerate_cl_platforms() {
 #ifdef REEL_ASAN
     opencl_platforms_loaded = true;
 #endif
@@ -83,19 +147,32 @@ std::vector<ClDeviceEntry> enumerate_cl_devices() {
     // The ICD loader reports "no platforms" as an error code; that is an empty list to us.
     if (status == CL_PLATFORM_NOT_FOUND_KHR || platforms.empty()) return {};
     check_cl(status, "clGetPlatformIDs");
-    std::vector<ClDeviceEntry> entries;
+    std::vector<ClPlatformEntry> entries;
     for (const auto& platform : platforms) {
+        ClPlatformEntry entry;
         std::vector<cl::Device> devices;
         const cl_int dstatus = platform.getDevices(CL_DEVICE_TYPE_ALL, &devices);
-        if (dstatus == CL_DEVICE_NOT_FOUND) continue;
-        check_cl(dstatus, "clGetDeviceIDs");
+        if (dstatus != CL_DEVICE_NOT_FOUND) check_cl(dstatus, "clGetDeviceIDs");
         for (const auto& device : devices)
-            entries.push_back({platform, device, describe(platform, device)});
+            entry.devices.push_back({platform, device, describe(platform, device)});
+        const DeviceDescription d =
+            entry.devices.empty() ? describe_platform(platform) : entry.devices.front().description;
+        entry.name = d.platform;
+        entry.vendor = d.vendor;
+        entry.icd_file = d.icd_file;
+        entries.push_back(std::move(entry));
     }
     return entries;
 }
 
-ClContext::ClContext(DeviceType requested) {
+std::vector<ClDeviceEntry> enumerate_cl_devices() {
+    std::vector<ClDeviceEntry> devices;
+    for (ClPlatformEntry& p : enumerate_cl_platforms())
+        for (ClDeviceEntry& d : p.devices) devices.push_back(std::move(d));
+    return devices;
+}
+
+ClContext::ClContext(const DeviceRequest& requested) {
     std::vector<ClDeviceEntry> entries = enumerate_cl_devices();
     std::vector<DeviceDescription> descriptions;
     for (const auto& e : entries) descriptions.push_back(e.description);
@@ -121,6 +198,11 @@ std::string ClContext::build_options(const std::string& defines) const {
     std::string options = "-cl-std=CL1.2";
     if (entry_.description.correctly_rounded_divide_sqrt)
         options += " -cl-fp32-correctly-rounded-divide-sqrt";
+    // clang's __builtin_prefetch lowers to llvm.prefetch, which PoCL's CPU code generator
+    // turns into a prefetch instruction; SPIR-V (rusticl) and Oclgrind's interpreter have no
+    // such intrinsic and fail the program, though every clang front end has the builtin.
+    if (implementation_of(entry_.description) == ClImplementation::pocl)
+        options += " -D REEL_PREFETCH";
     if (!defines.empty()) options += " " + defines;
     return options;
 }

@@ -22,14 +22,22 @@ struct ClDeviceEntry {
     DeviceDescription description;
 };
 
-// Every device of every platform, in platform order. An ICD loader with no platforms
-// gives an empty list, not an error.
+struct ClPlatformEntry {
+    std::string name, vendor, icd_file;  // as in DeviceDescription
+    std::vector<ClDeviceEntry> devices;  // empty for a platform with none (Clover, no GPU)
+};
+
+// Every platform the ICD loader offers, with its devices, in the loader's order. An ICD loader
+// with no platforms gives an empty list, not an error.
+std::vector<ClPlatformEntry> enumerate_cl_platforms();
+
+// Every device of every platform, in platform order.
 std::vector<ClDeviceEntry> enumerate_cl_devices();
 
 class ClContext {
   public:
     // Picks the device by choose_device() with REEL_DEVICE from the environment.
-    explicit ClContext(DeviceType requested = DeviceType::any);
+    explicit ClContext(const DeviceRequest& requested = {});
 
     ClContext(const ClContext&) = delete;
     ClContext& operator=(const ClContext&) = delete;

@@ -24,24 +24,22 @@
 /* A hint to start loading the cache line at p. The opening below is a chain of dependent
  * loads (a candidate is only known once its parent is read), so each step waited for its
  * children's line; prefetching every inner candidate's children as soon as it is known puts
- * that wait one opening step earlier, where the block's other nodes hide it (measured side by
- * side at 1M triangles: layout 1.25-1.34x faster). OpenCL C's prefetch() is a no-op on PoCL;
- * the clang builtin is used where the compiler has it, else nothing. */
-#ifdef __has_builtin
-#if __has_builtin(__builtin_prefetch)
-#define REEL_PREFETCH(p) __builtin_prefetch(p)
-#endif
-#endif
-#ifndef REEL_PREFETCH
-#define REEL_PREFETCH(p) ((void)(p))
+ * that wait one opening step earlier, where the block's other nodes hide it. OpenCL C's
+ * prefetch() is a no-op on PoCL, so the clang builtin is used, but only where the host says
+ * it lowers (-D REEL_PREFETCH, ClContext::build_options): every clang front end has the
+ * builtin, and SPIR-V and Oclgrind reject the intrinsic it becomes. */
+#ifdef REEL_PREFETCH
+#define REEL_PREFETCH_LINE(p) __builtin_prefetch(p)
+#else
+#define REEL_PREFETCH_LINE(p) ((void)(p))
 #endif
 
 /* Both lines of the sibling pair below inner node n: the device builder allocates pairs after
  * the root (node 0), so a pair starts at an odd index and its 64 bytes straddle two lines. */
 REEL_INLINE void prefetch_children(__global const BvhNode* nodes, BvhNode n) {
     if (n.count != 0) return;
-    REEL_PREFETCH(&nodes[n.left_or_first]);
-    REEL_PREFETCH(&nodes[n.left_or_first + 1]);
+    REEL_PREFETCH_LINE(&nodes[n.left_or_first]);
+    REEL_PREFETCH_LINE(&nodes[n.left_or_first + 1]);
 }
 
 /* Half the surface area of a node's box: the ranking of the greedy opening. */

@@ -71,7 +71,7 @@ BuildFloors build_floors(double bytes, int launches, const DeviceLimits& limits)
 
 void run_build_bench(const BuildBenchOptions& o) {
     o.settings.validate();
-    ClContext cl(parse_device_type(o.device));
+    ClContext cl(DeviceRequest(parse_device_type(o.device), o.platform));
     if (!cl.warning().empty()) std::fprintf(stderr, "warning: %s\n", cl.warning().c_str());
     const std::unique_ptr<Sequence> sequence = open_sequence(o.scene);
     const std::vector<int> frames = frame_list(o, sequence->duration_s());

@@ -19,6 +19,7 @@ struct BuildBenchOptions {
     double fps = 24;
     int repeat = 3;  // timed builds per frame after a warm-up; the median one is reported
     std::string device = "any";
+    std::string platform;  // device.platform; empty: reel's order
     std::string out = "out/bench";
     BuildSettings settings;
     // Also predict each frame's build on this GPU (gpu_time_model.h: known_gpus()) and write

@@ -171,7 +171,7 @@ void run_scale_bench(const ScaleOptions& o) {
     const GpuSpec* gpu = o.gpu_model.empty() ? nullptr : &gpu_spec(o.gpu_model);
     std::unique_ptr<ClContext> cl;
     if (std::any_of(o.builders.begin(), o.builders.end(), builder_needs_device))
-        cl = std::make_unique<ClContext>(parse_device_type(o.device));
+        cl = std::make_unique<ClContext>(DeviceRequest(parse_device_type(o.device), o.platform));
     if (cl && !cl->warning().empty()) std::fprintf(stderr, "warning: %s\n", cl->warning().c_str());
     std::vector<ScaleRow> rows;
     std::printf("%10s  %-14s %10s %10s %9s %10s %9s %9s %9s %6s  %s\n", "triangles", "builder",

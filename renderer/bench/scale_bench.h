@@ -34,7 +34,8 @@ struct ScaleOptions {
     int repeat = 3;
     int sweep_limit = 1100000;  // sweep is the quality oracle, not a contender: skip it above
     std::string device = "any";
-    std::string out;  // folder for scale.csv; none when empty
+    std::string platform;  // device.platform; empty: reel's order
+    std::string out;       // folder for scale.csv; none when empty
     // Also predict the gpu builder's builds on this GPU (gpu_time_model.h) into gpu_model.csv.
     std::string gpu_model;
 };

@@ -244,7 +244,7 @@ const std::vector<std::string>& speed_error_image_columns() {
 }
 
 void run_speed_error_bench(const SpeedErrorOptions& o) {
-    ClContext cl(parse_device_type(o.device));
+    ClContext cl(DeviceRequest(parse_device_type(o.device), o.platform));
     if (!cl.warning().empty()) std::fprintf(stderr, "warning: %s\n", cl.warning().c_str());
     std::filesystem::create_directories(o.out);
     write_machine_csv(cl, o.out);

@@ -29,6 +29,7 @@ struct SpeedErrorOptions {
     int reference_spp = 64;
     int repeat = 3;
     std::string device = "any";
+    std::string platform;  // device.platform; empty: reel's order
     std::string out = "out/bench";
 };
 

@@ -109,7 +109,7 @@ RayRates derive_ray_rates(double t_p, double t_s, double t_f, long long primary,
 }
 
 void run_trace_bench(const TraceBenchOptions& o) {
-    ClContext cl(parse_device_type(o.device));
+    ClContext cl(DeviceRequest(parse_device_type(o.device), o.platform));
     if (!cl.warning().empty()) std::fprintf(stderr, "warning: %s\n", cl.warning().c_str());
     std::filesystem::create_directories(o.out);
     write_machine_csv(cl, o.out);

@@ -46,6 +46,7 @@ struct TraceBenchOptions {
     int repeat = 3;
     int anchor_threads = 2;
     std::string device = "any";
+    std::string platform;  // device.platform; empty: reel's order
     std::string out = "out/bench";
 };
 

@@ -12,6 +12,7 @@
 #include "renderer/bench/gpu_time_model.h"
 #include "renderer/bench/scale_bench.h"
 #include "renderer/cli/bench_subcommands.h"
+#include "renderer/cli/device_options.h"
 
 namespace reel {
 namespace {
@@ -103,9 +104,7 @@ void add_bench_scale_command(CLI::App& bench, int& exit_code) {
         ->capture_default_str();
     scale->add_option("--sweep-limit", o->sweep_limit, "skip sweep above this many triangles")
         ->capture_default_str();
-    scale->add_option("--device", o->device, "device.type for the gpu builder")
-        ->check(CLI::IsMember({"gpu", "cpu", "any"}))
-        ->capture_default_str();
+    add_device_options(scale, o->device, o->platform, " for the gpu builder");
     scale->add_option("--out", o->out, "folder to write scale.csv into");
     add_gpu_model_option(scale, o->gpu_model);
     scale->callback([o, sizes, &exit_code] {
@@ -130,9 +129,7 @@ void add_bench_build_command(CLI::App& bench, int& exit_code) {
         ->capture_default_str();
     cmd->add_option("--bins", o->settings.bins, "bvh.bins")->capture_default_str();
     cmd->add_option("--leaf", o->settings.leaf_size, "bvh.leaf_size")->capture_default_str();
-    cmd->add_option("--device", o->device, "device.type")
-        ->check(CLI::IsMember({"gpu", "cpu", "any"}))
-        ->capture_default_str();
+    add_device_options(cmd, o->device, o->platform);
     cmd->add_option("--out", o->out,
                     "folder for build.csv, build_levels.csv, machine.csv, "
                     "build.png")

@@ -10,6 +10,7 @@
 #include "renderer/bench/report.h"
 #include "renderer/bench/speed_error.h"
 #include "renderer/bench/trace_bench.h"
+#include "renderer/cli/device_options.h"
 
 namespace reel {
 
@@ -44,9 +45,7 @@ void add_bench_trace_command(CLI::App& bench, int& exit_code) {
     cmd->add_option("--anchor-threads", o->anchor_threads, "std::threads of the Embree anchor")
         ->check(CLI::Range(1, 256))
         ->capture_default_str();
-    cmd->add_option("--device", o->device, "device.type")
-        ->check(CLI::IsMember({"gpu", "cpu", "any"}))
-        ->capture_default_str();
+    add_device_options(cmd, o->device, o->platform);
     cmd->add_option("--out", o->out, "folder for trace.csv, trace_builders.csv, machine.csv")
         ->capture_default_str();
     cmd->callback([o, &exit_code] {
@@ -82,9 +81,7 @@ void add_bench_error_command(CLI::App& bench, int& exit_code) {
     cmd->add_option("--repeat", o->repeat, "timed runs per setting after a warm-up")
         ->check(CLI::Range(1, 100))
         ->capture_default_str();
-    cmd->add_option("--device", o->device, "device.type")
-        ->check(CLI::IsMember({"gpu", "cpu", "any"}))
-        ->capture_default_str();
+    add_device_options(cmd, o->device, o->platform);
     cmd->add_option("--out", o->out, "output folder")->capture_default_str();
     cmd->callback([o, &exit_code] {
         run_speed_error_bench(*o);

@@ -300,9 +300,17 @@ Job parse_document(YAML::Node root, const std::string& path,
     p.lights(job.lights);
     p.bvh(job.builder, job.bvh);
     validate_bvh(job.bvh, r, root);
-    if (const YAML::Node n = p.section("device"); n && n["type"])
-        job.device =
-            parse_device_type(r.get_choice(n["type"], "device.type", {"gpu", "cpu", "any"}));
+    if (const YAML::Node n = p.section("device")) {
+        if (n["type"])
+            job.device.type =
+                parse_device_type(r.get_choice(n["type"], "device.type", {"gpu", "cpu", "any"}));
+        if (n["platform"]) {
+            job.device.platform = r.get_string(n["platform"], "device.platform");
+            if (job.device.platform.empty())
+                r.fail(n["platform"], "device.platform",
+                       "must name a platform (pocl, rusticl, oclgrind, ...) or be left out");
+        }
+    }
     if (const YAML::Node n = p.section("output")) {
         if (n["dir"]) job.output.dir = r.get_string(n["dir"], "output.dir");
         if (n["pattern"]) {

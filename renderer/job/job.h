@@ -79,7 +79,7 @@ struct Job {
     std::vector<Light> lights;  // added to the scene's own lights; cone angles in radians
     std::string builder = kDeviceBuilder;  // bvh.builder: gpu, or a host reference builder
     BuildSettings bvh;
-    DeviceType device = DeviceType::any;  // device.type
+    DeviceRequest device;  // device.type, device.platform
     JobOutput output;
 };
 

@@ -27,7 +27,7 @@ inline constexpr const char* kBvhKeys[] = {
     "builder",       "bins",        "top_bins",    "top_bins_threshold", "leaf_size",
     "max_leaf_size", "k_traversal", "k_intersect", "large_threshold",    "small_threshold",
     "max_depth"};
-inline constexpr const char* kDeviceKeys[] = {"type"};
+inline constexpr const char* kDeviceKeys[] = {"type", "platform"};
 inline constexpr const char* kOutputKeys[] = {"dir",  "pattern", "stats",
                                               "half", "preview", "movie"};
 // output.movie, when it is a mapping rather than true/false.

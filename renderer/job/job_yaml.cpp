@@ -115,7 +115,10 @@ std::string job_to_yaml(const Job& job) {
     out << YAML::Key << "small_threshold" << YAML::Value << b.small_threshold;
     out << YAML::Key << "max_depth" << YAML::Value << b.max_depth << YAML::EndMap;
     out << YAML::Key << "device" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    out << YAML::Key << "type" << YAML::Value << to_string(job.device) << YAML::EndMap;
+    out << YAML::Key << "type" << YAML::Value << to_string(job.device.type);
+    if (!job.device.platform.empty())
+        out << YAML::Key << "platform" << YAML::Value << job.device.platform;
+    out << YAML::EndMap;
 
     out << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "dir" << YAML::Value << job.output.dir;

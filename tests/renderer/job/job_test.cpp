@@ -50,7 +50,7 @@ TEST(Job, DefaultsForEverythingButScene) {
     EXPECT_EQ(job.builder, "gpu");
     EXPECT_EQ(job.bvh.bins, 16);
     EXPECT_EQ(job.bvh.leaf_size, 4);
-    EXPECT_EQ(job.device, DeviceType::any);
+    EXPECT_EQ(job.device.type, DeviceType::any);
     EXPECT_EQ(job.output.dir, "/jobs/out");
     EXPECT_EQ(job.output.pattern, "frame_%04d.exr");
     EXPECT_EQ(job.output.stats, "stats.csv");
@@ -110,7 +110,7 @@ output: {dir: renders, pattern: "f%d.exr", stats: s.csv, half: false, preview: y
     EXPECT_EQ(job.bvh.large_threshold, 40000);
     EXPECT_EQ(job.bvh.small_threshold, 128);
     EXPECT_EQ(job.bvh.max_depth, 48);
-    EXPECT_EQ(job.device, DeviceType::cpu);
+    EXPECT_EQ(job.device.type, DeviceType::cpu);
     EXPECT_EQ(job.output.dir, "/jobs/renders");
     EXPECT_FALSE(job.output.half);
     EXPECT_TRUE(job.output.preview);
