@@ -247,7 +247,16 @@ TraceParams to_trace_params(const Camera& camera, const RenderSettings& settings
 }
 
 PixelMapping default_pixel_mapping(const DeviceDescription& device) {
-    return device.is_cpu ? PixelMapping::spans : PixelMapping::tiles;
+    return implementation_of(device) == ClImplementation::pocl ? PixelMapping::spans
+                                                               : PixelMapping::tiles;
+}
+
+PixelMapping pixel_mapping_for(const DeviceDescription& device, const char* value) {
+    if (value == nullptr) return default_pixel_mapping(device);
+    const std::string v(value);
+    if (v == "tiles") return PixelMapping::tiles;
+    if (v == "spans") return PixelMapping::spans;
+    throw Error("REEL_PIXEL_MAPPING must be tiles or spans (got '" + v + "')");
 }
 
 std::string pixel_mapping_defines(PixelMapping mapping) {

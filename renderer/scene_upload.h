@@ -88,8 +88,15 @@ TraceTextures to_trace_textures(const FrameScene& scene);
 TraceParams to_trace_params(const Camera& camera, const RenderSettings& settings, int light_count,
                             int triangle_count);
 
-// Spans on CPU devices, tiles elsewhere (PixelMapping, renderer/tracer.h).
+// Spans on PoCL, tiles elsewhere (PixelMapping, renderer/tracer.h): spans pay where a group's
+// work-items run one after another, as on PoCL. llvmpipe (rusticl) runs them side by side in
+// SIMD lanes as a GPU does, and renders spans wrongly (kernels/NOTES.md).
 PixelMapping default_pixel_mapping(const DeviceDescription& device);
+
+// REEL_PIXEL_MAPPING=tiles|spans (`value`, null when unset) overrides the default, to run
+// either variant on one device (tests/opencl_impls runs both under Oclgrind). Throws Error
+// naming the variable for anything else.
+PixelMapping pixel_mapping_for(const DeviceDescription& device, const char* value);
 
 // The -D switch both trace kernels take for `mapping`, with a leading space ("" for tiles).
 std::string pixel_mapping_defines(PixelMapping mapping);

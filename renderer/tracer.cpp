@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 
 #include "kernels/host/error.h"
 #include "kernels/shared/trace_types.h"
@@ -30,7 +31,7 @@ Tracer::Tracer(ClContext& cl)
       count_rays_(cl.kernel(kCountProgram, "count_rays")),
       totals_(cl.buffer(REEL_COUNTER_COUNT * sizeof(cl_ulong))),
       layout_(cl),
-      mapping_(default_pixel_mapping(cl.device_description())) {}
+      mapping_(pixel_mapping_for(cl.device_description(), std::getenv("REEL_PIXEL_MAPPING"))) {}
 
 const cl::Buffer& Tracer::upload(GrowingBuffer& b, const void* data, std::size_t bytes,
                                  const char* what) {

@@ -76,7 +76,7 @@ struct DeviceGeometry {
 //  spans: REEL_PIXEL_SPAN adjacent pixels of a row per work-item, their primary rays set up
 //         together in float8 (kernels/trace/camera_ray.h). On a CPU device a primary ray's
 //         set-up (divisions and a square root) costs as much as a short traversal; eight
-//         rays share it. The default there (default_pixel_mapping, renderer/scene_upload.h).
+//         rays share it. The default on PoCL (default_pixel_mapping, renderer/scene_upload.h).
 enum class PixelMapping { tiles, spans };
 
 class Tracer {

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <string>
 
+#include "kernels/host/error.h"
 #include "renderer/scene_upload.h"
 #include "sequences/sequence.h"
 #include "tests/support/renderer_fixtures.h"
@@ -55,12 +56,19 @@ TEST(PixelMapping, TilesAndSpansRenderTheSameImage) {
     expect_same_render(demo, *demo.camera, settings, "demo");
 }
 
-TEST(PixelMapping, CpuDevicesGetSpans) {
-    DeviceDescription cpu, gpu;
-    cpu.is_cpu = true;
+TEST(PixelMapping, PoclGetsSpans) {
+    DeviceDescription pocl, rusticl, gpu;
+    pocl.is_cpu = rusticl.is_cpu = true;
+    pocl.platform = "Portable Computing Language";
+    rusticl.platform = "rusticl";
     gpu.is_gpu = true;
-    EXPECT_EQ(default_pixel_mapping(cpu), PixelMapping::spans);
+    EXPECT_EQ(default_pixel_mapping(pocl), PixelMapping::spans);
+    EXPECT_EQ(default_pixel_mapping(rusticl), PixelMapping::tiles);
     EXPECT_EQ(default_pixel_mapping(gpu), PixelMapping::tiles);
+    EXPECT_EQ(pixel_mapping_for(pocl, nullptr), PixelMapping::spans);
+    EXPECT_EQ(pixel_mapping_for(pocl, "tiles"), PixelMapping::tiles);
+    EXPECT_EQ(pixel_mapping_for(gpu, "spans"), PixelMapping::spans);
+    EXPECT_THROW(pixel_mapping_for(gpu, "rows"), Error);
     EXPECT_EQ(pixel_mapping_defines(PixelMapping::tiles), "");
     EXPECT_EQ(pixel_mapping_defines(PixelMapping::spans), " -D REEL_PIXEL_SPANS");
     // Work sizes: whole groups; spans cover every pixel once.
