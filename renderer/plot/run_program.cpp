@@ -115,17 +115,34 @@ ProgramRun run_program(const ExternalProgram& program, const std::vector<std::st
 
     ProgramRun run;
     char buf[4096];
+    int read_error = 0;
     while (true) {
         const ssize_t n = ::read(read_end.get(), buf, sizeof buf);
         if (n > 0) {
             run.output.append(buf, static_cast<std::size_t>(n));
-        } else if (n == 0 || errno != EINTR) {
+        } else if (n == 0) {
+            break;
+        } else if (errno != EINTR) {
+            read_error = errno;
             break;
         }
     }
+    // Reaped even after a read error, so no zombie is left; neither failure may pass for the
+    // program's own success, since its status is then unknown.
     int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    int wait_error = 0;
+    while (::waitpid(pid, &status, 0) < 0) {
+        if (errno == EINTR) continue;
+        wait_error = errno;
+        break;
     }
+    if (read_error != 0)
+        throw Error(std::string("cannot read the output of ") + program.name + ": " +
+                    std::strerror(read_error));
+    if (wait_error != 0)
+        throw Error(std::string("cannot learn how ") + program.name +
+                    " ended: waitpid: " + std::strerror(wait_error) +
+                    (wait_error == ECHILD ? " (is SIGCHLD ignored?)" : ""));
     run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     return run;
 }

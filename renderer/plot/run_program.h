@@ -30,8 +30,9 @@ struct ProgramRun {
 };
 
 // Runs `program` with `args` (what follows argv[0]) in `working_dir` ("" for this process's
-// folder) and waits for it. Throws Error when the program is missing or cannot be started; a
-// program that runs and fails is reported in the result, not thrown.
+// folder) and waits for it. Throws Error when the program is missing or cannot be started, or
+// when its output cannot be read or its exit status learnt (waitpid fails, as it does with
+// ECHILD when SIGCHLD is ignored); a program that runs and fails is reported in the result.
 ProgramRun run_program(const ExternalProgram& program, const std::vector<std::string>& args,
                        const std::string& working_dir = "");
 

@@ -1,6 +1,7 @@
 #include "renderer/plot/run_program.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include "tests/support/error_text.h"
 #include "tests/support/scoped_env.h"
@@ -57,6 +58,22 @@ TEST(RunProgram, RunsInTheWorkingFolder) {
 TEST(RunProgram, StdinIsEmpty) {
     const ProgramRun run = run_program(kShell, {"-c", "cat; echo done"});
     EXPECT_EQ(run.output, "done\n");
+}
+
+// With SIGCHLD ignored the kernel reaps children itself and waitpid() fails with ECHILD: the
+// exit status is lost, which must be an error, not a success.
+TEST(RunProgram, AnUnknownExitStatusIsAnError) {
+    struct sigaction ignore {
+    }, previous{};
+    ignore.sa_handler = SIG_IGN;
+    sigemptyset(&ignore.sa_mask);
+    ASSERT_EQ(sigaction(SIGCHLD, &ignore, &previous), 0);
+    const std::string e = test::error_text([] { run_program(kShell, {"-c", "exit 0"}); });
+    sigaction(SIGCHLD, &previous, nullptr);
+    EXPECT_NE(e.find("cannot learn how sh ended: waitpid: No child processes"), std::string::npos)
+        << e;
+    // And with the handler back, the same run succeeds.
+    EXPECT_EQ(run_program(kShell, {"-c", "exit 0"}).exit_code, 0);
 }
 
 TEST(OutputTail, LastNonEmptyLinesOnOneLine) {
