@@ -11,6 +11,7 @@ add_library(reel_bvh STATIC
     level_grid.cpp
     require_finite.cpp
     sweep_builder.cpp
+    tree_hash.cpp
     tree_stats.cpp
     validate.cpp)
 reel_target_defaults(reel_bvh)

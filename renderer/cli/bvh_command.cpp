@@ -6,10 +6,12 @@
 #include <nlohmann/json.hpp>
 
 #include "bvh/builder.h"
+#include "bvh/tree_hash.h"
 #include "bvh/tree_stats.h"
 #include "bvh/validate.h"
 #include "kernels/host/context.h"
 #include "renderer/cli/commands.h"
+#include "renderer/cli/device_options.h"
 #include "renderer/median.h"
 #include "sequences/mesh_input.h"
 
@@ -20,6 +22,7 @@ struct BvhOptions {
     std::string mesh;
     std::string builder = kDeviceBuilder;
     std::string device = "any";
+    std::string platform;  // device.platform; empty: reel's order
     BuildSettings settings;
     int repeat = 5;
     bool json = false;
@@ -30,7 +33,7 @@ void run_bvh(const BvhOptions& o) {
     const std::vector<Triangle> triangles = load_triangles(o.mesh);
     std::unique_ptr<ClContext> cl;
     if (builder_needs_device(o.builder)) {
-        cl = std::make_unique<ClContext>(parse_device_type(o.device));
+        cl = std::make_unique<ClContext>(DeviceRequest(parse_device_type(o.device), o.platform));
         if (!cl->warning().empty()) std::fprintf(stderr, "warning: %s\n", cl->warning().c_str());
     }
     const std::unique_ptr<Builder> builder = make_builder(o.builder, o.settings, cl.get());
@@ -64,6 +67,10 @@ void run_bvh(const BvhOptions& o) {
     j["max_leaf_tris"] = stats.max_leaf_tris;
     j["avg_leaf_tris"] = stats.avg_leaf_tris;
     j["sah_cost"] = stats.sah_cost;
+    const TreeHashes hashes = tree_hashes(bvh);
+    j["bytes_hash"] = to_hex(hashes.bytes);
+    j["topology_hash"] = to_hex(hashes.topology);
+    if (cl) j["correctly_rounded_divide"] = cl->device_description().correctly_rounded_divide_sqrt;
     j["repeats"] = o.repeat;
     j["build_ms"] = build_ms;
     j["mtris_per_s"] = build_ms > 0 ? stats.triangles / (build_ms * 1e3) : 0.0;
@@ -86,9 +93,9 @@ void run_bvh(const BvhOptions& o) {
         std::printf("%s\n", j.dump(2).c_str());
     } else {
         for (const auto& [key, value] : j.items())
-            std::printf("%-14s %s\n", key.c_str(),
-                        value.is_string() ? value.get<std::string>().c_str()
-                                          : value.dump().c_str());
+            std::printf(
+                "%-14s %s\n", key.c_str(),
+                value.is_string() ? value.get<std::string>().c_str() : value.dump().c_str());
     }
     if (!report.ok)
         throw Error(o.mesh + ": the " + o.builder + " BVH is invalid: " + report.errors.front());
@@ -98,8 +105,9 @@ void run_bvh(const BvhOptions& o) {
 
 void add_bvh_command(CLI::App& app, int& exit_code) {
     auto o = std::make_shared<BvhOptions>();
-    auto* cmd = app.add_subcommand("bvh", "Build one BVH for a mesh, validate it and print its "
-                                          "statistics");
+    auto* cmd = app.add_subcommand("bvh",
+                                   "Build one BVH for a mesh, validate it and print its "
+                                   "statistics");
     cmd->add_option("mesh", o->mesh,
                     "OBJ file, glTF file (its first frame) or builtin:<name>[:key=value,...]")
         ->required();
@@ -125,9 +133,7 @@ void add_bvh_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--repeat", o->repeat, "timed builds after one warm-up (median reported)")
         ->capture_default_str()
         ->check(CLI::Range(1, 1000));
-    cmd->add_option("--device", o->device, "device.type for the gpu builder: gpu, cpu or any")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"gpu", "cpu", "any"}));
+    add_device_options(cmd, o->device, o->platform, " for the gpu builder");
     cmd->add_flag("--json", o->json, "print JSON instead of aligned text");
     cmd->callback([o, &exit_code] {
         run_bvh(*o);

@@ -1,5 +1,6 @@
 # Reference builders (sweep, embree), validation and tree metrics.
-set(reel_bvh_reference_test_sources validate_test.cpp sweep_builder_test.cpp tree_stats_test.cpp)
+set(reel_bvh_reference_test_sources validate_test.cpp sweep_builder_test.cpp tree_stats_test.cpp
+    tree_hash_test.cpp)
 if(REEL_WITH_EMBREE)
     list(APPEND reel_bvh_reference_test_sources embree_builder_test.cpp)
 endif()
