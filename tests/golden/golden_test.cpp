@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <ostream>
 
@@ -37,8 +38,15 @@ const std::string kGoldenRoot = std::string(REEL_SOURCE_DIR) + "/tests/golden";
 // at most 0.1% of the pixels off by more than 0.01, none by more than half a sample.
 const CompareThresholds kBuilderTolerance = tolerance(0.01, 0.001, 0.5);
 
+// REEL_GOLDEN_OUT in the environment moves the output, so that the run of these tests on
+// another implementation (tests/opencl_impls) does not render into this one's folders.
+fs::path out_root() {
+    const char* moved = std::getenv("REEL_GOLDEN_OUT");
+    return moved && *moved ? fs::path(moved) : fs::path(REEL_GOLDEN_OUT_DIR);
+}
+
 fs::path fresh_out_dir(const std::string& test, const GoldenClip& clip) {
-    const fs::path dir = fs::path(REEL_GOLDEN_OUT_DIR) / test / clip.name;
+    const fs::path dir = out_root() / test / clip.name;
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
