@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 REEL_WERROR ?= OFF
 
-.PHONY: all configure build test unit sanitize fuzz demo clean
+.PHONY: all configure build test unit sanitize fuzz demo clean oclgrind-dragon
 
 all: build
 
@@ -22,9 +22,14 @@ test: unit
 	REEL_WERROR=$(REEL_WERROR) bash .ci/sanitize
 	REEL_WERROR=$(REEL_WERROR) bash .ci/fuzz
 
-# PoCL runs the kernels on this machine's cores; ctest -j 2 keeps two suites busy.
+# PoCL runs the kernels on this machine's cores; ctest -j 2 keeps two suites busy. The one
+# check of minutes, dragon_res3 built under Oclgrind, is left to `make oclgrind-dragon`.
 unit: build
-	cd $(BUILD) && ctest --output-on-failure -j 2
+	cd $(BUILD) && ctest --output-on-failure -j 2 -LE '^oclgrind-dragon$$'
+
+oclgrind-dragon: build
+	cd $(BUILD) && ctest --output-on-failure -L '^oclgrind-dragon$$'
+
 
 sanitize:
 	REEL_WERROR=$(REEL_WERROR) bash .ci/sanitize

@@ -73,7 +73,11 @@ typedef struct TextureInfo {
 
 /* Pinhole camera and frame settings. The primary ray through image point (x, y) in pixels,
  * row 0 at the top, is normalize(forward + sx * right + sy * up) with sx = 2x/width - 1 and
- * sy = 1 - 2y/height; right and up are pre-scaled by aspect * tan(fov_y/2) and tan(fov_y/2). */
+ * sy = 1 - 2y/height; right and up are pre-scaled by aspect * tan(fov_y/2) and tan(fov_y/2).
+ * Kernels take it by value. rusticl's llvmpipe warns "Treating load_kernel_arg in control
+ * flow as uniform" when a field is read after a branch that work-items take differently
+ * (whitted.cl's `if (inside)`): harmless, since an argument is one value for all work-items
+ * and every field is read at a constant offset (kernels/NOTES.md). */
 typedef struct TraceParams {
     float eye_x, eye_y, eye_z;
     i32 width;

@@ -9,10 +9,13 @@ target_link_libraries(reel_race_probe PRIVATE reel_cl)
 set(compare ${CMAKE_CURRENT_SOURCE_DIR}/compare_implementations.cmake)
 set(obj ${REEL_SHARED_DATA_DIR}/obj)
 
-# reel_add_impl_test(name MODE mode [OCLGRIND] ARGS a;b;...): one check, its files in
-# <build>/tests/opencl_impls/<name>/.
+# reel_add_impl_test(name MODE mode [OCLGRIND] [PIXELS tiles|spans] [LABEL label] ARGS a;b;...):
+# one check (label opencl-impls unless given), its files in <build>/tests/opencl_impls/<name>/.
 function(reel_add_impl_test name)
-    cmake_parse_arguments(ARG "OCLGRIND" "MODE;PIXELS" "ARGS" ${ARGN})
+    cmake_parse_arguments(ARG "OCLGRIND" "MODE;PIXELS;LABEL" "ARGS" ${ARGN})
+    if(NOT ARG_LABEL)
+        set(ARG_LABEL opencl-impls)
+    endif()
     set(oclgrind 0)
     if(ARG_OCLGRIND)
         set(oclgrind 1)
@@ -22,7 +25,7 @@ function(reel_add_impl_test name)
             -DPROBE=$<TARGET_FILE:reel_race_probe> -DOCLGRIND=${oclgrind} -DPIXELS=${ARG_PIXELS}
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${name} "-DARGS=${ARG_ARGS}" -P ${compare})
     set_tests_properties(opencl_impls.${name} PROPERTIES
-        LABELS "opencl-impls;e2e" SKIP_REGULAR_EXPRESSION "SKIPPED:")
+        LABELS "${ARG_LABEL};e2e" SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endfunction()
 
 # Trees: thresholds forced low so that a few thousand triangles go through the large, medium
@@ -34,6 +37,11 @@ reel_add_impl_test(trees_teapot MODE trees ARGS ${obj}/teapot.obj ${stages})
 reel_add_impl_test(trees_sphere_field MODE trees
     ARGS builtin:sphere-field:n=6000 ${stages} --bins 8 --leaf 2)
 reel_add_impl_test(oclgrind_reports_a_race MODE race)
+
+# dragon_res3 (48K triangles, 52 launches in a GPU's shape) under Oclgrind takes minutes, so it
+# has a label of its own that `make unit` leaves out: `make oclgrind-dragon` runs it.
+reel_add_impl_test(trees_dragon_res3 MODE trees OCLGRIND LABEL oclgrind-dragon
+    ARGS ${obj}/dragon_res3.obj)
 
 # Frames under Oclgrind: every material and light variant with both pixel mappings, a skinned
 # and textured frame and a morphed one posed on the device.
