@@ -165,6 +165,14 @@ std::vector<ClPlatformEntry> enumerate_cl_platforms() {
     return entries;
 }
 
+DeviceDescription platform_description(const ClPlatformEntry& p) {
+    DeviceDescription d;
+    d.platform = p.name;
+    d.vendor = p.vendor;
+    d.icd_file = p.icd_file;
+    return d;
+}
+
 std::vector<ClDeviceEntry> enumerate_cl_devices() {
     std::vector<ClDeviceEntry> devices;
     for (ClPlatformEntry& p : enumerate_cl_platforms())
@@ -173,11 +181,17 @@ std::vector<ClDeviceEntry> enumerate_cl_devices() {
 }
 
 ClContext::ClContext(const DeviceRequest& requested) {
-    std::vector<ClDeviceEntry> entries = enumerate_cl_devices();
-    std::vector<DeviceDescription> descriptions;
-    for (const auto& e : entries) descriptions.push_back(e.description);
+    std::vector<ClDeviceEntry> entries;
+    std::vector<DeviceDescription> descriptions, idle;
+    for (ClPlatformEntry& p : enumerate_cl_platforms()) {
+        if (p.devices.empty()) idle.push_back(platform_description(p));
+        for (ClDeviceEntry& e : p.devices) {
+            descriptions.push_back(e.description);
+            entries.push_back(std::move(e));
+        }
+    }
     const DeviceChoice choice =
-        choose_device(descriptions, requested, device_override_from_environment());
+        choose_device(descriptions, requested, device_override_from_environment(), idle);
     entry_ = entries[choice.index];
     warning_ = choice.warning;
     huge_pages_ = entry_.description.is_cpu && huge_pages_from_environment();

@@ -31,6 +31,9 @@ struct ClPlatformEntry {
 // with no platforms gives an empty list, not an error.
 std::vector<ClPlatformEntry> enumerate_cl_platforms();
 
+// The platform's fields of a DeviceDescription (for choose_device's idle platforms).
+DeviceDescription platform_description(const ClPlatformEntry& platform);
+
 // Every device of every platform, in platform order.
 std::vector<ClDeviceEntry> enumerate_cl_devices();
 

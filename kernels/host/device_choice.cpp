@@ -63,6 +63,14 @@ std::string platform_list(const std::vector<DeviceDescription>& devices) {
     return s;
 }
 
+// "rusticl (rusticl.icd, no device; ...)": a platform without devices, and what would give it one.
+std::string idle_platform_text(const DeviceDescription& p) {
+    std::string s = p.platform + " (" + (p.icd_file.empty() ? "" : p.icd_file + ", ") + "no device";
+    if (implementation_of(p) == ClImplementation::rusticl)
+        s += "; RUSTICL_ENABLE=swrast enables its CPU device";
+    return s + ")";
+}
+
 std::string why_first(const DeviceDescription& d) {
     if (preference_rank(d) == 0) return "the first GPU that is not also a CPU";
     if (implementation_of(d) == ClImplementation::pocl) return "no GPU; PoCL comes next";
@@ -124,11 +132,24 @@ std::string describe_device_list(const std::vector<DeviceDescription>& devices) 
 
 DeviceChoice choose_device(const std::vector<DeviceDescription>& devices,
                            const DeviceRequest& request,
-                           const std::optional<std::string>& override_substring) {
-    if (devices.empty())
+                           const std::optional<std::string>& override_substring,
+                           const std::vector<DeviceDescription>& idle_platforms) {
+    const std::string wanted = lowercase(request.platform);
+    for (const DeviceDescription& p : idle_platforms)
+        if (!request.platform.empty() && matches_platform(p, wanted) &&
+            std::none_of(devices.begin(), devices.end(),
+                         [&](const DeviceDescription& d) { return matches_platform(d, wanted); }))
+            throw Error("device.platform '" + request.platform + "' names a platform without " +
+                        "devices: " + idle_platform_text(p));
+    if (devices.empty()) {
+        std::string idle;
+        for (const DeviceDescription& p : idle_platforms)
+            idle += (idle.empty() ? "" : "; ") + idle_platform_text(p);
         throw Error(
             "no OpenCL device found (is an ICD such as pocl-opencl-icd installed? "
-            "OCL_ICD_VENDORS may point elsewhere)");
+            "OCL_ICD_VENDORS may point elsewhere)" +
+            (idle.empty() ? std::string() : "; platforms without devices: " + idle));
+    }
     const std::vector<std::size_t> order = in_preference_order(devices);
 
     if (override_substring && !override_substring->empty()) {
@@ -142,7 +163,6 @@ DeviceChoice choose_device(const std::vector<DeviceDescription>& devices,
     }
 
     const bool named = !request.platform.empty();
-    const std::string wanted = lowercase(request.platform);
     const bool only_oclgrind =
         std::all_of(devices.begin(), devices.end(), [](const DeviceDescription& d) {
             return implementation_of(d) == ClImplementation::oclgrind;

@@ -68,10 +68,13 @@ struct DeviceChoice {
 // ties by platform name, then by device index. Oclgrind reports itself as every type at
 // once and simulates each work-item, so it is a candidate only when named, or when it is
 // the only platform there is (under the `oclgrind` wrapper). A device that cannot build
-// reel's kernels (unusable_reason) is never chosen. Throws Error when nothing fits.
+// reel's kernels (unusable_reason) is never chosen. Throws Error when nothing fits, naming the
+// `idle_platforms` (platforms that offer no device, described by their platform fields) where
+// the request matches one or nothing was found.
 DeviceChoice choose_device(const std::vector<DeviceDescription>& devices,
                            const DeviceRequest& request,
-                           const std::optional<std::string>& override_substring);
+                           const std::optional<std::string>& override_substring,
+                           const std::vector<DeviceDescription>& idle_platforms = {});
 
 std::string describe_device_list(const std::vector<DeviceDescription>& devices);
 

@@ -43,13 +43,15 @@ void add_devices_command(CLI::App& app, int& exit_code) {
     add_device_options(cmd, o->device, o->platform, " to resolve");
     cmd->callback([o, &exit_code] {
         const std::vector<ClPlatformEntry> platforms = enumerate_cl_platforms();
-        std::vector<DeviceDescription> descriptions;
-        for (const ClPlatformEntry& p : platforms)
+        std::vector<DeviceDescription> descriptions, idle;
+        for (const ClPlatformEntry& p : platforms) {
+            if (p.devices.empty()) idle.push_back(platform_description(p));
             for (const ClDeviceEntry& e : p.devices) descriptions.push_back(e.description);
+        }
         const char* env = std::getenv("REEL_DEVICE");
         const DeviceChoice choice =
             choose_device(descriptions, DeviceRequest(parse_device_type(o->device), o->platform),
-                          env ? std::optional<std::string>(env) : std::nullopt);
+                          env ? std::optional<std::string>(env) : std::nullopt, idle);
         std::size_t index = 0;
         for (const ClPlatformEntry& p : platforms) {
             std::printf("platform: %s (%s%s%s)\n", p.name.c_str(), p.vendor.c_str(),

@@ -91,7 +91,12 @@ function(expect_same_tree ref other)
     if(NOT far EQUAL 0)
         message(FATAL_ERROR "${other}: SAH ${b} is not within 1e-6 of ${ref}'s ${a}")
     endif()
-    message("${other}: same topology as ${ref}, SAH ${b} vs ${a} (division not correctly rounded)")
+    set(bytes "other box bits")
+    if(${ref}_bytes_hash STREQUAL ${other}_bytes_hash)
+        set(bytes "the same bytes too")
+    endif()
+    message("${other}: same topology as ${ref}, SAH ${b} vs ${a}, ${bytes} "
+            "(division not correctly rounded, so bytes are not required)")
 endfunction()
 
 if(MODE STREQUAL "trees")

@@ -139,6 +139,26 @@ TEST(DeviceChoice, UnknownPlatformIsAnErrorListingThePlatforms) {
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;
 }
 
+TEST(DeviceChoice, APlatformWithoutDevicesIsNamedAsSuch) {
+    DeviceDescription idle_rusticl;
+    idle_rusticl.platform = "rusticl";
+    idle_rusticl.icd_file = "rusticl.icd";
+    const std::string what = test::error_text([&] {
+        choose_device({kPocl}, {DeviceType::any, "rusticl"}, std::nullopt, {idle_rusticl});
+    });
+    EXPECT_NE(what.find("device.platform 'rusticl' names a platform without devices: rusticl "
+                        "(rusticl.icd, no device; RUSTICL_ENABLE=swrast enables its CPU device)"),
+              std::string::npos)
+        << what;
+    const std::string none =
+        test::error_text([&] { choose_device({}, {}, std::nullopt, {idle_rusticl}); });
+    EXPECT_NE(none.find("; platforms without devices: rusticl (rusticl.icd, no device"),
+              std::string::npos)
+        << none;
+    // With devices of its own the same name is no error.
+    EXPECT_EQ(chosen({kPocl, kRusticl}, {DeviceType::any, "rusticl"}), 1u);
+}
+
 TEST(DeviceChoice, APlatformThatCannotBuildTheKernelsIsNeverChosen) {
     EXPECT_EQ(chosen({clover(), kPocl}), 1u);
     EXPECT_EQ(chosen({clover(), kPocl}, DeviceType::gpu), 1u);  // falls back to a CPU
