@@ -16,15 +16,16 @@ REEL_INLINE float canonical_zero(float x) { return x + 0.0f; }
 REEL_INLINE f32x4 f32x4_min(f32x4 a, f32x4 b) { return a < b ? a : b; }
 REEL_INLINE f32x4 f32x4_max(f32x4 a, f32x4 b) { return a > b ? a : b; }
 
-/* w is set by building the vector, not by assigning .w afterwards: that lets the optimizer
- * make the unused w lane of the canonical_zero() constant undefined, so the store first
- * writes an undefined lane (Oclgrind --uninitialized reports it; kernels/NOTES.md). */
+/* w is zeroed by a select, not by assigning .w afterwards: that lets the optimizer make the
+ * unused w lane of the canonical_zero() constant undefined, so the store first writes an
+ * undefined lane; and not by building the vector from .xyz, whose float3 widening Oclgrind
+ * 21.10 cannot follow (kernels/NOTES.md). */
 REEL_INLINE Aabb triangle_bounds(Triangle t) {
-    const f32x4 lo = f32x4_min(f32x4_min(t.v0, t.v1), t.v2);
-    const f32x4 hi = f32x4_max(f32x4_max(t.v0, t.v1), t.v2);
+    const int4 w_lane = (int4)(0, 0, 0, -1);
     Aabb b;
-    b.lo = (f32x4)(lo.xyz + (float3)(0.0f), 0.0f); /* canonical_zero() */
-    b.hi = (f32x4)(hi.xyz + (float3)(0.0f), 0.0f);
+    b.lo = select(f32x4_min(f32x4_min(t.v0, t.v1), t.v2) + (f32x4)(0.0f), (f32x4)(0.0f),
+                  w_lane); /* canonical_zero() */
+    b.hi = select(f32x4_max(f32x4_max(t.v0, t.v1), t.v2) + (f32x4)(0.0f), (f32x4)(0.0f), w_lane);
     return b;
 }
 #else
