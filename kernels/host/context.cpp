@@ -102,8 +102,8 @@ DeviceDescription describe_platform(const cl::Platform& platform) {
     return d;
 }
 
-DeviceDescription describe(const cl::Platform& platform, const cl::Device& device) {
-    DeviceDescription d = describe_platform(platform);
+// `platform` (describe_platform) with the device's fields filled in.
+DeviceDescription describe(DeviceDescription d, const cl::Device& device) {
     d.name = device.getInfo<CL_DEVICE_NAME>();
     const cl_device_type type = device.getInfo<CL_DEVICE_TYPE>();
     d.is_gpu = (type & CL_DEVICE_TYPE_GPU) != 0;
@@ -150,49 +150,39 @@ std::vector<ClPlatformEntry> enumerate_cl_platforms() {
     std::vector<ClPlatformEntry> entries;
     for (const auto& platform : platforms) {
         ClPlatformEntry entry;
+        entry.platform = describe_platform(platform);  // the ICD file lookup, once a platform
         std::vector<cl::Device> devices;
         const cl_int dstatus = platform.getDevices(CL_DEVICE_TYPE_ALL, &devices);
         if (dstatus != CL_DEVICE_NOT_FOUND) check_cl(dstatus, "clGetDeviceIDs");
         for (const auto& device : devices)
-            entry.devices.push_back({platform, device, describe(platform, device)});
-        const DeviceDescription d =
-            entry.devices.empty() ? describe_platform(platform) : entry.devices.front().description;
-        entry.name = d.platform;
-        entry.vendor = d.vendor;
-        entry.icd_file = d.icd_file;
+            entry.devices.push_back({platform, device, describe(entry.platform, device)});
         entries.push_back(std::move(entry));
     }
     return entries;
 }
 
-DeviceDescription platform_description(const ClPlatformEntry& p) {
-    DeviceDescription d;
-    d.platform = p.name;
-    d.vendor = p.vendor;
-    d.icd_file = p.icd_file;
-    return d;
+DeviceChoice choose_cl_device(const std::vector<ClPlatformEntry>& platforms,
+                              const DeviceRequest& request) {
+    std::vector<DeviceDescription> devices, idle;
+    for (const ClPlatformEntry& p : platforms) {
+        if (p.devices.empty()) idle.push_back(p.platform);
+        for (const ClDeviceEntry& e : p.devices) devices.push_back(e.description);
+    }
+    return choose_device(devices, request, device_override_from_environment(), idle);
 }
 
-std::vector<ClDeviceEntry> enumerate_cl_devices() {
-    std::vector<ClDeviceEntry> devices;
-    for (ClPlatformEntry& p : enumerate_cl_platforms())
-        for (ClDeviceEntry& d : p.devices) devices.push_back(std::move(d));
-    return devices;
+const ClDeviceEntry& device_at(const std::vector<ClPlatformEntry>& platforms, std::size_t index) {
+    for (const ClPlatformEntry& p : platforms) {
+        if (index < p.devices.size()) return p.devices[index];
+        index -= p.devices.size();
+    }
+    throw Error("device index " + std::to_string(index) + " is past the last device");
 }
 
 ClContext::ClContext(const DeviceRequest& requested) {
-    std::vector<ClDeviceEntry> entries;
-    std::vector<DeviceDescription> descriptions, idle;
-    for (ClPlatformEntry& p : enumerate_cl_platforms()) {
-        if (p.devices.empty()) idle.push_back(platform_description(p));
-        for (ClDeviceEntry& e : p.devices) {
-            descriptions.push_back(e.description);
-            entries.push_back(std::move(e));
-        }
-    }
-    const DeviceChoice choice =
-        choose_device(descriptions, requested, device_override_from_environment(), idle);
-    entry_ = entries[choice.index];
+    const std::vector<ClPlatformEntry> platforms = enumerate_cl_platforms();
+    const DeviceChoice choice = choose_cl_device(platforms, requested);
+    entry_ = device_at(platforms, choice.index);
     warning_ = choice.warning;
     huge_pages_ = entry_.description.is_cpu && huge_pages_from_environment();
 

@@ -23,7 +23,7 @@ struct ClDeviceEntry {
 };
 
 struct ClPlatformEntry {
-    std::string name, vendor, icd_file;  // as in DeviceDescription
+    DeviceDescription platform;          // its platform fields only: name, vendor, ICD file
     std::vector<ClDeviceEntry> devices;  // empty for a platform with none (Clover, no GPU)
 };
 
@@ -31,11 +31,13 @@ struct ClPlatformEntry {
 // with no platforms gives an empty list, not an error.
 std::vector<ClPlatformEntry> enumerate_cl_platforms();
 
-// The platform's fields of a DeviceDescription (for choose_device's idle platforms).
-DeviceDescription platform_description(const ClPlatformEntry& platform);
+// choose_device() over the devices of every platform, counted in platform order, with
+// REEL_DEVICE from the environment and the platforms without devices named in its errors.
+DeviceChoice choose_cl_device(const std::vector<ClPlatformEntry>& platforms,
+                              const DeviceRequest& request);
 
-// Every device of every platform, in platform order.
-std::vector<ClDeviceEntry> enumerate_cl_devices();
+// The device that choose_cl_device's index counts to.
+const ClDeviceEntry& device_at(const std::vector<ClPlatformEntry>& platforms, std::size_t index);
 
 class ClContext {
   public:

@@ -1,5 +1,4 @@
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 
 #include "kernels/host/context.h"
@@ -43,26 +42,20 @@ void add_devices_command(CLI::App& app, int& exit_code) {
     add_device_options(cmd, o->device, o->platform, " to resolve");
     cmd->callback([o, &exit_code] {
         const std::vector<ClPlatformEntry> platforms = enumerate_cl_platforms();
-        std::vector<DeviceDescription> descriptions, idle;
-        for (const ClPlatformEntry& p : platforms) {
-            if (p.devices.empty()) idle.push_back(platform_description(p));
-            for (const ClDeviceEntry& e : p.devices) descriptions.push_back(e.description);
-        }
-        const char* env = std::getenv("REEL_DEVICE");
         const DeviceChoice choice =
-            choose_device(descriptions, DeviceRequest(parse_device_type(o->device), o->platform),
-                          env ? std::optional<std::string>(env) : std::nullopt, idle);
+            choose_cl_device(platforms, DeviceRequest(parse_device_type(o->device), o->platform));
         std::size_t index = 0;
         for (const ClPlatformEntry& p : platforms) {
-            std::printf("platform: %s (%s%s%s)\n", p.name.c_str(), p.vendor.c_str(),
-                        p.icd_file.empty() ? "" : ", ", p.icd_file.c_str());
+            const DeviceDescription& pd = p.platform;
+            std::printf("platform: %s (%s%s%s)\n", pd.platform.c_str(), pd.vendor.c_str(),
+                        pd.icd_file.empty() ? "" : ", ", pd.icd_file.c_str());
             if (p.devices.empty()) std::printf("    no devices\n");
             for (const ClDeviceEntry& e : p.devices) {
                 print_device(e.description, index, index == choice.index);
                 ++index;
             }
         }
-        const DeviceDescription& chosen = descriptions[choice.index];
+        const DeviceDescription& chosen = device_at(platforms, choice.index).description;
         std::printf("reel would use [%zu] %s / %s: %s\n", choice.index, chosen.platform.c_str(),
                     chosen.name.c_str(), choice.reason.c_str());
         if (!choice.warning.empty()) std::fprintf(stderr, "warning: %s\n", choice.warning.c_str());
