@@ -191,24 +191,16 @@ DeviceChoice choose_device(const std::vector<DeviceDescription>& devices,
 
     const std::string of_platform =
         named ? " of device.platform '" + request.platform + "'" : std::string();
+    const bool any = request.type == DeviceType::any;
+    const std::string first_of_type =
+        "the first " + (any ? std::string() : std::string(to_string(request.type)) + " ") +
+        "device";
     for (std::size_t i : candidates) {
         const DeviceDescription& d = devices[i];
-        const bool fits = request.type == DeviceType::any ||
-                          (request.type == DeviceType::gpu && d.is_gpu) ||
-                          (request.type == DeviceType::cpu && d.is_cpu);
-        if (!fits) continue;
-        std::string reason;
-        if (named)
-            reason = "the first " +
-                     std::string(request.type == DeviceType::any ? "" : to_string(request.type)) +
-                     (request.type == DeviceType::any ? "device" : " device") + of_platform;
-        else if (only_oclgrind)
-            reason = "Oclgrind is the only platform (the oclgrind wrapper)";
-        else if (request.type == DeviceType::any)
-            reason = why_first(d);
-        else
-            reason = std::string("the first ") + to_string(request.type) + " device";
-        return {i, reason, ""};
+        if (!any && !(request.type == DeviceType::gpu ? d.is_gpu : d.is_cpu)) continue;
+        if (named) return {i, first_of_type + of_platform, ""};
+        if (only_oclgrind) return {i, "Oclgrind is the only platform (the oclgrind wrapper)", ""};
+        return {i, any ? why_first(d) : first_of_type, ""};
     }
     const DeviceDescription& first = devices[candidates.front()];
     return {candidates.front(), "the first usable device" + of_platform,
