@@ -1,6 +1,7 @@
 #include "renderer/scene_upload.h"
 
 #include <cmath>
+#include <cstdlib>
 
 #include "kernels/host/error.h"
 
@@ -257,6 +258,10 @@ PixelMapping pixel_mapping_for(const DeviceDescription& device, const char* valu
     if (v == "tiles") return PixelMapping::tiles;
     if (v == "spans") return PixelMapping::spans;
     throw Error("REEL_PIXEL_MAPPING must be tiles or spans (got '" + v + "')");
+}
+
+PixelMapping pixel_mapping_from_environment(const DeviceDescription& device) {
+    return pixel_mapping_for(device, std::getenv("REEL_PIXEL_MAPPING"));
 }
 
 std::string pixel_mapping_defines(PixelMapping mapping) {

@@ -98,6 +98,10 @@ PixelMapping default_pixel_mapping(const DeviceDescription& device);
 // naming the variable for anything else.
 PixelMapping pixel_mapping_for(const DeviceDescription& device, const char* value);
 
+// pixel_mapping_for() with this process's REEL_PIXEL_MAPPING: what the trace kernels (the
+// tracer's and the bench cast's) use.
+PixelMapping pixel_mapping_from_environment(const DeviceDescription& device);
+
 // The -D switch both trace kernels take for `mapping`, with a leading space ("" for tiles).
 std::string pixel_mapping_defines(PixelMapping mapping);
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 
 #include "kernels/host/error.h"
 #include "kernels/shared/trace_types.h"
@@ -31,7 +30,7 @@ Tracer::Tracer(ClContext& cl)
       count_rays_(cl.kernel(kCountProgram, "count_rays")),
       totals_(cl.buffer(REEL_COUNTER_COUNT * sizeof(cl_ulong))),
       layout_(cl),
-      mapping_(pixel_mapping_for(cl.device_description(), std::getenv("REEL_PIXEL_MAPPING"))) {}
+      mapping_(pixel_mapping_from_environment(cl.device_description())) {}
 
 const cl::Buffer& Tracer::upload(GrowingBuffer& b, const void* data, std::size_t bytes,
                                  const char* what) {

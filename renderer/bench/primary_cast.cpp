@@ -15,7 +15,7 @@ constexpr const char* kProgram = "bench/cast.cl";
 
 PrimaryCaster::PrimaryCaster(ClContext& cl)
     : cl_(cl),
-      mapping_(default_pixel_mapping(cl.device_description())),
+      mapping_(pixel_mapping_from_environment(cl.device_description())),
       cast_(cl, kProgram, "cast_primary"),
       placeholder_(cl.buffer(16, CL_MEM_READ_ONLY)),
       overflow_(cl.buffer(sizeof(cl_int))),
