@@ -304,12 +304,8 @@ Job parse_document(YAML::Node root, const std::string& path,
         if (n["type"])
             job.device.type =
                 parse_device_type(r.get_choice(n["type"], "device.type", {"gpu", "cpu", "any"}));
-        if (n["platform"]) {
-            job.device.platform = r.get_string(n["platform"], "device.platform");
-            if (job.device.platform.empty())
-                r.fail(n["platform"], "device.platform",
-                       "must name a platform (pocl, rusticl, oclgrind, ...) or be left out");
-        }
+        // get_string refuses an empty text, so a set platform names something.
+        if (n["platform"]) job.device.platform = r.get_string(n["platform"], "device.platform");
     }
     if (const YAML::Node n = p.section("output")) {
         if (n["dir"]) job.output.dir = r.get_string(n["dir"], "output.dir");

@@ -77,7 +77,7 @@ lights:
 bvh: {builder: binned-cpu, bins: 32, top_bins: 48, top_bins_threshold: 2048, leaf_size: 2,
       max_leaf_size: 8, k_traversal: 1.5, k_intersect: 2, large_threshold: 40000,
       small_threshold: 128, max_depth: 48}
-device: {type: cpu}
+device: {type: cpu, platform: rusticl}
 output: {dir: renders, pattern: "f%d.exr", stats: s.csv, half: false, preview: yes}
 )");
     EXPECT_EQ(job.scene, "builtin:demo:detail=0.5");
@@ -111,6 +111,7 @@ output: {dir: renders, pattern: "f%d.exr", stats: s.csv, half: false, preview: y
     EXPECT_EQ(job.bvh.small_threshold, 128);
     EXPECT_EQ(job.bvh.max_depth, 48);
     EXPECT_EQ(job.device.type, DeviceType::cpu);
+    EXPECT_EQ(job.device.platform, "rusticl");
     EXPECT_EQ(job.output.dir, "/jobs/renders");
     EXPECT_FALSE(job.output.half);
     EXPECT_TRUE(job.output.preview);
@@ -203,6 +204,12 @@ TEST(Job, ChoicesSuggestTheNearestValue) {
     EXPECT_EQ(job_error("scene: builtin:demo\nlights: [{type: sun}]\n"),
               "/jobs/job.yaml:2:17: lights.0.type: must be one of point, spot, directional (got "
               "'sun')");
+}
+
+TEST(Job, AnEmptyPlatformIsAnError) {
+    EXPECT_EQ(job_error("scene: builtin:demo\ndevice: {platform: \"\"}\n"),
+              "/jobs/job.yaml:2:20: device.platform: expected a non-empty string, got the quoted "
+              "string \"\"");
 }
 
 TEST(Job, StructuralErrors) {
@@ -427,6 +434,7 @@ camera: {position: [1, 2, 3], look_at: [0, 0.25, 0], fov_y: 33}
 render: {background: [0.1, 0.2, 0.3]}
 lights: [{type: spot, position: [0, 4, 0], direction: [0, -1, 0], inner_cone: 12.5, outer_cone: 30}]
 bvh: {bins: 8, top_bins: 32, k_traversal: 0.7}
+device: {platform: pocl}
 output: {dir: out/x, preview: true, movie: {gif: true, every: 5}}
 )");
     const std::string yaml = job_to_yaml(a);
@@ -438,6 +446,8 @@ output: {dir: out/x, preview: true, movie: {gif: true, every: 5}}
     EXPECT_EQ(b.lights.at(0).inner_cone, a.lights.at(0).inner_cone);
     EXPECT_EQ(b.bvh.k_traversal, 0.7f);
     EXPECT_EQ(b.bvh.top_bins, 32);
+    EXPECT_EQ(b.device.platform, "pocl");
+    EXPECT_EQ(job_to_yaml(job_of(kDemo)).find("platform"), std::string::npos);
     EXPECT_NE(yaml.find("inner_cone: 12.5"), std::string::npos) << yaml;
     EXPECT_NE(yaml.find("movie: {mp4: true, gif: true, contact_sheet: true, every: 5}"),
               std::string::npos)
