@@ -2,7 +2,12 @@
 # and PNG frames (OpenImageIO) written through a temporary name, stats.csv, shards and their
 # merge, the progress line and the signal handling that makes Ctrl-C resumable.
 add_library(reel_batch STATIC
+    exr_reader.cpp
     exr_writer.cpp
+    fault_point.cpp
+    finished_frames.cpp
+    file_lock.cpp
+    frame_claim.cpp
     frame_loop.cpp
     frame_writer.cpp
     interrupt.cpp
@@ -13,5 +18,5 @@ add_library(reel_batch STATIC
     stats_merge.cpp
     temporary_file.cpp)
 reel_target_defaults(reel_batch)
-target_link_libraries(reel_batch PUBLIC reel_job reel_renderer
+target_link_libraries(reel_batch PUBLIC reel_job reel_renderer reel_plot
     PRIVATE OpenImageIO::OpenImageIO Threads::Threads)

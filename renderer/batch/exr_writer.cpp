@@ -65,6 +65,7 @@ void write_exr(const std::string& path, const Image& image,
     TemporaryFile temp(path);
     const TemporaryLock lock(temp.path());  // until after the rename (stale_temporaries.h)
     write_file("openexr", temp.path(), path, spec, OIIO::TypeDesc::FLOAT, image.rgba.data());
+    if (options.before_rename) options.before_rename();
     temp.commit();
 }
 

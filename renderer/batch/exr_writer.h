@@ -5,6 +5,7 @@
 // either the previous state or a whole file, never a truncated one.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -24,6 +25,9 @@ struct ExrAttribute {
 struct ExrWriteOptions {
     bool half = true;        // 16-bit half channels; false writes 32-bit float
     bool overwrite = false;  // replace an existing file; else an existing `path` is an Error
+    // Called once the temporary file is complete, before it is renamed into place (the tests'
+    // fault points, fault_point.h).
+    std::function<void()> before_rename;
 };
 
 // Writes `image` (linear RGBA, row 0 at the top) to `path`. Throws Error naming the file when

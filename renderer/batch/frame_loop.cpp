@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <set>
 
 #include "bvh/builder.h"
@@ -13,6 +14,9 @@
 #include "kernels/host/error.h"
 #include "kernels/host/growing_buffer.h"
 #include "renderer/batch/exr_writer.h"
+#include "renderer/batch/fault_point.h"
+#include "renderer/batch/finished_frames.h"
+#include "renderer/batch/frame_claim.h"
 #include "renderer/batch/frame_writer.h"
 #include "renderer/batch/progress.h"
 #include "renderer/batch/stale_temporaries.h"
@@ -148,16 +152,21 @@ std::vector<ExrAttribute> frame_attributes(const Job& job, const FrameStats& s) 
             {"reel:build_ms", static_cast<float>(s.build_ms)},
             {"reel:trace_ms", static_cast<float>(s.trace_ms)},
             {"reel:sah_cost", static_cast<float>(s.sah_cost)},
-            {"reel:device", s.device}};
+            {"reel:device", s.device},
+            {kStatsColumnsAttribute, stats_csv_header()},
+            {kStatsRowAttribute, to_stored_csv_row(s)}};
 }
 
 }  // namespace
 
 std::string FrameLoopSummary::line() const {
-    std::string s = "rendered " + std::to_string(rendered) + " of " + std::to_string(frames) +
-                    " frames (" + std::to_string(skipped) + " skipped" +
-                    (left > 0 ? ", " + std::to_string(left) + " left" : "") + ") in " +
-                    format("%.1f", total_s) + " s";
+    std::string s =
+        "rendered " + std::to_string(rendered) + " of " + std::to_string(frames) + " frames (" +
+        std::to_string(skipped) + " skipped" +
+        (taken_by_others > 0 ? ", " + std::to_string(taken_by_others) + " taken by other processes"
+                             : "") +
+        (left > 0 ? ", " + std::to_string(left) + " left" : "") + ") in " +
+        format("%.1f", total_s) + " s";
     if (rendered > 0)
         s += ": mean build " + format("%.1f", mean_build_ms) + " ms, trace " +
              format("%.1f", mean_trace_ms) + " ms, frame " + format("%.1f", mean_total_ms) +
@@ -200,18 +209,25 @@ std::unique_ptr<Sequence> open_job_sequence(const Job& job, std::vector<std::str
     }
 }
 
+void print_scene_warnings(const std::vector<std::string>& warnings, std::FILE* out) {
+    if (!out) return;
+    std::set<std::string> printed;
+    for (const std::string& w : warnings)
+        if (printed.insert(w).second) std::fprintf(out, "warning: %s\n", w.c_str());
+    std::fflush(out);
+}
+
 FrameLoopSummary render_job(const Job& job, const FrameLoopOptions& options) {
     std::vector<std::string> scene_warnings;
     const std::unique_ptr<Sequence> sequence = open_job_sequence(job, &scene_warnings);
-    if (options.warnings)
-        for (const std::string& w : scene_warnings)
-            std::fprintf(options.warnings, "warning: %s: %s\n", job.scene.c_str(), w.c_str());
+    print_scene_warnings(scene_warnings, options.warnings);
     return render_job(job, *sequence, options);
 }
 
 FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                             const FrameLoopOptions& options) {
     const Clock::time_point loop_start = Clock::now();
+    const std::optional<FaultPoint> fault = fault_point_from_environment();
     const std::vector<int> job_frames = job_frame_list(job, sequence.duration_s());
     const std::vector<int> frames =
         options.shard ? shard_frames(job_frames, *options.shard) : job_frames;
@@ -222,40 +238,37 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
             ? (fs::path(job.output.dir) / shard_stats_name(job.output.stats, *options.shard))
                   .string()
             : stats_path(job);
+    const auto warn = [&](const std::string& line) {
+        if (options.warnings) std::fprintf(options.warnings, "warning: %s\n", line.c_str());
+    };
 
     // A resumed render first clears what killed ones left: temporaries of any frame of the job
-    // (a dead shard's too) whose writer is gone, never a live shard's.
+    // (a dead shard's too) and of the statistics file whose writer is gone, never a live one's.
     if (options.resume) {
-        std::vector<std::string> targets;
+        std::vector<std::string> targets = {summary.stats_path};
         for (const int f : job_frames) {
             targets.push_back(frame_path(job, f));
-            targets.push_back(fs::path(targets.back()).replace_extension(".png").string());
+            targets.push_back(preview_path(targets.back()));
         }
         const StaleTemporaries stale = remove_stale_temporaries(targets);
-        if (options.warnings) {
-            for (const std::string& line : stale.removed)
-                std::fprintf(options.warnings, "warning: %s\n", line.c_str());
-            for (const std::string& line : stale.kept)
-                std::fprintf(options.warnings, "warning: %s\n", line.c_str());
-        }
+        for (const std::string& line : stale.removed) warn(line);
+        for (const std::string& line : stale.kept) warn(line);
     }
 
-    // Decide every frame's fate before rendering anything.
+    // What can be decided before rendering: without --overwrite or --resume, an existing frame
+    // stops the render before anything is written.
     std::vector<int> todo;
     for (const int f : frames) {
         const std::string path = frame_path(job, f);
-        if (!fs::exists(path)) {
+        if (!fs::exists(path) || options.overwrite) {
             todo.push_back(f);
-        } else if (options.resume) {
-            ++summary.skipped;
-        } else if (options.overwrite) {
-            todo.push_back(f);
-        } else {
+        } else if (!options.resume) {
             throw Error(FileLoc{path},
                         "the frame exists already; use --overwrite to replace it "
                         "or --resume to render only missing frames");
         }
     }
+    summary.skipped = static_cast<int>(frames.size() - todo.size());
     std::error_code ec;
     fs::create_directories(job.output.dir, ec);
     for (const int f : todo) fs::create_directories(fs::path(frame_path(job, f)).parent_path(), ec);
@@ -263,35 +276,75 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
         throw Error(FileLoc{job.output.dir, 0, 0, "output.dir"},
                     "cannot create the output folder" + (ec ? ": " + ec.message() : ""));
 
-    // The CSV keeps rows of frames that exist and are not rendered again now; a shard's CSV
-    // keeps only the shard's frames, so that shard files never overlap when merged.
-    const std::set<int> todo_set(todo.begin(), todo.end());
+    // The CSV keeps rows of frames that exist (a frame rendered again replaces its row); a
+    // shard's CSV keeps only the shard's frames, so that shard files never overlap when merged.
     const std::set<int> frame_set(frames.begin(), frames.end());
     fs::create_directories(fs::path(summary.stats_path).parent_path(), ec);
     StatsCsv csv(summary.stats_path, [&](int f) {
-        return !todo_set.count(f) && (!options.shard || frame_set.count(f)) &&
-               fs::exists(frame_path(job, f));
+        return (!options.shard || frame_set.count(f)) && fs::exists(frame_path(job, f));
     });
-    for (const std::string& w : csv.warnings())
-        std::fprintf(options.warnings, "warning: %s\n", w.c_str());
+    for (const std::string& w : csv.warnings()) warn(w);
+    if (options.resume) {
+        const FinishedFrameRepairs repairs = complete_finished_frames(job, frames, csv);
+        for (const std::string& w : repairs.warnings) warn(w);
+        summary.rows_restored = static_cast<int>(repairs.rows_restored.size());
+        summary.previews_made = static_cast<int>(repairs.previews_made.size());
+        std::string completed;
+        const auto add = [&](const std::vector<int>& frames, const char* what) {
+            if (frames.empty()) return;
+            completed += (completed.empty() ? "" : ", ") + std::to_string(frames.size()) + " " +
+                         what + " (frames " + frame_list_text(frames) + ")";
+        };
+        add(repairs.rows_restored, "stats.csv rows");
+        add(repairs.previews_made, "previews");
+        if (!options.quiet && !completed.empty()) {
+            std::fprintf(options.log, "finished frames completed from their EXRs: %s\n",
+                         completed.c_str());
+            std::fflush(options.log);
+        }
+    }
 
     if (!todo.empty()) {
-        ClContext cl(job.device);
-        if (!cl.warning().empty())
-            std::fprintf(options.warnings, "warning: %s\n", cl.warning().c_str());
-        summary.device = cl.device_description().name;
+        // The device is opened for the first frame this process claims: a render that finds
+        // every frame taken by others touches no device.
+        std::optional<ClContext> cl;
+        std::unique_ptr<FrameRenderer> renderer;
         const Rig* rig = sequence.rig();
-        FrameRenderer renderer(job, cl, rig);
         // Filled by the writer thread only, read after writer.finish() joined it.
         std::vector<double> build_ms, trace_ms, sah_costs;
+        int dropped = 0;
         Progress progress(options.log, options.tty, options.quiet, static_cast<int>(todo.size()));
         int pushed = 0;
+        int passed = 0;  // frames of `todo` decided (claimed, or found done or taken)
         {
             FrameWriter writer(options.queue_capacity);
             for (const int f : todo) {
                 if (options.stop && options.stop->load() != 0) {
                     summary.stop_signal = options.stop->load();
                     break;
+                }
+                ++passed;
+                const std::string path = frame_path(job, f);
+                std::string holder;
+                std::optional<FrameClaim> claim = FrameClaim::try_take(path, &holder);
+                if (!claim) {
+                    if (!options.resume)
+                        throw Error(FileLoc{path}, "is being rendered by " + holder +
+                                                       "; use --resume to render only the "
+                                                       "frames nobody has taken");
+                    ++summary.taken_by_others;
+                    continue;
+                }
+                if (options.resume && fs::exists(path)) {  // finished by another since
+                    ++summary.skipped;
+                    continue;
+                }
+                reach_fault_point(fault, "claimed", f);
+                if (!renderer) {
+                    cl.emplace(job.device);
+                    if (!cl->warning().empty()) warn(cl->warning());
+                    summary.device = cl->device_description().name;
+                    renderer = std::make_unique<FrameRenderer>(job, *cl, rig);
                 }
                 const Clock::time_point start = Clock::now();
                 FrameOutput out;
@@ -303,11 +356,14 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                 FrameScene scene = rig ? sequence.evaluate_posed(out.stats.time_s, pose)
                                        : sequence.evaluate(out.stats.time_s);
                 scene.lights.insert(scene.lights.end(), job.lights.begin(), job.lights.end());
-                out = renderer.render(scene, rig ? &pose : nullptr, std::move(out));
+                out = renderer->render(scene, rig ? &pose : nullptr, std::move(out));
                 out.render_ms = ms_between(start, Clock::now());
 
                 auto output = std::make_shared<FrameOutput>(std::move(out));
-                writer.push([&, output] {
+                // The claim goes with the frame to the writer and is released when its last
+                // file is on disk.
+                auto held = std::make_shared<FrameClaim>(std::move(*claim));
+                writer.push([&, output, held, path] {
                     const Clock::time_point write_start = Clock::now();
                     FrameStats& s = output->stats;
                     const TreeStats& tree = output->tree;
@@ -316,15 +372,33 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                     s.leaves = tree.leaves;
                     s.max_depth = tree.max_depth;
                     s.max_leaf_tris = tree.max_leaf_tris;
-                    const std::string path = frame_path(job, output->frame);
+                    // Only where claims are not honoured (a shared folder without working
+                    // locks) can another process have finished the frame meanwhile; its copy
+                    // is as good, and keeping it keeps one row per frame.
+                    if (options.resume && fs::exists(path)) {
+                        warn(path +
+                             ": written by another process while this one rendered it "
+                             "(are file locks honoured on this folder?); this copy is "
+                             "dropped");
+                        ++dropped;
+                        return;
+                    }
                     // Without --overwrite the frame did not exist when the loop started; if
                     // another process wrote it since, this refuses rather than clobbers.
-                    write_exr(path, output->image, frame_attributes(job, s),
-                              ExrWriteOptions{job.output.half, options.overwrite});
+                    ExrWriteOptions write;
+                    write.half = job.output.half;
+                    write.overwrite = options.overwrite;
+                    write.before_rename = [&] {
+                        reach_fault_point(fault, "exr-temporary", s.frame);
+                    };
+                    write_exr(path, output->image, frame_attributes(job, s), write);
+                    reach_fault_point(fault, "exr", s.frame);
                     if (job.output.writes_previews())
                         write_png_preview(preview_path(path), output->image);
+                    reach_fault_point(fault, "preview", s.frame);
                     s.total_ms = output->render_ms + ms_between(write_start, Clock::now());
                     csv.append(s);
+                    reach_fault_point(fault, "row", s.frame);
                     build_ms.push_back(s.build_ms);
                     trace_ms.push_back(s.trace_ms);
                     sah_costs.push_back(s.sah_cost);
@@ -337,10 +411,11 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
             writer.finish();
             progress.finish();
         }
-        summary.rendered = pushed;
-        summary.left = static_cast<int>(todo.size()) - pushed;
+        summary.rendered = pushed - dropped;
+        summary.skipped += dropped;
+        summary.left = static_cast<int>(todo.size()) - passed;
         if (summary.left == 0) summary.stop_signal = 0;  // stopped with nothing left to do
-        if (pushed > 0) {
+        if (!build_ms.empty()) {
             auto mean = [](const std::vector<double>& v) {
                 double sum = 0;
                 for (const double x : v) sum += x;
@@ -355,7 +430,6 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
             summary.mean_sah_cost = mean(sah_costs);
         }
     }
-    csv.close();
     summary.total_s = ms_between(loop_start, Clock::now()) / 1e3;
     if (summary.rendered > 0) summary.mean_total_ms = summary.total_s * 1e3 / summary.rendered;
     if (!options.quiet) {
@@ -363,6 +437,15 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
         std::fflush(options.log);
     }
     return summary;
+}
+
+std::vector<int> unfinished_frames(const Job& job, const std::vector<int>& frames) {
+    std::vector<int> unfinished;
+    for (const int f : frames) {
+        const std::string path = frame_path(job, f);
+        if (!fs::exists(path) || frame_is_claimed(path)) unfinished.push_back(f);
+    }
+    return unfinished;
 }
 
 }  // namespace reel

@@ -35,10 +35,13 @@ struct FrameLoopOptions {
 struct FrameLoopSummary {
     int frames = 0;  // in the job's frame list (the shard's, with a shard)
     int rendered = 0;
-    int skipped = 0;      // by --resume
-    int left = 0;         // not rendered because the loop was stopped
-    int stop_signal = 0;  // what FrameLoopOptions::stop held when it stopped the loop, else 0
-    double total_s = 0;   // wall time of the loop
+    int skipped = 0;          // by --resume: their EXR exists
+    int taken_by_others = 0;  // by --resume: another live process holds their claim
+    int rows_restored = 0;    // by --resume: rows of finished frames given back from the EXR
+    int previews_made = 0;    // by --resume: previews of finished frames made from the EXR
+    int left = 0;             // not rendered because the loop was stopped
+    int stop_signal = 0;      // what FrameLoopOptions::stop held when it stopped the loop, else 0
+    double total_s = 0;       // wall time of the loop
     // Over rendered frames, in ms (build and trace are device times, see FrameStats).
     double mean_build_ms = 0, median_build_ms = 0, max_build_ms = 0;
     double mean_trace_ms = 0, median_trace_ms = 0, max_trace_ms = 0;
@@ -61,12 +64,27 @@ Camera resolve_camera(const Job& job, const FrameScene& scene);
 // Renders the job's frames. Everything that can be checked up front is, before the device is
 // touched: the scene opens, the frame list, existing frames (Error naming the first existing
 // file unless overwrite or resume). Writer-thread errors propagate to the caller.
+//
+// A frame's output appears in one order: the EXR (through a temporary name), its preview, its
+// stats.csv row, each on disk before the next is begun. Each frame is claimed
+// (frame_claim.h) before it is evaluated and until its row is written. With resume, frames
+// finished by a killed render are completed first (finished_frames.h), and a frame that
+// another live process has claimed is left to it: any number of processes may resume one job
+// into one folder at once, and each frame is rendered by one of them. Without resume, a
+// frame claimed by another process is an Error.
 FrameLoopSummary render_job(const Job& job, const FrameLoopOptions& options);
 
 // The same with a sequence that is already open (tests, and callers that opened it to list
 // the frames).
 FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                             const FrameLoopOptions& options);
+
+// The frames of `frames` that are not finished: no EXR yet, or a live process holds the claim
+// (it is still writing the frame's preview or row). What output.movie waits for.
+std::vector<int> unfinished_frames(const Job& job, const std::vector<int>& frames);
+
+// The warnings of opening a scene (each names its file), as "warning: ..." lines, each once.
+void print_scene_warnings(const std::vector<std::string>& warnings, std::FILE* out);
 
 // open_sequence(job.scene) with the job's animation and camera choice, and errors located at
 // the job's `scene` key.

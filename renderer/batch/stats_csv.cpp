@@ -1,13 +1,16 @@
 #include "renderer/batch/stats_csv.h"
 
-#include <unistd.h>
-
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
 
 #include "kernels/host/error.h"
+#include "renderer/batch/file_lock.h"
+#include "renderer/batch/stale_temporaries.h"
+#include "renderer/batch/temporary_file.h"
+#include "renderer/plot/csv_table.h"
 
 namespace reel {
 namespace {
@@ -16,13 +19,6 @@ std::string format(const char* fmt, double v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, fmt, v);
     return buf;
-}
-
-std::string quoted(const std::string& s) {
-    if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
 }
 
 }  // namespace
@@ -54,103 +50,145 @@ std::string stats_csv_header() {
     return s;
 }
 
-std::string to_csv_row(const FrameStats& s) {
-    const std::vector<std::string> fields = {std::to_string(s.frame),
-                                             format("%.9g", s.time_s),
-                                             std::to_string(s.triangles),
-                                             format("%.3f", s.build_ms),
-                                             format("%.3f", s.trace_ms),
-                                             format("%.3f", s.total_ms),
-                                             std::to_string(s.rays),
-                                             format("%.3f", s.mrays_per_s),
-                                             format("%.6f", s.sah_cost),
-                                             std::to_string(s.nodes),
-                                             std::to_string(s.leaves),
-                                             std::to_string(s.max_depth),
-                                             std::to_string(s.max_leaf_tris),
-                                             quoted(s.device),
-                                             format("%.3f", s.build_large_ms),
-                                             format("%.3f", s.build_medium_ms),
-                                             format("%.3f", s.build_small_ms),
-                                             std::to_string(s.primary_rays),
-                                             std::to_string(s.shadow_rays),
-                                             std::to_string(s.secondary_rays),
-                                             format("%.3f", s.build_bin_ms),
-                                             format("%.3f", s.build_split_ms),
-                                             format("%.3f", s.build_partition_ms),
-                                             format("%.3f", s.pose_ms),
-                                             std::to_string(s.upload_bytes)};
+namespace {
+
+std::string row_of(const FrameStats& s, bool with_total_ms) {
+    const std::vector<std::string> fields = {
+        std::to_string(s.frame),
+        format("%.9g", s.time_s),
+        std::to_string(s.triangles),
+        format("%.3f", s.build_ms),
+        format("%.3f", s.trace_ms),
+        with_total_ms ? format("%.3f", s.total_ms) : std::string(),
+        std::to_string(s.rays),
+        format("%.3f", s.mrays_per_s),
+        format("%.6f", s.sah_cost),
+        std::to_string(s.nodes),
+        std::to_string(s.leaves),
+        std::to_string(s.max_depth),
+        std::to_string(s.max_leaf_tris),
+        csv_cell(s.device),
+        format("%.3f", s.build_large_ms),
+        format("%.3f", s.build_medium_ms),
+        format("%.3f", s.build_small_ms),
+        std::to_string(s.primary_rays),
+        std::to_string(s.shadow_rays),
+        std::to_string(s.secondary_rays),
+        format("%.3f", s.build_bin_ms),
+        format("%.3f", s.build_split_ms),
+        format("%.3f", s.build_partition_ms),
+        format("%.3f", s.pose_ms),
+        std::to_string(s.upload_bytes)};
     std::string row;
     for (const std::string& f : fields) row += (row.empty() ? "" : ",") + f;
     return row;
 }
 
-StatsCsv::StatsCsv(std::string path, const std::function<bool(int)>& keep)
-    : path_(std::move(path)) {
-    if (std::ifstream in(path_); in) {
-        std::string line;
-        std::getline(in, line);
-        if (line != stats_csv_header()) {
-            warnings_.push_back(path_ +
-                                " has other columns than this version of reel writes; "
-                                "its rows are dropped");
-        } else {
-            while (std::getline(in, line)) {
-                const int frame = csv_row_frame(line);
-                if (frame >= 0 && keep(frame)) rows_[frame] = line;
-            }
-        }
+}  // namespace
+
+std::string to_csv_row(const FrameStats& s) { return row_of(s, true); }
+
+std::string to_stored_csv_row(const FrameStats& s) { return row_of(s, false); }
+
+std::string migrate_csv_row(const std::string& row, const std::string& columns,
+                            std::vector<std::string>* dropped) {
+    const std::vector<std::string> names = split_csv_line(columns);
+    const std::vector<std::string> cells = split_csv_line(row);
+    std::map<std::string, std::string> by_name;
+    for (std::size_t i = 0; i < names.size() && i < cells.size(); ++i) by_name[names[i]] = cells[i];
+    std::string out;
+    bool first = true;
+    for (const std::string& c : stats_csv_columns()) {
+        const auto it = by_name.find(c);
+        out += (first ? "" : ",") + (it == by_name.end() ? std::string() : csv_cell(it->second));
+        first = false;
+        if (it != by_name.end()) by_name.erase(it);
     }
-    rewrite();
-    last_frame_ = rows_.empty() ? -1 : rows_.rbegin()->first;
+    if (dropped)
+        for (const auto& [name, cell] : by_name)
+            if (std::find(dropped->begin(), dropped->end(), name) == dropped->end())
+                dropped->push_back(name);
+    return out;
 }
 
-StatsCsv::~StatsCsv() {
-    try {
-        close();
-    } catch (const std::exception&) {
-        // Destructors must not throw; close() reports the error to callers that want it.
+StatsCsv::StatsCsv(std::string path, const std::function<bool(int)>& keep)
+    : path_(std::move(path)) {
+    const FileLock lock(path_ + ".lock", FileLock::Wait::yes);
+    bool migrated = false;
+    std::vector<std::string> dropped;
+    std::map<int, std::string> rows = read_rows(&migrated, &dropped);
+    const std::size_t read = rows.size();
+    std::erase_if(rows, [&](const auto& row) { return !keep(row.first); });
+    if (migrated) {
+        std::string text = path_ + ": " + std::to_string(rows.size()) +
+                           " rows were written with other columns; they now have this "
+                           "version's, with the columns they lacked empty";
+        if (!dropped.empty()) {
+            text += " (dropped columns:";
+            for (const std::string& d : dropped) text += " " + d;
+            text += ")";
+        }
+        warnings_.push_back(text);
     }
+    if (migrated || rows.size() != read || !std::filesystem::exists(path_)) write_rows(rows);
 }
 
 void StatsCsv::append(const FrameStats& stats) {
-    REEL_CHECK(!closed_);
-    const std::string row = to_csv_row(stats);
-    if (rows_.count(stats.frame) || stats.frame < last_frame_) needs_rewrite_ = true;
-    rows_[stats.frame] = row;
-    last_frame_ = std::max(last_frame_, stats.frame);
-    std::ofstream out(path_, std::ios::app | std::ios::binary);
-    out << row << '\n';
-    out.flush();
-    if (!out) throw Error(FileLoc{path_}, "cannot append to the statistics file");
+    const FileLock lock(path_ + ".lock", FileLock::Wait::yes);
+    std::map<int, std::string> rows = read_rows();
+    rows[stats.frame] = to_csv_row(stats);
+    write_rows(rows);
 }
 
-void StatsCsv::close() {
-    if (closed_) return;
-    closed_ = true;
-    if (needs_rewrite_) rewrite();
+bool StatsCsv::restore(const std::string& row) {
+    const int frame = csv_row_frame(row);
+    REEL_CHECK(frame >= 0);
+    const FileLock lock(path_ + ".lock", FileLock::Wait::yes);
+    std::map<int, std::string> rows = read_rows();
+    if (!rows.emplace(frame, row).second) return false;
+    write_rows(rows);
+    return true;
 }
 
-void StatsCsv::rewrite() const {
-    const std::string temp = path_ + ".tmp-" + std::to_string(::getpid());
+std::set<int> StatsCsv::frames() const {
+    const FileLock lock(path_ + ".lock", FileLock::Wait::yes);
+    std::set<int> frames;
+    for (const auto& [frame, row] : read_rows()) frames.insert(frame);
+    return frames;
+}
+
+std::map<int, std::string> StatsCsv::read_rows(bool* migrated,
+                                               std::vector<std::string>* dropped) const {
+    std::map<int, std::string> rows;
+    std::ifstream in(path_, std::ios::binary);
+    std::string header;
+    if (!in || !std::getline(in, header)) return rows;  // no file yet, or an empty one
+    if (!header.empty() && header.back() == '\r') header.pop_back();
+    const bool same = header == stats_csv_header();
+    if (!same && split_csv_line(header).front() != "frame")
+        throw Error(FileLoc{path_, 1},
+                    "is not a reel statistics file (its header does not start with 'frame'); "
+                    "move it away or choose another output.stats");
+    if (migrated) *migrated = !same;
+    for (std::string line; std::getline(in, line);) {
+        const int frame = csv_row_frame(line);
+        if (frame < 0) continue;  // not a row: a blank line, or a line cut by a crash of old
+        rows[frame] = same ? line : migrate_csv_row(line, header, dropped);
+    }
+    return rows;
+}
+
+void StatsCsv::write_rows(const std::map<int, std::string>& rows) const {
+    TemporaryFile temp(path_);
+    const TemporaryLock writing(temp.path());  // so --resume elsewhere leaves it alone
     {
-        std::ofstream out(temp, std::ios::trunc | std::ios::binary);
+        std::ofstream out(temp.path(), std::ios::trunc | std::ios::binary);
         out << stats_csv_header() << '\n';
-        for (const auto& [frame, row] : rows_) out << row << '\n';
+        for (const auto& [frame, row] : rows) out << row << '\n';
         out.flush();
-        if (!out) {
-            std::error_code ignored;
-            std::filesystem::remove(temp, ignored);
-            throw Error(FileLoc{path_}, "cannot write the statistics file");
-        }
+        if (!out) throw Error(FileLoc{path_}, "cannot write the statistics file");
     }
-    std::error_code ec;
-    std::filesystem::rename(temp, path_, ec);
-    if (ec) {
-        std::error_code ignored;
-        std::filesystem::remove(temp, ignored);
-        throw Error(FileLoc{path_}, "cannot replace the statistics file: " + ec.message());
-    }
+    temp.commit();
 }
 
 }  // namespace reel

@@ -1,12 +1,13 @@
 #pragma once
 // stats.csv: one row of build and trace statistics per rendered frame, header first, each row
-// flushed as soon as its frame is on disk. The file always describes frames that exist: when a
-// render starts, rows of an older run are kept only for frames the caller says are still valid
-// (their EXR exists and is not re-rendered now), so --resume and partial re-renders leave one
-// consistent table.
+// on disk as soon as its frame is. The file always describes frames that exist: when a render
+// starts, rows of an older run are kept only for frames the caller says are still valid (their
+// EXR exists), and a frame rendered again replaces its row, so --resume, partial re-renders and
+// concurrent renders leave one consistent table.
 
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -43,35 +44,57 @@ std::string to_csv_row(const FrameStats& s);  // no newline; text fields quoted 
 // The frame number a row starts with (a non-negative integer, then a comma), or -1.
 int csv_row_frame(const std::string& row);
 
+// Each frame's EXR stores its row and the columns it was written with under these names, so
+// that `--resume` can give back a row that a killed render never wrote (frame_loop.h). The
+// stored row has total_ms empty: the frame's wall time is not over when its EXR is written.
+inline constexpr const char* kStatsColumnsAttribute = "reel:stats_columns";
+inline constexpr const char* kStatsRowAttribute = "reel:stats_row";
+std::string to_stored_csv_row(const FrameStats& s);
+
+// `row`, written under the header `columns`, in this version's columns: each cell goes to the
+// column of its name, and columns the row lacks stay empty. Cells of columns this version does
+// not write are dropped; their names are added to `dropped` when given.
+std::string migrate_csv_row(const std::string& row, const std::string& columns,
+                            std::vector<std::string>* dropped = nullptr);
+
+// stats.csv, shared by every process that renders into the folder: concurrent renders of one
+// job (frame_claim.h) and its shards each change it as one read-modify-write of the file under
+// an exclusive lock on "<path>.lock" (file_lock.h), written through a temporary name and a
+// rename. No process rewrites it from rows it holds in memory, so none erases another's rows,
+// and a reader never sees half a row. One file that is always the whole table was chosen over
+// a file per process merged at the end: it can be read while the render runs, and a process
+// killed at any point leaves nothing to merge.
 class StatsCsv {
   public:
-    // Opens `path` (its folder must exist) and rewrites it at once, through a temporary file and
-    // a rename, as the header plus the rows of the existing file for which keep(frame) is true.
-    // An existing file with other columns keeps no rows (see warnings()).
+    // Opens `path` (its folder must exist), creating it with the header. Rows of frames for
+    // which keep(frame) is false (the EXR is gone, or the frame is another shard's) are
+    // dropped. Rows of another version's columns are migrated (migrate_csv_row), never
+    // dropped; a file whose header is not a reel statistics header is an Error, and is left
+    // as it is.
     StatsCsv(std::string path, const std::function<bool(int)>& keep);
-    ~StatsCsv();
     StatsCsv(const StatsCsv&) = delete;
     StatsCsv& operator=(const StatsCsv&) = delete;
 
-    // Appends one row and flushes it; replaces a kept row of the same frame.
+    // Adds the frame's row, or replaces the row it has; the file stays sorted by frame.
     void append(const FrameStats& stats);
-
-    // Rewrites the file sorted by frame if rows were appended out of order or replaced. Called
-    // by the destructor too (where errors are swallowed); call it to see them.
-    void close();
+    // Adds `row` (in this version's columns) unless its frame has a row; true when it added it.
+    bool restore(const std::string& row);
+    // The frames that have a row now.
+    std::set<int> frames() const;
 
     const std::string& path() const { return path_; }
+    // About rows migrated from other columns, once, from the constructor.
     const std::vector<std::string>& warnings() const { return warnings_; }
 
   private:
-    void rewrite() const;
+    // The file's rows by frame, in this version's columns; `migrated` tells whether any row
+    // had other columns. Call with the lock held.
+    std::map<int, std::string> read_rows(bool* migrated = nullptr,
+                                         std::vector<std::string>* dropped = nullptr) const;
+    void write_rows(const std::map<int, std::string>& rows) const;
 
     std::string path_;
-    std::map<int, std::string> rows_;  // frame -> row text
     std::vector<std::string> warnings_;
-    bool needs_rewrite_ = false;
-    bool closed_ = false;
-    int last_frame_ = -1;
 };
 
 }  // namespace reel

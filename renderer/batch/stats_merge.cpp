@@ -191,16 +191,20 @@ StatsMergeResult merge_shard_stats(const std::string& dir, const StatsMergeOptio
         std::string line;
         if (!in || !std::getline(in, line))
             throw Error(FileLoc{path}, "cannot read the statistics file (or it is empty)");
-        if (line != stats_csv_header())
+        // A shard file of another version's columns is merged in this version's
+        // (migrate_csv_row): the columns its rows lack stay empty.
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        const std::string header = line;
+        if (header.rfind("frame,", 0) != 0)
             throw Error(FileLoc{path, 1},
-                        "has other columns than this version of reel writes; merge it with the "
-                        "reel that wrote it");
+                        "is not a reel statistics file (its header does not start with 'frame')");
         for (int number = 2; std::getline(in, line); ++number) {
             if (line.empty()) continue;
             const int frame = csv_row_frame(line);
             if (frame < 0) throw Error(FileLoc{path, number}, "not a statistics row");
             owners[frame].push_back(i);
-            rows.emplace(frame, line);
+            rows.emplace(frame,
+                         header == stats_csv_header() ? line : migrate_csv_row(line, header));
         }
     }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/batch/file_lock.h"
 #include "renderer/batch/frame_loop.h"
 #include "renderer/batch/interrupt.h"
 #include "renderer/batch/progress.h"
@@ -88,6 +89,32 @@ void make_job_movie(const Job& job, const Sequence& sequence, const RenderOption
     }
 }
 
+// output.movie when every frame of the job is finished, made once however many processes
+// resume the job into the folder: whichever finds every frame finished takes the folder's
+// movie lock and makes the movie, unless the movie files are already newer than every frame
+// (another process made them). Frames still rendered elsewhere are no failure: their process
+// makes the movie when it finishes them.
+void make_job_movie_once(const Job& job, const Sequence& sequence, const RenderOptions& o) {
+    const std::vector<int> frames = job_frame_list(job, sequence.duration_s());
+    if (const std::vector<int> unfinished = unfinished_frames(job, frames); !unfinished.empty()) {
+        if (!o.quiet)
+            std::printf(
+                "output.movie: not made here: %zu frames (%s) are still being rendered by "
+                "other processes, and the last of them to finish makes it\n",
+                unfinished.size(), frame_list_text(unfinished).c_str());
+        return;
+    }
+    const FileLock lock((std::filesystem::path(job.output.dir) / "movie.lock").string(),
+                        FileLock::Wait::yes);
+    const std::vector<FrameFile> files = job_frame_files(job, frames);
+    if (movie_is_up_to_date(files, MovieStep{*job.output.movie, job.fps, job.output.dir})) {
+        if (!o.quiet)
+            std::printf("output.movie: up to date, made after the last frame was written\n");
+        return;
+    }
+    make_job_movie(job, sequence, o);
+}
+
 // Returns the exit code: 0, 128 + signal when a signal stopped the render, or 3 when the movie
 // step failed after a complete render.
 int run_render(const RenderOptions& o) {
@@ -97,7 +124,9 @@ int run_render(const RenderOptions& o) {
     if (!o.shard.empty()) shard = parse_shard(o.shard, parse_shard_mode(o.shard_mode));
     // Opening the scene is the last check before any output: a bad builtin key or a broken
     // file fails here, before a single file is written.
-    const std::unique_ptr<Sequence> sequence = open_job_sequence(job);
+    std::vector<std::string> scene_warnings;
+    const std::unique_ptr<Sequence> sequence = open_job_sequence(job, &scene_warnings);
+    print_scene_warnings(scene_warnings, stderr);
 
     if (o.dry_run) {
         const std::vector<int> all = job_frame_list(job, sequence->duration_s());
@@ -128,7 +157,7 @@ int run_render(const RenderOptions& o) {
     options.stop = &install_interrupt_handlers();
     const FrameLoopSummary summary = render_job(job, *sequence, options);
     if (summary.stop_signal == 0) {
-        if (movie) make_job_movie(job, *sequence, o);
+        if (movie) make_job_movie_once(job, *sequence, o);
         if (job.output.movie && shard && !o.quiet)
             std::printf(
                 "output.movie: not made by a shard; run `reel preview %s` once every "

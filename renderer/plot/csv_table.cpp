@@ -9,10 +9,8 @@
 #include "kernels/host/error.h"
 
 namespace reel {
-namespace {
-
-std::string quoted(const std::string& cell) {
-    if (cell.find_first_of(",\"\n") == std::string::npos) return cell;
+std::string csv_cell(const std::string& cell) {
+    if (cell.find_first_of(",\"\r\n") == std::string::npos) return cell;
     std::string out = "\"";
     for (const char c : cell) {
         if (c == '"') out += '"';
@@ -21,7 +19,7 @@ std::string quoted(const std::string& cell) {
     return out + '"';
 }
 
-std::vector<std::string> split_line(const std::string& line) {
+std::vector<std::string> split_csv_line(const std::string& line) {
     std::vector<std::string> cells(1);
     bool in_quotes = false;
     for (std::size_t i = 0; i < line.size(); ++i) {
@@ -45,8 +43,6 @@ std::vector<std::string> split_line(const std::string& line) {
     }
     return cells;
 }
-
-}  // namespace
 
 CsvTable::CsvTable(std::vector<std::string> columns) : columns_(std::move(columns)) {}
 
@@ -89,7 +85,7 @@ void CsvTable::write(const std::string& path) const {
     std::ofstream out(path);
     if (!out) throw Error(path + ": cannot write");
     auto line = [&](const std::vector<std::string>& cells) {
-        for (std::size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << quoted(cells[i]);
+        for (std::size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << csv_cell(cells[i]);
         out << '\n';
     };
     line(columns_);
@@ -102,13 +98,13 @@ CsvTable CsvTable::read(const std::string& path) {
     if (!in) throw Error(path + ": cannot read");
     std::string line;
     if (!std::getline(in, line)) throw Error(path + ": empty file, no header");
-    CsvTable table(split_line(line));
+    CsvTable table(split_csv_line(line));
     table.source_ = path;
     int line_no = 1;
     while (std::getline(in, line)) {
         ++line_no;
         if (line.empty()) continue;
-        std::vector<std::string> cells = split_line(line);
+        std::vector<std::string> cells = split_csv_line(line);
         if (cells.size() != table.columns_.size())
             throw Error(path + ":" + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
                         " cells, the header has " + std::to_string(table.columns_.size()));

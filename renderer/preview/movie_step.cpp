@@ -1,5 +1,6 @@
 #include "renderer/preview/movie_step.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <system_error>
 
@@ -30,6 +31,32 @@ std::string ordinal(int n) {
 void check_movie_tools(const MovieOutput& what) {
     if (what.mp4 || what.gif) require_program(kFfmpeg);
     if (what.contact_sheet) find_label_font();
+}
+
+std::vector<std::string> movie_step_outputs(const MovieStep& step) {
+    std::vector<std::string> paths;
+    const auto add = [&](const char* name) {
+        paths.push_back((fs::path(step.out_dir) / name).string());
+    };
+    if (step.what.contact_sheet) add(kContactSheetName);
+    if (step.what.mp4) add(kMovieMp4Name);
+    if (step.what.gif) add(kMovieGifName);
+    return paths;
+}
+
+bool movie_is_up_to_date(const std::vector<FrameFile>& frames, const MovieStep& step) {
+    std::error_code ec;
+    fs::file_time_type newest_frame = fs::file_time_type::min();
+    for (const FrameFile& f : frames) {
+        const fs::file_time_type t = fs::last_write_time(f.exr, ec);
+        if (ec) return false;
+        newest_frame = std::max(newest_frame, t);
+    }
+    for (const std::string& path : movie_step_outputs(step)) {
+        const fs::file_time_type t = fs::last_write_time(path, ec);
+        if (ec || t < newest_frame) return false;
+    }
+    return true;
 }
 
 std::vector<std::string> make_movie(const std::vector<FrameFile>& frames, const MovieStep& step,

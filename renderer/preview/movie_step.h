@@ -28,6 +28,13 @@ struct MovieStep {
 // contact sheet. Throws the Error that names the Debian package to install.
 void check_movie_tools(const MovieOutput& what);
 
+// The files the step writes, in the order it writes them.
+std::vector<std::string> movie_step_outputs(const MovieStep& step);
+
+// Whether every file of the step exists and is at least as new as every frame's EXR: nothing
+// has been rendered since the step last ran (a concurrent render's last process made it).
+bool movie_is_up_to_date(const std::vector<FrameFile>& frames, const MovieStep& step);
+
 // Runs the step over `frames` (not empty; in frame order) and returns the paths written.
 std::vector<std::string> make_movie(const std::vector<FrameFile>& frames, const MovieStep& step,
                                     Progress& progress);

@@ -7,14 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "renderer/batch/exr_reader.h"  // read_exr_image
 #include "renderer/preview/frame_files.h"
 #include "renderer/tracer.h"
 
 namespace reel {
-
-// An EXR's RGBA as linear floats, rows from the top (alpha 1 when the file has none). Throws
-// Error naming the file when it cannot be read or has fewer than 3 channels.
-Image read_exr_image(const std::string& path);
 
 // The frames whose preview must be made: the PNG is missing or older than the EXR.
 std::vector<FrameFile> stale_previews(const std::vector<FrameFile>& frames);

@@ -36,9 +36,9 @@ TEST(FrameLoopBatch, ShardRendersItsFramesIntoItsOwnCsv) {
     EXPECT_EQ(s.frames, 2);
     EXPECT_EQ(s.rendered, 2);
     EXPECT_EQ(s.stats_path, dir / "out/stats.shard-1-of-2.csv");
-    EXPECT_EQ(
-        dir.list(dir.path() / "out"),
-        (std::vector<std::string>{"frame_0001.exr", "frame_0003.exr", "stats.shard-1-of-2.csv"}));
+    EXPECT_EQ(dir.list(dir.path() / "out"),
+              (std::vector<std::string>{"frame_0001.exr", "frame_0003.exr",
+                                        "stats.shard-1-of-2.csv", "stats.shard-1-of-2.csv.lock"}));
     EXPECT_EQ(csv_frames(s.stats_path), (std::vector<int>{1, 3}));
 }
 
@@ -75,7 +75,8 @@ TEST(FrameLoopBatch, StopRequestEndsTheLoopWithFramesLeft) {
     EXPECT_EQ(s.rendered, 0);
     EXPECT_EQ(s.left, 3);
     EXPECT_NE(s.line().find("3 left"), std::string::npos);
-    EXPECT_EQ(dir.list(dir.path() / "out"), std::vector<std::string>{"stats.csv"});
+    EXPECT_EQ(dir.list(dir.path() / "out"),
+              (std::vector<std::string>{"stats.csv", "stats.csv.lock"}));
     EXPECT_TRUE(csv_frames(dir / "out/stats.csv").empty());
 }
 

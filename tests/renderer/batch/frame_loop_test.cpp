@@ -74,7 +74,8 @@ TEST(FrameLoop, RendersDemoFramesThenResumesOnlyWhatIsMissing) {
     const fs::path out = dir.path() / "out";
     EXPECT_EQ(dir.list(out),
               (std::vector<std::string>{"frame_0000.exr", "frame_0000.png", "frame_0001.exr",
-                                        "frame_0001.png", "stats.csv"}));  // no temporary files
+                                        "frame_0001.png", "stats.csv",
+                                        "stats.csv.lock"}));  // no temporary files
     OIIO::ImageSpec spec;
     const std::vector<float> frame1 = pixels_of((out / "frame_0001.exr").string(), &spec);
     EXPECT_EQ(spec.width, 64);
@@ -197,7 +198,7 @@ TEST(FrameLoop, WriterErrorsReachTheCaller) {
         EXPECT_EQ(e.loc().path, dir / "out/frame_0000.exr");
     }
     EXPECT_EQ(dir.list(dir.path() / "out"),
-              (std::vector<std::string>{"frame_0000.exr", "stats.csv"}));
+              (std::vector<std::string>{"frame_0000.exr", "stats.csv", "stats.csv.lock"}));
 }
 
 TEST(FrameLoop, SceneErrorsPointAtTheJob) {

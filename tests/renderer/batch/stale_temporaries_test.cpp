@@ -116,7 +116,8 @@ TEST(StaleTemporaries, ResumeClearsThemAndSaysSo) {
     EXPECT_EQ(std::string(line), "warning: " + dead + ": removed, process 999999999 on " +
                                      temporary_host_name() + " is gone\n");
     EXPECT_EQ(dir.list(dir.path() / "out"),
-              (std::vector<std::string>{"frame_0000.exr", "frame_0001.exr", "stats.csv"}));
+              (std::vector<std::string>{"frame_0000.exr", "frame_0001.exr", "stats.csv",
+                                        "stats.csv.lock"}));
 }
 
 }  // namespace

@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
 #include <sstream>
 
+#include "kernels/host/error.h"
 #include "tests/support/scratch_dir.h"
 
 namespace reel {
@@ -79,18 +81,19 @@ TEST(StatsCsv, RowFrameIsTheLeadingNumberBeforeAComma) {
     EXPECT_EQ(csv_row_frame(""), -1);
 }
 
-TEST(StatsCsv, WritesHeaderThenOneFlushedRowPerFrame) {
+TEST(StatsCsv, WritesHeaderThenEachRowAtOnce) {
     ScratchDir dir;
     const std::string path = dir / "stats.csv";
     StatsCsv csv(path, [](int) { return true; });
     EXPECT_EQ(lines_of(path), std::vector<std::string>{stats_csv_header()});
     csv.append(stats_of(0));
-    EXPECT_EQ(lines_of(path).size(), 2u);  // on disk before close()
+    EXPECT_EQ(lines_of(path).size(), 2u);
     csv.append(stats_of(1));
-    csv.close();
     EXPECT_EQ(lines_of(path), (std::vector<std::string>{stats_csv_header(), to_csv_row(stats_of(0)),
                                                         to_csv_row(stats_of(1))}));
-    EXPECT_EQ(dir.list(), std::vector<std::string>{"stats.csv"});
+    EXPECT_EQ(csv.frames(), (std::set<int>{0, 1}));
+    // The lock file stays (its lock dies with its holder); no temporary does.
+    EXPECT_EQ(dir.list(), (std::vector<std::string>{"stats.csv", "stats.csv.lock"}));
 }
 
 TEST(StatsCsv, KeepsOnlyTheRowsTheCallerVouchesForAndSortsByFrame) {
@@ -99,30 +102,92 @@ TEST(StatsCsv, KeepsOnlyTheRowsTheCallerVouchesForAndSortsByFrame) {
     test::write_text(path, stats_csv_header() + "\n" + to_csv_row(stats_of(0)) + "\n" +
                                to_csv_row(stats_of(1)) + "\n" + to_csv_row(stats_of(2)) + "\n" +
                                "garbage\n");
-    {
-        StatsCsv csv(path, [](int f) { return f != 1; });
-        EXPECT_TRUE(csv.warnings().empty());
-        EXPECT_EQ(lines_of(path),
-                  (std::vector<std::string>{stats_csv_header(), to_csv_row(stats_of(0)),
-                                            to_csv_row(stats_of(2))}));
-        FrameStats again = stats_of(1);
-        again.triangles = 7;
-        csv.append(again);  // out of order: sorted when closed
-    }
+    StatsCsv csv(path, [](int f) { return f != 1; });
+    EXPECT_TRUE(csv.warnings().empty());
+    EXPECT_EQ(lines_of(path), (std::vector<std::string>{stats_csv_header(), to_csv_row(stats_of(0)),
+                                                        to_csv_row(stats_of(2))}));
     FrameStats again = stats_of(1);
     again.triangles = 7;
+    csv.append(again);  // out of order: in its place at once
     EXPECT_EQ(lines_of(path),
               (std::vector<std::string>{stats_csv_header(), to_csv_row(stats_of(0)),
                                         to_csv_row(again), to_csv_row(stats_of(2))}));
+    // A frame rendered again replaces its row.
+    again.triangles = 9;
+    csv.append(again);
+    EXPECT_EQ(lines_of(path)[2], to_csv_row(again));
+    EXPECT_EQ(lines_of(path).size(), 4u);
 }
 
-TEST(StatsCsv, DropsRowsOfAFileWithOtherColumns) {
+TEST(StatsCsv, TwoWritersKeepEachOthersRows) {
+    // Two processes on one folder, as two objects here: each change reads the file afresh, so
+    // neither writes back a table without the other's rows.
     ScratchDir dir;
     const std::string path = dir / "stats.csv";
-    test::write_text(path, "frame,foo\n0,1\n");
+    StatsCsv a(path, [](int) { return true; });
+    StatsCsv b(path, [](int) { return true; });
+    a.append(stats_of(0));
+    b.append(stats_of(1));
+    a.append(stats_of(3));
+    b.append(stats_of(2));
+    EXPECT_EQ(lines_of(path),
+              (std::vector<std::string>{stats_csv_header(), to_csv_row(stats_of(0)),
+                                        to_csv_row(stats_of(1)), to_csv_row(stats_of(2)),
+                                        to_csv_row(stats_of(3))}));
+}
+
+TEST(StatsCsv, RestoreAddsOnlyAMissingRow) {
+    ScratchDir dir;
+    const std::string path = dir / "stats.csv";
+    StatsCsv csv(path, [](int) { return true; });
+    csv.append(stats_of(4));
+    EXPECT_FALSE(csv.restore(to_stored_csv_row(stats_of(4))));
+    EXPECT_TRUE(csv.restore(to_stored_csv_row(stats_of(2))));
+    EXPECT_EQ(lines_of(path),
+              (std::vector<std::string>{stats_csv_header(), to_stored_csv_row(stats_of(2)),
+                                        to_csv_row(stats_of(4))}));
+}
+
+TEST(StatsCsv, StoredRowIsTheRowWithTotalMsEmpty) {
+    const FrameStats s = stats_of(3);
+    std::string expected = to_csv_row(s);
+    expected.replace(expected.find(",30.000,"), 8, ",,");
+    EXPECT_EQ(to_stored_csv_row(s), expected);
+}
+
+TEST(StatsCsv, RowsOfOtherColumnsAreMigratedByName) {
+    // An older reel's file: no pose_ms and upload_bytes, and the device before nodes.
+    const std::string old_columns = "frame,time_s,device,nodes,retired_column";
+    std::vector<std::string> dropped;
+    EXPECT_EQ(migrate_csv_row("5,0.2,\"GPU, X\",77,9", old_columns, &dropped),
+              "5,0.2,,,,,,,,77,,,,\"GPU, X\",,,,,,,,,,,");
+    EXPECT_EQ(dropped, std::vector<std::string>{"retired_column"});
+
+    ScratchDir dir;
+    const std::string path = dir / "stats.csv";
+    test::write_text(path, old_columns + "\n5,0.2,cpu,77,9\n6,0.25,cpu,78,9\n");
     StatsCsv csv(path, [](int) { return true; });
     ASSERT_EQ(csv.warnings().size(), 1u);
-    EXPECT_EQ(lines_of(path), std::vector<std::string>{stats_csv_header()});
+    EXPECT_NE(csv.warnings()[0].find("2 rows were written with other columns"), std::string::npos)
+        << csv.warnings()[0];
+    EXPECT_NE(csv.warnings()[0].find("dropped columns: retired_column"), std::string::npos);
+    EXPECT_EQ(lines_of(path), (std::vector<std::string>{
+                                  stats_csv_header(), migrate_csv_row("5,0.2,cpu,77", old_columns),
+                                  migrate_csv_row("6,0.25,cpu,78", old_columns)}));
+}
+
+TEST(StatsCsv, AFileThatIsNoStatisticsFileIsAnErrorAndKept) {
+    ScratchDir dir;
+    const std::string path = dir / "stats.csv";
+    test::write_text(path, "name,value\nx,1\n");
+    try {
+        StatsCsv csv(path, [](int) { return true; });
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.loc().path, path);
+        EXPECT_NE(std::string(e.what()).find("is not a reel statistics file"), std::string::npos);
+    }
+    EXPECT_EQ(test::read_text(path), "name,value\nx,1\n");
 }
 
 }  // namespace

@@ -127,9 +127,21 @@ TEST(StatsMerge, RefusesToReplaceStatsCsvUnlessOverwrite) {
     EXPECT_EQ(test::csv_frames(dir / "stats.csv"), (std::vector<int>{0, 1}));
 }
 
+TEST(StatsMerge, ShardFilesOfOtherColumnsAreMigrated) {
+    ScratchDir dir;
+    test::write_text(dir / "stats.shard-0-of-2.csv", "frame,time_s,retired\n0,0,7\n");
+    write_shard(dir, 1, 2, {1});
+    EXPECT_EQ(merge_shard_stats(dir.path().string(), {}).rows, 2);
+    const std::string merged = test::read_text(dir / "stats.csv");
+    EXPECT_EQ(merged.substr(0, merged.find('\n')), stats_csv_header());
+    EXPECT_NE(merged.find("\n" + migrate_csv_row("0,0", "frame,time_s") + "\n"), std::string::npos)
+        << merged;
+    EXPECT_EQ(test::csv_frames(dir / "stats.csv"), (std::vector<int>{0, 1}));
+}
+
 TEST(StatsMerge, ForeignColumnsAndBadRowsNameFileAndLine) {
     ScratchDir dir;
-    test::write_text(dir / "stats.shard-0-of-1.csv", "frame,other\n0,1\n");
+    test::write_text(dir / "stats.shard-0-of-1.csv", "name,other\n0,1\n");
     try {
         merge_shard_stats(dir.path().string(), {});
         FAIL();
