@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <string>
 #include <vector>
 
@@ -19,10 +20,13 @@ namespace reel::test {
 
 class ReelProcess {
   public:
-    // Starts `reel args...`; stdin is /dev/null.
+    // Starts `reel args...`; stdin is /dev/null. With a `wrapper` (a command and its words,
+    // e.g. {"unshare", "--uts", ...}), that command is started, found on PATH, with REEL_BINARY
+    // and `args` after its words.
     ReelProcess(const std::vector<std::string>& args, const std::string& stdout_path,
-                const std::string& stderr_path) {
-        std::vector<std::string> words = {REEL_BINARY};
+                const std::string& stderr_path, const std::vector<std::string>& wrapper = {}) {
+        std::vector<std::string> words = wrapper;
+        words.push_back(REEL_BINARY);
         words.insert(words.end(), args.begin(), args.end());
         std::vector<char*> argv;
         for (std::string& w : words) argv.push_back(w.data());
@@ -34,12 +38,13 @@ class ReelProcess {
                                          O_WRONLY | O_CREAT | O_TRUNC, 0644);
         posix_spawn_file_actions_addopen(&actions, 2, stderr_path.c_str(),
                                          O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        const int err = posix_spawn(&pid_, REEL_BINARY, &actions, nullptr, argv.data(), environ);
+        const int err =
+            posix_spawnp(&pid_, words[0].c_str(), &actions, nullptr, argv.data(), environ);
         posix_spawn_file_actions_destroy(&actions);
-        if (err != 0) throw Error("posix_spawn(" + std::string(REEL_BINARY) + ") failed");
+        if (err != 0) throw Error("posix_spawn(" + words[0] + ") failed");
     }
     ~ReelProcess() {
-        if (pid_ > 0) {
+        if (pid_ > 0 && !ended_) {
             ::kill(pid_, SIGKILL);
             wait();
         }
@@ -49,17 +54,46 @@ class ReelProcess {
 
     void signal(int signal_number) const { ::kill(pid_, signal_number); }
 
+    pid_t pid() const { return pid_; }
+
     // The exit code, or 1000 + the signal that killed the process.
     int wait() {
-        int status = 0;
-        while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+        if (!ended_) {
+            int status = 0;
+            while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+            }
+            end(status);
         }
         pid_ = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + WTERMSIG(status);
+        return code_;
+    }
+
+    // Whether the process has ended, without waiting.
+    bool ended() {
+        int status = 0;
+        if (!ended_ && pid_ > 0 && ::waitpid(pid_, &status, WNOHANG) == pid_) end(status);
+        return ended_;
+    }
+
+    // Waits until the process stops (SIGSTOP) or ends; true when it stopped.
+    bool wait_until_stopped() {
+        int status = 0;
+        while (::waitpid(pid_, &status, WUNTRACED) < 0 && errno == EINTR) {
+        }
+        if (WIFSTOPPED(status)) return true;
+        end(status);
+        return false;
     }
 
   private:
+    void end(int status) {
+        ended_ = true;
+        code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + WTERMSIG(status);
+    }
+
     pid_t pid_ = -1;
+    bool ended_ = false;
+    int code_ = -1;
 };
 
 // Runs `reel args...` to the end and returns its exit code.

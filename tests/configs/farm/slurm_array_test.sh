@@ -109,10 +109,12 @@ munge_socket=$scratch/munge/munge.socket
 
 # --- Cleanup on every exit path ------------------------------------------------------------
 jobid=
+overlap_pid=
 declare -A daemon_pid=()
 cleanup() {
     local rc=$?
     trap - EXIT INT TERM
+    [[ -n $overlap_pid ]] && kill "$overlap_pid" 2>/dev/null || true
     # Jobs first, while slurmd is there to stop their steps; then the daemons.
     if [[ -n $jobid ]]; then
         scancel "$jobid" 2>/dev/null || true
@@ -286,6 +288,12 @@ state=$(task_state $requeued_task)
     fail "task $requeued_task is ${state:-unknown to scontrol}, not RUNNING, after its first frame"
 scontrol requeue "${jobid}_$requeued_task" || fail "scontrol requeue ${jobid}_$requeued_task failed"
 echo "requeued task $requeued_task after its first frame"
+# Its old self goes on beside the requeued task, as on a node that Slurm lost but that still
+# runs: the same shard with --resume into the same folder, started now, outside Slurm. Frame
+# claims must keep the two from rendering a frame twice or losing one.
+"$reel" render "$scratch/job.yaml" --shard "$requeued_task/$tasks" --resume \
+    >"$scratch/logs/overlap.log" 2>&1 &
+overlap_pid=$!
 # A requeued job waits two minutes before it may start again (Slurm sets its BeginTime to now +
 # 120 s); once it is pending, make it eligible at once.
 until [[ $(task_state $requeued_task) == PENDING ]]; do
@@ -325,12 +333,20 @@ per_task=$((frames / tasks))
 interrupted=$(grep -o 'interrupted by SIGTERM: [0-9]* of [0-9]* frames rendered now, [0-9]* left' "$log") ||
     fail "task $requeued_task's first run was not interrupted by SIGTERM with frames left (log: $log)"
 read -r first_done first_left < <(sed -E 's/.*: ([0-9]+) of [0-9]+ .*, ([0-9]+) left/\1 \2/' <<<"$interrupted")
-resumed=$(grep -o "rendered [0-9]* of $per_task frames ([0-9]* skipped" "$log" | tail -n 1) ||
+second_done=$(grep -o "rendered [0-9]* of $per_task frames" "$log" | tail -n 1 | cut -d' ' -f2) ||
     fail "task $requeued_task's second run printed no summary (log: $log)"
-read -r second_done second_skipped < <(sed -E 's/rendered ([0-9]+) of [0-9]+ frames \(([0-9]+) skipped/\1 \2/' <<<"$resumed")
-((second_skipped == first_done && second_done == first_left)) ||
-    fail "task $requeued_task: the first run rendered $first_done frames ($first_left left), the resumed one rendered $second_done and skipped $second_skipped"
-echo "task $requeued_task: $first_done frames before the requeue, $second_done after"
+wait "$overlap_pid" || fail "the render overlapping task $requeued_task failed (log: $scratch/logs/overlap.log)"
+overlap_pid=
+overlap_done=$(grep -o "rendered [0-9]* of $per_task frames" "$scratch/logs/overlap.log" | cut -d' ' -f2) ||
+    fail "the render overlapping task $requeued_task printed no summary (log: $scratch/logs/overlap.log)"
+# Together the three runs rendered each of the shard's frames exactly once.
+rendered_by_all=$(cat "$log" "$scratch/logs/overlap.log" | grep -oE '^frame [0-9]+ \[' | cut -d' ' -f2 | sort -n | tr '\n' ' ')
+shard_frames=$(seq "$requeued_task" "$tasks" $((frames - 1)) | tr '\n' ' ')
+[[ $rendered_by_all == "$shard_frames" ]] ||
+    fail "task $requeued_task's runs and its overlapping old self rendered frames '$rendered_by_all', not each of '$shard_frames' once"
+((first_done + second_done + overlap_done == per_task)) ||
+    fail "task $requeued_task: $first_done frames before the requeue ($first_left left), $second_done after, $overlap_done by its old self: not $per_task"
+echo "task $requeued_task: $first_done frames before the requeue, $second_done after, $overlap_done by its overlapping old self"
 
 # --- The result equals the one-process render -----------------------------------------------
 "$reel" stats merge "$scratch/farm" --frames "0-$((frames - 1))" >"$scratch/logs/merge.log" 2>&1 ||

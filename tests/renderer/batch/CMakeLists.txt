@@ -4,6 +4,7 @@
 reel_add_test_binary(reel_batch_tests
     SOURCES
         exr_writer_test.cpp
+        frame_claim_test.cpp
         frame_loop_batch_test.cpp
         frame_loop_test.cpp
         frame_writer_test.cpp

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "renderer/batch/exr_writer.h"
 #include "renderer/batch/stats_csv.h"
 #include "tests/support/scratch_dir.h"
 
@@ -223,6 +224,47 @@ TEST(FrameLoop, SceneErrorsPointAtTheJob) {
         EXPECT_EQ(e.loc().line, 1);
         EXPECT_NE(std::string(e.what()).find("has no camera 1"), std::string::npos);
     }
+}
+
+}  // namespace
+}  // namespace reel
+
+namespace reel {
+namespace {
+
+// The row a --resume gives back is the lost one with total_ms empty; a row an EXR stores in an
+// older version's columns comes back in this version's.
+TEST(FrameLoop, ResumeRestoresLostRowsAndPreviewsFromTheExrs) {
+    ScratchDir dir;
+    const Job job = small_job(dir);
+    render_job(job, quiet());
+    const fs::path out = dir.path() / "out";
+    const std::vector<std::string> rows = csv_lines(out / "stats.csv");
+    ASSERT_EQ(rows.size(), 3u);
+    test::write_text(out / "stats.csv", rows[0] + "\n" + rows[1] + "\n");
+    fs::remove(out / "frame_0001.png");
+    const FrameLoopSummary s = render_job(job, quiet(false, true));
+    EXPECT_EQ(s.rendered, 0);
+    EXPECT_EQ(s.rows_restored, 1);
+    EXPECT_EQ(s.previews_made, 1);
+    EXPECT_TRUE(fs::exists(out / "frame_0001.png"));
+    std::vector<std::string> lost = fields(rows[2]);
+    lost[5] = "";  // total_ms
+    std::string expected;
+    for (const std::string& f : lost) expected += (expected.empty() ? "" : ",") + f;
+    EXPECT_EQ(csv_lines(out / "stats.csv"), (std::vector<std::string>{rows[0], rows[1], expected}));
+
+    // An EXR from a version with fewer columns.
+    fs::remove(out / "frame_0001.exr");
+    Image image{2, 2, std::vector<float>(16, 0.5f)};
+    write_exr((out / "frame_0001.exr").string(), image,
+              {{kStatsColumnsAttribute, std::string("frame,time_s,triangles")},
+               {kStatsRowAttribute, std::string("1,0.04,99")}},
+              {});
+    test::write_text(out / "stats.csv", rows[0] + "\n" + rows[1] + "\n");
+    render_job(job, quiet(false, true));
+    EXPECT_EQ(csv_lines(out / "stats.csv").back(),
+              migrate_csv_row("1,0.04,99", "frame,time_s,triangles"));
 }
 
 }  // namespace
