@@ -58,6 +58,14 @@ struct Texture {
 // unchanged texture set from a new one by the pointers alone (it uploads texels once).
 using TexturePtr = std::shared_ptr<const Texture>;
 
+// What opening a scene does with a texture whose image cannot be decoded (a corrupt or
+// truncated file, a format stb_image does not read): the job's `textures` key. An error by
+// default, because a frame drawn without its texture looks plausible and nobody notices.
+enum class BrokenTextures {
+    error,  // opening the scene is a reel::Error naming the file and the image
+    skip,   // one warning per image; materials using it draw with their factors alone
+};
+
 struct FrameScene {
     std::vector<Triangle> triangles;          // world space
     std::vector<std::uint32_t> material_ids;  // one per triangle, into materials

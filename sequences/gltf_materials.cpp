@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "kernels/host/error.h"
@@ -48,8 +49,9 @@ glm::vec3 mean_rgb(const Texture& t) {
 
 class MaterialReader {
   public:
-    MaterialReader(const GltfDocument& doc, std::vector<std::string>* warnings)
-        : doc_(doc), model_(doc.model()), warnings_(warnings) {}
+    MaterialReader(const GltfDocument& doc, BrokenTextures broken,
+                   std::vector<std::string>* warnings)
+        : doc_(doc), model_(doc.model()), broken_(broken), warnings_(warnings) {}
 
     Material read(const tinygltf::Material& in, int index) {
         const std::string where = "material " + std::to_string(index);
@@ -61,10 +63,12 @@ class MaterialReader {
         }
         if (pbr.baseColorTexture.index >= 0) {
             check_tex_coord(pbr.baseColorTexture.texCoord, where + " baseColorTexture");
-            m.base_color_texture = base_color_texture(pbr.baseColorTexture.index, where);
+            m.base_color_texture =
+                base_color_texture(pbr.baseColorTexture.index, where + " baseColorTexture");
         }
         double metallic = pbr.metallicFactor, roughness = pbr.roughnessFactor;
-        if (const Texture* t = data_texture(pbr.metallicRoughnessTexture.index, false, where)) {
+        if (const Texture* t = data_texture(pbr.metallicRoughnessTexture.index, false,
+                                            where + " metallicRoughnessTexture")) {
             const glm::vec3 mean = mean_rgb(*t);
             roughness *= mean.g;  // glTF packs roughness in G and metalness in B
             metallic *= mean.b;
@@ -75,7 +79,8 @@ class MaterialReader {
         if (in.emissiveFactor.size() >= 3) {
             emission = {in.emissiveFactor[0], in.emissiveFactor[1], in.emissiveFactor[2]};
         }
-        if (const Texture* t = data_texture(in.emissiveTexture.index, true, where)) {
+        if (const Texture* t =
+                data_texture(in.emissiveTexture.index, true, where + " emissiveTexture")) {
             emission *= glm::dvec3(mean_rgb(*t));
         }
         emission *=
@@ -86,7 +91,8 @@ class MaterialReader {
             ext_number(in.extensions, "KHR_materials_transmission", "transmissionFactor", 0.0);
         const int tt =
             ext_texture(in.extensions, "KHR_materials_transmission", "transmissionTexture");
-        if (const Texture* t = data_texture(tt, false, where)) transmission *= mean_rgb(*t).r;
+        if (const Texture* t = data_texture(tt, false, where + " transmissionTexture"))
+            transmission *= mean_rgb(*t).r;
         m.transmission = static_cast<float>(std::clamp(transmission, 0.0, 1.0));
         m.ior = static_cast<float>(ext_number(in.extensions, "KHR_materials_ior", "ior", 1.5));
         return m;
@@ -114,7 +120,9 @@ class MaterialReader {
         return model_.textures[index];
     }
 
-    // Decodes the image of texture `index`; nothing (with a warning) when that fails.
+    // Decodes the image of texture `index`. An image that cannot be decoded is an Error, or
+    // with BrokenTextures::skip nothing, with one warning per image however many textures
+    // and materials use it (a warning per use would bury the other warnings).
     std::optional<Texture> decode(int index, bool srgb, const std::string& where) {
         const tinygltf::Texture& tex = texture(index, where);
         if (tex.source < 0) {
@@ -122,13 +130,29 @@ class MaterialReader {
                  " has no image reel can read; left out");
             return std::nullopt;
         }
+        // Checked here, not left to decode_gltf_image: a missing image is a broken file,
+        // never a texture to skip.
+        if (tex.source >= static_cast<int>(model_.images.size())) {
+            throw Error(FileLoc{doc_.path()},
+                        where + ": texture " + std::to_string(index) + " uses image " +
+                            std::to_string(tex.source) + ", which does not exist (" +
+                            std::to_string(model_.images.size()) + " images)");
+        }
+        if (broken_images_.count(tex.source) != 0) return std::nullopt;
         try {
             return decode_gltf_image(doc_, tex.source, srgb);
         } catch (const InternalError&) {
             throw;
         } catch (const Error& e) {
-            warn(std::string(e.what()).substr(doc_.path().size() + 2) + "; " + where +
-                 " is drawn without it");
+            // decode_gltf_image names the file first ("<path>: image 0 ..."); keep the rest.
+            const std::string problem = std::string(e.what()).substr(doc_.path().size() + 2);
+            if (broken_ == BrokenTextures::error) {
+                throw Error(FileLoc{doc_.path()},
+                            problem + "; " + where +
+                                " uses it (a job with textures: skip-broken draws without it)");
+            }
+            broken_images_.insert(tex.source);
+            warn(problem + "; drawn without it (first used by " + where + ")");
             return std::nullopt;
         }
     }
@@ -169,11 +193,25 @@ class MaterialReader {
 
     const GltfDocument& doc_;
     const tinygltf::Model& model_;
+    BrokenTextures broken_;
     std::vector<std::string>* warnings_;
+    std::set<int> broken_images_;  // images that failed to decode, each warned about once
     std::vector<TexturePtr> textures_;
     std::map<int, int> slots_;  // glTF texture -> index into textures_ (-1: not decodable)
     std::map<std::pair<int, bool>, std::optional<Texture>> data_;
 };
+
+// Where an image's bytes come from, for messages: its URI, its bufferView, or for a data URI
+// (whose text can be megabytes of base64) only its type and decoded size. tinygltf keeps `uri`
+// for external files only, and sets mimeType from a data URI's header.
+std::string image_source(const tinygltf::Image& in) {
+    if (!in.uri.empty() && in.uri.rfind("data:", 0) != 0) return in.uri;
+    const std::string type = in.mimeType.empty() ? "" : in.mimeType + ", ";
+    const std::string size = std::to_string(in.image.size()) + " bytes";
+    if (in.bufferView >= 0)
+        return "bufferView " + std::to_string(in.bufferView) + ", " + type + size;
+    return "data URI, " + type + size;
+}
 
 }  // namespace
 
@@ -183,9 +221,7 @@ Texture decode_gltf_image(const GltfDocument& doc, int image, bool srgb) {
         throw Error(FileLoc{doc.path()}, "image " + std::to_string(image) + " does not exist");
     }
     const tinygltf::Image& in = model.images[image];
-    const std::string what =
-        "image " + std::to_string(image) +
-        (in.uri.empty() || in.uri.rfind("data:", 0) == 0 ? "" : " (" + in.uri + ")");
+    const std::string what = "image " + std::to_string(image) + " (" + image_source(in) + ")";
     tinygltf::Image decoded;
     const tinygltf::Image* img = &in;
     if (in.as_is || in.width <= 0) {
@@ -193,6 +229,9 @@ Texture decode_gltf_image(const GltfDocument& doc, int image, bool srgb) {
             if (const auto problem = encoded_image_problem(in.image.data(), in.image.size()))
                 throw Error(FileLoc{doc.path()}, what + " " + *problem);
         }
+        // tinygltf keeps the URI of an external file it could not read, with no bytes.
+        if (in.image.empty() && !in.uri.empty())
+            throw Error(FileLoc{doc.path()}, what + " cannot be read (a missing or empty file)");
         std::string err, warn;
         if (in.image.empty() ||
             !tinygltf::LoadImageData(&decoded, image, &err, &warn, 0, 0, in.image.data(),
@@ -238,8 +277,9 @@ Texture decode_gltf_image(const GltfDocument& doc, int image, bool srgb) {
     return t;
 }
 
-GltfMaterials read_gltf_materials(const GltfDocument& doc, std::vector<std::string>* warnings) {
-    MaterialReader reader(doc, warnings);
+GltfMaterials read_gltf_materials(const GltfDocument& doc, std::vector<std::string>* warnings,
+                                  BrokenTextures broken) {
+    MaterialReader reader(doc, broken, warnings);
     GltfMaterials out;
     const std::vector<tinygltf::Material>& all = doc.model().materials;
     for (std::size_t i = 0; i < all.size(); ++i) {

@@ -29,11 +29,13 @@ struct GltfMaterials {
                                        // Material::base_color_texture
 };
 
-// Reads every material. A texture that cannot be decoded (a missing file, a format stb_image
-// does not read) is left out with a warning, as are texCoord sets other than 0 and
-// MIRRORED_REPEAT wrapping (read as REPEAT). Errors (a texture or image index that does not
-// exist) are reel::Error naming the file.
-GltfMaterials read_gltf_materials(const GltfDocument& doc, std::vector<std::string>* warnings);
+// Reads every material. A texture whose image cannot be decoded (a missing file, a corrupt
+// one, a format stb_image does not read) is a reel::Error naming the file, the image and its
+// URI or bufferView; with BrokenTextures::skip it is left out instead, with one warning per
+// image. Texture sets other than TEXCOORD_0 and MIRRORED_REPEAT wrapping (read as REPEAT) are
+// warnings too. A texture or image index that does not exist is always an Error.
+GltfMaterials read_gltf_materials(const GltfDocument& doc, std::vector<std::string>* warnings,
+                                  BrokenTextures broken = BrokenTextures::error);
 
 // Decodes image `image` of the document into linear RGBA floats, row 0 at the top. `srgb`
 // removes the sRGB transfer from R, G and B (colour textures); data textures pass `false`.

@@ -20,7 +20,7 @@ GltfScene GltfScene::open(const std::string& path, const GltfSceneOptions& optio
         throw Error(FileLoc{path},
                     "no triangles in scene " + std::to_string(s.geometry_.tree().scene()));
     }
-    s.materials_ = read_gltf_materials(doc, warnings);
+    s.materials_ = read_gltf_materials(doc, warnings, options.broken_textures);
 
     const bool any = !doc.model().animations.empty();
     if (options.animate && (any || !options.animation.empty())) {

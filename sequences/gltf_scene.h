@@ -33,13 +33,16 @@ struct GltfSceneOptions {
     // of the scene, if any. A chosen camera that is missing, not instanced or orthographic is
     // an error.
     int camera = -1;
+    // A texture that cannot be decoded: an error, or left out with a warning (the job's
+    // `textures`; read_gltf_materials).
+    BrokenTextures broken_textures = BrokenTextures::error;
 };
 
 class GltfScene {
   public:
     // Loads and prepares `path`. Loader and preparation warnings (unsupported extensions,
-    // textures that cannot be decoded, orthographic cameras, ...) are appended to `warnings`
-    // when not null, each once. Errors are reel::Error naming the file; a scene without
+    // textures skipped by options.broken_textures, orthographic cameras, ...) are appended to
+    // `warnings` when not null, each once. Errors are reel::Error naming the file; a scene without
     // triangles is one.
     static GltfScene open(const std::string& path, const GltfSceneOptions& options = {},
                           std::vector<std::string>* warnings = nullptr);

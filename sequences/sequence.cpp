@@ -111,6 +111,7 @@ std::unique_ptr<Sequence> open_sequence(const std::string& spec, const SequenceO
         gltf.animation = options.animation;
         gltf.scene = options.scene;
         gltf.camera = options.camera;
+        gltf.broken_textures = options.broken_textures;
         return open_gltf_sequence(spec, gltf, warnings);
     }
     // Only glTF scenes have animations, scenes to choose from or more than one camera.

@@ -49,17 +49,18 @@ enum class MissingFrames {
 };
 
 // Choices a job makes inside a scene file (the job's `animation`, `gltf_scene`,
-// `camera: {gltf: N}`, `fps` and `frames.missing`); renderer/job/job.h sequence_options() fills
-// them from a job.
+// `camera: {gltf: N}`, `fps`, `frames.missing` and `textures`); renderer/job/job.h
+// sequence_options() fills them from a job.
 struct SequenceOptions {
     std::string animation;  // glTF animation by name or index; "" = the file's first
     int camera = -1;        // glTF camera index; -1 = the scene's first camera, if any
     double fps = 24.0;      // frame f is at time f / fps; OBJ sequences map time back to files
     MissingFrames missing = MissingFrames::error;  // OBJ sequences only
-    // glTF scene by name or index; "" = the file's default scene. Last and with an initialiser,
-    // so positional initialisers ({animation, camera}) keep their meaning and draw no
-    // -Wmissing-field-initializers.
-    std::string scene{};
+    // Fields added later go after these, each with an initialiser, so positional initialisers
+    // ({animation, camera}) keep their meaning and draw no -Wmissing-field-initializers.
+    std::string scene{};  // glTF scene by name or index; "" = the file's default scene
+    // glTF textures that cannot be decoded: an error, or skipped with one warning per image.
+    BrokenTextures broken_textures{BrokenTextures::error};
 };
 
 // Opens a scene spec:

@@ -71,7 +71,11 @@ void gltf_input(const std::uint8_t* data, std::size_t size) {
     const bool binary = size >= 4 && std::string(reinterpret_cast<const char*>(data), 4) == "glTF";
     const std::string path = write_input(binary ? "input.glb" : "input.gltf", data, size);
     try {
-        const GltfScene scene = GltfScene::open(path);
+        // Broken textures skipped, not errors: most fuzzed images are broken, and an error
+        // there would keep the fuzzer out of everything opened after the materials.
+        GltfSceneOptions options;
+        options.broken_textures = BrokenTextures::skip;
+        const GltfScene scene = GltfScene::open(path, options);
         const double d = scene.duration_s();
         for (const double t : {0.0, 0.5 * d, d}) {
             const FrameScene frame = scene.evaluate(t);

@@ -216,6 +216,71 @@ TEST(GltfMaterials, UnsupportedRequiredExtensionIsAnError) {
                   "KHR_draco_mesh_compression");
 }
 
+TEST(GltfMaterials, AnUndecodableTextureIsAnErrorNamingTheFileAndImage) {
+    test::ScratchDir dir;
+    const std::string path = test::write_textured_gltf(
+        dir, "corrupt", std::string(R"({"uri": ")") + test::kCorruptPngUri + "\"}");
+    const std::string e = test::error_text([&] { GltfScene::open(path); });
+    // stb_image's reason sits in the parentheses; the rest is reel's.
+    const std::string head = path + ": image 0 (data URI, image/png, 31 bytes) cannot be decoded (";
+    EXPECT_EQ(e.rfind(head, 0), 0u) << e;
+    const std::string tail =
+        "); material 0 baseColorTexture uses it (a job with textures: skip-broken draws without "
+        "it)";
+    EXPECT_TRUE(e.size() > head.size() + tail.size() &&
+                e.compare(e.size() - tail.size(), tail.size(), tail) == 0)
+        << e;
+    EXPECT_EQ(e.find("base64"), std::string::npos) << e;  // never the URI's text
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+
+    // open_sequence (what a job opens) errs the same by default.
+    EXPECT_EQ(test::error_text([&] { open_sequence(path); }), e);
+
+    // An image in a bufferView is named by its view, an external one by its URI.
+    const std::string png(
+        "\x89PNG\r\n\x1a\n"
+        "this is not a PNG chunk",
+        31);
+    const std::string in_view = test::write_textured_gltf(
+        dir, "in_view", R"({"bufferView": 2, "mimeType": "image/png"})", png);
+    EXPECT_EQ(
+        test::error_text([&] {
+            GltfScene::open(in_view);
+        }).rfind(in_view + ": image 0 (bufferView 2, image/png, 31 bytes) cannot be decoded (", 0),
+        0u);
+    const std::string missing =
+        test::write_textured_gltf(dir, "missing", R"({"uri": "no_such.png"})");
+    EXPECT_EQ(test::error_text([&] { GltfScene::open(missing); }),
+              missing +
+                  ": image 0 (no_such.png) cannot be read (a missing or empty file); material 0 "
+                  "baseColorTexture uses it (a job with textures: skip-broken draws without it)");
+}
+
+TEST(GltfMaterials, SkipBrokenDrawsWithoutTheTextureAndWarnsOncePerImage) {
+    test::ScratchDir dir;
+    const std::string path = test::write_textured_gltf(
+        dir, "corrupt", std::string(R"({"uri": ")") + test::kCorruptPngUri + "\"}");
+    SequenceOptions options;
+    options.broken_textures = BrokenTextures::skip;
+    std::vector<std::string> warnings;
+    const std::unique_ptr<Sequence> seq = open_sequence(path, options, &warnings);
+    // Two materials, two textures, one image: one warning, which names the first user.
+    int about_the_image = 0;
+    for (const std::string& w : warnings) about_the_image += w.find("image 0") != std::string::npos;
+    EXPECT_EQ(about_the_image, 1) << testing::PrintToString(warnings);
+    EXPECT_TRUE(
+        contains(warnings, path + ": image 0 (data URI, image/png, 31 bytes) cannot be decoded ("));
+    EXPECT_TRUE(
+        contains(warnings, "; drawn without it (first used by material 0 baseColorTexture)"));
+
+    const FrameScene f = seq->evaluate(0.0);
+    EXPECT_EQ(f.triangles.size(), 2u);
+    EXPECT_TRUE(f.textures.empty());
+    ASSERT_GE(f.materials.size(), 2u);
+    EXPECT_EQ(f.materials[0].base_color_texture, -1);
+    EXPECT_EQ(f.materials[1].base_color_texture, -1);
+}
+
 TEST(GltfSequence, BoxAnimatedAsASequence) {
     const std::unique_ptr<Sequence> seq =
         open_gltf_sequence(test::data_path("gltf/BoxAnimated/BoxAnimated.glb"));

@@ -118,4 +118,36 @@ inline std::string write_two_scene_gltf(const ScratchDir& dir, const std::string
                           "\n");
 }
 
+// A textured triangle drawn twice, by materials 0 and 1, whose baseColorTextures (textures 0
+// and 1) both show image 0, given as `image_json`. The buffer also holds `image_bytes` (for
+// an image in a bufferView: bufferView 2).
+inline std::string write_textured_gltf(const ScratchDir& dir, const std::string& name,
+                                       const std::string& image_json,
+                                       const std::string& image_bytes = {}) {
+    BinaryBuffer bin;
+    const std::size_t pos = bin.add(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+    const std::size_t uv = bin.add(std::vector<float>{0, 0, 1, 0, 0, 1});
+    std::vector<BufferView> views = {{pos, 36}, {uv, 24}};
+    // glTF wants byteLength >= 1, so the image's view only when there are bytes.
+    if (!image_bytes.empty())
+        views.push_back({bin.add(std::vector<char>(image_bytes.begin(), image_bytes.end())),
+                         image_bytes.size()});
+    return write_gltf(dir, name, bin, buffer_views(views) + R"(,
+"accessors": [
+  {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+  {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"}],
+"images": [)" + image_json + R"(],
+"textures": [{"source": 0}, {"source": 0}],
+"materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}},
+              {"pbrMetallicRoughness": {"baseColorTexture": {"index": 1}}}],
+"meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "material": 0},
+                           {"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "material": 1}]}],
+"nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]
+)");
+}
+
+// A data URI of the PNG signature and then 23 bytes that are no chunk: 31 bytes (issue 26).
+inline constexpr const char* kCorruptPngUri =
+    "data:image/png;base64,iVBORw0KGgp0aGlzIGlzIG5vdCBhIFBORyBjaHVuaw==";
+
 }  // namespace reel::test
