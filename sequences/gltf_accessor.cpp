@@ -14,6 +14,12 @@ namespace {
 
 static_assert(std::endian::native == std::endian::little, "glTF buffers are little-endian");
 
+// The most values (elements times components) an accessor without a bufferView may stand for:
+// 1 GiB of floats. Its elements are zeros that the file does not hold (glTF 2.0 section
+// 3.6.2.3), so nothing else bounds its count: a count of 2^31 in a few bytes of JSON would
+// make reel fill 24 GiB for a VEC3, and a larger one overflows the sparse ranges' sizes.
+constexpr std::size_t kMaxZeroFilledValues = std::size_t{1} << 28;
+
 [[noreturn]] void fail(const std::string& file, int accessor, const std::string& what) {
     throw Error(FileLoc{file}, "accessor " + std::to_string(accessor) + ": " + what);
 }
@@ -205,6 +211,12 @@ std::vector<T> read_flat(const tinygltf::Model& model, int index, const std::str
         if (count - 1 > (SIZE_MAX - e.size) / stride) fail(file, index, "count is too large");
         const std::size_t length = stride * (count - 1) + e.size;
         base = view_bytes(model, a.bufferView, a.byteOffset, length, file, index, "data");
+    }
+    if (base == nullptr && count > kMaxZeroFilledValues / e.components) {
+        fail(file, index,
+             "count " + std::to_string(count) +
+                 " is too large for an accessor without a bufferView (at most " +
+                 std::to_string(kMaxZeroFilledValues / e.components) + " elements of this type)");
     }
     std::vector<T> out(count * e.components, T{});
     if (base != nullptr) {

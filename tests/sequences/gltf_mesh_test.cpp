@@ -302,5 +302,73 @@ TEST(GltfMesh, ErrorsNameTheFile) {
     }
 }
 
+// Sizes and offsets from the file that overflow 32-bit (or, multiplied, 64-bit) arithmetic
+// must end in an error naming the file and the accessor, not in a crash, a huge allocation or
+// a read past the buffer (issue 26).
+TEST(GltfMesh, HugeCountsOffsetsAndStridesAreErrors) {
+    test::ScratchDir dir;
+    test::BinaryBuffer bin;
+    bin.add(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});  // 36 bytes
+    const std::string draw =
+        R"("meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+"nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]
+)";
+
+    // count near 2^31 over a 36-byte view: 12 * (2^31 - 2) + 12 bytes.
+    const std::string count =
+        test::write_gltf(dir, "count", bin, test::buffer_views({{0, 36}}) + R"(,
+"accessors": [{"bufferView": 0, "componentType": 5126, "count": 2147483647, "type": "VEC3"}],
+)" + draw);
+    EXPECT_EQ(
+        error_of(count),
+        count + ": accessor 0: data needs bytes 0..25769803764 of bufferView 0, which has 36");
+
+    // The same count with no bufferView stands for zeros the file does not hold.
+    const std::string zeros = test::write_gltf(dir, "zeros", bin, R"(
+"accessors": [{"componentType": 5126, "count": 2147483647, "type": "VEC3"}],
+)" + draw);
+    EXPECT_EQ(error_of(zeros),
+              zeros +
+                  ": accessor 0: count 2147483647 is too large for an accessor without a "
+                  "bufferView (at most 89478485 elements of this type)");
+
+    // A bufferView offset near 2^32 (byteOffset + byteLength wraps in 32 bits).
+    const std::string offset = test::write_gltf(dir, "offset", bin, R"(
+"bufferViews": [{"buffer": 0, "byteOffset": 4294967290, "byteLength": 36}],
+"accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
+)" + draw);
+    EXPECT_EQ(error_of(offset),
+              offset + ": accessor 0: bufferView 0 lies outside its buffer (36 bytes)");
+
+    // byteStride 16 for three VEC3 floats: the last one ends at byte 44 of a 36-byte view.
+    const std::string stride =
+        test::write_gltf(dir, "stride", bin, test::buffer_views({{0, 36, 16}}) + R"(,
+"accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
+)" + draw);
+    EXPECT_EQ(error_of(stride),
+              stride + ": accessor 0: data needs bytes 0..44 of bufferView 0, which has 36");
+
+    for (const std::string& path : {count, zeros, offset, stride})
+        EXPECT_EQ(error_of(path).find('\n'), std::string::npos) << path;
+}
+
+TEST(GltfMesh, AMorphTargetShorterThanItsPositionsIsAnError) {
+    test::ScratchDir dir;
+    test::BinaryBuffer bin;
+    const std::size_t base = bin.add(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+    const std::size_t delta = bin.add(std::vector<float>{0, 0, 2, 0, 0, 2});  // 2 of 3 vertices
+    const std::string path = test::write_gltf(dir, "short_morph", bin,
+                                              test::buffer_views({{base, 36}, {delta, 24}}) + R"(,
+"accessors": [
+  {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+  {"bufferView": 1, "componentType": 5126, "count": 2, "type": "VEC3"}],
+"meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "targets": [{"POSITION": 1}]}],
+            "weights": [0.5]}],
+"nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]
+)");
+    EXPECT_EQ(error_of(path),
+              path + ": mesh 0 primitive 0: morph target 0 POSITION has 2 elements, expected 3");
+}
+
 }  // namespace
 }  // namespace reel
