@@ -71,11 +71,6 @@ int first_bad_face_line(const std::string& path, std::size_t total_vertices, std
     return 0;
 }
 
-// tinyobjloader reads a coordinate it cannot parse ("zero", "nan", "NaN") as 0 or NaN without a
-// word, and one beyond float range (1e39) as Inf; reel re-reads the vertex lines and names the
-// first such line. strtod would accept "nan" and "inf", so those are refused by name.
-// Throws Error(file:line) for the first `v` line with a coordinate that is not a finite float,
-// or with fewer than three coordinates.
 // The whitespace-separated words of `line`, up to a '#' comment.
 std::vector<std::string_view> words_of(std::string_view line) {
     std::vector<std::string_view> words;
@@ -111,11 +106,22 @@ Coordinate parse_coordinate(std::string_view word) {
     return Coordinate::finite;
 }
 
-void check_vertex_lines(const std::string& path) {
+// tinyobjloader reads a coordinate it cannot parse ("zero", "nan", "NaN") as 0 or NaN without a
+// word, and one beyond float range (1e39) as Inf; reel re-reads the vertex lines and names the
+// first such line. strtod would accept "nan" and "inf", so those are refused by name.
+// Throws Error(file:line) for the first `v` line with a coordinate that is not a finite float,
+// or with fewer than three coordinates.
+// Also throws for the first `f` line with fewer than three corners: tinyobjloader drops such a
+// face with a "Degenerated face found" that names neither the file's line nor the face, and a
+// mesh then renders with a hole (or fails with "no triangles") and nothing to go on.
+void check_vertex_and_face_lines(const std::string& path) {
     std::ifstream in(path);
     std::string line;
     for (int line_number = 1; std::getline(in, line); ++line_number) {
         const std::vector<std::string_view> words = words_of(line);
+        if (!words.empty() && words[0] == "f" && words.size() < 4)
+            throw Error(FileLoc{path, line_number}, "a face needs at least 3 vertices (got " +
+                                                        std::to_string(words.size() - 1) + ")");
         if (words.empty() || words[0] != "v") continue;
         for (std::size_t k = 1; k < words.size(); ++k) {
             const std::string word(words[k]);
@@ -171,7 +177,7 @@ ParsedObj parse_obj(const std::string& path, std::vector<std::string>* warnings)
         throw Error(loc, "cannot parse OBJ: " + (message.empty() ? "unknown error" : message));
     }
 
-    check_vertex_lines(path);
+    check_vertex_and_face_lines(path);
     obj.vertex_count = obj.attrib.vertices.size() / 3;
     const std::vector<std::string> messages = split_messages(warn + "\n" + err);
     for (const std::string& m : messages) {

@@ -13,9 +13,9 @@
 namespace reel {
 
 // Loads `path`. Errors (reel::Error, message starting with the path): missing or unreadable
-// file, parse errors, a face vertex index out of range, no triangles. tinyobjloader's warnings
-// (e.g. a missing .mtl) are appended to `warnings`, one per line, when it is not null; the
-// library never prints.
+// file, parse errors, a face vertex index out of range, a face of fewer than 3 vertices, no
+// triangles. tinyobjloader's warnings (e.g. a missing .mtl) are appended to `warnings`, one
+// per line, when it is not null; the library never prints.
 std::vector<Triangle> load_obj_triangles(const std::string& path,
                                          std::vector<std::string>* warnings = nullptr);
 

@@ -100,6 +100,17 @@ TEST(ObjMesh, FaceIndexOutOfRangeNamesFileAndLine) {
               negative + ":4: face vertex index -4 out of range (3 vertices defined so far)");
 }
 
+// tinyobjloader drops such a face with an unlocated "Degenerated face found"; reel names the
+// line, also when other faces would still make a mesh.
+TEST(ObjMesh, AFaceOfTwoVerticesNamesFileAndLine) {
+    test::ScratchDir dir;
+    const std::string two = dir.write("two.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2\n");
+    EXPECT_EQ(error_of(two), two + ":5: a face needs at least 3 vertices (got 2)");
+    EXPECT_EQ(test::error_text([&] { load_obj_scene(two); }), error_of(two));
+    const std::string one = dir.write("one.obj", "v 0 0 0\nv 1 0 0\nf 1\n");
+    EXPECT_EQ(error_of(one), one + ":3: a face needs at least 3 vertices (got 1)");
+}
+
 TEST(ObjMesh, ParseErrorsAndEmptyFilesNameThePath) {
     test::ScratchDir dir;
     const std::string zero = dir.write("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n");
