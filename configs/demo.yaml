@@ -23,6 +23,10 @@ frames: {start: 0, end: 47, step: 1}   # inclusive; 48 frames = the clip's 2 s l
 # nearest earlier file with `missing: hold` (said in the log), e.g.
 # frames: {start: 1, end: 120, missing: hold}
 fps: 24                        # frame f shows the scene at time f / fps seconds
+# glTF only: a texture whose image cannot be decoded (corrupt, truncated, missing, a format
+# reel does not read) stops the job naming the file and the image (the default, error), or is
+# left out with one warning per image and its materials drawn with their factors alone:
+# textures: skip-broken
 
 # No camera key: the clip's own camera (swaying around the scene) is used. An explicit one:
 # camera: {position: [0, 3.3, 9.6], look_at: [0, 1.1, 0], up: [0, 1, 0], fov_y: 40}

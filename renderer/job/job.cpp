@@ -292,6 +292,10 @@ Job parse_document(YAML::Node root, const std::string& path,
             job.gltf_scene_name = r.get_string(n, "gltf_scene");
     }
     if (const YAML::Node n = root["fps"]) job.fps = r.get_double(n, "fps", 1e-3, 1e4);
+    if (const YAML::Node n = root["textures"])
+        job.broken_textures = r.get_choice(n, "textures", {"error", "skip-broken"}) == "skip-broken"
+                                  ? BrokenTextures::skip
+                                  : BrokenTextures::error;
 
     const JobParser p(r, root);
     p.frames(job.frames, job.missing_frames);
@@ -372,6 +376,7 @@ SequenceOptions sequence_options(const Job& job) {
     options.camera = job.camera.gltf.value_or(-1);
     options.fps = job.fps;
     options.missing = job.missing_frames;
+    options.broken_textures = job.broken_textures;
     return options;
 }
 

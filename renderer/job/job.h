@@ -74,6 +74,9 @@ struct Job {
     // the nearest earlier file (hold). Not in FrameRange, so --frames keeps it.
     MissingFrames missing_frames = MissingFrames::error;
     double fps = 24.0;  // frame f is evaluated at time f / fps seconds
+    // textures: a glTF texture that cannot be decoded stops the job (error), or is left out
+    // with one warning per image (skip-broken).
+    BrokenTextures broken_textures = BrokenTextures::error;
     JobCamera camera;
     RenderSettings render;      // image.{width,height,spp} and render.{max_depth,...}
     std::vector<Light> lights;  // added to the scene's own lights; cone angles in radians
@@ -100,7 +103,7 @@ FrameRange parse_frame_range(const std::string& text, const std::string& source 
 
 // What the job chooses inside its scene, for open_sequence(job.scene, ...): the animation
 // (index 0 as "", the sequence's default), the glTF scene ("" when unset), camera: {gltf: N},
-// fps and frames.missing.
+// fps, frames.missing and textures.
 SequenceOptions sequence_options(const Job& job);
 
 // The frame numbers to render: job.frames, with a missing end taken from the scene's length

@@ -14,9 +14,9 @@
 namespace reel::job_schema {
 
 // The schema: the keys allowed in each mapping. `lights` is a list of kLightKeys maps.
-inline constexpr const char* kTopKeys[] = {"scene",  "animation", "gltf_scene", "frames",
-                                           "fps",    "camera",    "image",      "render",
-                                           "lights", "bvh",       "device",     "output"};
+inline constexpr const char* kTopKeys[] = {
+    "scene", "animation", "gltf_scene", "frames", "fps",    "textures", "camera",
+    "image", "render",    "lights",     "bvh",    "device", "output"};
 inline constexpr const char* kFrameKeys[] = {"start", "end", "step", "missing"};
 inline constexpr const char* kCameraKeys[] = {"gltf", "position", "look_at", "up", "fov_y"};
 inline constexpr const char* kImageKeys[] = {"width", "height", "spp"};

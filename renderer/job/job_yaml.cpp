@@ -47,6 +47,8 @@ std::string job_to_yaml(const Job& job) {
     out << YAML::Key << "missing" << YAML::Value
         << (job.missing_frames == MissingFrames::hold ? "hold" : "error") << YAML::EndMap;
     out << YAML::Key << "fps" << YAML::Value << job.fps;
+    out << YAML::Key << "textures" << YAML::Value
+        << (job.broken_textures == BrokenTextures::skip ? "skip-broken" : "error");
 
     out << YAML::Key << "camera" << YAML::Value;
     if (!job.camera.gltf && !job.camera.pose) out << YAML::Flow;

@@ -488,6 +488,28 @@ TEST(Job, FramesMissingChoosesErrorOrHold) {
     EXPECT_EQ(sequence_options(job).missing, MissingFrames::hold);
 }
 
+TEST(Job, TexturesChoosesErrorOrSkipBroken) {
+    EXPECT_EQ(job_of("scene: builtin:demo\n").broken_textures, BrokenTextures::error);
+    EXPECT_EQ(sequence_options(job_of("scene: builtin:demo\n")).broken_textures,
+              BrokenTextures::error);
+    const Job skip = job_of("scene: builtin:demo\ntextures: skip-broken\n");
+    EXPECT_EQ(skip.broken_textures, BrokenTextures::skip);
+    EXPECT_EQ(sequence_options(skip).broken_textures, BrokenTextures::skip);
+    EXPECT_EQ(job_of("scene: builtin:demo\ntextures: error\n").broken_textures,
+              BrokenTextures::error);
+    EXPECT_EQ(job_of(kDemo, {"textures=skip-broken"}).broken_textures, BrokenTextures::skip);
+    EXPECT_EQ(job_error("scene: builtin:demo\ntextures: skip\n"),
+              "/jobs/job.yaml:2:11: textures: must be one of error, skip-broken (got 'skip')");
+    EXPECT_EQ(job_error("scene: builtin:demo\ntextures: skip-brokn\n"),
+              "/jobs/job.yaml:2:11: textures: must be one of error, skip-broken (got "
+              "'skip-brokn'); did you mean 'skip-broken'?");
+    // The dry run prints the key, and it parses back.
+    const std::string yaml = job_to_yaml(skip);
+    EXPECT_NE(yaml.find("textures: skip-broken\n"), std::string::npos) << yaml;
+    EXPECT_EQ(parse_job(yaml, "/elsewhere/job.yaml").broken_textures, BrokenTextures::skip);
+    EXPECT_NE(job_to_yaml(job_of(kDemo)).find("textures: error\n"), std::string::npos);
+}
+
 TEST(Job, SequenceOptionsCarryTheJobsChoices) {
     const Job job = job_of("scene: builtin:demo\nanimation: 2\nfps: 30\ncamera: {gltf: 1}\n");
     const SequenceOptions o = sequence_options(job);
