@@ -1,11 +1,11 @@
 #include "renderer/golden/golden.h"
 
-
 #include <algorithm>
 #include <ctime>
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 #include <system_error>
 
 #include "kernels/host/error.h"
@@ -42,13 +42,27 @@ Job load_with(const std::string& job_path, const std::vector<std::string>& sets,
     return job;
 }
 
-FrameLoopOptions loop_options(bool quiet, bool tty, std::FILE* log, bool overwrite) {
+FrameLoopOptions loop_options(bool quiet, bool tty, std::FILE* log, std::FILE* warnings,
+                              bool overwrite) {
     FrameLoopOptions o;
     o.quiet = quiet;
     o.tty = tty;
     o.log = log;
+    o.warnings = warnings;
     o.overwrite = overwrite;
     return o;
+}
+
+// The job's sequence, its warnings printed to `out` once each, as `reel render` prints them: a
+// goldens record or check of a scene that lost a texture (textures: skip-broken) or an
+// extension must say so, or the goldens pin a wrong picture without a word.
+std::unique_ptr<Sequence> open_sequence_saying_warnings(const Job& job, std::FILE* out) {
+    std::vector<std::string> warnings;
+    std::unique_ptr<Sequence> sequence = open_job_sequence(job, &warnings);
+    std::set<std::string> said;
+    for (const std::string& w : warnings)
+        if (out != nullptr && said.insert(w).second) std::fprintf(out, "warning: %s\n", w.c_str());
+    return sequence;
 }
 
 bool is_empty_folder(const fs::path& dir) {
@@ -126,7 +140,7 @@ GoldenRecordResult record_goldens(const GoldenRecordOptions& o) {
                     "); give an empty or new folder, or pass --overwrite to record into it");
     }
     Job job = load_with(o.job, o.sets, o.frames);
-    const std::unique_ptr<Sequence> sequence = open_job_sequence(job);
+    const std::unique_ptr<Sequence> sequence = open_sequence_saying_warnings(job, o.warnings);
     const std::vector<int> frames = job_frame_list(job, sequence->duration_s());
     if (frames.empty()) throw Error(o.job + ": the job has no frames to record");
 
@@ -137,7 +151,7 @@ GoldenRecordResult record_goldens(const GoldenRecordOptions& o) {
     if (ec) throw Error(dir + ": cannot create the folder: " + ec.message());
     const TemporaryFolder staging((fs::path(dir) / ".record-XXXXXX").string());
     job.output.dir = staging.path();
-    FrameLoopOptions loop = loop_options(o.quiet, o.tty, o.log, false);
+    FrameLoopOptions loop = loop_options(o.quiet, o.tty, o.log, o.warnings, false);
     loop.stop = o.stop;
     const FrameLoopSummary summary = render_job(job, *sequence, loop);
     if (summary.stop_signal != 0)
@@ -201,7 +215,7 @@ GoldenCheckResult check_goldens(const GoldenCheckOptions& o) {
     sets.insert(sets.end(), o.sets.begin(), o.sets.end());
     Job job = load_with(o.job, sets, o.frames);
     if (o.frames.empty()) job.frames = m.frames;
-    const std::unique_ptr<Sequence> sequence = open_job_sequence(job);
+    const std::unique_ptr<Sequence> sequence = open_sequence_saying_warnings(job, o.warnings);
     const std::vector<int> frames = job_frame_list(job, sequence->duration_s());
     // Before rendering: frames the record does not hold, or a golden folder that lost a
     // frame, fail now, not after the render.
@@ -231,7 +245,7 @@ GoldenCheckResult check_goldens(const GoldenCheckOptions& o) {
     std::error_code ec;
     fs::create_directories(job.output.dir, ec);
     if (ec) throw Error(job.output.dir + ": cannot create the folder: " + ec.message());
-    FrameLoopOptions loop = loop_options(o.quiet, o.tty, o.log, false);
+    FrameLoopOptions loop = loop_options(o.quiet, o.tty, o.log, o.warnings, false);
     loop.stop = o.stop;
     const FrameLoopSummary summary = render_job(job, *sequence, loop);
     if (summary.stop_signal != 0) throw Error("interrupted: the check did not finish");

@@ -36,6 +36,9 @@ struct GoldenRecordOptions {
     bool quiet = false;
     bool tty = false;
     std::FILE* log = stdout;
+    // "warning: ..." lines, as `reel render` prints them: the scene's (each once), the device
+    // fallback. Null: none.
+    std::FILE* warnings = stderr;
 };
 
 struct GoldenRecordResult {
@@ -63,6 +66,7 @@ struct GoldenCheckOptions {
     bool quiet = false;
     bool tty = false;
     std::FILE* log = stdout;
+    std::FILE* warnings = stderr;  // as for record
 };
 
 struct GoldenCheckResult {

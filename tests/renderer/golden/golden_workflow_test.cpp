@@ -12,9 +12,11 @@
 
 #include "renderer/golden/golden.h"
 #include "renderer/version.h"
+#include "tests/support/captured_file.h"
 #include "tests/support/demo_job.h"
 #include "tests/support/error_text.h"
 #include "tests/support/scratch_dir.h"
+#include "tests/support/tiny_gltf_writer.h"
 
 namespace reel {
 namespace {
@@ -236,6 +238,47 @@ TEST_F(GoldenWorkflow, TheCheckRendersOnlyIntoAnEmptyFolder) {
                   ": is not empty; give an empty or new folder for the check's "
                   "render");
     EXPECT_EQ(test::read_text(dir_ / "check/keep.txt"), "mine");
+}
+
+// Goldens of a scene that lost a texture (textures: skip-broken) must say so, once, as
+// `reel render` does: recorded silently, they would pin the wrong picture (issue 26).
+TEST_F(GoldenWorkflow, RecordAndCheckPrintTheScenesWarningsOnce) {
+    const std::string scene = test::write_textured_gltf(
+        dir_, "corrupt", std::string(R"({"uri": ")") + test::kCorruptPngUri + "\"}");
+    job_ = dir_.write("textured.yaml", "scene: " + scene +
+                                           "\ntextures: skip-broken\nframes: {start: 0, end: 0}\n"
+                                           "image: {width: 8, height: 8, spp: 1}\n");
+    const std::string expected =
+        "warning: " + scene + ": image 0 (data URI, image/png, 31 bytes) cannot be decoded (";
+    auto expect_one_warning = [&](const std::string& text) {
+        EXPECT_EQ(text.rfind(expected, 0), 0u) << text;
+        EXPECT_EQ(text.find("warning:", 1), std::string::npos) << text;  // once, two materials
+        EXPECT_EQ(text.back(), '\n') << text;
+    };
+
+    const test::CapturedFile recorded;
+    GoldenRecordOptions r;
+    r.job = job_;
+    r.dir = goldens_;
+    r.quiet = true;
+    r.warnings = recorded.get();
+    record_goldens(r);
+    expect_one_warning(recorded.text());
+
+    const test::CapturedFile checked;
+    GoldenCheckOptions c = check_options();
+    c.warnings = checked.get();
+    EXPECT_TRUE(check_goldens(c).comparison.passed());
+    expect_one_warning(checked.text());
+
+    // Without skip-broken the record fails before rendering, naming the image.
+    GoldenRecordOptions strict = r;
+    strict.dir = dir_ / "strict";
+    strict.sets = {"textures=error"};
+    EXPECT_NE(error_text([&] {
+                  record_goldens(strict);
+              }).find(scene + ": image 0 (data URI, image/png, 31 bytes) cannot be decoded ("),
+              std::string::npos);
 }
 
 }  // namespace
