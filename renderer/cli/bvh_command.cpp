@@ -4,6 +4,9 @@
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "bvh/builder.h"
 #include "bvh/tree_hash.h"
@@ -30,7 +33,13 @@ struct BvhOptions {
 
 void run_bvh(const BvhOptions& o) {
     o.settings.validate();
-    const std::vector<Triangle> triangles = load_triangles(o.mesh);
+    // The loader's warnings (a missing .mtl, glTF extensions reel ignores) go to stderr, each
+    // once, as `reel render` prints them; stdout stays the report (or its JSON).
+    std::vector<std::string> warnings;
+    const std::vector<Triangle> triangles = load_triangles(o.mesh, 0.0, &warnings);
+    std::set<std::string> said;
+    for (const std::string& w : warnings)
+        if (said.insert(w).second) std::fprintf(stderr, "warning: %s\n", w.c_str());
     std::unique_ptr<ClContext> cl;
     if (builder_needs_device(o.builder)) {
         cl = std::make_unique<ClContext>(DeviceRequest(parse_device_type(o.device), o.platform));
