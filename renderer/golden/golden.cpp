@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <set>
 #include <system_error>
 
 #include "kernels/host/error.h"
@@ -59,9 +58,7 @@ FrameLoopOptions loop_options(bool quiet, bool tty, std::FILE* log, std::FILE* w
 std::unique_ptr<Sequence> open_sequence_saying_warnings(const Job& job, std::FILE* out) {
     std::vector<std::string> warnings;
     std::unique_ptr<Sequence> sequence = open_job_sequence(job, &warnings);
-    std::set<std::string> said;
-    for (const std::string& w : warnings)
-        if (out != nullptr && said.insert(w).second) std::fprintf(out, "warning: %s\n", w.c_str());
+    print_scene_warnings(warnings, out);
     return sequence;
 }
 
