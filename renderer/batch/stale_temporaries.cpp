@@ -12,6 +12,8 @@
 #include <set>
 #include <system_error>
 
+#include "renderer/batch/file_lock.h"
+
 namespace reel {
 namespace {
 
@@ -19,16 +21,6 @@ namespace fs = std::filesystem;
 
 // Whether process `pid` exists on this machine. EPERM means it exists under another user.
 bool process_exists(long pid) { return pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM); }
-
-// Whether some open file still holds `path`'s writer lock. A file that cannot be opened counts
-// as unlocked: removing it then fails with its own reason.
-bool locked_by_a_writer(const std::string& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return false;
-    const bool locked = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
-    ::close(fd);
-    return locked;
-}
 
 }  // namespace
 
@@ -93,7 +85,7 @@ StaleTemporaries remove_stale_temporaries(const std::vector<std::string>& target
                                       ", which this machine cannot see");
             } else if (process_exists(name.pid)) {
                 result.kept.push_back(path + ": left alone, " + writer + " is still running");
-            } else if (locked_by_a_writer(path)) {
+            } else if (lock_is_held(path)) {
                 result.kept.push_back(path + ": left alone, a live writer holds it (" + writer +
                                       " in another PID namespace?)");
             } else if (fs::remove(path, ec); !ec) {

@@ -26,8 +26,11 @@ PlotSeries series_of(const CsvTable& stats, const char* column, const char* titl
     s.title = title;
     // Points alone would hide the trend of a long render; points make a short one readable.
     s.style = stats.row_count() > 100 ? "lines" : "linespoints";
+    // An empty cell is a value the row does not have: a column added after an older reel wrote
+    // the row (migrated rows, stats_csv.h). It is left out of the line, not drawn as 0.
     for (std::size_t row = 0; row < stats.row_count(); ++row)
-        s.points.emplace_back(stats.number(row, "frame"), stats.number(row, column));
+        if (!stats.cell(row, column).empty())
+            s.points.emplace_back(stats.number(row, "frame"), stats.number(row, column));
     return s;
 }
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "renderer/batch/stats_csv.h"
 #include "tests/support/error_text.h"
 #include "tests/support/scoped_env.h"
@@ -52,6 +54,21 @@ TEST(StatsPlot, StagesBuildTraceAndTrianglesOnTheSecondAxis) {
     EXPECT_EQ(spec.series[2].points,
               (std::vector<std::pair<double, double>>{{0, 3}, {2, 5}, {4, 7}, {6, 9}}));
     EXPECT_EQ(spec.series[4].points.back(), (std::pair<double, double>{6, 1600}));
+}
+
+TEST(StatsPlot, EmptyCellsOfMigratedRowsAreLeftOut) {
+    ScratchDir dir;
+    const std::string path = write_stats(dir);
+    // A row an older reel wrote, without the per-stage columns: they come back empty.
+    StatsCsv(path, [](int) {
+        return true;
+    }).restore(migrate_csv_row("8,0.3,1800,9.5,58.0", "frame,time_s,triangles,build_ms,trace_ms"));
+    const PlotSpec spec = stats_plot_spec(CsvTable::read(path), "t");
+    for (const PlotSeries& s : spec.series) {
+        const bool has_frame_8 = std::any_of(s.points.begin(), s.points.end(),
+                                             [](const auto& p) { return p.first == 8; });
+        EXPECT_EQ(has_frame_8, s.title.rfind("build: ", 0) != 0) << s.title;
+    }
 }
 
 TEST(StatsPlot, WritesAPngFromARealStatsCsv) {
