@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <set>
 #include <utility>
 
 #include "kernels/host/error.h"
@@ -102,6 +103,22 @@ std::string Sequence::description() const {
 
 FrameScene Sequence::evaluate_posed(double, RigPose&) const {
     throw InternalError("evaluate_posed() called on a sequence without a rig: " + description());
+}
+
+void print_scene_warnings(const std::vector<std::string>& warnings, std::FILE* out) {
+    if (!out) return;
+    std::set<std::string> printed;
+    for (const std::string& w : warnings)
+        if (printed.insert(w).second) std::fprintf(out, "warning: %s\n", w.c_str());
+    std::fflush(out);
+}
+
+std::unique_ptr<Sequence> open_sequence_warning_on_stderr(const std::string& spec,
+                                                          const SequenceOptions& options) {
+    std::vector<std::string> warnings;
+    std::unique_ptr<Sequence> sequence = open_sequence(spec, options, &warnings);
+    print_scene_warnings(warnings, stderr);
+    return sequence;
 }
 
 std::unique_ptr<Sequence> open_sequence(const std::string& spec, const SequenceOptions& options,

@@ -3,6 +3,7 @@
 // sees only this interface, so glTF animations, per-frame OBJ sequences, procedural clips and
 // plain static meshes are rendered by the same frame loop.
 
+#include <cstdio>
 #include <memory>
 #include <span>
 #include <string>
@@ -80,6 +81,15 @@ struct SequenceOptions {
 std::unique_ptr<Sequence> open_sequence(const std::string& spec,
                                         const SequenceOptions& options = {},
                                         std::vector<std::string>* warnings = nullptr);
+
+// The warnings of opening a scene (each names its file) as "warning: ..." lines on `out`, each
+// once: what every command that opens a scene prints. Nothing when `out` is null.
+void print_scene_warnings(const std::vector<std::string>& warnings, std::FILE* out);
+
+// open_sequence() with its warnings printed to stderr: for the commands that have no other
+// place for them (`reel bench`).
+std::unique_ptr<Sequence> open_sequence_warning_on_stderr(const std::string& spec,
+                                                          const SequenceOptions& options = {});
 
 // A camera that looks at the centre of the triangles' bounds from the front-right and above,
 // just far enough that the whole box fits `fov_y` and a 16:9 image, with a 10% margin. Used for

@@ -209,14 +209,6 @@ std::unique_ptr<Sequence> open_job_sequence(const Job& job, std::vector<std::str
     }
 }
 
-void print_scene_warnings(const std::vector<std::string>& warnings, std::FILE* out) {
-    if (!out) return;
-    std::set<std::string> printed;
-    for (const std::string& w : warnings)
-        if (printed.insert(w).second) std::fprintf(out, "warning: %s\n", w.c_str());
-    std::fflush(out);
-}
-
 FrameLoopSummary render_job(const Job& job, const FrameLoopOptions& options) {
     std::vector<std::string> scene_warnings;
     const std::unique_ptr<Sequence> sequence = open_job_sequence(job, &scene_warnings);

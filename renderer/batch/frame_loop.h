@@ -83,9 +83,6 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
 // (it is still writing the frame's preview or row). What output.movie waits for.
 std::vector<int> unfinished_frames(const Job& job, const std::vector<int>& frames);
 
-// The warnings of opening a scene (each names its file), as "warning: ..." lines, each once.
-void print_scene_warnings(const std::vector<std::string>& warnings, std::FILE* out);
-
 // open_sequence(job.scene) with the job's animation and camera choice, and errors located at
 // the job's `scene` key.
 std::unique_ptr<Sequence> open_job_sequence(const Job& job,

@@ -73,7 +73,7 @@ void run_build_bench(const BuildBenchOptions& o) {
     o.settings.validate();
     ClContext cl(DeviceRequest(parse_device_type(o.device), o.platform));
     if (!cl.warning().empty()) std::fprintf(stderr, "warning: %s\n", cl.warning().c_str());
-    const std::unique_ptr<Sequence> sequence = open_sequence(o.scene);
+    const std::unique_ptr<Sequence> sequence = open_sequence_warning_on_stderr(o.scene);
     const std::vector<int> frames = frame_list(o, sequence->duration_s());
     std::filesystem::create_directories(o.out);
     const DeviceLimits limits = write_machine_csv(cl, o.out);

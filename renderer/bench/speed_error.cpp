@@ -50,7 +50,7 @@ WorkPerRay work_per_ray(const TraceStats& s, const BuildSettings& b) {
 }
 
 void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
-    const FrameScene scene = open_sequence(o.bvh_scene)->evaluate(0.0);
+    const FrameScene scene = open_sequence_warning_on_stderr(o.bvh_scene)->evaluate(0.0);
     const int n = static_cast<int>(scene.triangles.size());
     const Camera camera = camera_of(scene);
     const DeviceTriangles input = upload_triangles(cl, scene.triangles);
@@ -139,7 +139,8 @@ void bvh_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
 constexpr int kRmseDigits = 3;  // the image Pareto front compares RMSE at this precision
 
 void image_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
-    const FrameScene scene = open_sequence(o.image_scene)->evaluate(o.image_time_s);
+    const FrameScene scene =
+        open_sequence_warning_on_stderr(o.image_scene)->evaluate(o.image_time_s);
     const int n = static_cast<int>(scene.triangles.size());
     const Camera camera = camera_of(scene);
     RenderSettings render;

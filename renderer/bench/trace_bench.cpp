@@ -119,7 +119,7 @@ void run_trace_bench(const TraceBenchOptions& o) {
     const std::string device_name = cl.device_description().name;
 
     for (const std::string& spec : o.scenes) {
-        FrameScene scene = open_sequence(spec)->evaluate(0.0);
+        FrameScene scene = open_sequence_warning_on_stderr(spec)->evaluate(0.0);
         const int n = static_cast<int>(scene.triangles.size());
         const Camera camera = scene.camera ? *scene.camera : framing_camera(scene.triangles);
         const DeviceTriangles input = upload_triangles(cl, scene.triangles);
