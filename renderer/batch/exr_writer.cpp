@@ -45,7 +45,8 @@ void write_file(const char* format, const std::string& temp, const std::string& 
 }  // namespace
 
 void write_exr(const std::string& path, const Image& image,
-               const std::vector<ExrAttribute>& attributes, const ExrWriteOptions& options) {
+               const std::vector<ExrAttribute>& attributes, const ExrWriteOptions& options,
+               const std::function<void()>& before_rename) {
     check_image(image, path);
     check_destination(path);
     if (!options.overwrite && fs::exists(path))
@@ -65,7 +66,7 @@ void write_exr(const std::string& path, const Image& image,
     TemporaryFile temp(path);
     const TemporaryLock lock(temp.path());  // until after the rename (stale_temporaries.h)
     write_file("openexr", temp.path(), path, spec, OIIO::TypeDesc::FLOAT, image.rgba.data());
-    if (options.before_rename) options.before_rename();
+    if (before_rename) before_rename();
     temp.commit();
 }
 

@@ -25,16 +25,16 @@ struct ExrAttribute {
 struct ExrWriteOptions {
     bool half = true;        // 16-bit half channels; false writes 32-bit float
     bool overwrite = false;  // replace an existing file; else an existing `path` is an Error
-    // Called once the temporary file is complete, before it is renamed into place (the tests'
-    // fault points, fault_point.h).
-    std::function<void()> before_rename;
 };
 
 // Writes `image` (linear RGBA, row 0 at the top) to `path`. Throws Error naming the file when
 // the folder is missing or unwritable, when the file exists and !options.overwrite, or when
-// OpenImageIO fails; the temporary file is removed in every case.
+// OpenImageIO fails; the temporary file is removed in every case. `before_rename`, when set,
+// is called once the temporary file is complete, before it is renamed into place (the tests'
+// fault points, fault_point.h).
 void write_exr(const std::string& path, const Image& image,
-               const std::vector<ExrAttribute>& attributes, const ExrWriteOptions& options);
+               const std::vector<ExrAttribute>& attributes, const ExrWriteOptions& options,
+               const std::function<void()>& before_rename = {});
 
 // The PNG preview: linear RGB encoded with the sRGB transfer curve, clamped to [0, 1], 8 bits
 // per channel, no alpha. Always replaces an existing preview (it is derived from the EXR).

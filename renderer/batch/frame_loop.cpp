@@ -377,13 +377,9 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                     }
                     // Without --overwrite the frame did not exist when the loop started; if
                     // another process wrote it since, this refuses rather than clobbers.
-                    ExrWriteOptions write;
-                    write.half = job.output.half;
-                    write.overwrite = options.overwrite;
-                    write.before_rename = [&] {
-                        reach_fault_point(fault, "exr-temporary", s.frame);
-                    };
-                    write_exr(path, output->image, frame_attributes(job, s), write);
+                    write_exr(path, output->image, frame_attributes(job, s),
+                              ExrWriteOptions{job.output.half, options.overwrite},
+                              [&] { reach_fault_point(fault, "exr-temporary", s.frame); });
                     reach_fault_point(fault, "exr", s.frame);
                     if (job.output.writes_previews())
                         write_png_preview(preview_path(path), output->image);
