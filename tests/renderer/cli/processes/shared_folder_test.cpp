@@ -163,12 +163,15 @@ TEST(KilledRender, ResumeCompletesTheFrameWhereverTheKillCame) {
                   0)
             << test::read_text(dir / "resumed.err");
         const std::string log = test::read_text(dir / "resumed.out");
-        if (point == "exr" || point == "preview")
+        if (point == "exr" || point == "preview") {
             EXPECT_NE(log.find("finished frames completed from their EXRs: 1 stats.csv rows "
                                "(frames 21)"),
                       std::string::npos)
                 << log;
-        if (point == "exr") EXPECT_NE(log.find("1 previews (frames 21)"), std::string::npos) << log;
+        }
+        if (point == "exr") {
+            EXPECT_NE(log.find("1 previews (frames 21)"), std::string::npos) << log;
+        }
         expect_complete(out, whole);
     }
 }
@@ -214,7 +217,9 @@ void render_concurrently(int processes, const std::string& output_extra) {
     }
     std::sort(logged.begin(), logged.end());
     EXPECT_EQ(logged, all_frames());  // each frame rendered by exactly one process
-    if (!output_extra.empty()) EXPECT_EQ(movies, 1);
+    if (!output_extra.empty()) {
+        EXPECT_EQ(movies, 1);
+    }
     expect_complete(dir.path() / "out", whole);
 }
 
