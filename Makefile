@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 REEL_WERROR ?= OFF
 
-.PHONY: all configure build test unit sanitize fuzz demo clean oclgrind-dragon
+.PHONY: all configure build test unit assets sanitize fuzz demo clean oclgrind-dragon
 
 all: build
 
@@ -24,8 +24,13 @@ test: unit
 
 # PoCL runs the kernels on this machine's cores; ctest -j 2 keeps two suites busy. The one
 # check of minutes, dragon_res3 built under Oclgrind, is left to `make oclgrind-dragon`.
-unit: build
-	cd $(BUILD) && ctest --output-on-failure -j 2 -LE '^oclgrind-dragon$$'
+unit: assets build
+	cd $(BUILD) && ctest --output-on-failure --no-tests=error -j 2 -LE '^oclgrind-dragon$$'
+
+# The tests read ../shared/data in place; without it configure leaves them out.
+assets:
+	@test -d ../shared/data || { echo "make: the tests read their assets from ../shared/data," \
+		"which does not exist: clone reel beside shared/" >&2; exit 1; }
 
 oclgrind-dragon: build
 	cd $(BUILD) && ctest --output-on-failure -L '^oclgrind-dragon$$'
@@ -40,7 +45,8 @@ fuzz:
 # Renders the default job (48 frames of builtin:demo at 640x360) into out/demo/: EXRs, PNG
 # previews and stats.csv. --overwrite replaces the frames of an earlier `make demo`, so running
 # it twice works (without it, reel refuses to overwrite existing frames).
-demo: build
+demo: configure
+	cmake --build $(BUILD) -j $(JOBS) --target reel
 	$(BUILD)/renderer/reel render configs/demo.yaml --overwrite
 
 clean:

@@ -2,12 +2,13 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Test data lives beside the repository (../shared/data), never copied into it. Without it
-# test discovery would abort on the first missing file, so say so once, at configure time.
+# the test targets are left out, said once here, so that `make demo` (procedural, no assets)
+# works in any clone; `make test` refuses then (Makefile).
 set(REEL_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data")
 if(NOT IS_DIRECTORY "${REEL_SHARED_DATA_DIR}")
-    message(FATAL_ERROR "the tests read their assets from ${REEL_SHARED_DATA_DIR}, which does "
-                        "not exist: clone reel beside shared/, or configure with "
-                        "-DREEL_BUILD_TESTS=OFF")
+    message(STATUS "reel: no tests: they read their assets from ${REEL_SHARED_DATA_DIR}, which "
+                   "does not exist (clone reel beside shared/ to build them)")
+    return()
 endif()
 
 # reel_add_test_binary(name sources... LIBS libs...): one GoogleTest binary per folder,
