@@ -80,9 +80,6 @@ void add_stats_command(CLI::App& app, int& exit_code) {
         "plot",
         "Draw OUTDIR/stats.csv as a PNG (gnuplot): build time per stage and in all, and trace "
         "time, per frame in ms on a log scale, with the triangles on the right-hand axis");
-    plot->footer(
-        "The points (.dat) and the gnuplot script (.gp) are written beside the PNG, to "
-        "redraw it by hand.");
     plot->add_option("outdir", p->dir, "the job's output.dir")->required();
     plot->add_option("--stats", p->stats,
                      "the job's output.stats, the CSV's name in OUTDIR (default stats.csv)");

@@ -1,5 +1,7 @@
 #include "renderer/plot/plot.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -18,7 +20,7 @@ std::string escape(const std::string& text) {
     return out;
 }
 
-std::string with_extension(const std::string& png_path, const char* ext) {
+std::string with_extension(const std::string& png_path, const std::string& ext) {
     return std::filesystem::path(png_path).replace_extension(ext).string();
 }
 
@@ -53,9 +55,29 @@ std::string gnuplot_script(const PlotSpec& spec, const std::string& dat_path,
     return s + "\n";
 }
 
-bool draw_plot(const PlotSpec& spec, const std::string& png_path) {
-    const std::string dat = with_extension(png_path, ".dat");
-    const std::string gp = with_extension(png_path, ".gp");
+namespace {
+
+// Removes the files it names when destroyed: the sources of a PlotSources::removed plot, on
+// every way out of draw_plot().
+struct RemovedOnExit {
+    std::vector<std::string> paths;
+    ~RemovedOnExit() {
+        std::error_code ignored;
+        for (const std::string& p : paths) std::filesystem::remove(p, ignored);
+    }
+};
+
+}  // namespace
+
+bool draw_plot(const PlotSpec& spec, const std::string& png_path, PlotSources sources) {
+    // Temporary names carry the process id, so that two plots of one folder at once do not
+    // share their sources.
+    const std::string suffix =
+        sources == PlotSources::kept ? "" : ".tmp-" + std::to_string(::getpid());
+    const std::string dat = with_extension(png_path, suffix + ".dat");
+    const std::string gp = with_extension(png_path, suffix + ".gp");
+    RemovedOnExit removed;
+    if (sources == PlotSources::removed) removed.paths = {dat, gp};
     {
         std::ofstream out(dat);
         if (!out) throw Error(dat + ": cannot write");

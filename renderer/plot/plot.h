@@ -1,8 +1,9 @@
 #pragma once
 // PNG plots through gnuplot (Debian's gnuplot-nox: about 2 MB with no Python stack, and its
-// pngcairo terminal needs no X server). Each plot writes NAME.dat (the points) and NAME.gp
-// (the script) beside NAME.png, so a plot can be redrawn or restyled by hand. gnuplot runs as a
-// child process (run_program.h), in the plot's folder.
+// pngcairo terminal needs no X server). A plot writes NAME.dat (the points) and NAME.gp (the
+// script) beside NAME.png: kept, for the benches, so that a plot can be redrawn or restyled by
+// hand; or removed once drawn, where the folder is the user's (`reel stats plot` in a render's
+// output). gnuplot runs as a child process (run_program.h), in the plot's folder.
 
 #include <string>
 #include <utility>
@@ -33,9 +34,16 @@ inline constexpr ExternalProgram kGnuplot{"gnuplot", "gnuplot-nox"};
 // True when `gnuplot` is on PATH.
 bool gnuplot_available();
 
-// Draws `spec` into `png_path`. Returns false without drawing when gnuplot is missing (the
-// .dat and .gp files are still written); throws Error when gnuplot fails on the script.
-bool draw_plot(const PlotSpec& spec, const std::string& png_path);
+// What stays beside the PNG.
+enum class PlotSources {
+    kept,    // NAME.dat and NAME.gp, also when gnuplot is missing
+    removed  // nothing but the PNG: the points and script go under temporary names
+};
+
+// Draws `spec` into `png_path`. Returns false without drawing when gnuplot is missing; throws
+// Error when gnuplot fails on the script.
+bool draw_plot(const PlotSpec& spec, const std::string& png_path,
+               PlotSources sources = PlotSources::kept);
 
 // The gnuplot script for `spec`, reading `dat_path` (one data block per series).
 std::string gnuplot_script(const PlotSpec& spec, const std::string& dat_path,

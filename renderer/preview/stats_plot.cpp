@@ -73,7 +73,7 @@ int plot_stats(const std::string& csv_path, const std::string& png_path) {
     if (stats.row_count() == 0) throw Error(FileLoc{csv_path}, "no frames to plot (a header only)");
     const PlotSpec spec =
         stats_plot_spec(stats, csv_path + ": " + std::to_string(stats.row_count()) + " frames");
-    draw_plot(spec, png_path);
+    draw_plot(spec, png_path, PlotSources::removed);
     return static_cast<int>(stats.row_count());
 }
 

@@ -76,7 +76,8 @@ TEST(StatsPlot, WritesAPngFromARealStatsCsv) {
     const std::string csv = write_stats(dir);
     EXPECT_EQ(plot_stats(csv, dir / "stats.png"), 4);
     EXPECT_EQ(test::read_text(dir / "stats.png").substr(1, 3), "PNG");
-    EXPECT_NE(test::read_text(dir / "stats.gp").find("axes x1y2"), std::string::npos);
+    // Only the picture stays in the user's folder.
+    EXPECT_EQ(dir.list(), (std::vector<std::string>{"stats.csv", "stats.csv.lock", "stats.png"}));
 }
 
 TEST(StatsPlot, BadInputsAreErrorsNamingTheFile) {
