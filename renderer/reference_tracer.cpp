@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <numeric>
 
 #include "kernels/host/error.h"
@@ -11,7 +12,6 @@ namespace reel {
 namespace {
 
 using glm::dvec3;
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Same cut-off as the kernel's REEL_MIN_RAY_WEIGHT (part of the shading specification).
 constexpr double kMinRayWeight = 1e-4;
@@ -288,7 +288,7 @@ class Integrator {
             if (light.type != LightType::directional)
                 t_max = glm::length(to_d(light.position) - origin);
             if (geometry_.occluded(origin, to_light, t_max)) continue;
-            dvec3 brdf = kd / kPi * albedo;
+            dvec3 brdf = kd / std::numbers::pi * albedo;
             if (m.specular > 0.0f) {
                 const dvec3 half = glm::normalize(to_light - d);
                 brdf += dvec3(m.specular *
@@ -359,7 +359,7 @@ Image render_reference(const FrameScene& scene, const Camera& camera,
         right = glm::cross(forward, std::abs(forward.y) < 0.999 ? dvec3(0, 1, 0) : dvec3(0, 0, 1));
     right = glm::normalize(right);
     const dvec3 up = glm::cross(right, forward);
-    const double tan_half = std::tan(double(camera.fov_y) * kPi / 360.0);
+    const double tan_half = std::tan(double(camera.fov_y) * std::numbers::pi / 360.0);
     const double aspect =
         camera.aspect ? double(*camera.aspect) : double(settings.width) / settings.height;
 

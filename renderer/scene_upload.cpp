@@ -2,13 +2,12 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <numbers>
 
 #include "kernels/host/error.h"
 
 namespace reel {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 bool positive(const glm::vec3& v) { return v.x > 0.0f || v.y > 0.0f || v.z > 0.0f; }
 
@@ -211,7 +210,7 @@ TraceParams to_trace_params(const Camera& camera, const RenderSettings& settings
     }
     right = glm::normalize(right);
     const glm::dvec3 image_up = glm::cross(right, forward);
-    const double tan_half = std::tan(camera.fov_y * kPi / 360.0);
+    const double tan_half = std::tan(camera.fov_y * std::numbers::pi / 360.0);
     const double aspect =
         camera.aspect.value_or(static_cast<float>(settings.width) / settings.height);
     if (!(aspect > 0.0) || !std::isfinite(aspect))

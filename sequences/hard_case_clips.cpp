@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <glm/glm.hpp>
 #include <limits>
+#include <numbers>
 #include <utility>
 
 #include "kernels/host/error.h"
@@ -13,7 +14,6 @@
 namespace reel {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr char kClipPrefix[] = "hard-";
 constexpr const char* kCases[] = {"one-point", "identical", "coplanar",    "slivers",
                                   "far",       "tiny",      "mixed-scale", "degenerate-mix"};
@@ -126,7 +126,7 @@ FrameScene hard_case_scene(const std::vector<Triangle>& triangles, bool ground, 
     }
 
     // One orbit per duration about the vertical axis through the centre.
-    const double angle = 2.0 * kPi * time_s / duration_s;
+    const double angle = 2.0 * std::numbers::pi * time_s / duration_s;
     const glm::dvec3 offset = glm::dvec3(camera.position) - centre;
     const double c = std::cos(angle), s = std::sin(angle);
     camera.position = glm::vec3(

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <functional>
 #include <glm/glm.hpp>
+#include <numbers>
 #include <utility>
 
 #include "kernels/host/error.h"
@@ -14,7 +15,6 @@
 namespace reel {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr char kPrefix[] = "builtin:";
 
 // ---- Geometry helpers -----------------------------------------------------------------------
@@ -90,7 +90,7 @@ void sphere(MeshWriter& out, const glm::dvec3& centre, double radius, int segmen
     out.grid(
         segments, rows, true, false,
         [&](double u, double v) {
-            const double phi = 2.0 * kPi * u, theta = kPi * v;
+            const double phi = 2.0 * std::numbers::pi * u, theta = std::numbers::pi * v;
             // Exact poles: the collapsed triangles there then have zero area and are dropped.
             const double ring = (v == 0.0 || v == 1.0) ? 0.0 : std::sin(theta);
             const glm::dvec3 n{ring * std::cos(phi), v == 1.0 ? -1.0 : std::cos(theta),
@@ -106,7 +106,7 @@ void torus(MeshWriter& out, const glm::dvec3& centre, double major, double minor
     out.grid(
         segments, rings, true, true,
         [&](double u, double v) {
-            const double phi = 2.0 * kPi * u, theta = 2.0 * kPi * v;
+            const double phi = 2.0 * std::numbers::pi * u, theta = 2.0 * std::numbers::pi * v;
             const glm::dvec3 ring{std::cos(phi), 0.0, std::sin(phi)};
             const glm::dvec3 n = std::cos(theta) * ring + glm::dvec3(0.0, std::sin(theta), 0.0);
             const glm::dvec3 p = major * ring + minor * n;
@@ -148,13 +148,13 @@ std::vector<Material> demo_materials() {
 // bulged by a wave travelling upwards.
 glm::dvec3 column_point(double u, double v, double phase) {
     constexpr double kHeight = 2.6, kHalfWidth = 0.55;
-    const double a = 2.0 * kPi * u;
+    const double a = 2.0 * std::numbers::pi * u;
     const double c = std::cos(a), s = std::sin(a);
     const double r = kHalfWidth / std::pow(std::pow(c * c, 2.0) + std::pow(s * s, 2.0), 0.25);
     const double y = kHeight * v;
     const double twist = phase + 1.6 * std::sin(phase) * v;
-    const double bulge =
-        1.0 + 0.2 * std::sin(2.0 * kPi * 1.5 * v - 2.0 * phase) * std::sin(kPi * v);
+    const double bulge = 1.0 + 0.2 * std::sin(2.0 * std::numbers::pi * 1.5 * v - 2.0 * phase) *
+                                   std::sin(std::numbers::pi * v);
     return rotate_y({r * bulge * c, y, r * bulge * s}, twist);
 }
 
@@ -277,7 +277,8 @@ std::vector<double> parse_clip_values(const std::string& spec, const BuiltinClip
 }  // namespace
 
 FrameScene demo_clip_scene(const DemoClipParams& params, double time_s) {
-    const double phase = 2.0 * kPi * time_s / params.duration;  // one loop per duration
+    const double phase =
+        2.0 * std::numbers::pi * time_s / params.duration;  // one loop per duration
     const double d = params.detail;
     FrameScene scene;
     scene.materials = demo_materials();
@@ -304,8 +305,8 @@ FrameScene demo_clip_scene(const DemoClipParams& params, double time_s) {
     spot.direction = glm::normalize(glm::vec3(0.0f, 1.0f, 0.0f) - spot.position);
     spot.color = {1.0f, 0.95f, 0.85f};
     spot.intensity = 220.0f;  // candela: ~2.4 lux at the column, 9.5 units away
-    spot.inner_cone = static_cast<float>(25.0 * kPi / 180.0);
-    spot.outer_cone = static_cast<float>(38.0 * kPi / 180.0);
+    spot.inner_cone = static_cast<float>(25.0 * std::numbers::pi / 180.0);
+    spot.outer_cone = static_cast<float>(38.0 * std::numbers::pi / 180.0);
     Light sun;
     sun.type = LightType::directional;
     sun.direction = glm::normalize(glm::vec3(0.55f, -0.75f, 0.35f));

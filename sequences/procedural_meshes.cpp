@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/glm.hpp>
+#include <numbers>
 #include <random>
 
 namespace reel {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 f32x4 to_f32x4(const glm::dvec3& p) {
     return {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z), 0.0f};
@@ -38,7 +37,7 @@ class Rng {
 
     glm::dvec3 unit_vector() {
         const double z = uniform(-1.0, 1.0);
-        const double phi = uniform(0.0, 2.0 * kPi);
+        const double phi = uniform(0.0, 2.0 * std::numbers::pi);
         const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
         return {r * std::cos(phi), r * std::sin(phi), z};
     }
@@ -65,8 +64,8 @@ void append_uv_sphere(std::vector<Triangle>& out, const glm::dvec3& centre, doub
     const std::uint32_t bands = shape.rows + 1;
     const std::uint32_t s = shape.segments;
     auto vertex = [&](std::uint32_t band, std::uint32_t segment) {
-        const double theta = kPi * band / bands;
-        const double phi = 2.0 * kPi * (segment % s) / s;
+        const double theta = std::numbers::pi * band / bands;
+        const double phi = 2.0 * std::numbers::pi * (segment % s) / s;
         const glm::dvec3 unit{std::sin(theta) * std::cos(phi), std::cos(theta),
                               std::sin(theta) * std::sin(phi)};
         return centre + radius * unit;
@@ -137,9 +136,9 @@ std::vector<Triangle> wave_mesh(const WaveParams& params, double time_s) {
     const auto gz = static_cast<std::uint32_t>(std::max(1LL, std::llround(n / (2.0 * gx))));
     const double t = time_s;
     auto height = [t](double x, double z) {
-        return 0.05 * std::sin(2.0 * kPi * (1.5 * x - 0.5 * t)) +
-               0.03 * std::sin(2.0 * kPi * (2.0 * (0.6 * x + 0.8 * z) - 0.8 * t)) +
-               0.02 * std::sin(2.0 * kPi * (3.5 * z - 1.3 * t));
+        return 0.05 * std::sin(2.0 * std::numbers::pi * (1.5 * x - 0.5 * t)) +
+               0.03 * std::sin(2.0 * std::numbers::pi * (2.0 * (0.6 * x + 0.8 * z) - 0.8 * t)) +
+               0.02 * std::sin(2.0 * std::numbers::pi * (3.5 * z - 1.3 * t));
     };
     std::vector<glm::dvec3> grid;
     grid.reserve(static_cast<std::size_t>(gx + 1) * (gz + 1));

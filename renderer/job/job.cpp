@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <regex>
 #include <sstream>
 #include <system_error>
@@ -24,7 +25,6 @@ using job_schema::find_section;
 using job_schema::kLightKeys;
 using job_schema::kTopKeys;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr long long kMaxImageSide = 16384;
 
 std::string resolve_path(const std::string& p, const fs::path& base) {
@@ -165,8 +165,8 @@ class JobParser {
             }
             if (inner > outer)
                 r_.fail(n["inner_cone"], key + ".inner_cone", "must not exceed outer_cone");
-            light.inner_cone = static_cast<float>(inner * kPi / 180.0);
-            light.outer_cone = static_cast<float>(outer * kPi / 180.0);
+            light.inner_cone = static_cast<float>(inner * std::numbers::pi / 180.0);
+            light.outer_cone = static_cast<float>(outer * std::numbers::pi / 180.0);
             out.push_back(light);
         }
     }

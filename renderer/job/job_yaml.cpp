@@ -4,13 +4,12 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <numbers>
 
 #include "renderer/job/job.h"
 
 namespace reel {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Floats as the shortest decimal that reads back to the same float ("0.05", not 0.0500000007).
 double clean(double v) {
@@ -96,8 +95,10 @@ std::string job_to_yaml(const Job& job) {
         emit_vec3(out, l.color);
         out << YAML::Key << "intensity" << YAML::Value << clean(l.intensity);
         if (l.type == LightType::spot) {
-            out << YAML::Key << "inner_cone" << YAML::Value << clean(l.inner_cone * 180.0 / kPi);
-            out << YAML::Key << "outer_cone" << YAML::Value << clean(l.outer_cone * 180.0 / kPi);
+            out << YAML::Key << "inner_cone" << YAML::Value
+                << clean(l.inner_cone * 180.0 / std::numbers::pi);
+            out << YAML::Key << "outer_cone" << YAML::Value
+                << clean(l.outer_cone * 180.0 / std::numbers::pi);
         }
         out << YAML::EndMap;
     }

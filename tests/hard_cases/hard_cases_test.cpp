@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "bvh/builder.h"
@@ -22,8 +23,6 @@
 
 namespace reel {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // How close the device image must be to the reference: mean absolute error over RGB and the
 // fraction of pixels with a channel off by more than `threshold`.
@@ -178,7 +177,8 @@ TEST(HardCases, RaysThroughSharedVerticesFindNoHoles) {
         const auto id = b.material(m);
         const glm::dvec3 top{0, 0, 1}, bottom{0, 0, -1};
         for (int i = 0; i < sides; ++i) {
-            const double a0 = 2 * kPi * i / sides, a1 = 2 * kPi * ((i + 1) % sides) / sides;
+            const double a0 = 2 * std::numbers::pi * i / sides,
+                         a1 = 2 * std::numbers::pi * ((i + 1) % sides) / sides;
             const glm::dvec3 p0{std::cos(a0), std::sin(a0), 0}, p1{std::cos(a1), std::sin(a1), 0};
             b.flat_triangle(p0, p1, top, id);
             b.flat_triangle(p1, p0, bottom, id);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "renderer/tracer.h"
 #include "tests/support/renderer_fixtures.h"
@@ -12,7 +13,6 @@
 namespace reel {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const double kScales[] = {1e-3, 1.0, 1e3, 1e6};
 
 struct View {
@@ -136,7 +136,7 @@ TEST(TracerRobustness, NoShadowAcneAtGrazingLight) {
     const glm::dvec3 t2 = glm::cross(t1, normal);  // (t2, t1) is counter-clockwise around n
     for (const double elevation_deg : {2.0, 0.5}) {
         // Light direction: mostly along the plane, elevation_deg above it.
-        const double e = elevation_deg * kPi / 180.0;
+        const double e = elevation_deg * std::numbers::pi / 180.0;
         const glm::dvec3 to_light =
             std::cos(e) * glm::normalize(t1 + 0.4 * t2) + std::sin(e) * normal;
         for (const double s : kScales) {
@@ -159,7 +159,7 @@ TEST(TracerRobustness, NoShadowAcneAtGrazingLight) {
                 Light sun;
                 sun.type = LightType::directional;
                 sun.direction = glm::vec3(-to_light);
-                sun.intensity = static_cast<float>(0.5 / (0.8 / kPi * std::sin(e)));
+                sun.intensity = static_cast<float>(0.5 / (0.8 / std::numbers::pi * std::sin(e)));
                 scene.lights = {sun};
                 // The camera looks down on the plane at about 25 degrees.
                 Camera cam;
@@ -171,7 +171,7 @@ TEST(TracerRobustness, NoShadowAcneAtGrazingLight) {
                 // Analytic: albedo / pi * E * cos(angle to the normal), with the light's
                 // float direction as the kernel receives it.
                 const glm::dvec3 l = -glm::normalize(glm::dvec3(sun.direction));
-                const double expect = 0.8 / kPi * sun.intensity * glm::dot(normal, l);
+                const double expect = 0.8 / std::numbers::pi * sun.intensity * glm::dot(normal, l);
                 int seen = 0, off = 0;
                 for (std::size_t p = 0; p < img.rgba.size(); p += 4) {
                     if (img.rgba[p + 3] != 1.0f) continue;

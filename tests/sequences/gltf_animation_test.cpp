@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <glm/gtc/constants.hpp>
+#include <numbers>
 
 #include "sequences/gltf_node_tree.h"
 #include "sequences/gltf_scene.h"
@@ -15,8 +15,6 @@
 
 namespace reel {
 namespace {
-
-constexpr double kPi = glm::pi<double>();
 
 GltfDocument load(const std::string& relative) {
     return GltfDocument::load(test::data_path(relative));
@@ -39,7 +37,7 @@ double z_angle(const glm::dmat4& m) { return std::atan2(m[0][1], m[0][0]); }
 
 // Angles equal modulo 2 pi.
 void expect_angle(double actual, double expected, double tolerance = 1e-6) {
-    const double d = std::remainder(actual - expected, 2.0 * kPi);
+    const double d = std::remainder(actual - expected, 2.0 * std::numbers::pi);
     EXPECT_NEAR(d, 0.0, tolerance) << "actual " << actual << ", expected " << expected;
 }
 
@@ -64,12 +62,12 @@ TEST(GltfAnimation, AnimatedTriangleRotatesAboutZWithShortestPathSlerp) {
         for (const f32x4& v : {tris[0].v0, tris[0].v1, tris[0].v2}) EXPECT_NEAR(v.z, 0.0f, 1e-6f);
     };
     expect_rotated(0.0, 0.0);
-    expect_rotated(0.25, 0.5 * kPi);
-    expect_rotated(0.5, kPi);
-    expect_rotated(0.125, 0.25 * kPi);  // slerp halfway between 0 and 90 degrees
+    expect_rotated(0.25, 0.5 * std::numbers::pi);
+    expect_rotated(0.5, std::numbers::pi);
+    expect_rotated(0.125, 0.25 * std::numbers::pi);  // slerp halfway between 0 and 90 degrees
     // Between 270 degrees (0,0,.707,-.707) and 360 (0,0,0,1) the quaternions' dot product is
     // negative: the short way passes 315 degrees, the long way would pass 135.
-    expect_rotated(0.875, 1.75 * kPi);
+    expect_rotated(0.875, 1.75 * std::numbers::pi);
     // Clamped: before 0 and after 1 s the first and last keyframes (both the identity).
     expect_rotated(-3.0, 0.0);
     expect_rotated(7.0, 0.0);
@@ -140,7 +138,7 @@ TEST(GltfAnimation, RotationStepSlerpAndCubicSplineMatchHandComputedValues) {
     const double t0 = kRotationTimes[0], t1 = kRotationTimes[1], dt = t1 - t0;
     const double t = 0.5 * (t0 + t1);
     EXPECT_NEAR(angle_at(step, 5, t), 0.0, 1e-12);
-    expect_angle(angle_at(linear, 7, t), -0.125 * kPi);  // slerp: half of -45 degrees
+    expect_angle(angle_at(linear, 7, t), -0.125 * std::numbers::pi);  // slerp: half of -45 degrees
     // CUBICSPLINE at u = 1/2 from the accessor's triplets: value v0 = (0,0,0,1), out-tangent
     // b0 = (0,0,0,1); in-tangent a1 = (0,0,-.04789090,.99885267), v1 = (0,0,-.38268346,.92387956).
     const double h00 = 0.5, h10 = 0.125, h01 = 0.5, h11 = -0.125;
@@ -155,8 +153,9 @@ TEST(GltfAnimation, RotationStepSlerpAndCubicSplineMatchHandComputedValues) {
     // the channel replaces.
     for (const auto& [a, node] :
          {std::pair{&step, 5}, std::pair{&linear, 7}, std::pair{&cubic, 6}}) {
-        expect_angle(angle_at(*a, node, kRotationTimes[2]), -0.5 * kPi, 1e-6);
-        expect_angle(angle_at(*a, node, 99.0), -kPi, 1e-6);  // clamped to the last (-180)
+        expect_angle(angle_at(*a, node, kRotationTimes[2]), -0.5 * std::numbers::pi, 1e-6);
+        expect_angle(angle_at(*a, node, 99.0), -std::numbers::pi,
+                     1e-6);  // clamped to the last (-180)
     }
 }
 

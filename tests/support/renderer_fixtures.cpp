@@ -5,13 +5,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <numbers>
 
 #include "bvh/builder.h"
 
 namespace reel::test {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 f32x4 to_f4(glm::dvec3 v) {
     return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z), 0.0f};
@@ -22,7 +21,7 @@ glm::dvec3 rotate_y(glm::dvec3 v, double yaw) {
     return {c * v.x + s * v.z, v.y, -s * v.x + c * v.z};
 }
 
-double radians(double degrees) { return degrees * kPi / 180.0; }
+double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
 // Where a reference scene is seen from and how it is rendered. All three render 128 x 80 at
 // 4 spp (small on purpose, see the header), so only these differ.
@@ -148,7 +147,8 @@ void SceneBuilder::sphere(glm::dvec3 centre, double radius, int slices, int stac
     auto dir = [&](int i, int j) {
         if (j == 0) return glm::dvec3(0, 1, 0);
         if (j == stacks) return glm::dvec3(0, -1, 0);
-        const double theta = kPi * j / stacks, phi = 2.0 * kPi * (i % slices) / slices;
+        const double theta = std::numbers::pi * j / stacks,
+                     phi = 2.0 * std::numbers::pi * (i % slices) / slices;
         return glm::dvec3(std::sin(theta) * std::cos(phi), std::cos(theta),
                           std::sin(theta) * std::sin(phi));
     };
