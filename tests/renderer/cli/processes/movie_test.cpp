@@ -35,7 +35,7 @@ std::string write_job(const ScratchDir& dir, const std::string& output) {
 std::vector<std::string> other_files(const ScratchDir& dir, const std::string& folder) {
     std::vector<std::string> names;
     for (const std::string& n : dir.list(dir / folder))
-        if (!std::regex_match(n, std::regex("frame_\\d{4}\\.(exr|png)|stats\\.csv")))
+        if (!std::regex_match(n, std::regex("frame_\\d{4}\\.(exr|png)|stats\\.csv(\\.lock)?")))
             names.push_back(n);
     return names;
 }
@@ -67,8 +67,8 @@ TEST(Movie, RenderMakesItAfterTheFramesAndTheCsv) {
                                                   "wrote " +
                                                   out + "/movie.gif: 4 frames at 24 fps\n$")))
         << log;
-    EXPECT_EQ(other_files(dir, "out"),
-              (std::vector<std::string>{"contact_sheet.png", "movie.gif", "movie.mp4"}));
+    EXPECT_EQ(other_files(dir, "out"), (std::vector<std::string>{"contact_sheet.png", "movie.gif",
+                                                                 "movie.lock", "movie.mp4"}));
     const auto mp4 = test::probe_movie(out + "/movie.mp4");
     EXPECT_EQ(mp4.at("nb_read_frames"), "4");
     EXPECT_EQ(mp4.at("r_frame_rate"), "24/1");
@@ -109,8 +109,9 @@ TEST(Movie, FailingFfmpegAfterACompleteRenderExits3AndKeepsEverything) {
                   "reel preview " +
                   out + ")\n");
     EXPECT_EQ(test::csv_frames(out + "/stats.csv"), (std::vector<int>{0, 1, 2, 3}));
-    EXPECT_EQ(dir.list(dir / "out").size(), 9u);  // 4 EXRs, 4 previews and stats.csv
-    EXPECT_TRUE(other_files(dir, "out").empty());
+    // 4 EXRs, 4 previews, stats.csv and the locks of stats.csv and the movie step
+    EXPECT_EQ(dir.list(dir / "out").size(), 11u);
+    EXPECT_EQ(other_files(dir, "out"), std::vector<std::string>{"movie.lock"});
 
     // With the real ffmpeg, `reel preview` makes the movie from what the render left, reading
     // the frame rate from the frames.
