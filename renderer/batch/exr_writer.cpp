@@ -1,5 +1,6 @@
 #include "renderer/batch/exr_writer.h"
 
+#include <Imath/half.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -101,6 +102,13 @@ void write_srgb_png(const std::string& path, int width, int height,
     const TemporaryLock lock(temp.path());
     write_file("png", temp.path(), path, spec, OIIO::TypeDesc::UINT8, rgb.data());
     temp.commit();
+}
+
+Image as_stored_in_exr(const Image& image, bool half) {
+    Image stored = image;
+    if (half)
+        for (float& v : stored.rgba) v = static_cast<float>(Imath::half(v));
+    return stored;
 }
 
 std::string preview_path(const std::string& exr_path) {

@@ -40,6 +40,11 @@ void write_exr(const std::string& path, const Image& image,
 // per channel, no alpha. Always replaces an existing preview (it is derived from the EXR).
 void write_png_preview(const std::string& path, const Image& image);
 
+// The image as an EXR written with `half` stores it: each value rounded to a 16-bit half when
+// `half`, else unchanged. A frame's preview is made from this, so that a preview made again
+// from the EXR (`--resume`, `reel preview`) has the same pixels.
+Image as_stored_in_exr(const Image& image, bool half);
+
 // Where a frame's preview goes: beside its EXR, with the extension .png.
 std::string preview_path(const std::string& exr_path);
 

@@ -14,7 +14,9 @@ namespace reel {
 FileLock::FileLock(const std::string& path, Wait wait) : path_(path) {
     // O_RDWR, not O_RDONLY: NFS implements flock() as a POSIX write lock, which needs a file
     // open for writing.
-    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    // 0666 (less the umask): on a folder that several users render into, each must be able to
+    // open the others' lock files.
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
     if (fd < 0)
         throw Error(FileLoc{path},
                     std::string("cannot open the lock file: ") + std::strerror(errno));
@@ -45,7 +47,9 @@ void FileLock::release() {
 }
 
 bool lock_is_held(const std::string& path) {
-    const int fd = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
+    int fd = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
+    // Another user's file may be read-only to us; a local flock() works on that too.
+    if (fd < 0 && errno == EACCES) fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) return false;
     const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
     ::close(fd);

@@ -33,11 +33,14 @@ FinishedFrameRepairs complete_finished_frames(const Job& job, const std::vector<
         const std::string exr = frame_path(job, f);
         if (!fs::exists(exr)) continue;
         const std::string preview = preview_path(exr);
-        const bool needs_row = !with_rows.count(f);
-        const bool needs_preview = job.output.writes_previews() && !fs::exists(preview);
-        if (!needs_row && !needs_preview && !fs::exists(claim_path(exr))) continue;
+        const auto needs_preview = [&] {
+            return job.output.writes_previews() && !fs::exists(preview);
+        };
+        if (with_rows.count(f) && !needs_preview() && !fs::exists(claim_path(exr))) continue;
         const std::optional<FrameClaim> claim = FrameClaim::try_take(exr);
         if (!claim) continue;  // its live holder writes what is missing
+        // Decided again under the claim: a holder may have finished the frame meanwhile.
+        const bool needs_row = !csv.frames().count(f);
         try {
             if (needs_row) {
                 const std::string row = stored_row(exr);
@@ -48,7 +51,7 @@ FinishedFrameRepairs complete_finished_frames(const Job& job, const std::vector<
                 else if (csv.restore(row))
                     done.rows_restored.push_back(f);
             }
-            if (needs_preview) {
+            if (needs_preview()) {
                 write_png_preview(preview, read_exr_image(exr));
                 done.previews_made.push_back(f);
             }

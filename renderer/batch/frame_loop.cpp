@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <utility>
 
 #include "bvh/builder.h"
 #include "bvh/tree_stats.h"
@@ -236,13 +237,14 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
 
     // A resumed render first clears what killed ones left: temporaries of any frame of the job
     // (a dead shard's too) and of the statistics file whose writer is gone, never a live one's.
+    StaleTemporaries stale;
     if (options.resume) {
         std::vector<std::string> targets = {summary.stats_path};
         for (const int f : job_frames) {
             targets.push_back(frame_path(job, f));
             targets.push_back(preview_path(targets.back()));
         }
-        const StaleTemporaries stale = remove_stale_temporaries(targets);
+        stale = remove_stale_temporaries(targets);
         for (const std::string& line : stale.removed) warn(line);
         for (const std::string& line : stale.kept) warn(line);
     }
@@ -276,16 +278,18 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
         return (!options.shard || frame_set.count(f)) && fs::exists(frame_path(job, f));
     });
     for (const std::string& w : csv.warnings()) warn(w);
-    if (options.resume) {
+    // Frames a killed render left without their row or preview: before rendering, and again
+    // after it, for a process that died beside this one.
+    const auto complete_finished = [&] {
         const FinishedFrameRepairs repairs = complete_finished_frames(job, frames, csv);
         for (const std::string& w : repairs.warnings) warn(w);
-        summary.rows_restored = static_cast<int>(repairs.rows_restored.size());
-        summary.previews_made = static_cast<int>(repairs.previews_made.size());
+        summary.rows_restored += static_cast<int>(repairs.rows_restored.size());
+        summary.previews_made += static_cast<int>(repairs.previews_made.size());
         std::string completed;
-        const auto add = [&](const std::vector<int>& frames, const char* what) {
-            if (frames.empty()) return;
-            completed += (completed.empty() ? "" : ", ") + std::to_string(frames.size()) + " " +
-                         what + " (frames " + frame_list_text(frames) + ")";
+        const auto add = [&](const std::vector<int>& done, const char* what) {
+            if (done.empty()) return;
+            completed += (completed.empty() ? "" : ", ") + std::to_string(done.size()) + " " +
+                         what + " (frames " + frame_list_text(done) + ")";
         };
         add(repairs.rows_restored, "stats.csv rows");
         add(repairs.previews_made, "previews");
@@ -294,7 +298,8 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                          completed.c_str());
             std::fflush(options.log);
         }
-    }
+    };
+    if (options.resume) complete_finished();
 
     if (!todo.empty()) {
         // The device is opened for the first frame this process claims: a render that finds
@@ -307,15 +312,25 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
         int dropped = 0;
         Progress progress(options.log, options.tty, options.quiet, static_cast<int>(todo.size()));
         int pushed = 0;
-        int passed = 0;  // frames of `todo` decided (claimed, or found done or taken)
+        // Frames another live process had claimed are tried once more after the others: a
+        // holder that died meanwhile has left its frames free.
+        std::vector<int> pending = todo, taken;
+        std::size_t next = 0;
+        bool retrying = false;
         {
             FrameWriter writer(options.queue_capacity);
-            for (const int f : todo) {
+            while (true) {
+                if (next == pending.size()) {
+                    if (retrying || taken.empty()) break;
+                    pending = std::exchange(taken, {});
+                    next = 0;
+                    retrying = true;
+                }
                 if (options.stop && options.stop->load() != 0) {
                     summary.stop_signal = options.stop->load();
                     break;
                 }
-                ++passed;
+                const int f = pending[next++];
                 const std::string path = frame_path(job, f);
                 std::string holder;
                 std::optional<FrameClaim> claim = FrameClaim::try_take(path, &holder);
@@ -324,12 +339,22 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                         throw Error(FileLoc{path}, "is being rendered by " + holder +
                                                        "; use --resume to render only the "
                                                        "frames nobody has taken");
-                    ++summary.taken_by_others;
+                    taken.push_back(f);
                     continue;
                 }
                 if (options.resume && fs::exists(path)) {  // finished by another since
                     ++summary.skipped;
                     continue;
+                }
+                // Another host's temporaries of this frame were written under the claim that
+                // is now ours, so their writer is gone.
+                for (const std::string& target : {path, preview_path(path)}) {
+                    const auto [first, last] = stale.other_hosts.equal_range(target);
+                    for (auto it = first; it != last; ++it)
+                        if (std::error_code gone; fs::remove(it->second, gone))
+                            warn(it->second + ": removed, its writer on another host held the " +
+                                 "frame's claim, which is free now");
+                    stale.other_hosts.erase(first, last);
                 }
                 reach_fault_point(fault, "claimed", f);
                 if (!renderer) {
@@ -382,7 +407,8 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                               [&] { reach_fault_point(fault, "exr-temporary", s.frame); });
                     reach_fault_point(fault, "exr", s.frame);
                     if (job.output.writes_previews())
-                        write_png_preview(preview_path(path), output->image);
+                        write_png_preview(preview_path(path),
+                                          as_stored_in_exr(output->image, job.output.half));
                     reach_fault_point(fault, "preview", s.frame);
                     s.total_ms = output->render_ms + ms_between(write_start, Clock::now());
                     csv.append(s);
@@ -401,7 +427,8 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
         }
         summary.rendered = pushed - dropped;
         summary.skipped += dropped;
-        summary.left = static_cast<int>(todo.size()) - passed;
+        summary.taken_by_others = static_cast<int>(taken.size());
+        summary.left = static_cast<int>(pending.size() - next);
         if (summary.left == 0) summary.stop_signal = 0;  // stopped with nothing left to do
         if (!build_ms.empty()) {
             auto mean = [](const std::vector<double>& v) {
@@ -418,6 +445,7 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
             summary.mean_sah_cost = mean(sah_costs);
         }
     }
+    if (options.resume && summary.stop_signal == 0) complete_finished();
     summary.total_s = ms_between(loop_start, Clock::now()) / 1e3;
     if (summary.rendered > 0) summary.mean_total_ms = summary.total_s * 1e3 / summary.rendered;
     if (!options.quiet) {

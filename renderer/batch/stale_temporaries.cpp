@@ -83,6 +83,7 @@ StaleTemporaries remove_stale_temporaries(const std::vector<std::string>& target
             if (name.host != host) {
                 result.kept.push_back(path + ": left alone, written by " + writer +
                                       ", which this machine cannot see");
+                result.other_hosts.emplace((folder / name.target).string(), path);
             } else if (process_exists(name.pid)) {
                 result.kept.push_back(path + ": left alone, " + writer + " is still running");
             } else if (lock_is_held(path)) {

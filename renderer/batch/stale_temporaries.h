@@ -6,6 +6,7 @@
 // free: one of a live process (another shard rendering into the same folder) or of another
 // machine (a farm's shared folder, whose processes this one cannot see) is left alone.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,9 @@ bool parse_temporary_name(const std::string& path, TemporaryName& name);
 struct StaleTemporaries {
     std::vector<std::string> removed;  // with the reason, one line each
     std::vector<std::string> kept;     // the same, for temporaries left alone
+    // The temporaries of other hosts, by the file each was to become: left alone here, they
+    // are removed by whoever takes the frame's claim, which their writer held (frame_loop.h).
+    std::multimap<std::string, std::string> other_hosts;
 };
 
 // Looks beside every target (a frame's EXR or PNG path) for its temporaries and removes those

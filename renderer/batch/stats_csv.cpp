@@ -114,13 +114,25 @@ std::string migrate_csv_row(const std::string& row, const std::string& columns,
 StatsCsv::StatsCsv(std::string path, const std::function<bool(int)>& keep)
     : path_(std::move(path)) {
     const FileLock lock(path_ + ".lock", FileLock::Wait::yes);
+    {
+        // A temporary of this file is only ever written under the lock we hold, so any other one
+        // is a dead writer's, whichever host it was on.
+        TemporaryName name;
+        std::error_code ec;
+        const std::filesystem::path file(path_);
+        const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : ".";
+        for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
+            if (parse_temporary_name(entry.path().filename().string(), name) &&
+                name.target == file.filename().string())
+                std::filesystem::remove(entry.path(), ec);
+    }
     bool migrated = false;
     std::vector<std::string> dropped;
     std::map<int, std::string> rows = read_rows(&migrated, &dropped);
     const std::size_t read = rows.size();
     std::erase_if(rows, [&](const auto& row) { return !keep(row.first); });
     if (migrated) {
-        std::string text = path_ + ": " + std::to_string(rows.size()) +
+        std::string text = path_ + ": " + std::to_string(read) +
                            " rows were written with other columns; they now have this "
                            "version's, with the columns they lacked empty";
         if (!dropped.empty()) {
@@ -160,9 +172,14 @@ std::set<int> StatsCsv::frames() const {
 std::map<int, std::string> StatsCsv::read_rows(bool* migrated,
                                                std::vector<std::string>* dropped) const {
     std::map<int, std::string> rows;
+    std::error_code missing;
+    if (!std::filesystem::exists(path_, missing) && !missing) return rows;  // no file yet
+    // A file that exists but cannot be read must not pass for an empty table: the next write
+    // would replace every row in it.
     std::ifstream in(path_, std::ios::binary);
+    if (!in) throw Error(FileLoc{path_}, "cannot read the statistics file");
     std::string header;
-    if (!in || !std::getline(in, header)) return rows;  // no file yet, or an empty one
+    if (!std::getline(in, header)) return rows;  // an empty file
     if (!header.empty() && header.back() == '\r') header.pop_back();
     const bool same = header == stats_csv_header();
     if (!same && split_csv_line(header).front() != "frame")
@@ -171,10 +188,12 @@ std::map<int, std::string> StatsCsv::read_rows(bool* migrated,
                     "move it away or choose another output.stats");
     if (migrated) *migrated = !same;
     for (std::string line; std::getline(in, line);) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();  // edited on Windows
         const int frame = csv_row_frame(line);
         if (frame < 0) continue;  // not a row: a blank line, or a line cut by a crash of old
         rows[frame] = same ? line : migrate_csv_row(line, header, dropped);
     }
+    if (in.bad()) throw Error(FileLoc{path_}, "cannot read the statistics file");
     return rows;
 }
 

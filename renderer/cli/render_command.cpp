@@ -92,8 +92,8 @@ void make_job_movie(const Job& job, const Sequence& sequence, const RenderOption
 // output.movie when every frame of the job is finished, made once however many processes
 // resume the job into the folder: whichever finds every frame finished takes the folder's
 // movie lock and makes the movie, unless the movie files are already newer than every frame
-// (another process made them). Frames still rendered elsewhere are no failure: their process
-// makes the movie when it finishes them.
+// and the job file (another process made them). Frames still rendered elsewhere are no failure:
+// their process makes the movie when it finishes them.
 void make_job_movie_once(const Job& job, const Sequence& sequence, const RenderOptions& o) {
     const std::vector<int> frames = job_frame_list(job, sequence.duration_s());
     if (const std::vector<int> unfinished = unfinished_frames(job, frames); !unfinished.empty()) {
@@ -104,10 +104,16 @@ void make_job_movie_once(const Job& job, const Sequence& sequence, const RenderO
                 unfinished.size(), frame_list_text(unfinished).c_str());
         return;
     }
+    // Not waiting: a process that holds the lock makes the movie of these same frames.
     const FileLock lock((std::filesystem::path(job.output.dir) / "movie.lock").string(),
-                        FileLock::Wait::yes);
+                        FileLock::Wait::no);
+    if (!lock.locked()) {
+        if (!o.quiet) std::printf("output.movie: being made by another process\n");
+        return;
+    }
     const std::vector<FrameFile> files = job_frame_files(job, frames);
-    if (movie_is_up_to_date(files, MovieStep{*job.output.movie, job.fps, job.output.dir})) {
+    if (movie_is_up_to_date(files, MovieStep{*job.output.movie, job.fps, job.output.dir},
+                            job.path)) {
         if (!o.quiet)
             std::printf("output.movie: up to date, made after the last frame was written\n");
         return;

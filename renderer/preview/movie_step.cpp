@@ -44,9 +44,11 @@ std::vector<std::string> movie_step_outputs(const MovieStep& step) {
     return paths;
 }
 
-bool movie_is_up_to_date(const std::vector<FrameFile>& frames, const MovieStep& step) {
+bool movie_is_up_to_date(const std::vector<FrameFile>& frames, const MovieStep& step,
+                         const std::string& settings_file) {
     std::error_code ec;
-    fs::file_time_type newest_frame = fs::file_time_type::min();
+    fs::file_time_type newest_frame = fs::last_write_time(settings_file, ec);
+    if (ec) return false;
     for (const FrameFile& f : frames) {
         const fs::file_time_type t = fs::last_write_time(f.exr, ec);
         if (ec) return false;

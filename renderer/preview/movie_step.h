@@ -31,9 +31,11 @@ void check_movie_tools(const MovieOutput& what);
 // The files the step writes, in the order it writes them.
 std::vector<std::string> movie_step_outputs(const MovieStep& step);
 
-// Whether every file of the step exists and is at least as new as every frame's EXR: nothing
-// has been rendered since the step last ran (a concurrent render's last process made it).
-bool movie_is_up_to_date(const std::vector<FrameFile>& frames, const MovieStep& step);
+// Whether every file of the step exists and is at least as new as every frame's EXR and as
+// `settings_file` (the job file, whose output.movie the step follows): nothing has changed
+// since the step last ran, e.g. because a concurrent render's last process made it.
+bool movie_is_up_to_date(const std::vector<FrameFile>& frames, const MovieStep& step,
+                         const std::string& settings_file);
 
 // Runs the step over `frames` (not empty; in frame order) and returns the paths written.
 std::vector<std::string> make_movie(const std::vector<FrameFile>& frames, const MovieStep& step,

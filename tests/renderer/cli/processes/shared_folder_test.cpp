@@ -94,12 +94,15 @@ std::vector<std::string> rows_without_timings(const std::string& path) {
     return rows;
 }
 
+// The pixels of an EXR (RGBA) or a PNG preview (RGB), as floats.
 std::vector<float> pixels_of(const std::string& path) {
     auto in = OIIO::ImageInput::open(path);
     EXPECT_TRUE(in) << path << ": " << OIIO::geterror();
     if (!in) return {};
-    std::vector<float> px(static_cast<std::size_t>(in->spec().width) * in->spec().height * 4);
-    EXPECT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
+    const int channels = in->spec().nchannels;
+    std::vector<float> px(static_cast<std::size_t>(in->spec().width) * in->spec().height *
+                          channels);
+    EXPECT_TRUE(in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, px.data()));
     return px;
 }
 
@@ -127,9 +130,12 @@ void expect_complete(const fs::path& out, const fs::path& whole) {
     EXPECT_EQ(s.leftovers, std::vector<std::string>{});
     EXPECT_EQ(test::csv_frames(out / "stats.csv"), all_frames());
     EXPECT_EQ(rows_without_timings(out / "stats.csv"), rows_without_timings(whole / "stats.csv"));
+    // Previews made again from an EXR equal those written with it.
     for (int f = 0; f < kFrames; ++f)
-        EXPECT_EQ(pixels_of(out / frame_name(f, "exr")), pixels_of(whole / frame_name(f, "exr")))
-            << f;
+        for (const char* extension : {"exr", "png"})
+            EXPECT_EQ(pixels_of(out / frame_name(f, extension)),
+                      pixels_of(whole / frame_name(f, extension)))
+                << frame_name(f, extension);
 }
 
 // One uninterrupted render of the job, the reference.
@@ -225,6 +231,41 @@ void render_concurrently(int processes, const std::string& output_extra) {
 
 TEST(SharedFolder, TwoConcurrentResumesRenderEachFrameOnce) { render_concurrently(2, ""); }
 
+TEST(SharedFolder, AFrameClaimedByALiveRenderIsLeftToIt) {
+    // Deterministic overlap: the first render stops itself holding frame 0's claim; the second
+    // renders the other frames, then the first goes on beside it.
+    ScratchDir dir;
+    const std::string job = write_job(dir);
+    const fs::path whole = render_whole(dir, job);
+    std::unique_ptr<ReelProcess> first;
+    {
+        const ScopedEnv fault("REEL_FAULT", "stop:claimed:0");
+        first = std::make_unique<ReelProcess>(std::vector<std::string>{"render", job, "--resume"},
+                                              dir / "first.out", dir / "first.err");
+    }
+    ASSERT_TRUE(first->wait_until_stopped()) << test::read_text(dir / "first.err");
+    ReelProcess second({"render", job, "--resume"}, dir / "second.out", dir / "second.err");
+    while (!fs::exists(dir / "out/frame_0005.exr") && !second.ended())
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    first->signal(SIGCONT);
+    EXPECT_EQ(first->wait(), 0) << test::read_text(dir / "first.err");
+    EXPECT_EQ(second.wait(), 0) << test::read_text(dir / "second.err");
+    const std::vector<int> mine = logged_frames(test::read_text(dir / "first.out"));
+    const std::vector<int> theirs = logged_frames(test::read_text(dir / "second.out"));
+    ASSERT_FALSE(mine.empty());
+    EXPECT_EQ(mine.front(), 0);
+    EXPECT_EQ(std::count(theirs.begin(), theirs.end(), 0), 0);
+    EXPECT_TRUE(
+        std::regex_search(test::read_text(dir / "second.out"),
+                          std::regex("\\(\\d+ skipped, [1-9]\\d* taken by other processes\\)")))
+        << test::read_text(dir / "second.out");
+    std::vector<int> logged = mine;
+    logged.insert(logged.end(), theirs.begin(), theirs.end());
+    std::sort(logged.begin(), logged.end());
+    EXPECT_EQ(logged, all_frames());
+    expect_complete(dir.path() / "out", whole);
+}
+
 TEST(SharedFolder, FourConcurrentResumesRenderEachFrameOnceAndOneMakesTheMovie) {
     render_concurrently(4, ", movie: {contact_sheet: false}");
 }
@@ -281,6 +322,33 @@ TEST(SharedFolder, ALiveRenderOnAnotherHostKeepsItsClaimAndTemporary) {
     std::sort(logged.begin(), logged.end());
     EXPECT_EQ(logged, all_frames());
     expect_complete(dir.path() / "out", whole);
+}
+
+}  // namespace
+}  // namespace reel
+
+namespace reel {
+namespace {
+
+TEST(SharedFolder, ADeadHostsTemporaryGoesWithTheClaimItWasWrittenUnder) {
+    ScratchDir dir;
+    const std::string job = write_job(dir);
+    std::filesystem::create_directories(dir.path() / "out");
+    const std::string temporary = dir / "out/frame_0003.exr.tmp-deadhost-123";
+    test::write_text(temporary, "half an EXR");
+    ASSERT_EQ(test::run_reel({"render", job, "--resume", "--frames", "0-5"}, dir / "r.out",
+                             dir / "r.err"),
+              0)
+        << test::read_text(dir / "r.err");
+    EXPECT_FALSE(fs::exists(temporary));
+    const std::string err = test::read_text(dir / "r.err");
+    EXPECT_NE(err.find(temporary + ": left alone, written by process 123 on deadhost"),
+              std::string::npos)
+        << err;
+    EXPECT_NE(err.find(temporary + ": removed, its writer on another host held the frame's "
+                                   "claim, which is free now"),
+              std::string::npos)
+        << err;
 }
 
 }  // namespace
