@@ -72,18 +72,17 @@ constexpr int kMovieFailedExitCode = 3;
 // output.movie after a complete render, over the job's whole frame list (frames skipped by
 // --resume included). Its errors become one line that says the frames are safe and how to make
 // the movie again, with exit code 3.
-void make_job_movie(const Job& job, const Sequence& sequence, const RenderOptions& o) {
-    const std::vector<int> frames = job_frame_list(job, sequence.duration_s());
+void make_job_movie(const Job& job, const std::vector<FrameFile>& files, const MovieStep& step,
+                    const RenderOptions& o) {
     Progress progress(stdout, ::isatty(::fileno(stdout)) == 1, o.quiet, 0);
     try {
-        make_movie(job_frame_files(job, frames),
-                   MovieStep{*job.output.movie, job.fps, job.output.dir}, progress);
+        make_movie(files, step, progress);
     } catch (const std::exception& e) {
         std::string again = "reel preview " + shell_word(job.output.dir);
         if (job.output.pattern != JobOutput{}.pattern)
             again += " --pattern " + shell_word(job.output.pattern);
         throw ExitCodeError(kMovieFailedExitCode,
-                            std::string(e.what()) + "; the " + std::to_string(frames.size()) +
+                            std::string(e.what()) + "; the " + std::to_string(files.size()) +
                                 " frames and " + job.output.stats +
                                 " are complete (make the movie again with: " + again + ")");
     }
@@ -112,13 +111,13 @@ void make_job_movie_once(const Job& job, const Sequence& sequence, const RenderO
         return;
     }
     const std::vector<FrameFile> files = job_frame_files(job, frames);
-    if (movie_is_up_to_date(files, MovieStep{*job.output.movie, job.fps, job.output.dir},
-                            job.path)) {
+    const MovieStep step{*job.output.movie, job.fps, job.output.dir};
+    if (movie_is_up_to_date(files, step, job.path)) {
         if (!o.quiet)
             std::printf("output.movie: up to date, made after the last frame was written\n");
         return;
     }
-    make_job_movie(job, sequence, o);
+    make_job_movie(job, files, step, o);
 }
 
 // Returns the exit code: 0, 128 + signal when a signal stopped the render, or 3 when the movie
