@@ -216,10 +216,15 @@ TEST(GltfMaterials, UnsupportedRequiredExtensionIsAnError) {
                   "KHR_draco_mesh_compression");
 }
 
+// A glTF whose baseColor texture is a PNG data URI of a signature and then garbage.
+std::string write_corrupt_texture_gltf(const test::ScratchDir& dir) {
+    return test::write_textured_gltf(dir, "corrupt",
+                                     std::string(R"({"uri": ")") + test::kCorruptPngUri + "\"}");
+}
+
 TEST(GltfMaterials, AnUndecodableTextureIsAnErrorNamingTheFileAndImage) {
     test::ScratchDir dir;
-    const std::string path = test::write_textured_gltf(
-        dir, "corrupt", std::string(R"({"uri": ")") + test::kCorruptPngUri + "\"}");
+    const std::string path = write_corrupt_texture_gltf(dir);
     const std::string e = test::error_text([&] { GltfScene::open(path); });
     // stb_image's reason sits in the parentheses; the rest is reel's.
     const std::string head = path + ": image 0 (data URI, image/png, 31 bytes) cannot be decoded (";
@@ -258,8 +263,7 @@ TEST(GltfMaterials, AnUndecodableTextureIsAnErrorNamingTheFileAndImage) {
 
 TEST(GltfMaterials, SkipBrokenDrawsWithoutTheTextureAndWarnsOncePerImage) {
     test::ScratchDir dir;
-    const std::string path = test::write_textured_gltf(
-        dir, "corrupt", std::string(R"({"uri": ")") + test::kCorruptPngUri + "\"}");
+    const std::string path = write_corrupt_texture_gltf(dir);
     SequenceOptions options;
     options.broken_textures = BrokenTextures::skip;
     std::vector<std::string> warnings;
