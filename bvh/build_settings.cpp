@@ -24,7 +24,7 @@ void require_positive(const char* key, float value) {
 }  // namespace
 
 void BuildSettings::validate() const {
-    require_range("bins", bins, 4, REEL_MAX_BINS);
+    require_range("bins", bins, 4, REEL_SETTINGS_BINS_LIMIT);
     require_range("leaf_size", leaf_size, 1, 64);
     require_range("max_leaf_size", max_leaf_size, leaf_size, 1024);
     require_positive("k_traversal", k_traversal);
@@ -32,7 +32,7 @@ void BuildSettings::validate() const {
     require_range("small_threshold", small_threshold, leaf_size + 1, 4096);
     require_range("large_threshold", large_threshold, small_threshold, 1 << 30);
     require_range("max_depth", max_depth, 8, REEL_MAX_DEPTH_LIMIT);
-    require_range("top_bins", top_bins, 4, REEL_MAX_BINS);
+    require_range("top_bins", top_bins, 4, REEL_SETTINGS_BINS_LIMIT);
     require_range("top_bins_threshold", top_bins_threshold, 0, 1 << 30);
 }
 
@@ -45,9 +45,18 @@ int BuildSettings::subtree_bins_max() const {
 }
 
 BuildParams BuildSettings::to_params() const {
-    return BuildParams{bins,        leaf_size,       max_leaf_size,   max_depth,
-                       k_traversal, k_intersect,     large_threshold, small_threshold,
-                       top_bins,    top_bins_threshold, 0,            0};
+    return BuildParams{bins,
+                       leaf_size,
+                       max_leaf_size,
+                       max_depth,
+                       k_traversal,
+                       k_intersect,
+                       large_threshold,
+                       small_threshold,
+                       top_bins,
+                       top_bins_threshold,
+                       0,
+                       0};
 }
 
 }  // namespace reel

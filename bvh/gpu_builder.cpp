@@ -100,16 +100,16 @@ void GpuBuilder::reserve(int n) {
     groups_ = cl_.buffer(group_capacity_ * sizeof(GroupMap));
     reduce_map_ = cl_.buffer(reduce_capacity * sizeof(GroupMap));
     const int plan_groups = ceil_div(task_capacity_, shape_.plan_tasks_per_group) + 1;
-    emit_partials_ = cl_.buffer(plan_groups * sizeof(cl_int8));
-    plan_partials_ = cl_.buffer(plan_groups * sizeof(cl_int8));
+    emit_partials_ = cl_.buffer(plan_groups * sizeof(EmitCounts));
+    plan_partials_ = cl_.buffer(plan_groups * sizeof(PlanCounts));
     // A subtree holds more than leaf_size triangles of its own: at most task_capacity_.
     subtree_nodes_ = cl_.buffer(task_capacity_ * sizeof(int));
     subtrees_ = cl_.buffer(task_capacity_ * sizeof(SubtreeRecord));
     scratch_nodes_ = cl_.buffer(node_capacity * sizeof(BvhNode));
     partials_ = cl_.buffer(std::size_t(group_capacity_) * bins3 * sizeof(Bin));
-    partial_ids_ = cl_.buffer(group_capacity_ * sizeof(BinHeader));
+    partial_ids_ = cl_.buffer(group_capacity_ * sizeof(IdRange));
     reduced_ = cl_.buffer(std::size_t(reduce_capacity) * bins3 * sizeof(Bin));
-    reduced_ids_ = cl_.buffer(reduce_capacity * sizeof(BinHeader));
+    reduced_ids_ = cl_.buffer(reduce_capacity * sizeof(IdRange));
     for (cl::Buffer& c : counters_) c = cl_.buffer(sizeof(LevelCounters));
     totals_ = cl_.buffer(sizeof(BuildTotals));
     first_bad_ = cl_.buffer(sizeof(int));

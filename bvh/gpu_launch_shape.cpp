@@ -27,21 +27,16 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
         shape.overlap_levels = true;
     } else {
         // PoCL runs a group's work-items one after another on one thread, so extra
-        // work-items add nothing but bin merges (wg * 3 * bins per group). Measured on
-        // 1M-triangle sphere fields: 16 -> 4 work-items cut the medium and large stages
-        // 2-3x; a small node is best served by a single work-item.
+        // work-items add nothing but bin merges (wg * 3 * bins per group); a small node is
+        // best served by a single work-item. (The measurements behind this shape:
+        // kernels/NOTES.md, "The CPU launch shape".)
         shape.wg_large_medium = 4;
         shape.wg_small = 1;
         // tris_per_group_medium is the default large_threshold: every medium node is one
         // group's, which splits and partitions it at once from its bins in local memory
-        // (kernels/build/bin.cl). Side by side with 4096 on sphere fields and instanced
-        // meshes, 100K to 1M: 3-15% faster in 7 of 8 pairs (1.5% slower in one), with more
-        // groups than cores from the third level.
+        // (kernels/build/bin_pass.h).
         // plan_tasks_per_group stays at 4096, so that a level of up to 4096 tasks is emitted
-        // and planned in one launch (emit_level): every level of a build up to about 800K
-        // triangles, all but the deepest one or two at 1M (4.7K tasks). A level's planning
-        // is a fraction of a millisecond; 1024 tasks a group (three launches from 1K
-        // tasks) measured no faster at 1M.
+        // and planned in one launch (emit_level).
         // Two to eight groups per core keep every PoCL thread busy (POCL_NOTES.md).
         shape.bounds_groups = std::max(4, 4 * static_cast<int>(device.compute_units));
     }
@@ -58,10 +53,10 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
         shape.wg_large_medium =
             static_cast<int>(std::min<long long>(shape.wg_large_medium, rows_of(bins_max)));
     // Every small-stage work-item builds its subtree over a row of its own, shared atomics or
-    // not (kernels/build/subtree.cl): halve the group, a GPU's warp multiple, until they fit.
+    // not (kernels/build/small_stage.h): halve the group, a GPU's warp multiple, until they fit.
     while (shape.wg_small > 1 && shape.wg_small > rows_of(subtree_bins)) shape.wg_small /= 2;
     // A planning group keeps three ints per child of its tasks (two a task) in local memory,
-    // beside its scan buffer (PlanScratch, kernels/build/plan.cl): halve its tasks until
+    // beside its scan buffer (PlanScratch, kernels/build/plan.h): halve its tasks until
     // they fit with 4 KiB to spare, down to one task per work-item.
     auto plan_bytes = [&] {
         return 24LL * shape.plan_tasks_per_group + 32LL * shape.wg_plan + 4096;

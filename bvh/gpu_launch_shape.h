@@ -23,8 +23,8 @@ struct GpuLaunchShape {
     // Queue level L + 1, sized from the counts of level L, while level L runs, instead of
     // waiting for its exact counts (bvh/level_grid.h): hides the host's round trip per level
     // where the host has cores of its own (GPUs). On a CPU device the host's waking and
-    // queueing then take a core from the device's threads mid-level, which cost more than
-    // the idle gap it hid (PoCL, 2 cores: medium stage +30%, build +7% at 100K).
+    // queueing then take a core from the device's threads mid-level, which costs more than
+    // the idle gap it hides (kernels/NOTES.md).
     bool overlap_levels = false;
 
     // CPU devices (PoCL) run a group's work-items one after another, so few work-items

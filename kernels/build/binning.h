@@ -27,43 +27,13 @@
 #define REEL_BIN_ROWS(wg) (wg)
 #endif
 
-/* A node's bins on x, y and z in float4 lanes (w 0): bin_index4() maps a centroid in one
- * pass. */
-typedef struct {
-    f32x4 lo;
-    f32x4 scale;
-} BinMapping3;
-
-REEL_INLINE BinMapping3 bin_mapping_for(Aabb centroids, int nb) {
-    BinMapping3 m;
-    m.lo = centroids.lo;
-    m.lo.w = 0.0f;
-    m.scale = (f32x4)(bin_scale(centroids.lo.x, centroids.hi.x, nb),
-                      bin_scale(centroids.lo.y, centroids.hi.y, nb),
-                      bin_scale(centroids.lo.z, centroids.hi.z, nb), 0.0f);
-    return m;
-}
-
-REEL_INLINE int bin_mapping_needs_ids(BinMapping3 m) {
-    return bin_needs_id_range(m.scale.x, m.scale.y, m.scale.z);
-}
-
 /* The id range of indices[begin, end) (this work-item's part of it), for an id split. */
-REEL_INLINE BinHeader id_range_of_share(__global const int* indices, int begin, int end) {
-    BinHeader r;
-    r.id_lo = INT_MAX;
-    r.id_hi = INT_MIN;
-    r.pad0 = r.pad1 = 0;
+REEL_INLINE IdRange id_range_of_share(__global const int* indices, int begin, int end) {
+    IdRange r = id_range_empty();
     GROUP_LOOP_BEGIN(i, begin, end)
-        r.id_lo = min(r.id_lo, indices[i]);
-        r.id_hi = max(r.id_hi, indices[i]);
+        r = id_range_add(r, indices[i]);
     GROUP_LOOP_END
     return r;
-}
-
-REEL_INLINE void bin_add(__local Bin* bin, Aabb box) {
-    bin->box = aabb_union(bin->box, box);
-    bin->count += 1;
 }
 
 /* Floats mapped to ints whose order matches theirs (negative values get their magnitude bits
@@ -78,7 +48,7 @@ REEL_INLINE float float_from_order_key(int k) { return as_float(k >= 0 ? k : k ^
 
 /* The bins of the triangle with box `box` on the three axes, kept in bin_of[i] so that the
  * partition knows each side without gathering the box again. */
-REEL_INLINE int4 bin_triangle(Aabb box, BinMapping3 m, int nb, __global uchar4* bin_of, int i) {
+REEL_INLINE int4 bin_triangle(Aabb box, BinMapping m, int nb, __global uchar4* bin_of, int i) {
     const int4 b = bin_index4(aabb_centroid(box), m.lo, m.scale, nb); /* w: 0 */
     bin_of[i] = convert_uchar4(b);
     return b;
@@ -103,8 +73,8 @@ REEL_INLINE int work_item_counts_at(int g) {
  * counts go to my_counts[0 .. 3 * nb): the partition, whose work-items take the same shares,
  * reads its side counts there instead of classifying every triangle once more. */
 REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
-                                 int end, int nb, __local Bin* scratch, __local BinHeader* ids,
-                                 BinMapping3 m, __global uchar4* bin_of, __global int* my_counts) {
+                                 int end, int nb, __local Bin* scratch, __local IdRange* ids,
+                                 BinMapping m, __global uchar4* bin_of, __global int* my_counts) {
     const int lid = (int)get_local_id(0);
     const int wg = (int)get_local_size(0);
     const int nb3 = 3 * nb;
@@ -113,9 +83,9 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
     GROUP_LOOP_BEGIN(i, begin, end)
         const Aabb box = boxes[i]; /* boxes travel with their ids: read in order */
         const int4 b = bin_triangle(box, m, nb, bin_of, i);
-        bin_add(&mine[b.x], box);
-        bin_add(&mine[nb + b.y], box);
-        bin_add(&mine[2 * nb + b.z], box);
+        bin_add_box(&mine[bin_slot(0, b.x, nb)], box);
+        bin_add_box(&mine[bin_slot(1, b.y, nb)], box);
+        bin_add_box(&mine[bin_slot(2, b.z, nb)], box);
     GROUP_LOOP_END
     for (int j = 0; j < nb3; ++j) my_counts[j] = mine[j].count;
     /* the id range only where an id split can follow; an empty share otherwise */
@@ -128,11 +98,8 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
             scratch[j] = acc;
         }
         if (lid == 0) {
-            BinHeader acc = ids[0];
-            for (int w = 1; w < wg; ++w) {
-                acc.id_lo = min(acc.id_lo, ids[w].id_lo);
-                acc.id_hi = max(acc.id_hi, ids[w].id_hi);
-            }
+            IdRange acc = ids[0];
+            for (int w = 1; w < wg; ++w) acc = id_range_merge(acc, ids[w]);
             ids[0] = acc;
         }
         barrier(CLK_LOCAL_MEM_FENCE);
@@ -144,22 +111,31 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
  * updated with local integer atomics on order keys (fast on GPUs, 15-20x slow on PoCL): the
  * result equals the per-work-item variant's, bit for bit. Local memory no longer grows with
  * the group size, which is what lets a GPU run the paper's wide groups. */
-#define REEL_BIN_INTS 12 /* sizeof(Bin) / 4: box lo, box hi (float4 each), count, pad */
+/* A Bin seen as ints (kernels/shared/bin.h): box lo xyzw at 0-3, box hi xyzw at 4-7, the
+ * count at 8, padding to 12. The box lanes but w hold order keys while the group bins. */
+#define REEL_BIN_INTS 12
+#define REEL_BIN_INT_LO 0
+#define REEL_BIN_INT_HI 4
+#define REEL_BIN_INT_COUNT 8
+
+REEL_INLINE int bin_int_is_box_key(int field) {
+    return field < REEL_BIN_INT_COUNT && field % 4 != 3;
+}
 
 REEL_INLINE void bin_add_atomic(__local int* bin, Aabb box) {
-    atomic_min(&bin[0], float_order_key(box.lo.x));
-    atomic_min(&bin[1], float_order_key(box.lo.y));
-    atomic_min(&bin[2], float_order_key(box.lo.z));
-    atomic_max(&bin[4], float_order_key(box.hi.x));
-    atomic_max(&bin[5], float_order_key(box.hi.y));
-    atomic_max(&bin[6], float_order_key(box.hi.z));
-    atomic_inc(&bin[8]);
+    atomic_min(&bin[REEL_BIN_INT_LO + 0], float_order_key(box.lo.x));
+    atomic_min(&bin[REEL_BIN_INT_LO + 1], float_order_key(box.lo.y));
+    atomic_min(&bin[REEL_BIN_INT_LO + 2], float_order_key(box.lo.z));
+    atomic_max(&bin[REEL_BIN_INT_HI + 0], float_order_key(box.hi.x));
+    atomic_max(&bin[REEL_BIN_INT_HI + 1], float_order_key(box.hi.y));
+    atomic_max(&bin[REEL_BIN_INT_HI + 2], float_order_key(box.hi.z));
+    atomic_inc(&bin[REEL_BIN_INT_COUNT]);
 }
 
 /* No per-work-item rows, so no per-work-item counts: the partition counts its sides. */
 REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
-                                 int end, int nb, __local Bin* scratch, __local BinHeader* ids,
-                                 BinMapping3 m, __global uchar4* bin_of, __global int* my_counts) {
+                                 int end, int nb, __local Bin* scratch, __local IdRange* ids,
+                                 BinMapping m, __global uchar4* bin_of, __global int* my_counts) {
     const int lid = (int)get_local_id(0);
     const int wg = (int)get_local_size(0);
     const int nb3 = 3 * nb;
@@ -167,42 +143,30 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
     const int lo_key = float_order_key(INFINITY), hi_key = float_order_key(-INFINITY);
     for (int j = lid; j < nb3 * REEL_BIN_INTS; j += wg) {
         const int field = j % REEL_BIN_INTS;
-        bins[j] = field < 8 && (field & 3) != 3 ? ((field & 4) ? hi_key : lo_key) : 0;
+        bins[j] = bin_int_is_box_key(field) ? (field >= REEL_BIN_INT_HI ? hi_key : lo_key) : 0;
     }
     __local int* id_range = (__local int*)ids;
-    if (lid == 0) {
-        id_range[0] = INT_MAX;
-        id_range[1] = INT_MIN;
-        id_range[2] = id_range[3] = 0;
-    }
+    if (lid == 0) ids[0] = id_range_empty();
     barrier(CLK_LOCAL_MEM_FENCE);
     GROUP_LOOP_BEGIN(i, begin, end)
         const Aabb box = boxes[i]; /* boxes travel with their ids: read in order */
         const int4 b = bin_triangle(box, m, nb, bin_of, i);
-        bin_add_atomic(&bins[b.x * REEL_BIN_INTS], box);
-        bin_add_atomic(&bins[(nb + b.y) * REEL_BIN_INTS], box);
-        bin_add_atomic(&bins[(2 * nb + b.z) * REEL_BIN_INTS], box);
+        bin_add_atomic(&bins[bin_slot(0, b.x, nb) * REEL_BIN_INTS], box);
+        bin_add_atomic(&bins[bin_slot(1, b.y, nb) * REEL_BIN_INTS], box);
+        bin_add_atomic(&bins[bin_slot(2, b.z, nb) * REEL_BIN_INTS], box);
     GROUP_LOOP_END
     if (bin_mapping_needs_ids(m)) {
-        const BinHeader mine = id_range_of_share(indices, begin, end);
+        const IdRange mine = id_range_of_share(indices, begin, end);
         atomic_min(&id_range[0], mine.id_lo);
         atomic_max(&id_range[1], mine.id_hi);
     }
     barrier(CLK_LOCAL_MEM_FENCE);
     for (int j = lid; j < nb3 * REEL_BIN_INTS; j += wg) {
         const int field = j % REEL_BIN_INTS;
-        if (field < 8 && (field & 3) != 3) bins[j] = as_int(float_from_order_key(bins[j]));
+        if (bin_int_is_box_key(field)) bins[j] = as_int(float_from_order_key(bins[j]));
     }
     barrier(CLK_LOCAL_MEM_FENCE);
 }
 #endif
-
-REEL_INLINE BinHeader bin_header_merge(BinHeader a, BinHeader b) {
-    BinHeader r;
-    r.id_lo = min(a.id_lo, b.id_lo);
-    r.id_hi = max(a.id_hi, b.id_hi);
-    r.pad0 = r.pad1 = 0;
-    return r;
-}
 
 #endif

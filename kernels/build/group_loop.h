@@ -6,7 +6,7 @@
 #define REEL_KERNEL_GROUP_LOOP_H
 
 #ifdef REEL_STRIDED_LOOPS
-#define GROUP_LOOP_BEGIN(i, begin, end)                                              \
+#define GROUP_LOOP_BEGIN(i, begin, end) \
     for (i32 i = (begin) + (i32)get_local_id(0); i < (end); i += (i32)get_local_size(0)) {
 #else
 #define GROUP_LOOP_BEGIN(i, begin, end)                                              \

@@ -45,4 +45,10 @@ REEL_INLINE int stage_tasks_of(__global const LevelCounters* level, const int me
     return medium ? level->medium_tasks : level->large_tasks;
 }
 
+/* Whether a node's single binning group finishes it (split and partition) itself: medium
+ * nodes of one group (bin_pass.h); the split and partition kernels skip them. */
+REEL_INLINE int sole_group_finishes(const StageTask st, const int medium) {
+    return medium && st.groups == 1;
+}
+
 #endif

@@ -7,7 +7,7 @@
 namespace reel {
 
 struct EmbeddedKernelFile {
-    std::string_view path;  // relative to kernels/, e.g. "build/bin.cl"
+    std::string_view path;  // relative to kernels/, e.g. "build/gpu_builder.cl"
     std::string_view text;
 };
 

@@ -25,7 +25,7 @@ bool kernel_file_exists(const std::string& path) {
     return false;
 }
 
-// "build/bin.cl" includes "../shared/x.h" -> "shared/x.h"; falls back to the kernels/ root.
+// "build/gpu_builder.cl" includes "../shared/x.h" -> "shared/x.h"; falls back to the kernels/ root.
 std::string resolve_include(const std::string& includer, const std::string& target) {
     const std::string sibling =
         (fs::path(includer).parent_path() / target).lexically_normal().generic_string();
@@ -67,7 +67,8 @@ std::string read_kernel_file(const std::string& path) {
     if (const char* dir = kernel_dir_override()) {
         const fs::path file = fs::path(dir) / path;
         std::ifstream in(file, std::ios::binary);
-        if (!in) throw Error(file.string() + ": kernel file not found (REEL_KERNEL_DIR=" + dir + ")");
+        if (!in)
+            throw Error(file.string() + ": kernel file not found (REEL_KERNEL_DIR=" + dir + ")");
         std::ostringstream text;
         text << in.rdbuf();
         return text.str();

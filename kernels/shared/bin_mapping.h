@@ -5,7 +5,7 @@
  * so tiny that the scale overflows) extent gives scale 0 and marks the axis invalid, and the
  * index is clamped after truncation. Host and device evaluate exactly these expressions. */
 
-#include "cl_compat.h"
+#include "aabb.h"
 
 REEL_INLINE float bin_scale(float lo, float hi, i32 bins) {
     const float extent = hi - lo;
@@ -26,6 +26,29 @@ REEL_INLINE i32 bin_needs_id_range(float scale_x, float scale_y, float scale_z) 
 REEL_INLINE i32 bin_index(float centroid, float lo, float scale, i32 bins) {
     const i32 b = (i32)((centroid - lo) * scale);
     return b < 0 ? 0 : (b > bins - 1 ? bins - 1 : b);
+}
+
+/* A node's bins on x, y and z in float4 lanes (w 0): where its centroid bounds start and
+ * bin_scale() per axis. Every binning pass maps through one (the level stages, the small
+ * stage and the binned-cpu builder). */
+typedef struct BinMapping {
+    f32x4 lo;
+    f32x4 scale;
+} BinMapping;
+
+REEL_INLINE BinMapping bin_mapping_for(Aabb centroids, i32 nb) {
+    BinMapping m;
+    m.lo = centroids.lo;
+    m.lo.w = 0.0f;
+    m.scale.x = bin_scale(centroids.lo.x, centroids.hi.x, nb);
+    m.scale.y = bin_scale(centroids.lo.y, centroids.hi.y, nb);
+    m.scale.z = bin_scale(centroids.lo.z, centroids.hi.z, nb);
+    m.scale.w = 0.0f;
+    return m;
+}
+
+REEL_INLINE i32 bin_mapping_needs_ids(BinMapping m) {
+    return bin_needs_id_range(m.scale.x, m.scale.y, m.scale.z);
 }
 
 /* bin_index() on x, y and z at once (w ignored): per lane the same subtraction, product,

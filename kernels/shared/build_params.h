@@ -4,7 +4,7 @@
 
 #include "cl_compat.h"
 
-#define REEL_MAX_BINS 64
+#define REEL_SETTINGS_BINS_LIMIT 64
 #define REEL_MAX_DEPTH_LIMIT 64
 
 typedef struct BuildParams {
@@ -16,7 +16,7 @@ typedef struct BuildParams {
     float k_intersect;
     i32 large_threshold;
     i32 small_threshold;
-    i32 top_bins;           /* bins per axis for nodes above top_bins_threshold triangles */
+    i32 top_bins; /* bins per axis for nodes above top_bins_threshold triangles */
     i32 top_bins_threshold;
     i32 pad0, pad1;
 } BuildParams;
@@ -24,21 +24,18 @@ typedef struct BuildParams {
 REEL_STATIC_ASSERT(sizeof(BuildParams) == 48, build_params_is_48_bytes);
 
 /* How many bins a node of `count` triangles is binned into. The nodes near the root decide
- * most of the SAH cost and are few, so finer bins there cost little: measured on
- * TransmissionRoughnessTest, 16 bins everywhere give SAH 16.78, 64 bins above 4096
- * triangles 15.87 (Embree 15.86, full sweep 13.90). Small nodes get fewer bins, 4 + count /
- * 12, after Embree's BinMapping (kernels/builders/heuristic_binning.h: 4 + count / 20): a node
- * of 40 triangles has little to gain from 16 positions per axis, and below a few hundred
- * triangles clearing and sweeping the bins is most of a node's work. Measured: the small
- * stage 1.7x faster at 1M triangles; with / 12 rather than / 20 as fast, and SAH over the
- * sweep oracle 1.015 instead of 1.017 on dragon_res3 (1.012 with 16 bins). */
+ * most of the SAH cost and are few, so finer bins there cost little. Small nodes get fewer
+ * bins, 4 + count / 12, after Embree's BinMapping (4 + count / 20): a node of 40 triangles
+ * has little to gain from 16 positions per axis, and below a few hundred triangles clearing
+ * and sweeping the bins is most of a node's work. (Measured: kernels/NOTES.md, "Bins per
+ * node".) */
 REEL_INLINE i32 bins_for_count(i32 count, BuildParams p) {
     if (count > p.top_bins_threshold) return p.top_bins;
     const i32 scaled = 4 + count / 12;
     return scaled < p.bins ? scaled : p.bins;
 }
 
-/* What a split's child of `count` triangles becomes, on the device (kernels/build/plan.cl) and
+/* What a split's child of `count` triangles becomes, on the device (kernels/build/plan.h) and
  * in the binned-cpu builder alike: a leaf at once (at most leaf_size), a subtree finished after
  * the last level (under small_threshold), or a task of the next level. */
 #define REEL_CHILD_LEAF 0

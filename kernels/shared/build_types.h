@@ -5,7 +5,7 @@
 
 #include "primitive.h"
 
-/* One group's partial bounds of step 0 (kernels/build/prim_bounds.cl): the box and the centroid
+/* One group's partial bounds of step 0 (kernels/build/bounds.h): the box and the centroid
  * box of its triangles, as 6 lows then 6 highs, so that the reductions run one loop over k.
  * The host only sizes the partials' buffer with it. */
 typedef struct Bounds6 {
@@ -33,16 +33,17 @@ typedef struct BuildTask {
 #define REEL_AUX_FINAL 4     /* a subtree's leaf: ids already in the output, box set */
 
 /* The children's centroid bounds are not part of it: an SAH split's come from the
- * partition (ChildCentroids), an index split's children keep their parent's. */
+ * partition (ChildCentroids), an index split's children keep their parent's. Nor are the
+ * children's counts: the partition's cursors give them. */
 typedef struct SplitDecision {
     i32 mode;
     i32 axis;
     i32 position;
-    i32 left_count; /* SAH: known from the bins; INDEX: known after partition */
+    i32 pad0;
 } SplitDecision;
 
 /* The centroid bounds of an SAH split's two children, gathered by the partition as it moves
- * each triangle (kernels/build/partition.cl). Kept as order keys (float_order_key() of
+ * each triangle (kernels/build/partition.h). Kept as order keys (float_order_key() of
  * kernels/build/binning.h: ints that sort as the floats do), lows then highs, so that the
  * work-groups of one node merge theirs with integer atomic_min/atomic_max: exact, so the same
  * bits in any order. */
@@ -71,7 +72,7 @@ typedef struct GroupMap {
 } GroupMap;
 
 /* A node of fewer than small_threshold triangles, recorded by the emission that made it and
- * finished as a whole subtree after the last level (kernels/build/subtree.cl): no task queue,
+ * finished as a whole subtree after the last level (kernels/build/small_stage.h): no task queue,
  * level or launch per level below it. Its triangles are at [begin, begin + count) of the
  * ping-pong buffers `parity`, which no later level touches. */
 typedef struct SubtreeRecord {
@@ -79,6 +80,26 @@ typedef struct SubtreeRecord {
     i32 parity;
     i32 pad0, pad1, pad2;
 } SubtreeRecord;
+
+/* What a plan group's tasks emit (kernels/build/plan.h): child nodes, next-level tasks and
+ * subtree records, so each group knows where its output starts from the groups before it. */
+typedef struct EmitCounts {
+    i32 node_slots;             /* two per split task */
+    i32 tasks;                  /* children that are tasks of the next level */
+    i32 subtrees;               /* children under small_threshold, recorded as subtrees */
+    i32 subtree_triangles;      /* the triangles of those */
+    i32 pad0, pad1, pad2, pad3; /* eight ints, as PlanCounts: both are scanned as int8 */
+} EmitCounts;
+
+/* The stage work of a plan group's next-level tasks: where their stage tasks and binning,
+ * reduction and group-map entries start, summed over the groups before it. */
+typedef struct PlanCounts {
+    i32 large_tasks, medium_tasks;
+    i32 large_groups, medium_groups; /* binning work-groups */
+    i32 reduce_groups;               /* the large stage's cross-group reduction */
+    i32 triangles;                   /* of the tasks */
+    i32 pad0, pad1;
+} PlanCounts;
 
 /* What the host reads once, after the build: the deepest leaf's depth (root 0; an atomic_max)
  * and the node count, the levels' nodes and then every subtree's but its root. */
@@ -117,6 +138,8 @@ REEL_STATIC_ASSERT(sizeof(StageTask) == 32, stage_task_is_32_bytes);
 REEL_STATIC_ASSERT(sizeof(GroupMap) == 16, group_map_is_16_bytes);
 REEL_STATIC_ASSERT(sizeof(SubtreeRecord) == 64, subtree_record_is_64_bytes);
 REEL_STATIC_ASSERT(sizeof(BuildTotals) == 8, build_totals_is_8_bytes);
+REEL_STATIC_ASSERT(sizeof(EmitCounts) == 32, emit_counts_is_32_bytes);
+REEL_STATIC_ASSERT(sizeof(PlanCounts) == 32, plan_counts_is_32_bytes);
 REEL_STATIC_ASSERT(sizeof(LevelCounters) == 64, level_counters_is_64_bytes);
 
 #endif

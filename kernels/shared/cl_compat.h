@@ -40,8 +40,15 @@ struct alignas(16) f32x4 {
 #endif
 
 /* static rather than plain inline: OpenCL C follows C99, where a plain inline function
- * without an extern definition fails to link. */
+ * without an extern definition fails to link. On the device every function is inlined into
+ * its kernel, as PoCL does anyway: Oclgrind 21.10 cannot run a kernel in which an inlined
+ * function's struct result was passed on to a call left out of line (the inliner's
+ * llvm.experimental.noalias.scope.decl, which it does not know; kernels/NOTES.md). */
+#ifdef REEL_OPENCL_C
+#define REEL_INLINE static inline __attribute__((always_inline))
+#else
 #define REEL_INLINE static inline
+#endif
 
 REEL_STATIC_ASSERT(sizeof(f32x4) == 16, f32x4_is_16_bytes);
 

@@ -14,10 +14,6 @@
 #include "build_params.h"
 #include "build_types.h"
 
-#ifndef REEL_BINS_SPACE
-#define REEL_BINS_SPACE /* address space of the merged bins: __local in the kernels */
-#endif
-
 /* On the device the three products in float4 lanes (x*y, y*z, z*x), then added in the
  * scalar form's order: the same bits, a third of the instructions (the sweeps of
  * choose_split() take one per bin and axis, a fifth of the small stage's time). */
@@ -51,27 +47,27 @@ REEL_INLINE Aabb bins_total_box(REEL_BINS_SPACE const Bin* bins, i32 nbins) {
 /* bins: 3 * nb merged bins, axis-major (nb = bins_for_count()). Ties go to the lower axis,
  * then the lower split position (strict <), so host and device pick the same split. The
  * caller gathers an SAH split's child centroid bounds as it partitions (bins keep none). */
-REEL_INLINE SplitDecision choose_split(REEL_BINS_SPACE const Bin* bins, i32 nb, BinHeader ids,
+REEL_INLINE SplitDecision choose_split(REEL_BINS_SPACE const Bin* bins, i32 nb, IdRange ids,
                                        Aabb node_box, Aabb centroids, i32 count, i32 depth,
                                        BuildParams p) {
     SplitDecision d;
     d.mode = REEL_SPLIT_LEAF;
     d.axis = 0;
     d.position = 0;
-    d.left_count = count;
+    d.pad0 = 0;
     /* The depth cap: a node at max_depth - 1 is a leaf of whatever it holds, so traversal
      * with a stack of max_depth entries never overflows (documented in bvh/README.md). */
     if (count <= p.leaf_size || depth >= p.max_depth - 1) return d;
 
     const float inv = inverse_largest_extent(node_box);
     float best_sum = INFINITY;
-    i32 best_axis = -1, best_pos = 0, best_left = 0;
+    i32 best_axis = -1, best_pos = 0;
     for (i32 axis = 0; axis < 3; ++axis) {
         const float scale =
             bin_scale(f32x4_axis(centroids.lo, axis), f32x4_axis(centroids.hi, axis), nb);
         if (!bin_axis_valid(scale)) continue;
-        float right_area[REEL_MAX_BINS];
-        i32 right_count[REEL_MAX_BINS];
+        float right_area[REEL_SETTINGS_BINS_LIMIT];
+        i32 right_count[REEL_SETTINGS_BINS_LIMIT];
         Aabb acc = aabb_empty();
         i32 n = 0;
         for (i32 s = nb - 1; s >= 1; --s) {
@@ -92,7 +88,6 @@ REEL_INLINE SplitDecision choose_split(REEL_BINS_SPACE const Bin* bins, i32 nb, 
                 best_sum = sum;
                 best_axis = axis;
                 best_pos = s;
-                best_left = n;
             }
         }
     }
@@ -105,7 +100,6 @@ REEL_INLINE SplitDecision choose_split(REEL_BINS_SPACE const Bin* bins, i32 nb, 
             d.mode = REEL_SPLIT_SAH;
             d.axis = best_axis;
             d.position = best_pos;
-            d.left_count = best_left;
         }
     } else if (count > p.max_leaf_size) {
         /* All centroids coincide (no axis can be binned): split the triangle ids in half by
@@ -113,7 +107,6 @@ REEL_INLINE SplitDecision choose_split(REEL_BINS_SPACE const Bin* bins, i32 nb, 
          * level, and the result does not depend on the order of the index array. */
         d.mode = REEL_SPLIT_INDEX;
         d.position = ids.id_lo + (ids.id_hi - ids.id_lo) / 2;
-        d.left_count = -1; /* counted by the partition */
     }
     return d;
 }

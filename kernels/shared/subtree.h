@@ -1,7 +1,7 @@
 #ifndef REEL_SHARED_SUBTREE_H
 #define REEL_SHARED_SUBTREE_H
 /* The small stage: a node of fewer than small_threshold triangles is finished in one go, its
- * whole subtree built by one work-item (kernels/build/subtree.cl, after the last level) or by
+ * whole subtree built by one work-item (kernels/build/small_stage.h, after the last level) or by
  * the binned-cpu builder, which call this very function, so the two agree by construction.
  * The level-by-level stages pay per node and per level for what is cheap here: every split
  * below works on the node's own range of boxes and ids (in cache on a CPU), and no task
@@ -12,7 +12,7 @@
  * triangles a leaf at once, the depth cap. Numbering: the subtree's root is node 0 of `nodes`;
  * a node that splits gets the next free pair when it is taken from the stack, and the left
  * child is taken first (depth-first, so children sit near their parents). Inner nodes link to
- * local indices; place_subtrees in kernels/build/subtree.cl (and the host builder) move them
+ * local indices; place_subtrees in kernels/build/small_stage.h (and the host builder) move them
  * to their final slots. Leaves give positions in the final triangle index array: first +
  * offset, their ids written there sorted (the copy's order is that of the partition that
  * made the node, which need not be deterministic; a leaf's set of triangles is). */
@@ -22,6 +22,7 @@
 #include "bin_mapping.h"
 #include "build_params.h"
 #include "bvh_node.h"
+#include "leaf_ids.h"
 #include "sah.h"
 
 /* A node of the subtree still to be processed: boxes/ids[lo, lo + count). */
@@ -33,24 +34,76 @@ typedef struct SubtreeItem {
     Aabb centroids;
 } SubtreeItem;
 
-/* A leaf over boxes/ids[lo, lo + count): its box and its ids, sorted, at leaf_ids[lo..]. */
+/* A leaf over boxes/ids[lo, lo + count): its box (unless its bins gave it already) and its
+ * ids, sorted, at leaf_ids[lo..]. */
 REEL_INLINE void subtree_leaf(REEL_GLOBAL BvhNode* n, REEL_GLOBAL const Aabb* boxes,
                               REEL_GLOBAL const i32* ids, i32 lo, i32 count, i32 first,
                               REEL_GLOBAL i32* leaf_ids, int set_box) {
-    Aabb box = aabb_empty();
-    for (i32 k = 0; k < count; ++k) {
-        const i32 id = ids[lo + k];
-        if (set_box) box = aabb_union(box, boxes[lo + k]);
-        i32 j = k; /* insertion sort while copying */
-        while (j > 0 && leaf_ids[lo + j - 1] > id) {
-            leaf_ids[lo + j] = leaf_ids[lo + j - 1];
-            --j;
-        }
-        leaf_ids[lo + j] = id;
-    }
-    if (set_box) bvh_node_set_box(n, box);
+    if (set_box) bvh_node_set_box(n, boxes_union(boxes + lo, count));
+    copy_ids_sorted(leaf_ids + lo, ids + lo, count);
     n->left_or_first = first + lo;
     n->count = count;
+}
+
+/* Bins the node's boxes[lo, lo + count) into bins[0, 3 * nb) and keeps each triangle's bins
+ * in bins_of; returns its id range where an id split can follow (bin_needs_id_range), else
+ * an empty one. */
+REEL_INLINE IdRange subtree_bin(REEL_GLOBAL const Aabb* boxes, REEL_GLOBAL const i32* ids,
+                                REEL_GLOBAL u32* bins_of, const SubtreeItem it, i32 nb,
+                                REEL_BINS_SPACE Bin* bins) {
+    const BinMapping m = bin_mapping_for(it.centroids, nb);
+    for (i32 b = 0; b < 3 * nb; ++b) bins[b] = bin_empty();
+    for (i32 k = it.lo; k < it.lo + it.count; ++k) {
+        const Aabb box = boxes[k];
+        const BinIndex3 b = bin_index3(aabb_centroid(box), m.lo, m.scale, nb);
+        bins_of[k] = b.packed;
+        bin_add_box(&bins[bin_slot(0, b.x, nb)], box);
+        bin_add_box(&bins[bin_slot(1, b.y, nb)], box);
+        bin_add_box(&bins[bin_slot(2, b.z, nb)], box);
+    }
+    IdRange range = id_range_empty();
+    if (bin_mapping_needs_ids(m))
+        for (i32 k = it.lo; k < it.lo + it.count; ++k) range = id_range_add(range, ids[k]);
+    return range;
+}
+
+/* Partitions the node in place by decision d (SAH or INDEX): left ids to the front, keeping
+ * the three arrays in step; returns the left count and writes the children's centroid bounds
+ * (an index split's keep the node's). A triangle's side is its bin on the split axis, as the
+ * binning found it (what goes_left() would compute again from the centroid). Every triangle
+ * is classified once, so the children's centroid bounds are gathered here (bins keep none:
+ * that would double the binning's read-modify-writes). */
+REEL_INLINE i32 subtree_partition(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids,
+                                  REEL_GLOBAL u32* bins_of, const SubtreeItem it,
+                                  const SplitDecision d, Aabb* child_centroids) {
+    const i32 shift = 8 * d.axis;
+    Aabb left_centroids = aabb_empty(), right_centroids = aabb_empty();
+    i32 i = it.lo, j = it.lo + it.count - 1;
+    while (i <= j) {
+        const Aabb bi = boxes[i];
+        const f32x4 c = aabb_centroid(bi);
+        const u32 packed = bins_of[i];
+        const i32 left = d.mode == REEL_SPLIT_INDEX ? ids[i] <= d.position
+                                                    : (i32)((packed >> shift) & 0xFFu) < d.position;
+        if (left) {
+            left_centroids = aabb_grow_point(left_centroids, c);
+            ++i;
+            continue;
+        }
+        right_centroids = aabb_grow_point(right_centroids, c);
+        boxes[i] = boxes[j];
+        boxes[j] = bi;
+        const i32 ti = ids[i];
+        ids[i] = ids[j];
+        ids[j] = ti;
+        bins_of[i] = bins_of[j];
+        bins_of[j] = packed;
+        --j;
+    }
+    const int by_sah = d.mode == REEL_SPLIT_SAH;
+    child_centroids[0] = by_sah ? left_centroids : it.centroids;
+    child_centroids[1] = by_sah ? right_centroids : it.centroids;
+    return i - it.lo;
 }
 
 /* Builds the subtree over boxes/ids[0, count) (ids are triangle ids, boxes their boxes; both
@@ -83,40 +136,7 @@ REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids,
             continue;
         }
         const i32 nb = bins_for_count(it.count, p);
-        const f32x4 origin = it.centroids.lo;
-        f32x4 scale = it.centroids.lo;
-        scale.x = bin_scale(it.centroids.lo.x, it.centroids.hi.x, nb);
-        scale.y = bin_scale(it.centroids.lo.y, it.centroids.hi.y, nb);
-        scale.z = bin_scale(it.centroids.lo.z, it.centroids.hi.z, nb);
-        scale.w = 0.0f;
-        for (i32 b = 0; b < 3 * nb; ++b) bins[b] = bin_empty();
-        for (i32 k = it.lo; k < it.lo + it.count; ++k) {
-            const Aabb box = boxes[k];
-            const f32x4 c = aabb_centroid(box);
-            const BinIndex3 b = bin_index3(c, origin, scale, nb);
-            bins_of[k] = b.packed;
-            REEL_BINS_SPACE Bin* bx = &bins[b.x];
-            REEL_BINS_SPACE Bin* by = &bins[nb + b.y];
-            REEL_BINS_SPACE Bin* bz = &bins[2 * nb + b.z];
-            bx->box = aabb_union(bx->box, box);
-            bx->count += 1;
-            by->box = aabb_union(by->box, box);
-            by->count += 1;
-            bz->box = aabb_union(bz->box, box);
-            bz->count += 1;
-        }
-        /* The id range only where an id split can follow (bin_needs_id_range). */
-        BinHeader range;
-        range.id_lo = 0x7FFFFFFF;
-        range.id_hi = -0x7FFFFFFF - 1;
-        range.pad0 = range.pad1 = 0;
-        if (bin_needs_id_range(scale.x, scale.y, scale.z)) {
-            for (i32 k = it.lo; k < it.lo + it.count; ++k) {
-                const i32 id = ids[k];
-                range.id_lo = id < range.id_lo ? id : range.id_lo;
-                range.id_hi = id > range.id_hi ? id : range.id_hi;
-            }
-        }
+        const IdRange range = subtree_bin(boxes, ids, bins_of, it, nb, bins);
         const Aabb box = bins_total_box(bins, nb);
         bvh_node_set_box(node, box);
         const SplitDecision d =
@@ -125,41 +145,8 @@ REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids,
             subtree_leaf(node, boxes, ids, it.lo, it.count, first, leaf_ids, 0);
             continue;
         }
-        /* Partition in place: left ids to the front, keeping the three arrays in step. A
-         * triangle's side is its bin on the split axis, as the binning found it (what
-         * goes_left() would compute again from the centroid). Every triangle is classified
-         * once, so the children's centroid bounds are gathered here (bins keep none: that
-         * would double the binning's read-modify-writes). */
-        const i32 shift = 8 * d.axis;
-        Aabb left_centroids = aabb_empty(), right_centroids = aabb_empty();
-        i32 i = it.lo, j = it.lo + it.count - 1;
-        while (i <= j) {
-            const Aabb bi = boxes[i];
-            const f32x4 c = aabb_centroid(bi);
-            const u32 packed = bins_of[i];
-            const i32 left = d.mode == REEL_SPLIT_INDEX
-                                 ? ids[i] <= d.position
-                                 : (i32)((packed >> shift) & 0xFFu) < d.position;
-            if (left) {
-                left_centroids = aabb_grow_point(left_centroids, c);
-                ++i;
-                continue;
-            }
-            right_centroids = aabb_grow_point(right_centroids, c);
-            boxes[i] = boxes[j];
-            boxes[j] = bi;
-            const i32 ti = ids[i];
-            ids[i] = ids[j];
-            ids[j] = ti;
-            bins_of[i] = bins_of[j];
-            bins_of[j] = packed;
-            --j;
-        }
-        const i32 nl = i - it.lo;
-        if (d.mode != REEL_SPLIT_SAH) { /* index median: the children keep the node's bounds */
-            left_centroids = it.centroids;
-            right_centroids = it.centroids;
-        }
+        Aabb child_centroids[2];
+        const i32 nl = subtree_partition(boxes, ids, bins_of, it, d, child_centroids);
         const i32 pair = used;
         used += 2;
         node->left_or_first = pair;
@@ -169,13 +156,13 @@ REEL_INLINE i32 build_subtree(REEL_GLOBAL Aabb* boxes, REEL_GLOBAL i32* ids,
         stack[sp].lo = it.lo + nl;
         stack[sp].count = it.count - nl;
         stack[sp].depth = it.depth + 1;
-        stack[sp].centroids = right_centroids;
+        stack[sp].centroids = child_centroids[1];
         ++sp;
         stack[sp].node = pair;
         stack[sp].lo = it.lo;
         stack[sp].count = nl;
         stack[sp].depth = it.depth + 1;
-        stack[sp].centroids = left_centroids;
+        stack[sp].centroids = child_centroids[0];
         ++sp;
     }
     return used;

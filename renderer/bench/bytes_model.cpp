@@ -4,7 +4,7 @@
 
 namespace reel {
 
-static_assert(sizeof(Bin) == 48 && sizeof(BinHeader) == 16, "the model counts 48 B bins");
+static_assert(sizeof(Bin) == 48 && sizeof(IdRange) == 16, "the model counts 48 B bins");
 static_assert(sizeof(BuildTask) == 48 && sizeof(SplitDecision) == 16 && sizeof(GroupMap) == 16,
               "the model's per-task and per-group bytes follow these sizes");
 
@@ -17,7 +17,7 @@ std::vector<LevelWork> level_work(std::span<const LevelCounters> levels) {
     return out;
 }
 
-double partial_bins_bytes(int bins) { return 3.0 * bins * sizeof(Bin) + sizeof(BinHeader); }
+double partial_bins_bytes(int bins) { return 3.0 * bins * sizeof(Bin) + sizeof(IdRange); }
 
 double subtree_bytes(const LevelWork& l, double nodes_per_triangle) {
     return (kSubtreeBytesPerTriangle + kSubtreeBytesPerNode * nodes_per_triangle) *
@@ -42,7 +42,7 @@ BuildTraffic estimate_build_traffic(long long triangles, long long nodes,
             partial_bins_bytes(bins_for_count(static_cast<i32>(mean_count), params));
         const double small = static_cast<double>(l.small_triangles);
         // Medium tasks of one group each are finished by that group from its local bins
-        // (kernels/build/bin.cl): no partials. Otherwise every group's partial is counted
+        // (kernels/build/bin_pass.h): no partials. Otherwise every group's partial is counted
         // (an upper bound: the level's sole-group tasks, if any, write none).
         const double medium_partials =
             l.medium_groups > l.medium_tasks ? 2.0 * l.medium_groups : 0.0;

@@ -14,7 +14,7 @@
 //   partition first reads the bins once more to count the sides: 120 B. Tasks that the SAH
 //   turns into leaves skip the partition, so this is an upper bound.
 // - per level, over the triangles of its small nodes, each finished as a whole subtree in
-//   place after the last level (kernels/build/subtree.cl): index + box read once (36 B), every
+//   place after the last level (kernels/build/small_stage.h): index + box read once (36 B), every
 //   split below working in cache, and the final index written (4 B): 40 B per triangle; each
 //   subtree node is written to scratch, read and written to its slot (96 B). The subtrees'
 //   nodes are not counted per level; the model gives them the nodes' share of the small
@@ -25,7 +25,7 @@
 //   map record (16 B) written by planning and read by bin and partition; per cross-group
 //   reduction group the same partial-bin record written and read once more. A level whose
 //   medium tasks are of one group each moves no medium partials (that group splits its node
-//   from its local bins, kernels/build/bin.cl); otherwise all of its medium groups are
+//   from its local bins, kernels/build/bin_pass.h); otherwise all of its medium groups are
 //   counted, an upper bound. Large nodes
 //   (above large_threshold, hence above top_bins_threshold) bin with top_bins; medium groups
 //   are counted with the bins of the level's mean task size (bins_for_count).

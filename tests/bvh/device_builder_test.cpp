@@ -28,23 +28,8 @@ Triangle tri(float x, float y, float z, float s) {
     return Triangle{{x, y, z, 0}, {x + s, y, z, 0}, {x, y + s, z + 0.5f * s, 0}};
 }
 
-// Small stage thresholds and slices so that modest inputs exercise all three stages, the
-// cross-group reduction, many groups per node and many planning groups per level.
-GpuLaunchShape small_slices() {
-    GpuLaunchShape shape = GpuLaunchShape::for_device(shared_context().device_description());
-    shape.tris_per_group_large = 300;
-    shape.tris_per_group_medium = 100;
-    shape.reduce_fanin = 4;
-    shape.plan_tasks_per_group = 5;
-    return shape;
-}
-
-BuildSettings stage_settings() {
-    BuildSettings s;
-    s.large_threshold = 2000;
-    s.small_threshold = 64;
-    return s;
-}
+using test::small_slices;
+using test::stage_settings;
 
 void expect_matches_binned_cpu(const std::vector<Triangle>& tris, const BuildSettings& settings,
                                const GpuLaunchShape& shape) {
@@ -183,7 +168,7 @@ TEST(GpuLaunchShape, SubtreeRowsFitTheDevicesLocalMemory) {
     EXPECT_EQ(GpuLaunchShape::for_device(gpu, 64, 4).wg_small, 32);
 }
 
-// A planning group keeps 24 bytes per task of local scratch (kernels/build/plan.cl): a CPU
+// A planning group keeps 24 bytes per task of local scratch (kernels/build/plan.h): a CPU
 // device with less local memory than PoCL's plans in smaller groups, never below one task per
 // work-item.
 TEST(GpuLaunchShape, PlanningGroupsFitTheDevicesLocalMemory) {

@@ -6,7 +6,8 @@
 // machine. Variants:
 //  - the builder (kernels/build/gpu_builder.cl): the CPU and the GPU launch shape, for every
 //    bin count from 4 to 64 (the larger of bvh.bins and bvh.top_bins sizes its arrays), and
-//    its tree statistics (kernels/build/tree_stats.cl) in both shapes;
+//    its tree statistics (kernels/build/tree_stats.cl) in both shapes; and each of its stage
+//    headers on its own;
 //  - the Whitted kernel: no feature, every feature alone, all of them, each at max_depth 0
 //    and 6, in both pixel mappings; the ray counter; the 8-wide layout; the bench's cast in
 //    both pixel mappings; the rig's pose kernels with and without normals and UVs.
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "bvh/gpu_launch_shape.h"
+#include "kernels/host/embedded_kernels.h"
 #include "kernels/host/kernel_source.h"
 #include "kernels/shared/build_params.h"
 #include "renderer/device_rig.h"
@@ -121,12 +123,27 @@ DeviceDescription gpu_device() {
 TEST(OfflineCompile, EveryBuilderVariantCompilesForNvidiaAndAmd) {
     std::vector<Variant> variants;
     for (const DeviceDescription& device : {cpu_device(), gpu_device()}) {
-        for (int bins_max = 4; bins_max <= REEL_MAX_BINS; ++bins_max)
+        for (int bins_max = 4; bins_max <= REEL_SETTINGS_BINS_LIMIT; ++bins_max)
             variants.push_back({"build/gpu_builder.cl",
                                 GpuLaunchShape::for_device(device, bins_max).defines(bins_max)});
         variants.push_back(
             {"build/tree_stats.cl", GpuLaunchShape::for_device(device).tree_stats_defines()});
     }
+    expect_all_compile(variants);
+}
+
+// Each stage header of the builder includes what it uses, so any include order works: each
+// compiles on its own, in both shapes.
+TEST(OfflineCompile, EveryBuilderStageHeaderCompilesOnItsOwn) {
+    std::vector<Variant> variants;
+    for (const EmbeddedKernelFile& f : embedded_kernel_files()) {
+        const std::string path(f.path);
+        if (path.rfind("build/", 0) != 0 || path.size() < 2 || path.substr(path.size() - 2) != ".h")
+            continue;
+        for (const DeviceDescription& device : {cpu_device(), gpu_device()})
+            variants.push_back({path, GpuLaunchShape::for_device(device).defines(16)});
+    }
+    EXPECT_GE(variants.size(), 2u * 10);
     expect_all_compile(variants);
 }
 

@@ -70,9 +70,14 @@ PrimBoundsResult run_prim_bounds(ClContext& cl, const std::vector<Triangle>& tri
     const int n = static_cast<int>(tris.size());
     const int groups = 7, wg = 64;  // an odd group count leaves ragged shares
     const int per_group = (n + groups - 1) / groups;
-    const std::string defines = "-D REEL_WG=" + std::to_string(wg);
-    cl::Kernel bounds = cl.kernel("build/prim_bounds.cl", "prim_bounds", defines);
-    cl::Kernel reduce = cl.kernel("build/prim_bounds.cl", "reduce_bounds", defines);
+    // The builder program's launch-shape switches, with planning groups of `wg`.
+    const std::string defines =
+        "-D REEL_BINS_MAX=16 -D REEL_WG_LM=64 -D REEL_WG_SMALL=64 -D REEL_TPG_LARGE=4096"
+        " -D REEL_TPG_MEDIUM=1024 -D REEL_REDUCE_FANIN=8 -D REEL_PLAN_TASKS=256"
+        " -D REEL_WG_PLAN=" +
+        std::to_string(wg);
+    cl::Kernel bounds = cl.kernel("build/gpu_builder.cl", "prim_bounds", defines);
+    cl::Kernel reduce = cl.kernel("build/gpu_builder.cl", "reduce_bounds", defines);
     cl::Buffer tri_buf = cl.buffer(n * sizeof(Triangle));
     cl::Buffer box_buf = cl.buffer(n * sizeof(Aabb));
     cl::Buffer index_buf = cl.buffer(n * sizeof(int));

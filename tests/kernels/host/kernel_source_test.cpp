@@ -18,9 +18,10 @@ namespace fs = std::filesystem;
 class ScratchKernelDir {
   public:
     ScratchKernelDir() {
-        dir_ = fs::temp_directory_path() /
-               ("reel-kernels-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir_ =
+            fs::temp_directory_path() /
+            ("reel-kernels-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+             "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(dir_ / "sub");
         setenv("REEL_KERNEL_DIR", dir_.c_str(), 1);
     }
@@ -46,7 +47,7 @@ TEST(KernelSource, UnknownFileIsAnError) {
 }
 
 TEST(KernelSource, IncludesExpandWithLineMarkers) {
-    const std::string text = expand_kernel_source("build/prim_bounds.cl");
+    const std::string text = expand_kernel_source("build/gpu_builder.cl");
     EXPECT_NE(text.find("#line 1 \"shared/aabb.h\""), std::string::npos);
     EXPECT_NE(text.find("#line 1 \"shared/cl_compat.h\""), std::string::npos);
     EXPECT_EQ(text.find("#include \""), std::string::npos);  // <...> stays: host-only branches

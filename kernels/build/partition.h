@@ -8,6 +8,26 @@
  * triangles *within* a child's range. Everything later is order-independent: bins are
  * exact min/max/count merges, the index-median fallback splits by id value, and the final
  * leaf pass sorts each leaf's indices. */
+#ifndef REEL_KERNEL_PARTITION_H
+#define REEL_KERNEL_PARTITION_H
+
+#include "../shared/aabb.h"
+#include "../shared/build_params.h"
+#include "../shared/build_types.h"
+#include "../shared/bvh_node.h"
+#include "binning.h"
+#include "child_centroids.h"
+#include "group_loop.h"
+#include "group_scan.h"
+#include "level_share.h"
+
+/* A partitioning group's local memory: each work-item's side counts (the scan's buffer), the
+ * group's reserved output bases, and each work-item's two children's centroid bounds. */
+typedef struct PartitionLocals {
+    int2 side_counts[REEL_WG_LM];
+    int bases[2];
+    Aabb centroids[2 * REEL_WG_LM];
+} PartitionLocals;
 
 /* Whether the triangle at index position i, id `id`, goes left: from the bins the binning
  * pass kept per triangle (bin_of; goes_left() of kernels/shared/sah.h recomputes the same
@@ -77,9 +97,6 @@ REEL_INLINE void scatter_sides(SplitDecision d, __global const uchar4* bin_of,
     centroids[1] = rc;
 }
 
-/* The group's left and right counts: each work-item's (before) and the group's (total). */
-REEL_DEFINE_GROUP_SCAN(scan_sides, SideScan, int2) /* group_scan.h */
-
 #ifdef REEL_STRIDED_LOOPS
 /* GPUs: the group's share row by row, one triangle per work-item; a scan of the row's sides
  * gives each triangle the next free slot of its side after the row's triangles of that side
@@ -97,7 +114,7 @@ REEL_INLINE void scatter_rows(SplitDecision d, __global const uchar4* bin_of,
         const int i = row + lid, valid = i < end;
         const int id = valid ? indices_in[i] : 0;
         const int left = valid && goes_left_at(d, bin_of, i, id);
-        const SideScan s = scan_sides(buf, valid ? (int2)(left, 1 - left) : (int2)(0));
+        const Int2Scan s = group_scan_int2(buf, valid ? (int2)(left, 1 - left) : (int2)(0));
         if (valid) {
             const Aabb box = boxes_in[i];
             const f32x4 c = aabb_centroid(box);
@@ -117,13 +134,15 @@ REEL_INLINE void scatter_rows(SplitDecision d, __global const uchar4* bin_of,
 }
 #endif
 
-REEL_INLINE void partition_share(
-    const int g, __global const GroupMap* groups, __global const StageTask* stage_tasks,
-    __global const BuildTask* tasks, __global const SplitDecision* decisions,
-    __global const uchar4* bin_of, __global const int* indices_in, __global int* indices_out,
-    __global const Aabb* boxes_in, __global Aabb* boxes_out, __global const int* wi_counts,
-    __global int* cursors, __global ChildCentroids* child_centroids, __local int2* side_counts,
-    __local int* bases, __local Aabb* centroids, const BuildParams params) {
+REEL_INLINE void partition_share(const int g, __global const GroupMap* groups,
+                                 __global const StageTask* stage_tasks,
+                                 __global const BuildTask* tasks,
+                                 __global const SplitDecision* decisions,
+                                 __global const uchar4* bin_of, __global const int* indices_in,
+                                 __global int* indices_out, __global const Aabb* boxes_in,
+                                 __global Aabb* boxes_out, __global const int* wi_counts,
+                                 __global int* cursors, __global ChildCentroids* child_centroids,
+                                 __local PartitionLocals* locals, const BuildParams params) {
     const GroupMap gm = groups[g];
     const StageTask st = stage_tasks[gm.stage_task];
     const int task = st.task;
@@ -132,9 +151,12 @@ REEL_INLINE void partition_share(
     const int lid = (int)get_local_id(0), wg = (int)get_local_size(0);
 
     const int nb = bins_for_count(tasks[task].count, params);
-    const SideScan sides =
-        scan_sides(side_counts, count_sides(d, bin_of, indices_in, gm.begin, gm.end,
-                                            wi_counts + work_item_counts_at(g), nb));
+    __local int* bases = locals->bases;
+    __local Aabb* centroids = locals->centroids;
+    /* The group's left and right counts: each work-item's (before) and the group's (total). */
+    const Int2Scan sides =
+        group_scan_int2(locals->side_counts, count_sides(d, bin_of, indices_in, gm.begin, gm.end,
+                                                         wi_counts + work_item_counts_at(g), nb));
     if (lid == 0) { /* the reservation: the only global atomics of the partition */
         const int sl = sides.total.x, sr = sides.total.y;
         bases[0] = sl ? atomic_add(&cursors[2 * task], sl) : 0;
@@ -146,7 +168,7 @@ REEL_INLINE void partition_share(
      * (the build stopped being deterministic). */
 #ifdef REEL_STRIDED_LOOPS
     scatter_rows(d, bin_of, indices_in, boxes_in, gm.begin, gm.end, indices_out, boxes_out,
-                 bases[0], bases[1], side_counts, centroids + 2 * lid);
+                 bases[0], bases[1], locals->side_counts, centroids + 2 * lid);
 #else
     scatter_sides(d, bin_of, indices_in, boxes_in, gm.begin, gm.end, indices_out, boxes_out,
                   bases[0] + sides.before.x, bases[1] + sides.before.y, centroids + 2 * lid);
@@ -163,29 +185,22 @@ REEL_INLINE void partition_share(
     }
 }
 
-#define REEL_PARTITION_LOCALS             \
-    __local int2 side_counts[REEL_WG_LM]; \
-    __local int bases[2];                 \
-    __local Aabb centroids[2 * REEL_WG_LM]
+/* One work-group of partition_large / partition_medium: its slice of the level's group map. */
+REEL_INLINE void partition_group(
+    __global const LevelCounters* level, __global const GroupMap* groups,
+    __global const StageTask* stage_tasks, __global const BuildTask* tasks,
+    __global const SplitDecision* decisions, __global const uchar4* bin_of,
+    __global const int* indices_in, __global int* indices_out, __global const Aabb* boxes_in,
+    __global Aabb* boxes_out, __global const int* wi_counts, __global int* cursors,
+    __global ChildCentroids* child_centroids, const BuildParams params,
+    __local PartitionLocals* locals, const int medium) {
+    const int item = spread_group(stage_groups(level, medium)); /* level_share.h */
+    if (item < 0) return;
+    const int g = stage_first_group(level, medium) + item;
+    /* a node of one group: partitioned by its binning group (bin_pass.h) */
+    if (sole_group_finishes(stage_tasks[groups[g].stage_task], medium)) return;
+    partition_share(g, groups, stage_tasks, tasks, decisions, bin_of, indices_in, indices_out,
+                    boxes_in, boxes_out, wi_counts, cursors, child_centroids, locals, params);
+}
 
-#define REEL_DEFINE_PARTITION_KERNEL(name, medium)                                                 \
-    __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(                    \
-        __global const LevelCounters* level, __global const GroupMap* groups,                      \
-        __global const StageTask* stage_tasks, __global const BuildTask* tasks,                    \
-        __global const SplitDecision* decisions, __global const uchar4* bin_of,                    \
-        __global const int* indices_in, __global int* indices_out, __global const Aabb* boxes_in,  \
-        __global Aabb* boxes_out, __global const int* wi_counts, __global int* cursors,            \
-        __global ChildCentroids* child_centroids, const BuildParams params) {                      \
-        REEL_PARTITION_LOCALS;                                                                     \
-        const int item = spread_group(stage_groups(level, medium)); /* level_share.h */           \
-        if (item < 0) return;                                                                      \
-        const int g = stage_first_group(level, medium) + item;                                     \
-        /* a node of one group: partitioned by its binning group (bin.cl) */                       \
-        if (sole_group_finishes(stage_tasks[groups[g].stage_task], medium)) return;                \
-        partition_share(g, groups, stage_tasks, tasks, decisions, bin_of, indices_in, indices_out, \
-                        boxes_in, boxes_out, wi_counts, cursors, child_centroids, side_counts,     \
-                        bases, centroids, params);                                                 \
-    }
-
-REEL_DEFINE_PARTITION_KERNEL(partition_large, 0)
-REEL_DEFINE_PARTITION_KERNEL(partition_medium, 1)
+#endif

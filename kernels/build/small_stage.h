@@ -1,5 +1,5 @@
 /* The small stage: every node under small_threshold triangles is recorded by the emission
- * that made it (a SubtreeRecord, kernels/build/plan.cl) and never becomes a task. After the
+ * that made it (a SubtreeRecord, plan.h) and never becomes a task. After the
  * last level two launches finish all of them:
  *  - build_subtrees, one work-item per subtree: its whole subtree by build_subtree() of
  *    kernels/shared/subtree.h, which the binned-cpu builder runs too, over the node's ids and
@@ -15,7 +15,14 @@
  * One work-item per subtree and no atomics but the depth maximum: the same bytes on every
  * run. */
 
+#ifndef REEL_KERNEL_SMALL_STAGE_H
+#define REEL_KERNEL_SMALL_STAGE_H
+
+#include "../shared/build_types.h"
+#include "../shared/bvh_node.h"
 #include "../shared/subtree.h"
+#include "group_scan.h"
+#include "plan.h"
 
 /* Bins per axis a small-stage node may use (BuildSettings::subtree_bins_max()): a work-item's
  * row holds 3 of them, so that a GPU's group of rows fits its local memory. */
@@ -23,31 +30,24 @@
 #define REEL_SUBTREE_BINS REEL_BINS_MAX
 #endif
 
-__kernel __attribute__((reqd_work_group_size(REEL_WG_SMALL, 1, 1))) void build_subtrees(
-    const int count, __global const SubtreeRecord* subtrees, const BuildParams params,
-    __global Aabb* boxes0, __global Aabb* boxes1, __global int* indices0, __global int* indices1,
-    __global uchar4* bin_of, __global BvhNode* scratch_nodes, __global int* out_indices,
-    __global int* subtree_nodes, __global int* max_depth) {
-    __local Bin bins[REEL_WG_SMALL * 3 * REEL_SUBTREE_BINS];
-    const int i = (int)get_global_id(0);
-    if (i >= count) return; /* no barrier follows */
+/* build_subtrees: subtree i, by work-item i; `bins` is its row of 3 * REEL_SUBTREE_BINS. */
+REEL_INLINE void build_subtree_item(const int i, __global const SubtreeRecord* subtrees,
+                                    const BuildParams params, __global Aabb* boxes0,
+                                    __global Aabb* boxes1, __global int* indices0,
+                                    __global int* indices1, __global uchar4* bin_of,
+                                    __global BvhNode* scratch_nodes, __global int* out_indices,
+                                    __global int* subtree_nodes, __global BuildTotals* totals,
+                                    __local Bin* bins) {
     const SubtreeRecord r = subtrees[i];
     const BuildTask t = r.task;
     __global Aabb* boxes = (r.parity ? boxes1 : boxes0) + t.begin;
     __global int* indices = (r.parity ? indices1 : indices0) + t.begin;
     int deepest = 0;
-    subtree_nodes[i] =
-        build_subtree(boxes, indices, (__global u32*)(bin_of + t.begin), t.count, t.centroids,
-                      t.depth, t.begin, params, scratch_nodes + 2 * t.begin, out_indices + t.begin,
-                      bins + (int)get_local_id(0) * 3 * REEL_SUBTREE_BINS, &deepest);
-    atomic_max(max_depth, deepest); /* a max: the same whatever the order */
+    subtree_nodes[i] = build_subtree(
+        boxes, indices, (__global u32*)(bin_of + t.begin), t.count, t.centroids, t.depth, t.begin,
+        params, scratch_nodes + 2 * t.begin, out_indices + t.begin, bins, &deepest);
+    atomic_max(&totals->max_depth, deepest); /* a max: the same whatever the order */
 }
-
-/* x: nodes of the subtrees before the group, y: of the work-item's own (group_scan.h). One scan
- * of int2 pairs, as scan_sides() scans them: two scalar int scans in a row here gave wrong sums
- * on PoCL 3.1 in about one build in three (with several groups); the same sums as one int2
- * scan, or by one work-item, did not go wrong in 20 and 16 builds. */
-REEL_DEFINE_GROUP_SCAN(scan_nodes, NodeScan, int2)
 
 /* After build_subtrees, REEL_PLAN_TASKS subtrees a group, each work-item a contiguous share
  * of them: subtree i's root goes to its task's node, its other nodes to the slots after the
@@ -55,18 +55,22 @@ REEL_DEFINE_GROUP_SCAN(scan_nodes, NodeScan, int2)
  * subtrees start by summing the node counts of all subtrees before it (there are only
  * subtrees / REEL_PLAN_TASKS groups), as the plan kernels find their output. The last group
  * writes the build's node count. */
-__kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void place_subtrees(
-    const int count, const int level_nodes, __global const SubtreeRecord* subtrees,
-    __global const int* subtree_nodes, __global const BvhNode* scratch_nodes,
-    __global BvhNode* nodes, __global int* node_aux, __global BuildTotals* totals) {
-    __local int2 buf[REEL_WG_PLAN];
+REEL_INLINE void place_subtrees_group(const int count, const int level_nodes,
+                                      __global const SubtreeRecord* subtrees,
+                                      __global const int* subtree_nodes,
+                                      __global const BvhNode* scratch_nodes,
+                                      __global BvhNode* nodes, __global int* node_aux,
+                                      __global BuildTotals* totals, __local int2* buf) {
     const int first = (int)get_group_id(0) * REEL_PLAN_TASKS;
     int before = 0;
     for (int j = (int)get_local_id(0); j < first; j += REEL_WG_PLAN) before += subtree_nodes[j] - 1;
-    const int2 share = group_tasks(count); /* plan.cl */
+    const int2 share = group_tasks(count); /* plan.h */
     int mine = 0;
     for (int i = share.x; i < share.y; ++i) mine += subtree_nodes[i] - 1;
-    const NodeScan placed = scan_nodes(buf, (int2)(before, mine));
+    /* x: nodes of the subtrees before the group, y: of the work-item's own. One scan of int2
+     * pairs, as the partition scans its sides: two scalar int scans in a row here gave wrong
+     * sums on PoCL 3.1 (kernels/NOTES.md). */
+    const Int2Scan placed = group_scan_int2(buf, (int2)(before, mine));
     const int group_base = level_nodes + placed.total.x;
     int base = group_base + placed.before.y;
     for (int i = share.x; i < share.y; ++i) {
@@ -85,3 +89,5 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_PLAN, 1, 1))) void place_su
     if (get_group_id(0) == get_num_groups(0) - 1 && get_local_id(0) == 0)
         totals->nodes = group_base + placed.total.y;
 }
+
+#endif

@@ -3,11 +3,22 @@
  * iteration"), writes the node's box, and runs the SAH split search over all three axes on
  * the device. The partition cursors start at both ends of the node's range, and the
  * children's centroid bounds, which the partition gathers, start empty. A medium node that
- * one group bins alone was split by that group already (bin.cl) and is skipped. */
+ * one group bins alone was split by that group already (bin_pass.h) and is skipped. */
+#ifndef REEL_KERNEL_SPLIT_H
+#define REEL_KERNEL_SPLIT_H
+
+#include "../shared/bin.h"
+#include "../shared/build_params.h"
+#include "../shared/build_types.h"
+#include "../shared/bvh_node.h"
+#include "../shared/sah.h"
+#include "binning.h"
+#include "child_centroids.h"
+#include "level_share.h"
 
 /* By one work-item, over a node's merged bins: its box, its split, its partition cursors at
  * both ends of its range and its children's centroid bounds empty. */
-REEL_INLINE void decide_split(__local const Bin* merged, const int nb, const BinHeader id_range,
+REEL_INLINE void decide_split(__local const Bin* merged, const int nb, const IdRange id_range,
                               const int task, const BuildTask t, const BuildParams params,
                               __global BvhNode* nodes, __global SplitDecision* decisions,
                               __global int* cursors, __global ChildCentroids* child_centroids) {
@@ -20,26 +31,20 @@ REEL_INLINE void decide_split(__local const Bin* merged, const int nb, const Bin
     child_centroids_clear(&child_centroids[task]);
 }
 
-/* Whether a node's single binning group finishes it (split and partition) itself: medium
- * nodes of one group. */
-REEL_INLINE int sole_group_finishes(const StageTask st, const int medium) {
-    return medium && st.groups == 1;
-}
-
 REEL_INLINE void split_stage_task(const int stage_index, __global const StageTask* stage_tasks,
                                   __global const BuildTask* tasks,
                                   __global const Bin* group_partials,
-                                  __global const BinHeader* group_ids, __global const Bin* reduced,
-                                  __global const BinHeader* reduced_ids, const BuildParams params,
+                                  __global const IdRange* group_ids, __global const Bin* reduced,
+                                  __global const IdRange* reduced_ids, const BuildParams params,
                                   __global BvhNode* nodes, __global SplitDecision* decisions,
                                   __global int* cursors, __global ChildCentroids* child_centroids,
-                                  __local Bin* merged, __local BinHeader* ids, const int medium) {
+                                  __local Bin* merged, const int medium) {
     const StageTask st = stage_tasks[stage_index];
     if (sole_group_finishes(st, medium)) return; /* uniform per group */
     const BuildTask t = tasks[st.task];
     const int from_reduced = st.reduced > 0;
     __global const Bin* src = from_reduced ? reduced : group_partials;
-    __global const BinHeader* src_ids = from_reduced ? reduced_ids : group_ids;
+    __global const IdRange* src_ids = from_reduced ? reduced_ids : group_ids;
     const int first = from_reduced ? st.first_reduced : st.first_group;
     const int n = from_reduced ? st.reduced : st.groups;
     const int nb = bins_for_count(t.count, params);
@@ -50,30 +55,27 @@ REEL_INLINE void split_stage_task(const int stage_index, __global const StageTas
     }
     barrier(CLK_LOCAL_MEM_FENCE);
     if (get_local_id(0) == 0) {
-        BinHeader id_range = src_ids[first];
-        for (int p = first + 1; p < first + n; ++p)
-            id_range = bin_header_merge(id_range, src_ids[p]);
+        IdRange id_range = src_ids[first];
+        for (int p = first + 1; p < first + n; ++p) id_range = id_range_merge(id_range, src_ids[p]);
         decide_split(merged, nb, id_range, st.task, t, params, nodes, decisions, cursors,
                      child_centroids);
     }
 }
 
-#define REEL_DEFINE_SPLIT_KERNEL(name, medium)                                                    \
-    __kernel __attribute__((reqd_work_group_size(REEL_WG_LM, 1, 1))) void name(                   \
-        __global const LevelCounters* level, __global const StageTask* stage_tasks,               \
-        __global const BuildTask* tasks, __global const Bin* group_partials,                      \
-        __global const BinHeader* group_ids, __global const Bin* reduced,                         \
-        __global const BinHeader* reduced_ids, const BuildParams params, __global BvhNode* nodes, \
-        __global SplitDecision* decisions, __global int* cursors,                                 \
-        __global ChildCentroids* child_centroids) {                                               \
-        __local Bin merged[REEL_BINS3];                                                           \
-        __local BinHeader ids[1];                                                                 \
-        const int item = spread_group(stage_tasks_of(level, medium)); /* level_share.h */         \
-        if (item < 0) return;                                                                     \
-        split_stage_task(stage_first_task(level, medium) + item, stage_tasks, tasks,              \
-                         group_partials, group_ids, reduced, reduced_ids, params, nodes,          \
-                         decisions, cursors, child_centroids, merged, ids, medium);               \
-    }
+/* One work-group of split_large / split_medium: the level's stage task it is given. */
+REEL_INLINE void split_group(__global const LevelCounters* level,
+                             __global const StageTask* stage_tasks, __global const BuildTask* tasks,
+                             __global const Bin* group_partials, __global const IdRange* group_ids,
+                             __global const Bin* reduced, __global const IdRange* reduced_ids,
+                             const BuildParams params, __global BvhNode* nodes,
+                             __global SplitDecision* decisions, __global int* cursors,
+                             __global ChildCentroids* child_centroids, __local Bin* merged,
+                             const int medium) {
+    const int item = spread_group(stage_tasks_of(level, medium)); /* level_share.h */
+    if (item < 0) return;
+    split_stage_task(stage_first_task(level, medium) + item, stage_tasks, tasks, group_partials,
+                     group_ids, reduced, reduced_ids, params, nodes, decisions, cursors,
+                     child_centroids, merged, medium);
+}
 
-REEL_DEFINE_SPLIT_KERNEL(split_large, 0)
-REEL_DEFINE_SPLIT_KERNEL(split_medium, 1)
+#endif

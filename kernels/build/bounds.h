@@ -2,13 +2,12 @@
  * centroid bounds. Two launches: prim_bounds (G groups, each reducing its share into one
  * partial) and reduce_bounds (one group over the G partials). Min/max are exact, so the
  * result does not depend on the reduction order. */
+#ifndef REEL_KERNEL_BOUNDS_H
+#define REEL_KERNEL_BOUNDS_H
+
 #include "../shared/aabb.h"
 #include "../shared/build_types.h"
 #include "group_loop.h"
-
-#ifndef REEL_WG
-#define REEL_WG 64
-#endif
 
 REEL_INLINE void bounds6_empty(Bounds6* b) {
     for (int k = 0; k < 6; ++k) {
@@ -18,12 +17,12 @@ REEL_INLINE void bounds6_empty(Bounds6* b) {
 }
 
 /* Tree reduction of one Bounds6 per work-item through local memory; the result lands in
- * scratch[0]. Fixed log2(REEL_WG) iterations. */
+ * scratch[0]. Fixed log2(group size) iterations. */
 REEL_INLINE void bounds6_reduce_group(__local Bounds6* scratch, Bounds6 mine) {
     const int lid = (int)get_local_id(0);
     scratch[lid] = mine;
     barrier(CLK_LOCAL_MEM_FENCE);
-    for (int stride = REEL_WG / 2; stride > 0; stride /= 2) {
+    for (int stride = (int)get_local_size(0) / 2; stride > 0; stride /= 2) {
         if (lid < stride) {
             for (int k = 0; k < 6; ++k) {
                 scratch[lid].lo[k] = fmin(scratch[lid].lo[k], scratch[lid + stride].lo[k]);
@@ -38,10 +37,10 @@ REEL_INLINE void bounds6_reduce_group(__local Bounds6* scratch, Bounds6 mine) {
  * [g * per_group, (g + 1) * per_group). indices[i] = i starts the builder's index array.
  * first_bad holds the lowest index of a triangle with
  * a NaN/Inf vertex (atomic_min: order-independent), n when all are finite. */
-__kernel __attribute__((reqd_work_group_size(REEL_WG, 1, 1))) void prim_bounds(
-    __global const Triangle* triangles, const int n, const int per_group, __global Aabb* boxes,
-    __global int* indices, __global Bounds6* partials, __global int* first_bad) {
-    __local Bounds6 scratch[REEL_WG];
+REEL_INLINE void prim_bounds_group(__global const Triangle* triangles, const int n,
+                                   const int per_group, __global Aabb* boxes, __global int* indices,
+                                   __global Bounds6* partials, __global int* first_bad,
+                                   __local Bounds6* scratch) {
     const int begin = min(n, (int)get_group_id(0) * per_group);
     const int end = min(n, begin + per_group);
     /* float4 unions while looping (one min/max instruction per side); Bounds6 for the
@@ -68,13 +67,12 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG, 1, 1))) void prim_bounds(
 }
 
 /* One group: folds `count` partials into the root box and centroid bounds. */
-__kernel __attribute__((reqd_work_group_size(REEL_WG, 1, 1))) void reduce_bounds(
-    __global const Bounds6* partials, const int count, __global Aabb* root_box,
-    __global Aabb* root_centroids) {
-    __local Bounds6 scratch[REEL_WG];
+REEL_INLINE void reduce_bounds_group(__global const Bounds6* partials, const int count,
+                                     __global Aabb* root_box, __global Aabb* root_centroids,
+                                     __local Bounds6* scratch) {
     Bounds6 mine;
     bounds6_empty(&mine);
-    for (int p = (int)get_local_id(0); p < count; p += REEL_WG) {
+    for (int p = (int)get_local_id(0); p < count; p += (int)get_local_size(0)) {
         for (int k = 0; k < 6; ++k) {
             mine.lo[k] = fmin(mine.lo[k], partials[p].lo[k]);
             mine.hi[k] = fmax(mine.hi[k], partials[p].hi[k]);
@@ -89,3 +87,5 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG, 1, 1))) void reduce_bounds
         root_centroids->hi = (float4)(r.hi[3], r.hi[4], r.hi[5], 0.0f);
     }
 }
+
+#endif
