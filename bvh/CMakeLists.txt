@@ -6,7 +6,10 @@ add_library(reel_bvh STATIC
     builder.cpp
     builder_adapters.cpp
     device_bvh.cpp
+    gpu_build_buffers.cpp
+    gpu_build_kernels.cpp
     gpu_builder.cpp
+    gpu_launch_plan.cpp
     gpu_launch_shape.cpp
     level_grid.cpp
     require_finite.cpp

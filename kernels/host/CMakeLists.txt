@@ -7,6 +7,7 @@ add_library(reel_cl STATIC
     context.cpp
     device_choice.cpp
     growing_buffer.cpp
+    kernel_args.cpp
     kernel_source.cpp
     pocl_affinity.cpp)
 reel_target_defaults(reel_cl)

@@ -179,7 +179,8 @@ const ClDeviceEntry& device_at(const std::vector<ClPlatformEntry>& platforms, st
     throw Error("device index " + std::to_string(index) + " is past the last device");
 }
 
-ClContext::ClContext(const DeviceRequest& requested) {
+ClContext::ClContext(const DeviceRequest& requested, KernelArgChecks checks)
+    : check_kernel_args_(checks == KernelArgChecks::on) {
     const std::vector<ClPlatformEntry> platforms = enumerate_cl_platforms();
     const DeviceChoice choice = choose_cl_device(platforms, requested);
     entry_ = device_at(platforms, choice.index);
@@ -207,8 +208,13 @@ std::string ClContext::build_options(const std::string& defines) const {
     // such intrinsic and fail the program, though every clang front end has the builtin.
     if (implementation_of(entry_.description) == ClImplementation::pocl)
         options += " -D REEL_PREFETCH";
+    if (check_kernel_args_) options += " -cl-kernel-arg-info";
     if (!defines.empty()) options += " " + defines;
     return options;
+}
+
+void ClContext::note_kernel_args_checked(const cl::Kernel& kernel) {
+    checked_kernels_.insert(kernel.getInfo<CL_KERNEL_FUNCTION_NAME>());
 }
 
 const cl::Program& ClContext::program(const std::string& path, const std::string& defines) {

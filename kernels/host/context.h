@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -39,10 +40,16 @@ DeviceChoice choose_cl_device(const std::vector<ClPlatformEntry>& platforms,
 // The device that choose_cl_device's index counts to.
 const ClDeviceEntry& device_at(const std::vector<ClPlatformEntry>& platforms, std::size_t index);
 
+// Whether every bind_kernel_args() (kernel_args.h) is checked against the kernel's declared
+// arguments: on for the tests that check the bindings, since it builds every program with
+// -cl-kernel-arg-info and queries each argument at every bind.
+enum class KernelArgChecks { off, on };
+
 class ClContext {
   public:
     // Picks the device by choose_device() with REEL_DEVICE from the environment.
-    explicit ClContext(const DeviceRequest& requested = {});
+    explicit ClContext(const DeviceRequest& requested = {},
+                       KernelArgChecks checks = KernelArgChecks::off);
 
     ClContext(const ClContext&) = delete;
     ClContext& operator=(const ClContext&) = delete;
@@ -68,6 +75,11 @@ class ClContext {
     // The option string a program is built with; part of the cache key.
     std::string build_options(const std::string& defines) const;
 
+    bool checks_kernel_args() const { return check_kernel_args_; }
+    // With checks on: the kernels whose arguments some bind_kernel_args() checked, by name.
+    void note_kernel_args_checked(const cl::Kernel& kernel);
+    const std::set<std::string>& kernels_with_checked_args() const { return checked_kernels_; }
+
     // A device buffer of `bytes` (at least 1, since OpenCL rejects empty buffers). On a CPU
     // device one of at least 2 MiB lives in host memory aligned to 2 MiB and marked for
     // transparent huge pages (madvise; CL_MEM_USE_HOST_PTR), unless REEL_HUGE_PAGES=0: the BVH,
@@ -87,6 +99,8 @@ class ClContext {
     cl::Context context_;
     cl::CommandQueue queue_, readback_queue_;
     std::map<std::string, cl::Program> programs_;
+    bool check_kernel_args_ = false;
+    std::set<std::string> checked_kernels_;
 };
 
 // Sets every argument of `kernel` in order, naming the kernel and argument on failure.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "bvh/gpu_launch_plan.h"
 #include "bvh/gpu_launch_shape.h"
 #include "bvh/level_grid.h"
 #include "kernels/host/error.h"
@@ -23,16 +24,10 @@ GpuLaunchShape gpu_shape() {
                                       defaults.subtree_bins_max());
 }
 
-long long ceil_div(long long a, long long b) { return (a + b - 1) / b; }
-
-// Groups of the level's emission and planning (kernels/build/plan.cl): one runs them all
+// Groups of the level's emission and planning (kernels/build/plan.h): one runs them all
 // in one launch (emit_level), more take emit_count, emit_write and plan_write.
-long long plan_groups(int tasks, const GpuLaunchShape& shape) {
-    return std::max<long long>(1, ceil_div(tasks, shape.plan_tasks_per_group));
-}
-
 long long plan_groups(const LevelWork& l, const GpuLaunchShape& shape) {
-    return plan_groups(l.tasks, shape);
+    return plan_groups_for(l.tasks, shape);
 }
 
 LevelCounters counters_of(const LevelWork& l) {
@@ -47,16 +42,6 @@ LevelCounters counters_of(const LevelWork& l) {
     c.triangles = static_cast<int>(l.triangles);
     c.small_triangles = static_cast<int>(l.small_triangles);
     return c;
-}
-
-// Kernels a level sized for `grid` launches (bvh/gpu_builder.cpp): bin, reduce, split and
-// partition for the large stage, bin, split and partition for the medium one (bin alone when
-// every medium task is one group's), and the emission and planning. A level of small nodes
-// alone launches nothing: the subtrees are built and placed after the last level.
-int level_launches(const LevelGrid& grid, const GpuLaunchShape& shape) {
-    if (grid.tasks == 0) return 0;
-    const int medium = grid.medium_tasks == 0 ? 0 : (grid.medium_spans_groups ? 3 : 1);
-    return (grid.large_tasks > 0 ? 4 : 0) + medium + (plan_groups(grid.tasks, shape) == 1 ? 1 : 3);
 }
 
 // The grid level i is launched for: its exact counts, or with overlap_levels (GPUs) the
@@ -76,10 +61,6 @@ LevelGrid launched_grid(std::span<const LevelWork> levels, std::size_t i,
 int planning_round_trips(const LevelWork& l, const GpuLaunchShape& shape) {
     return plan_groups(l, shape) == 1 ? 5 : 8;
 }
-
-// prim_bounds, reduce_bounds, plan_root and finalize_leaves (the tree statistics that follow
-// are not part of the timed build).
-constexpr int kFixedLaunches = 4;
 
 }  // namespace
 
@@ -146,7 +127,10 @@ GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWo
     p.levels = static_cast<int>(levels.size());
     p.bytes = traffic.total_bytes;
     p.memory_ms = (traffic.bounds_bytes + traffic.finalize_bytes) / bytes_per_ms;
-    p.launches = kFixedLaunches;
+    // What the builder launches (bvh/gpu_launch_plan.h): before the levels, each level as
+    // launched, and after them (the tree statistics that follow are not part of the timed
+    // build).
+    p.launches = static_cast<int>(root_launches(shape).size());
     // plan_root's counters, then one read per level; with overlap_levels the host reads a
     // level's counts while the level runs, which is taken to hide them, and waits once more
     // at the end.
@@ -165,7 +149,8 @@ GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWo
         subtree_groups += ceil_div(l.small_tasks, shape.wg_small);
         const double fill = fill_of(l.large_groups + l.medium_groups);
         p.memory_ms += (traffic.level_bytes[i] - subtree_part) / (bytes_per_ms * fill);
-        p.launches += level_launches(launched_grid(levels, i, shape, settings), shape);
+        p.launches += static_cast<int>(
+            level_launches(launched_grid(levels, i, shape, settings), shape).size());
         // Each work-item plans its share of its group's tasks and fills its share of the
         // group-map entries, one latency for each.
         const long long workers = plan_groups(l, shape) * shape.wg_plan;
@@ -177,11 +162,13 @@ GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWo
     }
     if (subtree_groups > 0) {  // build_subtrees and place_subtrees, once for the whole build
         p.memory_ms += subtrees_bytes / (bytes_per_ms * fill_of(subtree_groups));
-        p.launches += 2;
         const double largest_small = std::max(2, settings.small_threshold - 1);
         p.subtree_ms = largest_small * std::log2(std::max(2.0, largest_small / 4.0)) *
                        gpu.subtree_op_ns * 1e-6;
     }
+    int subtree_count = 0;
+    for (const LevelWork& l : levels) subtree_count += l.small_tasks;
+    p.launches += static_cast<int>(final_launches(subtree_count, 1, shape).size());
     p.launch_ms = p.launches * gpu.launch_us * 1e-3;
     return p;
 }

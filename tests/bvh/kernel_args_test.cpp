@@ -1,0 +1,107 @@
+// Every kernel of the device builder's programs against what the host binds to it: each
+// program compiled with -cl-kernel-arg-info (KernelArgChecks::on), builds that launch every
+// kernel, and every bind checked for each argument's type name, address space and const
+// (kernels/host/kernel_args.h). A count alone could not fail: OpenCL already rejects a bad
+// index.
+
+#include "kernels/host/kernel_args.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "bvh/gpu_builder.h"
+#include "kernels/host/error.h"
+#include "tests/bvh/device_builder_fixtures.h"
+#include "tests/support/random_triangles.h"
+
+namespace reel {
+namespace {
+
+ClContext& checking_context() {
+    static ClContext cl({}, KernelArgChecks::on);
+    return cl;
+}
+
+// The kernels a program holds, by name.
+std::set<std::string> kernels_of(const cl::Program& program) {
+    std::string names;
+    check_cl(program.getInfo(CL_PROGRAM_KERNEL_NAMES, &names), "clGetProgramInfo");
+    std::set<std::string> out;
+    std::stringstream in(names);
+    for (std::string name; std::getline(in, name, ';');) {
+        while (!name.empty() && (name.back() == '\0' || name.back() == ' ')) name.pop_back();
+        if (!name.empty()) out.insert(name);
+    }
+    return out;
+}
+
+void build_and_stats(ClContext& cl, const GpuLaunchShape& shape) {
+    const std::vector<Triangle> tris = test::random_triangles(4000, 21);
+    cl::Buffer buffer = cl.buffer(tris.size() * sizeof(Triangle));
+    check_cl(cl.queue().enqueueWriteBuffer(buffer, CL_TRUE, 0, tris.size() * sizeof(Triangle),
+                                           tris.data()),
+             "clEnqueueWriteBuffer(triangles)");
+    GpuBuilder builder(cl, test::stage_settings(), shape);
+    builder.build({buffer, static_cast<int>(tris.size())});
+    builder.last_tree_stats();
+}
+
+TEST(KernelArgs, EveryBuilderKernelIsBoundAsItIsDeclared) {
+    ClContext& cl = checking_context();
+    const DeviceDescription& device = cl.device_description();
+    // Small slices take every path: large nodes and their reduction, medium nodes of several
+    // groups, many plan groups per level (emit_count, emit_write, plan_write) and one
+    // (emit_level), subtrees.
+    build_and_stats(cl, test::small_slices(GpuLaunchShape::for_device(device)));
+    DeviceDescription gpu_like = device;  // strided loops, one shared bin row per group
+    gpu_like.is_gpu = true;
+    gpu_like.is_cpu = false;
+    const GpuLaunchShape gpu_shape = test::small_slices(GpuLaunchShape::for_device(gpu_like));
+    build_and_stats(cl, gpu_shape);
+
+    std::set<std::string> declared = kernels_of(cl.program(
+        "build/gpu_builder.cl", gpu_shape.defines(64) + " -D REEL_SUBTREE_BINS=" +
+                                    std::to_string(test::stage_settings().subtree_bins_max())));
+    if (device.fp64)
+        for (const std::string& k :
+             kernels_of(cl.program("build/tree_stats.cl", gpu_shape.tree_stats_defines())))
+            declared.insert(k);
+    EXPECT_GE(declared.size(), 18u);
+    for (const std::string& k : declared)
+        EXPECT_TRUE(cl.kernels_with_checked_args().count(k)) << k << " was never bound";
+}
+
+// The check itself: a wrong type, address space, const or count names the kernel and argument.
+TEST(KernelArgs, AMismatchIsAnInternalErrorNamingTheArgument) {
+    ClContext& cl = checking_context();
+    const GpuLaunchShape shape = GpuLaunchShape::for_device(cl.device_description());
+    cl::Kernel k = cl.kernel("build/gpu_builder.cl", "reduce_bounds", shape.defines(16));
+    cl::Buffer b = cl.buffer(4096);
+    bind_kernel_args(cl, k, global<const Bounds6>(b), 1, global<Aabb>(b), global<Aabb>(b));
+    auto message = [&](auto&&... args) {
+        try {
+            bind_kernel_args(cl, k, args...);
+        } catch (const InternalError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(message(global<const Aabb>(b), 1, global<Aabb>(b), global<Aabb>(b))
+                  .find("reduce_bounds argument 0 is declared __global const Bounds6*; the host "
+                        "binds __global const Aabb*"),
+              std::string::npos);
+    EXPECT_NE(message(global<Bounds6>(b), 1, global<Aabb>(b), global<Aabb>(b)).find("argument 0"),
+              std::string::npos);
+    EXPECT_NE(message(global<const Bounds6>(b), 1.0f, global<Aabb>(b), global<Aabb>(b))
+                  .find("argument 1 is declared __private int; the host binds __private float"),
+              std::string::npos);
+    EXPECT_NE(message(global<const Bounds6>(b), 1, global<Aabb>(b)).find("declares 4 arguments"),
+              std::string::npos);
+}
+
+}  // namespace
+}  // namespace reel
