@@ -1,5 +1,5 @@
 # renderer/ is the layer above bvh/ and sequences/. Its own folder holds the tracer's host
-# side; plot/, job/ and batch/ group the rest by concern, and cli/ and bench/ are the layer on
+# side; util/, plot/, job/ and batch/ group the rest by concern, and cli/ and bench/ are the layer on
 # top.
 find_package(glm CONFIG REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -31,12 +31,11 @@ add_library(reel_renderer STATIC
     reference_tracer.cpp
     scene_upload.cpp
     tracer.cpp
-    version.cpp
     wide_layout.cpp)
 reel_target_defaults(reel_renderer)
 target_link_libraries(reel_renderer PUBLIC reel_bvh reel_sequences reel_cl glm::glm)
-target_compile_definitions(reel_renderer PRIVATE REEL_VERSION="${PROJECT_VERSION}")
 
+add_subdirectory(util)
 add_subdirectory(plot)
 add_subdirectory(job)
 add_subdirectory(batch)

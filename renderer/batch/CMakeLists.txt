@@ -15,8 +15,7 @@ add_library(reel_batch STATIC
     shard.cpp
     stale_temporaries.cpp
     stats_csv.cpp
-    stats_merge.cpp
-    temporary_file.cpp)
+    stats_merge.cpp)
 reel_target_defaults(reel_batch)
-target_link_libraries(reel_batch PUBLIC reel_job reel_renderer reel_plot
+target_link_libraries(reel_batch PUBLIC reel_job reel_renderer reel_util
     PRIVATE OpenImageIO::OpenImageIO Threads::Threads)

@@ -10,7 +10,7 @@
 
 #include "kernels/host/error.h"
 #include "renderer/batch/stale_temporaries.h"
-#include "renderer/batch/temporary_file.h"
+#include "renderer/util/temporary_file.h"
 
 namespace reel {
 namespace {

@@ -10,8 +10,8 @@
 #include <variant>
 #include <vector>
 
-#include "renderer/batch/temporary_file.h"
 #include "renderer/tracer.h"
+#include "renderer/util/temporary_file.h"
 
 namespace reel {
 

@@ -23,9 +23,10 @@
 #include "renderer/batch/stale_temporaries.h"
 #include "renderer/batch/stats_csv.h"
 #include "renderer/device_rig.h"
-#include "renderer/median.h"
 #include "renderer/tracer.h"
-#include "renderer/version.h"
+#include "renderer/util/format.h"
+#include "renderer/util/median.h"
+#include "renderer/util/version.h"
 
 namespace reel {
 namespace {
@@ -35,12 +36,6 @@ using Clock = std::chrono::steady_clock;
 
 double ms_between(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-std::string format(const char* fmt, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, fmt, v);
-    return buf;
 }
 
 // What the main thread hands to the writer for one frame.

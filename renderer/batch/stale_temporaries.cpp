@@ -36,15 +36,6 @@ TemporaryLock::~TemporaryLock() {
     if (fd_ >= 0) ::close(fd_);
 }
 
-std::string temporary_host_name() {
-    char buffer[256] = {};
-    if (::gethostname(buffer, sizeof buffer - 1) != 0 || buffer[0] == '\0') return "localhost";
-    std::string host = buffer;
-    for (char& c : host)
-        if (c == '-' || c == '/') c = '_';
-    return host;
-}
-
 bool parse_temporary_name(const std::string& path, TemporaryName& name) {
     const std::string marker = ".tmp-";
     const std::size_t at = path.rfind(marker);

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "renderer/util/temporary_file.h"
+
 namespace reel {
 
 // Held by a frame's writer for the life of its temporary: creates the file and takes an
@@ -28,10 +30,6 @@ class TemporaryLock {
   private:
     int fd_ = -1;
 };
-
-// This machine's host name as it appears in temporary names ('-' and '/' kept out of it, so
-// that the name parses back): gethostname(), "localhost" when that fails.
-std::string temporary_host_name();
 
 // The parts of a temporary's name: "<target>.tmp-<host>-<pid>"; false for any other name.
 struct TemporaryName {

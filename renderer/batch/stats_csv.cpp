@@ -9,19 +9,11 @@
 #include "kernels/host/error.h"
 #include "renderer/batch/file_lock.h"
 #include "renderer/batch/stale_temporaries.h"
-#include "renderer/batch/temporary_file.h"
-#include "renderer/plot/csv_table.h"
+#include "renderer/util/csv_cells.h"
+#include "renderer/util/format.h"
+#include "renderer/util/temporary_file.h"
 
 namespace reel {
-namespace {
-
-std::string format(const char* fmt, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, fmt, v);
-    return buf;
-}
-
-}  // namespace
 
 int csv_row_frame(const std::string& row) {
     int frame = -1;

@@ -12,8 +12,8 @@
 #include "renderer/bench/bytes_model.h"
 #include "renderer/bench/device_upload.h"
 #include "renderer/bench/gpu_time_model.h"
-#include "renderer/median.h"
 #include "renderer/plot/plot.h"
+#include "renderer/util/median.h"
 #include "sequences/sequence.h"
 
 namespace reel {

@@ -20,9 +20,9 @@
 #include "renderer/bench/embree_scene.h"
 #include "renderer/bench/gpu_time_model.h"
 #include "renderer/bench/instanced_meshes.h"
-#include "renderer/median.h"
 #include "renderer/plot/csv_table.h"
 #include "renderer/plot/plot.h"
+#include "renderer/util/median.h"
 #include "sequences/mesh_input.h"
 
 namespace reel {

@@ -15,10 +15,10 @@
 #include "renderer/bench/device_upload.h"
 #include "renderer/bench/image_error.h"
 #include "renderer/bench/pareto.h"
-#include "renderer/median.h"
 #include "renderer/plot/csv_table.h"
 #include "renderer/plot/plot.h"
 #include "renderer/reference_tracer.h"
+#include "renderer/util/median.h"
 #include "sequences/sequence.h"
 
 namespace reel {

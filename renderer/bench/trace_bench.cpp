@@ -13,10 +13,10 @@
 #include "renderer/bench/device_upload.h"
 #include "renderer/bench/embree_anchor.h"
 #include "renderer/bench/primary_cast.h"
-#include "renderer/median.h"
 #include "renderer/plot/plot.h"
 #include "renderer/scene_upload.h"
 #include "renderer/tracer.h"
+#include "renderer/util/median.h"
 #include "sequences/sequence.h"
 
 namespace reel {

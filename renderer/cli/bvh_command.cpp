@@ -15,7 +15,7 @@
 #include "kernels/host/context.h"
 #include "renderer/cli/commands.h"
 #include "renderer/cli/device_options.h"
-#include "renderer/median.h"
+#include "renderer/util/median.h"
 #include "sequences/mesh_input.h"
 
 namespace reel {

@@ -3,7 +3,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 
 #include "kernels/host/error.h"
-#include "renderer/batch/temporary_file.h"
+#include "renderer/util/temporary_file.h"
 
 namespace reel {
 

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "kernels/host/error.h"
+#include "renderer/util/format.h"
 
 namespace reel {
 namespace {
@@ -24,12 +25,6 @@ NonFiniteCounts count_nonfinite(const OIIO::ImageBuf& image) {
 OIIO::ImageBuf finite_copy(const OIIO::ImageBuf& image, const NonFiniteCounts& counts) {
     if (counts.total() == 0) return image;
     return OIIO::ImageBufAlgo::fixNonFinite(image, OIIO::ImageBufAlgo::NONFINITE_BLACK);
-}
-
-std::string format(const char* fmt, double value) {
-    char text[64];
-    std::snprintf(text, sizeof text, fmt, value);
-    return text;
 }
 
 }  // namespace

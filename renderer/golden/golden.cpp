@@ -10,8 +10,8 @@
 #include "kernels/host/error.h"
 #include "renderer/batch/exr_writer.h"
 #include "renderer/batch/frame_loop.h"
-#include "renderer/batch/temporary_file.h"
-#include "renderer/version.h"
+#include "renderer/util/temporary_file.h"
+#include "renderer/util/version.h"
 
 namespace reel {
 namespace {

@@ -9,6 +9,7 @@
 
 #include "kernels/host/error.h"
 #include "renderer/job/job.h"
+#include "renderer/util/format.h"
 #include "sequences/gltf_sequence.h"
 #include "sequences/obj_sequence.h"
 #include "sequences/procedural_clips.h"
@@ -63,12 +64,6 @@ const char* light_type(LightType t) {
 }
 
 nlohmann::ordered_json vec3(const glm::vec3& v) { return {v.x, v.y, v.z}; }
-
-std::string format(const char* fmt, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, fmt, v);
-    return buf;
-}
 
 std::string vec3_text(const glm::vec3& v) {
     char buf[96];

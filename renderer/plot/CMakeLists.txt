@@ -3,6 +3,6 @@
 # the C++ library, so the minimal reel-bench-gpu still links it.
 add_library(reel_plot STATIC
     csv_table.cpp
-    plot.cpp
-    run_program.cpp)
+    plot.cpp)
 reel_target_defaults(reel_plot)
+target_link_libraries(reel_plot PUBLIC reel_util)

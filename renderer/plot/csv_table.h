@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "renderer/util/csv_cells.h"
+
 namespace reel {
 
 class CsvTable {
@@ -37,12 +39,6 @@ class CsvTable {
     std::vector<std::vector<std::string>> rows_;
     std::string source_ = "csv";
 };
-
-// One cell as written: quoted (RFC 4180) when it holds a comma, a quote or a line break.
-std::string csv_cell(const std::string& cell);
-// The cells of one line: quoted cells unquoted, a trailing '\r' dropped. Cells cannot span
-// lines here; none of reel's do.
-std::vector<std::string> split_csv_line(const std::string& line);
 
 // DIR/NAME as a path string: the files a bench writes into its --out folder and the report
 // reads back.

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "renderer/plot/run_program.h"
+#include "renderer/util/run_program.h"
 
 namespace reel {
 

@@ -7,7 +7,7 @@
 #include <system_error>
 
 #include "kernels/host/error.h"
-#include "renderer/batch/temporary_file.h"
+#include "renderer/util/temporary_file.h"
 
 namespace reel {
 namespace {

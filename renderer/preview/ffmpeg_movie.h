@@ -1,6 +1,6 @@
 #pragma once
 // movie.mp4 and movie.gif, encoded by ffmpeg (Debian's ffmpeg package) run as a child process
-// (renderer/plot/run_program.h) from the frames' PNG previews: one video frame per rendered
+// (renderer/util/run_program.h) from the frames' PNG previews: one video frame per rendered
 // frame, in frame order, at the job's frame rate. Frame numbers may have gaps (a frames.step,
 // a partial render): ffmpeg reads the previews through a temporary folder of links numbered
 // 0, 1, 2, ... The movie is written under a temporary name and renamed, so a failed or
@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "renderer/plot/run_program.h"
 #include "renderer/preview/frame_files.h"
+#include "renderer/util/run_program.h"
 
 namespace reel {
 

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "renderer/plot/run_program.h"
+#include "renderer/util/run_program.h"
 
 namespace reel::test {
 

@@ -14,6 +14,5 @@ reel_add_test_binary(reel_batch_tests
         stale_temporaries_test.cpp
         stats_csv_test.cpp
         stats_merge_test.cpp
-        temporary_file_test.cpp
     LIBS reel_batch OpenImageIO::OpenImageIO
     LABELS batch)

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "renderer/batch/frame_loop.h"
-#include "renderer/batch/temporary_file.h"
+#include "renderer/util/temporary_file.h"
 #include "tests/support/demo_job.h"
 #include "tests/support/scratch_dir.h"
 

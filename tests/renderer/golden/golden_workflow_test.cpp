@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "renderer/golden/golden.h"
-#include "renderer/version.h"
+#include "renderer/util/version.h"
 #include "tests/support/captured_file.h"
 #include "tests/support/demo_job.h"
 #include "tests/support/error_text.h"

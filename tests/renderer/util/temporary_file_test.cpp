@@ -1,6 +1,6 @@
 // A file written under a temporary name and renamed into place, or removed when not committed.
 
-#include "renderer/batch/temporary_file.h"
+#include "renderer/util/temporary_file.h"
 
 #include <gtest/gtest.h>
 

@@ -13,6 +13,10 @@ namespace reel {
 // `--resume` can tell a killed render's leftovers from a live one's (stale_temporaries.h).
 std::string temporary_path(const std::string& path);
 
+// This machine's host name as it appears in temporary names ('-' and '/' kept out of it, so
+// that the name parses back): gethostname(), "localhost" when that fails.
+std::string temporary_host_name();
+
 class TemporaryFile {
   public:
     // The temporary name for `destination`; nothing is created yet.

@@ -1,4 +1,4 @@
-#include "renderer/plot/run_program.h"
+#include "renderer/util/run_program.h"
 
 #include <fcntl.h>
 #include <spawn.h>

@@ -1,4 +1,4 @@
-#include "renderer/plot/run_program.h"
+#include "renderer/util/run_program.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>

@@ -1,4 +1,4 @@
-#include "renderer/batch/temporary_file.h"
+#include "renderer/util/temporary_file.h"
 
 #include <unistd.h>
 
@@ -9,9 +9,17 @@
 #include <system_error>
 
 #include "kernels/host/error.h"
-#include "renderer/batch/stale_temporaries.h"
 
 namespace reel {
+
+std::string temporary_host_name() {
+    char buffer[256] = {};
+    if (::gethostname(buffer, sizeof buffer - 1) != 0 || buffer[0] == '\0') return "localhost";
+    std::string host = buffer;
+    for (char& c : host)
+        if (c == '-' || c == '/') c = '_';
+    return host;
+}
 
 std::string temporary_path(const std::string& path) {
     return path + ".tmp-" + temporary_host_name() + "-" + std::to_string(::getpid());

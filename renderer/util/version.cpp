@@ -1,4 +1,4 @@
-#include "renderer/version.h"
+#include "renderer/util/version.h"
 
 namespace reel {
 
