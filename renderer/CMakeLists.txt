@@ -1,6 +1,6 @@
-# renderer/ is the layer above bvh/ and sequences/. Its own folder holds the tracer's host
-# side; util/, plot/, job/ and batch/ group the rest by concern, and cli/ and bench/ are the layer on
-# top.
+# renderer/ is the layer above bvh/ and sequences/. Its folders group it by concern, from the
+# bottom: util/ (small shared helpers), trace/ (the tracer's host side), then plot/, job/,
+# batch/, compare/, golden/ and preview/; cli/ and bench/ are the layer on top.
 find_package(glm CONFIG REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -23,19 +23,8 @@ foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
     endif()
 endforeach()
 
-# reel_renderer: the Whitted tracer on OpenCL (kernels/trace/): its scene upload, the
-# trace-time 8-wide layout, device posing of rigs, and the independent double-precision
-# reference tracer used by the tests and `reel bench error`.
-add_library(reel_renderer STATIC
-    device_rig.cpp
-    reference_tracer.cpp
-    scene_upload.cpp
-    tracer.cpp
-    wide_layout.cpp)
-reel_target_defaults(reel_renderer)
-target_link_libraries(reel_renderer PUBLIC reel_bvh reel_sequences reel_cl glm::glm)
-
 add_subdirectory(util)
+add_subdirectory(trace)
 add_subdirectory(plot)
 add_subdirectory(job)
 add_subdirectory(batch)

@@ -2,7 +2,7 @@
 // The host side of a rig (kernels/shared/rig_types.h): the data a device kernel needs to pose
 // a scene's geometry, split into what never changes (Rig, uploaded once) and what does
 // (RigPose, uploaded per frame). A sequence that has a rig (Sequence::rig()) lets the renderer
-// pose its triangles on the device (renderer/device_rig.h) instead of uploading them.
+// pose its triangles on the device (renderer/trace/device_rig.h) instead of uploading them.
 
 #include <cstddef>
 #include <cstdint>

@@ -31,7 +31,7 @@ class Sequence {
 
     // Sequences whose geometry is a rig (a glTF scene: vertices that only a pose moves) return
     // it here, the same for every frame; the renderer uploads it once and poses it on the
-    // device (renderer/device_rig.h), so that per frame only the pose crosses to the device.
+    // device (renderer/trace/device_rig.h), so that per frame only the pose crosses to the device.
     // Null (the default) for sequences whose triangles come from the host every frame.
     virtual const Rig* rig() const { return nullptr; }
 

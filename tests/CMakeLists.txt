@@ -86,15 +86,15 @@ add_subdirectory(configs/farm)
 add_test(NAME layers.includes_point_down COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_layers.cmake)
 set(layer_fixture ${CMAKE_CURRENT_BINARY_DIR}/layer_fixture)
-file(WRITE ${layer_fixture}/bvh/builder.h "#include \"renderer/tracer.h\"\n")
+file(WRITE ${layer_fixture}/bvh/builder.h "#include \"renderer/trace/tracer.h\"\n")
 file(WRITE ${layer_fixture}/sequences/mesh.cpp "#include \"bvh/builder.h\"\n")
 file(WRITE ${layer_fixture}/kernels/shared/node.h "#include \"../host/context.h\"\n")
 file(WRITE ${layer_fixture}/kernels/host/context.h "#include \"kernels/shared/node.h\"\n")
 file(WRITE ${layer_fixture}/renderer/bench/trace.cpp "#include \"renderer/cli/main.h\"\n")
-file(WRITE ${layer_fixture}/renderer/tracer.h "#include \"renderer/bench/trace.h\"\n")
+file(WRITE ${layer_fixture}/renderer/trace/tracer.h "#include \"renderer/bench/trace.h\"\n")
 reel_add_failure_test(layers.an_upward_include_is_named
     COMMAND ${CMAKE_COMMAND}
     ARGS "-DROOT=${layer_fixture},-P,${CMAKE_CURRENT_SOURCE_DIR}/support/check_layers.cmake"
-    EXIT 1 STDERR "5 include.s. point up a layer:.*bvh/builder.h:1: includes renderer/tracer.h .renderer., above bvh.*kernels/shared/node.h:1: includes kernels/host/context.h.*renderer/bench/trace.cpp:1: includes renderer/cli/main.h.*renderer/tracer.h:1: includes renderer/bench/trace.h.*sequences/mesh.cpp:1: includes bvh/builder.h")
+    EXIT 1 STDERR "5 include.s. point up a layer:.*bvh/builder.h:1: includes renderer/trace/tracer.h .renderer., above bvh.*kernels/shared/node.h:1: includes kernels/host/context.h.*renderer/bench/trace.cpp:1: includes renderer/cli/main.h.*renderer/trace/tracer.h:1: includes renderer/bench/trace.h.*sequences/mesh.cpp:1: includes bvh/builder.h")
 set_tests_properties(layers.includes_point_down layers.an_upward_include_is_named PROPERTIES
     LABELS layers)

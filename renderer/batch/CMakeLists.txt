@@ -17,5 +17,5 @@ add_library(reel_batch STATIC
     stats_csv.cpp
     stats_merge.cpp)
 reel_target_defaults(reel_batch)
-target_link_libraries(reel_batch PUBLIC reel_job reel_renderer reel_util
+target_link_libraries(reel_batch PUBLIC reel_job reel_trace reel_util
     PRIVATE OpenImageIO::OpenImageIO Threads::Threads)

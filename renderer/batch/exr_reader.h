@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "renderer/tracer.h"
+#include "renderer/trace/tracer.h"
 
 namespace reel {
 

@@ -10,7 +10,7 @@
 #include <variant>
 #include <vector>
 
-#include "renderer/tracer.h"
+#include "renderer/trace/tracer.h"
 #include "renderer/util/temporary_file.h"
 
 namespace reel {

@@ -29,7 +29,7 @@ struct FrameStats {
     double build_large_ms = 0, build_medium_ms = 0, build_small_ms = 0;   // per build stage
     double build_bin_ms = 0, build_split_ms = 0, build_partition_ms = 0;  // per kernel kind
     long long primary_rays = 0, shadow_rays = 0, secondary_rays = 0;
-    // Posing a rig on the device (renderer/device_rig.h), device time; 0 for host geometry.
+    // Posing a rig on the device (renderer/trace/device_rig.h), device time; 0 for host geometry.
     double pose_ms = 0;
     // Host->device bytes of the frame: its triangles and attributes, or only the rig pose,
     // plus materials, lights and textures when they changed.

@@ -28,5 +28,5 @@ add_library(reel_bench STATIC
     speed_error.cpp
     trace_bench.cpp)
 reel_target_defaults(reel_bench)
-target_link_libraries(reel_bench PUBLIC reel_bench_core reel_renderer
+target_link_libraries(reel_bench PUBLIC reel_bench_core reel_trace
     PRIVATE OpenImageIO::OpenImageIO Threads::Threads)

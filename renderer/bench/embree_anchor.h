@@ -1,6 +1,6 @@
 #pragma once
 // The CPU anchor of the trace benchmark: Embree's rtcIntersect1 on exactly the primary rays
-// the trace kernel shoots (same camera model and sample grid, renderer/tracer.h), on a fixed
+// the trace kernel shoots (same camera model and sample grid, renderer/trace/tracer.h), on a fixed
 // number of std::threads. Available when reel is built with Embree (REEL_WITH_EMBREE).
 
 #include <memory>

@@ -2,7 +2,7 @@
 // Image error of a render against a reference, through OpenImageIO's ImageBufAlgo::compare
 // over the RGB channels (alpha, the coverage, is left out: it is not radiance).
 
-#include "renderer/tracer.h"
+#include "renderer/trace/tracer.h"
 
 namespace reel {
 

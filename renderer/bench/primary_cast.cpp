@@ -4,7 +4,7 @@
 
 #include "kernels/host/error.h"
 #include "kernels/shared/trace_types.h"
-#include "renderer/scene_upload.h"
+#include "renderer/trace/scene_upload.h"
 
 namespace reel {
 namespace {

@@ -11,8 +11,8 @@
 #include "bvh/device_bvh.h"
 #include "kernels/host/context.h"
 #include "kernels/host/kernel_variants.h"
-#include "renderer/tracer.h"
-#include "renderer/wide_layout.h"
+#include "renderer/trace/tracer.h"
+#include "renderer/trace/wide_layout.h"
 
 namespace reel {
 

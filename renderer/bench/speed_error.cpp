@@ -17,7 +17,7 @@
 #include "renderer/bench/pareto.h"
 #include "renderer/plot/csv_table.h"
 #include "renderer/plot/plot.h"
-#include "renderer/reference_tracer.h"
+#include "renderer/trace/reference_tracer.h"
 #include "renderer/util/median.h"
 #include "sequences/sequence.h"
 

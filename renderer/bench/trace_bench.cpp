@@ -14,8 +14,8 @@
 #include "renderer/bench/embree_anchor.h"
 #include "renderer/bench/primary_cast.h"
 #include "renderer/plot/plot.h"
-#include "renderer/scene_upload.h"
-#include "renderer/tracer.h"
+#include "renderer/trace/scene_upload.h"
+#include "renderer/trace/tracer.h"
 #include "renderer/util/median.h"
 #include "sequences/sequence.h"
 

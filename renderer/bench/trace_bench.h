@@ -20,7 +20,7 @@
 // pass, so primary_mrays / anchor_mrays can differ from it when the load moved).
 //
 // Traversal reads the 8-wide layout that the tracer derives from each BVH on the device
-// (renderer/wide_layout.h); its conversion time is part of every trace_ms (so of the primary
+// (renderer/trace/wide_layout.h); its conversion time is part of every trace_ms (so of the primary
 // rate and of reel_over_anchor) and reported alone as layout_ms; reel_over_anchor_no_layout
 // leaves it out, as Embree's own per-scene build (rtcCommitScene) is left out of its time.
 //

@@ -7,4 +7,4 @@ add_library(reel_job STATIC
     scene_info.cpp
     yaml_reader.cpp)
 reel_target_defaults(reel_job)
-target_link_libraries(reel_job PUBLIC reel_renderer reel_util PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(reel_job PUBLIC reel_trace reel_util PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

@@ -13,7 +13,7 @@
 #include "bvh/build_settings.h"
 #include "bvh/builder.h"
 #include "kernels/host/device_choice.h"
-#include "renderer/tracer.h"
+#include "renderer/trace/tracer.h"
 #include "sequences/frame_scene.h"
 #include "sequences/sequence.h"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/scene_upload.h"
+#include "renderer/trace/scene_upload.h"
 #include "sequences/frame_scene.h"
 
 namespace reel {

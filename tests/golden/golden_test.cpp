@@ -15,7 +15,7 @@
 #include "bvh/builder.h"
 #include "renderer/batch/exr_writer.h"
 #include "renderer/batch/frame_loop.h"
-#include "renderer/reference_tracer.h"
+#include "renderer/trace/reference_tracer.h"
 #include "tests/golden/golden_clips.h"
 #include "tests/golden/image_compare.h"
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "renderer/compare/image_difference.h"
-#include "renderer/tracer.h"
+#include "renderer/trace/tracer.h"
 
 namespace reel::golden {
 

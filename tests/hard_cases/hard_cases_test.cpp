@@ -16,8 +16,8 @@
 
 #include "bvh/builder.h"
 #include "bvh/validate.h"
-#include "renderer/reference_tracer.h"
-#include "renderer/tracer.h"
+#include "renderer/trace/reference_tracer.h"
+#include "renderer/trace/tracer.h"
 #include "sequences/sequence.h"
 #include "tests/support/renderer_fixtures.h"
 

@@ -7,7 +7,7 @@ if(NOT REEL_OFFLINE_CLANG_PATH)
 endif()
 reel_add_test_binary(reel_kernels_offline_tests
     SOURCES offline_compile_test.cpp
-    LIBS reel_renderer
+    LIBS reel_trace
     LABELS kernels)
 target_compile_definitions(reel_kernels_offline_tests PRIVATE
     REEL_OFFLINE_CLANG="${REEL_OFFLINE_CLANG_PATH}")

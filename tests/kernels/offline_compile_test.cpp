@@ -24,8 +24,8 @@
 #include "bvh/gpu_launch_shape.h"
 #include "kernels/host/kernel_source.h"
 #include "kernels/shared/build_params.h"
-#include "renderer/device_rig.h"
-#include "renderer/scene_upload.h"
+#include "renderer/trace/device_rig.h"
+#include "renderer/trace/scene_upload.h"
 #include "tests/support/scratch_dir.h"
 
 namespace reel {

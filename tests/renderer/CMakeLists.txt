@@ -5,5 +5,5 @@ reel_add_test_binary(reel_renderer_tests
     SOURCES scene_upload_test.cpp tracer_test.cpp tracer_robustness_test.cpp
             demo_clip_test.cpp device_rig_test.cpp wide_layout_test.cpp camera_ray_test.cpp
             pixel_mapping_test.cpp
-    LIBS reel_renderer_fixtures reel_renderer
+    LIBS reel_renderer_fixtures reel_trace
     LABELS renderer)

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/scene_upload.h"
+#include "renderer/trace/scene_upload.h"
 #include "tests/support/renderer_fixtures.h"
 
 namespace reel {

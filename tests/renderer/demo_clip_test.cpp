@@ -4,10 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include "renderer/reference_tracer.h"
-#include "renderer/tracer.h"
-#include "tests/support/renderer_fixtures.h"
+#include "renderer/trace/reference_tracer.h"
+#include "renderer/trace/tracer.h"
 #include "sequences/sequence.h"
+#include "tests/support/renderer_fixtures.h"
 
 namespace reel {
 namespace {

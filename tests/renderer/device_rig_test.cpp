@@ -1,9 +1,9 @@
-// Posing glTF scenes on the device (renderer/device_rig.h, kernels/rig/pose.cl) against the
+// Posing glTF scenes on the device (renderer/trace/device_rig.h, kernels/rig/pose.cl) against the
 // host path in double (GltfScene::evaluate): the same triangle soup, vertex normals, UVs and
 // material ids at several times of every kind of animation the test assets have (rigid node
 // animation, skinning, morph targets, both, textures), within float rounding.
 
-#include "renderer/device_rig.h"
+#include "renderer/trace/device_rig.h"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "tests/support/renderer_fixtures.h"
 #include "sequences/gltf_sequence.h"
+#include "tests/support/renderer_fixtures.h"
 #include "tests/support/tiny_gltf_writer.h"
 
 namespace reel {

@@ -1,4 +1,4 @@
-// PixelMapping (renderer/tracer.h): the Whitted kernel gives the same image and ray counts
+// PixelMapping (renderer/trace/tracer.h): the Whitted kernel gives the same image and ray counts
 // whether a work-item takes one pixel of a tile or a span of REEL_PIXEL_SPAN pixels whose rays
 // it sets up together, bit for bit (tests/renderer/bench/primary_cast_test.cpp checks the same
 // for the cast's hits); and CPU devices get spans by default.
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "kernels/host/error.h"
-#include "renderer/scene_upload.h"
+#include "renderer/trace/scene_upload.h"
 #include "sequences/sequence.h"
 #include "tests/support/renderer_fixtures.h"
 

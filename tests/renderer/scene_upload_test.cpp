@@ -1,7 +1,7 @@
 // "Model only what a scene needs": the feature set of a frame picks the trace program's -D
 // switches, and attribute buffers a frame does not use are never allocated.
 
-#include "renderer/scene_upload.h"
+#include "renderer/trace/scene_upload.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "renderer/tracer.h"
+#include "renderer/trace/tracer.h"
 #include "tests/support/renderer_fixtures.h"
 
 namespace reel {

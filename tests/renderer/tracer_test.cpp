@@ -1,13 +1,13 @@
 // The OpenCL Whitted tracer against the independent double-precision reference tracer on
 // feature scenes, plus ray counts, determinism and degenerate inputs.
 
-#include "renderer/tracer.h"
+#include "renderer/trace/tracer.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "renderer/reference_tracer.h"
+#include "renderer/trace/reference_tracer.h"
 #include "tests/support/renderer_fixtures.h"
 
 namespace reel {

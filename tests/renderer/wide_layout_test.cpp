@@ -1,9 +1,9 @@
-// The trace-time 8-wide layout (renderer/wide_layout.h) derived on the device: a tree over
+// The trace-time 8-wide layout (renderer/trace/wide_layout.h) derived on the device: a tree over
 // every triangle exactly once with boxes that hold their subtrees, byte-identical on repeat,
 // for device- and host-built binary trees; and the traversal over it renders the same image
 // whichever builder's tree it was derived from.
 
-#include "renderer/wide_layout.h"
+#include "renderer/trace/wide_layout.h"
 
 #include <gtest/gtest.h>
 

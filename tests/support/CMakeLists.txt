@@ -3,4 +3,4 @@
 # the OpenCL device for tests/renderer and tests/hard_cases.
 add_library(reel_renderer_fixtures STATIC renderer_fixtures.cpp)
 reel_target_defaults(reel_renderer_fixtures)
-target_link_libraries(reel_renderer_fixtures PUBLIC reel_renderer GTest::gtest)
+target_link_libraries(reel_renderer_fixtures PUBLIC reel_trace GTest::gtest)

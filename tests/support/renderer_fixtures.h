@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "bvh/builder.h"
-#include "renderer/reference_tracer.h"
-#include "renderer/tracer.h"
+#include "renderer/trace/reference_tracer.h"
+#include "renderer/trace/tracer.h"
 #include "sequences/frame_scene.h"
 #include "tests/support/shared_context.h"
 

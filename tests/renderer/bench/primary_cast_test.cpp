@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "bvh/builder.h"
-#include "renderer/scene_upload.h"
+#include "renderer/trace/scene_upload.h"
 #include "tests/support/renderer_fixtures.h"
 
 namespace reel {

@@ -1,4 +1,4 @@
-#include "renderer/reference_tracer.h"
+#include "renderer/trace/reference_tracer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -351,7 +351,7 @@ Image render_reference(const FrameScene& scene, const Camera& camera,
         throw Error("reference tracer: one material id per triangle needed");
     if (stats) *stats = {};
 
-    // Camera basis (model in renderer/tracer.h).
+    // Camera basis (model in renderer/trace/tracer.h).
     const dvec3 eye = to_d(camera.position);
     const dvec3 forward = glm::normalize(to_d(camera.look_at) - eye);
     dvec3 right = glm::cross(forward, to_d(camera.up));

@@ -1,4 +1,4 @@
-#include "renderer/device_rig.h"
+#include "renderer/trace/device_rig.h"
 
 #include <string>
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "kernels/shared/trace_types.h"
-#include "renderer/tracer.h"
+#include "renderer/trace/tracer.h"
 #include "sequences/frame_scene.h"
 
 namespace reel {
@@ -83,12 +83,12 @@ struct TraceTextures {
 };
 TraceTextures to_trace_textures(const FrameScene& scene);
 
-// Camera basis per the model in renderer/tracer.h; throws Error for a degenerate camera
+// Camera basis per the model in renderer/trace/tracer.h; throws Error for a degenerate camera
 // (position == look_at, non-finite values, fov_y outside (0, 180)).
 TraceParams to_trace_params(const Camera& camera, const RenderSettings& settings, int light_count,
                             int triangle_count);
 
-// Spans on PoCL, tiles elsewhere (PixelMapping, renderer/tracer.h): spans pay where a group's
+// Spans on PoCL, tiles elsewhere (PixelMapping, renderer/trace/tracer.h): spans pay where a group's
 // work-items run one after another, as on PoCL. llvmpipe (rusticl) runs them side by side in
 // SIMD lanes as a GPU does, and renders spans wrongly (kernels/NOTES.md).
 PixelMapping default_pixel_mapping(const DeviceDescription& device);

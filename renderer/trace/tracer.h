@@ -20,7 +20,7 @@
 #include "kernels/host/context.h"
 #include "kernels/host/growing_buffer.h"
 #include "kernels/host/kernel_variants.h"
-#include "renderer/wide_layout.h"
+#include "renderer/trace/wide_layout.h"
 #include "sequences/frame_scene.h"
 
 namespace reel {
@@ -76,7 +76,8 @@ struct DeviceGeometry {
 //  spans: REEL_PIXEL_SPAN adjacent pixels of a row per work-item, their primary rays set up
 //         together in float8 (kernels/trace/camera_ray.h). On a CPU device a primary ray's
 //         set-up (divisions and a square root) costs as much as a short traversal; eight
-//         rays share it. The default on PoCL (default_pixel_mapping, renderer/scene_upload.h).
+//         rays share it. The default on PoCL (default_pixel_mapping,
+//         renderer/trace/scene_upload.h).
 enum class PixelMapping { tiles, spans };
 
 class Tracer {
@@ -97,7 +98,7 @@ class Tracer {
     Image render(const FrameScene& scene, const cl::Buffer& triangles, const DeviceBvh& bvh,
                  const Camera& camera, const RenderSettings& settings, TraceStats* stats);
 
-    // The same for geometry that already lives on the device (renderer/device_rig.h): only
+    // The same for geometry that already lives on the device (renderer/trace/device_rig.h): only
     // `shading`'s materials, textures and lights are read from the host (its geometry arrays
     // are ignored). Textures are uploaded only when the frame's texture set differs from the
     // last one uploaded (by pointer: frames share immutable textures, frame_scene.h).
@@ -105,7 +106,7 @@ class Tracer {
                  const Camera& camera, const RenderSettings& settings, TraceStats* stats);
 
     // The -D switches the last render() compiled the trace program with (the feature set of
-    // that frame; see renderer/scene_upload.h).
+    // that frame; see renderer/trace/scene_upload.h).
     const std::string& last_defines() const { return defines_; }
     const TraceAttributeBytes& attribute_bytes() const { return attribute_bytes_; }
 

@@ -1,11 +1,11 @@
-#include "renderer/tracer.h"
+#include "renderer/trace/tracer.h"
 
 #include <algorithm>
 #include <chrono>
 
 #include "kernels/host/error.h"
 #include "kernels/shared/trace_types.h"
-#include "renderer/scene_upload.h"
+#include "renderer/trace/scene_upload.h"
 
 namespace reel {
 namespace {

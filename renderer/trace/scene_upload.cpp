@@ -1,4 +1,4 @@
-#include "renderer/scene_upload.h"
+#include "renderer/trace/scene_upload.h"
 
 #include <cmath>
 #include <cstdlib>

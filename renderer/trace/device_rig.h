@@ -8,7 +8,7 @@
 #include <string>
 
 #include "kernels/host/context.h"
-#include "renderer/tracer.h"
+#include "renderer/trace/tracer.h"
 #include "sequences/rig.h"
 
 namespace reel {

@@ -5,7 +5,7 @@
 // median-split BVH, Moeller-Trumbore intersection, recursion for the ray tree, offsets of a
 // fixed tiny fraction of the triangle's size for secondary rays. For tests and small scenes.
 
-#include "renderer/tracer.h"
+#include "renderer/trace/tracer.h"
 #include "sequences/frame_scene.h"
 
 namespace reel {

@@ -1,4 +1,4 @@
-#include "renderer/wide_layout.h"
+#include "renderer/trace/wide_layout.h"
 
 #include <algorithm>
 #include <cstddef>
