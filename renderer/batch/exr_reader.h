@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "renderer/trace/tracer.h"
+#include "renderer/util/image.h"
 
 namespace reel {
 

@@ -10,7 +10,7 @@
 #include <variant>
 #include <vector>
 
-#include "renderer/trace/tracer.h"
+#include "renderer/util/image.h"
 #include "renderer/util/temporary_file.h"
 
 namespace reel {

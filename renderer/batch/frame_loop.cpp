@@ -9,11 +9,8 @@
 #include <set>
 #include <utility>
 
-#include "bvh/builder.h"
 #include "bvh/tree_stats.h"
-#include "kernels/host/context.h"
 #include "kernels/host/error.h"
-#include "kernels/host/growing_buffer.h"
 #include "renderer/batch/exr_writer.h"
 #include "renderer/batch/fault_point.h"
 #include "renderer/batch/finished_frames.h"
@@ -22,8 +19,7 @@
 #include "renderer/batch/progress.h"
 #include "renderer/batch/stale_temporaries.h"
 #include "renderer/batch/stats_csv.h"
-#include "renderer/trace/device_rig.h"
-#include "renderer/trace/tracer.h"
+#include "renderer/trace/frame_renderer.h"
 #include "renderer/util/format.h"
 #include "renderer/util/median.h"
 #include "renderer/util/version.h"
@@ -42,92 +38,30 @@ double ms_between(Clock::time_point a, Clock::time_point b) {
 struct FrameOutput {
     int frame = 0;
     Image image;
-    TreeStats tree;  // of the frame's BVH, for stats.csv; see FrameRenderer::build()
+    TreeStats tree;  // of the frame's BVH, for stats.csv (FrameWork::tree)
     FrameStats stats;
     double render_ms = 0;  // main-thread wall time of the frame
 };
 
-// The per-frame device work: upload (or pose), build, trace.
-class FrameRenderer {
-  public:
-    // With a rig (Sequence::rig()), frames are posed on the device and render() takes the
-    // pose; the rig's static arrays are uploaded here, once.
-    FrameRenderer(const Job& job, ClContext& cl, const Rig* rig)
-        : job_(job), cl_(cl), tracer_(cl), builder_(make_device_builder(job.builder, job.bvh, cl)) {
-        if (rig) {
-            rig_ = std::make_unique<DeviceRig>(cl, *rig);
-            pending_upload_bytes_ = rig_->static_bytes();
-        }
-    }
-
-    // `pose` is the frame's rig pose when there is a rig; `scene` then has no geometry arrays
-    // (Sequence::evaluate_posed).
-    FrameOutput render(const FrameScene& scene, const RigPose* pose, FrameOutput out) {
-        REEL_CHECK((rig_ != nullptr) == (pose != nullptr));
-        long long upload_bytes = static_cast<long long>(pending_upload_bytes_);
-        pending_upload_bytes_ = 0;
-        DeviceGeometry geometry;
-        if (rig_) {
-            RigStats rs;
-            geometry = rig_->pose(*pose, &rs);
-            out.stats.pose_ms = rs.pose_ms;
-            upload_bytes += static_cast<long long>(rs.upload_bytes);
-        } else {
-            const std::size_t bytes = scene.triangles.size() * sizeof(Triangle);
-            geometry.triangles = triangles_.upload(cl_, scene.triangles.data(), bytes, "triangles");
-            geometry.count = static_cast<int>(scene.triangles.size());
-            upload_bytes += static_cast<long long>(bytes);
-        }
-        out.stats.triangles = geometry.count;
-        const DeviceBvh bvh = build(scene, geometry, out);
-        const Camera camera = resolve_camera(job_, scene);
-        TraceStats ts;
-        out.image = rig_ ? tracer_.render(scene, geometry, bvh, camera, job_.render, &ts)
-                         : tracer_.render(scene, geometry.triangles, bvh, camera, job_.render, &ts);
-        out.stats.upload_bytes = upload_bytes + static_cast<long long>(ts.upload_bytes);
-        out.stats.trace_ms = ts.trace_ms;
-        out.stats.primary_rays = ts.primary_rays;
-        out.stats.shadow_rays = ts.shadow_rays;
-        out.stats.secondary_rays = ts.secondary_rays;
-        out.stats.rays = ts.rays();
-        out.stats.mrays_per_s = ts.trace_ms > 0 ? ts.rays() / (ts.trace_ms * 1e3) : 0.0;
-        return out;
-    }
-
-  private:
-    // Any builder, device or host (bvh/builder.h): a host builder reads the scene's triangles,
-    // or a posed rig's read back from the device.
-    DeviceBvh build(const FrameScene& scene, const DeviceGeometry& geometry, FrameOutput& out) {
-        const int n = geometry.count;
-        if (n == 0) return DeviceBvh{};  // the tracer binds placeholders for an empty scene
-        DeviceTriangles input;
-        input.buffer = geometry.triangles;
-        input.count = n;
-        if (!rig_) input.host = scene.triangles;
-        const DeviceBvh bvh = builder_->build(input);
-        const BuildTimings& t = builder_->last_timings();
-        out.stats.build_ms = t.reported_ms();
-        out.stats.build_large_ms = t.large_ms;
-        out.stats.build_medium_ms = t.medium_ms;
-        out.stats.build_small_ms = t.small_ms;
-        out.stats.build_bin_ms = t.bin_ms;
-        out.stats.build_split_ms = t.split_ms;
-        out.stats.build_partition_ms = t.partition_ms;
-        // The CSV's tree columns: reduced over the nodes on the device for the device
-        // builder (a few numbers cross instead of node_count x 32 bytes), from the host tree
-        // for a host builder.
-        out.tree = builder_->last_tree_stats();
-        return bvh;
-    }
-
-    const Job& job_;
-    ClContext& cl_;
-    Tracer tracer_;
-    std::unique_ptr<DeviceBuilder> builder_;
-    std::unique_ptr<DeviceRig> rig_;
-    std::size_t pending_upload_bytes_ = 0;  // the rig's static arrays, counted in frame 1
-    GrowingBuffer triangles_;               // the frame's triangles, unless a rig poses them
-};
+// The frame's numbers from its device work (FrameWork names them) into its stats row.
+void copy_work_stats(const FrameWork& work, FrameStats& s) {
+    s.pose_ms = work.pose_ms;
+    s.triangles = work.triangles;
+    s.build_ms = work.build_ms;
+    s.build_large_ms = work.build_large_ms;
+    s.build_medium_ms = work.build_medium_ms;
+    s.build_small_ms = work.build_small_ms;
+    s.build_bin_ms = work.build_bin_ms;
+    s.build_split_ms = work.build_split_ms;
+    s.build_partition_ms = work.build_partition_ms;
+    s.upload_bytes = work.upload_bytes;
+    s.trace_ms = work.trace_ms;
+    s.primary_rays = work.primary_rays;
+    s.shadow_rays = work.shadow_rays;
+    s.secondary_rays = work.secondary_rays;
+    s.rays = work.rays();
+    s.mrays_per_s = work.trace_ms > 0 ? work.rays() / (work.trace_ms * 1e3) : 0.0;
+}
 
 std::vector<ExrAttribute> frame_attributes(const Job& job, const FrameStats& s) {
     const BuildSettings& b = job.bvh;
@@ -299,7 +233,7 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
     if (!todo.empty()) {
         // The device is opened for the first frame this process claims: a render that finds
         // every frame taken by others touches no device.
-        std::optional<ClContext> cl;
+        std::optional<RenderDevice> device;
         std::unique_ptr<FrameRenderer> renderer;
         const Rig* rig = sequence.rig();
         // Filled by the writer thread only, read after writer.finish() joined it.
@@ -353,10 +287,10 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                 }
                 reach_fault_point(fault, "claimed", f);
                 if (!renderer) {
-                    cl.emplace(job.device);
-                    if (!cl->warning().empty()) warn(cl->warning());
-                    summary.device = cl->device_description().name;
-                    renderer = std::make_unique<FrameRenderer>(job, *cl, rig);
+                    device.emplace(job.device);
+                    if (!device->warning().empty()) warn(device->warning());
+                    summary.device = device->name();
+                    renderer = std::make_unique<FrameRenderer>(*device, job.builder, job.bvh, rig);
                 }
                 const Clock::time_point start = Clock::now();
                 FrameOutput out;
@@ -368,7 +302,11 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                 FrameScene scene = rig ? sequence.evaluate_posed(out.stats.time_s, pose)
                                        : sequence.evaluate(out.stats.time_s);
                 scene.lights.insert(scene.lights.end(), job.lights.begin(), job.lights.end());
-                out = renderer->render(scene, rig ? &pose : nullptr, std::move(out));
+                FrameWork work = renderer->render(scene, rig ? &pose : nullptr,
+                                                  resolve_camera(job, scene), job.render);
+                out.image = std::move(work.image);
+                out.tree = work.tree;
+                copy_work_stats(work, out.stats);
                 out.render_ms = ms_between(start, Clock::now());
 
                 auto output = std::make_shared<FrameOutput>(std::move(out));

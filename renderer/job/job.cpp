@@ -12,7 +12,6 @@
 #include <sstream>
 #include <system_error>
 
-#include "bvh/builder.h"
 #include "renderer/job/job_schema.h"
 #include "renderer/job/yaml_reader.h"
 
@@ -174,7 +173,8 @@ class JobParser {
     void bvh(std::string& builder, BuildSettings& s) const {
         const YAML::Node n = section("bvh");
         if (!n) return;
-        if (n["builder"]) builder = r_.get_choice(n["builder"], "bvh.builder", builder_names());
+        if (n["builder"])
+            builder = r_.get_choice(n["builder"], "bvh.builder", frame_builder_names());
         const long long lo = -(1LL << 31), hi = (1LL << 31) - 1;
         auto int_key = [&](const char* key, int& field) {
             if (n[key])

@@ -11,9 +11,10 @@
 #include <vector>
 
 #include "bvh/build_settings.h"
-#include "bvh/builder.h"
 #include "kernels/host/device_choice.h"
-#include "renderer/trace/tracer.h"
+#include "kernels/host/error.h"
+#include "renderer/trace/frame_renderer.h"
+#include "renderer/util/render_settings.h"
 #include "sequences/frame_scene.h"
 #include "sequences/sequence.h"
 
@@ -80,7 +81,7 @@ struct Job {
     JobCamera camera;
     RenderSettings render;      // image.{width,height,spp} and render.{max_depth,...}
     std::vector<Light> lights;  // added to the scene's own lights; cone angles in radians
-    std::string builder = kDeviceBuilder;  // bvh.builder: gpu, or a host reference builder
+    std::string builder = default_frame_builder();  // bvh.builder: gpu, or a host reference builder
     BuildSettings bvh;
     DeviceRequest device;  // device.type, device.platform
     JobOutput output;

@@ -9,7 +9,7 @@
 
 #include "renderer/batch/exr_reader.h"  // read_exr_image
 #include "renderer/preview/frame_files.h"
-#include "renderer/trace/tracer.h"
+#include "renderer/util/image.h"
 
 namespace reel {
 

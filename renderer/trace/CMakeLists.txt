@@ -3,6 +3,7 @@
 # independent double-precision reference tracer used by the tests and `reel bench error`.
 add_library(reel_trace STATIC
     device_rig.cpp
+    frame_renderer.cpp
     reference_tracer.cpp
     scene_upload.cpp
     tracer.cpp

@@ -7,11 +7,22 @@
 #include <string>
 #include <vector>
 
+#include "kernels/host/device_choice.h"
 #include "kernels/shared/trace_types.h"
-#include "renderer/trace/tracer.h"
+#include "renderer/util/render_settings.h"
 #include "sequences/frame_scene.h"
 
 namespace reel {
+
+// How the trace kernels (whitted.cl, cast.cl) give pixels to work-items. Both give the same
+// image and the same hits, bit for bit.
+//  tiles: one pixel per work-item, one REEL_TRACE_TILE^2 tile per work-group, so that on a
+//         GPU neighbouring rays of a group share nodes.
+//  spans: REEL_PIXEL_SPAN adjacent pixels of a row per work-item, their primary rays set up
+//         together in float8 (kernels/trace/camera_ray.h). On a CPU device a primary ray's
+//         set-up (divisions and a square root) costs as much as a short traversal; eight
+//         rays share it. The default on PoCL (default_pixel_mapping, below).
+enum class PixelMapping { tiles, spans };
 
 // What a frame's shading uses; each flag is one -D switch of kernels/trace/whitted.cl.
 struct TraceFeatures {
@@ -88,7 +99,7 @@ TraceTextures to_trace_textures(const FrameScene& scene);
 TraceParams to_trace_params(const Camera& camera, const RenderSettings& settings, int light_count,
                             int triangle_count);
 
-// Spans on PoCL, tiles elsewhere (PixelMapping, renderer/trace/tracer.h): spans pay where a group's
+// Spans on PoCL, tiles elsewhere (PixelMapping, above): spans pay where a group's
 // work-items run one after another, as on PoCL. llvmpipe (rusticl) runs them side by side in
 // SIMD lanes as a GPU does, and renders spans wrongly (kernels/NOTES.md).
 PixelMapping default_pixel_mapping(const DeviceDescription& device);

@@ -20,18 +20,13 @@
 #include "kernels/host/context.h"
 #include "kernels/host/growing_buffer.h"
 #include "kernels/host/kernel_variants.h"
+#include "renderer/trace/scene_upload.h"
 #include "renderer/trace/wide_layout.h"
+#include "renderer/util/image.h"
+#include "renderer/util/render_settings.h"
 #include "sequences/frame_scene.h"
 
 namespace reel {
-
-struct RenderSettings {
-    int width = 640, height = 360;
-    int spp = 4;        // stratified samples per pixel (an n x m grid, see sample_grid())
-    int max_depth = 6;  // bounces (mirror/refraction) after the primary hit
-    glm::vec3 background{0.05f, 0.05f, 0.08f};
-    float ambient = 0.03f;  // constant ambient term times albedo
-};
 
 struct TraceStats {
     double trace_ms = 0;           // device time of the trace kernel(s), from profiling events,
@@ -44,12 +39,6 @@ struct TraceStats {
     // tracer with set_work_counting(true) counts them; 0 otherwise.
     long long node_visits = 0, triangle_tests = 0;
     long long rays() const { return primary_rays + shadow_rays + secondary_rays; }
-};
-
-// Linear RGBA, width * height * 4 floats, row 0 at the top.
-struct Image {
-    int width = 0, height = 0;
-    std::vector<float> rgba;
 };
 
 // Device bytes currently allocated for the optional per-triangle attributes (0 = never
@@ -68,17 +57,6 @@ struct DeviceGeometry {
     int count = 0;
     bool has_normals = false, has_uvs = false;
 };
-
-// How the trace kernels (whitted.cl, cast.cl) give pixels to work-items. Both give the same
-// image and the same hits, bit for bit.
-//  tiles: one pixel per work-item, one REEL_TRACE_TILE^2 tile per work-group, so that on a
-//         GPU neighbouring rays of a group share nodes.
-//  spans: REEL_PIXEL_SPAN adjacent pixels of a row per work-item, their primary rays set up
-//         together in float8 (kernels/trace/camera_ray.h). On a CPU device a primary ray's
-//         set-up (divisions and a square root) costs as much as a short traversal; eight
-//         rays share it. The default on PoCL (default_pixel_mapping,
-//         renderer/trace/scene_upload.h).
-enum class PixelMapping { tiles, spans };
 
 class Tracer {
   public:
