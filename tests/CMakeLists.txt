@@ -81,20 +81,28 @@ add_subdirectory(fuzz)
 add_subdirectory(configs/farm)
 
 # Includes point down the layers (support/check_layers.cmake says which). The second test runs
-# the check over a small tree written here, whose files each include one layer too high, and
-# expects every one of them named.
+# the check over a small tree written here, whose files each include one layer too high, lie in
+# the renderer/ root, or reach OpenCL from a folder that holds none, and expects every one of
+# them named.
 add_test(NAME layers.includes_point_down COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_layers.cmake)
 set(layer_fixture ${CMAKE_CURRENT_BINARY_DIR}/layer_fixture)
+file(REMOVE_RECURSE ${layer_fixture})
 file(WRITE ${layer_fixture}/bvh/builder.h "#include \"renderer/trace/tracer.h\"\n")
 file(WRITE ${layer_fixture}/sequences/mesh.cpp "#include \"bvh/builder.h\"\n")
 file(WRITE ${layer_fixture}/kernels/shared/node.h "#include \"../host/context.h\"\n")
 file(WRITE ${layer_fixture}/kernels/host/context.h "#include \"kernels/shared/node.h\"\n")
+file(WRITE ${layer_fixture}/kernels/host/queue.h "#include <CL/opencl.hpp>\n")
 file(WRITE ${layer_fixture}/renderer/bench/trace.cpp "#include \"renderer/cli/main.h\"\n")
 file(WRITE ${layer_fixture}/renderer/trace/tracer.h "#include \"renderer/bench/trace.h\"\n")
+file(WRITE ${layer_fixture}/renderer/trace/gpu.h "#include \"kernels/host/queue.h\"\n")
+file(WRITE ${layer_fixture}/renderer/util/format.h "#include \"renderer/trace/tracer.h\"\n")
+file(WRITE ${layer_fixture}/renderer/plot/plot.cpp "#include \"renderer/job/job.h\"\n")
+file(WRITE ${layer_fixture}/renderer/batch/frame_loop.cpp "#include \"renderer/trace/gpu.h\"\n")
+file(WRITE ${layer_fixture}/renderer/tracer.cpp "\n")
 reel_add_failure_test(layers.an_upward_include_is_named
     COMMAND ${CMAKE_COMMAND}
     ARGS "-DROOT=${layer_fixture},-P,${CMAKE_CURRENT_SOURCE_DIR}/support/check_layers.cmake"
-    EXIT 1 STDERR "5 include.s. point up a layer:.*bvh/builder.h:1: includes renderer/trace/tracer.h .renderer., above bvh.*kernels/shared/node.h:1: includes kernels/host/context.h.*renderer/bench/trace.cpp:1: includes renderer/cli/main.h.*renderer/trace/tracer.h:1: includes renderer/bench/trace.h.*sequences/mesh.cpp:1: includes bvh/builder.h")
+    EXIT 1 STDERR "7 include.s. point up a layer:.*bvh/builder.h:1: includes renderer/trace/tracer.h .renderer/trace., above bvh.*kernels/shared/node.h:1: includes kernels/host/context.h.*renderer/bench/trace.cpp:1: includes renderer/cli/main.h.*renderer/plot/plot.cpp:1: includes renderer/job/job.h .renderer/job., above renderer/plot.*renderer/trace/tracer.h:1: includes renderer/bench/trace.h .renderer/bench., above renderer/trace.*renderer/util/format.h:1: includes renderer/trace/tracer.h .renderer/trace., above renderer/util.*sequences/mesh.cpp:1: includes bvh/builder.h.*1 source file.s. in the renderer/ root, which holds only folders:.renderer/tracer.cpp.*1 file.s. reach OpenCL:.renderer/batch/frame_loop.cpp: reaches OpenCL .renderer/batch holds none.: renderer/batch/frame_loop.cpp -> renderer/trace/gpu.h -> kernels/host/queue.h -> <CL/opencl.hpp>")
 set_tests_properties(layers.includes_point_down layers.an_upward_include_is_named PROPERTIES
     LABELS layers)
