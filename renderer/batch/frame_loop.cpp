@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -146,6 +147,260 @@ FrameLoopSummary render_job(const Job& job, const FrameLoopOptions& options) {
     return render_job(job, *sequence, options);
 }
 
+namespace {
+
+using Warn = std::function<void(const std::string&)>;
+
+// A resumed render first clears what killed ones left: temporaries of any frame of the job
+// (a dead shard's too) and of the statistics file whose writer is gone, never a live one's.
+StaleTemporaries clear_stale_temporaries(const Job& job, const std::vector<int>& job_frames,
+                                         const std::string& stats_path, const Warn& warn) {
+    std::vector<std::string> targets = {stats_path};
+    for (const int f : job_frames) {
+        targets.push_back(frame_path(job, f));
+        targets.push_back(preview_path(targets.back()));
+    }
+    StaleTemporaries stale = remove_stale_temporaries(targets);
+    for (const std::string& line : stale.removed) warn(line);
+    for (const std::string& line : stale.kept) warn(line);
+    return stale;
+}
+
+// What can be decided before rendering: without --overwrite or --resume, an existing frame
+// stops the render before anything is written.
+std::vector<int> frames_to_render(const Job& job, const std::vector<int>& frames,
+                                  const FrameLoopOptions& options) {
+    std::vector<int> todo;
+    for (const int f : frames) {
+        const std::string path = frame_path(job, f);
+        if (!fs::exists(path) || options.overwrite) {
+            todo.push_back(f);
+        } else if (!options.resume) {
+            throw Error(FileLoc{path},
+                        "the frame exists already; use --overwrite to replace it "
+                        "or --resume to render only missing frames");
+        }
+    }
+    return todo;
+}
+
+// The output folder and the folder of every frame to render; Error when the output folder
+// cannot be made.
+void create_output_folders(const Job& job, const std::vector<int>& todo) {
+    std::error_code ec;
+    fs::create_directories(job.output.dir, ec);
+    for (const int f : todo) fs::create_directories(fs::path(frame_path(job, f)).parent_path(), ec);
+    if (!fs::is_directory(job.output.dir))
+        throw Error(FileLoc{job.output.dir, 0, 0, "output.dir"},
+                    "cannot create the output folder" + (ec ? ": " + ec.message() : ""));
+}
+
+// Frames a killed render left without their row or preview (finished_frames.h), completed
+// from their EXRs and counted in `summary`.
+void complete_finished(const Job& job, const std::vector<int>& frames, StatsCsv& csv,
+                       const FrameLoopOptions& options, const Warn& warn,
+                       FrameLoopSummary& summary) {
+    const FinishedFrameRepairs repairs = complete_finished_frames(job, frames, csv);
+    for (const std::string& w : repairs.warnings) warn(w);
+    summary.rows_restored += static_cast<int>(repairs.rows_restored.size());
+    summary.previews_made += static_cast<int>(repairs.previews_made.size());
+    std::string completed;
+    const auto add = [&](const std::vector<int>& done, const char* what) {
+        if (done.empty()) return;
+        completed += (completed.empty() ? "" : ", ") + std::to_string(done.size()) + " " + what +
+                     " (frames " + frame_list_text(done) + ")";
+    };
+    add(repairs.rows_restored, "stats.csv rows");
+    add(repairs.previews_made, "previews");
+    if (!options.quiet && !completed.empty()) {
+        std::fprintf(options.log, "finished frames completed from their EXRs: %s\n",
+                     completed.c_str());
+        std::fflush(options.log);
+    }
+}
+
+// Another host's temporaries of the frame at `path` were written under the claim that is now
+// ours, so their writer is gone.
+void remove_other_hosts_temporaries(StaleTemporaries& stale, const std::string& path,
+                                    const Warn& warn) {
+    for (const std::string& target : {path, preview_path(path)}) {
+        const auto [first, last] = stale.other_hosts.equal_range(target);
+        for (auto it = first; it != last; ++it)
+            if (std::error_code gone; fs::remove(it->second, gone))
+                warn(it->second + ": removed, its writer on another host held the " +
+                     "frame's claim, which is free now");
+        stale.other_hosts.erase(first, last);
+    }
+}
+
+// Frame `f` evaluated and rendered on the device, timed from evaluation on.
+FrameOutput render_frame(int f, const Job& job, const Sequence& sequence, FrameRenderer& renderer,
+                         const std::string& device) {
+    const Clock::time_point start = Clock::now();
+    const Rig* rig = sequence.rig();
+    FrameOutput out;
+    out.frame = f;
+    out.stats.frame = f;
+    out.stats.time_s = f / job.fps;
+    out.stats.device = device;
+    RigPose pose;
+    FrameScene scene =
+        rig ? sequence.evaluate_posed(out.stats.time_s, pose) : sequence.evaluate(out.stats.time_s);
+    scene.lights.insert(scene.lights.end(), job.lights.begin(), job.lights.end());
+    FrameWork work =
+        renderer.render(scene, rig ? &pose : nullptr, resolve_camera(job, scene), job.render);
+    out.image = std::move(work.image);
+    out.tree = work.tree;
+    copy_work_stats(work, out.stats);
+    out.render_ms = ms_between(start, Clock::now());
+    return out;
+}
+
+// What the writer thread keeps of the frames it wrote, for the summary.
+struct WrittenFrames {
+    std::vector<double> build_ms, trace_ms, sah_costs;
+    int dropped = 0;  // rendered, but another process wrote the frame meanwhile
+};
+
+// The writer thread's work for one frame: its EXR, preview and stats.csv row, in that order.
+void write_frame(FrameOutput& output, const std::string& path, const Job& job,
+                 const FrameLoopOptions& options, const std::optional<FaultPoint>& fault,
+                 StatsCsv& csv, Progress& progress, WrittenFrames& written, const Warn& warn) {
+    const Clock::time_point write_start = Clock::now();
+    FrameStats& s = output.stats;
+    const TreeStats& tree = output.tree;
+    s.sah_cost = tree.sah_cost;
+    s.nodes = tree.nodes;
+    s.leaves = tree.leaves;
+    s.max_depth = tree.max_depth;
+    s.max_leaf_tris = tree.max_leaf_tris;
+    // Only where claims are not honoured (a shared folder without working locks) can another
+    // process have finished the frame meanwhile; its copy is as good, and keeping it keeps one
+    // row per frame.
+    if (options.resume && fs::exists(path)) {
+        warn(path +
+             ": written by another process while this one rendered it "
+             "(are file locks honoured on this folder?); this copy is "
+             "dropped");
+        ++written.dropped;
+        return;
+    }
+    // Without --overwrite the frame did not exist when the loop started; if another process
+    // wrote it since, this refuses rather than clobbers.
+    write_exr(path, output.image, frame_attributes(job, s),
+              ExrWriteOptions{job.output.half, options.overwrite},
+              [&] { reach_fault_point(fault, "exr-temporary", s.frame); });
+    reach_fault_point(fault, "exr", s.frame);
+    if (job.output.writes_previews())
+        write_png_preview(preview_path(path), as_stored_in_exr(output.image, job.output.half));
+    reach_fault_point(fault, "preview", s.frame);
+    s.total_ms = output.render_ms + ms_between(write_start, Clock::now());
+    csv.append(s);
+    reach_fault_point(fault, "row", s.frame);
+    written.build_ms.push_back(s.build_ms);
+    written.trace_ms.push_back(s.trace_ms);
+    written.sah_costs.push_back(s.sah_cost);
+    progress.frame_done(s);
+}
+
+// The build and trace means, medians and maxima and the mean SAH cost of the written frames.
+void summarise_written(const WrittenFrames& written, FrameLoopSummary& summary) {
+    if (written.build_ms.empty()) return;
+    auto mean = [](const std::vector<double>& v) {
+        double sum = 0;
+        for (const double x : v) sum += x;
+        return sum / static_cast<double>(v.size());
+    };
+    summary.mean_build_ms = mean(written.build_ms);
+    summary.median_build_ms = median(written.build_ms);
+    summary.max_build_ms = *std::max_element(written.build_ms.begin(), written.build_ms.end());
+    summary.mean_trace_ms = mean(written.trace_ms);
+    summary.median_trace_ms = median(written.trace_ms);
+    summary.max_trace_ms = *std::max_element(written.trace_ms.begin(), written.trace_ms.end());
+    summary.mean_sah_cost = mean(written.sah_costs);
+}
+
+// Renders the frames of `todo` this process can claim, each handed to the writer thread; the
+// device is opened for the first frame claimed, so a render that finds every frame taken by
+// others touches no device.
+void render_frames(const Job& job, const Sequence& sequence, const FrameLoopOptions& options,
+                   const std::vector<int>& todo, const std::optional<FaultPoint>& fault,
+                   StatsCsv& csv, StaleTemporaries& stale, const Warn& warn,
+                   FrameLoopSummary& summary) {
+    std::optional<RenderDevice> device;
+    std::unique_ptr<FrameRenderer> renderer;
+    // Filled by the writer thread only, read after writer.finish() joined it.
+    WrittenFrames written;
+    Progress progress(options.log, options.tty, options.quiet, static_cast<int>(todo.size()));
+    int pushed = 0;
+    // Frames another live process had claimed are tried once more after the others: a holder
+    // that died meanwhile has left its frames free.
+    std::vector<int> pending = todo, taken;
+    std::size_t next = 0;
+    bool retrying = false;
+    {
+        FrameWriter writer(options.queue_capacity);
+        while (true) {
+            if (next == pending.size()) {
+                if (retrying || taken.empty()) break;
+                pending = std::exchange(taken, {});
+                next = 0;
+                retrying = true;
+            }
+            if (options.stop && options.stop->load() != 0) {
+                summary.stop_signal = options.stop->load();
+                break;
+            }
+            const int f = pending[next++];
+            const std::string path = frame_path(job, f);
+            std::string holder;
+            std::optional<FrameClaim> claim = FrameClaim::try_take(path, &holder);
+            if (!claim) {
+                if (!options.resume)
+                    throw Error(FileLoc{path}, "is being rendered by " + holder +
+                                                   "; use --resume to render only the "
+                                                   "frames nobody has taken");
+                taken.push_back(f);
+                continue;
+            }
+            if (options.resume && fs::exists(path)) {  // finished by another since
+                ++summary.skipped;
+                continue;
+            }
+            remove_other_hosts_temporaries(stale, path, warn);
+            reach_fault_point(fault, "claimed", f);
+            if (!renderer) {
+                device.emplace(job.device);
+                if (!device->warning().empty()) warn(device->warning());
+                summary.device = device->name();
+                renderer =
+                    std::make_unique<FrameRenderer>(*device, job.builder, job.bvh, sequence.rig());
+            }
+            auto output = std::make_shared<FrameOutput>(
+                render_frame(f, job, sequence, *renderer, summary.device));
+            // The claim goes with the frame to the writer and is released when its last file is
+            // on disk.
+            auto held = std::make_shared<FrameClaim>(std::move(*claim));
+            writer.push([&, output, held, path] {
+                write_frame(*output, path, job, options, fault, csv, progress, written, warn);
+            });
+            ++pushed;
+        }
+        // Frames already rendered are written even when the loop stopped early: they are
+        // complete, and the user's wait for them is not wasted.
+        writer.finish();
+        progress.finish();
+    }
+    summary.rendered = pushed - written.dropped;
+    summary.skipped += written.dropped;
+    summary.taken_by_others = static_cast<int>(taken.size());
+    summary.left = static_cast<int>(pending.size() - next);
+    if (summary.left == 0) summary.stop_signal = 0;  // stopped with nothing left to do
+    summarise_written(written, summary);
+}
+
+}  // namespace
+
 FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
                             const FrameLoopOptions& options) {
     const Clock::time_point loop_start = Clock::now();
@@ -160,48 +415,20 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
             ? (fs::path(job.output.dir) / shard_stats_name(job.output.stats, *options.shard))
                   .string()
             : stats_path(job);
-    const auto warn = [&](const std::string& line) {
+    const Warn warn = [&](const std::string& line) {
         if (options.warnings) std::fprintf(options.warnings, "warning: %s\n", line.c_str());
     };
 
-    // A resumed render first clears what killed ones left: temporaries of any frame of the job
-    // (a dead shard's too) and of the statistics file whose writer is gone, never a live one's.
     StaleTemporaries stale;
-    if (options.resume) {
-        std::vector<std::string> targets = {summary.stats_path};
-        for (const int f : job_frames) {
-            targets.push_back(frame_path(job, f));
-            targets.push_back(preview_path(targets.back()));
-        }
-        stale = remove_stale_temporaries(targets);
-        for (const std::string& line : stale.removed) warn(line);
-        for (const std::string& line : stale.kept) warn(line);
-    }
-
-    // What can be decided before rendering: without --overwrite or --resume, an existing frame
-    // stops the render before anything is written.
-    std::vector<int> todo;
-    for (const int f : frames) {
-        const std::string path = frame_path(job, f);
-        if (!fs::exists(path) || options.overwrite) {
-            todo.push_back(f);
-        } else if (!options.resume) {
-            throw Error(FileLoc{path},
-                        "the frame exists already; use --overwrite to replace it "
-                        "or --resume to render only missing frames");
-        }
-    }
+    if (options.resume) stale = clear_stale_temporaries(job, job_frames, summary.stats_path, warn);
+    const std::vector<int> todo = frames_to_render(job, frames, options);
     summary.skipped = static_cast<int>(frames.size() - todo.size());
-    std::error_code ec;
-    fs::create_directories(job.output.dir, ec);
-    for (const int f : todo) fs::create_directories(fs::path(frame_path(job, f)).parent_path(), ec);
-    if (!fs::is_directory(job.output.dir))
-        throw Error(FileLoc{job.output.dir, 0, 0, "output.dir"},
-                    "cannot create the output folder" + (ec ? ": " + ec.message() : ""));
+    create_output_folders(job, todo);
 
     // The CSV keeps rows of frames that exist (a frame rendered again replaces its row); a
     // shard's CSV keeps only the shard's frames, so that shard files never overlap when merged.
     const std::set<int> frame_set(frames.begin(), frames.end());
+    std::error_code ec;
     fs::create_directories(fs::path(summary.stats_path).parent_path(), ec);
     StatsCsv csv(summary.stats_path, [&](int f) {
         return (!options.shard || frame_set.count(f)) && fs::exists(frame_path(job, f));
@@ -209,176 +436,11 @@ FrameLoopSummary render_job(const Job& job, const Sequence& sequence,
     for (const std::string& w : csv.warnings()) warn(w);
     // Frames a killed render left without their row or preview: before rendering, and again
     // after it, for a process that died beside this one.
-    const auto complete_finished = [&] {
-        const FinishedFrameRepairs repairs = complete_finished_frames(job, frames, csv);
-        for (const std::string& w : repairs.warnings) warn(w);
-        summary.rows_restored += static_cast<int>(repairs.rows_restored.size());
-        summary.previews_made += static_cast<int>(repairs.previews_made.size());
-        std::string completed;
-        const auto add = [&](const std::vector<int>& done, const char* what) {
-            if (done.empty()) return;
-            completed += (completed.empty() ? "" : ", ") + std::to_string(done.size()) + " " +
-                         what + " (frames " + frame_list_text(done) + ")";
-        };
-        add(repairs.rows_restored, "stats.csv rows");
-        add(repairs.previews_made, "previews");
-        if (!options.quiet && !completed.empty()) {
-            std::fprintf(options.log, "finished frames completed from their EXRs: %s\n",
-                         completed.c_str());
-            std::fflush(options.log);
-        }
-    };
-    if (options.resume) complete_finished();
-
-    if (!todo.empty()) {
-        // The device is opened for the first frame this process claims: a render that finds
-        // every frame taken by others touches no device.
-        std::optional<RenderDevice> device;
-        std::unique_ptr<FrameRenderer> renderer;
-        const Rig* rig = sequence.rig();
-        // Filled by the writer thread only, read after writer.finish() joined it.
-        std::vector<double> build_ms, trace_ms, sah_costs;
-        int dropped = 0;
-        Progress progress(options.log, options.tty, options.quiet, static_cast<int>(todo.size()));
-        int pushed = 0;
-        // Frames another live process had claimed are tried once more after the others: a
-        // holder that died meanwhile has left its frames free.
-        std::vector<int> pending = todo, taken;
-        std::size_t next = 0;
-        bool retrying = false;
-        {
-            FrameWriter writer(options.queue_capacity);
-            while (true) {
-                if (next == pending.size()) {
-                    if (retrying || taken.empty()) break;
-                    pending = std::exchange(taken, {});
-                    next = 0;
-                    retrying = true;
-                }
-                if (options.stop && options.stop->load() != 0) {
-                    summary.stop_signal = options.stop->load();
-                    break;
-                }
-                const int f = pending[next++];
-                const std::string path = frame_path(job, f);
-                std::string holder;
-                std::optional<FrameClaim> claim = FrameClaim::try_take(path, &holder);
-                if (!claim) {
-                    if (!options.resume)
-                        throw Error(FileLoc{path}, "is being rendered by " + holder +
-                                                       "; use --resume to render only the "
-                                                       "frames nobody has taken");
-                    taken.push_back(f);
-                    continue;
-                }
-                if (options.resume && fs::exists(path)) {  // finished by another since
-                    ++summary.skipped;
-                    continue;
-                }
-                // Another host's temporaries of this frame were written under the claim that
-                // is now ours, so their writer is gone.
-                for (const std::string& target : {path, preview_path(path)}) {
-                    const auto [first, last] = stale.other_hosts.equal_range(target);
-                    for (auto it = first; it != last; ++it)
-                        if (std::error_code gone; fs::remove(it->second, gone))
-                            warn(it->second + ": removed, its writer on another host held the " +
-                                 "frame's claim, which is free now");
-                    stale.other_hosts.erase(first, last);
-                }
-                reach_fault_point(fault, "claimed", f);
-                if (!renderer) {
-                    device.emplace(job.device);
-                    if (!device->warning().empty()) warn(device->warning());
-                    summary.device = device->name();
-                    renderer = std::make_unique<FrameRenderer>(*device, job.builder, job.bvh, rig);
-                }
-                const Clock::time_point start = Clock::now();
-                FrameOutput out;
-                out.frame = f;
-                out.stats.frame = f;
-                out.stats.time_s = f / job.fps;
-                out.stats.device = summary.device;
-                RigPose pose;
-                FrameScene scene = rig ? sequence.evaluate_posed(out.stats.time_s, pose)
-                                       : sequence.evaluate(out.stats.time_s);
-                scene.lights.insert(scene.lights.end(), job.lights.begin(), job.lights.end());
-                FrameWork work = renderer->render(scene, rig ? &pose : nullptr,
-                                                  resolve_camera(job, scene), job.render);
-                out.image = std::move(work.image);
-                out.tree = work.tree;
-                copy_work_stats(work, out.stats);
-                out.render_ms = ms_between(start, Clock::now());
-
-                auto output = std::make_shared<FrameOutput>(std::move(out));
-                // The claim goes with the frame to the writer and is released when its last
-                // file is on disk.
-                auto held = std::make_shared<FrameClaim>(std::move(*claim));
-                writer.push([&, output, held, path] {
-                    const Clock::time_point write_start = Clock::now();
-                    FrameStats& s = output->stats;
-                    const TreeStats& tree = output->tree;
-                    s.sah_cost = tree.sah_cost;
-                    s.nodes = tree.nodes;
-                    s.leaves = tree.leaves;
-                    s.max_depth = tree.max_depth;
-                    s.max_leaf_tris = tree.max_leaf_tris;
-                    // Only where claims are not honoured (a shared folder without working
-                    // locks) can another process have finished the frame meanwhile; its copy
-                    // is as good, and keeping it keeps one row per frame.
-                    if (options.resume && fs::exists(path)) {
-                        warn(path +
-                             ": written by another process while this one rendered it "
-                             "(are file locks honoured on this folder?); this copy is "
-                             "dropped");
-                        ++dropped;
-                        return;
-                    }
-                    // Without --overwrite the frame did not exist when the loop started; if
-                    // another process wrote it since, this refuses rather than clobbers.
-                    write_exr(path, output->image, frame_attributes(job, s),
-                              ExrWriteOptions{job.output.half, options.overwrite},
-                              [&] { reach_fault_point(fault, "exr-temporary", s.frame); });
-                    reach_fault_point(fault, "exr", s.frame);
-                    if (job.output.writes_previews())
-                        write_png_preview(preview_path(path),
-                                          as_stored_in_exr(output->image, job.output.half));
-                    reach_fault_point(fault, "preview", s.frame);
-                    s.total_ms = output->render_ms + ms_between(write_start, Clock::now());
-                    csv.append(s);
-                    reach_fault_point(fault, "row", s.frame);
-                    build_ms.push_back(s.build_ms);
-                    trace_ms.push_back(s.trace_ms);
-                    sah_costs.push_back(s.sah_cost);
-                    progress.frame_done(s);
-                });
-                ++pushed;
-            }
-            // Frames already rendered are written even when the loop stopped early: they are
-            // complete, and the user's wait for them is not wasted.
-            writer.finish();
-            progress.finish();
-        }
-        summary.rendered = pushed - dropped;
-        summary.skipped += dropped;
-        summary.taken_by_others = static_cast<int>(taken.size());
-        summary.left = static_cast<int>(pending.size() - next);
-        if (summary.left == 0) summary.stop_signal = 0;  // stopped with nothing left to do
-        if (!build_ms.empty()) {
-            auto mean = [](const std::vector<double>& v) {
-                double sum = 0;
-                for (const double x : v) sum += x;
-                return sum / static_cast<double>(v.size());
-            };
-            summary.mean_build_ms = mean(build_ms);
-            summary.median_build_ms = median(build_ms);
-            summary.max_build_ms = *std::max_element(build_ms.begin(), build_ms.end());
-            summary.mean_trace_ms = mean(trace_ms);
-            summary.median_trace_ms = median(trace_ms);
-            summary.max_trace_ms = *std::max_element(trace_ms.begin(), trace_ms.end());
-            summary.mean_sah_cost = mean(sah_costs);
-        }
-    }
-    if (options.resume && summary.stop_signal == 0) complete_finished();
+    if (options.resume) complete_finished(job, frames, csv, options, warn, summary);
+    if (!todo.empty())
+        render_frames(job, sequence, options, todo, fault, csv, stale, warn, summary);
+    if (options.resume && summary.stop_signal == 0)
+        complete_finished(job, frames, csv, options, warn, summary);
     summary.total_s = ms_between(loop_start, Clock::now()) / 1e3;
     if (summary.rendered > 0) summary.mean_total_ms = summary.total_s * 1e3 / summary.rendered;
     if (!options.quiet) {
