@@ -136,13 +136,21 @@ std::string sized_builtin_spec(const std::string& mesh, int size) {
     return mesh + (has_keys ? "," : ":") + "n=" + std::to_string(size);
 }
 
-void run_scale_bench(const ScaleOptions& o) {
+namespace {
+
+// The points of the sweep and the meshes the instanced points are made of.
+struct ScalePoints {
+    std::vector<ScalePoint> points;
+    std::vector<std::vector<Triangle>> instanced;
+};
+
+// Every point, mesh files loaded first: a bad path fails before minutes of building.
+ScalePoints scale_points(const ScaleOptions& o) {
     if (o.mesh.rfind("builtin:", 0) != 0 && !o.sizes.empty())
         throw Error(
             "--mesh: expected a builtin mesh with an n key, e.g. builtin:sphere-field "
             "(got '" +
             o.mesh + "'; mesh files go to --files)");
-    // Every point, mesh files loaded first: a bad path fails before minutes of building.
     std::vector<ScalePoint> points;
     for (const int size : o.sizes) {
         if (size < 1)
@@ -167,7 +175,163 @@ void run_scale_bench(const ScaleOptions& o) {
         for (const int size : o.sizes)
             points.push_back({instanced_name, "instanced", instanced_name, {}, size});
     if (points.empty()) throw Error("nothing to measure: no --sizes and no --files");
+    return {std::move(points), std::move(instanced)};
+}
 
+// Each builder's rows at one point: the BVH judged (SAH, validity, traffic and the GPU
+// model's prediction), then the timed rounds.
+std::vector<ScaleRow> measure_point(ScalePoint& point, const ScaleOptions& o, ClContext* cl,
+                                    const GpuSpec* gpu) {
+    const std::vector<Triangle>& tris = point.triangles;
+    std::vector<Contender> contenders;
+    std::vector<ScaleRow> point_rows;
+    for (const std::string& name : o.builders) {
+        if (name == "sweep" && static_cast<long long>(tris.size()) > o.sweep_limit) continue;
+        Contender c;
+        if (name == kEmbreeSceneAnchor)
+            c.scene = std::make_unique<EmbreeScene>();
+        else
+            c.builder = make_builder(name, BuildSettings{}, cl);
+        ScaleRow row;
+        row.point = &point;
+        row.triangles = static_cast<int>(tris.size());
+        row.builder = name;
+        row.has_tree = c.builder != nullptr;
+        Bvh bvh;
+        c.build(tris, &bvh);  // warm-up, and the BVH we judge
+        contenders.push_back(std::move(c));
+        if (row.has_tree) {
+            row.sah = sah_cost(bvh, BuildSettings{});
+            row.valid = validate(bvh, tris, BuildSettings{}).ok;
+        }
+        const std::span<const LevelCounters> levels = row.has_tree
+                                                          ? contenders.back().builder->last_levels()
+                                                          : std::span<const LevelCounters>{};
+        if (!levels.empty()) {
+            const std::vector<LevelWork> work = level_work(levels);
+            const BuildTraffic traffic = estimate_build_traffic(
+                static_cast<long long>(tris.size()), static_cast<long long>(bvh.nodes.size()), work,
+                BuildSettings{});
+            row.bytes = traffic.total_bytes;
+            if (gpu)
+                row.prediction =
+                    predict_gpu_build(*gpu, work, static_cast<long long>(tris.size()),
+                                      static_cast<long long>(bvh.nodes.size()), BuildSettings{});
+        }
+        point_rows.push_back(row);
+    }
+    // Interleaved rounds; in each, a builder's timed build follows an untimed one of its
+    // own, so that every builder is timed as a frame loop runs it, its threads awake and
+    // its caches its own, not straight after the other builders left it idle for their
+    // turns (which cost PoCL's two threads more than TBB's).
+    for (int r = 0; r < o.repeat; ++r) {
+        for (std::size_t b = 0; b < contenders.size(); ++b) {
+            contenders[b].build(tris, nullptr);
+            point_rows[b].last = contenders[b].build(tris, nullptr);
+            point_rows[b].ms.push_back(point_rows[b].last.total_ms);
+        }
+    }
+    return point_rows;
+}
+
+// One point's rows as lines of the table run_scale_bench prints, each with its ratios to
+// sweep, embree and Embree's scene build at the point.
+void print_point_rows(const std::vector<ScaleRow>& point_rows, const ScalePoint& point) {
+    double sweep_sah = 0, embree_ms = 0, scene_ms = 0;
+    for (const ScaleRow& row : point_rows) {
+        if (row.builder == "sweep") sweep_sah = row.sah;
+        if (row.builder == "embree") embree_ms = median(row.ms);
+        if (row.builder == kEmbreeSceneAnchor) scene_ms = median(row.ms);
+    }
+    for (const ScaleRow& row : point_rows) {
+        const double ms = median(row.ms);
+        std::printf("%10d  %-14s %10.2f %10.2f %9.2f %10.3f %9s %9s %9s %6s  %s\n", row.triangles,
+                    row.builder.c_str(), ms, *std::min_element(row.ms.begin(), row.ms.end()),
+                    row.triangles / (ms * 1e3), row.sah,
+                    ratio_text(sweep_sah > 0 ? row.sah / sweep_sah : kNan).c_str(),
+                    ratio_text(embree_ms > 0 ? ms / embree_ms : kNan).c_str(),
+                    ratio_text(scene_ms > 0 ? ms / scene_ms : kNan).c_str(),
+                    row.has_tree ? (row.valid ? "yes" : "NO") : "-", point.mesh.c_str());
+    }
+}
+
+// scale.csv (and gpu_model.csv with a GPU model, and the plot) in o.out, with the device's
+// floors for the gpu rows.
+void write_scale_outputs(const std::vector<ScaleRow>& rows, const ScaleOptions& o, ClContext* cl,
+                         const GpuSpec* gpu) {
+    std::filesystem::create_directories(o.out);
+    // The floors of the gpu rows (bandwidth, launch latency), measured now, in this run:
+    // machine.csv holds whichever command ran last, scale.csv keeps its own. Without the
+    // gpu builder no device is opened, and machine.csv (which `reel bench report` needs)
+    // names the CPU only, unless the folder has one already: that one measured a device.
+    DeviceLimits limits;
+    if (cl)
+        limits = write_machine_csv(*cl, o.out);
+    else if (!std::filesystem::exists(std::filesystem::path(o.out) / "machine.csv"))
+        write_host_machine_csv(o.out);
+    CsvTable table(scale_csv_columns());
+    // Ratios against embree, Embree's scene build and sweep on the same point.
+    std::map<const ScalePoint*, double> embree_ms, scene_ms, sweep_sah;
+    for (const ScaleRow& row : rows) {
+        if (row.builder == "embree") embree_ms[row.point] = median(row.ms);
+        if (row.builder == kEmbreeSceneAnchor) scene_ms[row.point] = median(row.ms);
+        if (row.builder == "sweep") sweep_sah[row.point] = row.sah;
+    }
+    for (const ScaleRow& row : rows) {
+        const double ms = median(row.ms);
+        const BuildFloors floors = build_floors(row.bytes, row.last.launches, limits);
+        const bool has_floor = row.bytes > 0 && floors.total_ms() > 0;
+        const auto e = embree_ms.find(row.point);
+        const auto es = scene_ms.find(row.point);
+        const auto s = sweep_sah.find(row.point);
+        table.add_row(
+            {row.point->mesh,
+             row.point->source,
+             csv_number(row.triangles),
+             row.builder,
+             csv_number(ms),
+             csv_number(*std::min_element(row.ms.begin(), row.ms.end())),
+             csv_number(row.triangles / (ms * 1e3)),
+             csv_number(e != embree_ms.end() && e->second > 0 ? ms / e->second : kNan),
+             csv_number(es != scene_ms.end() && es->second > 0 ? ms / es->second : kNan),
+             csv_number(row.sah),
+             csv_number(s != sweep_sah.end() && s->second > 0 ? row.sah / s->second : kNan),
+             csv_number(row.last.device_ms),
+             csv_number(row.last.large_ms),
+             csv_number(row.last.medium_ms),
+             csv_number(row.last.small_ms),
+             csv_number(row.last.levels),
+             csv_number(row.last.launches),
+             csv_valid(row),
+             row.last.on_device ? cl->device_description().name : "host",
+             csv_number(row.bytes),
+             csv_number(has_floor ? floors.bytes_ms : kNan),
+             csv_number(has_floor ? floors.launch_ms : kNan),
+             csv_number(has_floor ? ms / floors.total_ms() : kNan)});
+    }
+    const std::string path = (std::filesystem::path(o.out) / "scale.csv").string();
+    table.write(path);
+    std::printf("wrote %s\n", path.c_str());
+    if (gpu) {
+        CsvTable model(gpu_model_csv_columns());
+        for (const ScaleRow& row : rows)
+            if (row.prediction)
+                model.add_row(gpu_model_csv_row(row.point->spec, 0, row.triangles, *gpu,
+                                                *row.prediction, median(row.ms),
+                                                cl->device_description().name));
+        const std::string model_path = (std::filesystem::path(o.out) / "gpu_model.csv").string();
+        model.write(model_path);
+        std::printf("wrote %s\n", model_path.c_str());
+    }
+    if (plot_scale(o.out))
+        std::printf("wrote %s\n", (std::filesystem::path(o.out) / "scale.png").c_str());
+}
+
+}  // namespace
+
+void run_scale_bench(const ScaleOptions& o) {
+    ScalePoints sweep = scale_points(o);
+    std::vector<ScalePoint>& points = sweep.points;
     const GpuSpec* gpu = o.gpu_model.empty() ? nullptr : &gpu_spec(o.gpu_model);
     std::unique_ptr<ClContext> cl;
     if (std::any_of(o.builders.begin(), o.builders.end(), builder_needs_device))
@@ -180,145 +344,14 @@ void run_scale_bench(const ScaleOptions& o) {
     for (ScalePoint& point : points) {
         if (point.source == "procedural") point.triangles = load_triangles(point.spec);
         if (point.source == "instanced")
-            point.triangles = instanced_mesh_scene(instanced, point.size);
-        const std::vector<Triangle>& tris = point.triangles;
-        std::vector<Contender> contenders;
-        std::vector<ScaleRow> point_rows;
-        for (const std::string& name : o.builders) {
-            if (name == "sweep" && static_cast<long long>(tris.size()) > o.sweep_limit) continue;
-            Contender c;
-            if (name == kEmbreeSceneAnchor)
-                c.scene = std::make_unique<EmbreeScene>();
-            else
-                c.builder = make_builder(name, BuildSettings{}, cl.get());
-            ScaleRow row;
-            row.point = &point;
-            row.triangles = static_cast<int>(tris.size());
-            row.builder = name;
-            row.has_tree = c.builder != nullptr;
-            Bvh bvh;
-            c.build(tris, &bvh);  // warm-up, and the BVH we judge
-            contenders.push_back(std::move(c));
-            if (row.has_tree) {
-                row.sah = sah_cost(bvh, BuildSettings{});
-                row.valid = validate(bvh, tris, BuildSettings{}).ok;
-            }
-            const std::span<const LevelCounters> levels =
-                row.has_tree ? contenders.back().builder->last_levels()
-                             : std::span<const LevelCounters>{};
-            if (!levels.empty()) {
-                const std::vector<LevelWork> work = level_work(levels);
-                const BuildTraffic traffic = estimate_build_traffic(
-                    static_cast<long long>(tris.size()), static_cast<long long>(bvh.nodes.size()),
-                    work, BuildSettings{});
-                row.bytes = traffic.total_bytes;
-                if (gpu)
-                    row.prediction = predict_gpu_build(
-                        *gpu, work, static_cast<long long>(tris.size()),
-                        static_cast<long long>(bvh.nodes.size()), BuildSettings{});
-            }
-            point_rows.push_back(row);
-        }
-        // Interleaved rounds; in each, a builder's timed build follows an untimed one of its
-        // own, so that every builder is timed as a frame loop runs it, its threads awake and
-        // its caches its own, not straight after the other builders left it idle for their
-        // turns (which cost PoCL's two threads more than TBB's).
-        for (int r = 0; r < o.repeat; ++r) {
-            for (std::size_t b = 0; b < contenders.size(); ++b) {
-                contenders[b].build(tris, nullptr);
-                point_rows[b].last = contenders[b].build(tris, nullptr);
-                point_rows[b].ms.push_back(point_rows[b].last.total_ms);
-            }
-        }
-        double sweep_sah = 0, embree_ms = 0, scene_ms = 0;
-        for (const ScaleRow& row : point_rows) {
-            if (row.builder == "sweep") sweep_sah = row.sah;
-            if (row.builder == "embree") embree_ms = median(row.ms);
-            if (row.builder == kEmbreeSceneAnchor) scene_ms = median(row.ms);
-        }
-        for (const ScaleRow& row : point_rows) {
-            const double ms = median(row.ms);
-            std::printf("%10d  %-14s %10.2f %10.2f %9.2f %10.3f %9s %9s %9s %6s  %s\n",
-                        row.triangles, row.builder.c_str(), ms,
-                        *std::min_element(row.ms.begin(), row.ms.end()), row.triangles / (ms * 1e3),
-                        row.sah, ratio_text(sweep_sah > 0 ? row.sah / sweep_sah : kNan).c_str(),
-                        ratio_text(embree_ms > 0 ? ms / embree_ms : kNan).c_str(),
-                        ratio_text(scene_ms > 0 ? ms / scene_ms : kNan).c_str(),
-                        row.has_tree ? (row.valid ? "yes" : "NO") : "-", point.mesh.c_str());
-            rows.push_back(row);
-        }
+            point.triangles = instanced_mesh_scene(sweep.instanced, point.size);
+        const std::vector<ScaleRow> point_rows = measure_point(point, o, cl.get(), gpu);
+        print_point_rows(point_rows, point);
+        rows.insert(rows.end(), point_rows.begin(), point_rows.end());
         std::fflush(stdout);
         if (point.source != "file") point.triangles = {};  // the next size is larger
     }
-    if (!o.out.empty()) {
-        std::filesystem::create_directories(o.out);
-        // The floors of the gpu rows (bandwidth, launch latency), measured now, in this run:
-        // machine.csv holds whichever command ran last, scale.csv keeps its own. Without the
-        // gpu builder no device is opened, and machine.csv (which `reel bench report` needs)
-        // names the CPU only, unless the folder has one already: that one measured a device.
-        DeviceLimits limits;
-        if (cl)
-            limits = write_machine_csv(*cl, o.out);
-        else if (!std::filesystem::exists(std::filesystem::path(o.out) / "machine.csv"))
-            write_host_machine_csv(o.out);
-        CsvTable table(scale_csv_columns());
-        // Ratios against embree, Embree's scene build and sweep on the same point.
-        std::map<const ScalePoint*, double> embree_ms, scene_ms, sweep_sah;
-        for (const ScaleRow& row : rows) {
-            if (row.builder == "embree") embree_ms[row.point] = median(row.ms);
-            if (row.builder == kEmbreeSceneAnchor) scene_ms[row.point] = median(row.ms);
-            if (row.builder == "sweep") sweep_sah[row.point] = row.sah;
-        }
-        for (const ScaleRow& row : rows) {
-            const double ms = median(row.ms);
-            const BuildFloors floors = build_floors(row.bytes, row.last.launches, limits);
-            const bool has_floor = row.bytes > 0 && floors.total_ms() > 0;
-            const auto e = embree_ms.find(row.point);
-            const auto es = scene_ms.find(row.point);
-            const auto s = sweep_sah.find(row.point);
-            table.add_row(
-                {row.point->mesh,
-                 row.point->source,
-                 csv_number(row.triangles),
-                 row.builder,
-                 csv_number(ms),
-                 csv_number(*std::min_element(row.ms.begin(), row.ms.end())),
-                 csv_number(row.triangles / (ms * 1e3)),
-                 csv_number(e != embree_ms.end() && e->second > 0 ? ms / e->second : kNan),
-                 csv_number(es != scene_ms.end() && es->second > 0 ? ms / es->second : kNan),
-                 csv_number(row.sah),
-                 csv_number(s != sweep_sah.end() && s->second > 0 ? row.sah / s->second : kNan),
-                 csv_number(row.last.device_ms),
-                 csv_number(row.last.large_ms),
-                 csv_number(row.last.medium_ms),
-                 csv_number(row.last.small_ms),
-                 csv_number(row.last.levels),
-                 csv_number(row.last.launches),
-                 csv_valid(row),
-                 row.last.on_device ? cl->device_description().name : "host",
-                 csv_number(row.bytes),
-                 csv_number(has_floor ? floors.bytes_ms : kNan),
-                 csv_number(has_floor ? floors.launch_ms : kNan),
-                 csv_number(has_floor ? ms / floors.total_ms() : kNan)});
-        }
-        const std::string path = (std::filesystem::path(o.out) / "scale.csv").string();
-        table.write(path);
-        std::printf("wrote %s\n", path.c_str());
-        if (gpu) {
-            CsvTable model(gpu_model_csv_columns());
-            for (const ScaleRow& row : rows)
-                if (row.prediction)
-                    model.add_row(gpu_model_csv_row(row.point->spec, 0, row.triangles, *gpu,
-                                                    *row.prediction, median(row.ms),
-                                                    cl->device_description().name));
-            const std::string model_path =
-                (std::filesystem::path(o.out) / "gpu_model.csv").string();
-            model.write(model_path);
-            std::printf("wrote %s\n", model_path.c_str());
-        }
-        if (plot_scale(o.out))
-            std::printf("wrote %s\n", (std::filesystem::path(o.out) / "scale.png").c_str());
-    }
+    if (!o.out.empty()) write_scale_outputs(rows, o, cl.get(), gpu);
     for (const ScaleRow& row : rows)
         if (row.has_tree && !row.valid)
             throw Error("the " + row.builder + " BVH over " + row.point->spec + " (" +
