@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "kernels/host/error.h"
+#include "renderer/job/frame_files.h"
 #include "renderer/job/job.h"
 #include "sequences/frame_pattern.h"
 
@@ -47,11 +48,8 @@ FrameFiles frames_in_folder(const std::string& dir, const std::string& pattern) 
     if (!fs::is_directory(dir, ec)) throw Error(dir + ": not a folder");
     FrameFiles frames;
     if (!pattern.empty()) {
-        // The OBJ sequences' scanner (also behind `reel preview`): exactly the names the
-        // pattern writes, so shot_%04d_v2.exr reads its number where the pattern puts it and
-        // shot_12_v2.exr or a temporary is no frame of it.
-        const FramePattern names = FramePattern::parse((fs::path(dir) / pattern).string());
-        for (const long long f : names.scan()) frames.emplace(static_cast<int>(f), names.path(f));
+        // Exactly the names the pattern writes, as `reel preview` finds them.
+        frames = frames_named(dir, pattern);
     } else {
         fs::directory_iterator it(dir, ec);
         if (ec) throw Error(dir + ": cannot list the folder: " + ec.message());

@@ -2,13 +2,11 @@
 // Finding the frames of a render's output folder by number, so that two folders (two renders,
 // or a render and its goldens) are compared frame by frame however their files are named.
 
-#include <map>
 #include <string>
 
-namespace reel {
+#include "renderer/job/frame_files.h"
 
-// Frame number -> path.
-using FrameFiles = std::map<int, std::string>;
+namespace reel {
 
 // The frame number a file name ends in before ".exr" (any case: "frame_0012.exr" -> 12,
 // "shot.-3.EXR" -> -3); false when it ends in no number.

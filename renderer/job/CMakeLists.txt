@@ -1,6 +1,7 @@
 # reel_job: a job file (yaml-cpp) read into a Job with --set overrides and errors that name
 # file, line, column and key; and what a job's or a scene's frames will need (`reel info`).
 add_library(reel_job STATIC
+    frame_files.cpp
     job.cpp
     job_overrides.cpp
     job_yaml.cpp

@@ -7,7 +7,7 @@
 
 #include "kernels/host/error.h"
 #include "renderer/batch/exr_writer.h"
-#include "sequences/frame_pattern.h"
+#include "renderer/job/frame_files.h"
 
 namespace reel {
 namespace {
@@ -30,12 +30,10 @@ std::vector<FrameFile> job_frame_files(const Job& job, const std::vector<int>& f
 
 std::vector<FrameFile> find_frame_files(const std::string& dir, const std::string& pattern) {
     if (!fs::is_directory(dir)) throw Error(FileLoc{dir}, "no such folder");
-    // FramePattern is the OBJ sequences' scanner: it lists exactly the names the pattern
-    // writes, so frame_7.exr is no frame of frame_%04d.exr and a .tmp-<pid> file is none.
-    const FramePattern frames = FramePattern::parse((fs::path(dir) / pattern).string());
+    // Exactly the names the pattern writes, as `reel compare --pattern` finds them.
     std::vector<FrameFile> files;
-    for (const long long f : frames.scan())
-        files.push_back(frame_file(static_cast<int>(f), frames.path(f)));
+    for (const auto& [frame, exr] : frames_named(dir, pattern))
+        files.push_back(frame_file(frame, exr));
     if (files.empty())
         throw Error(FileLoc{dir}, "no frames named " + pattern +
                                       " (a render's output.dir; use --pattern for another "
