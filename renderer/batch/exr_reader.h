@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "renderer/tracer.h"
+#include "renderer/util/image.h"
 
 namespace reel {
 
