@@ -224,3 +224,11 @@ reel_add_failure_test(cli.stats_plot_without_gnuplot_is_one_line
 set_tests_properties(cli.stats_plot_without_stats_csv_is_one_line
     cli.stats_plot_malformed_csv_is_one_line cli.stats_plot_without_gnuplot_is_one_line
     PROPERTIES LABELS cli)
+
+# README.md's "Using reel" block, every command in order, read from README.md itself, in a
+# scratch clone with a smaller demo job (readme_commands.sh says how); also that README.md's
+# test command is the one .ci/run runs. Renders, movies and a bench run: e2e.
+add_test(NAME cli.readme_using_reel_commands COMMAND bash
+    ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:reel>
+    ${REEL_SHARED_DATA_DIR}/.. ${CMAKE_CURRENT_BINARY_DIR}/readme_commands)
+set_tests_properties(cli.readme_using_reel_commands PROPERTIES LABELS "cli;e2e" TIMEOUT 300)
