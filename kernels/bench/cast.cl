@@ -4,7 +4,7 @@
  * ray counts), and tests check its hits ray by ray (renderer/bench/primary_cast.h).
  *
  * The rays, the traversal and the pixel mapping are whitted.cl's (camera_ray.h, traverse.h,
- * PixelMapping in renderer/tracer.h), so the hits are the ones the Whitted kernel shades:
+ * PixelMapping in renderer/trace/scene_upload.h), so the hits are the ones the Whitted kernel shades:
  * - REEL_PIXEL_SPANS (CPU devices): a work-item takes a span of REEL_PIXEL_SPAN pixels of a
  *   row, sets up their rays together in float8 arithmetic and traces them one after another.
  * - otherwise one pixel per work-item, one tile per group; every work-item of the tile sets

@@ -5,7 +5,7 @@
  * corners are uploaded once, and per frame only the pose crosses to the device: one affine
  * matrix per node that places a mesh, one per skin joint, and the morph weights. The kernels
  * in kernels/rig/ then write the frame's triangle soup straight into the builder's input
- * buffer (renderer/device_rig.h).
+ * buffer (renderer/trace/device_rig.h).
  *
  * Vertex numbering: a "source" vertex is one vertex of a mesh primitive as the file stores
  * it; an "output" vertex is a source vertex placed by one mesh instance (a primitive drawn by

@@ -2,7 +2,7 @@
 #define REEL_SHARED_TRACE_TYPES_H
 /* What the Whitted kernel (kernels/trace/whitted.cl) reads besides the BVH and the triangle
  * soup: materials, lights, texture records and the per-frame parameters. Filled on the host
- * by renderer/scene_upload.cpp, the only place that converts from the glm scene model. */
+ * by renderer/trace/scene_upload.cpp, the only place that converts from the glm scene model. */
 
 #include "cl_compat.h"
 
@@ -20,7 +20,7 @@
 #define REEL_TRACE_TILE 8
 #define REEL_TRACE_WG 64
 
-/* With REEL_PIXEL_SPANS (PixelMapping::spans, renderer/tracer.h) a trace work-item takes a
+/* With REEL_PIXEL_SPANS (PixelMapping::spans, renderer/trace/scene_upload.h) a trace work-item takes a
  * span of this many adjacent pixels of a row, whose primary rays it sets up together in
  * float8 arithmetic (camera_ray_span). */
 #define REEL_PIXEL_SPAN 8

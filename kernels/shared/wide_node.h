@@ -1,7 +1,7 @@
 #ifndef REEL_SHARED_WIDE_NODE_H
 #define REEL_SHARED_WIDE_NODE_H
 /* The trace-time BVH: an 8-wide tree derived on the device from the builder's binary tree
- * after every build (kernels/trace/collapse.cl, renderer/wide_layout.h). The builders and
+ * after every build (kernels/trace/collapse.cl, renderer/trace/wide_layout.h). The builders and
  * DESIGN.md's 32-byte binary layout are unchanged; this layout exists only for traversal.
  *
  * One node holds its up to eight children's boxes as structure-of-arrays lanes, so a single

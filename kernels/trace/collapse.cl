@@ -1,5 +1,5 @@
 /* The trace-time layout of kernels/shared/wide_node.h, derived on the device from the
- * builder's binary BVH after every build (renderer/wide_layout.cpp runs these), one
+ * builder's binary BVH after every build (renderer/trace/wide_layout.cpp runs these), one
  * collapse_plan + collapse_emit pair per level of the wide tree, top down: every queued
  * binary node becomes one WideNode whose children are found by opening, while fewer than
  * REEL_WIDE, the inner candidate with the largest surface area (the SAH's measure of how

@@ -1,6 +1,6 @@
 #ifndef REEL_TRACE_SHADING_H
 #define REEL_TRACE_SHADING_H
-/* The Whitted shading model, shared word for word with renderer/reference_tracer.cpp (which
+/* The Whitted shading model, shared word for word with renderer/trace/reference_tracer.cpp (which
  * implements it independently, in double precision):
  *
  *   t = transmission, m = mirror, a = base colour (times the texture when there is one)

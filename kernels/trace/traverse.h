@@ -3,7 +3,7 @@
 /* BVH traversal for the trace kernels: closest_hit() (near child first, a private stack whose
  * entries remember their entry distance so that subtrees behind a closer hit are skipped) and
  * any_hit() (shadow rays: the first blocker wins) over a SceneGeometry, whose nodes are the
- * 8-wide trace-time tree that renderer/wide_layout derives on the device after every build
+ * 8-wide trace-time tree that renderer/trace/wide_layout derives on the device after every build
  * (traverse_wide.h). Traversing the builder's binary tree as built measured 1.76-2.12x slower
  * per primary ray on PoCL, the layout's time included (`reel bench trace`, 2026-12-18), and was
  * removed. The hits depend on the tree only among triangles hit at exactly the same t:

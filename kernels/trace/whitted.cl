@@ -10,7 +10,7 @@
  * the two fresh children, so REEL_RAY_STACK = max_depth + 1 entries always suffice (set by the
  * host; 1 when the frame has neither mirrors nor dielectrics, which spawn no secondary rays).
  *
- * Feature switches (renderer/scene_upload.cpp decides them per frame): REEL_HAS_NORMALS,
+ * Feature switches (renderer/trace/scene_upload.cpp decides them per frame): REEL_HAS_NORMALS,
  * REEL_HAS_TEXTURES, REEL_HAS_MIRROR, REEL_HAS_REFRACTION, REEL_HAS_SPECULAR,
  * REEL_HAS_EMISSION, REEL_HAS_POINT, REEL_HAS_SPOT, REEL_HAS_DIRECTIONAL. `nodes` is the
  * 8-wide trace-time layout that traverse.h walks, `binary_nodes` the builder's tree (for the
@@ -128,7 +128,7 @@ REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
     return colour;
 }
 
-/* Pixels to work-items (PixelMapping, renderer/tracer.h), the same image either way:
+/* Pixels to work-items (PixelMapping, renderer/trace/scene_upload.h), the same image either way:
  * - REEL_PIXEL_SPANS (CPU devices): a work-item shades a span of REEL_PIXEL_SPAN pixels of a
  *   row; per stratified sample it sets up their primary rays together in float8 arithmetic
  *   (camera_ray_span: the divisions and square root of eight rays at once) and then traces
