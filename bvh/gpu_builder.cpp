@@ -24,6 +24,11 @@ GpuLaunchShape shape_for(const ClContext& cl, const BuildSettings& settings) {
 
 constexpr const char* kStatsProgram = "build/tree_stats.cl";
 
+[[noreturn]] void no_binding(const char* where, GpuKernel kernel) {
+    throw InternalError(std::string("gpu builder: no ") + where + " binding for " +
+                        gpu_kernel_name(kernel));
+}
+
 // The program's -D switches: the launch shape's, and the small stage's rows sized by what its
 // nodes use, not by top_bins.
 std::string program_defines(const BuildSettings& settings, const GpuLaunchShape& shape) {
@@ -114,8 +119,7 @@ void GpuBuilder::launch_root(const cl::Buffer& triangles, int n, const BuildPara
                                          params, b);
                 break;
             default:
-                throw InternalError("gpu builder: no root binding for " +
-                                    std::string(gpu_kernel_name(l.kernel)));
+                no_binding("root", l.kernel);
         }
         launch(l);
     }
@@ -154,8 +158,7 @@ void GpuBuilder::launch_level(int level, const LevelGrid& grid, const BuildParam
                 kernels_.bind_plan_write(lv.counts, lv.next_counts, lv.next_tasks, params, b);
                 break;
             default:
-                throw InternalError("gpu builder: no level binding for " +
-                                    std::string(gpu_kernel_name(l.kernel)));
+                no_binding("level", l.kernel);
         }
         launch(l);
     }
@@ -175,8 +178,7 @@ void GpuBuilder::launch_final(const LevelCounters& last, const BuildParams& para
                 kernels_.bind_finalize_leaves(last.nodes, b);
                 break;
             default:
-                throw InternalError("gpu builder: no final binding for " +
-                                    std::string(gpu_kernel_name(l.kernel)));
+                no_binding("final", l.kernel);
         }
         launch(l);
     }
@@ -303,36 +305,16 @@ TreeStats GpuBuilder::last_tree_stats() {
 }
 
 void GpuBuilder::collect_timings() {
+    // Where each launch's time is counted, by BuildStage and by LaunchKind (in their order).
+    double* const by_stage[] = {&timings_.large_ms, &timings_.medium_ms, &timings_.small_ms,
+                                nullptr};
+    double* const by_kind[] = {&timings_.bin_ms, &timings_.split_ms, &timings_.partition_ms,
+                               &timings_.other_ms};
     for (const Launch& l : launches_) {
         const double ms = event_ms(l.event);
         timings_.device_ms += ms;
-        switch (l.stage) {
-            case BuildStage::large:
-                timings_.large_ms += ms;
-                break;
-            case BuildStage::medium:
-                timings_.medium_ms += ms;
-                break;
-            case BuildStage::small:
-                timings_.small_ms += ms;
-                break;
-            case BuildStage::other:
-                break;
-        }
-        switch (l.kind) {
-            case LaunchKind::bin:
-                timings_.bin_ms += ms;
-                break;
-            case LaunchKind::split:
-                timings_.split_ms += ms;
-                break;
-            case LaunchKind::partition:
-                timings_.partition_ms += ms;
-                break;
-            case LaunchKind::other:
-                timings_.other_ms += ms;
-                break;
-        }
+        if (double* stage = by_stage[static_cast<int>(l.stage)]) *stage += ms;
+        *by_kind[static_cast<int>(l.kind)] += ms;
     }
     timings_.launches = static_cast<int>(launches_.size());
 }

@@ -72,9 +72,10 @@ REEL_INLINE int work_item_counts_at(int g) {
  * devices, so this costs what private bins would, without the copy). The work-item's own
  * counts go to my_counts[0 .. 3 * nb): the partition, whose work-items take the same shares,
  * reads its side counts there instead of classifying every triangle once more. */
-REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
-                                 int end, int nb, __local Bin* scratch, __local IdRange* ids,
-                                 BinMapping m, __global uchar4* bin_of, __global int* my_counts) {
+REEL_INLINE void bin_share_in_rows(__global const Aabb* boxes, __global const int* indices,
+                                   int begin, int end, int nb, __local Bin* scratch,
+                                   __local IdRange* ids, BinMapping m, __global uchar4* bin_of,
+                                   __global int* my_counts) {
     const int lid = (int)get_local_id(0);
     const int wg = (int)get_local_size(0);
     const int nb3 = 3 * nb;
@@ -133,9 +134,9 @@ REEL_INLINE void bin_add_atomic(__local int* bin, Aabb box) {
 }
 
 /* No per-work-item rows, so no per-work-item counts: the partition counts its sides. */
-REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
-                                 int end, int nb, __local Bin* scratch, __local IdRange* ids,
-                                 BinMapping m, __global uchar4* bin_of, __global int* my_counts) {
+REEL_INLINE void bin_share_in_one_row(__global const Aabb* boxes, __global const int* indices,
+                                      int begin, int end, int nb, __local Bin* scratch,
+                                      __local IdRange* ids, BinMapping m, __global uchar4* bin_of) {
     const int lid = (int)get_local_id(0);
     const int wg = (int)get_local_size(0);
     const int nb3 = 3 * nb;
@@ -168,5 +169,17 @@ REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int*
     barrier(CLK_LOCAL_MEM_FENCE);
 }
 #endif
+
+/* Bins this group's share of a node, indices[begin, end), into scratch[0 .. 3 * nb) and the
+ * id range into ids[0], and this work-item's own counts into my_counts (rows only). */
+REEL_INLINE void bin_group_share(__global const Aabb* boxes, __global const int* indices, int begin,
+                                 int end, int nb, __local Bin* scratch, __local IdRange* ids,
+                                 BinMapping m, __global uchar4* bin_of, __global int* my_counts) {
+#ifdef REEL_BIN_SHARED_ATOMICS
+    bin_share_in_one_row(boxes, indices, begin, end, nb, scratch, ids, m, bin_of);
+#else
+    bin_share_in_rows(boxes, indices, begin, end, nb, scratch, ids, m, bin_of, my_counts);
+#endif
+}
 
 #endif

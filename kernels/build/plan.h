@@ -31,40 +31,34 @@
 #define REEL_CEIL_DIV(a, b) (((a) + (b)-1) / (b))
 
 /* EmitCounts and PlanCounts (kernels/shared/build_types.h), eight ints each, are summed and
- * scanned as int8 lanes: these unions are the only places that see the lanes. */
-typedef union EmitLanes {
-    EmitCounts counts;
+ * scanned as int8 lanes: this union is the only place that sees the lanes. */
+typedef union CountLanes {
+    EmitCounts emit;
+    PlanCounts plan;
     int8 lanes;
-} EmitLanes;
+} CountLanes;
 
-typedef union PlanLanes {
-    PlanCounts counts;
-    int8 lanes;
-} PlanLanes;
-
-REEL_INLINE int8 emit_lanes(const EmitCounts c) {
-    EmitLanes u;
-    u.counts = c;
-    return u.lanes;
+REEL_INLINE CountLanes count_lanes(const int8 v) {
+    CountLanes u;
+    u.lanes = v;
+    return u;
 }
 
-REEL_INLINE EmitCounts emit_counts_of_lanes(const int8 v) {
-    EmitLanes u;
-    u.lanes = v;
-    return u.counts;
+REEL_INLINE int8 emit_lanes(const EmitCounts c) {
+    CountLanes u;
+    u.emit = c;
+    return u.lanes;
 }
 
 REEL_INLINE int8 plan_lanes(const PlanCounts c) {
-    PlanLanes u;
-    u.counts = c;
+    CountLanes u;
+    u.plan = c;
     return u.lanes;
 }
 
-REEL_INLINE PlanCounts plan_counts_of_lanes(const int8 v) {
-    PlanLanes u;
-    u.lanes = v;
-    return u.counts;
-}
+REEL_INLINE EmitCounts emit_counts_of_lanes(const int8 v) { return count_lanes(v).emit; }
+
+REEL_INLINE PlanCounts plan_counts_of_lanes(const int8 v) { return count_lanes(v).plan; }
 
 REEL_INLINE EmitCounts emit_counts_none(void) { return emit_counts_of_lanes((int8)(0)); }
 
