@@ -43,8 +43,10 @@ struct alignas(16) f32x4 {
  * without an extern definition fails to link. On the device every function is inlined into
  * its kernel, as PoCL does anyway: Oclgrind 21.10 cannot run a kernel in which an inlined
  * function's struct result was passed on to a call left out of line (the inliner's
- * llvm.experimental.noalias.scope.decl, which it does not know; kernels/NOTES.md). */
-#ifdef REEL_OPENCL_C
+ * llvm.experimental.noalias.scope.decl, which it does not know). A build at -O0 defines
+ * REEL_NO_FORCED_INLINE, since there the always-inliner would emit that intrinsic with no
+ * pass left to remove it (tests/opencl_impls, kernels/NOTES.md). */
+#if defined(REEL_OPENCL_C) && !defined(REEL_NO_FORCED_INLINE)
 #define REEL_INLINE static inline __attribute__((always_inline))
 #else
 #define REEL_INLINE static inline

@@ -115,8 +115,10 @@ elseif(MODE STREQUAL "render")
     need_oclgrind()
     # -O0: Oclgrind 21.10 cannot run the Whitted kernel as its optimizer leaves it
     # (llvm.experimental.noalias.scope.decl) and its --uninitialized check crashes on the
-    # builder's; kernels/NOTES.md.
-    execute_process(COMMAND ${CMAKE_COMMAND} -E env OCLGRIND_BUILD_OPTIONS=-O0
+    # builder's; and at -O0 no function may be forced inline (kernels/shared/cl_compat.h,
+    # kernels/NOTES.md).
+    execute_process(COMMAND ${CMAKE_COMMAND} -E env
+                            "OCLGRIND_BUILD_OPTIONS=-O0 -D REEL_NO_FORCED_INLINE"
                             REEL_PIXEL_MAPPING=${PIXELS} REEL_DEVICE=
                             ${oclgrind_exe} --data-races --check-api --log "${OUT}/oclgrind.log"
                             ${REEL} render ${ARGS} --set output.dir=${OUT}/frames --overwrite
