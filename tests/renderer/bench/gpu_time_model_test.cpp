@@ -13,6 +13,10 @@
 namespace reel {
 namespace {
 
+// What every build launches besides its levels (bvh/gpu_launch_plan.h): prim_bounds,
+// reduce_bounds, plan_root and the root's plan_write, then finalize_leaves.
+constexpr int kFixedLaunches = 5;
+
 GpuSpec simple_gpu() {
     GpuSpec g;
     g.name = "test";
@@ -52,8 +56,8 @@ TEST(GpuTimeModel, AFullLevelMovesItsBytesAtTheBandwidth) {
         estimate_build_traffic(1000000, 1, gpu_level_work(levels), BuildSettings{}, true);
     EXPECT_DOUBLE_EQ(p.bytes, traffic.total_bytes);
     EXPECT_NEAR(p.memory_ms, traffic.total_bytes / 1e9, 1e-12);  // 1954 groups fill 100 SMs
-    EXPECT_EQ(p.launches, 4 + 4 + 1);                            // fixed, large stage, emission
-    EXPECT_DOUBLE_EQ(p.launch_ms, 9 * 4e-3);
+    EXPECT_EQ(p.launches, kFixedLaunches + 4 + 1);               // large stage, emission
+    EXPECT_DOUBLE_EQ(p.launch_ms, (kFixedLaunches + 4 + 1) * 4e-3);
     // one planning group: 5 passes, then 1954 group-map entries over its 256 work-items
     EXPECT_DOUBLE_EQ(p.planning_ms, (5 + 8) * 0.5e-3);
     EXPECT_DOUBLE_EQ(p.sync_ms, 2 * 10e-3);  // after the root, at the end
@@ -70,7 +74,8 @@ TEST(GpuTimeModel, AFewGroupsDrawOnlyTheirShareOfTheBandwidth) {
     const BuildTraffic t = estimate_build_traffic(5 * 512, 1, gpu_level_work(levels), {}, true);
     EXPECT_NEAR(p.memory_ms, (t.bounds_bytes + t.finalize_bytes) / 1e9 + t.level_bytes[0] / 5e7,
                 1e-12);
-    EXPECT_EQ(p.launches, 4 + 1 + 1);  // one group per medium task: bin_medium finishes them
+    EXPECT_EQ(p.launches,
+              kFixedLaunches + 1 + 1);  // one group per medium task: bin_medium finishes them
 }
 
 TEST(GpuTimeModel, MediumTasksOfSeveralGroupsTakeSplitAndPartition) {
@@ -79,7 +84,7 @@ TEST(GpuTimeModel, MediumTasksOfSeveralGroupsTakeSplitAndPartition) {
     l.tasks = l.medium_tasks = 5;
     const std::vector<LevelWork> levels = {l};
     const GpuBuildPrediction p = predict_gpu_build(simple_gpu(), levels, l.triangles, 1, {});
-    EXPECT_EQ(p.launches, 4 + 3 + 1);
+    EXPECT_EQ(p.launches, kFixedLaunches + 3 + 1);
 }
 
 // 25600 tasks take 100 planning groups of 256 (three launches): one task and one group-map
@@ -91,12 +96,13 @@ TEST(GpuTimeModel, PlanningSpreadsALevelOverGroups) {
     const std::vector<LevelWork> levels = {l};
     const GpuBuildPrediction p = predict_gpu_build(simple_gpu(), levels, l.triangles, 1, {});
     EXPECT_DOUBLE_EQ(p.planning_ms, (8 + 1) * 0.5e-3);
-    EXPECT_EQ(p.launches, 4 + 1 + 3);  // a group per medium task; three planning launches
-    l.tasks = l.medium_tasks = 256;    // one group: emit_level alone
+    EXPECT_EQ(p.launches,
+              kFixedLaunches + 1 + 3);  // a group per medium task; three planning launches
+    l.tasks = l.medium_tasks = 256;     // one group: emit_level alone
     const std::vector<LevelWork> one_group = {l};
     const GpuBuildPrediction q = predict_gpu_build(simple_gpu(), one_group, l.triangles, 1, {});
     EXPECT_DOUBLE_EQ(q.planning_ms, (5 + 20) * 0.5e-3);  // 5000 medium groups over 256
-    EXPECT_EQ(q.launches, 4 + 3 + 1);
+    EXPECT_EQ(q.launches, kFixedLaunches + 3 + 1);
 }
 
 TEST(GpuTimeModel, ASubtreeLevelWaitsForTheLargestSubtree) {
@@ -111,7 +117,7 @@ TEST(GpuTimeModel, ASubtreeLevelWaitsForTheLargestSubtree) {
     // The subtree level is queued while the large level runs, for what that level's one large
     // task may have below it: a large stage, a medium one of several groups a task, subtrees
     // and one planning group (4 + 3 + 1 + 1); the subtrees are placed once at the end.
-    EXPECT_EQ(p.launches, 4 + 5 + 9 + 1);
+    EXPECT_EQ(p.launches, kFixedLaunches + 5 + 9 + 1);
     EXPECT_DOUBLE_EQ(p.sync_ms, 2 * 10e-3);  // the levels' reads hidden behind them
 }
 
