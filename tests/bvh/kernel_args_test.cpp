@@ -46,7 +46,7 @@ void build_and_stats(ClContext& cl, const GpuLaunchShape& shape) {
                                            tris.data()),
              "clEnqueueWriteBuffer(triangles)");
     GpuBuilder builder(cl, test::stage_settings(), shape);
-    builder.build({buffer, static_cast<int>(tris.size())});
+    builder.build({buffer, static_cast<int>(tris.size()), {}});
     builder.last_tree_stats();
 }
 
