@@ -4,8 +4,22 @@
 
 #include "kernels/host/error.h"
 #include "kernels/shared/bin.h"
+#include "kernels/shared/build_types.h"
 
 namespace reel {
+namespace {
+
+// Local memory left to a kernel's other arrays beside its bin rows or planning scratch.
+constexpr long long kSpareLocalBytes = 4096;
+// A planning group's local memory: PlanScratch keeps three ints per child, two children a
+// task (kernels/build/plan.h), and the scan buffer one int8 per work-item.
+constexpr long long kPlanScratchBytesPerTask = 2 * 3 * sizeof(i32);
+constexpr long long kPlanScanBytesPerWorkItem = sizeof(PlanCounts);  // its int8 lanes
+// Bounds groups per PoCL thread (one per compute unit), and at least this many in all.
+constexpr int kBoundsGroupsPerCore = 4;
+constexpr int kMinBoundsGroups = 4;
+
+}  // namespace
 
 GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int bins_max,
                                           int subtree_bins_max) {
@@ -38,16 +52,17 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
         // plan_tasks_per_group stays at 4096, so that a level of up to 4096 tasks is emitted
         // and planned in one launch (emit_level).
         // Two to eight groups per core keep every PoCL thread busy (POCL_NOTES.md).
-        shape.bounds_groups = std::max(4, 4 * static_cast<int>(device.compute_units));
+        shape.bounds_groups = std::max(
+            kMinBoundsGroups, kBoundsGroupsPerCore * static_cast<int>(device.compute_units));
     }
     // Every work-item of a binning group owns a row of 3 * bins_max bins in local memory
-    // (kernels/build/binning.h); keep 4 KiB for the kernels' other local arrays. A GPU's
+    // (kernels/build/binning.h), beside the kernels' other local arrays. A GPU's
     // 48 KiB thus holds two 64-bin rows: correct, but far from the paper's occupancy.
     // With shared atomics a group needs one row whatever its size.
     auto rows_of = [&](int bins) {
         const long long row_bytes = 3LL * bins * static_cast<long long>(sizeof(Bin));
         return std::max<long long>(
-            1, (static_cast<long long>(device.local_mem_bytes) - 4096) / row_bytes);
+            1, (static_cast<long long>(device.local_mem_bytes) - kSpareLocalBytes) / row_bytes);
     };
     if (!shape.shared_bin_atomics)
         shape.wg_large_medium =
@@ -55,11 +70,11 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
     // Every small-stage work-item builds its subtree over a row of its own, shared atomics or
     // not (kernels/build/small_stage.h): halve the group, a GPU's warp multiple, until they fit.
     while (shape.wg_small > 1 && shape.wg_small > rows_of(subtree_bins)) shape.wg_small /= 2;
-    // A planning group keeps three ints per child of its tasks (two a task) in local memory,
-    // beside its scan buffer (PlanScratch, kernels/build/plan.h): halve its tasks until
-    // they fit with 4 KiB to spare, down to one task per work-item.
+    // A planning group's scratch and scan buffer: halve its tasks until they fit with local
+    // memory to spare, down to one task per work-item.
     auto plan_bytes = [&] {
-        return 24LL * shape.plan_tasks_per_group + 32LL * shape.wg_plan + 4096;
+        return kPlanScratchBytesPerTask * shape.plan_tasks_per_group +
+               kPlanScanBytesPerWorkItem * shape.wg_plan + kSpareLocalBytes;
     };
     while (shape.plan_tasks_per_group > shape.wg_plan &&
            plan_bytes() > static_cast<long long>(device.local_mem_bytes))
