@@ -213,6 +213,24 @@ std::string ClContext::build_options(const std::string& defines) const {
     return options;
 }
 
+std::set<std::string> ClContext::kernels_of_built_programs() const {
+    std::set<std::string> names;
+    for (const auto& [key, program] : programs_) {
+        std::string list;
+        check_cl(program.getInfo(CL_PROGRAM_KERNEL_NAMES, &list), "clGetProgramInfo(kernel names)");
+        std::size_t start = 0;
+        while (start < list.size()) {
+            std::size_t end = list.find(';', start);
+            if (end == std::string::npos) end = list.size();
+            std::string name = list.substr(start, end - start);
+            while (!name.empty() && (name.back() == '\0' || name.back() == ' ')) name.pop_back();
+            if (!name.empty()) names.insert(name);
+            start = end + 1;
+        }
+    }
+    return names;
+}
+
 void ClContext::note_kernel_args_checked(const cl::Kernel& kernel) {
     checked_kernels_.insert(kernel.getInfo<CL_KERNEL_FUNCTION_NAME>());
 }

@@ -79,6 +79,8 @@ class ClContext {
     // With checks on: the kernels whose arguments some bind_kernel_args() checked, by name.
     void note_kernel_args_checked(const cl::Kernel& kernel);
     const std::set<std::string>& kernels_with_checked_args() const { return checked_kernels_; }
+    // Every kernel of every program this context has built, by name.
+    std::set<std::string> kernels_of_built_programs() const;
 
     // A device buffer of `bytes` (at least 1, since OpenCL rejects empty buffers). On a CPU
     // device one of at least 2 MiB lives in host memory aligned to 2 MiB and marked for

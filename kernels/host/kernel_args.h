@@ -17,6 +17,9 @@
 #include "kernels/shared/build_types.h"
 #include "kernels/shared/bvh_node.h"
 #include "kernels/shared/primitive.h"
+#include "kernels/shared/rig_types.h"
+#include "kernels/shared/trace_types.h"
+#include "kernels/shared/wide_node.h"
 
 namespace reel {
 
@@ -30,7 +33,21 @@ inline constexpr const char* kClTypeName<cl_float> = "float";
 template <>
 inline constexpr const char* kClTypeName<cl_double> = "double";
 template <>
+inline constexpr const char* kClTypeName<cl_uint> = "uint";
+template <>
+inline constexpr const char* kClTypeName<cl_ulong> = "ulong";
+template <>
+inline constexpr const char* kClTypeName<cl_int2> = "int2";
+template <>
 inline constexpr const char* kClTypeName<cl_int4> = "int4";
+template <>
+inline constexpr const char* kClTypeName<cl_int8> = "int8";
+template <>
+inline constexpr const char* kClTypeName<cl_uint8> = "uint8";
+template <>
+inline constexpr const char* kClTypeName<cl_float2> = "float2";
+template <>
+inline constexpr const char* kClTypeName<cl_float4> = "float4";
 template <>
 inline constexpr const char* kClTypeName<cl_uchar4> = "uchar4";
 template <>
@@ -60,13 +77,31 @@ inline constexpr const char* kClTypeName<LevelCounters> = "LevelCounters";
 template <>
 inline constexpr const char* kClTypeName<PlanCounts> = "PlanCounts";
 template <>
+inline constexpr const char* kClTypeName<RigMatrix> = "RigMatrix";
+template <>
+inline constexpr const char* kClTypeName<RigParams> = "RigParams";
+template <>
+inline constexpr const char* kClTypeName<RigPiece> = "RigPiece";
+template <>
+inline constexpr const char* kClTypeName<RigTriangle> = "RigTriangle";
+template <>
 inline constexpr const char* kClTypeName<SplitDecision> = "SplitDecision";
 template <>
 inline constexpr const char* kClTypeName<StageTask> = "StageTask";
 template <>
 inline constexpr const char* kClTypeName<SubtreeRecord> = "SubtreeRecord";
 template <>
+inline constexpr const char* kClTypeName<TextureInfo> = "TextureInfo";
+template <>
+inline constexpr const char* kClTypeName<TraceLight> = "TraceLight";
+template <>
+inline constexpr const char* kClTypeName<TraceMaterial> = "TraceMaterial";
+template <>
+inline constexpr const char* kClTypeName<TraceParams> = "TraceParams";
+template <>
 inline constexpr const char* kClTypeName<Triangle> = "Triangle";
+template <>
+inline constexpr const char* kClTypeName<WideNode> = "WideNode";
 
 // A buffer bound as `__global T*`.
 template <typename T>

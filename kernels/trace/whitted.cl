@@ -145,7 +145,7 @@ REEL_INLINE float3 trace_sample(const SceneGeometry* g, const SceneShading* s,
 __kernel __attribute__((reqd_work_group_size(REEL_TRACE_WG, 1, 1))) void whitted(
     __global const Triangle* triangles, __global const WideNode* nodes,
     __global const BvhNode* binary_nodes, __global const int* tri_indices,
-    __global const u32* material_ids, __global const TraceMaterial* materials,
+    __global const uint* material_ids, __global const TraceMaterial* materials,
     __global const TraceLight* lights, __global const float* normals, __global const float* uvs,
     __global const TextureInfo* textures, __global const float4* texels, TraceParams params,
     __global float4* image, __global uint8* counts) {

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "kernels/host/error.h"
+#include "kernels/host/kernel_args.h"
 #include "kernels/shared/trace_types.h"
 #include "renderer/trace/scene_upload.h"
 
@@ -44,9 +45,11 @@ PrimaryHits PrimaryCaster::cast(const cl::Buffer& triangles, const DeviceBvh& bv
         out.layout_ms = layout_.last_ms();
     }
     cl::Kernel& kernel = cast_.get(pixel_mapping_defines(mapping_));
-    set_kernel_args(kernel, empty ? placeholder_ : triangles, *nodes,
-                    empty ? placeholder_ : bvh.nodes, empty ? placeholder_ : bvh.tri_indices,
-                    params, hits_, overflow_);
+    bind_kernel_args(cl_, kernel, global<const Triangle>(empty ? placeholder_ : triangles),
+                     global<const WideNode>(*nodes),
+                     global<const BvhNode>(empty ? placeholder_ : bvh.nodes),
+                     global<const cl_int>(empty ? placeholder_ : bvh.tri_indices), params,
+                     global<cl_int2>(hits_), global<cl_int>(overflow_));
     const cl::Event event =
         launch_kernel(q, kernel, trace_work_items(params, mapping_), REEL_TRACE_WG);
 

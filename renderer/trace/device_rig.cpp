@@ -3,6 +3,7 @@
 #include <string>
 
 #include "kernels/host/error.h"
+#include "kernels/host/kernel_args.h"
 
 namespace reel {
 namespace {
@@ -96,12 +97,19 @@ DeviceGeometry DeviceRig::pose(const RigPose& pose, RigStats* stats) {
         check_cl(q.enqueueWriteBuffer(morph_weights_, CL_FALSE, 0,
                                       pose.weights.size() * sizeof(float), pose.weights.data()),
                  "clEnqueueWriteBuffer(rig morph weights)");
-    set_kernel_args(pose_vertices_, params_, pieces_, output_piece_, positions_, normals_,
-                    position_deltas_, normal_deltas_, joints_, joint_weights_, matrices_,
-                    morph_weights_, posed_positions_, posed_normals_);
+    bind_kernel_args(cl_, pose_vertices_, params_, global<const RigPiece>(pieces_),
+                     global<const cl_uint>(output_piece_), global<const cl_float4>(positions_),
+                     global<const cl_float4>(normals_), global<const cl_float4>(position_deltas_),
+                     global<const cl_float4>(normal_deltas_), global<const cl_uint>(joints_),
+                     global<const cl_float>(joint_weights_), global<const RigMatrix>(matrices_),
+                     global<const cl_float>(morph_weights_), global<cl_float4>(posed_positions_),
+                     global<cl_float4>(posed_normals_));
     const cl::Event posed = launch_kernel(q, pose_vertices_, params_.output_vertices, kLocalSize);
-    set_kernel_args(assemble_triangles_, params_, rig_triangles_, posed_positions_, posed_normals_,
-                    uvs_, geometry_.triangles, geometry_.normals, geometry_.uvs);
+    bind_kernel_args(cl_, assemble_triangles_, params_, global<const RigTriangle>(rig_triangles_),
+                     global<const cl_float4>(posed_positions_),
+                     global<const cl_float4>(posed_normals_), global<const cl_float2>(uvs_),
+                     global<Triangle>(geometry_.triangles), global<cl_float>(geometry_.normals),
+                     global<cl_float>(geometry_.uvs));
     const cl::Event assembled =
         launch_kernel(q, assemble_triangles_, params_.triangles, kLocalSize);
     check_cl(q.finish(), "clFinish(rig pose)");

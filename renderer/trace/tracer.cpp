@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "kernels/host/error.h"
+#include "kernels/host/kernel_args.h"
 #include "kernels/shared/trace_types.h"
 #include "renderer/trace/scene_upload.h"
 
@@ -126,12 +127,17 @@ Image Tracer::render(const FrameScene& scene, const DeviceGeometry& geometry, co
         layout_ms = layout_.last_ms();
     }
     const cl::Buffer& binary = empty ? placeholder_ : bvh.nodes;
-    set_kernel_args(kernel, empty ? placeholder_ : geometry.triangles, *nodes, binary,
-                    empty ? placeholder_ : bvh.tri_indices,
-                    empty ? placeholder_ : geometry.material_ids, mats, lts, *normals, *uvs, *infos,
-                    *texels, params, image, counts);
+    bind_kernel_args(cl_, kernel, global<const Triangle>(empty ? placeholder_ : geometry.triangles),
+                     global<const WideNode>(*nodes), global<const BvhNode>(binary),
+                     global<const cl_int>(empty ? placeholder_ : bvh.tri_indices),
+                     global<const cl_uint>(empty ? placeholder_ : geometry.material_ids),
+                     global<const TraceMaterial>(mats), global<const TraceLight>(lts),
+                     global<const cl_float>(*normals), global<const cl_float>(*uvs),
+                     global<const TextureInfo>(*infos), global<const cl_float4>(*texels), params,
+                     global<cl_float4>(image), global<cl_uint8>(counts));
     const cl::Event trace_event = launch_kernel(cl_.queue(), kernel, items, REEL_TRACE_WG);
-    set_kernel_args(count_rays_, counts, static_cast<cl_int>(items), totals_);
+    bind_kernel_args(cl_, count_rays_, global<const cl_uint>(counts), static_cast<cl_int>(items),
+                     global<cl_ulong>(totals_));
     const cl::Event count_event =
         launch_kernel(cl_.queue(), count_rays_, REEL_TRACE_WG, REEL_TRACE_WG);
 

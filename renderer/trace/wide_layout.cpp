@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "kernels/host/error.h"
+#include "kernels/host/kernel_args.h"
 #include "kernels/shared/wide_node.h"
 
 namespace reel {
@@ -76,13 +77,16 @@ const DeviceWideBvh& WideLayout::convert(const DeviceBvh& bvh) {
                                 std::to_string(bvh.node_count) + " nodes can give (not a tree?)");
         const int groups = std::clamp(ceil_div(size, kGroupSize * kNodesPerItem), 1, kMaxGroups);
         const std::size_t items = static_cast<std::size_t>(groups) * kGroupSize;
-        set_kernel_args(plan_, static_cast<cl_int>(size), static_cast<cl_int>(level_base),
-                        queues_[current], bvh.nodes, result_.nodes, sets_, item_inner_,
-                        group_inner_);
+        bind_kernel_args(cl_, plan_, static_cast<cl_int>(size), static_cast<cl_int>(level_base),
+                         global<const cl_int>(queues_[current]), global<const BvhNode>(bvh.nodes),
+                         global<WideNode>(result_.nodes), global<cl_int8>(sets_),
+                         global<cl_int>(item_inner_), global<cl_int>(group_inner_));
         events.push_back(launch_kernel(q, plan_, items, kGroupSize));
-        set_kernel_args(emit_, static_cast<cl_int>(size), static_cast<cl_int>(level_base),
-                        static_cast<cl_int>(next_base), static_cast<cl_int>(node_capacity_), sets_,
-                        item_inner_, group_inner_, result_.nodes, queues_[1 - current], next_size_);
+        bind_kernel_args(cl_, emit_, static_cast<cl_int>(size), static_cast<cl_int>(level_base),
+                         static_cast<cl_int>(next_base), static_cast<cl_int>(node_capacity_),
+                         global<const cl_int8>(sets_), global<const cl_int>(item_inner_),
+                         global<const cl_int>(group_inner_), global<WideNode>(result_.nodes),
+                         global<cl_int>(queues_[1 - current]), global<cl_int>(next_size_));
         events.push_back(launch_kernel(q, emit_, items, kGroupSize));
         cl_int next = 0;
         check_cl(q.enqueueReadBuffer(next_size_, CL_TRUE, 0, sizeof next, &next),

@@ -10,7 +10,6 @@
 
 #include <memory>
 #include <set>
-#include <sstream>
 #include <string>
 
 #include "bvh/gpu_builder.h"
@@ -24,19 +23,6 @@ namespace {
 ClContext& checking_context() {
     static ClContext cl({}, KernelArgChecks::on);
     return cl;
-}
-
-// The kernels a program holds, by name.
-std::set<std::string> kernels_of(const cl::Program& program) {
-    std::string names;
-    check_cl(program.getInfo(CL_PROGRAM_KERNEL_NAMES, &names), "clGetProgramInfo");
-    std::set<std::string> out;
-    std::stringstream in(names);
-    for (std::string name; std::getline(in, name, ';');) {
-        while (!name.empty() && (name.back() == '\0' || name.back() == ' ')) name.pop_back();
-        if (!name.empty()) out.insert(name);
-    }
-    return out;
 }
 
 void build_and_stats(ClContext& cl, const GpuLaunchShape& shape) {
@@ -63,13 +49,9 @@ TEST(KernelArgs, EveryBuilderKernelIsBoundAsItIsDeclared) {
     const GpuLaunchShape gpu_shape = test::small_slices(GpuLaunchShape::for_device(gpu_like));
     build_and_stats(cl, gpu_shape);
 
-    std::set<std::string> declared = kernels_of(cl.program(
-        "build/gpu_builder.cl", gpu_shape.defines(64) + " -D REEL_SUBTREE_BINS=" +
-                                    std::to_string(test::stage_settings().subtree_bins_max())));
-    if (device.fp64)
-        for (const std::string& k :
-             kernels_of(cl.program("build/tree_stats.cl", gpu_shape.tree_stats_defines())))
-            declared.insert(k);
+    // Every kernel of every program the builds compiled: gpu_builder.cl in both shapes and,
+    // with cl_khr_fp64, tree_stats.cl.
+    const std::set<std::string> declared = cl.kernels_of_built_programs();
     EXPECT_GE(declared.size(), 18u);
     for (const std::string& k : declared)
         EXPECT_TRUE(cl.kernels_with_checked_args().count(k)) << k << " was never bound";
