@@ -11,6 +11,7 @@ add_library(reel_bvh STATIC
     gpu_builder.cpp
     gpu_launch_plan.cpp
     gpu_launch_shape.cpp
+    lbvh_builder.cpp
     level_grid.cpp
     require_finite.cpp
     sweep_builder.cpp

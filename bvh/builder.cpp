@@ -3,6 +3,7 @@
 #include "bvh/binned_cpu_builder.h"
 #include "bvh/builder_adapters.h"
 #include "bvh/gpu_builder.h"
+#include "bvh/lbvh_builder.h"
 #include "bvh/sweep_builder.h"
 #include "kernels/host/error.h"
 #ifdef REEL_WITH_EMBREE
@@ -34,7 +35,7 @@ std::unique_ptr<Builder> make_host_builder(const std::string& name, const BuildS
 }  // namespace
 
 std::vector<std::string> builder_names() {
-    std::vector<std::string> names = {kDeviceBuilder, "binned-cpu", "sweep"};
+    std::vector<std::string> names = {kDeviceBuilder, kLbvhBuilder, "binned-cpu", "sweep"};
 #ifdef REEL_WITH_EMBREE
     names.push_back("embree");
     names.push_back("embree-medium");
@@ -42,7 +43,9 @@ std::vector<std::string> builder_names() {
     return names;
 }
 
-bool builder_needs_device(const std::string& name) { return name == kDeviceBuilder; }
+bool builder_needs_device(const std::string& name) {
+    return name == kDeviceBuilder || name == kLbvhBuilder;
+}
 
 std::unique_ptr<Builder> make_builder(const std::string& name, const BuildSettings& settings,
                                       ClContext* cl) {
@@ -57,6 +60,7 @@ std::unique_ptr<Builder> make_builder(const std::string& name, const BuildSettin
 std::unique_ptr<DeviceBuilder> make_device_builder(const std::string& name,
                                                    const BuildSettings& settings, ClContext& cl) {
     if (name == kDeviceBuilder) return std::make_unique<GpuBuilder>(cl, settings);
+    if (name == kLbvhBuilder) return std::make_unique<LbvhBuilder>(cl, settings);
     if (auto host = make_host_builder(name, settings))
         return std::make_unique<UploadingBuilder>(cl, std::move(host), settings);
     throw_unknown_builder(name);

@@ -87,8 +87,8 @@ class DeviceBuilder {
     BuildTimings timings_;
 };
 
-// "gpu" (needs `cl`), "binned-cpu", "sweep", "embree" and "embree-medium" (when built with
-// Embree). Both throw Error for an unknown name, listing the known ones.
+// "gpu" and "lbvh" (both need `cl`), "binned-cpu", "sweep", "embree" and "embree-medium" (when
+// built with Embree). Both throw Error for an unknown name, listing the known ones.
 std::unique_ptr<Builder> make_builder(const std::string& name, const BuildSettings& settings,
                                       ClContext* cl = nullptr);
 std::unique_ptr<DeviceBuilder> make_device_builder(const std::string& name,

@@ -120,7 +120,8 @@ void add_bvh_command(CLI::App& app, int& exit_code) {
     cmd->add_option("mesh", o->mesh,
                     "OBJ file, glTF file (its first frame) or builtin:<name>[:key=value,...]")
         ->required();
-    cmd->add_option("--builder", o->builder, "gpu, binned-cpu, sweep, embree or embree-medium")
+    cmd->add_option("--builder", o->builder,
+                    "gpu, lbvh, binned-cpu, sweep, embree or embree-medium")
         ->capture_default_str()
         ->check(CLI::IsMember(builder_names()));
     cmd->add_option("--bins", o->settings.bins, "bins per axis (4..64)")->capture_default_str();

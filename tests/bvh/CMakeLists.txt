@@ -12,6 +12,7 @@ reel_add_test_binary(reel_bvh_reference_tests
 # The device builder against binned-cpu (byte for byte) and validate(), on PoCL.
 reel_add_test_binary(reel_bvh_device_tests
     SOURCES builder_adapters_test.cpp device_builder_test.cpp kernel_args_test.cpp
+        lbvh_builder_test.cpp
     LIBS reel_bvh
     LABELS bvh)
 

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "bvh/gpu_builder.h"
+#include "bvh/lbvh_builder.h"
 #include "kernels/host/error.h"
 #include "tests/bvh/device_builder_fixtures.h"
 #include "tests/support/random_triangles.h"
@@ -25,14 +26,19 @@ ClContext& checking_context() {
     return cl;
 }
 
-void build_and_stats(ClContext& cl, const GpuLaunchShape& shape) {
+DeviceTriangles upload_test_triangles(ClContext& cl, cl::Buffer& buffer) {
     const std::vector<Triangle> tris = test::random_triangles(4000, 21);
-    cl::Buffer buffer = cl.buffer(tris.size() * sizeof(Triangle));
+    buffer = cl.buffer(tris.size() * sizeof(Triangle));
     check_cl(cl.queue().enqueueWriteBuffer(buffer, CL_TRUE, 0, tris.size() * sizeof(Triangle),
                                            tris.data()),
              "clEnqueueWriteBuffer(triangles)");
+    return {buffer, static_cast<int>(tris.size()), {}};
+}
+
+void build_and_stats(ClContext& cl, const GpuLaunchShape& shape) {
+    cl::Buffer buffer;
     GpuBuilder builder(cl, test::stage_settings(), shape);
-    builder.build({buffer, static_cast<int>(tris.size()), {}});
+    builder.build(upload_test_triangles(cl, buffer));
     builder.last_tree_stats();
 }
 
@@ -48,9 +54,11 @@ TEST(KernelArgs, EveryBuilderKernelIsBoundAsItIsDeclared) {
     gpu_like.is_cpu = false;
     const GpuLaunchShape gpu_shape = test::small_slices(GpuLaunchShape::for_device(gpu_like));
     build_and_stats(cl, gpu_shape);
+    cl::Buffer buffer;
+    LbvhBuilder(cl, BuildSettings{}).build(upload_test_triangles(cl, buffer));
 
-    // Every kernel of every program the builds compiled: gpu_builder.cl in both shapes and,
-    // with cl_khr_fp64, tree_stats.cl.
+    // Every kernel of every program the builds compiled: gpu_builder.cl in both shapes,
+    // lbvh.cl and, with cl_khr_fp64, tree_stats.cl.
     const std::set<std::string> declared = cl.kernels_of_built_programs();
     EXPECT_GE(declared.size(), 18u);
     for (const std::string& k : declared)

@@ -37,6 +37,10 @@ reel_add_impl_test(trees_teapot MODE trees ARGS ${obj}/teapot.obj ${stages})
 reel_add_impl_test(trees_sphere_field MODE trees
     ARGS builtin:sphere-field:n=6000 ${stages} --bins 8 --leaf 2)
 reel_add_impl_test(oclgrind_reports_a_race MODE race)
+# The Morton-order builder: every level of its hierarchy in one shape on every implementation.
+reel_add_impl_test(trees_bunny_lbvh MODE trees OCLGRIND ARGS ${obj}/bunny.obj --builder lbvh)
+reel_add_impl_test(trees_sphere_field_lbvh MODE trees
+    ARGS builtin:sphere-field:n=6000 --builder lbvh --leaf 2)
 
 # dragon_res3 (48K triangles, 52 launches in a GPU's shape) under Oclgrind takes minutes, so it
 # has a label of its own that `make unit` leaves out: `make oclgrind-dragon` runs it.

@@ -193,7 +193,7 @@ TEST(Job, BvhSettingsAreCheckedByBuildSettingsValidate) {
     EXPECT_EQ(job_error("scene: builtin:demo\nbvh: {leaf_size: 20}\n"),
               "/jobs/job.yaml:2:6: bvh.max_leaf_size: must be 20..1024 (got 16)");
     EXPECT_NE(job_error("scene: builtin:demo\nbvh: {builder: gpuu}\n")
-                  .find("2:16: bvh.builder: must be one of gpu, binned-cpu"),
+                  .find("2:16: bvh.builder: must be one of gpu, lbvh, binned-cpu"),
               std::string::npos);
 }
 

@@ -1,0 +1,232 @@
+#include "bvh/lbvh_builder.h"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <string>
+
+#include "bvh/tree_stats.h"
+#include "kernels/host/error.h"
+#include "kernels/host/kernel_args.h"
+#include "kernels/shared/build_types.h"
+
+namespace reel {
+
+template <>
+inline constexpr const char* kClTypeName<LbvhLevel> = "LbvhLevel";
+template <>
+inline constexpr const char* kClTypeName<LbvhNode> = "LbvhNode";
+template <>
+inline constexpr const char* kClTypeName<LbvhSummary> = "LbvhSummary";
+template <>
+inline constexpr const char* kClTypeName<LbvhTotals> = "LbvhTotals";
+
+namespace {
+
+constexpr const char* kProgram = "build/lbvh.cl";
+constexpr int kRadixBits = 8;
+constexpr int kRadixDigits = 1 << kRadixBits;
+constexpr int kSortPasses = (REEL_LBVH_CODE_BITS + kRadixBits - 1) / kRadixBits;
+static_assert(kSortPasses % 2 == 0, "the sorted pairs must end in pairs[0]");
+
+std::string program_defines(const LbvhLaunchShape& shape) {
+    return "-D REEL_WG_LBVH=" + std::to_string(shape.work_group);
+}
+
+// A hierarchy of n leaves has 2n - 1 nodes.
+std::size_t hierarchy_size(int n) { return 2 * static_cast<std::size_t>(n) - 1; }
+
+}  // namespace
+
+LbvhLaunchShape LbvhLaunchShape::for_device(const DeviceDescription& device) {
+    LbvhLaunchShape shape;
+    shape.groups = std::max(shape.groups, 2 * static_cast<int>(device.compute_units));
+    return shape;
+}
+
+LbvhBuffers::LbvhBuffers(ClContext& cl, int n, int levels, const LbvhLaunchShape& shape)
+    : triangles(n) {
+    const std::size_t tris = static_cast<std::size_t>(n), tree = hierarchy_size(n);
+    boxes = cl.buffer(tris * sizeof(Aabb));
+    bounds_partials = cl.buffer(shape.groups * sizeof(Bounds6));
+    root_box = cl.buffer(sizeof(Aabb));
+    root_centroids = cl.buffer(sizeof(Aabb));
+    first_bad = cl.buffer(sizeof(cl_int));
+    for (cl::Buffer& p : pairs) p = cl.buffer(tris * sizeof(cl_ulong));
+    ids = cl.buffer(tris * sizeof(cl_int));
+    digit_counts = cl.buffer(std::size_t(kRadixDigits) * shape.items() * sizeof(cl_int));
+    partials = cl.buffer(shape.items() * sizeof(cl_int));
+    this->levels = cl.buffer((levels + 1) * sizeof(LbvhLevel));
+    hierarchy = cl.buffer(tree * sizeof(LbvhNode));
+    summaries = cl.buffer(tree * sizeof(LbvhSummary));
+    positions = cl.buffer(tree * sizeof(cl_int));
+    nodes = cl.buffer(tree * sizeof(BvhNode));
+    totals = cl.buffer(sizeof(LbvhTotals));
+}
+
+LbvhBuilder::LbvhBuilder(ClContext& cl, const BuildSettings& settings)
+    : LbvhBuilder(cl, settings, LbvhLaunchShape::for_device(cl.device_description())) {}
+
+LbvhBuilder::LbvhBuilder(ClContext& cl, const BuildSettings& settings, const LbvhLaunchShape& shape)
+    : cl_(cl), settings_(settings), shape_(shape) {
+    settings_.validate();
+    const std::string defines = program_defines(shape_);
+    auto kernel = [&](const char* name) { return cl_.kernel(kProgram, name, defines); };
+    kernels_ = {kernel("prim_bounds"),   kernel("reduce_bounds"),   kernel("morton_codes"),
+                kernel("radix_count"),   kernel("radix_offsets"),   kernel("radix_scatter"),
+                kernel("lbvh_root"),     kernel("level_count"),     kernel("level_offsets"),
+                kernel("level_write"),   kernel("summarize_level"), kernel("mark_kept"),
+                kernel("visible_count"), kernel("visible_offsets"), kernel("visible_positions"),
+                kernel("emit_nodes")};
+}
+
+int LbvhBuilder::level_limit(int n) const {
+    const int deepest_split = REEL_LBVH_CODE_BITS + std::bit_width(static_cast<unsigned>(n - 1));
+    return std::min(settings_.max_depth - 1, deepest_split) + 1;  // depths 0..max_depth - 1
+}
+
+void LbvhBuilder::launch(const cl::Kernel& kernel) {
+    launches_.push_back(launch_kernel(cl_.queue(), kernel, shape_.items(), shape_.work_group));
+}
+
+void LbvhBuilder::launch_bounds(const cl::Buffer& triangles, int n) {
+    const LbvhBuffers& b = buffers_;
+    Kernels& k = kernels_;
+    const int per_group = (n + shape_.groups - 1) / shape_.groups;
+    // bounds.h also starts an index array, which the sort's last pass overwrites in ids.
+    bind_kernel_args(cl_, k.prim_bounds, global<const Triangle>(triangles), n, per_group,
+                     global<Aabb>(b.boxes), global<int>(b.ids), global<Bounds6>(b.bounds_partials),
+                     global<int>(b.first_bad));
+    launch(k.prim_bounds);
+    bind_kernel_args(cl_, k.reduce_bounds, global<const Bounds6>(b.bounds_partials), shape_.groups,
+                     global<Aabb>(b.root_box), global<Aabb>(b.root_centroids));
+    // One group folds the partials.
+    launches_.push_back(
+        launch_kernel(cl_.queue(), k.reduce_bounds, shape_.work_group, shape_.work_group));
+    bind_kernel_args(cl_, k.morton_codes, n, global<const Aabb>(b.boxes),
+                     global<const Aabb>(b.root_centroids), global<cl_ulong>(b.pairs[0]));
+    launch(k.morton_codes);
+}
+
+void LbvhBuilder::launch_sort(int n) {
+    const LbvhBuffers& b = buffers_;
+    Kernels& k = kernels_;
+    for (int pass = 0; pass < kSortPasses; ++pass) {
+        const int from = pass & 1, to = from ^ 1, shift = pass * kRadixBits;
+        bind_kernel_args(cl_, k.radix_count, n, global<const cl_ulong>(b.pairs[from]), shift,
+                         global<int>(b.digit_counts));
+        launch(k.radix_count);
+        bind_kernel_args(cl_, k.radix_offsets, global<int>(b.digit_counts), shape_.items());
+        launch(k.radix_offsets);
+        const int last = pass + 1 == kSortPasses;
+        bind_kernel_args(cl_, k.radix_scatter, n, global<const cl_ulong>(b.pairs[from]), shift,
+                         global<const int>(b.digit_counts), global<cl_ulong>(b.pairs[to]), last,
+                         global<int>(b.ids));
+        launch(k.radix_scatter);
+    }
+}
+
+void LbvhBuilder::launch_hierarchy(int n, const BuildParams& params) {
+    const LbvhBuffers& b = buffers_;
+    Kernels& k = kernels_;
+    bind_kernel_args(cl_, k.lbvh_root, n, global<LbvhNode>(b.hierarchy),
+                     global<LbvhLevel>(b.levels));
+    launch(k.lbvh_root);
+    const int levels = level_limit(n);
+    for (int level = 0; level + 1 < levels; ++level) {
+        bind_kernel_args(cl_, k.level_count, level, global<const LbvhLevel>(b.levels),
+                         global<const LbvhNode>(b.hierarchy), params, global<int>(b.partials));
+        launch(k.level_count);
+        bind_kernel_args(cl_, k.level_offsets, level, global<LbvhLevel>(b.levels),
+                         global<int>(b.partials), shape_.items(), global<LbvhTotals>(b.totals));
+        launch(k.level_offsets);
+        bind_kernel_args(cl_, k.level_write, level, global<const LbvhLevel>(b.levels),
+                         global<const cl_ulong>(b.pairs[0]), global<const int>(b.partials), params,
+                         global<LbvhNode>(b.hierarchy));
+        launch(k.level_write);
+    }
+    for (int level = levels - 1; level >= 0; --level) {
+        bind_kernel_args(cl_, k.summarize_level, level, global<const LbvhLevel>(b.levels),
+                         global<const LbvhNode>(b.hierarchy), global<const int>(b.ids),
+                         global<const Aabb>(b.boxes), global<const Aabb>(b.root_box), params,
+                         global<LbvhSummary>(b.summaries));
+        launch(k.summarize_level);
+    }
+}
+
+void LbvhBuilder::launch_emit(int n) {
+    const LbvhBuffers& b = buffers_;
+    Kernels& k = kernels_;
+    const int levels = level_limit(n);
+    for (int level = 0; level < levels; ++level) {
+        bind_kernel_args(cl_, k.mark_kept, level, global<const LbvhLevel>(b.levels),
+                         global<const LbvhNode>(b.hierarchy),
+                         global<const LbvhSummary>(b.summaries), global<int>(b.positions));
+        launch(k.mark_kept);
+    }
+    bind_kernel_args(cl_, k.visible_count, global<const LbvhTotals>(b.totals),
+                     global<const int>(b.positions), global<int>(b.partials));
+    launch(k.visible_count);
+    bind_kernel_args(cl_, k.visible_offsets, global<int>(b.partials), shape_.items(),
+                     global<LbvhTotals>(b.totals));
+    launch(k.visible_offsets);
+    bind_kernel_args(cl_, k.visible_positions, global<const LbvhTotals>(b.totals),
+                     global<const int>(b.partials), global<int>(b.positions));
+    launch(k.visible_positions);
+    bind_kernel_args(cl_, k.emit_nodes, global<const LbvhTotals>(b.totals),
+                     global<const LbvhNode>(b.hierarchy), global<const LbvhSummary>(b.summaries),
+                     global<const int>(b.positions), global<BvhNode>(b.nodes));
+    launch(k.emit_nodes);
+}
+
+DeviceBvh LbvhBuilder::build(const DeviceTriangles& input) {
+    const auto start = std::chrono::steady_clock::now();
+    const int n = input.count;
+    launches_.clear();
+    timings_ = {};
+    timings_.on_device = true;
+    if (n > buffers_.triangles) buffers_ = LbvhBuffers(cl_, n, level_limit(n), shape_);
+    last_ = {buffers_.nodes, buffers_.ids, 0, n};
+    if (n == 0) return last_;
+
+    auto& q = cl_.queue();
+    const BuildParams params = settings_.to_params();
+    check_cl(q.enqueueFillBuffer(buffers_.first_bad, n, 0, sizeof(cl_int)),
+             "clEnqueueFillBuffer(first_bad)");
+    check_cl(q.enqueueFillBuffer(buffers_.totals, 0, 0, sizeof(LbvhTotals)),
+             "clEnqueueFillBuffer(lbvh totals)");
+    launch_bounds(input.buffer, n);
+    launch_sort(n);
+    launch_hierarchy(n, params);
+    launch_emit(n);
+
+    // The build's one wait: its totals, the first bad triangle and the root's height.
+    LbvhTotals totals{};
+    LbvhSummary root{};
+    cl_int first_bad = 0;
+    check_cl(q.enqueueReadBuffer(buffers_.first_bad, CL_FALSE, 0, sizeof(cl_int), &first_bad),
+             "clEnqueueReadBuffer(first_bad)");
+    check_cl(q.enqueueReadBuffer(buffers_.summaries, CL_FALSE, 0, sizeof(LbvhSummary), &root),
+             "clEnqueueReadBuffer(lbvh root)");
+    check_cl(q.enqueueReadBuffer(buffers_.totals, CL_TRUE, 0, sizeof(LbvhTotals), &totals),
+             "clEnqueueReadBuffer(lbvh totals)");
+    if (first_bad < n)
+        throw Error("triangle " + std::to_string(first_bad) +
+                    " has a non-finite vertex (nan or inf)");
+    last_.node_count = totals.nodes;
+
+    for (const cl::Event& e : launches_) timings_.device_ms += event_ms(e);
+    timings_.other_ms = timings_.device_ms;
+    timings_.launches = static_cast<int>(launches_.size());
+    timings_.levels = root.height + 1;
+    timings_.total_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return last_;
+}
+
+TreeStats LbvhBuilder::last_tree_stats() {
+    if (last_.node_count == 0) return {};
+    return tree_stats(download(cl_, last_, BvhParts::nodes), settings_);
+}
+
+}  // namespace reel
