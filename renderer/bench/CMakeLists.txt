@@ -10,13 +10,18 @@ add_library(reel_bench_core STATIC
     bytes_model.cpp
     device_limits.cpp
     device_upload.cpp
+    embree_cast.cpp
     embree_scene.cpp
     gpu_time_model.cpp
     instanced_meshes.cpp
     pareto.cpp
     scale_bench.cpp)
+if(REEL_WITH_EMBREE)
+    target_sources(reel_bench_core PRIVATE embree_device.cpp)
+endif()
 reel_target_defaults(reel_bench_core)
-target_link_libraries(reel_bench_core PUBLIC reel_plot reel_bvh reel_sequences reel_cl)
+target_link_libraries(reel_bench_core PUBLIC reel_plot reel_bvh reel_sequences reel_cl
+    PRIVATE Threads::Threads)
 
 add_library(reel_bench STATIC
     embree_anchor.cpp

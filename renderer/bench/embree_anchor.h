@@ -1,26 +1,17 @@
 #pragma once
 // The CPU anchor of the trace benchmark: Embree's rtcIntersect1 on exactly the primary rays
 // the trace kernel shoots (same camera model and sample grid, renderer/trace/tracer.h), on a fixed
-// number of std::threads. Available when reel is built with Embree (REEL_WITH_EMBREE).
+// number of std::threads (embree_cast.h). Available when reel is built with Embree
+// (REEL_WITH_EMBREE).
 
 #include <memory>
 #include <span>
 #include <vector>
 
 #include "kernels/shared/primitive.h"
-#include "kernels/shared/trace_types.h"
+#include "renderer/bench/embree_cast.h"
 
 namespace reel {
-
-// The kernel's primary ray directions (kernels/trace/whitted.cl) for `params`, pixel by pixel
-// in row order, samples_x * samples_y per pixel, as unnormalised float math of the kernel
-// followed by a normalisation. Origins are the eye.
-struct PrimaryRays {
-    float eye[3] = {0, 0, 0};
-    std::vector<float> dirs;  // 3 per ray
-    std::size_t count() const { return dirs.size() / 3; }
-};
-PrimaryRays primary_rays(const TraceParams& params);
 
 bool embree_anchor_available();
 

@@ -6,9 +6,7 @@
 #include "kernels/host/error.h"
 
 #ifdef REEL_WITH_EMBREE
-#include <embree3/rtcore.h>
-#include <pmmintrin.h>
-#include <xmmintrin.h>
+#include "renderer/bench/embree_device.h"
 #endif
 
 namespace reel {
@@ -18,33 +16,23 @@ namespace reel {
 bool embree_scene_available() { return true; }
 
 struct EmbreeScene::Impl {
-    RTCDevice device = nullptr;
+    explicit Impl(int threads) : device(threads) {}
+    EmbreeDevice device;
     RTCScene scene = nullptr;
     ~Impl() {
         if (scene) rtcReleaseScene(scene);
-        if (device) rtcReleaseDevice(device);
     }
 };
 
-EmbreeScene::EmbreeScene(int threads) : impl_(std::make_unique<Impl>()) {
-    // DESIGN.md: Embree wants flush-to-zero and denormals-are-zero on every calling thread.
-    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
-    const std::string config = threads > 0 ? "threads=" + std::to_string(threads) : "";
-    impl_->device = rtcNewDevice(config.c_str());
-    if (!impl_->device)
-        throw Error("embree: rtcNewDevice failed (error " +
-                    std::to_string(rtcGetDeviceError(nullptr)) + ")");
-}
+EmbreeScene::EmbreeScene(int threads) : impl_(std::make_unique<Impl>(threads)) {}
 
 EmbreeScene::~EmbreeScene() = default;
 
 double EmbreeScene::build(std::span<const Triangle> triangles, Quality quality) {
-    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+    set_embree_float_modes();
     if (impl_->scene) rtcReleaseScene(impl_->scene);
-    impl_->scene = rtcNewScene(impl_->device);
-    RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    impl_->scene = rtcNewScene(impl_->device.get());
+    RTCGeometry geom = rtcNewGeometry(impl_->device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
     const std::size_t n = triangles.size();
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
         geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
@@ -73,8 +61,7 @@ double EmbreeScene::build(std::span<const Triangle> triangles, Quality quality) 
     rtcCommitScene(impl_->scene);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (rtcGetDeviceError(impl_->device) != RTC_ERROR_NONE)
-        throw Error("embree: rtcCommitScene failed over " + std::to_string(n) + " triangles");
+    check_embree(impl_->device.get(), "rtcCommitScene over " + std::to_string(n) + " triangles");
     return ms;
 }
 
