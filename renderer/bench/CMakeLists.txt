@@ -11,6 +11,7 @@ add_library(reel_bench_core STATIC
     device_limits.cpp
     device_upload.cpp
     embree_cast.cpp
+    embree_dynamic_scene.cpp
     embree_scene.cpp
     gpu_time_model.cpp
     instanced_meshes.cpp

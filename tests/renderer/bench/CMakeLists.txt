@@ -1,9 +1,9 @@
 # reel bench's own logic (its CSV columns, the bytes model, Pareto selection, ray-rate derivation,
-# the report from fixture CSVs) and the primary cast it times against Embree (hits checked ray
-# by ray on PoCL). Benchmarks themselves are never timed assertions.
+# the report from fixture CSVs), the primary cast it times against Embree (hits checked ray
+# by ray on PoCL) and the kept dynamic LOW Embree scene (hits against a HIGH scene's). Benchmarks themselves are never timed assertions.
 reel_add_test_binary(reel_bench_tests
-    SOURCES bench_csv_test.cpp bytes_model_test.cpp gpu_time_model_test.cpp
-            instanced_meshes_test.cpp pareto_test.cpp
+    SOURCES bench_csv_test.cpp bytes_model_test.cpp embree_dynamic_scene_test.cpp
+            gpu_time_model_test.cpp instanced_meshes_test.cpp pareto_test.cpp
             primary_cast_test.cpp report_test.cpp trace_bench_test.cpp
             trace_kernel_args_test.cpp
     LIBS reel_bench reel_renderer_fixtures
