@@ -2,7 +2,9 @@
 # the product: it includes renderer/ and below, never renderer/cli.
 # reel_bench_core: the build benchmarks (scale, build), the bytes model, the measured device
 #   limits; CSV tables and gnuplot plots come from renderer/plot. Needs only the builder, the
-#   sequences and OpenCL, so the minimal reel-bench-gpu can be carried to a bare GPU machine.
+#   sequences and OpenCL, so the minimal reel-bench-gpu can be carried to a bare GPU machine;
+#   of reel_trace it uses the camera basis (to_trace_params) of the rays the Embree scene
+#   anchors cast, which needs no packages beyond these.
 # reel_bench: the trace and speed-vs-error benchmarks and the report, on top of the renderer;
 #   image errors through OpenImageIO's ImageBufAlgo::compare, Embree as the CPU anchor.
 add_library(reel_bench_core STATIC
@@ -21,7 +23,7 @@ if(REEL_WITH_EMBREE)
     target_sources(reel_bench_core PRIVATE embree_device.cpp)
 endif()
 reel_target_defaults(reel_bench_core)
-target_link_libraries(reel_bench_core PUBLIC reel_plot reel_bvh reel_sequences reel_cl
+target_link_libraries(reel_bench_core PUBLIC reel_plot reel_bvh reel_sequences reel_cl reel_trace
     PRIVATE Threads::Threads)
 
 add_library(reel_bench STATIC

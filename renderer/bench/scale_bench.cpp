@@ -17,13 +17,17 @@
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/bytes_model.h"
 #include "renderer/bench/device_limits.h"
+#include "renderer/bench/embree_cast.h"
+#include "renderer/bench/embree_dynamic_scene.h"
 #include "renderer/bench/embree_scene.h"
 #include "renderer/bench/gpu_time_model.h"
 #include "renderer/bench/instanced_meshes.h"
 #include "renderer/plot/csv_table.h"
 #include "renderer/plot/plot.h"
+#include "renderer/trace/scene_upload.h"
 #include "renderer/util/median.h"
 #include "sequences/mesh_input.h"
+#include "sequences/sequence.h"
 
 namespace reel {
 namespace {
@@ -46,40 +50,55 @@ struct ScaleRow {
     std::string builder;
     std::vector<double> ms;
     BuildTimings last;
-    double sah = kNan;  // nan for the embree-scene anchor, whose tree reel cannot read
+    double sah = kNan;  // nan for the Embree scene anchors, whose trees reel cannot read
     double bytes = 0;   // modelled bytes moved per build (gpu only, renderer/bench/bytes_model.h)
     bool valid = false;
     bool has_tree = true;
     std::optional<GpuBuildPrediction> prediction;  // with --gpu-model, for the gpu builder
+    std::vector<double> cast_ms;                   // the scene anchors' primary cast, one per round
+    long long cast_rays = 0;
 };
 
-// One contender of a point: a builder (make_builder) or Embree's own scene build, which has
-// a time and no tree reel can judge (renderer/bench/embree_scene.h).
+// One contender of a point: a builder (make_builder) or one of Embree's own scene builds,
+// which have a time and a tree that Embree casts into but reel cannot judge
+// (renderer/bench/embree_scene.h, renderer/bench/embree_dynamic_scene.h).
 struct Contender {
     std::unique_ptr<Builder> builder;
-    std::unique_ptr<EmbreeScene> scene;
+    std::unique_ptr<EmbreeScene> scene;             // embree-scene: a new scene per build
+    std::unique_ptr<EmbreeDynamicScene> low_scene;  // embree-scene-low: one kept scene
 
-    // One build; its timings (the scene's: wall time of rtcCommitScene).
+    // One build; its timings (the scenes': wall time of their commits).
     BuildTimings build(std::span<const Triangle> tris, Bvh* tree) {
+        BuildTimings t;
         if (scene) {
-            BuildTimings t;
             t.total_ms = scene->build(tris, EmbreeScene::Quality::scene_default);
-            return t;
+        } else if (low_scene) {
+            t.total_ms = low_scene->build(tris);
+        } else {
+            const Bvh bvh = builder->build(tris);
+            if (tree) *tree = bvh;
+            t = builder->last_timings();
         }
-        const Bvh bvh = builder->build(tris);
-        if (tree) *tree = bvh;
-        return builder->last_timings();
+        return t;
+    }
+
+    // The scene anchors' last tree, which the primary rays are cast into; null for builders.
+    RTCScene embree_tree() const {
+        return scene ? scene->scene() : low_scene ? low_scene->scene() : nullptr;
     }
 };
 
 std::string csv_valid(const ScaleRow& row) { return row.has_tree ? (row.valid ? "1" : "0") : ""; }
 
-std::string ratio_text(double r) {
-    if (!std::isfinite(r)) return "-";
+// A ratio or a time of the printed table with its decimals; "-" where there is none.
+std::string number_text(double x, int decimals) {
+    if (!std::isfinite(x)) return "-";
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3f", r);
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
     return buf;
 }
+std::string ratio_text(double r) { return number_text(r, 3); }
+std::string ms_text(double ms) { return number_text(ms, 2); }
 
 }  // namespace
 
@@ -93,13 +112,15 @@ std::vector<std::string> default_bench_builders() {
 
 std::vector<std::string> scale_contender_names() {
     std::vector<std::string> names = builder_names();
-    if (embree_scene_available()) names.push_back(kEmbreeSceneAnchor);
+    if (embree_scene_available())
+        names.insert(names.end(), {kEmbreeSceneAnchor, kEmbreeSceneLowAnchor});
     return names;
 }
 
 std::vector<std::string> default_scale_builders() {
     std::vector<std::string> builders = default_bench_builders();
-    if (embree_scene_available()) builders.push_back(kEmbreeSceneAnchor);
+    if (embree_scene_available())
+        builders.insert(builders.end(), {kEmbreeSceneAnchor, kEmbreeSceneLowAnchor});
     return builders;
 }
 
@@ -126,7 +147,10 @@ const std::vector<std::string>& scale_csv_columns() {
                                                      "bytes_moved",
                                                      "bytes_floor_ms",
                                                      "launch_floor_ms",
-                                                     "ratio_to_floor"};
+                                                     "ratio_to_floor",
+                                                     "ratio_to_embree_scene_low",
+                                                     "cast_ms",
+                                                     "cast_rays"};
     return columns;
 }
 
@@ -178,6 +202,17 @@ ScalePoints scale_points(const ScaleOptions& o) {
     return {std::move(points), std::move(instanced)};
 }
 
+// The primary rays reel's cast would shoot at these triangles (renderer/bench/primary_cast.h
+// through `reel bench trace`): the framing camera, at the options' cast size and spp.
+PrimaryRays anchor_rays(std::span<const Triangle> tris, const ScaleOptions& o) {
+    RenderSettings settings;
+    settings.width = o.cast_width;
+    settings.height = o.cast_height;
+    settings.spp = o.cast_spp;
+    return primary_rays(
+        to_trace_params(framing_camera(tris), settings, 0, static_cast<int>(tris.size())));
+}
+
 // Each builder's rows at one point: the BVH judged (SAH, validity, traffic and the GPU
 // model's prediction), then the timed rounds.
 std::vector<ScaleRow> measure_point(ScalePoint& point, const ScaleOptions& o, ClContext* cl,
@@ -185,11 +220,14 @@ std::vector<ScaleRow> measure_point(ScalePoint& point, const ScaleOptions& o, Cl
     const std::vector<Triangle>& tris = point.triangles;
     std::vector<Contender> contenders;
     std::vector<ScaleRow> point_rows;
+    PrimaryRays rays;  // of the scene anchors' casts, made when the first anchor needs them
     for (const std::string& name : o.builders) {
         if (name == "sweep" && static_cast<long long>(tris.size()) > o.sweep_limit) continue;
         Contender c;
         if (name == kEmbreeSceneAnchor)
             c.scene = std::make_unique<EmbreeScene>();
+        else if (name == kEmbreeSceneLowAnchor)
+            c.low_scene = std::make_unique<EmbreeDynamicScene>();
         else
             c.builder = make_builder(name, BuildSettings{}, cl);
         ScaleRow row;
@@ -198,7 +236,12 @@ std::vector<ScaleRow> measure_point(ScalePoint& point, const ScaleOptions& o, Cl
         row.builder = name;
         row.has_tree = c.builder != nullptr;
         Bvh bvh;
-        c.build(tris, &bvh);  // warm-up, and the BVH we judge
+        c.build(tris, &bvh);  // warm-up (embree-scene-low: its first frame), the BVH we judge
+        if (c.embree_tree()) {
+            if (rays.count() == 0) rays = anchor_rays(tris, o);
+            row.cast_rays = static_cast<long long>(rays.count());
+            embree_cast(c.embree_tree(), rays, o.anchor_threads, nullptr);  // Embree's lazy state
+        }
         contenders.push_back(std::move(c));
         if (row.has_tree) {
             row.sah = sah_cost(bvh, BuildSettings{});
@@ -223,34 +266,43 @@ std::vector<ScaleRow> measure_point(ScalePoint& point, const ScaleOptions& o, Cl
     // Interleaved rounds; in each, a builder's timed build follows an untimed one of its
     // own, so that every builder is timed as a frame loop runs it, its threads awake and
     // its caches its own, not straight after the other builders left it idle for their
-    // turns (which cost PoCL's two threads more than TBB's).
+    // turns (which cost PoCL's two threads more than TBB's). A scene anchor's cast follows
+    // its timed build, into the tree that build made.
     for (int r = 0; r < o.repeat; ++r) {
         for (std::size_t b = 0; b < contenders.size(); ++b) {
             contenders[b].build(tris, nullptr);
             point_rows[b].last = contenders[b].build(tris, nullptr);
             point_rows[b].ms.push_back(point_rows[b].last.total_ms);
+            if (const RTCScene tree = contenders[b].embree_tree())
+                point_rows[b].cast_ms.push_back(embree_cast(tree, rays, o.anchor_threads, nullptr));
         }
     }
     return point_rows;
 }
 
+// The median cast of a scene anchor's row; nan for a builder's.
+double cast_median(const ScaleRow& row) { return row.cast_ms.empty() ? kNan : median(row.cast_ms); }
+
 // One point's rows as lines of the table run_scale_bench prints, each with its ratios to
-// sweep, embree and Embree's scene build at the point.
+// sweep, embree and Embree's scene builds at the point, and the scene anchors' casts.
 void print_point_rows(const std::vector<ScaleRow>& point_rows, const ScalePoint& point) {
-    double sweep_sah = 0, embree_ms = 0, scene_ms = 0;
+    double sweep_sah = 0, embree_ms = 0, scene_ms = 0, low_ms = 0;
     for (const ScaleRow& row : point_rows) {
         if (row.builder == "sweep") sweep_sah = row.sah;
         if (row.builder == "embree") embree_ms = median(row.ms);
         if (row.builder == kEmbreeSceneAnchor) scene_ms = median(row.ms);
+        if (row.builder == kEmbreeSceneLowAnchor) low_ms = median(row.ms);
     }
     for (const ScaleRow& row : point_rows) {
         const double ms = median(row.ms);
-        std::printf("%10d  %-14s %10.2f %10.2f %9.2f %10.3f %9s %9s %9s %6s  %s\n", row.triangles,
-                    row.builder.c_str(), ms, *std::min_element(row.ms.begin(), row.ms.end()),
-                    row.triangles / (ms * 1e3), row.sah,
-                    ratio_text(sweep_sah > 0 ? row.sah / sweep_sah : kNan).c_str(),
+        std::printf("%10d  %-16s %10.2f %10.2f %9.2f %10.3f %9s %9s %9s %9s %8s %6s  %s\n",
+                    row.triangles, row.builder.c_str(), ms,
+                    *std::min_element(row.ms.begin(), row.ms.end()), row.triangles / (ms * 1e3),
+                    row.sah, ratio_text(sweep_sah > 0 ? row.sah / sweep_sah : kNan).c_str(),
                     ratio_text(embree_ms > 0 ? ms / embree_ms : kNan).c_str(),
                     ratio_text(scene_ms > 0 ? ms / scene_ms : kNan).c_str(),
+                    ratio_text(low_ms > 0 ? ms / low_ms : kNan).c_str(),
+                    ms_text(cast_median(row)).c_str(),
                     row.has_tree ? (row.valid ? "yes" : "NO") : "-", point.mesh.c_str());
     }
 }
@@ -270,11 +322,12 @@ void write_scale_outputs(const std::vector<ScaleRow>& rows, const ScaleOptions& 
     else if (!std::filesystem::exists(std::filesystem::path(o.out) / "machine.csv"))
         write_host_machine_csv(o.out);
     CsvTable table(scale_csv_columns());
-    // Ratios against embree, Embree's scene build and sweep on the same point.
-    std::map<const ScalePoint*, double> embree_ms, scene_ms, sweep_sah;
+    // Ratios against embree, Embree's scene builds and sweep on the same point.
+    std::map<const ScalePoint*, double> embree_ms, scene_ms, low_ms, sweep_sah;
     for (const ScaleRow& row : rows) {
         if (row.builder == "embree") embree_ms[row.point] = median(row.ms);
         if (row.builder == kEmbreeSceneAnchor) scene_ms[row.point] = median(row.ms);
+        if (row.builder == kEmbreeSceneLowAnchor) low_ms[row.point] = median(row.ms);
         if (row.builder == "sweep") sweep_sah[row.point] = row.sah;
     }
     for (const ScaleRow& row : rows) {
@@ -283,6 +336,7 @@ void write_scale_outputs(const std::vector<ScaleRow>& rows, const ScaleOptions& 
         const bool has_floor = row.bytes > 0 && floors.total_ms() > 0;
         const auto e = embree_ms.find(row.point);
         const auto es = scene_ms.find(row.point);
+        const auto el = low_ms.find(row.point);
         const auto s = sweep_sah.find(row.point);
         table.add_row(
             {row.point->mesh,
@@ -307,7 +361,10 @@ void write_scale_outputs(const std::vector<ScaleRow>& rows, const ScaleOptions& 
              csv_number(row.bytes),
              csv_number(has_floor ? floors.bytes_ms : kNan),
              csv_number(has_floor ? floors.launch_ms : kNan),
-             csv_number(has_floor ? ms / floors.total_ms() : kNan)});
+             csv_number(has_floor ? ms / floors.total_ms() : kNan),
+             csv_number(el != low_ms.end() && el->second > 0 ? ms / el->second : kNan),
+             csv_number(cast_median(row)),
+             csv_number(row.cast_rays)});
     }
     const std::string path = (std::filesystem::path(o.out) / "scale.csv").string();
     table.write(path);
@@ -338,9 +395,9 @@ void run_scale_bench(const ScaleOptions& o) {
         cl = std::make_unique<ClContext>(DeviceRequest(parse_device_type(o.device), o.platform));
     if (cl && !cl->warning().empty()) std::fprintf(stderr, "warning: %s\n", cl->warning().c_str());
     std::vector<ScaleRow> rows;
-    std::printf("%10s  %-14s %10s %10s %9s %10s %9s %9s %9s %6s  %s\n", "triangles", "builder",
-                "build_ms", "min_ms", "Mtris/s", "sah_cost", "sah/sweep", "t/embree", "t/scene",
-                "valid", "mesh");
+    std::printf("%10s  %-16s %10s %10s %9s %10s %9s %9s %9s %9s %8s %6s  %s\n", "triangles",
+                "builder", "build_ms", "min_ms", "Mtris/s", "sah_cost", "sah/sweep", "t/embree",
+                "t/scene", "t/low", "cast_ms", "valid", "mesh");
     for (ScalePoint& point : points) {
         if (point.source == "procedural") point.triangles = load_triangles(point.spec);
         if (point.source == "instanced")

@@ -5,7 +5,8 @@
 // scene of real meshes instanced at random poses (--instance), and real mesh files, each one
 // point at its own triangle count.
 // Writes scale.csv (with Mtris/s, the ratios to Embree's rtcBuildBVH at HIGH and to its scene
-// build, and the gpu builder's modelled bytes moved), machine.csv and scale.png.
+// builds, the scene anchors' primary casts, and the gpu builder's modelled bytes moved),
+// machine.csv and scale.png.
 
 #include <string>
 #include <vector>
@@ -17,10 +18,18 @@ namespace reel {
 // with Embree.
 std::vector<std::string> default_bench_builders();
 
-// `reel bench scale` also times Embree's own scene build, rtcCommitScene ("embree-scene",
-// renderer/bench/embree_scene.h), the build an Embree user gets: the speed anchor. It has a
-// time and no tree, so its rows have no SAH and no validity. These are every builder's name
-// and the anchor's, and the default list (the anchor after default_bench_builders()).
+// `reel bench scale` also times Embree's own scene builds, the builds an Embree user gets:
+// the speed anchors. "embree-scene" (renderer/bench/embree_scene.h) builds a new scene at the
+// default quality (MEDIUM) per round; "embree-scene-low" (renderer/bench/embree_dynamic_scene.h)
+// is the per-frame loop: one dynamic LOW scene kept across rounds, its vertex buffer rewritten
+// (with the same triangles: every round builds the same frame, as for the builders) and
+// updated before each build, after a warm-up frame. Their trees are Embree's, which reel
+// cannot read, so their rows have no SAH and no validity; instead each round casts the
+// primary rays that reel's cast would shoot at this point (the framing camera of the
+// triangles, cast_width x cast_height at spp cast_spp, as `reel bench trace` frames a scene
+// without a camera) into the tree just built, with rtcIntersect1 on anchor_threads
+// std::threads (renderer/bench/embree_cast.h). These are every builder's name and the
+// anchors', and the default list (the anchors after default_bench_builders()).
 std::vector<std::string> scale_contender_names();
 std::vector<std::string> default_scale_builders();
 
@@ -38,6 +47,9 @@ struct ScaleOptions {
     std::string out;       // folder for scale.csv; none when empty
     // Also predict the gpu builder's builds on this GPU (gpu_time_model.h) into gpu_model.csv.
     std::string gpu_model;
+    // The scene anchors' primary cast: rays and rtcIntersect1's threads, as `reel bench trace`.
+    int cast_width = 640, cast_height = 360, cast_spp = 1;
+    int anchor_threads = 2;
 };
 
 // The columns of scale.csv (the tests pin them). `source` is "procedural", "instanced" or "file";
@@ -45,7 +57,10 @@ struct ScaleOptions {
 // (nan when embree did not run), `ratio_to_embree_scene` over Embree's scene build's;
 // `sah_over_sweep` likewise against the sweep oracle; the
 // gpu rows' floors (bytes_floor_ms, launch_floor_ms, ratio_to_floor) use the device limits
-// measured in the same run (nan on the host builders' rows).
+// measured in the same run (nan on the host builders' rows). Then, after ratio_to_floor:
+// `ratio_to_embree_scene_low`, the build time over embree-scene-low's; `cast_ms`, the median
+// over the rounds of the scene anchors' primary cast into their own tree (nan on the
+// builders' rows), and `cast_rays`, the rays of that cast (0 on the builders' rows).
 const std::vector<std::string>& scale_csv_columns();
 
 // "builtin:NAME[:k=v,...]" with n=`size` added as one more key.

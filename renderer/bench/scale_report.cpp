@@ -7,6 +7,7 @@
 #include "bvh/builder.h"
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/device_limits.h"
+#include "renderer/bench/embree_dynamic_scene.h"
 #include "renderer/bench/embree_scene.h"
 #include "renderer/bench/report_text.h"
 #include "renderer/plot/csv_table.h"
@@ -50,6 +51,9 @@ std::string all_rows_table(const CsvTable& t, double gb_per_s, double launch_us)
     std::vector<std::string> header = {"mesh", "triangles", "builder", "build ms", "Mtris/s"};
     if (t.has_column("ratio_to_embree")) header.push_back("x embree");
     if (t.has_column("ratio_to_embree_scene")) header.push_back("x embree-scene");
+    // Newer files: the ratio to the per-frame LOW scene and the scene anchors' casts.
+    const bool has_low = t.has_column("ratio_to_embree_scene_low");
+    if (has_low) header.insert(header.end(), {"x embree-scene-low", "cast ms"});
     header.push_back("SAH");
     if (t.has_column("sah_over_sweep")) header.push_back("SAH / sweep");
     for (const char* h : {"launches", "levels", "device"}) header.push_back(h);
@@ -65,6 +69,9 @@ std::string all_rows_table(const CsvTable& t, double gb_per_s, double launch_us)
             row.push_back(fixed(t.number(r, "ratio_to_embree"), 3));
         if (t.has_column("ratio_to_embree_scene"))
             row.push_back(fixed(t.number(r, "ratio_to_embree_scene"), 3));
+        if (has_low)
+            row.insert(row.end(), {fixed(t.number(r, "ratio_to_embree_scene_low"), 3),
+                                   fixed(t.number(r, "cast_ms"))});
         row.push_back(fixed(t.number(r, "sah_cost"), 3));
         if (t.has_column("sah_over_sweep")) row.push_back(fixed(t.number(r, "sah_over_sweep"), 4));
         for (const char* c : {"launches", "levels", "device"}) row.push_back(t.cell(r, c));
@@ -104,8 +111,8 @@ std::string side_by_side_table(const CsvTable& t, const std::vector<Point>& poin
     std::vector<std::string> header = {"mesh", "triangles"};
     for (const std::string& b : builders) header.push_back(b + " ms");
     const bool gpu = has(kDeviceBuilder);
-    std::vector<std::string> ratio_to;  // the Embree builds present, the scene build first
-    for (const char* e : {kEmbreeSceneAnchor, "embree", "embree-medium"})
+    std::vector<std::string> ratio_to;  // the Embree builds present, the scene builds first
+    for (const char* e : {kEmbreeSceneLowAnchor, kEmbreeSceneAnchor, "embree", "embree-medium"})
         if (gpu && has(e)) ratio_to.push_back(e);
     std::vector<std::string> sah_of;  // builders whose SAH is set against sweep's
     for (const char* b : {kDeviceBuilder, "embree", "embree-medium"})
@@ -200,8 +207,13 @@ std::string scale_report_section(const std::string& dir, double gb_per_s, double
     s += "Median build time of the repetitions, every builder on the same mesh in interleaved "
          "runs. *embree-scene* is Embree's own scene build (one triangle geometry, "
          "rtcCommitScene at the scene's default quality, every hardware thread): the build an "
-         "Embree user gets, timed only, since reel cannot read its tree. *embree* and "
-         "*embree-medium* are rtcBuildBVH into reel's node layout. *x embree*, *x embree-scene*: "
+         "Embree user gets, timed only, since reel cannot read its tree. *embree-scene-low* is "
+         "the per-frame loop of an Embree user: one dynamic LOW-quality scene kept across "
+         "rounds, its vertex buffer rewritten and updated before each build (rtcCommitGeometry "
+         "and rtcCommitScene timed). *cast ms*: rtcIntersect1 of the framing camera's primary "
+         "rays into a scene anchor's tree. *embree* and "
+         "*embree-medium* are rtcBuildBVH into reel's node layout. *x embree*, *x embree-scene*, "
+         "*x embree-scene-low*: "
          "build time over theirs on the same mesh; *SAH / sweep*: SAH cost over the full-sweep "
          "oracle's (skipped above its size limit).\n\n";
     s += "### Side by side\n\n" + side_by_side_table(t, points);

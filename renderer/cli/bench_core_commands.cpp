@@ -92,8 +92,10 @@ void add_bench_scale_command(CLI::App& bench, int& exit_code) {
         ->delimiter(';');
     scale
         ->add_option("--builders", o->builders,
-                     "builders to compare, and embree-scene: Embree's own scene build "
-                     "(rtcCommitScene), timed only")
+                     "builders to compare, and the Embree scene anchors: embree-scene (a new "
+                     "scene per build, rtcCommitScene at MEDIUM) and embree-scene-low (one "
+                     "dynamic LOW scene kept across rounds, vertices updated per build), "
+                     "each with a primary cast into its tree")
         ->delimiter(',')
         ->check(CLI::IsMember(scale_contender_names()))
         ->capture_default_str();
@@ -103,6 +105,11 @@ void add_bench_scale_command(CLI::App& bench, int& exit_code) {
         ->check(CLI::Range(1, 100))
         ->capture_default_str();
     scale->add_option("--sweep-limit", o->sweep_limit, "skip sweep above this many triangles")
+        ->capture_default_str();
+    scale
+        ->add_option("--anchor-threads", o->anchor_threads,
+                     "std::threads of the Embree scene anchors' rtcIntersect1 cast")
+        ->check(CLI::Range(1, 256))
         ->capture_default_str();
     add_device_options(scale, o->device, o->platform, " for the gpu builder");
     scale->add_option("--out", o->out, "folder to write scale.csv into");

@@ -173,6 +173,41 @@ TEST_F(ReportTest, ScaleSectionSetsBuildersSideBySide) {
     EXPECT_NE(md.find("| bunny.obj | 3674 | gpu | 4.00 | 0.92 | 4.000 |"), std::string::npos) << md;
 }
 
+TEST_F(ReportTest, ScaleSectionSetsGpuBesideBothEmbreeSceneAnchors) {
+    write_machine();
+    ScaleCsv()
+        .row("m", "instanced", "1000000", "gpu", "130", "7.69", "nan", "10", "Test Device")
+        .with("ratio_to_embree_scene", "0.788")
+        .with("ratio_to_embree_scene_low", "3.25")
+        .with("cast_ms", "nan")
+        .row("m", "instanced", "1000000", "embree-scene", "165", "6.06", "nan", "nan", "host")
+        .with("ratio_to_embree_scene", "1")
+        .with("ratio_to_embree_scene_low", "4.125")
+        .with("cast_ms", "16")
+        .with("cast_rays", "230400")
+        .row("m", "instanced", "1000000", "embree-scene-low", "40", "25", "nan", "nan", "host")
+        .with("ratio_to_embree_scene", "0.242")
+        .with("ratio_to_embree_scene_low", "1")
+        .with("cast_ms", "20")
+        .with("cast_rays", "230400")
+        .write(path("scale.csv"));
+    const std::string md = report_markdown(dir_);
+    // gpu / embree-scene-low = 130 / 40, gpu / embree-scene = 130 / 165; the LOW scene first.
+    EXPECT_NE(md.find("| gpu Mtris/s | gpu time / embree-scene-low | gpu time / embree-scene |"),
+              std::string::npos)
+        << md;
+    EXPECT_NE(md.find("| m | 1000000 | 130.00 | 165.00 | 40.00 | 7.69 | 3.25 | 0.79 |"),
+              std::string::npos)
+        << md;
+    // The long table: each row's ratio to the LOW scene, and the anchors' casts.
+    EXPECT_NE(md.find("| x embree-scene | x embree-scene-low | cast ms | SAH |"), std::string::npos)
+        << md;
+    EXPECT_NE(md.find("| m | 1000000 | embree-scene-low | 40.00 | 25.00 | n/a | 0.242 | 1.000 | "
+                      "20.00 |"),
+              std::string::npos)
+        << md;
+}
+
 TEST_F(ReportTest, ScaleSectionSetsThePaperBesideTheNearestGpuPoint) {
     write_machine();
     ScaleCsv()
