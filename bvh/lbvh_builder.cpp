@@ -29,14 +29,14 @@ constexpr int kRadixDigits = 1 << kRadixBits;
 constexpr int kSortPasses = (REEL_LBVH_CODE_BITS + kRadixBits - 1) / kRadixBits;
 static_assert(kSortPasses % 2 == 0, "the sorted pairs must end in pairs[0]");
 
-std::string program_defines(const LbvhLaunchShape& shape) {
-    return "-D REEL_WG_LBVH=" + std::to_string(shape.work_group);
-}
-
 // A hierarchy of n leaves has 2n - 1 nodes.
 std::size_t hierarchy_size(int n) { return 2 * static_cast<std::size_t>(n) - 1; }
 
 }  // namespace
+
+std::string LbvhLaunchShape::defines() const {
+    return "-D REEL_WG_LBVH=" + std::to_string(work_group);
+}
 
 LbvhLaunchShape LbvhLaunchShape::for_device(const DeviceDescription& device) {
     LbvhLaunchShape shape;
@@ -70,7 +70,7 @@ LbvhBuilder::LbvhBuilder(ClContext& cl, const BuildSettings& settings)
 LbvhBuilder::LbvhBuilder(ClContext& cl, const BuildSettings& settings, const LbvhLaunchShape& shape)
     : cl_(cl), settings_(settings), shape_(shape) {
     settings_.validate();
-    const std::string defines = program_defines(shape_);
+    const std::string defines = shape_.defines();
     auto kernel = [&](const char* name) { return cl_.kernel(kProgram, name, defines); };
     kernels_ = {kernel("prim_bounds"),   kernel("reduce_bounds"),   kernel("morton_codes"),
                 kernel("radix_count"),   kernel("radix_offsets"),   kernel("radix_scatter"),

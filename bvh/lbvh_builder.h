@@ -14,6 +14,7 @@
 // (30 code bits plus ceil(log2 n), bvh.max_depth at most); levels past the tree's own
 // depth find no nodes and cost a launch each. See kernels/build/lbvh.cl.
 
+#include <string>
 #include <vector>
 
 #include "bvh/builder.h"
@@ -31,6 +32,8 @@ struct LbvhLaunchShape {
     int groups = 16;
 
     int items() const { return work_group * groups; }
+    // The -D switches of kernels/build/lbvh.cl.
+    std::string defines() const;
     // Two groups per compute unit at least, so that every thread of a CPU device has work.
     static LbvhLaunchShape for_device(const DeviceDescription& device);
 };

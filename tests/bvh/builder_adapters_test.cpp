@@ -60,8 +60,9 @@ TEST(BuilderAdapters, TimingsSayWhereTheBuildRan) {
         EXPECT_EQ(t.on_device, builder_needs_device(name));
         EXPECT_EQ(t.reported_ms(), t.on_device ? t.device_ms : t.total_ms);
         EXPECT_GT(t.reported_ms(), 0.0);
-        // Only a build on the device works level by level there.
-        EXPECT_EQ(builder->last_levels().empty(), !t.on_device);
+        // Only the paper's builder works level by level with a task queue (lbvh's levels are
+        // launched blind and counted on the device).
+        EXPECT_EQ(builder->last_levels().empty(), name != kDeviceBuilder);
     }
 }
 

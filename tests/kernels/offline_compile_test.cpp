@@ -7,13 +7,15 @@
 //  - the builder (kernels/build/gpu_builder.cl): the CPU and the GPU launch shape, for every
 //    bin count from 4 to 64 (the larger of bvh.bins and bvh.top_bins sizes its arrays), and
 //    its tree statistics (kernels/build/tree_stats.cl) in both shapes; and each of its stage
-//    headers on its own;
+//    headers on its own (the Morton-order builder's, kernels/build/lbvh/, too);
+//  - the Morton-order builder (kernels/build/lbvh.cl) in both shapes;
 //  - the Whitted kernel: no feature, every feature alone, all of them, each at max_depth 0
 //    and 6, in both pixel mappings; the ray counter; the 8-wide layout; the bench's cast in
 //    both pixel mappings; the rig's pose kernels with and without normals and UVs.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
@@ -23,6 +25,7 @@
 #include <vector>
 
 #include "bvh/gpu_launch_shape.h"
+#include "bvh/lbvh_builder.h"
 #include "kernels/host/embedded_kernels.h"
 #include "kernels/host/kernel_source.h"
 #include "kernels/shared/build_params.h"
@@ -56,7 +59,8 @@ void expect_all_compile(const std::vector<Variant>& variants) {
     test::ScratchDir dir;
     std::vector<std::string> sources;  // one expanded file per program
     for (const Variant& v : variants) {
-        const std::string name = v.program.substr(v.program.find('/') + 1);
+        std::string name = v.program.substr(v.program.find('/') + 1);
+        std::replace(name.begin(), name.end(), '/', '_');  // build/lbvh/x.h -> lbvh_x.h
         const std::string path = dir / name;
         if (!std::ifstream(path)) test::write_text(path, expand_kernel_source(v.program));
         sources.push_back(path);
@@ -128,6 +132,7 @@ TEST(OfflineCompile, EveryBuilderVariantCompilesForNvidiaAndAmd) {
                                 GpuLaunchShape::for_device(device, bins_max).defines(bins_max)});
         variants.push_back(
             {"build/tree_stats.cl", GpuLaunchShape::for_device(device).tree_stats_defines()});
+        variants.push_back({"build/lbvh.cl", LbvhLaunchShape::for_device(device).defines()});
     }
     expect_all_compile(variants);
 }

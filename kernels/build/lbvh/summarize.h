@@ -12,17 +12,23 @@
 #include "../../shared/sah.h"
 #include "item_range.h"
 
+/* Component by component, not through vload3/vstore3: Oclgrind 21.10 cannot run a kernel in
+ * which those out-of-line built-ins take the fields of an inlined struct (kernels/NOTES.md). */
 REEL_INLINE Aabb summary_box(const LbvhSummary s) {
     Aabb b;
-    b.lo = (f32x4)(vload3(0, s.lo), 0.0f);
-    b.hi = (f32x4)(vload3(0, s.hi), 0.0f);
+    b.lo = (f32x4)(s.lo[0], s.lo[1], s.lo[2], 0.0f);
+    b.hi = (f32x4)(s.hi[0], s.hi[1], s.hi[2], 0.0f);
     return b;
 }
 
 REEL_INLINE LbvhSummary make_summary(const Aabb box, const float cost, const i32 height) {
     LbvhSummary s;
-    vstore3(box.lo.xyz, 0, s.lo);
-    vstore3(box.hi.xyz, 0, s.hi);
+    s.lo[0] = box.lo.x;
+    s.lo[1] = box.lo.y;
+    s.lo[2] = box.lo.z;
+    s.hi[0] = box.hi.x;
+    s.hi[1] = box.hi.y;
+    s.hi[2] = box.hi.z;
     s.cost = cost;
     s.height = height;
     return s;
