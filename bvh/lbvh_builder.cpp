@@ -59,7 +59,8 @@ LbvhBuffers::LbvhBuffers(ClContext& cl, int n, int levels, const LbvhLaunchShape
     this->levels = cl.buffer((levels + 1) * sizeof(LbvhLevel));
     hierarchy = cl.buffer(tree * sizeof(LbvhNode));
     summaries = cl.buffer(tree * sizeof(LbvhSummary));
-    positions = cl.buffer(tree * sizeof(cl_int));
+    sizes = cl.buffer(tree * sizeof(cl_int));
+    placements = cl.buffer(tree * sizeof(cl_int2));
     nodes = cl.buffer(tree * sizeof(BvhNode));
     totals = cl.buffer(sizeof(LbvhTotals));
 }
@@ -72,11 +73,10 @@ LbvhBuilder::LbvhBuilder(ClContext& cl, const BuildSettings& settings, const Lbv
     settings_.validate();
     const std::string defines = shape_.defines();
     auto kernel = [&](const char* name) { return cl_.kernel(kProgram, name, defines); };
-    kernels_ = {kernel("prim_bounds"),   kernel("reduce_bounds"),   kernel("morton_codes"),
-                kernel("radix_count"),   kernel("radix_offsets"),   kernel("radix_scatter"),
-                kernel("lbvh_root"),     kernel("level_count"),     kernel("level_offsets"),
-                kernel("level_write"),   kernel("summarize_level"), kernel("mark_kept"),
-                kernel("visible_count"), kernel("visible_offsets"), kernel("visible_positions"),
+    kernels_ = {kernel("prim_bounds"), kernel("reduce_bounds"),   kernel("morton_codes"),
+                kernel("radix_count"), kernel("radix_offsets"),   kernel("radix_scatter"),
+                kernel("lbvh_root"),   kernel("level_count"),     kernel("level_offsets"),
+                kernel("level_write"), kernel("summarize_level"), kernel("place_level"),
                 kernel("emit_nodes")};
 }
 
@@ -149,7 +149,7 @@ void LbvhBuilder::launch_hierarchy(int n, const BuildParams& params) {
         bind_kernel_args(cl_, k.summarize_level, level, global<const LbvhLevel>(b.levels),
                          global<const LbvhNode>(b.hierarchy), global<const int>(b.ids),
                          global<const Aabb>(b.boxes), global<const Aabb>(b.root_box), params,
-                         global<LbvhSummary>(b.summaries));
+                         global<LbvhSummary>(b.summaries), global<int>(b.sizes));
         launch(k.summarize_level);
     }
 }
@@ -159,23 +159,15 @@ void LbvhBuilder::launch_emit(int n) {
     Kernels& k = kernels_;
     const int levels = level_limit(n);
     for (int level = 0; level < levels; ++level) {
-        bind_kernel_args(cl_, k.mark_kept, level, global<const LbvhLevel>(b.levels),
+        bind_kernel_args(cl_, k.place_level, level, global<const LbvhLevel>(b.levels),
                          global<const LbvhNode>(b.hierarchy),
-                         global<const LbvhSummary>(b.summaries), global<int>(b.positions));
-        launch(k.mark_kept);
+                         global<const LbvhSummary>(b.summaries), global<const int>(b.sizes),
+                         global<cl_int2>(b.placements));
+        launch(k.place_level);
     }
-    bind_kernel_args(cl_, k.visible_count, global<const LbvhTotals>(b.totals),
-                     global<const int>(b.positions), global<int>(b.partials));
-    launch(k.visible_count);
-    bind_kernel_args(cl_, k.visible_offsets, global<int>(b.partials), shape_.items(),
-                     global<LbvhTotals>(b.totals));
-    launch(k.visible_offsets);
-    bind_kernel_args(cl_, k.visible_positions, global<const LbvhTotals>(b.totals),
-                     global<const int>(b.partials), global<int>(b.positions));
-    launch(k.visible_positions);
     bind_kernel_args(cl_, k.emit_nodes, global<const LbvhTotals>(b.totals),
                      global<const LbvhNode>(b.hierarchy), global<const LbvhSummary>(b.summaries),
-                     global<const int>(b.positions), global<BvhNode>(b.nodes));
+                     global<const cl_int2>(b.placements), global<BvhNode>(b.nodes));
     launch(k.emit_nodes);
 }
 
@@ -200,20 +192,19 @@ DeviceBvh LbvhBuilder::build(const DeviceTriangles& input) {
     launch_hierarchy(n, params);
     launch_emit(n);
 
-    // The build's one wait: its totals, the first bad triangle and the root's height.
-    LbvhTotals totals{};
+    // The build's one wait: the first bad triangle, the root's height and its tree's size.
     LbvhSummary root{};
-    cl_int first_bad = 0;
+    cl_int first_bad = 0, nodes = 0;
     check_cl(q.enqueueReadBuffer(buffers_.first_bad, CL_FALSE, 0, sizeof(cl_int), &first_bad),
              "clEnqueueReadBuffer(first_bad)");
     check_cl(q.enqueueReadBuffer(buffers_.summaries, CL_FALSE, 0, sizeof(LbvhSummary), &root),
              "clEnqueueReadBuffer(lbvh root)");
-    check_cl(q.enqueueReadBuffer(buffers_.totals, CL_TRUE, 0, sizeof(LbvhTotals), &totals),
-             "clEnqueueReadBuffer(lbvh totals)");
+    check_cl(q.enqueueReadBuffer(buffers_.sizes, CL_TRUE, 0, sizeof(cl_int), &nodes),
+             "clEnqueueReadBuffer(lbvh tree size)");
     if (first_bad < n)
         throw Error("triangle " + std::to_string(first_bad) +
                     " has a non-finite vertex (nan or inf)");
-    last_.node_count = totals.nodes;
+    last_.node_count = nodes;
 
     for (const cl::Event& e : launches_) timings_.device_ms += event_ms(e);
     timings_.other_ms = timings_.device_ms;

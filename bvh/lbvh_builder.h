@@ -8,8 +8,8 @@
 //  3. the hierarchy top-down, one level per launch triple: each node splits where the
 //     highest differing bit of its codes turns, a run of equal codes in the middle;
 //  4. bottom-up, one launch per level: boxes, and the SAH's choice of where to stop;
-//  5. top-down, one launch per level: the nodes no leaf swallowed; they are written as
-//     BvhNodes, breadth-first.
+//  5. top-down, one launch per level: where each node no leaf swallowed goes, depth-first with
+//     a node's children side by side; then one launch writes them as BvhNodes.
 // Trees are byte-identical run to run. The levels are queued for the deepest a tree can be
 // (30 code bits plus ceil(log2 n), bvh.max_depth at most); levels past the tree's own
 // depth find no nodes and cost a launch each. See kernels/build/lbvh.cl.
@@ -52,7 +52,8 @@ struct LbvhBuffers {
     cl::Buffer levels;                    // LbvhLevel[levels + 1]
     cl::Buffer hierarchy;                 // LbvhNode[2n - 1]
     cl::Buffer summaries;                 // LbvhSummary[2n - 1]
-    cl::Buffer positions;                 // int[2n - 1]
+    cl::Buffer sizes;                     // int[2n - 1]: BvhNodes under each node
+    cl::Buffer placements;                // int2[2n - 1]: (node index, children's index)
     cl::Buffer nodes;                     // BvhNode[2n - 1], the tree
     cl::Buffer totals;                    // LbvhTotals
 
@@ -80,7 +81,7 @@ class LbvhBuilder : public DeviceBuilder {
         cl::Kernel prim_bounds, reduce_bounds, morton_codes;
         cl::Kernel radix_count, radix_offsets, radix_scatter;
         cl::Kernel lbvh_root, level_count, level_offsets, level_write, summarize_level;
-        cl::Kernel mark_kept, visible_count, visible_offsets, visible_positions, emit_nodes;
+        cl::Kernel place_level, emit_nodes;
     };
 
     void launch(const cl::Kernel& kernel);

@@ -7,7 +7,7 @@
  *   lbvh/radix_sort.h      the pairs sorted, four passes
  *   lbvh/hierarchy.h       the hierarchy top-down, one level at a time
  *   lbvh/summarize.h       boxes and SAH leaf decisions bottom-up, one level at a time
- *   lbvh/emit.h            the kept nodes as BvhNodes, breadth-first
+ *   lbvh/emit.h            the kept nodes as BvhNodes, depth-first
  *
  * Every launch has REEL_LBVH_GROUPS groups of REEL_WG_LBVH work-items, whatever its work, so
  * that counts the device computed size nothing on the host and no level waits for the host.
@@ -97,40 +97,21 @@ __kernel REEL_GROUP_SIZE(REEL_WG_LBVH) void level_write(
 __kernel REEL_GROUP_SIZE(REEL_WG_LBVH) void summarize_level(
     const int level, __global const LbvhLevel* levels, __global const LbvhNode* nodes,
     __global const int* ids, __global const Aabb* boxes, __global const Aabb* root_box,
-    const BuildParams params, __global LbvhSummary* summaries) {
-    summarize_level_item(level, levels, nodes, ids, boxes, root_box, params, summaries);
+    const BuildParams params, __global LbvhSummary* summaries, __global int* sizes) {
+    summarize_level_item(level, levels, nodes, ids, boxes, root_box, params, summaries, sizes);
 }
 
-/* The tree (emit.h): per level top-down, then over the whole hierarchy. */
-__kernel REEL_GROUP_SIZE(REEL_WG_LBVH) void mark_kept(const int level,
-                                                      __global const LbvhLevel* levels,
-                                                      __global const LbvhNode* nodes,
-                                                      __global const LbvhSummary* summaries,
-                                                      __global int* positions) {
-    mark_kept_item(level, levels, nodes, summaries, positions);
-}
-
-__kernel REEL_GROUP_SIZE(REEL_WG_LBVH) void visible_count(__global const LbvhTotals* totals,
-                                                          __global const int* positions,
-                                                          __global int* partials) {
-    visible_count_item(totals, positions, partials);
-}
-
-__kernel REEL_GROUP_SIZE(REEL_WG_LBVH) void visible_offsets(__global int* partials, const int items,
-                                                            __global LbvhTotals* totals) {
-    visible_offsets_item(partials, items, totals);
-}
-
-__kernel REEL_GROUP_SIZE(REEL_WG_LBVH) void visible_positions(__global const LbvhTotals* totals,
-                                                              __global const int* partials,
-                                                              __global int* positions) {
-    visible_positions_item(totals, partials, positions);
+/* The tree (emit.h): placed per level top-down, then written at once. */
+__kernel REEL_GROUP_SIZE(REEL_WG_LBVH) void place_level(
+    const int level, __global const LbvhLevel* levels, __global const LbvhNode* nodes,
+    __global const LbvhSummary* summaries, __global const int* sizes, __global int2* placements) {
+    place_level_item(level, levels, nodes, summaries, sizes, placements);
 }
 
 __kernel REEL_GROUP_SIZE(REEL_WG_LBVH) void emit_nodes(__global const LbvhTotals* totals,
                                                        __global const LbvhNode* nodes,
                                                        __global const LbvhSummary* summaries,
-                                                       __global const int* positions,
+                                                       __global const int2* placements,
                                                        __global BvhNode* out) {
-    emit_nodes_item(totals, nodes, summaries, positions, out);
+    emit_nodes_item(totals, nodes, summaries, placements, out);
 }

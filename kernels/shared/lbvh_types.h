@@ -31,11 +31,10 @@ typedef struct LbvhSummary {
     i32 height;
 } LbvhSummary;
 
-/* What the whole build counted: hierarchy nodes written and BvhNodes emitted. */
+/* What the whole build counted: the hierarchy nodes written. */
 typedef struct LbvhTotals {
     i32 hierarchy_nodes;
-    i32 nodes;
-    i32 pad0, pad1;
+    i32 pad0, pad1, pad2;
 } LbvhTotals;
 
 REEL_STATIC_ASSERT(sizeof(LbvhNode) == 16, lbvh_node_is_16_bytes);

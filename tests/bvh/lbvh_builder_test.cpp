@@ -59,6 +59,28 @@ TEST(LbvhBuilder, TinyInputs) {
     }
 }
 
+// Nodes are numbered depth-first with the left child first and a node's children side by side,
+// so a walk in that order meets the inner nodes' pairs in increasing order, and every node is
+// reached.
+TEST(LbvhBuilder, NodesAreNumberedDepthFirst) {
+    const std::vector<Triangle> tris = random_triangles(5000, 31);
+    const Bvh bvh = expect_valid(tris);
+    std::vector<int> stack = {0};
+    int last_pair = 0, inner = 0;
+    while (!stack.empty()) {
+        const BvhNode& n = bvh.nodes.at(stack.back());
+        stack.pop_back();
+        if (n.count > 0) continue;
+        ++inner;
+        EXPECT_EQ(n.left_or_first, last_pair + 1) << "pairs follow the depth-first order";
+        last_pair = n.left_or_first + 1;
+        stack.push_back(n.left_or_first + 1);
+        stack.push_back(n.left_or_first);
+    }
+    EXPECT_GT(inner, 100);
+    EXPECT_EQ(static_cast<std::size_t>(2 * inner + 1), bvh.nodes.size());
+}
+
 TEST(LbvhBuilder, SameInputGivesByteIdenticalBvh) {
     const std::vector<Triangle> tris = random_triangles(30000, 4);
     DownloadingBuilder builder = lbvh();

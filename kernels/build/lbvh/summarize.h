@@ -56,19 +56,24 @@ REEL_INLINE LbvhSummary summarize_inner(const LbvhNode node, const LbvhSummary l
     return make_summary(box, split_cost, 1 + max(left.height, right.height));
 }
 
+/* sizes[i]: the BvhNodes the subtree of node i is emitted as (1 for a leaf), which place the
+ * subtrees depth-first (emit.h). */
 REEL_INLINE void summarize_level_item(const i32 level, __global const LbvhLevel* levels,
                                       __global const LbvhNode* nodes, __global const i32* ids,
                                       __global const Aabb* boxes, __global const Aabb* root_box,
-                                      const BuildParams params, __global LbvhSummary* summaries) {
+                                      const BuildParams params, __global LbvhSummary* summaries,
+                                      __global i32* sizes) {
     const LbvhLevel lv = levels[level];
     const float inv_extent = inverse_largest_extent(*root_box);
     const ItemRange r = item_range(lv.start, lv.count);
     for (i32 i = r.begin; i < r.end; ++i) {
         const LbvhNode node = nodes[i];
-        summaries[i] = node.child < 0
-                           ? summarize_leaf(node, ids, boxes, inv_extent, params)
-                           : summarize_inner(node, summaries[node.child], summaries[node.child + 1],
-                                             inv_extent, params);
+        const LbvhSummary s = node.child < 0
+                                  ? summarize_leaf(node, ids, boxes, inv_extent, params)
+                                  : summarize_inner(node, summaries[node.child],
+                                                    summaries[node.child + 1], inv_extent, params);
+        summaries[i] = s;
+        sizes[i] = s.height == 0 ? 1 : 1 + sizes[node.child] + sizes[node.child + 1];
     }
 }
 
