@@ -6,6 +6,7 @@ add_library(reel_bvh STATIC
     builder.cpp
     builder_adapters.cpp
     device_bvh.cpp
+    device_tree_stats.cpp
     gpu_build_buffers.cpp
     gpu_build_kernels.cpp
     gpu_builder.cpp

@@ -66,11 +66,6 @@ struct TreeBuffers {
     cl::Buffer nodes, node_aux, out_indices, totals;
 };
 
-// tree_stats.cl's per-group partials, where the device has cl_khr_fp64.
-struct TreeStatsBuffers {
-    cl::Buffer sah_partials, count_partials;
-};
-
 struct GpuBuildBuffers {
     GpuBuildCapacity capacity;
     BoundsBuffers bounds;

@@ -22,8 +22,6 @@ GpuLaunchShape shape_for(const ClContext& cl, const BuildSettings& settings) {
     return shape;
 }
 
-constexpr const char* kStatsProgram = "build/tree_stats.cl";
-
 [[noreturn]] void no_binding(const char* where, GpuKernel kernel) {
     throw InternalError(std::string("gpu builder: no ") + where + " binding for " +
                         gpu_kernel_name(kernel));
@@ -45,13 +43,8 @@ GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings, const GpuLa
     : cl_(cl),
       settings_((settings.validate(), settings)),
       shape_(shape),
-      kernels_(cl, program_defines(settings_, shape)) {
-    if (cl_.device_description().fp64) {
-        tree_stats_ = cl_.kernel(kStatsProgram, "tree_stats", shape_.tree_stats_defines());
-        stats_buffers_.sah_partials = cl_.buffer(shape_.bounds_groups * sizeof(double));
-        stats_buffers_.count_partials = cl_.buffer(shape_.bounds_groups * sizeof(cl_int4));
-    }
-}
+      kernels_(cl, program_defines(settings_, shape)),
+      stats_(cl, shape.bounds_groups, shape.wg_plan, shape.tree_stats_defines()) {}
 
 void GpuBuilder::reserve(int n) {
     if (n <= buffers_.capacity.triangles) return;
@@ -269,40 +262,7 @@ DeviceBvh GpuBuilder::build_levels(const cl::Buffer& triangles, int n) {
             n};
 }
 
-TreeStats GpuBuilder::last_tree_stats() {
-    TreeStats s;
-    if (last_.node_count == 0) return s;
-    if (!tree_stats_()) {
-        s = tree_stats(download(cl_, last_, BvhParts::nodes), settings_);
-        return s;
-    }
-    const int groups = shape_.bounds_groups;
-    const int per_group = static_cast<int>(ceil_div(last_.node_count, groups));
-    bind_kernel_args(cl_, tree_stats_, last_.node_count, per_group,
-                     global<const BvhNode>(last_.nodes), settings_.k_traversal,
-                     settings_.k_intersect, global<double>(stats_buffers_.sah_partials),
-                     global<cl_int4>(stats_buffers_.count_partials));
-    launch_kernel(cl_.queue(), tree_stats_, std::size_t(groups) * shape_.wg_plan, shape_.wg_plan);
-    std::vector<double> sah(groups);
-    std::vector<cl_int4> counts(groups);
-    auto& q = cl_.queue();
-    check_cl(q.enqueueReadBuffer(stats_buffers_.sah_partials, CL_FALSE, 0, groups * sizeof(double),
-                                 sah.data()),
-             "clEnqueueReadBuffer(tree stats)");
-    check_cl(q.enqueueReadBuffer(stats_buffers_.count_partials, CL_TRUE, 0,
-                                 groups * sizeof(cl_int4), counts.data()),
-             "clEnqueueReadBuffer(tree stats)");
-    s.nodes = last_.node_count;
-    s.max_depth = last_max_depth_;
-    for (int g = 0; g < groups; ++g) {  // in group order: the same bits every time
-        s.sah_cost += sah[g];
-        s.leaves += counts[g].s[0];
-        s.triangles += counts[g].s[1];
-        s.max_leaf_tris = std::max(s.max_leaf_tris, static_cast<int>(counts[g].s[2]));
-    }
-    s.avg_leaf_tris = s.leaves > 0 ? static_cast<double>(s.triangles) / s.leaves : 0.0;
-    return s;
-}
+TreeStats GpuBuilder::last_tree_stats() { return stats_.of(last_, settings_, last_max_depth_); }
 
 void GpuBuilder::collect_timings() {
     // Where each launch's time is counted, by BuildStage and by LaunchKind (in their order).

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bvh/builder.h"
+#include "bvh/device_tree_stats.h"
 #include "bvh/gpu_build_buffers.h"
 #include "bvh/gpu_build_kernels.h"
 #include "bvh/gpu_launch_plan.h"
@@ -70,8 +71,7 @@ class GpuBuilder : public DeviceBuilder {
     BuildSettings settings_;
     GpuLaunchShape shape_;
     GpuBuildKernels kernels_;
-    cl::Kernel tree_stats_;  // null without cl_khr_fp64
-    TreeStatsBuffers stats_buffers_;
+    DeviceTreeStats stats_;
 
     // Sized for the largest frame so far, never per level.
     GpuBuildBuffers buffers_;

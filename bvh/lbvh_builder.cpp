@@ -69,7 +69,11 @@ LbvhBuilder::LbvhBuilder(ClContext& cl, const BuildSettings& settings)
     : LbvhBuilder(cl, settings, LbvhLaunchShape::for_device(cl.device_description())) {}
 
 LbvhBuilder::LbvhBuilder(ClContext& cl, const BuildSettings& settings, const LbvhLaunchShape& shape)
-    : cl_(cl), settings_(settings), shape_(shape) {
+    : cl_(cl),
+      settings_(settings),
+      shape_(shape),
+      stats_(cl, shape.groups, shape.work_group,
+             "-D REEL_WG_STATS=" + std::to_string(shape.work_group)) {
     settings_.validate();
     const std::string defines = shape_.defines();
     auto kernel = [&](const char* name) { return cl_.kernel(kProgram, name, defines); };
@@ -179,6 +183,7 @@ DeviceBvh LbvhBuilder::build(const DeviceTriangles& input) {
     timings_.on_device = true;
     if (n > buffers_.triangles) buffers_ = LbvhBuffers(cl_, n, level_limit(n), shape_);
     last_ = {buffers_.nodes, buffers_.ids, 0, n};
+    last_depth_ = 0;
     if (n == 0) return last_;
 
     auto& q = cl_.queue();
@@ -205,6 +210,7 @@ DeviceBvh LbvhBuilder::build(const DeviceTriangles& input) {
         throw Error("triangle " + std::to_string(first_bad) +
                     " has a non-finite vertex (nan or inf)");
     last_.node_count = nodes;
+    last_depth_ = root.height;
 
     for (const cl::Event& e : launches_) timings_.device_ms += event_ms(e);
     timings_.other_ms = timings_.device_ms;
@@ -215,9 +221,6 @@ DeviceBvh LbvhBuilder::build(const DeviceTriangles& input) {
     return last_;
 }
 
-TreeStats LbvhBuilder::last_tree_stats() {
-    if (last_.node_count == 0) return {};
-    return tree_stats(download(cl_, last_, BvhParts::nodes), settings_);
-}
+TreeStats LbvhBuilder::last_tree_stats() { return stats_.of(last_, settings_, last_depth_); }
 
 }  // namespace reel

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "bvh/builder.h"
+#include "bvh/device_tree_stats.h"
 #include "kernels/host/context.h"
 #include "kernels/shared/lbvh_types.h"
 
@@ -69,7 +70,7 @@ class LbvhBuilder : public DeviceBuilder {
     const char* name() const override { return kLbvhBuilder; }
     // Builds over the triangles in triangles.buffer (the host copy is not read).
     DeviceBvh build(const DeviceTriangles& triangles) override;
-    // From the downloaded nodes.
+    // Reduced on the device where it can (bvh/device_tree_stats.h).
     TreeStats last_tree_stats() override;
 
     // The levels a build over n > 0 triangles queues: one past the deepest split it can make.
@@ -96,7 +97,9 @@ class LbvhBuilder : public DeviceBuilder {
     Kernels kernels_;
     LbvhBuffers buffers_;
     std::vector<cl::Event> launches_;
+    DeviceTreeStats stats_;
     DeviceBvh last_;
+    int last_depth_ = 0;  // the last tree's deepest node: its root's height
 };
 
 }  // namespace reel

@@ -14,6 +14,7 @@
 #include "bvh/sweep_builder.h"
 #include "bvh/tree_stats.h"
 #include "bvh/validate.h"
+#include "kernels/host/growing_buffer.h"
 #include "tests/bvh/device_builder_fixtures.h"
 #include "tests/support/error_text.h"
 #include "tests/support/random_triangles.h"
@@ -181,6 +182,30 @@ TEST(LbvhBuilder, SahWithinBoundOfSweep) {
         const double cost = sah_cost(expect_valid(tris, settings), settings);
         EXPECT_LE(cost, 1.5 * sweep);
         EXPECT_GE(cost, sweep * 0.98) << "sweep is the better tree";
+    }
+}
+
+// The statistics reduced on the device (with the root's height as the depth) equal the host's
+// over the downloaded tree, the SAH cost but for the order of its sum.
+TEST(LbvhBuilder, TreeStatisticsOnTheDeviceMatchTheHost) {
+    for (const auto& tris : {random_triangles(20000, 41), random_triangles(3, 42),
+                             std::vector<Triangle>(3000, tri_at(1, 2, 3, 0))}) {
+        const BuildSettings settings;
+        LbvhBuilder builder(shared_context(), settings);
+        GrowingBuffer buffer;
+        DeviceTriangles input;
+        input.buffer = buffer.upload(shared_context(), tris.data(), tris.size() * sizeof(Triangle),
+                                     "test triangles");
+        input.count = static_cast<int>(tris.size());
+        const DeviceBvh built = builder.build(input);
+        const TreeStats device = builder.last_tree_stats();
+        const TreeStats host = tree_stats(download(shared_context(), built), settings);
+        EXPECT_EQ(device.nodes, host.nodes);
+        EXPECT_EQ(device.leaves, host.leaves);
+        EXPECT_EQ(device.triangles, static_cast<int>(tris.size()));
+        EXPECT_EQ(device.max_depth, host.max_depth);
+        EXPECT_EQ(device.max_leaf_tris, host.max_leaf_tris);
+        EXPECT_NEAR(device.sah_cost, host.sah_cost, 1e-12 * host.sah_cost);
     }
 }
 
