@@ -56,6 +56,7 @@ void copy_work_stats(const FrameWork& work, FrameStats& s) {
     s.build_split_ms = work.build_split_ms;
     s.build_partition_ms = work.build_partition_ms;
     s.upload_bytes = work.upload_bytes;
+    s.builder = work.builder;
     s.trace_ms = work.trace_ms;
     s.primary_rays = work.primary_rays;
     s.shadow_rays = work.shadow_rays;

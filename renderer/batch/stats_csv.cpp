@@ -32,7 +32,8 @@ const std::vector<std::string>& stats_csv_columns() {
         "total_ms",        "rays",           "mrays_per_s",        "sah_cost",    "nodes",
         "leaves",          "max_depth",      "max_leaf_tris",      "device",      "build_large_ms",
         "build_medium_ms", "build_small_ms", "primary_rays",       "shadow_rays", "secondary_rays",
-        "build_bin_ms",    "build_split_ms", "build_partition_ms", "pose_ms",     "upload_bytes"};
+        "build_bin_ms",    "build_split_ms", "build_partition_ms", "pose_ms",     "upload_bytes",
+        "builder"};
     return columns;
 }
 
@@ -70,7 +71,8 @@ std::string row_of(const FrameStats& s, bool with_total_ms) {
         format("%.3f", s.build_split_ms),
         format("%.3f", s.build_partition_ms),
         format("%.3f", s.pose_ms),
-        std::to_string(s.upload_bytes)};
+        std::to_string(s.upload_bytes),
+        csv_cell(s.builder)};
     std::string row;
     for (const std::string& f : fields) row += (row.empty() ? "" : ",") + f;
     return row;

@@ -34,10 +34,11 @@ struct FrameStats {
     // Host->device bytes of the frame: its triangles and attributes, or only the rig pose,
     // plus materials, lights and textures when they changed.
     long long upload_bytes = 0;
+    std::string builder;  // the BVH builder that built the frame's tree (bvh.builder's name)
 };
 
 // The column names in order: DESIGN.md's required columns, the per-stage build columns, the
-// ray counts by kind, the per-kernel-kind build columns, then pose_ms and upload_bytes.
+// ray counts by kind, the per-kernel-kind build columns, then pose_ms, upload_bytes and builder.
 const std::vector<std::string>& stats_csv_columns();
 std::string stats_csv_header();               // the columns joined by commas, no newline
 std::string to_csv_row(const FrameStats& s);  // no newline; text fields quoted as RFC 4180 needs

@@ -81,7 +81,8 @@ struct Job {
     JobCamera camera;
     RenderSettings render;      // image.{width,height,spp} and render.{max_depth,...}
     std::vector<Light> lights;  // added to the scene's own lights; cone angles in radians
-    std::string builder = default_frame_builder();  // bvh.builder: gpu, or a host reference builder
+    std::string builder = default_frame_builder();  // bvh.builder: gpu, lbvh, or a host reference
+                                                    // builder
     BuildSettings bvh;
     DeviceRequest device;  // device.type, device.platform
     JobOutput output;

@@ -38,6 +38,7 @@ struct FrameRenderer::Devices {
         if (!rig) input.host = scene.triangles;
         const DeviceBvh bvh = builder->build(input);
         const BuildTimings& t = builder->last_timings();
+        out.builder = builder->name();
         out.build_ms = t.reported_ms();
         out.build_large_ms = t.large_ms;
         out.build_medium_ms = t.medium_ms;

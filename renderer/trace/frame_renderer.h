@@ -48,7 +48,8 @@ class RenderDevice {
 // frame's stats.csv row (renderer/batch/stats_csv.h names each column).
 struct FrameWork {
     Image image;
-    TreeStats tree;  // of the frame's BVH: the builder's last_tree_stats()
+    std::string builder;  // the name of the builder that built the frame's BVH
+    TreeStats tree;       // of the frame's BVH: the builder's last_tree_stats()
     int triangles = 0;
     long long upload_bytes = 0;  // host->device, the rig's static arrays included in frame 1
     double pose_ms = 0;          // posing the rig on the device; 0 for host geometry

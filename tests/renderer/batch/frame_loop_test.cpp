@@ -115,6 +115,7 @@ TEST(FrameLoop, RendersDemoFramesThenResumesOnlyWhatIsMissing) {
     EXPECT_GT(std::stod(f0[8]), 0.0);       // sah_cost
     EXPECT_GT(std::stoi(f0[9]), 1);         // nodes
     EXPECT_GT(std::stoi(f0[12]), 0);        // max_leaf_tris
+    EXPECT_EQ(f0.back(), job.builder);      // builder
     EXPECT_EQ(fields(rows[2])[0], "1");
 
     // Without --overwrite or --resume, existing frames stop the render before it starts.

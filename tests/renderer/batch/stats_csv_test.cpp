@@ -48,7 +48,8 @@ FrameStats stats_of(int frame) {
             .shadow_rays = 150,
             .secondary_rays = 50,
             .pose_ms = 0.375,
-            .upload_bytes = 4096};
+            .upload_bytes = 4096,
+            .builder = "lbvh"};
 }
 
 TEST(StatsCsv, HeaderHasTheDesignColumnsFirst) {
@@ -56,13 +57,13 @@ TEST(StatsCsv, HeaderHasTheDesignColumnsFirst) {
               "frame,time_s,triangles,build_ms,trace_ms,total_ms,rays,mrays_per_s,sah_cost,nodes,"
               "leaves,max_depth,max_leaf_tris,device,build_large_ms,build_medium_ms,"
               "build_small_ms,primary_rays,shadow_rays,secondary_rays,build_bin_ms,"
-              "build_split_ms,build_partition_ms,pose_ms,upload_bytes");
+              "build_split_ms,build_partition_ms,pose_ms,upload_bytes,builder");
 }
 
 TEST(StatsCsv, RowsAreFormattedAndQuoted) {
     EXPECT_EQ(to_csv_row(stats_of(3)),
               "3,0.125,1003,1.500,20.250,30.000,300,0.015,12.500000,501,251,17,4,cpu,0.500,0.250,"
-              "0.750,100,150,50,0.125,0.062,1.250,0.375,4096");
+              "0.750,100,150,50,0.125,0.062,1.250,0.375,4096,lbvh");
     FrameStats s = stats_of(0);
     s.device = "GPU \"X\", rev 2";
     const std::string row = to_csv_row(s);
@@ -156,11 +157,11 @@ TEST(StatsCsv, StoredRowIsTheRowWithTotalMsEmpty) {
 }
 
 TEST(StatsCsv, RowsOfOtherColumnsAreMigratedByName) {
-    // An older reel's file: no pose_ms and upload_bytes, and the device before nodes.
+    // An older reel's file: no pose_ms, upload_bytes and builder, and the device before nodes.
     const std::string old_columns = "frame,time_s,device,nodes,retired_column";
     std::vector<std::string> dropped;
     EXPECT_EQ(migrate_csv_row("5,0.2,\"GPU, X\",77,9", old_columns, &dropped),
-              "5,0.2,,,,,,,,77,,,,\"GPU, X\",,,,,,,,,,,");
+              "5,0.2,,,,,,,,77,,,,\"GPU, X\",,,,,,,,,,,,");
     EXPECT_EQ(dropped, std::vector<std::string>{"retired_column"});
 
     ScratchDir dir;
