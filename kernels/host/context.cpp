@@ -240,16 +240,29 @@ const cl::Program& ClContext::program(const std::string& path, const std::string
     const std::string key = path + "\n" + options;
     if (auto it = programs_.find(key); it != programs_.end()) return it->second;
 
-    const std::string source = expand_kernel_source(path);
+    return build_program(key, "kernel " + path, expand_kernel_source(path), options);
+}
+
+const cl::Program& ClContext::program_from_source(const std::string& name,
+                                                  const std::string& source,
+                                                  const std::string& defines) {
+    const std::string options = build_options(defines);
+    const std::string key = "(" + name + ")\n" + options;
+    if (auto it = programs_.find(key); it != programs_.end()) return it->second;
+    return build_program(key, name, source, options);
+}
+
+const cl::Program& ClContext::build_program(const std::string& key, const std::string& what,
+                                            const std::string& source, const std::string& options) {
     cl_int status = CL_SUCCESS;
     cl::Program program(context_, source, false, &status);
-    check_cl(status, "clCreateProgramWithSource(" + path + ")");
+    check_cl(status, "clCreateProgramWithSource(" + what + ")");
     status = program.build(std::vector<cl::Device>{entry_.device}, options.c_str());
     if (status != CL_SUCCESS) {
         std::string log;
         program.getBuildInfo(entry_.device, CL_PROGRAM_BUILD_LOG, &log);
         while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
-        throw ClBuildError("kernel " + path + " failed to compile (" + cl_error_name(status) +
+        throw ClBuildError(what + " failed to compile (" + cl_error_name(status) +
                            ", options: " + options + "); build log:\n" + log);
     }
     return programs_.emplace(key, std::move(program)).first->second;

@@ -69,6 +69,11 @@ class ClContext {
     // rounded divide where the device has it) plus `defines`; cached per (path, defines).
     // Throws ClBuildError with the compiler's full log when the source does not compile.
     const cl::Program& program(const std::string& path, const std::string& defines = "");
+    // A program of `source` that lives outside kernels/ (a probe of the device, not of reel),
+    // built and cached the same way under `name`, so that its kernels' arguments are checked
+    // like the others'.
+    const cl::Program& program_from_source(const std::string& name, const std::string& source,
+                                           const std::string& defines = "");
     cl::Kernel kernel(const std::string& path, const std::string& name,
                       const std::string& defines = "");
 
@@ -94,6 +99,9 @@ class ClContext {
     // The huge-page size of x86-64 Linux; see buffer().
     static constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
     cl::Buffer huge_page_buffer(std::size_t bytes, cl_mem_flags flags);
+    // Builds `source` with `options` and caches it under `key`; `what` names it in errors.
+    const cl::Program& build_program(const std::string& key, const std::string& what,
+                                     const std::string& source, const std::string& options);
 
     ClDeviceEntry entry_;
     bool huge_pages_ = false;
@@ -104,20 +112,6 @@ class ClContext {
     bool check_kernel_args_ = false;
     std::set<std::string> checked_kernels_;
 };
-
-// Sets every argument of `kernel` in order, naming the kernel and argument on failure.
-template <typename... Args>
-void set_kernel_args(cl::Kernel& kernel, const Args&... args) {
-    cl_uint index = 0;
-    auto set_one = [&](const auto& arg) {
-        const cl_int status = kernel.setArg(index, arg);
-        if (status != CL_SUCCESS)
-            check_cl(status, "clSetKernelArg(" + kernel.getInfo<CL_KERNEL_FUNCTION_NAME>() +
-                                 ", arg " + std::to_string(index) + ")");
-        ++index;
-    };
-    (set_one(args), ...);
-}
 
 // Enqueues a 1-D launch of `global` work-items (rounded up to a multiple of `local`; the
 // kernel guards its tail) with an explicit local size, since PoCL JIT-compiles once per

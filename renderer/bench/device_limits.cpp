@@ -7,14 +7,14 @@
 #include <limits>
 
 #include "kernels/host/context.h"
-#include "kernels/host/error.h"
+#include "kernels/host/kernel_args.h"
 
 namespace reel {
 namespace {
 
 // Kept out of kernels/ on purpose: it measures the device, not reel. REEL_STRIDED picks the
 // GPU's coalesced grid-stride loop; CPUs (PoCL) get a contiguous chunk per work-item, which
-// is 3-9x faster there (POCL_NOTES.md).
+// is much faster there (kernels/NOTES.md).
 constexpr const char* kSource = R"CL(
 __kernel void copy_float4(__global const float4* src, __global float4* dst, const int n,
                           const int per) {
@@ -42,11 +42,8 @@ DeviceLimits measure_device_limits(ClContext& cl, std::size_t bytes) {
     const DeviceDescription& d = cl.device_description();
     if (d.max_alloc_bytes > 0) bytes = std::min<std::size_t>(bytes, d.max_alloc_bytes / 2);
     bytes = std::max<std::size_t>(bytes / 16, 1) * 16;
-    cl::Program program(cl.context(), std::string(kSource));
-    const std::string options = d.is_gpu ? "-D REEL_STRIDED" : "";
-    if (program.build({cl.device()}, options.c_str()) != CL_SUCCESS)
-        throw Error("the bandwidth probe kernel does not build: " +
-                    program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(cl.device()));
+    const cl::Program& program =
+        cl.program_from_source("device limits probe", kSource, d.is_gpu ? "-D REEL_STRIDED" : "");
     cl::Kernel copy(program, "copy_float4"), empty(program, "empty");
     cl::Buffer src = cl.buffer(bytes), dst = cl.buffer(bytes);
     auto& q = cl.queue();
@@ -62,7 +59,7 @@ DeviceLimits measure_device_limits(ClContext& cl, std::size_t bytes) {
                                    : std::max<std::size_t>(8 * std::max(1u, d.compute_units), 1);
     const std::size_t items = groups * local;
     const int per = static_cast<int>((n + items - 1) / items);
-    set_kernel_args(copy, src, dst, n, per);
+    bind_kernel_args(cl, copy, global<const cl_float4>(src), global<cl_float4>(dst), n, per);
     DeviceLimits limits;
     limits.copy_bytes = bytes;
     double best_ms = 0;
@@ -74,7 +71,7 @@ DeviceLimits measure_device_limits(ClContext& cl, std::size_t bytes) {
     }
     limits.copy_gb_per_s = best_ms > 0 ? 2.0 * bytes / (best_ms * 1e6) : 0;
 
-    set_kernel_args(empty, src);
+    bind_kernel_args(cl, empty, global<int>(src));
     launch_kernel(q, empty, local, local);
     check_cl(q.finish(), "clFinish(launch probe)");
     auto start = std::chrono::steady_clock::now();

@@ -7,14 +7,15 @@
 
 #include "kernels/host/context.h"
 #include "kernels/host/error.h"
+#include "kernels/host/kernel_args.h"
 
 int main() {
     try {
-        reel::ClContext cl;
+        reel::ClContext cl({}, reel::KernelArgChecks::on);
         constexpr std::size_t kItems = 64;
         cl::Kernel probe = cl.kernel("test/race_probe.cl", "race_probe");
         cl::Buffer out = cl.buffer(kItems * sizeof(cl_int));
-        reel::set_kernel_args(probe, out);
+        reel::bind_kernel_args(cl, probe, reel::global<cl_int>(out));
         reel::launch_kernel(cl.queue(), probe, kItems, kItems);
         std::vector<cl_int> seen(kItems);
         reel::check_cl(

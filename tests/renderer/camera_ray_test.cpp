@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "kernels/host/kernel_args.h"
 #include "renderer/trace/scene_upload.h"
 #include "tests/support/renderer_fixtures.h"
 
@@ -17,7 +18,7 @@ namespace {
 
 // Mismatching rays over every span and sample of a width x height image at spp.
 int mismatches(const Camera& camera, int width, int height, int spp) {
-    ClContext& cl = test::shared_context();
+    static ClContext cl(DeviceType::any, KernelArgChecks::on);
     RenderSettings settings;
     settings.width = width;
     settings.height = height;
@@ -27,7 +28,7 @@ int mismatches(const Camera& camera, int width, int height, int spp) {
     const int items = spans * params.samples_x * params.samples_y;
     cl::Kernel probe = cl.kernel("test/camera_probe.cl", "camera_probe");
     cl::Buffer out = cl.buffer(items * sizeof(cl_int));
-    set_kernel_args(probe, params, out);
+    bind_kernel_args(cl, probe, params, global<cl_int>(out));
     launch_kernel(cl.queue(), probe, items, 1);
     std::vector<cl_int> bad(items);
     check_cl(cl.queue().enqueueReadBuffer(out, CL_TRUE, 0, items * sizeof(cl_int), bad.data()),

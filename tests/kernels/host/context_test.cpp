@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "kernels/host/kernel_args.h"
 #include "kernels/shared/aabb.h"
 #include "kernels/shared/build_params.h"
 #include "kernels/shared/build_types.h"
@@ -29,10 +30,10 @@ TEST(ClContext, OpensTheChosenDeviceWithAProfilingQueue) {
 }
 
 TEST(ClContext, SharedStructLayoutsMatchTheHost) {
-    ClContext cl(DeviceType::any);
+    ClContext cl(DeviceType::any, KernelArgChecks::on);
     cl::Kernel probe = cl.kernel("test/layout_probe.cl", "layout_probe");
     cl::Buffer out = cl.buffer(64 * sizeof(int));
-    set_kernel_args(probe, out);
+    bind_kernel_args(cl, probe, global<int>(out));
     launch_kernel(cl.queue(), probe, 1, 1);
     std::vector<int> device(64);
     check_cl(cl.queue().enqueueReadBuffer(out, CL_TRUE, 0, 64 * sizeof(int), device.data()),
@@ -57,6 +58,7 @@ TEST(ClContext, SharedStructLayoutsMatchTheHost) {
                                    int(offsetof(Bounds6, hi))};
     for (std::size_t i = 0; i < host.size(); ++i) EXPECT_EQ(device[i], host[i]) << "probe " << i;
     EXPECT_EQ(device[host.size()], -1);
+    EXPECT_EQ(cl.kernels_with_checked_args(), cl.kernels_of_built_programs());
 }
 
 // Runs prim_bounds + reduce_bounds; returns {boxes, root box, root centroid box, first_bad}.
@@ -88,9 +90,12 @@ PrimBoundsResult run_prim_bounds(ClContext& cl, const std::vector<Triangle>& tri
     auto& q = cl.queue();
     check_cl(q.enqueueWriteBuffer(tri_buf, CL_FALSE, 0, n * sizeof(Triangle), tris.data()), "w");
     check_cl(q.enqueueFillBuffer(bad_buf, n, 0, sizeof(int)), "fill");
-    set_kernel_args(bounds, tri_buf, n, per_group, box_buf, index_buf, partial_buf, bad_buf);
+    bind_kernel_args(cl, bounds, global<const Triangle>(tri_buf), n, per_group,
+                     global<Aabb>(box_buf), global<int>(index_buf), global<Bounds6>(partial_buf),
+                     global<int>(bad_buf));
     launch_kernel(q, bounds, std::size_t(groups) * wg, wg);
-    set_kernel_args(reduce, partial_buf, groups, root_buf, cent_buf);
+    bind_kernel_args(cl, reduce, global<const Bounds6>(partial_buf), groups, global<Aabb>(root_buf),
+                     global<Aabb>(cent_buf));
     launch_kernel(q, reduce, wg, wg);
     PrimBoundsResult r;
     r.boxes.resize(n);
@@ -107,7 +112,7 @@ bool same_box(const Aabb& a, const Aabb& b) {
 }
 
 TEST(PrimBoundsKernel, MatchesHostBoxesAndRootBoundsExactly) {
-    ClContext cl(DeviceType::any);
+    ClContext cl(DeviceType::any, KernelArgChecks::on);
     const std::vector<Triangle> tris = test::random_triangles(10007, 1);
     const PrimBoundsResult r = run_prim_bounds(cl, tris);
     Aabb root{{INFINITY, INFINITY, INFINITY, 0}, {-INFINITY, -INFINITY, -INFINITY, 0}};
@@ -127,7 +132,7 @@ TEST(PrimBoundsKernel, MatchesHostBoxesAndRootBoundsExactly) {
 }
 
 TEST(PrimBoundsKernel, ReportsTheFirstNonFiniteTriangle) {
-    ClContext cl(DeviceType::any);
+    ClContext cl(DeviceType::any, KernelArgChecks::on);
     std::vector<Triangle> tris = test::random_triangles(500, 2);
     tris[321].v1.y = NAN;
     tris[77].v2.z = INFINITY;
@@ -135,7 +140,7 @@ TEST(PrimBoundsKernel, ReportsTheFirstNonFiniteTriangle) {
 }
 
 TEST(PrimBoundsKernel, NegativeZeroBecomesPositiveZero) {
-    ClContext cl(DeviceType::any);
+    ClContext cl(DeviceType::any, KernelArgChecks::on);
     std::vector<Triangle> tris(1);
     tris[0].v0 = {-0.0f, -0.0f, -0.0f, 0};
     tris[0].v1 = {-0.0f, 1.0f, -0.0f, 0};

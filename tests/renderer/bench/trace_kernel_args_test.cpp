@@ -2,9 +2,8 @@
 // (kernels/host/kernel_args.h; tests/bvh/kernel_args_test.cpp has the builder's): with every
 // program compiled with -cl-kernel-arg-info (KernelArgChecks::on), a textured frame traced
 // with its 8-wide layout and ray counts, the bench's primary cast, and a skinned rig posed on
-// the device; every bind is checked, and every kernel of every program built must have been
-// bound, the builder's aside. (The device-limits probe of renderer/bench/device_limits.cpp
-// compiles its own program outside ClContext and is not covered.)
+// the device, and the device-limits probe (renderer/bench/device_limits.cpp); every bind is
+// checked, and every kernel of every program built must have been bound, the builder's aside.
 
 #include <gtest/gtest.h>
 
@@ -14,6 +13,7 @@
 #include "bvh/gpu_builder.h"
 #include "bvh/gpu_launch_plan.h"
 #include "kernels/host/kernel_args.h"
+#include "renderer/bench/device_limits.h"
 #include "renderer/bench/primary_cast.h"
 #include "renderer/trace/device_rig.h"
 #include "renderer/trace/tracer.h"
@@ -50,10 +50,11 @@ TEST(TraceKernelArgs, EveryFrameKernelIsBoundAsItIsDeclared) {
     RigPose pose;
     rigged->evaluate_posed(0.5 * rigged->duration_s(), pose);
     rig.pose(pose, nullptr);
+    measure_device_limits(cl, std::size_t{1} << 16);
 
     const std::set<std::string> declared = cl.kernels_of_built_programs();
     for (const char* k : {"whitted", "count_rays", "collapse_plan", "collapse_emit", "cast_primary",
-                          "pose_vertices", "assemble_triangles"})
+                          "pose_vertices", "assemble_triangles", "copy_float4", "empty"})
         EXPECT_TRUE(declared.count(k)) << k << " was not built";
     // The builder's kernels are all launched by tests/bvh/kernel_args_test.cpp; this small
     // frame launches only some of them.
