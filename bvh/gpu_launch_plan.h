@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "bvh/ceil_div.h"
 #include "bvh/gpu_launch_shape.h"
 #include "bvh/level_grid.h"
 
@@ -64,9 +65,6 @@ std::vector<PlannedLaunch> level_launches(const LevelGrid& grid, const GpuLaunch
 // build_subtrees and place_subtrees when there are subtrees, then finalize_leaves.
 std::vector<PlannedLaunch> final_launches(int subtrees, int level_nodes,
                                           const GpuLaunchShape& shape);
-
-// Groups of `per` items that hold `n` items.
-constexpr long long ceil_div(long long n, long long per) { return (n + per - 1) / per; }
 
 // Plan groups of a level of `tasks` tasks (at least one).
 int plan_groups_for(int tasks, const GpuLaunchShape& shape);

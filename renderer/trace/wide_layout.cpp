@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <type_traits>
 
+#include "bvh/ceil_div.h"
 #include "kernels/host/error.h"
 #include "kernels/host/kernel_args.h"
 #include "kernels/shared/wide_node.h"
@@ -25,8 +26,6 @@ constexpr int kNodesPerItem = 4;
 // layouts there than 64 and 1.03x than 128 (512: the same as 256); smaller trees never
 // reach 64 groups.
 constexpr int kMaxGroups = 256;
-
-int ceil_div(int a, int b) { return (a + b - 1) / b; }
 
 }  // namespace
 
@@ -75,7 +74,8 @@ const DeviceWideBvh& WideLayout::convert(const DeviceBvh& bvh) {
         if (next_base > node_capacity_)
             throw InternalError("wide layout: more wide nodes than the binary tree of " +
                                 std::to_string(bvh.node_count) + " nodes can give (not a tree?)");
-        const int groups = std::clamp(ceil_div(size, kGroupSize * kNodesPerItem), 1, kMaxGroups);
+        const int groups =
+            std::clamp(static_cast<int>(ceil_div(size, kGroupSize * kNodesPerItem)), 1, kMaxGroups);
         const std::size_t items = static_cast<std::size_t>(groups) * kGroupSize;
         bind_kernel_args(cl_, plan_, static_cast<cl_int>(size), static_cast<cl_int>(level_base),
                          global<const cl_int>(queues_[current]), global<const BvhNode>(bvh.nodes),
