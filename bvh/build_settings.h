@@ -33,4 +33,10 @@ struct BuildSettings {
     int subtree_bins_max() const;
 };
 
+// `settings` once validate() has passed, for a member initializer.
+inline const BuildSettings& validated(const BuildSettings& settings) {
+    settings.validate();
+    return settings;
+}
+
 }  // namespace reel

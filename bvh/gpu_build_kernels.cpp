@@ -1,5 +1,8 @@
 #include "bvh/gpu_build_kernels.h"
 
+#include <string>
+
+#include "kernels/host/error.h"
 #include "kernels/host/kernel_args.h"
 
 namespace reel {
@@ -12,6 +15,49 @@ constexpr const char* kProgram = "build/gpu_builder.cl";
 GpuBuildKernels::GpuBuildKernels(ClContext& cl, const std::string& defines) : cl_(cl) {
     for (int k = 0; k < kGpuKernelCount; ++k)
         kernels_[k] = cl_.kernel(kProgram, gpu_kernel_name(static_cast<GpuKernel>(k)), defines);
+}
+
+void GpuBuildKernels::bind(const PlannedLaunch& launch, const BindContext& c) {
+    const GpuBuildBuffers& b = c.buffers;
+    const LevelView& lv = c.level;
+    switch (launch.kernel) {
+        case GpuKernel::prim_bounds:
+            return bind_prim_bounds(
+                *c.triangles, c.triangle_count,
+                static_cast<int>(ceil_div(c.triangle_count, c.shape.bounds_groups)), b);
+        case GpuKernel::reduce_bounds:
+            return bind_reduce_bounds(c.shape.bounds_groups, b);
+        case GpuKernel::plan_root:
+            return bind_plan_root(c.triangle_count, c.params, b);
+        case GpuKernel::bin_large:
+        case GpuKernel::bin_medium:
+            return bind_bin(launch.kernel, lv, c.params, b);
+        case GpuKernel::reduce_large:
+            return bind_reduce_large(lv, c.params, b);
+        case GpuKernel::split_large:
+        case GpuKernel::split_medium:
+            return bind_split(launch.kernel, lv, c.params, b);
+        case GpuKernel::partition_large:
+        case GpuKernel::partition_medium:
+            return bind_partition(launch.kernel, lv, c.params, b);
+        case GpuKernel::emit_level:
+            return bind_emit_level(lv, c.params, b);
+        case GpuKernel::emit_count:
+            return bind_emit_count(lv, c.params, b);
+        case GpuKernel::emit_write:
+            return bind_emit_write(lv, c.params, b);
+        case GpuKernel::plan_write:
+            // For the root: level 1's counts (plan_root wrote them) into level 0's.
+            return bind_plan_write(lv.counts, lv.next_counts, lv.next_tasks, c.params, b);
+        case GpuKernel::build_subtrees:
+            return bind_build_subtrees(c.subtrees, c.params, b);
+        case GpuKernel::place_subtrees:
+            return bind_place_subtrees(c.subtrees, c.level_nodes, b);
+        case GpuKernel::finalize_leaves:
+            return bind_finalize_leaves(c.level_nodes, b);
+    }
+    throw InternalError("gpu builder: no binding for kernel " +
+                        std::to_string(static_cast<int>(launch.kernel)));
 }
 
 void GpuBuildKernels::bind_prim_bounds(const cl::Buffer& triangles, int n, int per_group,

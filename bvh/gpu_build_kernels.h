@@ -9,10 +9,25 @@
 
 #include "bvh/gpu_build_buffers.h"
 #include "bvh/gpu_launch_plan.h"
+#include "bvh/gpu_launch_shape.h"
 #include "kernels/host/context.h"
 #include "kernels/shared/build_params.h"
 
 namespace reel {
+
+// What a planned launch's arguments come from besides the stage buffers: the launch shape,
+// the build's parameters, the level it belongs to (the root's launches plan the root as the one
+// child of a level -1 before the first, so theirs is LevelView::of(level, -1)) and the counts
+// the host knows.
+struct BindContext {
+    const GpuBuildBuffers& buffers;
+    const GpuLaunchShape& shape;
+    const BuildParams& params;
+    LevelView level;
+    const cl::Buffer* triangles;  // the build's input (prim_bounds), and how many
+    int triangle_count;
+    int subtrees, level_nodes;  // what the last level counted (the final launches)
+};
 
 class GpuBuildKernels {
   public:
@@ -20,6 +35,10 @@ class GpuBuildKernels {
 
     cl::Kernel& operator[](GpuKernel k) { return kernels_[static_cast<int>(k)]; }
 
+    // Binds `launch`'s kernel for the stage and level it is planned for.
+    void bind(const PlannedLaunch& launch, const BindContext& c);
+
+  private:
     // Step 0, over `n` triangles in `triangles`, per_group a bounds group.
     void bind_prim_bounds(const cl::Buffer& triangles, int n, int per_group,
                           const GpuBuildBuffers& b);

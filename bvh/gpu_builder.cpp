@@ -24,11 +24,6 @@ GpuLaunchShape shape_for(const ClContext& cl, const BuildSettings& settings) {
 
 constexpr const char* kStatsProgram = "build/tree_stats.cl";
 
-[[noreturn]] void no_binding(const char* where, GpuKernel kernel) {
-    throw InternalError(std::string("gpu builder: no ") + where + " binding for " +
-                        gpu_kernel_name(kernel));
-}
-
 // The program's -D switches: the launch shape's, and the small stage's rows sized by what its
 // nodes use, not by top_bins.
 std::string program_defines(const BuildSettings& settings, const GpuLaunchShape& shape) {
@@ -43,7 +38,7 @@ GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings)
 
 GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings, const GpuLaunchShape& shape)
     : cl_(cl),
-      settings_((settings.validate(), settings)),
+      settings_(validated(settings)),
       shape_(shape),
       kernels_(cl, program_defines(settings_, shape)) {
     if (cl_.device_description().fp64) {
@@ -98,90 +93,29 @@ void GpuBuilder::check_status(const LevelCounters& c, int level) {
     throw InternalError("gpu builder: " + std::string(what) + " at level " + std::to_string(level));
 }
 
-void GpuBuilder::launch_root(const cl::Buffer& triangles, int n, const BuildParams& params) {
-    const GpuBuildBuffers& b = buffers_;
-    for (const PlannedLaunch& l : root_launches(shape_)) {
-        switch (l.kernel) {
-            case GpuKernel::prim_bounds:
-                kernels_.bind_prim_bounds(triangles, n,
-                                          static_cast<int>(ceil_div(n, shape_.bounds_groups)), b);
-                break;
-            case GpuKernel::reduce_bounds:
-                kernels_.bind_reduce_bounds(shape_.bounds_groups, b);
-                break;
-            case GpuKernel::plan_root:
-                kernels_.bind_plan_root(n, params, b);
-                break;
-            case GpuKernel::plan_write:
-                // The root is planned as the one child of a level before it, whose counts
-                // plan_root writes where level 1's will go.
-                kernels_.bind_plan_write(b.level.counters[1], b.level.counters[0], b.level.tasks[0],
-                                         params, b);
-                break;
-            default:
-                no_binding("root", l.kernel);
-        }
+void GpuBuilder::launch_all(const std::vector<PlannedLaunch>& plan, const BindContext& c) {
+    for (const PlannedLaunch& l : plan) {
+        kernels_.bind(l, c);
         launch(l);
     }
+}
+
+void GpuBuilder::launch_root(const cl::Buffer& triangles, int n, const BuildParams& params) {
+    // The root is planned as the one child of a level before it, whose counts plan_root
+    // writes where level 1's will go.
+    launch_all(root_launches(shape_),
+               {buffers_, shape_, params, LevelView::of(buffers_.level, -1), &triangles, n, 0, 0});
 }
 
 void GpuBuilder::launch_level(int level, const LevelGrid& grid, const BuildParams& params) {
-    const GpuBuildBuffers& b = buffers_;
-    const LevelView lv = LevelView::of(b.level, level);
-    for (const PlannedLaunch& l : level_launches(grid, shape_)) {
-        switch (l.kernel) {
-            case GpuKernel::bin_large:
-            case GpuKernel::bin_medium:
-                kernels_.bind_bin(l.kernel, lv, params, b);
-                break;
-            case GpuKernel::reduce_large:
-                kernels_.bind_reduce_large(lv, params, b);
-                break;
-            case GpuKernel::split_large:
-            case GpuKernel::split_medium:
-                kernels_.bind_split(l.kernel, lv, params, b);
-                break;
-            case GpuKernel::partition_large:
-            case GpuKernel::partition_medium:
-                kernels_.bind_partition(l.kernel, lv, params, b);
-                break;
-            case GpuKernel::emit_level:
-                kernels_.bind_emit_level(lv, params, b);
-                break;
-            case GpuKernel::emit_count:
-                kernels_.bind_emit_count(lv, params, b);
-                break;
-            case GpuKernel::emit_write:
-                kernels_.bind_emit_write(lv, params, b);
-                break;
-            case GpuKernel::plan_write:
-                kernels_.bind_plan_write(lv.counts, lv.next_counts, lv.next_tasks, params, b);
-                break;
-            default:
-                no_binding("level", l.kernel);
-        }
-        launch(l);
-    }
+    launch_all(level_launches(grid, shape_),
+               {buffers_, shape_, params, LevelView::of(buffers_.level, level), nullptr, 0, 0, 0});
 }
 
-void GpuBuilder::launch_final(const LevelCounters& last, const BuildParams& params) {
-    const GpuBuildBuffers& b = buffers_;
-    for (const PlannedLaunch& l : final_launches(last.subtrees, last.nodes, shape_)) {
-        switch (l.kernel) {
-            case GpuKernel::build_subtrees:
-                kernels_.bind_build_subtrees(last.subtrees, params, b);
-                break;
-            case GpuKernel::place_subtrees:
-                kernels_.bind_place_subtrees(last.subtrees, last.nodes, b);
-                break;
-            case GpuKernel::finalize_leaves:
-                kernels_.bind_finalize_leaves(last.nodes, b);
-                break;
-            default:
-                no_binding("final", l.kernel);
-        }
-        launch(l);
-    }
+void GpuBuilder::launch_final(int level, const LevelCounters& last, const BuildParams& params) {
+    launch_all(final_launches(last.subtrees, last.nodes, shape_),
+               {buffers_, shape_, params, LevelView::of(buffers_.level, level), nullptr, 0,
+                last.subtrees, last.nodes});
 }
 
 DeviceBvh GpuBuilder::build(const DeviceTriangles& input) {
@@ -257,7 +191,7 @@ DeviceBvh GpuBuilder::build_levels(const cl::Buffer& triangles, int n) {
 
     // Every subtree the levels recorded, placed after the levels' c.nodes nodes, and the
     // levels' leaves (kernels/build/small_stage.h, finalize.h).
-    launch_final(c, params);
+    launch_final(level, c, params);
     // In order: the last of the build's commands, so all of them are done when it is.
     BuildTotals totals{};
     check_cl(q.enqueueReadBuffer(buffers_.tree.totals, CL_TRUE, 0, sizeof(BuildTotals), &totals),

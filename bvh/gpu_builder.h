@@ -56,11 +56,13 @@ class GpuBuilder : public DeviceBuilder {
     // Waits for both queues: before a throw leaves launches or reads in flight on the buffers.
     void finish_queues();
     void launch(const PlannedLaunch& planned);
-    // Binds and queues every launch of root_launches(), level_launches() and final_launches()
-    // (bvh/gpu_launch_plan.h).
+    // Binds (GpuBuildKernels::bind) and queues every launch of `plan`.
+    void launch_all(const std::vector<PlannedLaunch>& plan, const BindContext& c);
+    // The launches of root_launches(), level_launches() and final_launches()
+    // (bvh/gpu_launch_plan.h); `level` is the last level's, whose counts `last` are.
     void launch_root(const cl::Buffer& triangles, int n, const BuildParams& params);
     void launch_level(int level, const LevelGrid& grid, const BuildParams& params);
-    void launch_final(const LevelCounters& last, const BuildParams& params);
+    void launch_final(int level, const LevelCounters& last, const BuildParams& params);
     // Builds over n > 0 triangles; the levels' counts and the build totals land in levels_
     // and the return value.
     DeviceBvh build_levels(const cl::Buffer& triangles, int n);

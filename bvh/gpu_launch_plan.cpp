@@ -90,4 +90,8 @@ std::vector<PlannedLaunch> final_launches(int subtrees, int level_nodes,
     return plan;
 }
 
+int final_launch_count(int subtrees) {
+    return static_cast<int>(final_launches(subtrees, 0, GpuLaunchShape{}).size());
+}
+
 }  // namespace reel

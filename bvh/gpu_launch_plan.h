@@ -65,6 +65,9 @@ std::vector<PlannedLaunch> level_launches(const LevelGrid& grid, const GpuLaunch
 // build_subtrees and place_subtrees when there are subtrees, then finalize_leaves.
 std::vector<PlannedLaunch> final_launches(int subtrees, int level_nodes,
                                           const GpuLaunchShape& shape);
+// How many launches final_launches() makes: `subtrees` decides it, the node count only sizes
+// finalize_leaves.
+int final_launch_count(int subtrees);
 
 // Plan groups of a level of `tasks` tasks (at least one).
 int plan_groups_for(int tasks, const GpuLaunchShape& shape);

@@ -168,7 +168,7 @@ GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWo
     }
     int subtree_count = 0;
     for (const LevelWork& l : levels) subtree_count += l.small_tasks;
-    p.launches += static_cast<int>(final_launches(subtree_count, 1, shape).size());
+    p.launches += final_launch_count(subtree_count);
     p.launch_ms = p.launches * gpu.launch_us * 1e-3;
     return p;
 }
