@@ -1,5 +1,9 @@
 #include "renderer/bench/bytes_model.h"
 
+#include <algorithm>
+
+#include "bvh/gpu_launch_plan.h"
+#include "bvh/level_grid.h"
 #include "kernels/shared/bin.h"
 
 namespace reel {
@@ -16,6 +20,33 @@ std::vector<LevelWork> level_work(std::span<const LevelCounters> levels) {
                        c.reduce_groups, c.large_tasks, c.medium_tasks, c.small_tasks});
     return out;
 }
+
+LevelCounters counters_of(const LevelWork& l) {
+    LevelCounters c{};
+    c.tasks = l.tasks;
+    c.large_tasks = l.large_tasks;
+    c.medium_tasks = l.medium_tasks;
+    c.small_tasks = l.small_tasks;
+    c.large_groups = l.large_groups;
+    c.medium_groups = l.medium_groups;
+    c.reduce_groups = l.reduce_groups;
+    c.triangles = static_cast<int>(l.triangles);
+    c.small_triangles = static_cast<int>(l.small_triangles);
+    return c;
+}
+
+namespace {
+
+// Whether the level's launch plan, for its exact counts, splits its medium tasks from the
+// groups' partial bins (split_medium); the plan's local sizes do not matter here.
+bool splits_medium_from_partials(const LevelWork& l) {
+    const std::vector<PlannedLaunch> plan =
+        level_launches(LevelGrid::exact(counters_of(l)), GpuLaunchShape{});
+    return std::any_of(plan.begin(), plan.end(),
+                       [](const PlannedLaunch& p) { return p.kernel == GpuKernel::split_medium; });
+}
+
+}  // namespace
 
 double partial_bins_bytes(int bins) { return 3.0 * bins * sizeof(Bin) + sizeof(IdRange); }
 
@@ -41,11 +72,9 @@ BuildTraffic estimate_build_traffic(long long triangles, long long nodes,
         const double medium_partial =
             partial_bins_bytes(bins_for_count(static_cast<i32>(mean_count), params));
         const double small = static_cast<double>(l.small_triangles);
-        // Medium tasks of one group each are finished by that group from its local bins
-        // (kernels/build/bin_pass.h): no partials. Otherwise every group's partial is counted
-        // (an upper bound: the level's sole-group tasks, if any, write none).
-        const double medium_partials =
-            l.medium_groups > l.medium_tasks ? 2.0 * l.medium_groups : 0.0;
+        // Every medium group's partial, written and read, when the plan splits from them (an
+        // upper bound: the level's sole-group tasks, if any, write none).
+        const double medium_partials = splits_medium_from_partials(l) ? 2.0 * l.medium_groups : 0.0;
         const double per_triangle =
             kLevelBytesPerTriangle + (recount_sides ? kRecountBytesPerTriangle : 0.0);
         const double bytes = per_triangle * (static_cast<double>(l.triangles) - small) +

@@ -23,10 +23,11 @@
 // - per level, per work-group of the large and medium stages: its partial bins (3 axes x
 //   bins x 48 B + a 16 B header) written once and read once by the merge, plus its group
 //   map record (16 B) written by planning and read by bin and partition; per cross-group
-//   reduction group the same partial-bin record written and read once more. A level whose
-//   medium tasks are of one group each moves no medium partials (that group splits its node
-//   from its local bins, kernels/build/bin_pass.h); otherwise all of its medium groups are
-//   counted, an upper bound. Large nodes
+//   reduction group the same partial-bin record written and read once more. The medium
+//   groups' partials are counted only for a level whose launch plan (bvh/gpu_launch_plan.h,
+//   for its exact counts) runs split_medium: otherwise each medium task is one group's, which
+//   splits its node from its local bins (kernels/build/bin_pass.h); when it runs, all of the
+//   level's medium groups are counted, an upper bound. Large nodes
 //   (above large_threshold, hence above top_bins_threshold) bin with top_bins; medium groups
 //   are counted with the bins of the level's mean task size (bins_for_count).
 // - per level, per task: the task record (48 B) read by bin, split, partition and emission,
@@ -56,6 +57,8 @@ struct LevelWork {
 };
 
 std::vector<LevelWork> level_work(std::span<const LevelCounters> levels);
+// The level's counters again, with the fields that LevelWork leaves out zero.
+LevelCounters counters_of(const LevelWork& level);
 
 struct BuildTraffic {
     double bounds_bytes = 0;          // prim_bounds

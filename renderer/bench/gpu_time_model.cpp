@@ -30,20 +30,6 @@ long long plan_groups(const LevelWork& l, const GpuLaunchShape& shape) {
     return plan_groups_for(l.tasks, shape);
 }
 
-LevelCounters counters_of(const LevelWork& l) {
-    LevelCounters c{};
-    c.tasks = l.tasks;
-    c.large_tasks = l.large_tasks;
-    c.medium_tasks = l.medium_tasks;
-    c.small_tasks = l.small_tasks;
-    c.large_groups = l.large_groups;
-    c.medium_groups = l.medium_groups;
-    c.reduce_groups = l.reduce_groups;
-    c.triangles = static_cast<int>(l.triangles);
-    c.small_triangles = static_cast<int>(l.small_triangles);
-    return c;
-}
-
 // The grid level i is launched for: its exact counts, or with overlap_levels (GPUs) the
 // bounds the level above gives (bvh/level_grid.h), which may launch stages that turn out
 // empty.

@@ -5,20 +5,21 @@
 namespace reel {
 namespace {
 
-// 1000 triangles: the root as one medium task (one group, 16 bins: 1000 <= 4096), then two
-// small tasks, each finished as a subtree; 7 nodes. Worked by hand from the model in
-// bytes_model.h.
+// 1000 triangles: the root as one medium task of one group (which splits it from its local
+// bins: no partials), then two small tasks, each finished as a subtree; 7 nodes. Worked by
+// hand from the model in bytes_model.h.
 TEST(BytesModel, HandComputedTinyBuild) {
-    const std::vector<LevelWork> levels = {{1000, 0, 1, 0, 1, 0}, {1000, 1000, 2, 0, 0, 0}};
+    const std::vector<LevelWork> levels = {{1000, 0, 1, 0, 1, 0, 0, 1},
+                                           {1000, 1000, 2, 0, 0, 0, 0, 0, 2}};
     const BuildTraffic t = estimate_build_traffic(1000, 7, levels, BuildSettings{});
     EXPECT_DOUBLE_EQ(t.bounds_bytes, 84000);    // 1000 x (48 + 32 + 4)
     EXPECT_DOUBLE_EQ(t.finalize_bytes, 40252);  // 7 x 36 + 1000 x 40
     ASSERT_EQ(t.level_bytes.size(), 2u);
-    // 116 x 1000 + 1 group x (2 x (3 x 16 x 48 + 16) + 48) + 1 task x 424
-    EXPECT_DOUBLE_EQ(t.level_bytes[0], 116000 + 4688 + 424);
+    // 116 x 1000 + 1 group map record x 48 + 1 task x 424
+    EXPECT_DOUBLE_EQ(t.level_bytes[0], 116000 + 48 + 424);
     // 40 x 1000 + 96 x (7 nodes / 1000 triangles) x 1000 + 2 tasks x 424
     EXPECT_DOUBLE_EQ(t.level_bytes[1], 40000 + 672 + 2 * 424);
-    EXPECT_DOUBLE_EQ(t.total_bytes, 84000 + 40252 + 121112 + 41520);
+    EXPECT_DOUBLE_EQ(t.total_bytes, 84000 + 40252 + 116472 + 41520);
 }
 
 // A large node (40000 > 32768 triangles) bins with top_bins (64) in its 3 groups and 1
@@ -35,7 +36,8 @@ TEST(BytesModel, LargeNodesUseTopBins) {
 // The GPU shape's groups share one bin row, so its partition reads the bins once more to
 // count the sides: 4 B more per binned triangle, nothing more per subtree triangle.
 TEST(BytesModel, RecountedSidesAddTheBinsOnceMore) {
-    const std::vector<LevelWork> levels = {{1000, 0, 1, 0, 1, 0}, {1000, 1000, 2, 0, 0, 0}};
+    const std::vector<LevelWork> levels = {{1000, 0, 1, 0, 1, 0, 0, 1},
+                                           {1000, 1000, 2, 0, 0, 0, 0, 0, 2}};
     const BuildTraffic shared = estimate_build_traffic(1000, 7, levels, BuildSettings{}, true);
     const BuildTraffic own = estimate_build_traffic(1000, 7, levels, BuildSettings{});
     EXPECT_DOUBLE_EQ(shared.level_bytes[0] - own.level_bytes[0], 4 * 1000);
