@@ -1,7 +1,7 @@
 /* Binning of one work-group's share of a node (Sopin et al.: "bins in local memory, merged
  * by a parallel reduction"). The pattern is the one PoCL likes: each work-item accumulates
  * its own row of bins over a contiguous share (no atomics: per-triangle local atomics are
- * 15-20x slower there, POCL_NOTES.md), then the group folds the rows, each work-item owning
+ * far slower there, kernels/NOTES.md), then the group folds the rows, each work-item owning
  * some bins and merging all rows of them: a fixed number of iterations (the group size),
  * independent of the data. */
 #ifndef REEL_KERNEL_BINNING_H

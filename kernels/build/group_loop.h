@@ -1,6 +1,6 @@
 /* How the work-items of one work-group share a contiguous range [begin, end) of items.
  * CPU devices (PoCL) run a group's work-items one after another, so each work-item takes a
- * contiguous chunk: 3-9x faster there than GPU-style striding (POCL_NOTES.md). GPUs want
+ * contiguous chunk, much faster there than GPU-style striding (kernels/NOTES.md). GPUs want
  * neighbouring work-items on neighbouring items (coalesced loads): REEL_STRIDED_LOOPS. */
 #ifndef REEL_KERNEL_GROUP_LOOP_H
 #define REEL_KERNEL_GROUP_LOOP_H

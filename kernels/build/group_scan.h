@@ -1,7 +1,7 @@
 /* Exclusive scans of one value per work-item over the work-group: Hillis and Steele, log2 of
  * the group size steps, no work-item doing more than its share. Each returns `before` (the sum
- * over the work-items before this one) and `total` (over all of them), by value: PoCL 3.1
- * mishandled a private array passed by address across barriers (partition.h). `buf` holds one
+ * over the work-items before this one) and `total` (over all of them), by value: PoCL
+ * mishandled a private array passed by address across barriers (kernels/NOTES.md). `buf` holds one
  * value per work-item and is free again for the caller on return.
  *
  * Two widths: int2 for a partition's or a subtree placement's pair of counts, int8 for the

@@ -164,8 +164,8 @@ REEL_INLINE void partition_share(const int g, __global const GroupMap* groups,
     }
     barrier(CLK_LOCAL_MEM_FENCE);
     /* Each work-item's centroid bounds go straight to local memory: a private array whose
-     * address is taken and that lives across the barrier below came back wrong on PoCL 3.1
-     * (the build stopped being deterministic). */
+     * address is taken and that lives across the barrier below came back wrong on PoCL
+     * (kernels/NOTES.md). */
 #ifdef REEL_STRIDED_LOOPS
     scatter_rows(d, bin_of, indices_in, boxes_in, gm.begin, gm.end, indices_out, boxes_out,
                  bases[0], bases[1], locals->side_counts, centroids + 2 * lid);

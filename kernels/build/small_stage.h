@@ -69,7 +69,7 @@ REEL_INLINE void place_subtrees_group(const int count, const int level_nodes,
     for (int i = share.x; i < share.y; ++i) mine += subtree_nodes[i] - 1;
     /* x: nodes of the subtrees before the group, y: of the work-item's own. One scan of int2
      * pairs, as the partition scans its sides: two scalar int scans in a row here gave wrong
-     * sums on PoCL 3.1 (kernels/NOTES.md). */
+     * sums on PoCL (kernels/NOTES.md). */
     const Int2Scan placed = group_scan_int2(buf, (int2)(before, mine));
     const int group_base = level_nodes + placed.total.x;
     int base = group_base + placed.before.y;

@@ -7,9 +7,9 @@
  * One node holds its up to eight children's boxes as structure-of-arrays lanes, so a single
  * node fetch (four cache lines, adjacent) tests eight boxes with float8 arithmetic, and the
  * tree is about a third as deep as the binary one: a third of the dependent node loads per
- * ray, which is where the binary traversal spent most of its time on PoCL. Measured side by
- * side, 8 lanes beat 4 by 5-15% in traversal (fewer node visits, same cost per visit with
- * 256-bit vectors) at about twice the collapse time.
+ * ray, which is where the binary traversal spent most of its time on PoCL. 8 lanes beat 4 in
+ * traversal (fewer node visits, the same cost per visit with 256-bit vectors) at about twice
+ * the collapse time (kernels/NOTES.md).
  *
  * bounds[2 * axis][k]     lower bound of child k along axis (x 0, y 1, z 2)
  * bounds[2 * axis + 1][k] upper bound
@@ -22,8 +22,7 @@
  *
  * Leaves keep the builder's triangle index array (the binary leaf's range [first, first +
  * count) of tri_indices): copying the triangles into leaf order would cost about as much
- * per frame as it saves in traversal (measured: 20 ms per 1M triangles against a 0-10%
- * faster trace). A leaf of at most REEL_WIDE_INLINE_COUNT triangles is encoded in the lane
+ * per frame as it saves in traversal (kernels/NOTES.md). A leaf of at most REEL_WIDE_INLINE_COUNT triangles is encoded in the lane
  * itself, so reaching it costs no load; a bigger one (leaf_size or max_leaf_size above 15,
  * or a depth-capped leaf) names its binary leaf node, which traversal reads instead. */
 

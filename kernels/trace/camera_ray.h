@@ -57,7 +57,7 @@ REEL_INLINE Ray camera_ray(const TraceParams* p, int x, int y, int i, int j) {
  * x0 + k, computed with the same operations in the same order as the scalar functions (so
  * the same bits; tests/renderer/camera_ray_test.cpp compares them). A ray's set-up is a chain
  * of divisions and a square root that the divider runs one ray at a time; in float8 eight
- * rays share each of them, which made the cast 1.15-1.4x faster (measured side by side). */
+ * rays share each of them, which made the cast faster (kernels/NOTES.md). */
 #if REEL_PIXEL_SPAN != 8
 #error "camera_ray_span() computes REEL_PIXEL_SPAN rays as float8"
 #endif

@@ -9,7 +9,7 @@
  * Determinism: a level's nodes are numbered in queue order and its inner children get
  * consecutive next-level slots by an exclusive scan over work-items in group order, so the
  * same binary tree always gives the same bytes. No atomics. Work-items take contiguous
- * chunks (POCL_NOTES.md: strided loops are 3-9x slower on PoCL). */
+ * chunks (strided loops are slower on PoCL: kernels/NOTES.md). */
 
 #include "../shared/bvh_node.h"
 #include "../shared/wide_node.h"

@@ -1,7 +1,7 @@
 /* Sums the trace kernel's per-work-item counters (uint8, REEL_COUNTER_* lanes: rays by kind,
  * overflow, node visits, triangle tests) into REEL_COUNTER_COUNT 64-bit totals. One work-group
- * of REEL_TRACE_WG items: each sums a contiguous chunk (POCL_NOTES.md: chunked loops beat
- * strided ones on CPUs), then item k < REEL_COUNTER_COUNT adds the partial sums of counter k in
+ * of REEL_TRACE_WG items: each sums a contiguous chunk (chunked loops beat strided ones on
+ * CPUs: kernels/NOTES.md), then item k < REEL_COUNTER_COUNT adds the partial sums of counter k in
  * item order. Integer sums: exact and deterministic. */
 
 #include "../shared/trace_types.h"

@@ -4,9 +4,8 @@
  * entries remember their entry distance so that subtrees behind a closer hit are skipped) and
  * any_hit() (shadow rays: the first blocker wins) over a SceneGeometry, whose nodes are the
  * 8-wide trace-time tree that renderer/trace/wide_layout derives on the device after every build
- * (traverse_wide.h). Traversing the builder's binary tree as built measured 1.76-2.12x slower
- * per primary ray on PoCL, the layout's time included (`reel bench trace`, 2026-12-18), and was
- * removed. The hits depend on the tree only among triangles hit at exactly the same t:
+ * (traverse_wide.h). Traversing the builder's binary tree as built was slower per primary ray,
+ * the layout's time included (kernels/NOTES.md), and was removed. The hits depend on the tree only among triangles hit at exactly the same t:
  * the closest t is the same for every builder's tree (tests/renderer/wide_layout_test.cpp). */
 
 /* Far slab distances are (bound - org) * (inv_dir * REEL_SLAB_FAR_SCALE), so that a ray that

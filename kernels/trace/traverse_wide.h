@@ -66,7 +66,7 @@ REEL_INLINE float8 wide_entry(__global const WideNode* n, const BoxRay* r, float
 /* Bit k set when lane k of the compare mask `hit` is set. OpenCL C has no movemask: lane k
  * (0 or -1) narrowed to byte k and masked to bit k of that byte, the multiply adds the eight
  * bytes into the top one without carries (the bits are distinct). Five instructions instead
- * of an OR-reduction over the lanes (measured side by side: 2-6% faster casts). */
+ * of an OR-reduction over the lanes: faster casts (kernels/NOTES.md). */
 REEL_INLINE int hit_bits(int8 hit) {
     const ulong bytes = as_ulong(convert_char8(hit));
     return (int)(((bytes & 0x8040201008040201UL) * 0x0101010101010101UL) >> 56);
