@@ -4,7 +4,8 @@
 #   limits; CSV tables and gnuplot plots come from renderer/plot. Needs only the builder, the
 #   sequences and OpenCL, so the minimal reel-bench-gpu can be carried to a bare GPU machine.
 # reel_bench: the trace and speed-vs-error benchmarks and the report, on top of the renderer;
-#   image errors through OpenImageIO's ImageBufAlgo::compare, Embree as the CPU anchor.
+#   image errors measured as `reel compare` measures them (renderer/compare), Embree as the
+#   CPU anchor.
 add_library(reel_bench_core STATIC
     build_bench.cpp
     bytes_model.cpp
@@ -28,5 +29,5 @@ add_library(reel_bench STATIC
     speed_error.cpp
     trace_bench.cpp)
 reel_target_defaults(reel_bench)
-target_link_libraries(reel_bench PUBLIC reel_bench_core reel_trace
+target_link_libraries(reel_bench PUBLIC reel_bench_core reel_trace reel_compare
     PRIVATE OpenImageIO::OpenImageIO Threads::Threads)

@@ -1,19 +1,14 @@
 #pragma once
-// Image error of a render against a reference, through OpenImageIO's ImageBufAlgo::compare
-// over the RGB channels (alpha, the coverage, is left out: it is not radiance).
+// Image error of a render against a reference over the RGB channels (alpha, the coverage, is
+// left out: it is not radiance), measured as `reel compare` measures two images
+// (compare/image_difference.h): rmse, mean and max over the channels, psnr 20 log10(1 / rmse).
 
-#include "renderer/trace/tracer.h"
+#include "renderer/compare/image_difference.h"
+#include "renderer/util/image.h"
 
 namespace reel {
 
-struct ImageError {
-    double rmse = 0;
-    double psnr = 0;  // dB, over a peak of 1.0 (OIIO's convention); inf for identical images
-    double max_error = 0;
-    double mean_error = 0;
-};
-
 // Throws Error when the sizes differ.
-ImageError compare_images(const Image& image, const Image& reference);
+ImageDifference compare_images(const Image& image, const Image& reference);
 
 }  // namespace reel

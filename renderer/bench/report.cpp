@@ -225,7 +225,8 @@ std::string speed_error_section(const std::string& dir) {
             s += "Image error on " + t.cell(0, "scene") + " at " + t.cell(0, "width") + "x" +
                  t.cell(0, "height") +
                  " against the double-precision reference tracer at the "
-                 "highest spp (OIIO ImageBufAlgo::compare over RGB). Device frame ms = build + "
+                 "highest spp, over RGB as `reel compare` measures (PSNR 20 log10(1 / RMSE)). "
+                 "Device frame ms = build + "
                  "trace device time; reference ms = its wall time (1 thread). **Bold**: Pareto "
                  "front of (frame ms, RMSE), RMSE compared at 3 significant digits (a smaller "
                  "difference is sampling noise, not an accuracy gain).\n\n";

@@ -163,7 +163,7 @@ void image_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
         std::string tracer;
         int spp;
         double frame_ms;
-        ImageError error;
+        ImageDifference error;
     };
     std::vector<Row> rows;
     for (const int spp : o.spp) {
@@ -184,7 +184,8 @@ void image_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
     for (const int spp : o.spp) {
         render.spp = spp;
         if (spp == o.reference_spp) {
-            rows.push_back({"reference-double", spp, reference_ms, ImageError{0, INFINITY, 0, 0}});
+            rows.push_back(
+                {"reference-double", spp, reference_ms, compare_images(reference, reference)});
             continue;
         }
         start = std::chrono::steady_clock::now();
@@ -205,12 +206,11 @@ void image_part(const SpeedErrorOptions& o, ClContext& cl, Tracer& tracer) {
         const Row& r = rows[i];
         t.add_row({o.image_scene, csv_number(n), csv_number(render.width),
                    csv_number(render.height), r.tracer, csv_number(r.spp), csv_number(r.frame_ms),
-                   csv_number(r.error.rmse), csv_number(r.error.psnr),
-                   csv_number(r.error.max_error), csv_number(r.error.mean_error),
-                   front[i] ? "1" : "0"});
+                   csv_number(r.error.rmse), csv_number(r.error.psnr), csv_number(r.error.max_abs),
+                   csv_number(r.error.mean_abs), front[i] ? "1" : "0"});
         std::printf("  %-16s spp %2d: %9.2f ms  rmse %.5f  psnr %6.2f dB  max %.4f%s\n",
                     r.tracer.c_str(), r.spp, r.frame_ms, r.error.rmse, r.error.psnr,
-                    r.error.max_error, front[i] ? "  (Pareto)" : "");
+                    r.error.max_abs, front[i] ? "  (Pareto)" : "");
     }
     t.write(path_in(o.out, "speed_error_image.csv"));
 }

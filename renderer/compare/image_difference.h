@@ -2,7 +2,8 @@
 // How far apart two images are: the measures `reel compare` prints and the thresholds that turn
 // them into pass or fail. OpenImageIO's ImageBufAlgo::compare does the pixel loop; reel adds the
 // non-finite counts (computePixelStats) and the verdict. The golden tests, `reel compare` and
-// `reel golden check` all judge images here, so the three can never disagree.
+// `reel golden check` all judge images here, so the three can never disagree; `reel bench
+// error` measures its images here too.
 
 #include <OpenImageIO/imagebuf.h>
 
