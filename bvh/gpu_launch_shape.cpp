@@ -28,7 +28,7 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
     if (device.is_gpu) {
         // The paper's shape: ~512 triangles per group, coalesced loads, and one set of bins
         // per group in local memory updated with local atomics, which GPUs execute in
-        // hardware (PoCL calls them out of line: 15-20x slower, POCL_NOTES.md).
+        // hardware (PoCL calls them out of line, far slower: kernels/NOTES.md).
         shape.wg_large_medium = 64;
         shape.wg_small = 32;
         shape.shared_bin_atomics = true;
@@ -51,7 +51,7 @@ GpuLaunchShape GpuLaunchShape::for_device(const DeviceDescription& device, int b
         // (kernels/build/bin_pass.h).
         // plan_tasks_per_group stays at 4096, so that a level of up to 4096 tasks is emitted
         // and planned in one launch (emit_level).
-        // Two to eight groups per core keep every PoCL thread busy (POCL_NOTES.md).
+        // Two to eight groups per core keep every PoCL thread busy (kernels/NOTES.md).
         shape.bounds_groups = std::max(
             kMinBoundsGroups, kBoundsGroupsPerCore * static_cast<int>(device.compute_units));
     }

@@ -30,7 +30,7 @@ struct GpuLaunchShape {
     // CPU devices (PoCL) run a group's work-items one after another, so few work-items
     // with large contiguous slices win there: the per-work-item bins must be merged once
     // per group, and that merge costs wg * 3 * bins bin merges whatever the slice size
-    // (POCL_NOTES.md: chunked private bins at 120+ Mtris/s, local atomics at 6-8).
+    // (chunked private bins are far faster there than local atomics: kernels/NOTES.md).
     // GPUs take the paper's shape: about N / 512 groups per large node, strided loops.
     // bins_max (the larger of bins and top_bins) sizes the per-work-item bin rows, and
     // subtree_bins_max (BuildSettings::subtree_bins_max(), bins_max if not given) those of the

@@ -1,6 +1,6 @@
 /* Poses a rig (kernels/shared/rig_types.h) into the frame's triangle soup on the device, so
  * that per frame only matrices and morph weights cross from the host. Two launches, one
- * work-item per element (no loops over the grid: POCL_NOTES.md):
+ * work-item per element (no loops over the grid: kernels/NOTES.md):
  *
  *   pose_vertices:      output vertex -> morphed, then skinned or placed position and normal
  *   assemble_triangles: triangle -> the builder's Triangle, 3 vertex normals, 3 UVs

@@ -16,7 +16,7 @@
 #define REEL_TEXTURE_REPEAT_T 2u
 
 /* One work-group shades one 8 x 8 pixel tile: neighbouring rays traverse the same nodes on
- * GPUs, and on PoCL one fixed local size means one JIT (POCL_NOTES.md). */
+ * GPUs, and on PoCL one fixed local size means one JIT (kernels/NOTES.md). */
 #define REEL_TRACE_TILE 8
 #define REEL_TRACE_WG 64
 

@@ -94,7 +94,7 @@ void run_build_bench(const BuildBenchOptions& o) {
         const FrameScene scene = sequence->evaluate(time_s);
         const int n = static_cast<int>(scene.triangles.size());
         const DeviceTriangles input = upload_triangles(cl, scene.triangles);
-        if (!warmed) builder->build(input);  // JIT per local size (POCL_NOTES.md)
+        if (!warmed) builder->build(input);  // JIT per local size (kernels/NOTES.md)
         warmed = true;
         std::vector<BuildTimings> runs;
         std::vector<double> totals;
