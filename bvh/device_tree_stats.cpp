@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "bvh/ceil_div.h"
 #include "kernels/host/kernel_args.h"
 
 namespace reel {
@@ -20,7 +21,7 @@ TreeStats DeviceTreeStats::of(const DeviceBvh& bvh, const BuildSettings& setting
     TreeStats s;
     if (bvh.node_count == 0) return s;
     if (!kernel_()) return tree_stats(download(cl_, bvh, BvhParts::nodes), settings);
-    const int per_group = (bvh.node_count + groups_ - 1) / groups_;
+    const int per_group = static_cast<int>(ceil_div(bvh.node_count, groups_));
     bind_kernel_args(cl_, kernel_, bvh.node_count, per_group, global<const BvhNode>(bvh.nodes),
                      settings.k_traversal, settings.k_intersect, global<double>(sah_partials_),
                      global<cl_int4>(count_partials_));

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <string>
 
+#include "bvh/ceil_div.h"
 #include "bvh/tree_stats.h"
 #include "kernels/host/error.h"
 #include "kernels/host/kernel_args.h"
@@ -70,11 +71,10 @@ LbvhBuilder::LbvhBuilder(ClContext& cl, const BuildSettings& settings)
 
 LbvhBuilder::LbvhBuilder(ClContext& cl, const BuildSettings& settings, const LbvhLaunchShape& shape)
     : cl_(cl),
-      settings_(settings),
+      settings_(validated(settings)),
       shape_(shape),
       stats_(cl, shape.groups, shape.work_group,
              "-D REEL_WG_STATS=" + std::to_string(shape.work_group)) {
-    settings_.validate();
     const std::string defines = shape_.defines();
     auto kernel = [&](const char* name) { return cl_.kernel(kProgram, name, defines); };
     kernels_ = {kernel("prim_bounds"), kernel("reduce_bounds"),   kernel("morton_codes"),
@@ -96,7 +96,7 @@ void LbvhBuilder::launch(const cl::Kernel& kernel) {
 void LbvhBuilder::launch_bounds(const cl::Buffer& triangles, int n) {
     const LbvhBuffers& b = buffers_;
     Kernels& k = kernels_;
-    const int per_group = (n + shape_.groups - 1) / shape_.groups;
+    const int per_group = static_cast<int>(ceil_div(n, shape_.groups));
     // bounds.h also starts an index array, which the sort's last pass overwrites in ids.
     bind_kernel_args(cl_, k.prim_bounds, global<const Triangle>(triangles), n, per_group,
                      global<Aabb>(b.boxes), global<int>(b.ids), global<Bounds6>(b.bounds_partials),

@@ -6,7 +6,8 @@
 #   of reel_trace it uses the camera basis (to_trace_params) of the rays the Embree scene
 #   anchors cast, which needs no packages beyond these.
 # reel_bench: the trace and speed-vs-error benchmarks and the report, on top of the renderer;
-#   image errors through OpenImageIO's ImageBufAlgo::compare, Embree as the CPU anchor.
+#   image errors measured as `reel compare` measures them (renderer/compare), Embree as the
+#   CPU anchor.
 add_library(reel_bench_core STATIC
     build_bench.cpp
     bytes_model.cpp
@@ -36,5 +37,5 @@ add_library(reel_bench STATIC
     speed_error.cpp
     trace_bench.cpp)
 reel_target_defaults(reel_bench)
-target_link_libraries(reel_bench PUBLIC reel_bench_core reel_trace
+target_link_libraries(reel_bench PUBLIC reel_bench_core reel_trace reel_compare
     PRIVATE OpenImageIO::OpenImageIO Threads::Threads)

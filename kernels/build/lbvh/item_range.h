@@ -1,7 +1,7 @@
 /* The Morton-order builder's work split: every launch has the same few work-items (the launch
  * shape's), and each takes one contiguous chunk of the launch's items, whatever their number.
  * Counts that the device computed (a level's nodes) need no round trip to size a launch, and
- * CPU devices get the contiguous chunks they run fastest (POCL_NOTES.md). */
+ * CPU devices get the contiguous chunks they run fastest (kernels/NOTES.md). */
 #ifndef REEL_KERNEL_LBVH_ITEM_RANGE_H
 #define REEL_KERNEL_LBVH_ITEM_RANGE_H
 
