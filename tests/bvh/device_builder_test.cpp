@@ -211,20 +211,7 @@ TEST(GpuBuilder, SmallInputIsOneSubtreeNumberedDepthFirst) {
     const Bvh bvh = gpu.build(tris);
     EXPECT_EQ(gpu.last_timings().levels, 0);
     EXPECT_TRUE(validate(bvh, tris, settings).ok);
-    std::vector<int> stack = {0};
-    int last_pair = 0, inner = 0;
-    while (!stack.empty()) {
-        const BvhNode& n = bvh.nodes.at(stack.back());
-        stack.pop_back();
-        if (n.count > 0) continue;
-        ++inner;
-        EXPECT_EQ(n.left_or_first, last_pair + 1) << "pairs follow the depth-first order";
-        last_pair = n.left_or_first + 1;
-        stack.push_back(n.left_or_first + 1);
-        stack.push_back(n.left_or_first);
-    }
-    EXPECT_GT(inner, 10);
-    EXPECT_EQ(static_cast<std::size_t>(2 * inner + 1), bvh.nodes.size());
+    EXPECT_GT(test::expect_numbered_depth_first(bvh), 10);
 }
 
 // A node under small_threshold is recorded as a subtree by the emission that makes it and never
@@ -257,39 +244,18 @@ TEST(GpuBuilder, SmallNodesAreSubtreesNotTasks) {
     EXPECT_LE(small_triangles, static_cast<long long>(tris.size()));  // each in one small node
 }
 
-// The tree statistics reduced on the device equal the host's over the downloaded tree: the
-// counts exactly, the SAH cost but for the order of its sum (depth-first on the host).
-void expect_device_stats_match(const std::vector<Triangle>& tris, const BuildSettings& settings,
-                               const std::string& name) {
-    SCOPED_TRACE(name);
-    ASSERT_TRUE(shared_context().device_description().fp64) << "PoCL has cl_khr_fp64";
-    GpuBuilder gpu(shared_context(), settings);
-    GrowingBuffer buffer;
-    DeviceTriangles input;
-    input.buffer = buffer.upload(shared_context(), tris.data(), tris.size() * sizeof(Triangle),
-                                 "test triangles");
-    input.count = static_cast<int>(tris.size());
-    const DeviceBvh d = gpu.build(input);
-    const TreeStats device = gpu.last_tree_stats();
-    const TreeStats host = tree_stats(download(shared_context(), d), settings);
-    EXPECT_EQ(device.nodes, host.nodes);
-    EXPECT_EQ(device.leaves, host.leaves);
-    EXPECT_EQ(device.triangles, host.triangles);
-    EXPECT_EQ(device.triangles, static_cast<int>(tris.size()));
-    EXPECT_EQ(device.max_depth, host.max_depth);
-    EXPECT_EQ(device.max_leaf_tris, host.max_leaf_tris);
-    EXPECT_DOUBLE_EQ(device.avg_leaf_tris, host.avg_leaf_tris);
-    EXPECT_NEAR(device.sah_cost, host.sah_cost, 1e-12 * host.sah_cost);
-    EXPECT_EQ(gpu.last_tree_stats().sah_cost, device.sah_cost) << "the same bits again";
-}
-
 TEST(GpuBuilder, TreeStatisticsOnTheDeviceMatchTheHost) {
-    expect_device_stats_match(random_triangles(20000, 41), stage_settings(), "all stages");
-    expect_device_stats_match(random_triangles(300, 42), BuildSettings{}, "one medium split");
-    expect_device_stats_match(random_triangles(1, 43), BuildSettings{}, "a leaf root");
+    auto expect_match = [](const std::vector<Triangle>& tris, const BuildSettings& settings,
+                           const char* name) {
+        SCOPED_TRACE(name);
+        GpuBuilder gpu(shared_context(), settings);
+        test::expect_device_stats_match(gpu, tris, settings);
+    };
+    expect_match(random_triangles(20000, 41), stage_settings(), "all stages");
+    expect_match(random_triangles(300, 42), BuildSettings{}, "one medium split");
+    expect_match(random_triangles(1, 43), BuildSettings{}, "a leaf root");
     // Every triangle on one point: a zero root area, ratios taken as 1; deep index splits.
-    expect_device_stats_match(std::vector<Triangle>(3000, tri(1, 2, 3, 0)), BuildSettings{},
-                              "one point");
+    expect_match(std::vector<Triangle>(3000, tri(1, 2, 3, 0)), BuildSettings{}, "one point");
 }
 
 TEST(GpuBuilder, EmptyInputGivesEmptyBvh) {

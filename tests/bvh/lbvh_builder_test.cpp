@@ -60,26 +60,9 @@ TEST(LbvhBuilder, TinyInputs) {
     }
 }
 
-// Nodes are numbered depth-first with the left child first and a node's children side by side,
-// so a walk in that order meets the inner nodes' pairs in increasing order, and every node is
-// reached.
+// Nodes are numbered depth-first with the left child first and a node's children side by side.
 TEST(LbvhBuilder, NodesAreNumberedDepthFirst) {
-    const std::vector<Triangle> tris = random_triangles(5000, 31);
-    const Bvh bvh = expect_valid(tris);
-    std::vector<int> stack = {0};
-    int last_pair = 0, inner = 0;
-    while (!stack.empty()) {
-        const BvhNode& n = bvh.nodes.at(stack.back());
-        stack.pop_back();
-        if (n.count > 0) continue;
-        ++inner;
-        EXPECT_EQ(n.left_or_first, last_pair + 1) << "pairs follow the depth-first order";
-        last_pair = n.left_or_first + 1;
-        stack.push_back(n.left_or_first + 1);
-        stack.push_back(n.left_or_first);
-    }
-    EXPECT_GT(inner, 100);
-    EXPECT_EQ(static_cast<std::size_t>(2 * inner + 1), bvh.nodes.size());
+    EXPECT_GT(test::expect_numbered_depth_first(expect_valid(random_triangles(5000, 31))), 100);
 }
 
 TEST(LbvhBuilder, SameInputGivesByteIdenticalBvh) {
@@ -185,27 +168,12 @@ TEST(LbvhBuilder, SahWithinBoundOfSweep) {
     }
 }
 
-// The statistics reduced on the device (with the root's height as the depth) equal the host's
-// over the downloaded tree, the SAH cost but for the order of its sum.
+// The statistics reduced on the device, with the root's height as the depth.
 TEST(LbvhBuilder, TreeStatisticsOnTheDeviceMatchTheHost) {
     for (const auto& tris : {random_triangles(20000, 41), random_triangles(3, 42),
                              std::vector<Triangle>(3000, tri_at(1, 2, 3, 0))}) {
-        const BuildSettings settings;
-        LbvhBuilder builder(shared_context(), settings);
-        GrowingBuffer buffer;
-        DeviceTriangles input;
-        input.buffer = buffer.upload(shared_context(), tris.data(), tris.size() * sizeof(Triangle),
-                                     "test triangles");
-        input.count = static_cast<int>(tris.size());
-        const DeviceBvh built = builder.build(input);
-        const TreeStats device = builder.last_tree_stats();
-        const TreeStats host = tree_stats(download(shared_context(), built), settings);
-        EXPECT_EQ(device.nodes, host.nodes);
-        EXPECT_EQ(device.leaves, host.leaves);
-        EXPECT_EQ(device.triangles, static_cast<int>(tris.size()));
-        EXPECT_EQ(device.max_depth, host.max_depth);
-        EXPECT_EQ(device.max_leaf_tris, host.max_leaf_tris);
-        EXPECT_NEAR(device.sah_cost, host.sah_cost, 1e-12 * host.sah_cost);
+        LbvhBuilder builder(shared_context(), BuildSettings{});
+        test::expect_device_stats_match(builder, tris, BuildSettings{});
     }
 }
 
