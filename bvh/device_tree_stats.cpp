@@ -8,11 +8,15 @@
 
 namespace reel {
 
-DeviceTreeStats::DeviceTreeStats(ClContext& cl, int groups, int work_group,
-                                 const std::string& defines)
+std::string DeviceTreeStats::defines(int work_group, bool strided_loops) {
+    return "-D REEL_WG_STATS=" + std::to_string(work_group) +
+           (strided_loops ? " -D REEL_STRIDED_LOOPS" : "");
+}
+
+DeviceTreeStats::DeviceTreeStats(ClContext& cl, int groups, int work_group, bool strided_loops)
     : cl_(cl), groups_(groups), work_group_(work_group) {
     if (!cl_.device_description().fp64) return;
-    kernel_ = cl_.kernel("build/tree_stats.cl", "tree_stats", defines);
+    kernel_ = cl_.kernel("build/tree_stats.cl", "tree_stats", defines(work_group, strided_loops));
     sah_partials_ = cl_.buffer(groups_ * sizeof(double));
     count_partials_ = cl_.buffer(groups_ * sizeof(cl_int4));
 }

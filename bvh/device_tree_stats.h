@@ -16,9 +16,12 @@ namespace reel {
 
 class DeviceTreeStats {
   public:
-    // `groups` groups of `work_group` work-items each; `defines` are the kernel's switches
-    // (REEL_WG_STATS, REEL_STRIDED_LOOPS: GpuLaunchShape::tree_stats_defines()).
-    DeviceTreeStats(ClContext& cl, int groups, int work_group, const std::string& defines);
+    // `groups` groups of `work_group` work-items each, striding over their shares where the
+    // builder's loops do (GPUs) rather than taking chunks.
+    DeviceTreeStats(ClContext& cl, int groups, int work_group, bool strided_loops);
+
+    // The -D switches of kernels/build/tree_stats.cl for that launch.
+    static std::string defines(int work_group, bool strided_loops);
 
     // `max_depth` is the tree's deepest node (root = 0), as its builder counted it.
     TreeStats of(const DeviceBvh& bvh, const BuildSettings& settings, int max_depth);

@@ -39,7 +39,7 @@ GpuBuilder::GpuBuilder(ClContext& cl, const BuildSettings& settings, const GpuLa
       settings_(validated(settings)),
       shape_(shape),
       kernels_(cl, program_defines(settings_, shape)),
-      stats_(cl, shape.bounds_groups, shape.wg_plan, shape.tree_stats_defines()) {}
+      stats_(cl, shape.bounds_groups, shape.wg_plan, shape.strided_loops) {}
 
 void GpuBuilder::reserve(int n) {
     if (n <= buffers_.capacity.triangles) return;

@@ -96,11 +96,6 @@ std::string GpuLaunchShape::defines(int bins_max) const {
     return d;
 }
 
-std::string GpuLaunchShape::tree_stats_defines() const {
-    return "-D REEL_WG_STATS=" + std::to_string(wg_plan) +
-           (strided_loops ? " -D REEL_STRIDED_LOOPS" : "");
-}
-
 std::optional<bool> overlap_levels_override(const char* value) {
     if (value == nullptr) return std::nullopt;
     const std::string v(value);

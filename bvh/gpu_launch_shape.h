@@ -41,8 +41,6 @@ struct GpuLaunchShape {
 
     // bins_max: the larger of BuildSettings::bins and top_bins (sizes the bin arrays).
     std::string defines(int bins_max) const;
-    // Of kernels/build/tree_stats.cl: wg_plan work-items per group, the loop pattern.
-    std::string tree_stats_defines() const;
 };
 
 // REEL_OVERLAP_LEVELS=0 or 1 overrides GpuLaunchShape::overlap_levels (to measure both on one

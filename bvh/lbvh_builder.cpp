@@ -25,9 +25,7 @@ inline constexpr const char* kClTypeName<LbvhTotals> = "LbvhTotals";
 namespace {
 
 constexpr const char* kProgram = "build/lbvh.cl";
-constexpr int kRadixBits = 8;
-constexpr int kRadixDigits = 1 << kRadixBits;
-constexpr int kSortPasses = (REEL_LBVH_CODE_BITS + kRadixBits - 1) / kRadixBits;
+constexpr int kSortPasses = (REEL_LBVH_CODE_BITS + REEL_RADIX_BITS - 1) / REEL_RADIX_BITS;
 static_assert(kSortPasses % 2 == 0, "the sorted pairs must end in pairs[0]");
 
 // A hierarchy of n leaves has 2n - 1 nodes.
@@ -55,7 +53,7 @@ LbvhBuffers::LbvhBuffers(ClContext& cl, int n, int levels, const LbvhLaunchShape
     first_bad = cl.buffer(sizeof(cl_int));
     for (cl::Buffer& p : pairs) p = cl.buffer(tris * sizeof(cl_ulong));
     ids = cl.buffer(tris * sizeof(cl_int));
-    digit_counts = cl.buffer(std::size_t(kRadixDigits) * shape.items() * sizeof(cl_int));
+    digit_counts = cl.buffer(std::size_t(REEL_RADIX_DIGITS) * shape.items() * sizeof(cl_int));
     partials = cl.buffer(shape.items() * sizeof(cl_int));
     this->levels = cl.buffer((levels + 1) * sizeof(LbvhLevel));
     hierarchy = cl.buffer(tree * sizeof(LbvhNode));
@@ -73,8 +71,7 @@ LbvhBuilder::LbvhBuilder(ClContext& cl, const BuildSettings& settings, const Lbv
     : cl_(cl),
       settings_(validated(settings)),
       shape_(shape),
-      stats_(cl, shape.groups, shape.work_group,
-             "-D REEL_WG_STATS=" + std::to_string(shape.work_group)) {
+      stats_(cl, shape.groups, shape.work_group, /*strided_loops=*/false) {
     const std::string defines = shape_.defines();
     auto kernel = [&](const char* name) { return cl_.kernel(kProgram, name, defines); };
     kernels_ = {kernel("prim_bounds"), kernel("reduce_bounds"),   kernel("morton_codes"),
@@ -116,7 +113,7 @@ void LbvhBuilder::launch_sort(int n) {
     const LbvhBuffers& b = buffers_;
     Kernels& k = kernels_;
     for (int pass = 0; pass < kSortPasses; ++pass) {
-        const int from = pass & 1, to = from ^ 1, shift = pass * kRadixBits;
+        const int from = pass & 1, to = from ^ 1, shift = pass * REEL_RADIX_BITS;
         bind_kernel_args(cl_, k.radix_count, n, global<const cl_ulong>(b.pairs[from]), shift,
                          global<int>(b.digit_counts));
         launch(k.radix_count);

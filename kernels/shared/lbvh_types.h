@@ -42,6 +42,15 @@ REEL_STATIC_ASSERT(sizeof(LbvhLevel) == 8, lbvh_level_is_8_bytes);
 REEL_STATIC_ASSERT(sizeof(LbvhSummary) == 32, lbvh_summary_is_32_bytes);
 REEL_STATIC_ASSERT(sizeof(LbvhTotals) == 16, lbvh_totals_is_16_bytes);
 
+/* Triangles of a hierarchy node. */
+REEL_INLINE i32 lbvh_node_count(LbvhNode node) { return node.last - node.first + 1; }
+
+/* The radix sort's digit: a pass sorts by this many bits of the code (kernels/build/lbvh/
+ * radix_sort.h); the host queues ceil(REEL_LBVH_CODE_BITS / REEL_RADIX_BITS) passes and sizes
+ * the digit counts by REEL_RADIX_DIGITS. */
+#define REEL_RADIX_BITS 8
+#define REEL_RADIX_DIGITS (1 << REEL_RADIX_BITS)
+
 /* Morton codes have 10 bits an axis, and a split either drops the highest bit in which a
  * node's codes differ or, among equal codes, halves the node: no path is longer than this
  * plus ceil(log2(n)) splits. */

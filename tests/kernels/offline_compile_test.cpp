@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "bvh/device_tree_stats.h"
 #include "bvh/gpu_launch_shape.h"
 #include "bvh/lbvh_builder.h"
 #include "kernels/host/embedded_kernels.h"
@@ -130,8 +131,9 @@ TEST(OfflineCompile, EveryBuilderVariantCompilesForNvidiaAndAmd) {
         for (int bins_max = 4; bins_max <= REEL_SETTINGS_BINS_LIMIT; ++bins_max)
             variants.push_back({"build/gpu_builder.cl",
                                 GpuLaunchShape::for_device(device, bins_max).defines(bins_max)});
+        const GpuLaunchShape shape = GpuLaunchShape::for_device(device);
         variants.push_back(
-            {"build/tree_stats.cl", GpuLaunchShape::for_device(device).tree_stats_defines()});
+            {"build/tree_stats.cl", DeviceTreeStats::defines(shape.wg_plan, shape.strided_loops)});
         variants.push_back({"build/lbvh.cl", LbvhLaunchShape::for_device(device).defines()});
     }
     expect_all_compile(variants);

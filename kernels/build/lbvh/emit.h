@@ -58,7 +58,7 @@ REEL_INLINE void emit_nodes_item(__global const LbvhTotals* totals, __global con
         n.max_z = s.hi[2];
         const i32 leaf = s.height == 0;
         n.left_or_first = leaf ? node.first : at.y;
-        n.count = leaf ? node.last - node.first + 1 : 0;
+        n.count = leaf ? lbvh_node_count(node) : 0;
         out[at.x] = n;
     }
 }

@@ -14,7 +14,7 @@
 
 /* Depths run from 0 at the root to max_depth - 1 (traversal stacks hold max_depth entries). */
 REEL_INLINE i32 lbvh_splits(const LbvhNode node, const i32 level, const BuildParams params) {
-    return node.last - node.first + 1 > params.leaf_size && level + 1 < params.max_depth;
+    return lbvh_node_count(node) > params.leaf_size && level + 1 < params.max_depth;
 }
 
 /* The last sorted position of the left child. The codes of [first, last] share every bit above

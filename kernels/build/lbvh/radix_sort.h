@@ -11,10 +11,8 @@
 #ifndef REEL_KERNEL_LBVH_RADIX_SORT_H
 #define REEL_KERNEL_LBVH_RADIX_SORT_H
 
+#include "../../shared/lbvh_types.h"
 #include "item_range.h"
-
-#define REEL_RADIX_BITS 8
-#define REEL_RADIX_DIGITS 256
 
 /* The digit at bit `shift` of the pair's code. */
 REEL_INLINE u32 radix_digit(const ulong pair, const i32 shift) {

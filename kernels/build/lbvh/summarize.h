@@ -39,14 +39,14 @@ REEL_INLINE LbvhSummary summarize_leaf(const LbvhNode node, __global const i32* 
                                        const BuildParams params) {
     Aabb box = aabb_empty();
     for (i32 j = node.first; j <= node.last; ++j) box = aabb_union(box, boxes[ids[j]]);
-    const float count = (float)(node.last - node.first + 1);
+    const float count = (float)lbvh_node_count(node);
     return make_summary(box, params.k_intersect * count * scaled_half_area(box, inv_extent), 0);
 }
 
 REEL_INLINE LbvhSummary summarize_inner(const LbvhNode node, const LbvhSummary left,
                                         const LbvhSummary right, const float inv_extent,
                                         const BuildParams params) {
-    const i32 count = node.last - node.first + 1;
+    const i32 count = lbvh_node_count(node);
     const Aabb box = aabb_union(summary_box(left), summary_box(right));
     const float area = scaled_half_area(box, inv_extent);
     const float split_cost = params.k_traversal * area + left.cost + right.cost;
