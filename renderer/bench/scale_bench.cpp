@@ -25,6 +25,7 @@
 #include "renderer/plot/csv_table.h"
 #include "renderer/plot/plot.h"
 #include "renderer/trace/scene_upload.h"
+#include "renderer/util/format.h"
 #include "renderer/util/median.h"
 #include "sequences/mesh_input.h"
 #include "sequences/sequence.h"
@@ -91,14 +92,11 @@ struct Contender {
 std::string csv_valid(const ScaleRow& row) { return row.has_tree ? (row.valid ? "1" : "0") : ""; }
 
 // A ratio or a time of the printed table with its decimals; "-" where there is none.
-std::string number_text(double x, int decimals) {
-    if (!std::isfinite(x)) return "-";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-    return buf;
+std::string table_text(const char* fmt, double x) {
+    return std::isfinite(x) ? format(fmt, x) : "-";
 }
-std::string ratio_text(double r) { return number_text(r, 3); }
-std::string ms_text(double ms) { return number_text(ms, 2); }
+std::string ratio_text(double r) { return table_text("%.3f", r); }
+std::string ms_text(double ms) { return table_text("%.2f", ms); }
 
 }  // namespace
 
