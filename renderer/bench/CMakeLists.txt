@@ -4,7 +4,8 @@
 #   limits; CSV tables and gnuplot plots come from renderer/plot. Needs only the builder, the
 #   sequences and OpenCL, so the minimal reel-bench-gpu can be carried to a bare GPU machine;
 #   of reel_trace it uses the camera basis (to_trace_params) of the rays the Embree scene
-#   anchors cast, which needs no packages beyond these.
+#   anchors cast and the 8-wide layout of reel's own primary cast (primary_cast.cpp), which
+#   need no packages beyond these.
 # reel_bench: the trace and speed-vs-error benchmarks and the report, on top of the renderer;
 #   image errors measured as `reel compare` measures them (renderer/compare), Embree as the
 #   CPU anchor.
@@ -19,6 +20,7 @@ add_library(reel_bench_core STATIC
     gpu_time_model.cpp
     instanced_meshes.cpp
     pareto.cpp
+    primary_cast.cpp
     scale_bench.cpp)
 if(REEL_WITH_EMBREE)
     target_sources(reel_bench_core PRIVATE embree_device.cpp)
@@ -30,7 +32,6 @@ target_link_libraries(reel_bench_core PUBLIC reel_plot reel_bvh reel_sequences r
 add_library(reel_bench STATIC
     embree_anchor.cpp
     image_error.cpp
-    primary_cast.cpp
     report.cpp
     report_text.cpp
     scale_report.cpp

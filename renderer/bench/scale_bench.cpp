@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "bvh/builder.h"
+#include "bvh/device_bvh.h"
 #include "bvh/tree_stats.h"
 #include "bvh/validate.h"
 #include "kernels/host/context.h"
@@ -17,11 +18,13 @@
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/bytes_model.h"
 #include "renderer/bench/device_limits.h"
+#include "renderer/bench/device_upload.h"
 #include "renderer/bench/embree_cast.h"
 #include "renderer/bench/embree_dynamic_scene.h"
 #include "renderer/bench/embree_scene.h"
 #include "renderer/bench/gpu_time_model.h"
 #include "renderer/bench/instanced_meshes.h"
+#include "renderer/bench/primary_cast.h"
 #include "renderer/plot/csv_table.h"
 #include "renderer/plot/plot.h"
 #include "renderer/trace/scene_upload.h"
@@ -56,8 +59,28 @@ struct ScaleRow {
     bool valid = false;
     bool has_tree = true;
     std::optional<GpuBuildPrediction> prediction;  // with --gpu-model, for the gpu builder
-    std::vector<double> cast_ms;                   // the scene anchors' primary cast, one per round
+    // The primary cast into the tree of each timed build, one per round: rtcIntersect1 for
+    // the scene anchors; reel's cast for a builder's tree when a device is open, its 8-wide
+    // layout included (as the tracer pays it per frame) and also kept alone.
+    std::vector<double> cast_ms, layout_ms;
     long long cast_rays = 0;
+};
+
+// What a builder's tree is cast with: the device, reel's caster and the point's triangles on
+// the device. Only when the run opened a device (a device builder is among the contenders).
+struct ReelCast {
+    ClContext& cl;
+    PrimaryCaster& caster;
+    DeviceTriangles triangles;
+    Camera camera;
+    RenderSettings settings;
+    GrowingBuffer nodes, indices;  // the host trees, uploaded for the cast
+
+    // One cast of `tree`'s primary rays; its device time (layout included) and the layout's.
+    PrimaryHits cast(const Bvh& tree) {
+        const DeviceBvh bvh = upload(cl, tree, nodes, indices);
+        return caster.cast(triangles.buffer, bvh, camera, settings);
+    }
 };
 
 // One contender of a point: a builder (make_builder) or one of Embree's own scene builds,
@@ -148,7 +171,10 @@ const std::vector<std::string>& scale_csv_columns() {
                                                      "ratio_to_floor",
                                                      "ratio_to_embree_scene_low",
                                                      "cast_ms",
-                                                     "cast_rays"};
+                                                     "cast_rays",
+                                                     "layout_ms",
+                                                     "frame_ms",
+                                                     "frame_over_low"};
     return columns;
 }
 
@@ -214,11 +240,20 @@ PrimaryRays anchor_rays(std::span<const Triangle> tris, const ScaleOptions& o) {
 // Each builder's rows at one point: the BVH judged (SAH, validity, traffic and the GPU
 // model's prediction), then the timed rounds.
 std::vector<ScaleRow> measure_point(ScalePoint& point, const ScaleOptions& o, ClContext* cl,
-                                    const GpuSpec* gpu) {
+                                    PrimaryCaster* caster, const GpuSpec* gpu) {
     const std::vector<Triangle>& tris = point.triangles;
     std::vector<Contender> contenders;
     std::vector<ScaleRow> point_rows;
     PrimaryRays rays;  // of the scene anchors' casts, made when the first anchor needs them
+    std::optional<ReelCast> reel_cast;  // of the builders' trees, the same rays
+    if (caster) {
+        RenderSettings settings;
+        settings.width = o.cast_width;
+        settings.height = o.cast_height;
+        settings.spp = o.cast_spp;
+        reel_cast.emplace(*cl, *caster, upload_triangles(*cl, tris), framing_camera(tris),
+                          settings);
+    }
     for (const std::string& name : o.builders) {
         if (name == "sweep" && static_cast<long long>(tris.size()) > o.sweep_limit) continue;
         Contender c;
@@ -239,6 +274,9 @@ std::vector<ScaleRow> measure_point(ScalePoint& point, const ScaleOptions& o, Cl
             if (rays.count() == 0) rays = anchor_rays(tris, o);
             row.cast_rays = static_cast<long long>(rays.count());
             embree_cast(c.embree_tree(), rays, o.anchor_threads, nullptr);  // Embree's lazy state
+        } else if (reel_cast) {
+            reel_cast->cast(bvh);  // compiles the cast and layout kernels (JIT)
+            row.cast_rays = static_cast<long long>(o.cast_width) * o.cast_height * o.cast_spp;
         }
         contenders.push_back(std::move(c));
         if (row.has_tree) {
@@ -264,36 +302,49 @@ std::vector<ScaleRow> measure_point(ScalePoint& point, const ScaleOptions& o, Cl
     // Interleaved rounds; in each, a builder's timed build follows an untimed one of its
     // own, so that every builder is timed as a frame loop runs it, its threads awake and
     // its caches its own, not straight after the other builders left it idle for their
-    // turns (which cost PoCL's two threads more than TBB's). A scene anchor's cast follows
-    // its timed build, into the tree that build made.
+    // turns (which cost PoCL's two threads more than TBB's). Each cast follows its timed
+    // build, into the tree that build made.
     for (int r = 0; r < o.repeat; ++r) {
         for (std::size_t b = 0; b < contenders.size(); ++b) {
+            ScaleRow& row = point_rows[b];
+            Bvh tree;
             contenders[b].build(tris, nullptr);
-            point_rows[b].last = contenders[b].build(tris, nullptr);
-            point_rows[b].ms.push_back(point_rows[b].last.total_ms);
-            if (const RTCScene tree = contenders[b].embree_tree())
-                point_rows[b].cast_ms.push_back(embree_cast(tree, rays, o.anchor_threads, nullptr));
+            row.last = contenders[b].build(tris, reel_cast ? &tree : nullptr);
+            row.ms.push_back(row.last.total_ms);
+            if (const RTCScene scene = contenders[b].embree_tree()) {
+                row.cast_ms.push_back(embree_cast(scene, rays, o.anchor_threads, nullptr));
+            } else if (reel_cast) {
+                const PrimaryHits hits = reel_cast->cast(tree);
+                row.cast_ms.push_back(hits.cast_ms);
+                row.layout_ms.push_back(hits.layout_ms);
+            }
         }
     }
     return point_rows;
 }
 
-// The median cast of a scene anchor's row; nan for a builder's.
+// The median cast of a row; nan where there was none.
 double cast_median(const ScaleRow& row) { return row.cast_ms.empty() ? kNan : median(row.cast_ms); }
+
+// A frame's build and primary cast: the medians' sum; nan without a cast.
+double frame_ms(const ScaleRow& row) { return median(row.ms) + cast_median(row); }
 
 // One point's rows as lines of the table run_scale_bench prints, each with its ratios to
 // sweep, embree and Embree's scene builds at the point, and the scene anchors' casts.
 void print_point_rows(const std::vector<ScaleRow>& point_rows, const ScalePoint& point) {
-    double sweep_sah = 0, embree_ms = 0, scene_ms = 0, low_ms = 0;
+    double sweep_sah = 0, embree_ms = 0, scene_ms = 0, low_ms = 0, low_frame_ms = 0;
     for (const ScaleRow& row : point_rows) {
         if (row.builder == "sweep") sweep_sah = row.sah;
         if (row.builder == "embree") embree_ms = median(row.ms);
         if (row.builder == kEmbreeSceneAnchor) scene_ms = median(row.ms);
-        if (row.builder == kEmbreeSceneLowAnchor) low_ms = median(row.ms);
+        if (row.builder == kEmbreeSceneLowAnchor) {
+            low_ms = median(row.ms);
+            low_frame_ms = frame_ms(row);
+        }
     }
     for (const ScaleRow& row : point_rows) {
         const double ms = median(row.ms);
-        std::printf("%10d  %-16s %10.2f %10.2f %9.2f %10.3f %9s %9s %9s %9s %8s %6s  %s\n",
+        std::printf("%10d  %-16s %10.2f %10.2f %9.2f %10.3f %9s %9s %9s %9s %8s %8s %9s %6s  %s\n",
                     row.triangles, row.builder.c_str(), ms,
                     *std::min_element(row.ms.begin(), row.ms.end()), row.triangles / (ms * 1e3),
                     row.sah, ratio_text(sweep_sah > 0 ? row.sah / sweep_sah : kNan).c_str(),
@@ -301,6 +352,8 @@ void print_point_rows(const std::vector<ScaleRow>& point_rows, const ScalePoint&
                     ratio_text(scene_ms > 0 ? ms / scene_ms : kNan).c_str(),
                     ratio_text(low_ms > 0 ? ms / low_ms : kNan).c_str(),
                     ms_text(cast_median(row)).c_str(),
+                    ms_text(row.layout_ms.empty() ? kNan : median(row.layout_ms)).c_str(),
+                    ratio_text(low_frame_ms > 0 ? frame_ms(row) / low_frame_ms : kNan).c_str(),
                     row.has_tree ? (row.valid ? "yes" : "NO") : "-", point.mesh.c_str());
     }
 }
@@ -321,11 +374,14 @@ void write_scale_outputs(const std::vector<ScaleRow>& rows, const ScaleOptions& 
         write_host_machine_csv(o.out);
     CsvTable table(scale_csv_columns());
     // Ratios against embree, Embree's scene builds and sweep on the same point.
-    std::map<const ScalePoint*, double> embree_ms, scene_ms, low_ms, sweep_sah;
+    std::map<const ScalePoint*, double> embree_ms, scene_ms, low_ms, low_frame_ms, sweep_sah;
     for (const ScaleRow& row : rows) {
         if (row.builder == "embree") embree_ms[row.point] = median(row.ms);
         if (row.builder == kEmbreeSceneAnchor) scene_ms[row.point] = median(row.ms);
-        if (row.builder == kEmbreeSceneLowAnchor) low_ms[row.point] = median(row.ms);
+        if (row.builder == kEmbreeSceneLowAnchor) {
+            low_ms[row.point] = median(row.ms);
+            low_frame_ms[row.point] = frame_ms(row);
+        }
         if (row.builder == "sweep") sweep_sah[row.point] = row.sah;
     }
     for (const ScaleRow& row : rows) {
@@ -336,6 +392,7 @@ void write_scale_outputs(const std::vector<ScaleRow>& rows, const ScaleOptions& 
         const auto es = scene_ms.find(row.point);
         const auto el = low_ms.find(row.point);
         const auto s = sweep_sah.find(row.point);
+        const auto f = low_frame_ms.find(row.point);
         table.add_row(
             {row.point->mesh,
              row.point->source,
@@ -362,7 +419,11 @@ void write_scale_outputs(const std::vector<ScaleRow>& rows, const ScaleOptions& 
              csv_number(has_floor ? ms / floors.total_ms() : kNan),
              csv_number(el != low_ms.end() && el->second > 0 ? ms / el->second : kNan),
              csv_number(cast_median(row)),
-             csv_number(row.cast_rays)});
+             csv_number(row.cast_rays),
+             csv_number(row.layout_ms.empty() ? kNan : median(row.layout_ms)),
+             csv_number(frame_ms(row)),
+             csv_number(f != low_frame_ms.end() && f->second > 0 ? frame_ms(row) / f->second
+                                                                 : kNan)});
     }
     const std::string path = (std::filesystem::path(o.out) / "scale.csv").string();
     table.write(path);
@@ -392,15 +453,18 @@ void run_scale_bench(const ScaleOptions& o) {
     if (std::any_of(o.builders.begin(), o.builders.end(), builder_needs_device))
         cl = std::make_unique<ClContext>(DeviceRequest(parse_device_type(o.device), o.platform));
     if (cl && !cl->warning().empty()) std::fprintf(stderr, "warning: %s\n", cl->warning().c_str());
+    // With a device open, every builder's tree is also cast (ReelCast).
+    std::unique_ptr<PrimaryCaster> caster = cl ? std::make_unique<PrimaryCaster>(*cl) : nullptr;
     std::vector<ScaleRow> rows;
-    std::printf("%10s  %-16s %10s %10s %9s %10s %9s %9s %9s %9s %8s %6s  %s\n", "triangles",
+    std::printf("%10s  %-16s %10s %10s %9s %10s %9s %9s %9s %9s %8s %8s %9s %6s  %s\n", "triangles",
                 "builder", "build_ms", "min_ms", "Mtris/s", "sah_cost", "sah/sweep", "t/embree",
-                "t/scene", "t/low", "cast_ms", "valid", "mesh");
+                "t/scene", "t/low", "cast_ms", "layout", "frame/low", "valid", "mesh");
     for (ScalePoint& point : points) {
         if (point.source == "procedural") point.triangles = load_triangles(point.spec);
         if (point.source == "instanced")
             point.triangles = instanced_mesh_scene(sweep.instanced, point.size);
-        const std::vector<ScaleRow> point_rows = measure_point(point, o, cl.get(), gpu);
+        const std::vector<ScaleRow> point_rows =
+            measure_point(point, o, cl.get(), caster.get(), gpu);
         print_point_rows(point_rows, point);
         rows.insert(rows.end(), point_rows.begin(), point_rows.end());
         std::fflush(stdout);

@@ -5,8 +5,8 @@
 // scene of real meshes instanced at random poses (--instance), and real mesh files, each one
 // point at its own triangle count.
 // Writes scale.csv (with Mtris/s, the ratios to Embree's rtcBuildBVH at HIGH and to its scene
-// builds, the scene anchors' primary casts, and the gpu builder's modelled bytes moved),
-// machine.csv and scale.png.
+// builds, every tree's primary cast and so the frame of build + cast, and the gpu builder's
+// modelled bytes moved), machine.csv and scale.png.
 
 #include <string>
 #include <vector>
@@ -59,8 +59,14 @@ struct ScaleOptions {
 // gpu rows' floors (bytes_floor_ms, launch_floor_ms, ratio_to_floor) use the device limits
 // measured in the same run (nan on the host builders' rows). Then, after ratio_to_floor:
 // `ratio_to_embree_scene_low`, the build time over embree-scene-low's; `cast_ms`, the median
-// over the rounds of the scene anchors' primary cast into their own tree (nan on the
-// builders' rows), and `cast_rays`, the rays of that cast (0 on the builders' rows).
+// over the rounds of the primary cast into the tree each timed build made, and `cast_rays`,
+// its rays; `layout_ms`, the median of the 8-wide layout inside reel's casts; `frame_ms`, the
+// build and cast medians summed, and `frame_over_low`, that over embree-scene-low's: the
+// frame as an Embree per-frame loop would render its primary rays. The scene anchors cast with
+// rtcIntersect1 on anchor_threads threads; a builder's tree is cast by reel on the device,
+// its 8-wide layout included as the tracer pays it every frame (renderer/bench/primary_cast.h),
+// when the run opened one (a device builder is among the builders); without, these columns are
+// nan and cast_rays 0 on the builders' rows. layout_ms is nan on the anchors' rows.
 const std::vector<std::string>& scale_csv_columns();
 
 // "builtin:NAME[:k=v,...]" with n=`size` added as one more key.

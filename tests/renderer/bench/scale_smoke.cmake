@@ -1,9 +1,9 @@
 # Runs `reel bench scale` on a tiny procedural size and a real mesh file (MESH) with the
 # default builders, then `reel bench report`; checks that scale.csv has one row per builder
 # and point, that the file's row names it at its own triangle count, that the ratios to
-# Embree and Mtris/s are there, that Embree's scene builds (embree-scene, embree-scene-low)
-# have a time, a cast of the primary rays and no tree, and that the report holds the
-# side-by-side and paper tables.
+# Embree and Mtris/s are there, that every builder's tree is cast, that Embree's scene builds
+# (embree-scene, embree-scene-low) have a time, a cast of the primary rays and no tree, and
+# that the report holds the side-by-side and paper tables.
 include("${CMAKE_CURRENT_LIST_DIR}/../../support/run_reel.cmake")
 file(REMOVE_RECURSE "${OUT}")
 run_reel(bench scale --sizes 1000 --files "${MESH}" --repeat 1 --out "${OUT}")
@@ -35,8 +35,10 @@ foreach(builder ${builders})
         message(FATAL_ERROR "scale.csv lacks the procedural ${builder} row:\n${csv}")
     endif()
     # ...,valid (1),device,bytes_moved,bytes_floor_ms,launch_floor_ms,ratio_to_floor,
-    # ratio_to_embree_scene_low, then no cast (cast_ms nan, cast_rays 0)
-    if(NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},${builder},[^\n]*,1,[^,\n]+,[^,\n]+,[^,\n]+,[^,\n]+,[^,\n]+,[^,\n]+,nan,0\n")
+    # ratio_to_embree_scene_low, then reel's cast of the 640x360 primary rays into the tree
+    # (the gpu builder opened a device): cast_ms, cast_rays, layout_ms, frame_ms,
+    # frame_over_low (nan without the embree-scene-low anchor)
+    if(NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},${builder},[^\n]*,1,[^,\n]+,[^,\n]+,[^,\n]+,[^,\n]+,[^,\n]+,[^,\n]+,[0-9.e+-]+,230400,[0-9.e+-]+,[0-9.e+-]+,[^,\n]+\n")
         message(FATAL_ERROR "scale.csv lacks a valid ${builder} row for ${MESH}:\n${csv}")
     endif()
 endforeach()
@@ -45,10 +47,10 @@ if(WITH_EMBREE AND NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},embree,[0-9
 endif()
 # The anchors: a time, its ratio to itself 1, no SAH and no validity (reel cannot read their
 # trees), and a cast of the 640x360 primary rays into their tree.
-if(WITH_EMBREE AND NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},embree-scene,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,1,nan,nan,[^\n]*,,host,0,nan,nan,nan,[0-9.e+-]+,[0-9.e+-]+,230400\n")
+if(WITH_EMBREE AND NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},embree-scene,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,1,nan,nan,[^\n]*,,host,0,nan,nan,nan,[0-9.e+-]+,[0-9.e+-]+,230400,nan,[0-9.e+-]+,[0-9.e+-]+\n")
     message(FATAL_ERROR "the embree-scene row is not a timed anchor without a tree:\n${csv}")
 endif()
-if(WITH_EMBREE AND NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},embree-scene-low,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,nan,nan,[^\n]*,,host,0,nan,nan,nan,1,[0-9.e+-]+,230400\n")
+if(WITH_EMBREE AND NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},embree-scene-low,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,nan,nan,[^\n]*,,host,0,nan,nan,nan,1,[0-9.e+-]+,230400,nan,[0-9.e+-]+,1\n")
     message(FATAL_ERROR "the embree-scene-low row is not a timed, cast anchor without a tree:\n${csv}")
 endif()
 
