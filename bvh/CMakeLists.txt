@@ -13,6 +13,7 @@ add_library(reel_bvh STATIC
     gpu_launch_plan.cpp
     gpu_launch_shape.cpp
     lbvh_builder.cpp
+    lbvh_launch_plan.cpp
     level_grid.cpp
     require_finite.cpp
     sweep_builder.cpp

@@ -54,6 +54,10 @@ class Builder {
     // The level counters of the last build, in level order, for builders that work level by
     // level on the device (what `reel bench` turns into bytes moved); empty otherwise.
     virtual std::span<const LevelCounters> last_levels() const { return {}; }
+    // The hierarchy nodes of each level the last build queued, root level first, for builders
+    // that build a binary hierarchy level by level on the device (lbvh: what reel bench's GPU
+    // time model counts); empty otherwise. Read on demand, outside last_timings().
+    virtual std::vector<int> last_level_nodes() { return {}; }
 
   protected:
     BuildTimings timings_;
@@ -78,6 +82,8 @@ class DeviceBuilder {
     const BuildTimings& last_timings() const { return timings_; }
     // As Builder::last_levels().
     virtual std::span<const LevelCounters> last_levels() const { return {}; }
+    // As Builder::last_level_nodes().
+    virtual std::vector<int> last_level_nodes() { return {}; }
     // tree_stats() of the last build's tree, without its nodes crossing to the host where the
     // builder can help it (the device builder reduces them on the device). Computed on
     // demand, outside last_timings().

@@ -20,6 +20,7 @@ class DownloadingBuilder : public Builder {
     const char* name() const override { return device_->name(); }
     Bvh build(std::span<const Triangle> triangles) override;
     std::span<const LevelCounters> last_levels() const override { return device_->last_levels(); }
+    std::vector<int> last_level_nodes() override { return device_->last_level_nodes(); }
 
   private:
     ClContext& cl_;

@@ -1,11 +1,11 @@
 #include "bvh/lbvh_builder.h"
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <string>
 
 #include "bvh/ceil_div.h"
+#include "bvh/lbvh_launch_plan.h"
 #include "bvh/tree_stats.h"
 #include "kernels/host/error.h"
 #include "kernels/host/kernel_args.h"
@@ -25,8 +25,6 @@ inline constexpr const char* kClTypeName<LbvhTotals> = "LbvhTotals";
 namespace {
 
 constexpr const char* kProgram = "build/lbvh.cl";
-constexpr int kSortPasses = (REEL_LBVH_CODE_BITS + REEL_RADIX_BITS - 1) / REEL_RADIX_BITS;
-static_assert(kSortPasses % 2 == 0, "the sorted pairs must end in pairs[0]");
 
 // A hierarchy of n leaves has 2n - 1 nodes.
 std::size_t hierarchy_size(int n) { return 2 * static_cast<std::size_t>(n) - 1; }
@@ -81,10 +79,7 @@ LbvhBuilder::LbvhBuilder(ClContext& cl, const BuildSettings& settings, const Lbv
                 kernel("emit_nodes")};
 }
 
-int LbvhBuilder::level_limit(int n) const {
-    const int deepest_split = REEL_LBVH_CODE_BITS + std::bit_width(static_cast<unsigned>(n - 1));
-    return std::min(settings_.max_depth - 1, deepest_split) + 1;  // depths 0..max_depth - 1
-}
+int LbvhBuilder::level_limit(int n) const { return lbvh_level_limit(n, settings_.max_depth); }
 
 void LbvhBuilder::launch(const cl::Kernel& kernel) {
     launches_.push_back(launch_kernel(cl_.queue(), kernel, shape_.items(), shape_.work_group));
@@ -112,14 +107,14 @@ void LbvhBuilder::launch_bounds(const cl::Buffer& triangles, int n) {
 void LbvhBuilder::launch_sort(int n) {
     const LbvhBuffers& b = buffers_;
     Kernels& k = kernels_;
-    for (int pass = 0; pass < kSortPasses; ++pass) {
+    for (int pass = 0; pass < kLbvhSortPasses; ++pass) {
         const int from = pass & 1, to = from ^ 1, shift = pass * REEL_RADIX_BITS;
         bind_kernel_args(cl_, k.radix_count, n, global<const cl_ulong>(b.pairs[from]), shift,
                          global<int>(b.digit_counts));
         launch(k.radix_count);
         bind_kernel_args(cl_, k.radix_offsets, global<int>(b.digit_counts), shape_.items());
         launch(k.radix_offsets);
-        const int last = pass + 1 == kSortPasses;
+        const int last = pass + 1 == kLbvhSortPasses;
         bind_kernel_args(cl_, k.radix_scatter, n, global<const cl_ulong>(b.pairs[from]), shift,
                          global<const int>(b.digit_counts), global<cl_ulong>(b.pairs[to]), last,
                          global<int>(b.ids));
@@ -216,6 +211,17 @@ DeviceBvh LbvhBuilder::build(const DeviceTriangles& input) {
     timings_.total_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return last_;
+}
+
+std::vector<int> LbvhBuilder::last_level_nodes() {
+    if (last_.triangles == 0) return {};
+    std::vector<LbvhLevel> levels(static_cast<std::size_t>(level_limit(last_.triangles)));
+    check_cl(cl_.queue().enqueueReadBuffer(buffers_.levels, CL_TRUE, 0,
+                                           levels.size() * sizeof(LbvhLevel), levels.data()),
+             "clEnqueueReadBuffer(lbvh levels)");
+    std::vector<int> nodes;
+    for (const LbvhLevel& level : levels) nodes.push_back(level.count);
+    return nodes;
 }
 
 TreeStats LbvhBuilder::last_tree_stats() { return stats_.of(last_, settings_, last_depth_); }

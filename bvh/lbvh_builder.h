@@ -72,6 +72,9 @@ class LbvhBuilder : public DeviceBuilder {
     DeviceBvh build(const DeviceTriangles& triangles) override;
     // Reduced on the device where it can (bvh/device_tree_stats.h).
     TreeStats last_tree_stats() override;
+    // One read of the device's level records, level_limit(n) of them (the levels past the
+    // tree's depth hold 0).
+    std::vector<int> last_level_nodes() override;
 
     // The levels a build over n > 0 triangles queues: one past the deepest split it can make.
     int level_limit(int n) const;

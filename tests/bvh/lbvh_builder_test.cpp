@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "bvh/builder_adapters.h"
+#include "bvh/lbvh_launch_plan.h"
 #include "bvh/sweep_builder.h"
 #include "bvh/tree_stats.h"
 #include "bvh/validate.h"
@@ -185,6 +186,56 @@ TEST(LbvhBuilder, ReportsDeviceTimingsAndLaunches) {
     EXPECT_GT(t.device_ms, 0.0);
     EXPECT_GT(t.levels, 5);
     EXPECT_GT(t.launches, 3 * t.levels);
+}
+
+// The launch plan (bvh/lbvh_launch_plan.h) is what the builder queues: 30 code bits plus
+// bit_width(n - 1) levels, or max_depth, and at 1M triangles 269 launches.
+TEST(LbvhBuilder, LaunchPlanCountsLevelsAndLaunches) {
+    EXPECT_EQ(lbvh_level_limit(1, 64), 31);
+    EXPECT_EQ(lbvh_level_limit(1 << 20, 64), 51);
+    EXPECT_EQ(lbvh_level_limit((1 << 20) + 1, 64), 52);
+    EXPECT_EQ(lbvh_level_limit(1000000, 16), 16);
+    const LbvhLaunches l = lbvh_launches(51);
+    EXPECT_EQ(l.sort, 12);
+    EXPECT_EQ(l.hierarchy, 1 + 3 * 50);
+    EXPECT_EQ(l.summarize, 51);
+    EXPECT_EQ(l.place, 51);
+    EXPECT_EQ(l.total(), 269);
+    for (const int max_depth : {64, 9}) {
+        SCOPED_TRACE(max_depth);
+        BuildSettings settings;
+        settings.max_depth = max_depth;
+        DownloadingBuilder builder = lbvh(settings);
+        builder.build(random_triangles(3000, 9));
+        const int levels = lbvh_level_limit(3000, max_depth);
+        EXPECT_EQ(builder.last_timings().launches, lbvh_launches(levels).total());
+        EXPECT_EQ(builder.last_level_nodes().size(), static_cast<std::size_t>(levels));
+    }
+}
+
+// The level records a build leaves are its hierarchy: one root, two children per split of
+// the level above, leaves (at most leaf_size triangles) for the rest, 2n - 1 nodes at most,
+// and none past the tree's depth.
+TEST(LbvhBuilder, LevelNodesAreTheHierarchysLevels) {
+    DownloadingBuilder builder = lbvh();
+    EXPECT_TRUE(builder.last_level_nodes().empty()) << "no build yet";
+    const int n = 5000;
+    const Bvh bvh = builder.build(random_triangles(n, 21));
+    const std::vector<int> nodes = builder.last_level_nodes();
+    ASSERT_GT(nodes.size(), 2u);
+    EXPECT_EQ(nodes[0], 1);
+    EXPECT_EQ(nodes[1], 2);
+    long long total = 0;
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+        EXPECT_EQ(nodes[k] % (k == 0 ? 1 : 2), 0) << "level " << k;
+        total += nodes[k];
+    }
+    EXPECT_LE(total, 2LL * n - 1);
+    EXPECT_GE(total, static_cast<long long>(bvh.nodes.size())) << "leaves swallow subtrees";
+    EXPECT_GE(total, 2LL * n / BuildSettings{}.leaf_size - 1) << "leaves of <= leaf_size";
+    EXPECT_EQ(nodes.back(), 0) << "levels are queued for deeper trees than this one";
+    builder.build({});
+    EXPECT_TRUE(builder.last_level_nodes().empty());
 }
 
 }  // namespace
