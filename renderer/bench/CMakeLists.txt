@@ -18,6 +18,7 @@ add_library(reel_bench_core STATIC
     embree_scene.cpp
     gpu_time_model.cpp
     instanced_meshes.cpp
+    lbvh_time_model.cpp
     pareto.cpp
     scale_bench.cpp)
 if(REEL_WITH_EMBREE)

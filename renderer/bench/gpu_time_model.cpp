@@ -13,17 +13,6 @@
 namespace reel {
 namespace {
 
-// The launch shape the builder picks on any GPU (bvh/gpu_launch_shape.cpp), for the default
-// settings' bins.
-GpuLaunchShape gpu_shape() {
-    DeviceDescription gpu;
-    gpu.is_gpu = true;
-    gpu.local_mem_bytes = 48 * 1024;
-    const BuildSettings defaults;
-    return GpuLaunchShape::for_device(gpu, std::max(defaults.bins, defaults.top_bins),
-                                      defaults.subtree_bins_max());
-}
-
 // Groups of the level's emission and planning (kernels/build/plan.h): one runs them all
 // in one launch (emit_level), more take emit_count, emit_write and plan_write.
 long long plan_groups(const LevelWork& l, const GpuLaunchShape& shape) {
@@ -49,6 +38,17 @@ int planning_round_trips(const LevelWork& l, const GpuLaunchShape& shape) {
 }
 
 }  // namespace
+
+// The launch shape the builder picks on any GPU (bvh/gpu_launch_shape.cpp), for the default
+// settings' bins.
+GpuLaunchShape modelled_gpu_shape() {
+    DeviceDescription gpu;
+    gpu.is_gpu = true;
+    gpu.local_mem_bytes = 48 * 1024;
+    const BuildSettings defaults;
+    return GpuLaunchShape::for_device(gpu, std::max(defaults.bins, defaults.top_bins),
+                                      defaults.subtree_bins_max());
+}
 
 const std::vector<GpuSpec>& known_gpus() {
     static const std::vector<GpuSpec> gpus = [] {
@@ -76,7 +76,7 @@ const GpuSpec& gpu_spec(const std::string& name) {
 }
 
 std::vector<LevelWork> gpu_level_work(std::span<const LevelWork> levels) {
-    const GpuLaunchShape shape = gpu_shape();
+    const GpuLaunchShape shape = modelled_gpu_shape();
     std::vector<LevelWork> out(levels.begin(), levels.end());
     for (LevelWork& l : out) {
         const long long binned = l.triangles - l.small_triangles;
@@ -104,7 +104,7 @@ std::vector<LevelWork> gpu_level_work(std::span<const LevelWork> levels) {
 GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWork> measured,
                                      long long triangles, long long nodes,
                                      const BuildSettings& settings) {
-    const GpuLaunchShape shape = gpu_shape();
+    const GpuLaunchShape shape = modelled_gpu_shape();
     const std::vector<LevelWork> levels = gpu_level_work(measured);
     const BuildTraffic traffic =
         estimate_build_traffic(triangles, nodes, levels, settings, shape.shared_bin_atomics);
@@ -161,9 +161,9 @@ GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWo
 
 const std::vector<std::string>& gpu_model_csv_columns() {
     static const std::vector<std::string> columns = {
-        "scene",     "frame",        "triangles", "gpu",         "memory_ms",
-        "launch_ms", "planning_ms",  "sync_ms",   "subtree_ms",  "launches",
-        "levels",    "predicted_ms", "goal_ms",   "measured_ms", "measured_device"};
+        "scene",       "frame",       "triangles",       "gpu",      "memory_ms", "launch_ms",
+        "planning_ms", "sync_ms",     "subtree_ms",      "launches", "levels",    "predicted_ms",
+        "goal_ms",     "measured_ms", "measured_device", "builder"};
     return columns;
 }
 
@@ -184,11 +184,12 @@ std::vector<std::string> gpu_model_csv_row(const std::string& scene, int frame, 
             csv_number(p.total_ms()),
             csv_number(kGpuBuildGoalMs),
             csv_number(measured_ms),
-            measured_device};
+            measured_device,
+            p.builder};
 }
 
 std::string gpu_model_assumptions(const GpuSpec& g) {
-    const GpuLaunchShape shape = gpu_shape();
+    const GpuLaunchShape shape = modelled_gpu_shape();
     char text[2048];
     std::snprintf(
         text, sizeof text,

@@ -34,6 +34,8 @@
 #include <vector>
 
 #include "bvh/build_settings.h"
+#include "bvh/builder.h"
+#include "bvh/gpu_launch_shape.h"
 #include "renderer/bench/bytes_model.h"
 
 namespace reel {
@@ -57,6 +59,7 @@ const std::vector<GpuSpec>& known_gpus();
 const GpuSpec& gpu_spec(const std::string& name);
 
 struct GpuBuildPrediction {
+    std::string builder = kDeviceBuilder;  // whose build: "gpu" here, "lbvh" (lbvh_time_model.h)
     double memory_ms = 0;
     double launch_ms = 0;
     double planning_ms = 0;
@@ -75,6 +78,10 @@ GpuBuildPrediction predict_gpu_build(const GpuSpec& gpu, std::span<const LevelWo
                                      long long triangles, long long nodes,
                                      const BuildSettings& settings);
 
+// The launch shape the paper's builder picks on any GPU (GpuLaunchShape::for_device), for the
+// default settings' bins: the shape both models predict for.
+GpuLaunchShape modelled_gpu_shape();
+
 // `levels` with the large, medium and reduction work-groups the GPU launch shape would run.
 std::vector<LevelWork> gpu_level_work(std::span<const LevelWork> levels);
 
@@ -82,7 +89,9 @@ std::vector<LevelWork> gpu_level_work(std::span<const LevelWork> levels);
 constexpr double kGpuBuildGoalMs = 2.0;
 
 // gpu_model.csv, which `reel bench build --gpu-model` (a row per frame) and `reel bench scale
-// --gpu-model` (a row per size, frame 0) write and `reel bench report` reads.
+// --gpu-model` (a row per size and modelled builder, frame 0) write and `reel bench report`
+// reads. The last column, `builder`, names the builder predicted (the prediction's); files
+// written before it existed hold the gpu builder's rows only.
 const std::vector<std::string>& gpu_model_csv_columns();
 std::vector<std::string> gpu_model_csv_row(const std::string& scene, int frame, long long triangles,
                                            const GpuSpec& gpu, const GpuBuildPrediction& p,

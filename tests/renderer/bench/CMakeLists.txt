@@ -3,7 +3,8 @@
 # by ray on PoCL) and the kept dynamic LOW Embree scene (hits against a HIGH scene's). Benchmarks themselves are never timed assertions.
 reel_add_test_binary(reel_bench_tests
     SOURCES bench_csv_test.cpp bytes_model_test.cpp embree_dynamic_scene_test.cpp
-            gpu_time_model_test.cpp instanced_meshes_test.cpp pareto_test.cpp
+            gpu_time_model_test.cpp instanced_meshes_test.cpp lbvh_time_model_test.cpp
+            pareto_test.cpp
             primary_cast_test.cpp report_test.cpp trace_bench_test.cpp
             trace_kernel_args_test.cpp
     LIBS reel_bench reel_renderer_fixtures
