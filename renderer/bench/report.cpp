@@ -3,11 +3,14 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <map>
 
+#include "bvh/lbvh_builder.h"
 #include "kernels/host/error.h"
 #include "renderer/bench/build_bench.h"
 #include "renderer/bench/device_limits.h"
 #include "renderer/bench/gpu_time_model.h"
+#include "renderer/bench/lbvh_time_model.h"
 #include "renderer/bench/report_text.h"
 #include "renderer/bench/scale_bench.h"
 #include "renderer/bench/scale_report.h"
@@ -78,44 +81,65 @@ std::string build_section(const std::string& dir, const Limits&) {
 }
 
 // gpu_model.csv (`reel bench build|scale --gpu-model`): the predicted build on a named GPU,
-// its terms, the assumptions, and the verdict at the point nearest 1M triangles.
+// its terms, the assumptions, and the verdict at the point nearest 1M triangles, per builder
+// predicted (files without the builder column hold the gpu builder's rows only).
 std::string gpu_model_section(const std::string& dir) {
     const CsvTable t = CsvTable::read(path_in(dir, "gpu_model.csv"));
     std::string s = "## Predicted device build on a GPU (`--gpu-model`)\n\n";
     if (t.row_count() == 0) return s + "No rows.\n\n";
     const GpuSpec& gpu = gpu_spec(t.cell(0, "gpu"));
+    const bool has_builder = t.has_column("builder");
+    auto builder_of = [&](std::size_t r) {
+        return has_builder ? t.cell(r, "builder") : std::string(kDeviceBuilder);
+    };
+    // The row nearest 1M triangles of each builder, in the order the builders first appear.
+    std::vector<std::string> builders;
+    std::map<std::string, std::size_t> nearest;
+    for (std::size_t r = 0; r < t.row_count(); ++r) {
+        const std::string b = builder_of(r);
+        const auto [at, added] = nearest.emplace(b, r);
+        if (added) builders.push_back(b);
+        if (std::abs(t.number(r, "triangles") - 1e6) <
+            std::abs(t.number(at->second, "triangles") - 1e6))
+            at->second = r;
+    }
     s += "A model, not a measurement: no GPU has run reel yet (tests/gpu/bench-on-device.sh "
          "writes this file from a real run beside the prediction). Per level of the build "
          "measured here (same split decisions on any device), from renderer/bench/"
          "gpu_time_model.h:\n\n" +
          gpu_model_assumptions(gpu) + "\n";
-    MdTable md({"scene", "frame", "triangles", "memory ms", "launches ms", "planning ms",
+    if (nearest.count(kLbvhBuilder))
+        s += "The lbvh rows, from renderer/bench/lbvh_time_model.h (the planning column holds "
+             "its split search; the levels column the levels it queues):\n\n" +
+             lbvh_model_assumptions(gpu) + "\n";
+    MdTable md({"scene", "builder", "frame", "triangles", "memory ms", "launches ms", "planning ms",
                 "host syncs ms", "subtrees ms", "launches", "levels", "predicted ms",
                 "measured here ms"});
-    std::size_t nearest = 0;
-    for (std::size_t r = 0; r < t.row_count(); ++r) {
-        md.add({t.cell(r, "scene"), t.cell(r, "frame"), t.cell(r, "triangles"),
+    for (std::size_t r = 0; r < t.row_count(); ++r)
+        md.add({t.cell(r, "scene"), builder_of(r), t.cell(r, "frame"), t.cell(r, "triangles"),
                 fixed(t.number(r, "memory_ms"), 3), fixed(t.number(r, "launch_ms"), 3),
                 fixed(t.number(r, "planning_ms"), 3), fixed(t.number(r, "sync_ms"), 3),
                 fixed(t.number(r, "subtree_ms"), 3), t.cell(r, "launches"), t.cell(r, "levels"),
                 fixed(t.number(r, "predicted_ms"), 2), fixed(t.number(r, "measured_ms"), 1)});
-        if (std::abs(t.number(r, "triangles") - 1e6) <
-            std::abs(t.number(nearest, "triangles") - 1e6))
-            nearest = r;
-    }
     s += md.str();
-    const double n = t.number(nearest, "triangles"), predicted = t.number(nearest, "predicted_ms");
-    if (n >= 0.8e6 && n <= 1.25e6)
-        s += "At " + fixed(n, 0) + " triangles the model predicts " + fixed(predicted, 2) +
-             " ms on the " + gpu.title + " against the goal of < " + fixed(kGpuBuildGoalMs, 0) +
-             " ms: " +
-             (predicted < kGpuBuildGoalMs ? "inside it, if the assumptions hold." : "over it.") +
-             " Measured on this machine's device the same build took " +
-             fixed(t.number(nearest, "measured_ms"), 1) + " ms (" +
-             t.cell(nearest, "measured_device") + ").\n\n";
-    else
-        s += "No point near 1M triangles: run `reel bench scale --sizes 1000000 --gpu-model " +
-             gpu.name + "` for the goal's comparison.\n\n";
+    for (const std::string& b : builders) {
+        const std::size_t r = nearest.at(b);
+        const double n = t.number(r, "triangles"), predicted = t.number(r, "predicted_ms");
+        if (n >= 0.8e6 && n <= 1.25e6)
+            s +=
+                "At " + fixed(n, 0) + " triangles the model predicts " + fixed(predicted, 2) +
+                " ms for `" + b + "` on the " + gpu.title + " against the goal of < " +
+                fixed(kGpuBuildGoalMs, 0) + " ms: " +
+                (predicted < kGpuBuildGoalMs ? "inside it, if the assumptions hold." : "over it.") +
+                " Measured on this machine's device the same build took " +
+                fixed(t.number(r, "measured_ms"), 1) + " ms (" + t.cell(r, "measured_device") +
+                ").\n\n";
+        else
+            s += "No `" + b +
+                 "` point near 1M triangles: run `reel bench scale --sizes 1000000 "
+                 "--gpu-model " +
+                 gpu.name + "` for the goal's comparison.\n\n";
+    }
     return s;
 }
 

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "bvh/builder.h"
+#include "bvh/lbvh_builder.h"
 #include "bvh/tree_stats.h"
 #include "bvh/validate.h"
 #include "kernels/host/context.h"
@@ -22,6 +23,7 @@
 #include "renderer/bench/embree_scene.h"
 #include "renderer/bench/gpu_time_model.h"
 #include "renderer/bench/instanced_meshes.h"
+#include "renderer/bench/lbvh_time_model.h"
 #include "renderer/plot/csv_table.h"
 #include "renderer/plot/plot.h"
 #include "renderer/trace/scene_upload.h"
@@ -55,8 +57,9 @@ struct ScaleRow {
     double bytes = 0;   // modelled bytes moved per build (gpu only, renderer/bench/bytes_model.h)
     bool valid = false;
     bool has_tree = true;
-    std::optional<GpuBuildPrediction> prediction;  // with --gpu-model, for the gpu builder
-    std::vector<double> cast_ms;                   // the scene anchors' primary cast, one per round
+    std::optional<GpuBuildPrediction> prediction;  // with --gpu-model, for gpu and lbvh
+    std::string prediction_stages;  // lbvh's: where its predicted time goes (lbvh_stages_text)
+    std::vector<double> cast_ms;    // the scene anchors' primary cast, one per round
     long long cast_rays = 0;
 };
 
@@ -259,6 +262,13 @@ std::vector<ScaleRow> measure_point(ScalePoint& point, const ScaleOptions& o, Cl
                     predict_gpu_build(*gpu, work, static_cast<long long>(tris.size()),
                                       static_cast<long long>(bvh.nodes.size()), BuildSettings{});
         }
+        if (gpu && name == kLbvhBuilder) {  // from the levels the build queued, read once here
+            const LbvhBuildPrediction p = predict_lbvh_build(
+                *gpu, contenders.back().builder->last_level_nodes(),
+                static_cast<long long>(tris.size()), static_cast<long long>(bvh.nodes.size()));
+            row.prediction = p.total;
+            row.prediction_stages = lbvh_stages_text(p);
+        }
         point_rows.push_back(row);
     }
     // Interleaved rounds; in each, a builder's timed build follows an untimed one of its
@@ -302,6 +312,21 @@ void print_point_rows(const std::vector<ScaleRow>& point_rows, const ScalePoint&
                     ratio_text(low_ms > 0 ? ms / low_ms : kNan).c_str(),
                     ms_text(cast_median(row)).c_str(),
                     row.has_tree ? (row.valid ? "yes" : "NO") : "-", point.mesh.c_str());
+    }
+}
+
+// With --gpu-model, one line per builder predicted at the point.
+void print_point_predictions(const std::vector<ScaleRow>& point_rows, const GpuSpec& gpu) {
+    for (const ScaleRow& row : point_rows) {
+        if (!row.prediction) continue;
+        const GpuBuildPrediction& p = *row.prediction;
+        std::printf(
+            "%10s  %-16s predicted on %s: %.3f ms (memory %.3f, %d launches %.3f, planning "
+            "%.3f, host syncs %.3f, subtrees %.3f)\n",
+            "", row.builder.c_str(), gpu.title.c_str(), p.total_ms(), p.memory_ms, p.launches,
+            p.launch_ms, p.planning_ms, p.sync_ms, p.subtree_ms);
+        if (!row.prediction_stages.empty())
+            std::printf("%10s  %-16s %s\n", "", "", row.prediction_stages.c_str());
     }
 }
 
@@ -402,6 +427,7 @@ void run_scale_bench(const ScaleOptions& o) {
             point.triangles = instanced_mesh_scene(sweep.instanced, point.size);
         const std::vector<ScaleRow> point_rows = measure_point(point, o, cl.get(), gpu);
         print_point_rows(point_rows, point);
+        if (gpu) print_point_predictions(point_rows, *gpu);
         rows.insert(rows.end(), point_rows.begin(), point_rows.end());
         std::fflush(stdout);
         if (point.source != "file") point.triangles = {};  // the next size is larger

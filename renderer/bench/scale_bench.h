@@ -45,7 +45,8 @@ struct ScaleOptions {
     std::string device = "any";
     std::string platform;  // device.platform; empty: reel's order
     std::string out;       // folder for scale.csv; none when empty
-    // Also predict the gpu builder's builds on this GPU (gpu_time_model.h) into gpu_model.csv.
+    // Also predict the gpu and lbvh builders' builds on this GPU (gpu_time_model.h,
+    // lbvh_time_model.h) into gpu_model.csv.
     std::string gpu_model;
     // The scene anchors' primary cast: rays and rtcIntersect1's threads, as `reel bench trace`.
     int cast_width = 640, cast_height = 360, cast_spp = 1;

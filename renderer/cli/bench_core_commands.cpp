@@ -23,8 +23,8 @@ void add_gpu_model_option(CLI::App* cmd, std::string& gpu_model) {
     for (const GpuSpec& g : known_gpus()) gpus.push_back(g.name);
     cmd->add_option("--gpu-model", gpu_model,
                     "also predict the device builds on this GPU from what they count (bytes, "
-                    "launches, serial planning, host syncs; renderer/bench/gpu_time_model.h) "
-                    "and write gpu_model.csv")
+                    "launches, serial planning, host syncs; renderer/bench/gpu_time_model.h, "
+                    "and for lbvh in `bench scale` lbvh_time_model.h) and write gpu_model.csv")
         ->check(CLI::IsMember(gpus));
 }
 

@@ -313,13 +313,65 @@ TEST_F(ReportTest, GpuModelSectionJudgesThePointNearestAMillion) {
     const std::string md = report_markdown(dir_);
     EXPECT_NE(md.find("## Predicted device build on a GPU"), std::string::npos) << md;
     EXPECT_NE(md.find("3350 GB/s published DRAM bandwidth, 132 SMs"), std::string::npos) << md;
-    EXPECT_NE(md.find("| builtin:sphere-field:n=1000000 | 0 | 1000000 | 2.500 | 0.400 |"),
+    EXPECT_NE(md.find("| builtin:sphere-field:n=1000000 | gpu | 0 | 1000000 | 2.500 | 0.400 |"),
               std::string::npos)
         << md;
-    EXPECT_NE(md.find("At 1000000 triangles the model predicts 2.90 ms on the NVIDIA H100 SXM5 "
-                      "80 GB against the goal of < 2 ms: over it."),
+    EXPECT_NE(md.find("At 1000000 triangles the model predicts 2.90 ms for `gpu` on the NVIDIA "
+                      "H100 SXM5 80 GB against the goal of < 2 ms: over it."),
               std::string::npos)
         << md;
+    EXPECT_EQ(md.find("The lbvh rows"), std::string::npos) << "no lbvh row, no lbvh model";
+}
+
+// lbvh rows beside gpu's: each builder's verdict at its point nearest 1M, and lbvh's
+// assumptions (its shape, which is not implemented).
+TEST_F(ReportTest, GpuModelSectionJudgesEachBuilder) {
+    write_machine();
+    const GpuSpec& gpu = gpu_spec("h100-sxm");
+    GpuBuildPrediction paper, morton;
+    paper.memory_ms = 1.0, paper.launch_ms = 0.5;
+    morton.builder = "lbvh", morton.memory_ms = 0.25, morton.launch_ms = 1.0;
+    CsvTable t(gpu_model_csv_columns());
+    t.add_row(
+        gpu_model_csv_row("builtin:sphere-field:n=1000000", 0, 1000000, gpu, paper, 160, "cpu"));
+    t.add_row(
+        gpu_model_csv_row("builtin:sphere-field:n=1000000", 0, 1000000, gpu, morton, 40, "cpu"));
+    t.add_row(gpu_model_csv_row("builtin:sphere-field:n=100000", 0, 100000, gpu, morton, 4, "cpu"));
+    t.write(path("gpu_model.csv"));
+    const std::string md = report_markdown(dir_);
+    EXPECT_NE(md.find("| builtin:sphere-field:n=1000000 | lbvh | 0 | 1000000 | 0.250 | 1.000 |"),
+              std::string::npos)
+        << md;
+    EXPECT_NE(md.find("predicts 1.50 ms for `gpu` on the NVIDIA H100 SXM5 80 GB against the "
+                      "goal of < 2 ms: inside it"),
+              std::string::npos)
+        << md;
+    EXPECT_NE(md.find("At 1000000 triangles the model predicts 1.25 ms for `lbvh`"),
+              std::string::npos)
+        << md;
+    EXPECT_NE(md.find("The lbvh rows"), std::string::npos) << md;
+    EXPECT_NE(md.find("not implemented"), std::string::npos) << md;
+}
+
+// A gpu_model.csv written before the builder column: its rows are the gpu builder's.
+TEST_F(ReportTest, GpuModelSectionReadsFilesWithoutABuilderColumn) {
+    write_machine();
+    const GpuSpec& gpu = gpu_spec("h100-sxm");
+    GpuBuildPrediction near;
+    near.memory_ms = 1.0;
+    std::vector<std::string> columns = gpu_model_csv_columns();
+    std::vector<std::string> row =
+        gpu_model_csv_row("builtin:sphere-field:n=1000000", 0, 1000000, gpu, near, 160, "cpu");
+    ASSERT_EQ(columns.back(), "builder");
+    columns.pop_back(), row.pop_back();
+    CsvTable t(columns);
+    t.add_row(row);
+    t.write(path("gpu_model.csv"));
+    const std::string md = report_markdown(dir_);
+    EXPECT_NE(md.find("| builtin:sphere-field:n=1000000 | gpu | 0 | 1000000 | 1.000 |"),
+              std::string::npos)
+        << md;
+    EXPECT_NE(md.find("predicts 1.00 ms for `gpu`"), std::string::npos) << md;
 }
 
 }  // namespace
