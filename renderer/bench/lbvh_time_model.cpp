@@ -142,12 +142,14 @@ LbvhBuildPrediction predict_lbvh_build(const GpuSpec& gpu, std::span<const int> 
 }
 
 std::string lbvh_stages_text(const LbvhBuildPrediction& p) {
-    std::string text;
+    char part[160];
+    std::snprintf(part, sizeof part, "%d levels queued, %d past the tree's depth: ", p.total.levels,
+                  p.empty_levels);
+    std::string text = part;
     for (const LbvhStagePrediction& s : p.stages) {
-        char part[160];
         std::snprintf(part, sizeof part,
                       "%s%s %.3f ms (%d launches %.3f, memory %.3f, split search %.3f)",
-                      text.empty() ? "" : "; ", s.name.c_str(), s.total_ms(), s.launches,
+                      &s == &p.stages.front() ? "" : "; ", s.name.c_str(), s.total_ms(), s.launches,
                       s.launch_ms, s.memory_ms, s.planning_ms);
         text += part;
     }

@@ -89,7 +89,8 @@ struct LbvhBuildPrediction {
 LbvhBuildPrediction predict_lbvh_build(const GpuSpec& gpu, std::span<const int> level_nodes,
                                        long long triangles, long long nodes);
 
-// The stages' figures as one line: "bounds 0.07 ms (3 launches), sort ...".
+// The levels and the stages' figures as one line: "51 levels queued, 21 past the tree's depth:
+// bounds 0.068 ms (3 launches 0.012, memory 0.056, split search 0.000); sort ...".
 std::string lbvh_stages_text(const LbvhBuildPrediction& p);
 
 // The assumptions above, with `gpu`'s numbers, as Markdown bullets for the report.

@@ -185,7 +185,7 @@ TEST(LbvhTimeModel, CsvRowNamesTheBuilder) {
 TEST(LbvhTimeModel, StagesTextAndAssumptionsCarryTheFigures) {
     const LbvhBuildPrediction p = predict_lbvh_build(simple_gpu(), kFewLevels, kMillion, 5);
     const std::string text = lbvh_stages_text(p);
-    EXPECT_NE(text.find("bounds "), std::string::npos) << text;
+    EXPECT_EQ(text.find("4 levels queued, 1 past the tree's depth: bounds "), 0u) << text;
     EXPECT_NE(text.find("; sort "), std::string::npos) << text;
     EXPECT_NE(text.find("(12 launches 0.048,"), std::string::npos) << text;
     const std::string a = lbvh_model_assumptions(gpu_spec("h100-sxm"));
