@@ -36,17 +36,8 @@ class MeshSequence : public Sequence {
     }
 
     FrameScene evaluate(double time_s) const override {
-        FrameScene scene;
-        scene.triangles = animated_ ? load_triangles(spec_, time_s) : first_;
-        scene.material_ids.assign(scene.triangles.size(), 0);
-        Material grey;
-        grey.name = "default";
-        grey.base_color = glm::vec3(0.7f);
-        scene.materials.push_back(grey);
-        scene.lights.push_back(default_light());
         // Framed once on the first frame, so the camera does not follow the animation.
-        scene.camera = camera_;
-        return scene;
+        return mesh_frame_scene(animated_ ? load_triangles(spec_, time_s) : first_, camera_);
     }
 
     double duration_s() const override { return animated_ ? kAnimatedMeshDuration : 0.0; }
@@ -193,6 +184,19 @@ Camera framing_camera(std::span<const Triangle> triangles, float fov_y) {
     camera.look_at = centre;
     camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
     return camera;
+}
+
+FrameScene mesh_frame_scene(std::vector<Triangle> triangles, const Camera& camera) {
+    FrameScene scene;
+    scene.triangles = std::move(triangles);
+    scene.material_ids.assign(scene.triangles.size(), 0);
+    Material grey;
+    grey.name = "default";
+    grey.base_color = glm::vec3(0.7f);
+    scene.materials.push_back(grey);
+    scene.lights.push_back(default_light());
+    scene.camera = camera;
+    return scene;
 }
 
 Light default_light() {

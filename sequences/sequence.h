@@ -97,6 +97,10 @@ std::unique_ptr<Sequence> open_sequence_warning_on_stderr(const std::string& spe
 // origin from (0, 0, 5).
 Camera framing_camera(std::span<const Triangle> triangles, float fov_y = 40.0f);
 
+// A frame of a bare triangle soup (an OBJ-less mesh, a builtin, a benchmark's scene), as `reel
+// render` draws one: every triangle of one grey Lambert material, default_light(), `camera`.
+FrameScene mesh_frame_scene(std::vector<Triangle> triangles, const Camera& camera);
+
 // The light of scenes that bring none: a white directional "key" light from above, behind the
 // framing camera's right shoulder, so surfaces facing the camera are lit and shadows fall
 // away from it.

@@ -1,6 +1,7 @@
 #include "renderer/bench/scale_bench.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -30,6 +31,7 @@
 #include "renderer/plot/csv_table.h"
 #include "renderer/plot/plot.h"
 #include "renderer/trace/scene_upload.h"
+#include "renderer/trace/tracer.h"
 #include "renderer/util/format.h"
 #include "renderer/util/median.h"
 #include "sequences/mesh_input.h"
@@ -67,22 +69,43 @@ struct ScaleRow {
     // layout included (as the tracer pays it per frame) and also kept alone.
     std::vector<double> cast_ms, layout_ms;
     long long cast_rays = 0;
+    // With --whitted: the Whitted kernel's trace of the same tree, layout included, per round,
+    // at each of kWhittedSpp.
+    std::array<std::vector<double>, 3> whitted_ms;
 };
 
-// What a builder's tree is cast with: the device, reel's caster and the point's triangles on
-// the device. Only when the run opened a device (a device builder is among the contenders).
-struct ReelCast {
+// The samples per pixel of --whitted's traces: scale.csv's whitted_ms_spp* columns.
+constexpr std::array<int, 3> kWhittedSpp = {1, 4, 16};
+
+// What a builder's tree is cast and traced with: the device, reel's caster and tracer, and the
+// point's triangles on the device (and as a frame, for the tracer). Only when the run opened
+// a device (a device builder is among the contenders).
+struct ReelFrame {
     ClContext& cl;
     PrimaryCaster& caster;
+    Tracer* tracer;  // with --whitted
     DeviceTriangles triangles;
-    Camera camera;
+    FrameScene scene;  // the framing camera; with --whitted the triangles as a mesh frame
     RenderSettings settings;
     GrowingBuffer nodes, indices;  // the host trees, uploaded for the cast
 
-    // One cast of `tree`'s primary rays; its device time (layout included) and the layout's.
-    PrimaryHits cast(const Bvh& tree) {
+    // `tree`'s primary cast (device time, layout included, and the layout's) into `row`, and
+    // with a tracer its Whitted traces; only timed when `timed`.
+    void cast_and_trace(const Bvh& tree, ScaleRow& row, bool timed) {
         const DeviceBvh bvh = upload(cl, tree, nodes, indices);
-        return caster.cast(triangles.buffer, bvh, camera, settings);
+        const PrimaryHits hits = caster.cast(triangles.buffer, bvh, *scene.camera, settings);
+        if (timed) {
+            row.cast_ms.push_back(hits.cast_ms);
+            row.layout_ms.push_back(hits.layout_ms);
+        }
+        if (!tracer) return;
+        for (std::size_t i = 0; i < kWhittedSpp.size(); ++i) {
+            RenderSettings whitted = settings;
+            whitted.spp = kWhittedSpp[i];
+            TraceStats stats;
+            tracer->render(scene, triangles.buffer, bvh, *scene.camera, whitted, &stats);
+            if (timed) row.whitted_ms[i].push_back(stats.trace_ms);
+        }
     }
 };
 
@@ -177,7 +200,10 @@ const std::vector<std::string>& scale_csv_columns() {
                                                      "cast_rays",
                                                      "layout_ms",
                                                      "frame_ms",
-                                                     "frame_over_low"};
+                                                     "frame_over_low",
+                                                     "whitted_ms_spp1",
+                                                     "whitted_ms_spp4",
+                                                     "whitted_ms_spp16"};
     return columns;
 }
 
@@ -243,19 +269,23 @@ PrimaryRays anchor_rays(std::span<const Triangle> tris, const ScaleOptions& o) {
 // Each builder's rows at one point: the BVH judged (SAH, validity, traffic and the GPU
 // model's prediction), then the timed rounds.
 std::vector<ScaleRow> measure_point(ScalePoint& point, const ScaleOptions& o, ClContext* cl,
-                                    PrimaryCaster* caster, const GpuSpec* gpu) {
+                                    PrimaryCaster* caster, Tracer* tracer, const GpuSpec* gpu) {
     const std::vector<Triangle>& tris = point.triangles;
     std::vector<Contender> contenders;
     std::vector<ScaleRow> point_rows;
     PrimaryRays rays;  // of the scene anchors' casts, made when the first anchor needs them
-    std::optional<ReelCast> reel_cast;  // of the builders' trees, the same rays
+    std::optional<ReelFrame> reel_frame;  // of the builders' trees, the same rays
     if (caster) {
         RenderSettings settings;
         settings.width = o.cast_width;
         settings.height = o.cast_height;
         settings.spp = o.cast_spp;
-        reel_cast.emplace(*cl, *caster, upload_triangles(*cl, tris), framing_camera(tris),
-                          settings);
+        const Camera camera = framing_camera(tris);
+        FrameScene scene;
+        if (tracer) scene = mesh_frame_scene(tris, camera);
+        scene.camera = camera;
+        reel_frame.emplace(*cl, *caster, tracer, upload_triangles(*cl, tris), std::move(scene),
+                           settings);
     }
     for (const std::string& name : o.builders) {
         if (name == "sweep" && static_cast<long long>(tris.size()) > o.sweep_limit) continue;
@@ -277,8 +307,8 @@ std::vector<ScaleRow> measure_point(ScalePoint& point, const ScaleOptions& o, Cl
             if (rays.count() == 0) rays = anchor_rays(tris, o);
             row.cast_rays = static_cast<long long>(rays.count());
             embree_cast(c.embree_tree(), rays, o.anchor_threads, nullptr);  // Embree's lazy state
-        } else if (reel_cast) {
-            reel_cast->cast(bvh);  // compiles the cast and layout kernels (JIT)
+        } else if (reel_frame) {
+            reel_frame->cast_and_trace(bvh, row, false);  // compiles the kernels (JIT)
             row.cast_rays = static_cast<long long>(o.cast_width) * o.cast_height * o.cast_spp;
         }
         contenders.push_back(std::move(c));
@@ -319,22 +349,21 @@ std::vector<ScaleRow> measure_point(ScalePoint& point, const ScaleOptions& o, Cl
             ScaleRow& row = point_rows[b];
             Bvh tree;
             contenders[b].build(tris, nullptr);
-            row.last = contenders[b].build(tris, reel_cast ? &tree : nullptr);
+            row.last = contenders[b].build(tris, reel_frame ? &tree : nullptr);
             row.ms.push_back(row.last.total_ms);
-            if (const RTCScene scene = contenders[b].embree_tree()) {
+            if (const RTCScene scene = contenders[b].embree_tree())
                 row.cast_ms.push_back(embree_cast(scene, rays, o.anchor_threads, nullptr));
-            } else if (reel_cast) {
-                const PrimaryHits hits = reel_cast->cast(tree);
-                row.cast_ms.push_back(hits.cast_ms);
-                row.layout_ms.push_back(hits.layout_ms);
-            }
+            else if (reel_frame)
+                reel_frame->cast_and_trace(tree, row, true);
         }
     }
     return point_rows;
 }
 
+double median_or_nan(const std::vector<double>& ms) { return ms.empty() ? kNan : median(ms); }
+
 // The median cast of a row; nan where there was none.
-double cast_median(const ScaleRow& row) { return row.cast_ms.empty() ? kNan : median(row.cast_ms); }
+double cast_median(const ScaleRow& row) { return median_or_nan(row.cast_ms); }
 
 // A frame's build and primary cast: the medians' sum; nan without a cast.
 double frame_ms(const ScaleRow& row) { return median(row.ms) + cast_median(row); }
@@ -362,7 +391,7 @@ void print_point_rows(const std::vector<ScaleRow>& point_rows, const ScalePoint&
                     ratio_text(scene_ms > 0 ? ms / scene_ms : kNan).c_str(),
                     ratio_text(low_ms > 0 ? ms / low_ms : kNan).c_str(),
                     ms_text(cast_median(row)).c_str(),
-                    ms_text(row.layout_ms.empty() ? kNan : median(row.layout_ms)).c_str(),
+                    ms_text(median_or_nan(row.layout_ms)).c_str(),
                     ratio_text(low_frame_ms > 0 ? frame_ms(row) / low_frame_ms : kNan).c_str(),
                     row.has_tree ? (row.valid ? "yes" : "NO") : "-", point.mesh.c_str());
     }
@@ -445,10 +474,13 @@ void write_scale_outputs(const std::vector<ScaleRow>& rows, const ScaleOptions& 
              csv_number(el != low_ms.end() && el->second > 0 ? ms / el->second : kNan),
              csv_number(cast_median(row)),
              csv_number(row.cast_rays),
-             csv_number(row.layout_ms.empty() ? kNan : median(row.layout_ms)),
+             csv_number(median_or_nan(row.layout_ms)),
              csv_number(frame_ms(row)),
              csv_number(f != low_frame_ms.end() && f->second > 0 ? frame_ms(row) / f->second
-                                                                 : kNan)});
+                                                                 : kNan),
+             csv_number(median_or_nan(row.whitted_ms[0])),
+             csv_number(median_or_nan(row.whitted_ms[1])),
+             csv_number(median_or_nan(row.whitted_ms[2]))});
     }
     const std::string path = (std::filesystem::path(o.out) / "scale.csv").string();
     table.write(path);
@@ -480,6 +512,11 @@ void run_scale_bench(const ScaleOptions& o) {
     if (cl && !cl->warning().empty()) std::fprintf(stderr, "warning: %s\n", cl->warning().c_str());
     // With a device open, every builder's tree is also cast (ReelCast).
     std::unique_ptr<PrimaryCaster> caster = cl ? std::make_unique<PrimaryCaster>(*cl) : nullptr;
+    if (o.whitted && !cl)
+        throw Error(
+            "--whitted: the Whitted traces run on the device, and no device builder "
+            "is among --builders");
+    std::unique_ptr<Tracer> tracer = o.whitted ? std::make_unique<Tracer>(*cl) : nullptr;
     std::vector<ScaleRow> rows;
     std::printf("%10s  %-16s %10s %10s %9s %10s %9s %9s %9s %9s %8s %8s %9s %6s  %s\n", "triangles",
                 "builder", "build_ms", "min_ms", "Mtris/s", "sah_cost", "sah/sweep", "t/embree",
@@ -489,7 +526,7 @@ void run_scale_bench(const ScaleOptions& o) {
         if (point.source == "instanced")
             point.triangles = instanced_mesh_scene(sweep.instanced, point.size);
         const std::vector<ScaleRow> point_rows =
-            measure_point(point, o, cl.get(), caster.get(), gpu);
+            measure_point(point, o, cl.get(), caster.get(), tracer.get(), gpu);
         print_point_rows(point_rows, point);
         if (gpu) print_point_predictions(point_rows, *gpu);
         rows.insert(rows.end(), point_rows.begin(), point_rows.end());

@@ -50,6 +50,9 @@ struct ScaleOptions {
     std::string gpu_model;
     // The scene anchors' primary cast: rays and rtcIntersect1's threads, as `reel bench trace`.
     int cast_width = 640, cast_height = 360, cast_spp = 1;
+    // Also trace every builder's tree with the Whitted kernel at spp 1, 4 and 16 (the cast's
+    // width and height, the scene drawn as `reel render` draws a mesh: mesh_frame_scene()).
+    bool whitted = false;
     int anchor_threads = 2;
 };
 
@@ -67,7 +70,10 @@ struct ScaleOptions {
 // rtcIntersect1 on anchor_threads threads; a builder's tree is cast by reel on the device,
 // its 8-wide layout included as the tracer pays it every frame (renderer/bench/primary_cast.h),
 // when the run opened one (a device builder is among the builders); without, these columns are
-// nan and cast_rays 0 on the builders' rows. layout_ms is nan on the anchors' rows.
+// nan and cast_rays 0 on the builders' rows. layout_ms is nan on the anchors' rows. Last,
+// `whitted_ms_spp1`, `_spp4` and `_spp16`: with --whitted, the medians of the Whitted kernel's
+// traces of the builder's tree at those spp (layout included, as in stats.csv's trace_ms);
+// nan without --whitted and on the anchors' rows.
 const std::vector<std::string>& scale_csv_columns();
 
 // "builtin:NAME[:k=v,...]" with n=`size` added as one more key.

@@ -104,6 +104,9 @@ void add_bench_scale_command(CLI::App& bench, int& exit_code) {
                      "interleaved rounds; in each, every builder builds once untimed, then timed")
         ->check(CLI::Range(1, 100))
         ->capture_default_str();
+    scale->add_flag("--whitted", o->whitted,
+                    "also trace every builder's tree with the Whitted kernel at spp 1, 4 and 16 "
+                    "(the cast's image size; the mesh grey under the default light)");
     scale->add_option("--sweep-limit", o->sweep_limit, "skip sweep above this many triangles")
         ->capture_default_str();
     scale

@@ -37,8 +37,8 @@ foreach(builder ${builders})
     # ...,valid (1),device,bytes_moved,bytes_floor_ms,launch_floor_ms,ratio_to_floor,
     # ratio_to_embree_scene_low, then reel's cast of the 640x360 primary rays into the tree
     # (the gpu builder opened a device): cast_ms, cast_rays, layout_ms, frame_ms,
-    # frame_over_low (nan without the embree-scene-low anchor)
-    if(NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},${builder},[^\n]*,1,[^,\n]+,[^,\n]+,[^,\n]+,[^,\n]+,[^,\n]+,[^,\n]+,[0-9.e+-]+,230400,[0-9.e+-]+,[0-9.e+-]+,[^,\n]+\n")
+    # frame_over_low (nan without the embree-scene-low anchor), no Whitted traces (nan)
+    if(NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},${builder},[^\n]*,1,[^,\n]+,[^,\n]+,[^,\n]+,[^,\n]+,[^,\n]+,[^,\n]+,[0-9.e+-]+,230400,[0-9.e+-]+,[0-9.e+-]+,[^,\n]+,nan,nan,nan\n")
         message(FATAL_ERROR "scale.csv lacks a valid ${builder} row for ${MESH}:\n${csv}")
     endif()
 endforeach()
@@ -47,10 +47,10 @@ if(WITH_EMBREE AND NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},embree,[0-9
 endif()
 # The anchors: a time, its ratio to itself 1, no SAH and no validity (reel cannot read their
 # trees), and a cast of the 640x360 primary rays into their tree.
-if(WITH_EMBREE AND NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},embree-scene,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,1,nan,nan,[^\n]*,,host,0,nan,nan,nan,[0-9.e+-]+,[0-9.e+-]+,230400,nan,[0-9.e+-]+,[0-9.e+-]+\n")
+if(WITH_EMBREE AND NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},embree-scene,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,1,nan,nan,[^\n]*,,host,0,nan,nan,nan,[0-9.e+-]+,[0-9.e+-]+,230400,nan,[0-9.e+-]+,[0-9.e+-]+,nan,nan,nan\n")
     message(FATAL_ERROR "the embree-scene row is not a timed anchor without a tree:\n${csv}")
 endif()
-if(WITH_EMBREE AND NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},embree-scene-low,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,nan,nan,[^\n]*,,host,0,nan,nan,nan,1,[0-9.e+-]+,230400,nan,[0-9.e+-]+,1\n")
+if(WITH_EMBREE AND NOT csv MATCHES "\n${MESH},file,${MESH_TRIANGLES},embree-scene-low,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,nan,nan,[^\n]*,,host,0,nan,nan,nan,1,[0-9.e+-]+,230400,nan,[0-9.e+-]+,1,nan,nan,nan\n")
     message(FATAL_ERROR "the embree-scene-low row is not a timed, cast anchor without a tree:\n${csv}")
 endif()
 
@@ -75,4 +75,21 @@ if(WITH_EMBREE)
     if(at EQUAL -1)
         message(FATAL_ERROR "report.md lacks the ratio to embree-medium:\n${report}")
     endif()
+endif()
+
+# --whitted: every builder's tree also traced by the Whitted kernel at spp 1, 4 and 16 (the
+# last three columns); without a device builder among --builders it is a one-line error.
+run_reel(bench scale --sizes 1000 --builders gpu,lbvh,binned-cpu --whitted --repeat 1
+         --out "${OUT}/whitted")
+file(READ "${OUT}/whitted/scale.csv" whitted_csv)
+foreach(builder gpu lbvh binned-cpu)
+    if(NOT whitted_csv MATCHES "\nbuiltin:sphere-field,procedural,[0-9]+,${builder},[^\n]*,[0-9.e+-]+,230400,[0-9.e+-]+,[0-9.e+-]+,nan,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+\n")
+        message(FATAL_ERROR "scale.csv lacks the Whitted traces of the ${builder} tree:\n${whitted_csv}")
+    endif()
+endforeach()
+execute_process(COMMAND "${REEL}" bench scale --sizes 1000 --builders binned-cpu --whitted
+                        --repeat 1 --out "${OUT}/no_device"
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+if(rc EQUAL 0 OR NOT err MATCHES "^error: --whitted: [^\n]*\n$")
+    message(FATAL_ERROR "--whitted without a device builder: rc ${rc}, stderr:\n${err}")
 endif()
