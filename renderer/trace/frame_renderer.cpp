@@ -1,5 +1,7 @@
 #include "renderer/trace/frame_renderer.h"
 
+#include <map>
+
 #include "bvh/builder.h"
 #include "kernels/host/context.h"
 #include "kernels/host/error.h"
@@ -13,6 +15,13 @@ std::vector<std::string> frame_builder_names() { return builder_names(); }
 
 const char* default_frame_builder() { return kDeviceBuilder; }
 
+std::vector<std::string> device_frame_builder_names() {
+    std::vector<std::string> names;
+    for (const std::string& n : builder_names())
+        if (builder_needs_device(n)) names.push_back(n);
+    return names;
+}
+
 RenderDevice::RenderDevice(const DeviceRequest& request)
     : cl_(std::make_unique<ClContext>(request)) {}
 
@@ -25,7 +34,15 @@ const std::string& RenderDevice::name() const { return cl_->device_description()
 // The device objects a FrameRenderer holds.
 struct FrameRenderer::Devices {
     Devices(ClContext& cl, const std::string& builder_name, const BuildSettings& bvh)
-        : cl(cl), tracer(cl), builder(make_device_builder(builder_name, bvh, cl)) {}
+        : cl(cl), tracer(cl), settings(bvh) {
+        use(builder_name);
+    }
+
+    void use(const std::string& name) {
+        std::unique_ptr<DeviceBuilder>& b = builders[name];
+        if (!b) b = make_device_builder(name, settings, cl);
+        builder = b.get();
+    }
 
     // Any builder, device or host (bvh/builder.h): a host builder reads the scene's triangles,
     // or a posed rig's read back from the device.
@@ -55,7 +72,9 @@ struct FrameRenderer::Devices {
 
     ClContext& cl;
     Tracer tracer;
-    std::unique_ptr<DeviceBuilder> builder;
+    BuildSettings settings;
+    std::map<std::string, std::unique_ptr<DeviceBuilder>> builders;  // by name, made on use
+    DeviceBuilder* builder = nullptr;                                // the one in use
     std::unique_ptr<DeviceRig> rig;
     std::size_t pending_upload_bytes = 0;  // the rig's static arrays, counted in frame 1
     GrowingBuffer triangles;               // the frame's triangles, unless a rig poses them
@@ -71,6 +90,8 @@ FrameRenderer::FrameRenderer(RenderDevice& device, const std::string& builder,
 }
 
 FrameRenderer::~FrameRenderer() = default;
+
+void FrameRenderer::use_builder(const std::string& builder) { devices_->use(builder); }
 
 FrameWork FrameRenderer::render(const FrameScene& scene, const RigPose* pose, const Camera& camera,
                                 const RenderSettings& settings) {
@@ -98,6 +119,7 @@ FrameWork FrameRenderer::render(const FrameScene& scene, const RigPose* pose, co
                       : d.tracer.render(scene, geometry.triangles, bvh, camera, settings, &ts);
     out.upload_bytes = upload_bytes + static_cast<long long>(ts.upload_bytes);
     out.trace_ms = ts.trace_ms;
+    out.layout_ms = ts.layout_ms;
     out.primary_rays = ts.primary_rays;
     out.shadow_rays = ts.shadow_rays;
     out.secondary_rays = ts.secondary_rays;

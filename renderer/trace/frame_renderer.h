@@ -24,6 +24,10 @@ class ClContext;  // kernels/host/context.h
 // builder: what a job's bvh.builder may say, without bvh/builder.h's OpenCL.
 std::vector<std::string> frame_builder_names();
 const char* default_frame_builder();
+// The builders that build on the device (builder_needs_device()), in builder_names()' order:
+// what bvh.builder: auto chooses among (renderer/batch/builder_choice.h). The host reference
+// builders are there for checking, not for speed.
+std::vector<std::string> device_frame_builder_names();
 
 // The OpenCL device a render runs on, opened as `request` asks (ClContext).
 class RenderDevice {
@@ -57,7 +61,8 @@ struct FrameWork {
     double build_ms = 0;
     double build_large_ms = 0, build_medium_ms = 0, build_small_ms = 0;
     double build_bin_ms = 0, build_split_ms = 0, build_partition_ms = 0;
-    double trace_ms = 0;  // TraceStats::trace_ms
+    double trace_ms = 0;   // TraceStats::trace_ms
+    double layout_ms = 0;  // the part of trace_ms spent on the 8-wide layout (TraceStats)
     long long primary_rays = 0, shadow_rays = 0, secondary_rays = 0;
     long long rays() const { return primary_rays + shadow_rays + secondary_rays; }
 };
@@ -78,6 +83,11 @@ class FrameRenderer {
     // (Sequence::evaluate_posed). `camera` is already resolved by the caller.
     FrameWork render(const FrameScene& scene, const RigPose* pose, const Camera& camera,
                      const RenderSettings& settings);
+
+    // Builds the frames rendered from now on with `builder` (one of frame_builder_names()),
+    // made with the same settings on first use and kept, so that switching back and forth
+    // (bvh.builder: auto) reuses each builder's buffers.
+    void use_builder(const std::string& builder);
 
   private:
     struct Devices;
