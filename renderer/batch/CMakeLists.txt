@@ -2,6 +2,7 @@
 # and PNG frames (OpenImageIO) written through a temporary name, stats.csv, shards and their
 # merge, the progress line and the signal handling that makes Ctrl-C resumable.
 add_library(reel_batch STATIC
+    builder_choice.cpp
     exr_reader.cpp
     exr_writer.cpp
     fault_point.cpp
@@ -12,6 +13,7 @@ add_library(reel_batch STATIC
     frame_writer.cpp
     interrupt.cpp
     progress.cpp
+    ray_estimate.cpp
     shard.cpp
     stale_temporaries.cpp
     stats_csv.cpp

@@ -3,6 +3,7 @@
 # OpenImageIO), stats.csv, shard selection and merging, the progress line, the signal handler.
 reel_add_test_binary(reel_batch_tests
     SOURCES
+        builder_choice_test.cpp
         exr_writer_test.cpp
         frame_claim_test.cpp
         frame_loop_batch_test.cpp
@@ -10,6 +11,7 @@ reel_add_test_binary(reel_batch_tests
         frame_writer_test.cpp
         interrupt_test.cpp
         progress_test.cpp
+        ray_estimate_test.cpp
         shard_test.cpp
         stale_temporaries_test.cpp
         stats_csv_test.cpp
