@@ -12,6 +12,7 @@
 
 #include "bvh/tree_stats.h"
 #include "kernels/host/error.h"
+#include "renderer/batch/builder_choice.h"
 #include "renderer/batch/exr_writer.h"
 #include "renderer/batch/fault_point.h"
 #include "renderer/batch/finished_frames.h"
@@ -74,7 +75,9 @@ std::vector<ExrAttribute> frame_attributes(const Job& job, const FrameStats& s) 
             {"reel:frame", s.frame},
             {"reel:time_s", static_cast<float>(s.time_s)},
             {"reel:spp", job.render.spp},
-            {"reel:builder", job.builder},
+            // The builder that built the frame's tree (bvh.builder: auto names no builder);
+            // the job's when none did (an empty frame).
+            {"reel:builder", s.builder.empty() ? job.builder : s.builder},
             {"reel:bins", b.bins},
             {"reel:leaf_size", b.leaf_size},
             {"reel:max_leaf_size", b.max_leaf_size},
@@ -234,9 +237,24 @@ void remove_other_hosts_temporaries(StaleTemporaries& stale, const std::string& 
     }
 }
 
-// Frame `f` evaluated and rendered on the device, timed from evaluation on.
+// What `work` measured, as bvh.builder: auto learns from it.
+FrameMeasurement measurement(const FrameWork& work, const RayCounts& bound) {
+    FrameMeasurement m;
+    m.builder = work.builder;
+    m.triangles = work.triangles;
+    m.build_ms = work.build_ms;
+    m.trace_ms = work.trace_ms;
+    m.layout_ms = work.layout_ms;
+    m.rays = {static_cast<double>(work.primary_rays), static_cast<double>(work.shadow_rays),
+              static_cast<double>(work.secondary_rays)};
+    m.bound = bound;
+    return m;
+}
+
+// Frame `f` evaluated and rendered on the device, timed from evaluation on. With `choice`
+// (bvh.builder: auto) it picks the frame's builder and learns from the frame.
 FrameOutput render_frame(int f, const Job& job, const Sequence& sequence, FrameRenderer& renderer,
-                         const std::string& device) {
+                         BuilderChoice* choice, const std::string& device) {
     const Clock::time_point start = Clock::now();
     const Rig* rig = sequence.rig();
     FrameOutput out;
@@ -248,8 +266,13 @@ FrameOutput render_frame(int f, const Job& job, const Sequence& sequence, FrameR
     FrameScene scene =
         rig ? sequence.evaluate_posed(out.stats.time_s, pose) : sequence.evaluate(out.stats.time_s);
     scene.lights.insert(scene.lights.end(), job.lights.begin(), job.lights.end());
+    const RayCounts bound = ray_bound(scene, job.render);
+    if (choice)
+        renderer.use_builder(choice->choose(
+            static_cast<double>(rig ? rig->triangles.size() : scene.triangles.size()), bound));
     FrameWork work =
         renderer.render(scene, rig ? &pose : nullptr, resolve_camera(job, scene), job.render);
+    if (choice) choice->record(measurement(work, bound));
     out.image = std::move(work.image);
     out.tree = work.tree;
     copy_work_stats(work, out.stats);
@@ -330,6 +353,8 @@ void render_frames(const Job& job, const Sequence& sequence, const FrameLoopOpti
                    FrameLoopSummary& summary) {
     std::optional<RenderDevice> device;
     std::unique_ptr<FrameRenderer> renderer;
+    std::optional<BuilderChoice> choice;  // bvh.builder: auto
+    if (job.builder == kAutoBuilder) choice.emplace(device_frame_builder_names());
     // Filled by the writer thread only, read after writer.finish() joined it.
     WrittenFrames written;
     Progress progress(options.log, options.tty, options.quiet, static_cast<int>(todo.size()));
@@ -374,11 +399,12 @@ void render_frames(const Job& job, const Sequence& sequence, const FrameLoopOpti
                 device.emplace(job.device);
                 if (!device->warning().empty()) warn(device->warning());
                 summary.device = device->name();
-                renderer =
-                    std::make_unique<FrameRenderer>(*device, job.builder, job.bvh, sequence.rig());
+                renderer = std::make_unique<FrameRenderer>(
+                    *device, choice ? choice->candidates().front() : job.builder, job.bvh,
+                    sequence.rig());
             }
-            auto output = std::make_shared<FrameOutput>(
-                render_frame(f, job, sequence, *renderer, summary.device));
+            auto output = std::make_shared<FrameOutput>(render_frame(
+                f, job, sequence, *renderer, choice ? &*choice : nullptr, summary.device));
             // The claim goes with the frame to the writer and is released when its last file is
             // on disk.
             auto held = std::make_shared<FrameClaim>(std::move(*claim));

@@ -173,8 +173,11 @@ class JobParser {
     void bvh(std::string& builder, BuildSettings& s) const {
         const YAML::Node n = section("bvh");
         if (!n) return;
-        if (n["builder"])
-            builder = r_.get_choice(n["builder"], "bvh.builder", frame_builder_names());
+        if (n["builder"]) {
+            std::vector<std::string> names = frame_builder_names();
+            names.push_back(kAutoBuilder);
+            builder = r_.get_choice(n["builder"], "bvh.builder", names);
+        }
         const long long lo = -(1LL << 31), hi = (1LL << 31) - 1;
         auto int_key = [&](const char* key, int& field) {
             if (n[key])

@@ -60,6 +60,10 @@ struct JobOutput {
     bool writes_previews() const { return preview || movie.has_value(); }
 };
 
+// bvh.builder: auto: each frame is built with the device builder that a cost model learned
+// from the frames before predicts is fastest for it (renderer/batch/builder_choice.h).
+inline constexpr const char* kAutoBuilder = "auto";
+
 struct Job {
     std::string path;            // the job file, absolute ("" for a job made in code)
     std::string scene;           // a spec for open_sequence(); file paths resolved and absolute
@@ -81,8 +85,8 @@ struct Job {
     JobCamera camera;
     RenderSettings render;      // image.{width,height,spp} and render.{max_depth,...}
     std::vector<Light> lights;  // added to the scene's own lights; cone angles in radians
-    std::string builder = default_frame_builder();  // bvh.builder: gpu, lbvh, or a host reference
-                                                    // builder
+    // bvh.builder: gpu, lbvh, a host reference builder, or kAutoBuilder.
+    std::string builder = default_frame_builder();
     BuildSettings bvh;
     DeviceRequest device;  // device.type, device.platform
     JobOutput output;

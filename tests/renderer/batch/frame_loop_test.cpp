@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "renderer/batch/exr_writer.h"
+#include "renderer/batch/ray_estimate.h"
 #include "renderer/batch/stats_csv.h"
 #include "tests/support/scratch_dir.h"
 
@@ -146,6 +147,58 @@ TEST(FrameLoop, HostReferenceBuilderRendersTheSameImage) {
     double err = 0;
     for (std::size_t i = 0; i < a.size(); ++i) err += std::abs(a[i] - b[i]);
     EXPECT_LT(err / a.size(), 1e-3);
+}
+
+// The builder column of each row of a stats.csv, in frame order.
+std::vector<std::string> builder_column(const std::string& path) {
+    std::vector<std::string> builders;
+    const std::vector<std::string> rows = csv_lines(path);
+    for (std::size_t i = 1; i < rows.size(); ++i) builders.push_back(fields(rows[i]).back());
+    return builders;
+}
+
+TEST(FrameLoop, AutoBuilderNamesTheBuilderEachFrameUsedAndSurvivesResume) {
+    ScratchDir dir;
+    const Job job = small_job(dir, {"bvh.builder=auto", "frames={start: 0, end: 3}",
+                                    "image={width: 32, height: 18, spp: 1}"});
+    render_job(job, quiet());
+    const fs::path out = dir.path() / "out";
+    // The first frames try each device builder once, in builder_names()' order; the model
+    // chooses from there on, always a real builder.
+    const std::vector<std::string> first = builder_column(out / "stats.csv");
+    ASSERT_EQ(first.size(), 4u);
+    EXPECT_EQ(first[0], "gpu");
+    EXPECT_EQ(first[1], "lbvh");
+    for (const std::string& b : first) EXPECT_TRUE(b == "gpu" || b == "lbvh") << b;
+    for (int f = 0; f < 4; ++f) {
+        OIIO::ImageSpec spec;
+        pixels_of(out / ("frame_000" + std::to_string(f) + ".exr"), &spec);
+        EXPECT_EQ(spec.get_string_attribute("reel:builder"), first[f]) << f;
+    }
+    // The rays the tracer counted stay within the model's bound, and the camera rays are it.
+    const std::unique_ptr<Sequence> sequence = open_job_sequence(job);
+    const std::vector<std::string> rows = csv_lines(out / "stats.csv");
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+        const std::vector<std::string> row = fields(rows[i]);
+        FrameScene scene = sequence->evaluate(std::stod(row[1]));
+        scene.lights.insert(scene.lights.end(), job.lights.begin(), job.lights.end());
+        const RayCounts bound = ray_bound(scene, job.render);
+        EXPECT_EQ(std::stod(row[17]), bound.primary) << rows[i];  // primary_rays
+        EXPECT_LE(std::stod(row[18]), bound.shadow) << rows[i];   // shadow_rays
+        EXPECT_LE(std::stod(row[19]), bound.secondary) << rows[i];
+        EXPECT_GT(std::stod(row[19]), 0.0) << rows[i];  // builtin:demo has a mirror and glass
+    }
+
+    // A resumed render: frame 3's row lost (killed after its EXR), frame 2 not rendered. The
+    // restored row keeps its builder; frame 2, the resumed process's first frame, is an
+    // exploration frame of gpu.
+    test::write_text(out / "stats.csv", rows[0] + "\n" + rows[1] + "\n" + rows[2] + "\n");
+    fs::remove(out / "frame_0002.exr");
+    const FrameLoopSummary resumed = render_job(job, quiet(false, true));
+    EXPECT_EQ(resumed.rendered, 1);
+    EXPECT_EQ(resumed.rows_restored, 1);
+    EXPECT_EQ(builder_column(out / "stats.csv"),
+              (std::vector<std::string>{first[0], first[1], "gpu", first[3]}));
 }
 
 TEST(FrameLoop, ExistingFramesAreNotOverwrittenAndNothingIsWritten) {

@@ -197,6 +197,17 @@ TEST(Job, BvhSettingsAreCheckedByBuildSettingsValidate) {
               std::string::npos);
 }
 
+TEST(Job, BuilderAutoIsAcceptedInTheFileAndBySetAndWrittenBack) {
+    EXPECT_EQ(job_of("scene: builtin:demo\nbvh: {builder: auto}\n").builder, kAutoBuilder);
+    const Job set = job_of(kDemo, {"bvh.builder=auto"});
+    EXPECT_EQ(set.builder, "auto");
+    EXPECT_NE(job_to_yaml(set).find("builder: auto\n"), std::string::npos);
+    EXPECT_EQ(job_of(job_to_yaml(set)).builder, "auto");
+    // The choices an error lists name it too.
+    EXPECT_NE(job_error(kDemo, {"bvh.builder=automatic"}).find(", auto (got 'automatic')"),
+              std::string::npos);
+}
+
 TEST(Job, ChoicesSuggestTheNearestValue) {
     EXPECT_EQ(job_error("scene: builtin:demo\ndevice: {type: gpuu}\n"),
               "/jobs/job.yaml:2:16: device.type: must be one of gpu, cpu, any (got 'gpuu'); "
