@@ -51,8 +51,12 @@ BuilderChoice::BuilderChoice(std::vector<std::string> candidates, Settings setti
 }
 
 std::string BuilderChoice::choose(double triangles, const RayCounts& bound) const {
+    const std::string* untried = nullptr;  // the unlearned candidate that built the fewest
     for (const std::string& c : candidates_)
-        if (history_.at(c).recent.empty()) return c;
+        if (history_.at(c).recent.empty() &&
+            (!untried || history_.at(c).built < history_.at(*untried).built))
+            untried = &c;
+    if (untried) return *untried;
     if (settings_.remeasure_after > 0) {
         // The candidate unused the longest, when that is too long.
         const std::string* stalest = nullptr;
@@ -74,13 +78,15 @@ std::string BuilderChoice::choose(double triangles, const RayCounts& bound) cons
 void BuilderChoice::record(const FrameMeasurement& m) {
     const auto it = history_.find(m.builder);
     if (it == history_.end() || !(m.triangles > 0)) return;
+    push_bounded(fractions_, bound_fractions(m.rays, m.bound), settings_.window);
+    History& h = it->second;
+    h.last_frame = recorded_++;
+    if (++h.built <= settings_.warmup_frames) return;
     BuilderCosts c;
     c.ns_per_triangle = (m.build_ms + m.layout_ms) * 1e6 / m.triangles;
     const double rays = m.rays.total();
     c.ns_per_ray = rays > 0 ? std::max(m.trace_ms - m.layout_ms, 0.0) * 1e6 / rays : 0.0;
-    push_bounded(it->second.recent, c, settings_.window);
-    it->second.last_frame = recorded_++;
-    push_bounded(fractions_, bound_fractions(m.rays, m.bound), settings_.window);
+    push_bounded(h.recent, c, settings_.window);
 }
 
 FrameDemand BuilderChoice::demand(double triangles, const RayCounts& bound) const {

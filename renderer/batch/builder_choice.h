@@ -55,9 +55,12 @@ struct FrameMeasurement {
 
 // The choice over a render's frames, in frame order: choose() before each frame, record()
 // after it.
-//  - Exploration: until each candidate has built one frame, the next frame goes to the first
-//    candidate (in the order given) that has not. A render's first frames are its warm-up
-//    frames, where one frame per candidate is spent.
+//  - Exploration: until each candidate has built `warmup_frames` + 1 frames, the next frame
+//    goes to the candidate that has built the fewest (the first in the order given on a tie),
+//    so with one warm-up frame two builders take turns: a, b, a, b. A builder's first frames in
+//    a process are not learned from: its buffers are touched for the first time, and on PoCL
+//    that made a 60 ms lbvh build at 1M triangles take 235-500 ms when it followed gpu's first
+//    frame. A render's first frames are its warm-up frames anyway.
 //  - Then each frame takes cheapest_builder() over each candidate's median costs of its last
 //    `window` frames (the median shrugs off a frame that a shared machine slowed down).
 //  - A candidate left unused for `remeasure_after` recorded frames builds the next frame once
@@ -70,6 +73,7 @@ class BuilderChoice {
   public:
     struct Settings {
         int window = 5;            // frames per builder in the median
+        int warmup_frames = 1;     // each builder's first frames, built but not learned from
         int remeasure_after = 32;  // recorded frames; 0: never re-measure
     };
 
@@ -95,6 +99,7 @@ class BuilderChoice {
   private:
     struct History {
         std::deque<BuilderCosts> recent;  // the last `window` frames, newest last
+        int built = 0;                    // frames recorded, warm-up frames included
         long long last_frame = -1;        // the recorded frame it built last
     };
 

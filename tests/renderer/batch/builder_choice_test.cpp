@@ -51,13 +51,19 @@ FrameMeasurement measured(const std::string& builder, const BuilderCosts& costs,
     return m;
 }
 
-// A choice that has measured one frame of each builder at `costs`.
+// A choice past its warm-up frames, which measured each builder at `costs`.
 BuilderChoice trained(const BuilderCosts& gpu, const BuilderCosts& lbvh) {
     BuilderChoice c({"gpu", "lbvh"});
     const RayCounts rays = bound_of(640, 360, 4, scene_of({Material{}}, 1));
-    c.record(measured("gpu", gpu, 1e6, rays));
-    c.record(measured("lbvh", lbvh, 1e6, rays));
+    for (int i = 0; i < 2; ++i) {
+        c.record(measured("gpu", gpu, 1e6, rays));
+        c.record(measured("lbvh", lbvh, 1e6, rays));
+    }
     return c;
+}
+
+BuilderChoice::Settings no_warmup(int remeasure_after, int window = 5) {
+    return {.window = window, .warmup_frames = 0, .remeasure_after = remeasure_after};
 }
 
 TEST(BuilderChoice, ChoosesDifferentlyForFramesWhoseCostsClearlyDiffer) {
@@ -80,25 +86,39 @@ TEST(BuilderChoice, PredictsBuildPlusTrace) {
     EXPECT_EQ(cheapest_builder(both, {1e6, {1e6, 6e5, 0}}), "gpu");   // 116 against 120
 }
 
-TEST(BuilderChoice, TriesEachCandidateOnceInOrderBeforeTheModelChooses) {
+TEST(BuilderChoice, BuildersTakeTurnsThroughTheWarmUpFramesThenTheModelChooses) {
     BuilderChoice c({"gpu", "lbvh"});
     const RayCounts rays = bound_of(64, 36, 1, scene_of({Material{}}, 1));
     EXPECT_EQ(c.choose(1e6, rays), "gpu");
     // An empty frame built nothing and teaches nothing: gpu is still untried.
     c.record(measured("gpu", kGpu, 0, rays));
     EXPECT_EQ(c.choose(1e6, rays), "gpu");
-    c.record(measured("gpu", kGpu, 1e6, rays));
+    // gpu's first frame is its warm-up: built, not learned from, however slow it was.
+    c.record(measured("gpu", {5000, 5000}, 1e6, rays));
+    BuilderCosts got;
+    EXPECT_FALSE(c.costs("gpu", got));
     EXPECT_EQ(c.choose(1e6, rays), "lbvh");
-    BuilderCosts none;
-    EXPECT_FALSE(c.costs("lbvh", none));
+    c.record(measured("lbvh", {5000, 5000}, 1e6, rays));
+    EXPECT_EQ(c.choose(1e6, rays), "gpu");
+    c.record(measured("gpu", kGpu, 1e6, rays));
+    ASSERT_TRUE(c.costs("gpu", got));
+    EXPECT_NEAR(got.ns_per_triangle, kGpu.ns_per_triangle, 1e-9);
+    EXPECT_EQ(c.choose(1e6, rays), "lbvh");
+    EXPECT_FALSE(c.costs("lbvh", got));
     c.record(measured("lbvh", kLbvh, 1e6, rays));
     EXPECT_EQ(c.choose(1e6, rays), "lbvh");  // the model: few rays, many triangles
     // The order given is the order tried.
     EXPECT_EQ(BuilderChoice({"lbvh", "gpu"}).choose(1e6, rays), "lbvh");
+    // Without warm-up frames, one frame each.
+    BuilderChoice quick({"gpu", "lbvh"}, no_warmup(0));
+    quick.record(measured("gpu", kGpu, 1e6, rays));
+    EXPECT_EQ(quick.choose(1e6, rays), "lbvh");
+    quick.record(measured("lbvh", kLbvh, 1e6, rays));
+    EXPECT_TRUE(quick.costs("lbvh", got));
 }
 
 TEST(BuilderChoice, TheEstimateFollowsTheMedianOfTheLastFrames) {
-    BuilderChoice c({"gpu", "lbvh"}, {.window = 5, .remeasure_after = 0});
+    BuilderChoice c({"gpu", "lbvh"}, no_warmup(0));
     const RayCounts rays{1e6, 0, 0};
     for (int i = 0; i < 3; ++i) c.record(measured("gpu", {100, 10}, 1e5, rays));
     BuilderCosts got;
@@ -120,7 +140,7 @@ TEST(BuilderChoice, TheEstimateFollowsTheMedianOfTheLastFrames) {
 }
 
 TEST(BuilderChoice, CountsTheLayoutWithTheBuild) {
-    BuilderChoice c({"gpu"});
+    BuilderChoice c({"gpu"}, no_warmup(0));
     FrameMeasurement m;
     m.builder = "gpu";
     m.triangles = 1e5;
@@ -150,7 +170,7 @@ TEST(BuilderChoice, LearnsWhatFractionOfTheRayBoundFramesUse) {
 }
 
 TEST(BuilderChoice, ABuilderUnusedForLongIsMeasuredOnceMore) {
-    BuilderChoice c({"gpu", "lbvh"}, {.window = 5, .remeasure_after = 4});
+    BuilderChoice c({"gpu", "lbvh"}, no_warmup(4));
     const RayCounts rays = bound_of(640, 360, 1, scene_of({Material{}}, 1));
     std::vector<std::string> used;
     for (int frame = 0; frame < 12; ++frame) {
@@ -162,7 +182,7 @@ TEST(BuilderChoice, ABuilderUnusedForLongIsMeasuredOnceMore) {
     EXPECT_EQ(used, (std::vector<std::string>{"gpu", "lbvh", "lbvh", "lbvh", "lbvh", "gpu", "lbvh",
                                               "lbvh", "lbvh", "lbvh", "gpu", "lbvh"}));
     // A re-measured frame that comes out faster than the model thought changes the choice.
-    BuilderChoice d({"gpu", "lbvh"}, {.window = 1, .remeasure_after = 2});
+    BuilderChoice d({"gpu", "lbvh"}, no_warmup(2, 1));
     d.record(measured("gpu", kGpu, 1e6, rays));
     d.record(measured("lbvh", kLbvh, 1e6, rays));
     d.record(measured("lbvh", kLbvh, 1e6, rays));
@@ -170,7 +190,7 @@ TEST(BuilderChoice, ABuilderUnusedForLongIsMeasuredOnceMore) {
     d.record(measured("gpu", {10, 10}, 1e6, rays));
     EXPECT_EQ(d.choose(1e6, rays), "gpu");
     // remeasure_after 0: never.
-    BuilderChoice never({"gpu", "lbvh"}, {.window = 5, .remeasure_after = 0});
+    BuilderChoice never({"gpu", "lbvh"}, no_warmup(0));
     never.record(measured("gpu", kGpu, 1e6, rays));
     for (int frame = 0; frame < 40; ++frame) {
         ASSERT_EQ(never.choose(1e6, rays), "lbvh");

@@ -159,18 +159,18 @@ std::vector<std::string> builder_column(const std::string& path) {
 
 TEST(FrameLoop, AutoBuilderNamesTheBuilderEachFrameUsedAndSurvivesResume) {
     ScratchDir dir;
-    const Job job = small_job(dir, {"bvh.builder=auto", "frames={start: 0, end: 3}",
+    const Job job = small_job(dir, {"bvh.builder=auto", "frames={start: 0, end: 5}",
                                     "image={width: 32, height: 18, spp: 1}"});
     render_job(job, quiet());
     const fs::path out = dir.path() / "out";
-    // The first frames try each device builder once, in builder_names()' order; the model
-    // chooses from there on, always a real builder.
+    // The device builders take turns, in builder_names()' order, through a warm-up frame and
+    // a measured frame each; the model chooses from there on, always a real builder.
     const std::vector<std::string> first = builder_column(out / "stats.csv");
-    ASSERT_EQ(first.size(), 4u);
-    EXPECT_EQ(first[0], "gpu");
-    EXPECT_EQ(first[1], "lbvh");
+    ASSERT_EQ(first.size(), 6u);
+    EXPECT_EQ(std::vector<std::string>(first.begin(), first.begin() + 4),
+              (std::vector<std::string>{"gpu", "lbvh", "gpu", "lbvh"}));
     for (const std::string& b : first) EXPECT_TRUE(b == "gpu" || b == "lbvh") << b;
-    for (int f = 0; f < 4; ++f) {
+    for (int f = 0; f < 6; ++f) {
         OIIO::ImageSpec spec;
         pixels_of(out / ("frame_000" + std::to_string(f) + ".exr"), &spec);
         EXPECT_EQ(spec.get_string_attribute("reel:builder"), first[f]) << f;
@@ -189,16 +189,16 @@ TEST(FrameLoop, AutoBuilderNamesTheBuilderEachFrameUsedAndSurvivesResume) {
         EXPECT_GT(std::stod(row[19]), 0.0) << rows[i];  // builtin:demo has a mirror and glass
     }
 
-    // A resumed render: frame 3's row lost (killed after its EXR), frame 2 not rendered. The
-    // restored row keeps its builder; frame 2, the resumed process's first frame, is an
-    // exploration frame of gpu.
+    // A resumed render: the rows of frames 3-5 lost (killed after their EXRs), frame 2 not
+    // rendered. The restored rows keep their builders; frame 2, the resumed process's first
+    // frame, is a warm-up frame of gpu.
     test::write_text(out / "stats.csv", rows[0] + "\n" + rows[1] + "\n" + rows[2] + "\n");
     fs::remove(out / "frame_0002.exr");
     const FrameLoopSummary resumed = render_job(job, quiet(false, true));
     EXPECT_EQ(resumed.rendered, 1);
-    EXPECT_EQ(resumed.rows_restored, 1);
+    EXPECT_EQ(resumed.rows_restored, 3);
     EXPECT_EQ(builder_column(out / "stats.csv"),
-              (std::vector<std::string>{first[0], first[1], "gpu", first[3]}));
+              (std::vector<std::string>{first[0], first[1], "gpu", first[3], first[4], first[5]}));
 }
 
 TEST(FrameLoop, ExistingFramesAreNotOverwrittenAndNothingIsWritten) {
