@@ -48,8 +48,11 @@ lights: []                     # extra lights, added to the clip's spot and sun,
 # The per-frame BVH: rebuilt from scratch on the device every frame (binned SAH). Every key is
 # optional; the values shown are the defaults.
 bvh:
-  builder: gpu                 # gpu (the device builder) or a host reference builder:
-                               # binned-cpu | sweep | embree | embree-medium
+  builder: gpu                 # gpu (the device builder), lbvh (the faster-building Morton
+                               # device builder), auto (per frame, whichever of the two a cost
+                               # model learned from the frames before predicts is faster) or
+                               # a host reference builder: binned-cpu | sweep | embree |
+                               # embree-medium
   bins: 16                     # bins per axis over a node's centroid bounds, 4..64
   top_bins: 64                 # bins per axis for nodes of more than top_bins_threshold
   top_bins_threshold: 4096     #   triangles, where few nodes decide most of the SAH cost
