@@ -266,10 +266,12 @@ FrameOutput render_frame(int f, const Job& job, const Sequence& sequence, FrameR
     FrameScene scene =
         rig ? sequence.evaluate_posed(out.stats.time_s, pose) : sequence.evaluate(out.stats.time_s);
     scene.lights.insert(scene.lights.end(), job.lights.begin(), job.lights.end());
-    const RayCounts bound = ray_bound(scene, job.render);
-    if (choice)
+    RayCounts bound;
+    if (choice) {
+        bound = ray_bound(scene, job.render);
         renderer.use_builder(choice->choose(
             static_cast<double>(rig ? rig->triangles.size() : scene.triangles.size()), bound));
+    }
     FrameWork work =
         renderer.render(scene, rig ? &pose : nullptr, resolve_camera(job, scene), job.render);
     if (choice) choice->record(measurement(work, bound));
