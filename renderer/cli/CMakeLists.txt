@@ -15,7 +15,7 @@ add_executable(reel
 reel_target_defaults(reel)
 target_compile_definitions(reel PRIVATE REEL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(reel PRIVATE reel_golden reel_compare reel_preview reel_batch reel_job reel_bench reel_bvh reel_sequences reel_cl
-    CLI11::CLI11 nlohmann_json::nlohmann_json)
+    reel_util CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The build benchmarks alone, for a GPU machine without packages: no OpenImageIO, yaml-cpp or
 # renderer; with -DREEL_WITH_EMBREE=OFF no Embree/TBB either. libstdc++ and libgcc are linked

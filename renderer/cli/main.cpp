@@ -6,9 +6,11 @@
 #include "kernels/host/pocl_affinity.h"
 #include "renderer/cli/commands.h"
 #include "renderer/cli/run_app.h"
+#include "renderer/util/heap_tuning.h"
 
 int main(int argc, char** argv) {
     reel::pin_pocl_workers_by_default();  // before any OpenCL call
+    reel::keep_freed_memory_for_reuse();  // before the first frame's arrays
     CLI::App app{
         "reel: offline animation renderer. Per frame it rebuilds a binned-SAH BVH on an "
         "OpenCL device and traces Whitted shading there."};
