@@ -10,7 +10,7 @@
 
 namespace reel {
 
-// Fixes both thresholds at their largest, once, before the first frame: the `reel` CLI calls
+// Raises both thresholds out of a frame's reach, once, before the first frame: the `reel` CLI calls
 // it first thing. Does nothing where the user set malloc tunables of their own
 // (GLIBC_TUNABLES with a glibc.malloc. entry), or off glibc. Returns whether it changed them.
 bool keep_freed_memory_for_reuse();
