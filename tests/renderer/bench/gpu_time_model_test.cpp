@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/renderer/bench/simple_gpu.h"
 #include "tests/support/error_text.h"
 
 namespace reel {
@@ -17,18 +18,7 @@ namespace {
 // reduce_bounds, plan_root and the root's plan_write, then finalize_leaves.
 constexpr int kFixedLaunches = 5;
 
-GpuSpec simple_gpu() {
-    GpuSpec g;
-    g.name = "test";
-    g.bandwidth_gb_s = 1000;  // 1e9 bytes a ms at efficiency 1
-    g.bandwidth_efficiency = 1.0;
-    g.sms = 100;
-    g.launch_us = 4;
-    g.sync_us = 10;
-    g.memory_latency_us = 0.5;
-    g.subtree_op_ns = 20;
-    return g;
-}
+using test::simple_gpu;
 
 // One large task of 1M triangles, as PoCL's shape counted it (62 groups of 16384).
 LevelWork one_large_level() {

@@ -12,21 +12,12 @@
 #include <vector>
 
 #include "bvh/lbvh_launch_plan.h"
+#include "tests/renderer/bench/simple_gpu.h"
 
 namespace reel {
 namespace {
 
-GpuSpec simple_gpu() {
-    GpuSpec g;
-    g.name = "test";
-    g.bandwidth_gb_s = 1000;  // 1e9 bytes a ms at efficiency 1
-    g.bandwidth_efficiency = 1.0;
-    g.sms = 100;
-    g.launch_us = 4;
-    g.sync_us = 10;
-    g.memory_latency_us = 0.5;
-    return g;
-}
+using test::simple_gpu;
 
 constexpr long long kMillion = 1000000;
 // The modelled grid: 1024 groups of 256 work-items; a radix histogram per group.
