@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "bvh/builder.h"
 #include "bvh/device_bvh.h"
@@ -81,6 +82,15 @@ constexpr std::array<int, 3> kWhittedSpp = {1, 4, 16};
 // point's triangles on the device (and as a frame, for the tracer). Only when the run opened
 // a device (a device builder is among the contenders).
 struct ReelFrame {
+    ReelFrame(ClContext& cl, PrimaryCaster& caster, Tracer* tracer, DeviceTriangles triangles,
+              FrameScene scene, RenderSettings settings)
+        : cl(cl),
+          caster(caster),
+          tracer(tracer),
+          triangles(std::move(triangles)),
+          scene(std::move(scene)),
+          settings(settings) {}
+
     ClContext& cl;
     PrimaryCaster& caster;
     Tracer* tracer;  // with --whitted
