@@ -33,8 +33,21 @@ class ScopedTunables {
     bool had_ = false;
 };
 
+// AddressSanitizer replaces malloc, and its mallopt changes nothing (.ci/sanitize).
+#if defined(__SANITIZE_ADDRESS__)
+#define REEL_GLIBC_MALLOC 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define REEL_GLIBC_MALLOC 0
+#endif
+#endif
+#ifndef REEL_GLIBC_MALLOC
+#define REEL_GLIBC_MALLOC 1
+#endif
+
 #if defined(__GLIBC__)
 TEST(HeapTuning, FixesTheThresholdsWhereTheUserDidNot) {
+    if (!REEL_GLIBC_MALLOC) GTEST_SKIP() << "malloc is the sanitizer's, not glibc's";
     {
         const ScopedTunables none(nullptr);
         EXPECT_TRUE(keep_freed_memory_for_reuse());
