@@ -58,16 +58,14 @@ REEL_INLINE void collapse_chunk(int size, int* lo, int* hi) {
 
 /* For every queued binary node of the level: its children (up to REEL_WIDE, by greedy opening;
  * a leaf root, in a scene of at most leaf_size triangles, is its own single child), written
- * as the WideNode's boxes and counts at level_base + queue position. A queue entry is the
- * left child of the node's children pair, or 0 for the binary root (node 0 is never a child).
- * sets[e] keeps per lane what collapse_emit needs for the child links: the binary id of an
- * inner child (> 0), the final link of a leaf (< 0) or 0 for an empty lane; pairs[e] the inner
- * children's own pairs, their queue entries. item_inner / group_inner count the inner
+ * as the WideNode's boxes and counts at level_base + queue position. sets[e] keeps per lane
+ * what collapse_emit needs for the child links: the binary id of an inner child (> 0), the
+ * final link of a leaf (< 0) or 0 for an empty lane. item_inner / group_inner count the inner
  * children (the next level's nodes) per work-item and per group for collapse_emit's scan. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void collapse_plan(
     const int level_size, const int level_base, __global const int* queue,
     __global const BvhNode* nodes, __global WideNode* out, __global int8* sets,
-    __global int8* pairs, __global int* item_inner, __global int* group_inner) {
+    __global int* item_inner, __global int* group_inner) {
     __local int counts[REEL_WG_COLLAPSE];
     int lo, hi;
     collapse_chunk(level_size, &lo, &hi);
@@ -80,45 +78,21 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
         int id[REEL_COLLAPSE_BLOCK][REEL_WIDE], left[REEL_COLLAPSE_BLOCK][REEL_WIDE];
         float rank[REEL_COLLAPSE_BLOCK][REEL_WIDE];
         int size[REEL_COLLAPSE_BLOCK], stopped[REEL_COLLAPSE_BLOCK];
-        /* The first opening, of the root itself: the queue holds its children's pair, so
-         * the root's own node is never read (it was, as a candidate, by the level above). */
         for (int j = 0; j < m; ++j) {
-            int c = queue[e0 + j];
+            const int root = queue[e0 + j];
+            const BvhNode n = nodes[root];
+            id[j][0] = root;
+            left[j][0] = n.left_or_first;
+            rank[j][0] = n.count == 0 ? 0.0f : -1.0f;
+            prefetch_children(nodes, n);
+            size[j] = 1;
             stopped[j] = 0;
-            if (c == 0) { /* the binary root, in the first level only */
-                const BvhNode root = nodes[0];
-                if (root.count > 0) { /* a leaf root is its own single child */
-                    id[j][0] = 0;
-                    left[j][0] = root.left_or_first;
-                    rank[j][0] = -1.0f;
-                    size[j] = 1;
-                    continue;
-                }
-                c = root.left_or_first;
-            }
-            const BvhNode l = nodes[c], r = nodes[c + 1];
-            id[j][0] = c;
-            id[j][1] = c + 1;
-            left[j][0] = l.left_or_first;
-            left[j][1] = r.left_or_first;
-            rank[j][0] = l.count == 0 ? half_area(l) : -1.0f;
-            rank[j][1] = r.count == 0 ? half_area(r) : -1.0f;
-            prefetch_children(nodes, l);
-            prefetch_children(nodes, r);
-            size[j] = 2;
         }
-        /* The next block's first loads are known now: started here, they arrive while this
-         * block opens its candidates. */
-        for (int j = e0 + m; j < min(hi, e0 + m + REEL_COLLAPSE_BLOCK); ++j) {
-            const int c = queue[j];
-            REEL_PREFETCH_LINE(&nodes[c]);
-            REEL_PREFETCH_LINE(&nodes[c + 1]);
-        }
-        /* REEL_WIDE - 2 more openings, each of the inner candidate with the largest rank.
+        /* REEL_WIDE - 1 openings: the root (the only candidate), then the largest inner ones.
          * Ties in rank open the lower lane, so the result is a function of the tree. A node
          * whose candidates are all leaves is done; the block stops when all are. */
         int open = m; /* nodes of the block that may still open a candidate */
-        for (int step = 1; step < REEL_WIDE - 1 && open > 0; ++step) {
+        for (int step = 0; step < REEL_WIDE - 1 && open > 0; ++step) {
             int pick[REEL_COLLAPSE_BLOCK];
             for (int j = 0; j < m; ++j) {
                 pick[j] = -1;
@@ -157,13 +131,12 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
              * would wait for them (no store-to-load forwarding). */
             __global WideNode* o = &out[level_base + e0 + j];
             __global int* link = (__global int*)(sets + e0 + j);
-            __global int* pair = (__global int*)(pairs + e0 + j);
             for (int k = 0; k < REEL_WIDE; ++k) {
                 if (k >= size[j]) {
                     o->bounds[0][k] = o->bounds[2][k] = o->bounds[4][k] = INFINITY;
                     o->bounds[1][k] = o->bounds[3][k] = o->bounds[5][k] = -INFINITY;
                     o->count[k] = 0;
-                    link[k] = pair[k] = 0;
+                    link[k] = 0;
                     continue;
                 }
                 const int nid = id[j][k];
@@ -177,10 +150,8 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
                 o->count[k] = n.count;
                 if (n.count > 0) {
                     link[k] = ~wide_leaf_payload(n.left_or_first, n.count, nid);
-                    pair[k] = 0;
                 } else {
                     link[k] = nid;
-                    pair[k] = left[j][k];
                     ++inner_count;
                 }
             }
@@ -204,9 +175,8 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
  * then sees the size and throws. */
 __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void collapse_emit(
     const int level_size, const int level_base, const int next_base, const int capacity,
-    __global const int8* sets, __global const int8* pairs, __global const int* item_inner,
-    __global const int* group_inner, __global WideNode* out, __global int* next_queue,
-    __global int* next_size) {
+    __global const int8* sets, __global const int* item_inner, __global const int* group_inner,
+    __global WideNode* out, __global int* next_queue, __global int* next_size) {
     __local int offsets[REEL_WG_COLLAPSE];
     const int lid = (int)get_local_id(0), group = (int)get_group_id(0);
     if (lid == 0) {
@@ -230,9 +200,8 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
          * ids (ids are distinct). */
         const int8 links = sets[e];
         const int8 inner = links > (int8)(0);
-        int link[REEL_WIDE], pair[REEL_WIDE];
+        int link[REEL_WIDE];
         vstore8(links, 0, link);
-        vstore8(pairs[e], 0, pair);
         __global int* child = out[level_base + e].child;
         int inner_count = 0;
         for (int k = 0; k < REEL_WIDE; ++k) {
@@ -244,7 +213,7 @@ __kernel __attribute__((reqd_work_group_size(REEL_WG_COLLAPSE, 1, 1))) void coll
             const int4 b4 = below.lo + below.hi;
             const int2 b2 = b4.lo + b4.hi;
             const int s = slot - (b2.x + b2.y);
-            if (s < capacity - next_base) next_queue[s] = pair[k];
+            if (s < capacity - next_base) next_queue[s] = link[k];
             child[k] = next_base + s;
             ++inner_count;
         }

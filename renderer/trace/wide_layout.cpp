@@ -47,7 +47,6 @@ void WideLayout::reserve(int node_count) {
     if (capacity > node_capacity_) {
         for (cl::Buffer& q : queues_) q = cl_.buffer(capacity * sizeof(cl_int));
         sets_ = cl_.buffer(static_cast<std::size_t>(capacity) * REEL_WIDE * sizeof(cl_int));
-        pairs_ = cl_.buffer(static_cast<std::size_t>(capacity) * REEL_WIDE * sizeof(cl_int));
         result_.nodes = cl_.buffer(static_cast<std::size_t>(capacity) * sizeof(WideNode));
         node_capacity_ = capacity;
     }
@@ -66,7 +65,7 @@ const DeviceWideBvh& WideLayout::convert(const DeviceBvh& bvh) {
     auto& q = cl_.queue();
     std::vector<cl::Event> events;
 
-    const cl_int root = 0;  // the first level's one entry: the binary root (collapse_plan)
+    const cl_int root = 0;
     check_cl(q.enqueueFillBuffer(queues_[0], root, 0, sizeof root),
              "clEnqueueFillBuffer(collapse queue)");
     int level_base = 0, size = 1, current = 0;
@@ -81,15 +80,13 @@ const DeviceWideBvh& WideLayout::convert(const DeviceBvh& bvh) {
         bind_kernel_args(cl_, plan_, static_cast<cl_int>(size), static_cast<cl_int>(level_base),
                          global<const cl_int>(queues_[current]), global<const BvhNode>(bvh.nodes),
                          global<WideNode>(result_.nodes), global<cl_int8>(sets_),
-                         global<cl_int8>(pairs_), global<cl_int>(item_inner_),
-                         global<cl_int>(group_inner_));
+                         global<cl_int>(item_inner_), global<cl_int>(group_inner_));
         events.push_back(launch_kernel(q, plan_, items, kGroupSize));
         bind_kernel_args(cl_, emit_, static_cast<cl_int>(size), static_cast<cl_int>(level_base),
                          static_cast<cl_int>(next_base), static_cast<cl_int>(node_capacity_),
-                         global<const cl_int8>(sets_), global<const cl_int8>(pairs_),
-                         global<const cl_int>(item_inner_), global<const cl_int>(group_inner_),
-                         global<WideNode>(result_.nodes), global<cl_int>(queues_[1 - current]),
-                         global<cl_int>(next_size_));
+                         global<const cl_int8>(sets_), global<const cl_int>(item_inner_),
+                         global<const cl_int>(group_inner_), global<WideNode>(result_.nodes),
+                         global<cl_int>(queues_[1 - current]), global<cl_int>(next_size_));
         events.push_back(launch_kernel(q, emit_, items, kGroupSize));
         cl_int next = 0;
         check_cl(q.enqueueReadBuffer(next_size_, CL_TRUE, 0, sizeof next, &next),

@@ -41,7 +41,7 @@ class WideLayout {
     ClContext& cl_;
     cl::Kernel plan_, emit_;
     int node_capacity_ = -1;
-    cl::Buffer queues_[2], sets_, pairs_, item_inner_, group_inner_, next_size_;
+    cl::Buffer queues_[2], sets_, item_inner_, group_inner_, next_size_;
     DeviceWideBvh result_;
     double last_ms_ = 0;
     int last_levels_ = 0;
