@@ -1,6 +1,7 @@
 # reel_util: the bottom of renderer/, small helpers its folders share: files written whole
 # (TemporaryFile), external programs (run_program), CSV cells, one number as text, the median of
-# timings, reel's version and the allocator's thresholds (heap_tuning). It needs only the C++ library.
+# timings, reel's version and the allocator's thresholds (heap_tuning). It needs only the C++
+# library.
 add_library(reel_util STATIC
     csv_cells.cpp
     format.cpp
