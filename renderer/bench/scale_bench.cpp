@@ -53,6 +53,9 @@ struct ScalePoint {
     int size = 0;                     // instanced: the triangles asked for
 };
 
+// The samples per pixel of --whitted's traces: scale.csv's whitted_ms_spp* columns.
+constexpr std::array<int, 3> kWhittedSpp = {1, 4, 16};
+
 struct ScaleRow {
     const ScalePoint* point = nullptr;
     int triangles = 0;
@@ -72,11 +75,8 @@ struct ScaleRow {
     long long cast_rays = 0;
     // With --whitted: the Whitted kernel's trace of the same tree, layout included, per round,
     // at each of kWhittedSpp.
-    std::array<std::vector<double>, 3> whitted_ms;
+    std::array<std::vector<double>, kWhittedSpp.size()> whitted_ms;
 };
-
-// The samples per pixel of --whitted's traces: scale.csv's whitted_ms_spp* columns.
-constexpr std::array<int, 3> kWhittedSpp = {1, 4, 16};
 
 // What a builder's tree is cast and traced with: the device, reel's caster and tracer, and the
 // point's triangles on the device (and as a frame, for the tracer). Only when the run opened
@@ -520,7 +520,7 @@ void run_scale_bench(const ScaleOptions& o) {
     if (std::any_of(o.builders.begin(), o.builders.end(), builder_needs_device))
         cl = std::make_unique<ClContext>(DeviceRequest(parse_device_type(o.device), o.platform));
     if (cl && !cl->warning().empty()) std::fprintf(stderr, "warning: %s\n", cl->warning().c_str());
-    // With a device open, every builder's tree is also cast (ReelCast).
+    // With a device open, every builder's tree is also cast (ReelFrame).
     std::unique_ptr<PrimaryCaster> caster = cl ? std::make_unique<PrimaryCaster>(*cl) : nullptr;
     if (o.whitted && !cl)
         throw Error(
