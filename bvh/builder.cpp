@@ -22,6 +22,8 @@ std::unique_ptr<Builder> make_host_builder(const std::string& name, const BuildS
         return std::make_unique<EmbreeBuilder>(settings, EmbreeBuilder::Quality::high);
     if (name == "embree-medium")
         return std::make_unique<EmbreeBuilder>(settings, EmbreeBuilder::Quality::medium);
+    if (name == "embree-low")
+        return std::make_unique<EmbreeBuilder>(settings, EmbreeBuilder::Quality::low);
 #endif
     return nullptr;
 }
@@ -39,6 +41,7 @@ std::vector<std::string> builder_names() {
 #ifdef REEL_WITH_EMBREE
     names.push_back("embree");
     names.push_back("embree-medium");
+    names.push_back("embree-low");
 #endif
     return names;
 }

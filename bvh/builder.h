@@ -29,13 +29,13 @@ inline constexpr const char* kDeviceBuilder = "gpu";
 // Per-build timings, all in milliseconds. Builds that run as kernels fill the stage fields
 // from OpenCL profiling events; host builds fill only total_ms.
 struct BuildTimings {
-    double total_ms = 0;  // host wall time of build(), uploads and downloads excluded
+    double total_ms = 0;   // host wall time of build(), uploads and downloads excluded
     double device_ms = 0;  // sum of the build's kernel times (0 for host builders)
-    double large_ms = 0, medium_ms = 0, small_ms = 0;  // per stage (bin+split+partition)
+    double large_ms = 0, medium_ms = 0, small_ms = 0;   // per stage (bin+split+partition)
     double bin_ms = 0, split_ms = 0, partition_ms = 0;  // per kernel kind, all stages
-    double other_ms = 0;   // bounds, planning, node emission, leaf output
-    int launches = 0;      // kernel launches in the build
-    int levels = 0;        // task-queue levels processed
+    double other_ms = 0;     // bounds, planning, node emission, leaf output
+    int launches = 0;        // kernel launches in the build
+    int levels = 0;          // task-queue levels processed
     bool on_device = false;  // the build ran as kernels, so device_ms and the stages are set
 
     // A build's time as stats.csv and the EXR headers report it: the kernels' device time
@@ -93,8 +93,9 @@ class DeviceBuilder {
     BuildTimings timings_;
 };
 
-// "gpu" and "lbvh" (both need `cl`), "binned-cpu", "sweep", "embree" and "embree-medium" (when
-// built with Embree). Both throw Error for an unknown name, listing the known ones.
+// "gpu" and "lbvh" (both need `cl`), "binned-cpu", "sweep", "embree", "embree-medium" and
+// "embree-low" (when built with Embree). Both throw Error for an unknown name, listing the known
+// ones.
 std::unique_ptr<Builder> make_builder(const std::string& name, const BuildSettings& settings,
                                       ClContext* cl = nullptr);
 std::unique_ptr<DeviceBuilder> make_device_builder(const std::string& name,

@@ -130,10 +130,11 @@ Bvh convert(const TempNode* root, std::span<const Triangle> triangles) {
         if (n.count > 0) {
             box = triangle_bounds(triangles[bvh.tri_indices[n.left_or_first]]);
             for (i32 k = 1; k < n.count; ++k)
-                box = aabb_union(box, triangle_bounds(triangles[bvh.tri_indices[n.left_or_first + k]]));
+                box = aabb_union(box,
+                                 triangle_bounds(triangles[bvh.tri_indices[n.left_or_first + k]]));
         } else {
             box = aabb_union(node_box(bvh.nodes[n.left_or_first]),
-                        node_box(bvh.nodes[n.left_or_first + 1]));
+                             node_box(bvh.nodes[n.left_or_first + 1]));
         }
         set_node_box(n, box);
     }
@@ -152,7 +153,15 @@ EmbreeBuilder::EmbreeBuilder(const BuildSettings& settings, Quality quality)
 EmbreeBuilder::~EmbreeBuilder() = default;
 
 const char* EmbreeBuilder::name() const {
-    return quality_ == Quality::high ? "embree" : "embree-medium";
+    switch (quality_) {
+        case Quality::high:
+            return "embree";
+        case Quality::medium:
+            return "embree-medium";
+        case Quality::low:
+            return "embree-low";
+    }
+    return "embree";
 }
 
 Bvh EmbreeBuilder::build(std::span<const Triangle> triangles) {
@@ -174,8 +183,9 @@ Bvh EmbreeBuilder::build(std::span<const Triangle> triangles) {
         std::unique_ptr<RTCBVHTy, decltype(release)> temp_bvh(rtcNewBVH(device_->handle), release);
 
         RTCBuildArguments args = rtcDefaultBuildArguments();
-        args.buildQuality =
-            quality_ == Quality::high ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_MEDIUM;
+        args.buildQuality = quality_ == Quality::high     ? RTC_BUILD_QUALITY_HIGH
+                            : quality_ == Quality::medium ? RTC_BUILD_QUALITY_MEDIUM
+                                                          : RTC_BUILD_QUALITY_LOW;
         args.maxBranchingFactor = 2;
         // Embree counts the root as depth 1 and fails past maxDepth: depths 0..max_depth - 1 in
         // our terms. It stops SAH 8 levels above the cap and splits by object median there.

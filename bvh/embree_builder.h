@@ -17,8 +17,9 @@ class EmbreeBuilder : public Builder {
     // RTC_BUILD_QUALITY_HIGH ("embree") or RTC_BUILD_QUALITY_MEDIUM ("embree-medium"). Without
     // spatial splits (which would reference a triangle from several leaves) Embree 3 builds
     // both with the same binned SAH, so the two give the same trees; both names are kept for
-    // the benchmark's columns.
-    enum class Quality { high, medium };
+    // the benchmark's columns. RTC_BUILD_QUALITY_LOW ("embree-low") is Embree's Morton-code
+    // builder: the tree quality an Embree user trades for build speed, beside reel's lbvh.
+    enum class Quality { high, medium, low };
 
     // Creates the builder's RTCDevice. Throws Error if settings.validate() does or Embree
     // cannot create a device.

@@ -29,6 +29,7 @@ Bvh build_valid(const std::vector<Triangle>& tris, const BuildSettings& s, Quali
 TEST(EmbreeBuilder, Names) {
     EXPECT_STREQ(EmbreeBuilder(BuildSettings{}, Quality::high).name(), "embree");
     EXPECT_STREQ(EmbreeBuilder(BuildSettings{}, Quality::medium).name(), "embree-medium");
+    EXPECT_STREQ(EmbreeBuilder(BuildSettings{}, Quality::low).name(), "embree-low");
 }
 
 TEST(EmbreeBuilder, ZeroTrianglesGiveNoNodes) {
@@ -51,7 +52,7 @@ TEST_P(EmbreeHardCase, BuildsValidTree) {
     BuildSettings fine;
     fine.leaf_size = 1;
     fine.max_leaf_size = 2;
-    for (Quality q : {Quality::high, Quality::medium}) {
+    for (Quality q : {Quality::high, Quality::medium, Quality::low}) {
         build_valid(tris, BuildSettings{}, q);
         build_valid(tris, fine, q);
     }
