@@ -47,10 +47,15 @@ std::string gnuplot_script(const PlotSpec& spec, const std::string& dat_path,
     }
     s += "plot ";
     for (std::size_t i = 0; i < spec.series.size(); ++i) {
+        const PlotSeries& series = spec.series[i];
+        const std::string block = "\"" + escape(dat_path) + "\" index " + std::to_string(i);
+        const std::string axes = series.second_y ? " axes x1y2" : "";
         if (i) s += ", \\\n     ";
-        s += "\"" + escape(dat_path) + "\" index " + std::to_string(i) + " using 1:2" +
-             (spec.series[i].second_y ? " axes x1y2" : "") + " with " + spec.series[i].style +
-             " title \"" + escape(spec.series[i].title) + "\"";
+        s += block + " using 1:2" + axes + " with " + series.style + " title \"" +
+             escape(series.title) + "\"";
+        if (!series.labels.empty())
+            s += ", \\\n     " + block + " using 1:2:3" + axes +
+                 " with labels offset char 0.6,0.6 left font \",8\" notitle";
     }
     return s + "\n";
 }
@@ -84,8 +89,17 @@ bool draw_plot(const PlotSpec& spec, const std::string& png_path, PlotSources so
         for (const PlotSeries& series : spec.series) {
             out << "# " << series.title << '\n';
             // gnuplot rejects an empty block; a NaN point keeps the block and draws nothing.
+            if (!series.labels.empty() && series.labels.size() != series.points.size())
+                throw InternalError("plot series '" + series.title +
+                                    "': " + std::to_string(series.labels.size()) + " labels for " +
+                                    std::to_string(series.points.size()) + " points");
             if (series.points.empty()) out << "nan nan\n";
-            for (const auto& [x, y] : series.points) out << x << ' ' << y << '\n';
+            for (std::size_t i = 0; i < series.points.size(); ++i) {
+                out << series.points[i].first << ' ' << series.points[i].second;
+                // A third column, quoted, when the series is labelled (gnuplot's `with labels`).
+                if (!series.labels.empty()) out << " \"" << escape(series.labels[i]) << '"';
+                out << '\n';
+            }
             out << "\n\n";
         }
     }

@@ -18,6 +18,8 @@ struct PlotSeries {
     std::vector<std::pair<double, double>> points;
     std::string style = "linespoints";  // any gnuplot `with` style: points, lines, ...
     bool second_y = false;              // against the right-hand y axis (PlotSpec::y2_label)
+    // Text drawn beside each point, one per point (a triangle count, a size); none when empty.
+    std::vector<std::string> labels{};
 };
 
 struct PlotSpec {

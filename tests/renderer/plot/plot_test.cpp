@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "kernels/host/error.h"
 #include "tests/support/scoped_env.h"
 #include "tests/support/scratch_dir.h"
 
@@ -42,6 +43,37 @@ TEST(GnuplotScript, SecondAxisSeriesAreDrawnAgainstY2) {
     EXPECT_NE(s.find("index 1 using 1:2 axes x1y2 with lines title \"triangles\""),
               std::string::npos)
         << s;
+}
+
+TEST(GnuplotScript, LabelledSeriesDrawTheirLabelsFromTheThirdColumn) {
+    PlotSpec spec = two_axes();
+    spec.series[0].labels = {"1K", "10K"};
+    const std::string s = gnuplot_script(spec, "p.dat", "p.png");
+    EXPECT_NE(s.find("\"p.dat\" index 0 using 1:2 with lines title \"build\", \\\n     \"p.dat\" "
+                     "index 0 using 1:2:3 with labels"),
+              std::string::npos)
+        << s;
+    // Only the labelled series: the second axis's has none.
+    EXPECT_EQ(s.find("index 1 using 1:2:3"), std::string::npos) << s;
+}
+
+TEST(DrawPlot, LabelsAreAQuotedThirdColumn) {
+    ScratchDir dir;
+    const ScratchDir empty("empty_path");
+    const test::ScopedEnv path("PATH", empty.path().string());
+    PlotSpec spec = two_axes();
+    spec.series[0].labels = {"1K", "10 K"};
+    draw_plot(spec, dir / "p.png");
+    const std::string dat = test::read_text(dir / "p.dat");
+    EXPECT_NE(dat.find("0 1.5 \"1K\"\n1 2.5 \"10 K\"\n"), std::string::npos) << dat;
+    EXPECT_NE(dat.find("0 100\n1 120\n"), std::string::npos) << dat;
+}
+
+TEST(DrawPlot, LabelsMustMatchThePoints) {
+    ScratchDir dir;
+    PlotSpec spec = two_axes();
+    spec.series[0].labels = {"1K"};
+    EXPECT_THROW(draw_plot(spec, dir / "p.png"), InternalError);
 }
 
 TEST(DrawPlot, WritesThePngWithItsDataAndScript) {
