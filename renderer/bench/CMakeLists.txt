@@ -22,7 +22,9 @@ add_library(reel_bench_core STATIC
     lbvh_time_model.cpp
     pareto.cpp
     primary_cast.cpp
-    scale_bench.cpp)
+    scale_bench.cpp
+    scale_plots.cpp
+    tree_error.cpp)
 if(REEL_WITH_EMBREE)
     target_sources(reel_bench_core PRIVATE embree_device.cpp)
 endif()

@@ -12,7 +12,7 @@
 #include "renderer/bench/gpu_time_model.h"
 #include "renderer/bench/lbvh_time_model.h"
 #include "renderer/bench/report_text.h"
-#include "renderer/bench/scale_bench.h"
+#include "renderer/bench/scale_plots.h"
 #include "renderer/bench/scale_report.h"
 #include "renderer/bench/speed_error.h"
 #include "renderer/bench/trace_bench.h"

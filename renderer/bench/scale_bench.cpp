@@ -29,6 +29,8 @@
 #include "renderer/bench/instanced_meshes.h"
 #include "renderer/bench/lbvh_time_model.h"
 #include "renderer/bench/primary_cast.h"
+#include "renderer/bench/scale_plots.h"
+#include "renderer/bench/tree_error.h"
 #include "renderer/plot/csv_table.h"
 #include "renderer/plot/plot.h"
 #include "renderer/trace/scene_upload.h"
@@ -55,6 +57,16 @@ struct ScalePoint {
 
 // The samples per pixel of --whitted's traces: scale.csv's whitted_ms_spp* columns.
 constexpr std::array<int, 3> kWhittedSpp = {1, 4, 16};
+// The one of them whose image is set against the reference tree's: whitted_rmse_spp4.
+constexpr std::size_t kErrorSpp = 1;
+static_assert(kWhittedSpp[kErrorSpp] == 4, "scale.csv names whitted_rmse_spp4");
+
+// What a tree's cast and traces are set against the reference tree's with: the primary
+// hits and, with --whitted, the spp-4 image.
+struct TreeOutputs {
+    std::vector<int> prims;
+    Image whitted;
+};
 
 struct ScaleRow {
     const ScalePoint* point = nullptr;
@@ -76,6 +88,10 @@ struct ScaleRow {
     // With --whitted: the Whitted kernel's trace of the same tree, layout included, per round,
     // at each of kWhittedSpp.
     std::array<std::vector<double>, kWhittedSpp.size()> whitted_ms;
+    // The first timed tree's image error against the reference tree's (error_reference_builder;
+    // empty and nan where none was measured): its primary hits and, with --whitted, spp-4 RMSE.
+    std::string error_reference;
+    double hit_mismatch = kNan, whitted_rmse_spp4 = kNan;
 };
 
 // What a builder's tree is cast and traced with: the device, reel's caster and tracer, and the
@@ -100,21 +116,26 @@ struct ReelFrame {
     GrowingBuffer nodes, indices;  // the host trees, uploaded for the cast
 
     // `tree`'s primary cast (device time, layout included, and the layout's) into `row`, and
-    // with a tracer its Whitted traces; only timed when `timed`.
-    void cast_and_trace(const Bvh& tree, ScaleRow& row, bool timed) {
+    // with a tracer its Whitted traces; only timed when `timed`. With `outputs`, the hits and
+    // the spp-4 image go there.
+    void cast_and_trace(const Bvh& tree, ScaleRow& row, bool timed,
+                        TreeOutputs* outputs = nullptr) {
         const DeviceBvh bvh = upload(cl, tree, nodes, indices);
-        const PrimaryHits hits = caster.cast(triangles.buffer, bvh, *scene.camera, settings);
+        PrimaryHits hits = caster.cast(triangles.buffer, bvh, *scene.camera, settings);
         if (timed) {
             row.cast_ms.push_back(hits.cast_ms);
             row.layout_ms.push_back(hits.layout_ms);
         }
+        if (outputs) outputs->prims = std::move(hits.prims);
         if (!tracer) return;
         for (std::size_t i = 0; i < kWhittedSpp.size(); ++i) {
             RenderSettings whitted = settings;
             whitted.spp = kWhittedSpp[i];
             TraceStats stats;
-            tracer->render(scene, triangles.buffer, bvh, *scene.camera, whitted, &stats);
+            Image image =
+                tracer->render(scene, triangles.buffer, bvh, *scene.camera, whitted, &stats);
             if (timed) row.whitted_ms[i].push_back(stats.trace_ms);
+            if (outputs && i == kErrorSpp) outputs->whitted = std::move(image);
         }
     }
 };
@@ -213,8 +234,17 @@ const std::vector<std::string>& scale_csv_columns() {
                                                      "frame_over_low",
                                                      "whitted_ms_spp1",
                                                      "whitted_ms_spp4",
-                                                     "whitted_ms_spp16"};
+                                                     "whitted_ms_spp16",
+                                                     "error_reference",
+                                                     "hit_mismatch",
+                                                     "whitted_rmse_spp4"};
     return columns;
+}
+
+std::string error_reference_builder(const std::vector<std::string>& builders) {
+    for (const char* name : {"sweep", kDeviceBuilder})
+        if (std::find(builders.begin(), builders.end(), name) != builders.end()) return name;
+    return "";
 }
 
 std::string sized_builtin_spec(const std::string& mesh, int size) {
@@ -276,6 +306,15 @@ PrimaryRays anchor_rays(std::span<const Triangle> tris, const ScaleOptions& o) {
         to_trace_params(framing_camera(tris), settings, 0, static_cast<int>(tris.size())));
 }
 
+// A tree's image error against the reference tree's, into its row.
+void set_tree_error(ScaleRow& row, const TreeOutputs& tree, const TreeOutputs& reference,
+                    const std::string& reference_name) {
+    row.error_reference = reference_name;
+    row.hit_mismatch = hit_mismatch(tree.prims, reference.prims);
+    if (!reference.whitted.rgba.empty())
+        row.whitted_rmse_spp4 = rgb_rmse(tree.whitted, reference.whitted);
+}
+
 // Each builder's rows at one point: the BVH judged (SAH, validity, traffic and the GPU
 // model's prediction), then the timed rounds.
 std::vector<ScaleRow> measure_point(ScalePoint& point, const ScaleOptions& o, ClContext* cl,
@@ -297,8 +336,15 @@ std::vector<ScaleRow> measure_point(ScalePoint& point, const ScaleOptions& o, Cl
         reel_frame.emplace(*cl, *caster, tracer, upload_triangles(*cl, tris), std::move(scene),
                            settings);
     }
-    for (const std::string& name : o.builders) {
-        if (name == "sweep" && static_cast<long long>(tris.size()) > o.sweep_limit) continue;
+    std::vector<std::string> names;  // the contenders at this point
+    for (const std::string& name : o.builders)
+        if (name != "sweep" || static_cast<long long>(tris.size()) <= o.sweep_limit)
+            names.push_back(name);
+    // The tree every builder's first timed tree is set against (its judged, warm-up build),
+    // and what its cast and spp-4 trace gave: kept for this point only.
+    const std::string reference = reel_frame ? error_reference_builder(names) : "";
+    TreeOutputs reference_outputs;
+    for (const std::string& name : names) {
         Contender c;
         if (name == kEmbreeSceneAnchor)
             c.scene = std::make_unique<EmbreeScene>();
@@ -318,7 +364,9 @@ std::vector<ScaleRow> measure_point(ScalePoint& point, const ScaleOptions& o, Cl
             row.cast_rays = static_cast<long long>(rays.count());
             embree_cast(c.embree_tree(), rays, o.anchor_threads, nullptr);  // Embree's lazy state
         } else if (reel_frame) {
-            reel_frame->cast_and_trace(bvh, row, false);  // compiles the kernels (JIT)
+            // Compiles the kernels (JIT); the reference tree's outputs are kept.
+            reel_frame->cast_and_trace(bvh, row, false,
+                                       name == reference ? &reference_outputs : nullptr);
             row.cast_rays = static_cast<long long>(o.cast_width) * o.cast_height * o.cast_spp;
         }
         contenders.push_back(std::move(c));
@@ -363,8 +411,13 @@ std::vector<ScaleRow> measure_point(ScalePoint& point, const ScaleOptions& o, Cl
             row.ms.push_back(row.last.total_ms);
             if (const RTCScene scene = contenders[b].embree_tree())
                 row.cast_ms.push_back(embree_cast(scene, rays, o.anchor_threads, nullptr));
-            else if (reel_frame)
+            else if (reel_frame && r == 0 && !reference.empty()) {
+                TreeOutputs outputs;  // the first timed tree's, against the reference's
+                reel_frame->cast_and_trace(tree, row, true, &outputs);
+                set_tree_error(row, outputs, reference_outputs, reference);
+            } else if (reel_frame) {
                 reel_frame->cast_and_trace(tree, row, true);
+            }
         }
     }
     return point_rows;
@@ -425,7 +478,7 @@ void print_point_predictions(const std::vector<ScaleRow>& point_rows, const GpuS
 // scale.csv (and gpu_model.csv with a GPU model, and the plot) in o.out, with the device's
 // floors for the gpu rows.
 void write_scale_outputs(const std::vector<ScaleRow>& rows, const ScaleOptions& o, ClContext* cl,
-                         const GpuSpec* gpu) {
+                         const GpuSpec* gpu, const std::vector<CandidatePoint>& candidates) {
     std::filesystem::create_directories(o.out);
     // The floors of the gpu rows (bandwidth, launch latency), measured now, in this run:
     // machine.csv holds whichever command ran last, scale.csv keeps its own. Without the
@@ -490,7 +543,10 @@ void write_scale_outputs(const std::vector<ScaleRow>& rows, const ScaleOptions& 
                                                                  : kNan),
              csv_number(median_or_nan(row.whitted_ms[0])),
              csv_number(median_or_nan(row.whitted_ms[1])),
-             csv_number(median_or_nan(row.whitted_ms[2]))});
+             csv_number(median_or_nan(row.whitted_ms[2])),
+             row.error_reference,
+             csv_number(row.hit_mismatch),
+             csv_number(row.whitted_rmse_spp4)});
     }
     const std::string path = (std::filesystem::path(o.out) / "scale.csv").string();
     table.write(path);
@@ -508,11 +564,18 @@ void write_scale_outputs(const std::vector<ScaleRow>& rows, const ScaleOptions& 
     }
     if (plot_scale(o.out))
         std::printf("wrote %s\n", (std::filesystem::path(o.out) / "scale.png").c_str());
+    if (plot_scale_frame_error(o.out))
+        std::printf("wrote %s\n", path_in(o.out, "scale_frame_error.png").c_str());
+    if (plot_scale_front(o.out, candidates))
+        std::printf("wrote %s\n", path_in(o.out, "scale_front.png").c_str());
 }
 
 }  // namespace
 
 void run_scale_bench(const ScaleOptions& o) {
+    // Read first, so that a bad file stops the run before anything is measured or written.
+    const std::vector<CandidatePoint> candidates =
+        o.candidates.empty() ? std::vector<CandidatePoint>{} : read_candidates(o.candidates);
     ScalePoints sweep = scale_points(o);
     std::vector<ScalePoint>& points = sweep.points;
     const GpuSpec* gpu = o.gpu_model.empty() ? nullptr : &gpu_spec(o.gpu_model);
@@ -543,48 +606,11 @@ void run_scale_bench(const ScaleOptions& o) {
         std::fflush(stdout);
         if (point.source != "file") point.triangles = {};  // the next size is larger
     }
-    if (!o.out.empty()) write_scale_outputs(rows, o, cl.get(), gpu);
+    if (!o.out.empty()) write_scale_outputs(rows, o, cl.get(), gpu, candidates);
     for (const ScaleRow& row : rows)
         if (row.has_tree && !row.valid)
             throw Error("the " + row.builder + " BVH over " + row.point->spec + " (" +
                         std::to_string(row.triangles) + " triangles) is invalid");
-}
-
-bool plot_scale(const std::string& dir) {
-    const CsvTable t = CsvTable::read((std::filesystem::path(dir) / "scale.csv").string());
-    PlotSpec spec;
-    spec.title = "build time against triangle count (points: mesh files; dashed: instanced meshes)";
-    spec.x_label = "triangles";
-    spec.y_label = "build ms (median)";
-    spec.log_x = spec.log_y = true;
-    // Older scale.csv files have no source column: every row was procedural then.
-    const bool has_source = t.has_column("source");
-    // A builder's mesh-file points take the colour of its procedural line.
-    std::map<std::string, int> colour;
-    std::map<std::string, PlotSeries> procedural, files, instanced;
-    for (std::size_t r = 0; r < t.row_count(); ++r) {
-        const std::string& builder = t.cell(r, "builder");
-        const std::string lc =
-            " linecolor " +
-            std::to_string(colour.emplace(builder, colour.size() + 1).first->second);
-        const std::string source = has_source ? t.cell(r, "source") : "procedural";
-        const bool file = source == "file", copies = source == "instanced";
-        PlotSeries& s = file ? files[builder] : copies ? instanced[builder] : procedural[builder];
-        s.title = file     ? builder + " (mesh files)"
-                  : copies ? builder + " (instanced meshes)"
-                           : builder;
-        s.style = (file     ? "points pointtype 7 pointsize 1.5"
-                   : copies ? "linespoints dashtype 2 pointtype 6"
-                            : "linespoints") +
-                  lc;
-        s.points.emplace_back(t.number(r, "triangles"), t.number(r, "build_ms_median"));
-    }
-    for (auto* group : {&procedural, &instanced, &files})
-        for (auto& [name, s] : *group) {
-            std::sort(s.points.begin(), s.points.end());
-            spec.series.push_back(std::move(s));
-        }
-    return draw_plot(spec, (std::filesystem::path(dir) / "scale.png").string());
 }
 
 }  // namespace reel

@@ -6,7 +6,9 @@
 // point at its own triangle count.
 // Writes scale.csv (with Mtris/s, the ratios to Embree's rtcBuildBVH at HIGH and to its scene
 // builds, every tree's primary cast and so the frame of build + cast, and the gpu builder's
-// modelled bytes moved), machine.csv and scale.png.
+// modelled bytes moved, and each tree's image error against a reference tree's), machine.csv
+// and its plots (renderer/bench/scale_plots.h): scale.png, scale_frame_error.png and
+// scale_front.png.
 
 #include <string>
 #include <vector>
@@ -54,6 +56,9 @@ struct ScaleOptions {
     // width and height, the scene drawn as `reel render` draws a mesh: mesh_frame_scene()).
     bool whitted = false;
     int anchor_threads = 2;
+    // A candidates CSV (renderer/bench/scale_plots.h: builders tried and not kept, as recorded
+    // points) drawn into scale_front.png; none when empty. Read before anything is measured.
+    std::string candidates;
 };
 
 // The columns of scale.csv (the tests pin them). `source` is "procedural", "instanced" or "file";
@@ -73,16 +78,23 @@ struct ScaleOptions {
 // nan and cast_rays 0 on the builders' rows. layout_ms is nan on the anchors' rows. Last,
 // `whitted_ms_spp1`, `_spp4` and `_spp16`: with --whitted, the medians of the Whitted kernel's
 // traces of the builder's tree at those spp (layout included, as in stats.csv's trace_ms);
-// nan without --whitted and on the anchors' rows.
+// nan without --whitted and on the anchors' rows. Then each builder's image error, from the
+// first timed round's tree against the reference tree at the point (its judged build, the
+// warm-up: error_reference_builder()), named in `error_reference`: `hit_mismatch`, the
+// fraction of the primary rays whose hit triangle differs from the reference's, and
+// `whitted_rmse_spp4`, with --whitted, the RMSE of the spp-4 Whitted image against the
+// reference's (renderer/bench/tree_error.h). The reference's own row shows its builds'
+// repeatability. Empty and nan on the anchors' rows, without a device (no casts) and where
+// the reference builder did not run.
 const std::vector<std::string>& scale_csv_columns();
+
+// The builder whose tree the image errors at a point are measured against, of the builders
+// that ran there: sweep (the quality oracle), else gpu; empty when neither ran.
+std::string error_reference_builder(const std::vector<std::string>& builders);
 
 // "builtin:NAME[:k=v,...]" with n=`size` added as one more key.
 std::string sized_builtin_spec(const std::string& mesh, int size);
 
 void run_scale_bench(const ScaleOptions& options);
-
-// scale.png from DIR/scale.csv: build ms against triangles per builder, the procedural sweep
-// as lines and the mesh files as points. False without gnuplot.
-bool plot_scale(const std::string& dir);
 
 }  // namespace reel

@@ -116,6 +116,10 @@ void add_bench_scale_command(CLI::App& bench, int& exit_code) {
         ->capture_default_str();
     add_device_options(scale, o->device, o->platform, " for the gpu builder");
     scale->add_option("--out", o->out, "folder to write scale.csv into");
+    scale->add_option("--candidates", o->candidates,
+                      "a CSV of candidate builders tried and not kept (candidate,scene,triangles,"
+                      "build_ms,sah_over_sweep,note; renderer/bench/results/candidates.csv), "
+                      "their points drawn into scale_front.png");
     add_gpu_model_option(scale, o->gpu_model);
     scale->callback([o, sizes, &exit_code] {
         if (!sizes->empty()) o->sizes = parse_sizes(*sizes);

@@ -5,7 +5,7 @@ reel_add_test_binary(reel_bench_tests
     SOURCES bench_csv_test.cpp bytes_model_test.cpp embree_dynamic_scene_test.cpp
             gpu_time_model_test.cpp instanced_meshes_test.cpp lbvh_time_model_test.cpp
             pareto_test.cpp
-            primary_cast_test.cpp report_test.cpp trace_bench_test.cpp
+            primary_cast_test.cpp report_test.cpp scale_error_test.cpp trace_bench_test.cpp
             trace_kernel_args_test.cpp
     LIBS reel_bench reel_renderer_fixtures
     LABELS bench)
@@ -28,6 +28,7 @@ add_test(NAME bench.scale_real_mesh_and_report COMMAND ${CMAKE_COMMAND}
     -DREEL=$<TARGET_FILE:reel> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scale_smoke
     -DMESH=${REEL_SHARED_DATA_DIR}/obj/teapot.obj -DMESH_TRIANGLES=992
     -DWITH_EMBREE=${bench_with_embree}
+    -DCANDIDATES=${PROJECT_SOURCE_DIR}/renderer/bench/results/candidates.csv
     -P ${CMAKE_CURRENT_SOURCE_DIR}/scale_smoke.cmake)
 set_tests_properties(bench.scale_real_mesh_and_report PROPERTIES LABELS "bench;cli;e2e" TIMEOUT 60)
 
