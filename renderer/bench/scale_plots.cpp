@@ -59,6 +59,9 @@ std::vector<PlotSeries> builder_series(const CsvTable& t, const char* y, bool er
                                        PointStyles& styles) {
     std::vector<std::pair<std::string, std::string>> order;  // (builder, scene)
     std::map<std::pair<std::string, std::string>, std::vector<std::size_t>> rows;
+    // Older scale.csv files may lack the columns (frame_ms, source): no points then.
+    for (const char* column : {y, "sah_over_sweep", "source"})
+        if (!t.has_column(column)) return {};
     for (std::size_t r = 0; r < t.row_count(); ++r) {
         if (!std::isfinite(t.number(r, y)) || !std::isfinite(t.number(r, "sah_over_sweep")))
             continue;

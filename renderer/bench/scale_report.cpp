@@ -216,7 +216,10 @@ std::string scale_report_section(const std::string& dir, double gb_per_s, double
     if (t.has_column("bytes_moved")) s += floors_text();
     s += all_rows_table(t, gb_per_s, launch_us);
     s += paper_table(t, points, machine_device);
-    return s + image_link(dir, "scale.png", "build time against triangles");
+    // The speed-vs-error plots, drawn by the scale run itself (its --candidates are not kept).
+    return s + image_link(dir, "scale.png", "build time against triangles") +
+           image_link(dir, "scale_frame_error.png", "frame time against tree quality") +
+           image_link(dir, "scale_front.png", "build time against tree quality, per builder");
 }
 
 }  // namespace reel

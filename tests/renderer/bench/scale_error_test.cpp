@@ -201,5 +201,16 @@ TEST_F(ScalePlotsTest, FrontIsBuildAgainstSahOverSweepWithTheCandidates) {
         << gp;
 }
 
+TEST(ScalePlots, AnOlderScaleCsvHasNoPoints) {
+    ScratchDir dir;
+    const ScratchDir empty("empty_path");
+    const test::ScopedEnv no_gnuplot("PATH", empty.path().string());
+    test::write_text(dir / "scale.csv",
+                     "mesh,triangles,builder,build_ms_median,sah_over_sweep\nm,1000,gpu,2,1.01\n");
+    EXPECT_FALSE(plot_scale_frame_error(dir.path().string()));
+    EXPECT_FALSE(plot_scale_front(dir.path().string(), {}));
+    EXPECT_EQ(test::read_text(dir / "scale_front.dat"), "");
+}
+
 }  // namespace
 }  // namespace reel
