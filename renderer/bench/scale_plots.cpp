@@ -14,11 +14,20 @@ namespace reel {
 namespace {
 
 // A scene as the plots' keys name it, short: a mesh file by its file name, a builtin without
-// "builtin:", the instanced meshes as scale.csv's mesh column has them.
+// "builtin:", the instanced meshes as "instanced" (a run has at most one such scene).
 std::string scene_name(const std::string& mesh, const std::string& source = "") {
     if (source == "file") return std::filesystem::path(mesh).filename().string();
-    const std::string builtin = "builtin:";
+    const std::string builtin = "builtin:", instanced = "instanced";
+    if (source == instanced || mesh.rfind(instanced + ":", 0) == 0) return instanced;
     return mesh.rfind(builtin, 0) == 0 ? mesh.substr(builtin.size()) : mesh;
+}
+
+// A point's label: its triangle count to two or three figures ("104K", "1.0M"), as the
+// instanced scenes' counts are not round.
+std::string point_label(long long triangles) {
+    if (triangles >= 1000000) return format("%.1fM", static_cast<double>(triangles) / 1e6);
+    if (triangles >= 1000) return format("%.0fK", static_cast<double>(triangles) / 1e3);
+    return std::to_string(triangles);
 }
 
 // The gnuplot style of a point series: a colour per builder (or candidate), a point shape per
@@ -87,7 +96,7 @@ std::vector<PlotSeries> builder_series(const CsvTable& t, const char* y, bool er
         s.style = styles.style(key.first, key.second);
         for (const std::size_t r : in) {
             s.points.emplace_back(t.number(r, "sah_over_sweep"), t.number(r, y));
-            s.labels.push_back(count_text(static_cast<long long>(t.number(r, "triangles"))));
+            s.labels.push_back(point_label(static_cast<long long>(t.number(r, "triangles"))));
         }
         series.push_back(std::move(s));
     }
@@ -97,6 +106,7 @@ std::vector<PlotSeries> builder_series(const CsvTable& t, const char* y, bool er
 bool draw_against_sah(PlotSpec spec, const std::string& dir, const char* png) {
     spec.x_label = "SAH cost / the sweep oracle's (point labels: triangles)";
     spec.log_y = true;
+    spec.key = "below";
     return draw_plot(spec, (std::filesystem::path(dir) / png).string());
 }
 
@@ -213,7 +223,7 @@ bool plot_scale_front(const std::string& dir, const std::vector<CandidatePoint>&
             s.style = styles.style(c.candidate, key.second, true);
         }
         s.points.emplace_back(c.sah_over_sweep, c.build_ms);
-        s.labels.push_back(count_text(c.triangles));
+        s.labels.push_back(point_label(c.triangles));
     }
     for (const auto& key : order) spec.series.push_back(std::move(by_key.at(key)));
     return draw_against_sah(spec, dir, "scale_front.png");

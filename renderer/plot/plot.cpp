@@ -35,7 +35,7 @@ std::string gnuplot_script(const PlotSpec& spec, const std::string& dat_path,
     s += "set title \"" + escape(spec.title) + "\"\n";
     s += "set xlabel \"" + escape(spec.x_label) + "\"\n";
     s += "set ylabel \"" + escape(spec.y_label) + "\"\n";
-    s += "set grid\nset key outside right top\n";
+    s += "set grid\nset key " + spec.key + "\n";
     if (spec.log_x) s += "set logscale x\n";
     if (spec.log_y) s += "set logscale y\n";
     const bool second_y = std::any_of(spec.series.begin(), spec.series.end(),

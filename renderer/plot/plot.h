@@ -28,6 +28,9 @@ struct PlotSpec {
     // unit beside the left axis's (stats plot: triangles beside milliseconds).
     std::string y2_label;
     bool log_x = false, log_y = false;  // log_y is the left axis only
+    // Where the key goes, as gnuplot's `set key` takes it: beside the plot by default; "below"
+    // where the series' titles are long enough to squeeze the plot from the side.
+    std::string key = "outside right top";
     std::vector<PlotSeries> series;
 };
 

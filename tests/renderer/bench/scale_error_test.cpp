@@ -139,11 +139,11 @@ void write_scale_csv(const std::string& path) {
     CsvTable t(scale_csv_columns());
     auto row = [&](const char* triangles, const char* builder, const char* build_ms,
                    const char* sah_over_sweep, const char* frame_ms, const char* mismatch,
-                   const char* rmse) {
+                   const char* rmse, bool instanced = false) {
         std::vector<std::string> cells(scale_csv_columns().size(), "nan");
         auto set = [&](const char* column, const char* value) { cells[t.column(column)] = value; };
-        set("mesh", "builtin:sphere-field");
-        set("source", "procedural");
+        set("mesh", instanced ? "instanced:bunny.obj+teapot.obj" : "builtin:sphere-field");
+        set("source", instanced ? "instanced" : "procedural");
         set("triangles", triangles);
         set("builder", builder);
         set("build_ms_median", build_ms);
@@ -158,6 +158,7 @@ void write_scale_csv(const std::string& path) {
     row("1000", "sweep", "20", "1", "21", "0", "0");
     row("1000", "embree-scene-low", "1", "nan", "2", "nan", "nan");
     row("1000000", "gpu", "200", "1.02", "230", "0.0005", "0.003");
+    row("103928", "gpu", "20", "1.01", "25", "0", "0", true);
     t.write(path);
 }
 
@@ -173,15 +174,21 @@ TEST_F(ScalePlotsTest, FrameErrorIsFrameAgainstSahOverSweepWithTheWorstErrorInTh
     EXPECT_FALSE(plot_scale_frame_error(dir_.path().string()));  // no gnuplot: data and script
     const std::string dat = test::read_text(dir_ / "scale_frame_error.dat");
     EXPECT_NE(dat.find("# gpu, sphere-field (mismatch <= 0.0005, rmse <= 0.003)\n1.01 3 "
-                       "\"1K\"\n1.02 230 \"1M\"\n"),
+                       "\"1K\"\n1.02 230 \"1.0M\"\n"),
               std::string::npos)
         << dat;
     EXPECT_NE(dat.find("# sweep, sphere-field (mismatch <= 0, rmse <= 0)\n"), std::string::npos)
         << dat;
     EXPECT_EQ(dat.find("embree-scene-low"), std::string::npos) << dat;  // no SAH / sweep
+    // Instanced meshes are one scene, "instanced"; uneven counts are labelled rounded.
+    EXPECT_NE(dat.find("# gpu, instanced (mismatch <= 0, rmse <= 0)\n1.01 25 \"104K\"\n"),
+              std::string::npos)
+        << dat;
     const std::string gp = test::read_text(dir_ / "scale_frame_error.gp");
     EXPECT_NE(gp.find("set logscale y\n"), std::string::npos) << gp;
     EXPECT_NE(gp.find("using 1:2:3 with labels"), std::string::npos) << gp;
+    // The keys name the worst errors: long, so below the plot rather than beside it.
+    EXPECT_NE(gp.find("set key below\n"), std::string::npos) << gp;
 }
 
 TEST_F(ScalePlotsTest, FrontIsBuildAgainstSahOverSweepWithTheCandidates) {
@@ -189,9 +196,10 @@ TEST_F(ScalePlotsTest, FrontIsBuildAgainstSahOverSweepWithTheCandidates) {
                                       "not merged"};
     EXPECT_FALSE(plot_scale_front(dir_.path().string(), {lbvh_wide}));
     const std::string dat = test::read_text(dir_ / "scale_front.dat");
-    EXPECT_NE(dat.find("# gpu, sphere-field\n1.01 2 \"1K\"\n1.02 200 \"1M\"\n"), std::string::npos)
+    EXPECT_NE(dat.find("# gpu, sphere-field\n1.01 2 \"1K\"\n1.02 200 \"1.0M\"\n"),
+              std::string::npos)
         << dat;
-    EXPECT_NE(dat.find("# lbvh-wide, sphere-field (candidate, not kept)\n1.216 47 \"1M\"\n"),
+    EXPECT_NE(dat.find("# lbvh-wide, sphere-field (candidate, not kept)\n1.216 47 \"1.0M\"\n"),
               std::string::npos)
         << dat;
     // The candidate's open circle in a colour of its own (gpu 1, sweep 2).
