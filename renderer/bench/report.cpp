@@ -298,7 +298,7 @@ std::string report_markdown(const std::string& dir) {
 std::string write_report(const std::string& dir) {
     const std::pair<const char*, std::function<bool(const std::string&)>> plots[] = {
         {"build.csv", plot_build},
-        {"scale.csv", plot_scale},
+        {"scale.csv", plot_scale_all},
         {"trace.csv", plot_trace},
         {"speed_error_bvh.csv", plot_speed_error},
         {"speed_error_image.csv", plot_speed_error}};

@@ -229,4 +229,14 @@ bool plot_scale_front(const std::string& dir, const std::vector<CandidatePoint>&
     return draw_against_sah(spec, dir, "scale_front.png");
 }
 
+bool plot_scale_all(const std::string& dir) {
+    const std::string kept = path_in(dir, "candidates.csv");
+    const std::vector<CandidatePoint> candidates =
+        std::filesystem::exists(kept) ? read_candidates(kept) : std::vector<CandidatePoint>{};
+    const bool drawn = plot_scale(dir);
+    plot_scale_frame_error(dir);  // false without gnuplot, or without SAH / sweep columns
+    plot_scale_front(dir, candidates);
+    return drawn;
+}
+
 }  // namespace reel

@@ -44,4 +44,9 @@ bool plot_scale_frame_error(const std::string& dir);
 // labelled with their triangle counts. False without gnuplot or any point.
 bool plot_scale_front(const std::string& dir, const std::vector<CandidatePoint>& candidates);
 
+// All three plots from DIR, as `reel bench report` redraws them: the front with the candidates
+// of DIR/candidates.csv, which a scale run with --candidates keeps there. False without
+// gnuplot; throws Error for a bad candidates.csv.
+bool plot_scale_all(const std::string& dir);
+
 }  // namespace reel

@@ -216,7 +216,7 @@ std::string scale_report_section(const std::string& dir, double gb_per_s, double
     if (t.has_column("bytes_moved")) s += floors_text();
     s += all_rows_table(t, gb_per_s, launch_us);
     s += paper_table(t, points, machine_device);
-    // The speed-vs-error plots, drawn by the scale run itself (its --candidates are not kept).
+    // The speed-vs-error plots (the front with the candidates the run kept in candidates.csv).
     return s + image_link(dir, "scale.png", "build time against triangles") +
            image_link(dir, "scale_frame_error.png", "frame time against tree quality") +
            image_link(dir, "scale_front.png", "build time against tree quality, per builder");

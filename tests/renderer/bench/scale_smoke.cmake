@@ -36,6 +36,14 @@ function(expect_image_error csv mesh_prefix reference whitted)
 endfunction()
 run_reel(bench scale --sizes 1000 --files "${MESH}" --repeat 1 --candidates "${CANDIDATES}"
          --out "${OUT}")
+# The run keeps its candidates beside scale.csv, and the report redraws the plots from the
+# folder alone: the front's points below come from the report's drawing, not the run's.
+file(READ "${CANDIDATES}" candidates_given)
+file(READ "${OUT}/candidates.csv" candidates_kept)
+if(NOT candidates_kept STREQUAL candidates_given)
+    message(FATAL_ERROR "the run kept other candidates than it was given:\n${candidates_kept}")
+endif()
+file(REMOVE "${OUT}/scale_front.dat" "${OUT}/scale_frame_error.dat")
 run_reel(bench report "${OUT}")
 
 file(STRINGS "${OUT}/scale.csv" lines)
