@@ -11,13 +11,18 @@
 #include "renderer/bench/embree_scene.h"
 #include "renderer/bench/report_text.h"
 #include "renderer/plot/csv_table.h"
-#include "renderer/util/format.h"
 
 namespace reel {
 namespace {
 
 // A paper figure is set beside reel's nearest gpu point only within this factor of its size.
 constexpr double kComparableSizeFactor = 2.0;
+
+std::string count_text(long long n) {
+    if (n >= 1000000 && n % 100000 == 0) return fixed(n / 1e6, n % 1000000 ? 1 : 0) + "M";
+    if (n >= 1000 && n % 1000 == 0) return std::to_string(n / 1000) + "K";
+    return std::to_string(n);
+}
 
 // One point of scale.csv: a mesh at a triangle count, with its rows by builder.
 struct Point {

@@ -10,8 +10,4 @@ namespace reel {
 // 63 characters.
 std::string format(const char* fmt, double value);
 
-// A triangle count as the reports and plots name sizes: "174K", "1M", "3.2M"; other counts
-// (992, 1500) in full.
-std::string count_text(long long n);
-
 }  // namespace reel
