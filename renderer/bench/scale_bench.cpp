@@ -565,14 +565,14 @@ void write_scale_outputs(const std::vector<ScaleRow>& rows, const ScaleOptions& 
     if (plot_scale(o.out))
         std::printf("wrote %s\n", (std::filesystem::path(o.out) / "scale.png").c_str());
     // The candidates' points stay beside scale.csv, so that `reel bench report` redraws the
-    // front with them.
-    if (!o.candidates.empty()) {
-        const std::filesystem::path kept = path_in(o.out, "candidates.csv");
-        std::error_code same;
-        if (!std::filesystem::equivalent(o.candidates, kept, same))
-            std::filesystem::copy_file(o.candidates, kept,
-                                       std::filesystem::copy_options::overwrite_existing);
-    }
+    // front with them; a copy an earlier run left goes, as its scale.csv was replaced.
+    const std::filesystem::path kept = path_in(o.out, "candidates.csv");
+    std::error_code ignored;
+    if (o.candidates.empty())
+        std::filesystem::remove(kept, ignored);
+    else if (!std::filesystem::equivalent(o.candidates, kept, ignored))
+        std::filesystem::copy_file(o.candidates, kept,
+                                   std::filesystem::copy_options::overwrite_existing);
     if (plot_scale_frame_error(o.out))
         std::printf("wrote %s\n", path_in(o.out, "scale_frame_error.png").c_str());
     if (plot_scale_front(o.out, candidates))

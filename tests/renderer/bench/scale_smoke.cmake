@@ -182,3 +182,10 @@ foreach(bad "bad_header.csv: the header is 'candidate,scene,triangles,build_ms',
         message(FATAL_ERROR "--candidates ${file} failed but wrote ${OUT}/bad_candidates")
     endif()
 endforeach()
+
+# A run without --candidates into the first run's folder drops the candidates kept there: they
+# belonged to the scale.csv it replaces.
+run_reel(bench scale --sizes 1000 --builders binned-cpu --repeat 1 --out "${OUT}")
+if(EXISTS "${OUT}/candidates.csv")
+    message(FATAL_ERROR "a run without --candidates kept an earlier run's candidates.csv")
+endif()
